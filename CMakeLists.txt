@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(gyrorig VERSION 0.1.0 LANGUAGES CXX)
+
+# Eigen-only code is C++20. Anything that includes Simbody headers is built as C++17
+# (Debian's Simbody 3.7 headers do not compile as C++20: see shared/pitfalls.md), so
+# Simbody never appears in a public header of sim/ or renders/.
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(GYRORIG_WERROR "Treat warnings as errors" OFF)
+option(GYRORIG_BUILD_TESTS "Build the validation suite" ${PROJECT_IS_TOP_LEVEL})
+option(GYRORIG_BUILD_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(GYRORIG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+include(cmake/gyrorig_options.cmake)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Simbody REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(PNG REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(Threads REQUIRED)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
+
+add_subdirectory(sim)
+add_subdirectory(sensors)
+add_subdirectory(calib)
+add_subdirectory(renders)
+add_subdirectory(scenes)
+add_subdirectory(app)
+
+if(GYRORIG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GYRORIG_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

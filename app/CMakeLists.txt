@@ -1,0 +1,14 @@
+file(GLOB GYRORIG_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER GYRORIG_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+# Everything but main() goes into a library so tests can call the commands in-process.
+add_library(gyrorig_app ${GYRORIG_APP_SOURCES})
+add_library(gyrorig::app ALIAS gyrorig_app)
+target_include_directories(gyrorig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gyrorig_app PUBLIC gyrorig::scene gyrorig::sim gyrorig::sensors
+                                  gyrorig::calib gyrorig::renders CLI11::CLI11 fmt::fmt
+                                  nlohmann_json::nlohmann_json PkgConfig::PLPLOT
+                                  Threads::Threads)
+gyrorig_target_options(gyrorig_app)
+add_executable(gyrorig main.cpp)
+target_link_libraries(gyrorig PRIVATE gyrorig::app)
+gyrorig_target_options(gyrorig)

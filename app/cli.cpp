@@ -1,0 +1,40 @@
+#include <fmt/core.h>
+
+#include <cstdio>
+
+#include "commands.hpp"
+#include "gyrorig/scene/scene_error.hpp"
+
+namespace gyrorig::app {
+
+int run_cli(int argc, const char* const* argv) {
+  CLI::App app{
+      "gyrorig: a physics-based virtual test rig for calibrating MEMS rate gyroscopes on a "
+      "compound pendulum (Tee et al.). Simulate the rig, record it with virtual sensors, "
+      "calibrate the gyros from the recording alone, and render the rig."};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "gyrorig 0.1.0");
+  add_simulate_command(app);
+  add_calibrate_command(app);
+  add_render_command(app);
+  add_run_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    // CLI11 returns 0 for --help; any other parse failure is bad input.
+    return code == 0 ? 0 : 2;
+  } catch (const scene::SceneError& e) {
+    fmt::print(stderr, "gyrorig: error: {}\n", e.what());
+    return 2;
+  } catch (const InputError& e) {
+    fmt::print(stderr, "gyrorig: error: {}\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "gyrorig: failed: {}\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace gyrorig::app

@@ -1,0 +1,9 @@
+find_package(benchmark REQUIRED)
+# One benchmark executable per bench/bench_*.cpp; run them with scripts/bench.sh.
+file(GLOB GYRORIG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${GYRORIG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE gyrorig::app benchmark::benchmark)
+  gyrorig_target_options(${name})
+endforeach()

@@ -1,0 +1,33 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gyrorig/renders/camera_spec.hpp"
+#include "gyrorig/scene/scene_error.hpp"
+#include "gyrorig/sensors/suite_spec.hpp"
+#include "gyrorig/sim/rig_spec.hpp"
+
+namespace gyrorig::scene {
+
+// A loaded, validated scene: the single source of every number downstream.
+struct Scene {
+  std::string file;         // where it was read from
+  std::string name;
+  std::string description;
+  std::uint64_t seed = 1;
+  sim::RigSpec rig;
+  sim::TrialSpec trial;
+  sensors::SuiteSpec sensors;
+  renders::CameraSpec camera;
+  std::string resolved_yaml;  // every key with the value used: write as scene.yaml
+};
+
+// Loads and validates a scene file, applying "a.b.c=value" overrides first. Throws
+// SceneError with a one-line "FILE:LINE: KEY.PATH: message" on any bad input.
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The paper's rig with the IDG-300 board.
+std::string default_scene_path();
+
+}  // namespace gyrorig::scene

@@ -1,0 +1,57 @@
+#include <fstream>
+#include <sstream>
+
+#include "sections.hpp"
+
+namespace gyrorig::scene {
+
+std::string default_scene_path() { return std::string(GYRORIG_SCENES_DIR) + "/paper_idg300.yaml"; }
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path + ":0: cannot open the scene file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::ParserException& e) {
+    throw SceneError(path + ":" + std::to_string(e.mark.line + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& o : overrides) apply_override(root, o);
+
+  YamlReader r(root, path, "");
+  Scene s;
+  s.file = path;
+  {
+    YamlReader meta = r.child("scene");
+    s.name = meta.required_text("name");
+    s.description = meta.text("description", "");
+    meta.finish();
+  }
+  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, INT64_MAX));
+  {
+    YamlReader rig = r.child("rig");
+    s.rig = read_rig(rig);
+  }
+  {
+    YamlReader trial = r.child("trial");
+    s.trial = read_trial(trial);
+  }
+  {
+    YamlReader sensors = r.child("sensors");
+    s.sensors = read_sensors(sensors, s.rig);
+  }
+  {
+    YamlReader camera = r.child("camera");
+    s.camera = read_camera(camera);
+  }
+  r.finish();
+
+  YAML::Emitter out;
+  out << r.resolved();
+  s.resolved_yaml = std::string(out.c_str()) + "\n";
+  return s;
+}
+
+}  // namespace gyrorig::scene

@@ -1,0 +1,15 @@
+#pragma once
+// One reader per top-level section of a scene file. Each reads every key of its section
+// (with default, unit and range, as documented in scenes/README.md) and calls finish() on
+// each mapping it opens, so typos are caught.
+#include "gyrorig/scene/scene.hpp"
+#include "yaml_reader.hpp"
+
+namespace gyrorig::scene {
+
+sim::RigSpec read_rig(YamlReader& rig);                                         // rig_yaml.cpp
+sim::TrialSpec read_trial(YamlReader& trial);                                   // rig_yaml.cpp
+sensors::SuiteSpec read_sensors(YamlReader& sensors, const sim::RigSpec& rig);  // sensors_yaml.cpp
+renders::CameraSpec read_camera(YamlReader& camera);                            // camera_yaml.cpp
+
+}  // namespace gyrorig::scene

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per library: tests/<lib>_*_test.cpp, one file per source under test.
+function(gyrorig_add_tests lib)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}_*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${lib}_tests ${sources})
+  target_link_libraries(${lib}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${lib}_tests PRIVATE
+      GYRORIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      GYRORIG_BINARY="$<TARGET_FILE:gyrorig>")
+  gyrorig_target_options(${lib}_tests)
+  gtest_discover_tests(${lib}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# sim and renders tests may include Simbody directly, so they build as C++17.
+gyrorig_add_tests(sim gyrorig::sim SimTKsimbody)
+if(TARGET sim_tests)
+  gyrorig_simbody_cxx17(sim_tests)
+endif()
+gyrorig_add_tests(sensors gyrorig::sensors)
+gyrorig_add_tests(calib gyrorig::calib)
+gyrorig_add_tests(renders gyrorig::renders gyrorig::scene SimTKsimbody)
+if(TARGET renders_tests)
+  gyrorig_simbody_cxx17(renders_tests)
+endif()
+gyrorig_add_tests(scene gyrorig::scene)
+gyrorig_add_tests(app gyrorig::app)
+if(TARGET app_tests)
+  add_dependencies(app_tests gyrorig)
+endif()
