@@ -1,5 +1,53 @@
-// PLACEHOLDER: written next.
+#include <fmt/core.h>
+
 #include "commands.hpp"
+#include "simulate_stage.hpp"
+
 namespace gyrorig::app {
-void add_simulate_command(CLI::App& app) { app.add_subcommand("simulate", "(soon)"); }
+
+void add_simulate_command(CLI::App& app) {
+  struct Args {
+    std::string scene;
+    std::string out;
+    std::optional<std::uint64_t> seed;
+    std::vector<std::string> sets;
+    std::optional<double> truth_rate_Hz;
+    bool frames = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "simulate",
+      "Simulate one trial of the rig in Simbody and record it with the virtual sensors.\n"
+      "Writes DIR/truth.csv (t_s, theta_deg, omega_dps, alpha_dps2, IMU body rates and specific\n"
+      "forces), DIR/truth.json (rig constants, release_t_s, as-built sensor parameters),\n"
+      "DIR/scene.yaml (the fully resolved scene), DIR/recording.csv, DIR/recording.json and\n"
+      "DIR/pot_static.csv (what the lab's logger would have).");
+  cmd->add_option("scene", args->scene,
+                  "Scene file (YAML); default: the paper's rig with the IDG-300 board")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)");
+  cmd->add_option("--set", args->sets,
+                  "Override a scene key, e.g. --set rig.pivot.viscous_Nms_per_rad=0 "
+                  "(repeatable)");
+  cmd->add_option("--truth-rate", args->truth_rate_Hz,
+                  "Rate of truth.csv in Hz (default: the logger's rate; at most the internal "
+                  "rate)");
+  cmd->add_flag("--frames", args->frames, "Also render frames of the swing into DIR/frames/");
+  cmd->callback([args] {
+    const std::string path = args->scene.empty() ? scene::default_scene_path() : args->scene;
+    const scene::Scene s = load_scene_with_overrides(path, args->seed, args->sets);
+    SimulateOptions opt;
+    opt.truth_rate_Hz = args->truth_rate_Hz;
+    opt.frames = args->frames;
+    const auto truth = simulate_scene(s, args->out, opt);
+    fmt::print(
+        "simulated {}: {:.1f} s recorded, release at {:.1f} s from {:.1f} deg; "
+        "omega_n {:.4f} rad/s, zeta {:.5f}, damped period {:.4f} s\nwrote {}\n",
+        s.name, truth["duration_s"].get<double>(), truth["release_t_s"].get<double>(),
+        truth["release_deg"].get<double>(), truth["omega_n_rad_s"].get<double>(),
+        truth["zeta"].get<double>(), truth["damped_period_s"].get<double>(), args->out);
+  });
+}
+
 }  // namespace gyrorig::app
