@@ -117,3 +117,19 @@ TEST(ApplyOverride, RejectsMalformedAssignments) {
 
 }  // namespace
 }  // namespace gyrorig::scene
+
+namespace gyrorig::scene {
+namespace {
+
+TEST(ApplyOverride, ErrorsOnOverriddenKeysSayTheyCameFromSet) {
+  YAML::Node root = YAML::Load("arm:\n  length_m: 1\n");
+  apply_override(root, "arm.width_m=-2");
+  YamlReader r(root, "s.yaml", "");
+  auto arm = r.child("arm");
+  arm.number("length_m", 1.0);
+  EXPECT_EQ(error_of([&] { arm.number("width_m", 1.0, Range::positive()); }),
+            "s.yaml (--set): arm.width_m: value -2 is out of range: must be greater than 0");
+}
+
+}  // namespace
+}  // namespace gyrorig::scene

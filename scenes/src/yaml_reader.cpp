@@ -6,6 +6,11 @@
 namespace gyrorig::scene {
 
 namespace {
+// Keys set with --set have no line in the file.
+std::string where(const std::string& file, int line) {
+  return line > 0 ? file + ":" + std::to_string(line) : file + " (--set)";
+}
+
 std::string format_number(double v) {
   std::ostringstream os;
   os.precision(17);
@@ -26,7 +31,7 @@ YamlReader::YamlReader(YAML::Node node, std::string file, std::string path,
       resolved_(std::move(resolved)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
     std::ostringstream os;
-    os << file_ << ":" << node_.Mark().line + 1 << ": " << (path_.empty() ? "<root>" : path_)
+    os << where(file_, node_.Mark().line + 1) << ": " << (path_.empty() ? "<root>" : path_)
        << ": expected a mapping of keys";
     throw SceneError(os.str());
   }
@@ -48,7 +53,7 @@ int YamlReader::line_of(const std::string& key) const {
 
 void YamlReader::fail(const std::string& key, const std::string& message) const {
   std::ostringstream os;
-  os << file_ << ":" << line_of(key) << ": " << key_path(key) << ": " << message;
+  os << where(file_, line_of(key)) << ": " << key_path(key) << ": " << message;
   throw SceneError(os.str());
 }
 
@@ -232,7 +237,7 @@ void YamlReader::finish() {
     const std::string k = it->first.Scalar();
     if (!read_.count(k)) {
       std::ostringstream os;
-      os << file_ << ":" << it->first.Mark().line + 1 << ": " << key_path(k)
+      os << where(file_, it->first.Mark().line + 1) << ": " << key_path(k)
          << ": unknown key (check the spelling; scenes/README.md lists every key)";
       throw SceneError(os.str());
     }
