@@ -2,22 +2,11 @@
 #include <functional>
 #include <memory>
 
+#include "gyrorig/sim/rig_constants.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 #include "gyrorig/sim/truth_trace.hpp"
 
 namespace gyrorig::sim {
-
-// Derived constants of the built model (Simbody's combined mass properties).
-struct RigConstants {
-  double mass_kg = 0.0;                 // swinging mass
-  double com_distance_m = 0.0;          // centre of mass from the pivot axis
-  double inertia_pivot_kg_m2 = 0.0;     // about the pivot axis
-  double gravity_effective_m_s2 = 0.0;  // g component in the swing plane (level error)
-  double omega_n_rad_s = 0.0;           // sqrt(m g d / I)
-  double zeta = 0.0;                    // c / (2 omega_n I), viscous part only
-  double damped_period_s = 0.0;         // 2 pi / (omega_n sqrt(1 - zeta^2))
-  double rest_angle_deg = 0.0;          // equilibrium under the level error
-};
 
 // Called now and then during long work: fraction done in [0, 1].
 using ProgressFn = std::function<void(double fraction)>;
@@ -26,7 +15,10 @@ using ProgressFn = std::function<void(double fraction)>;
 // simulate() is const and owns its own State, so several trials may run in parallel.
 class RigModel {
  public:
-  explicit RigModel(const RigSpec& spec);
+  // `stopper_deg` only places the stopper's decoration (the trial's release angle: pass
+  // trial.release_deg); the dynamics do not depend on it. Throws std::invalid_argument on a
+  // spec the physics cannot build (scenes/ rejects such values with file and line first).
+  explicit RigModel(const RigSpec& spec, double stopper_deg = TrialSpec{}.release_deg);
   ~RigModel();
   RigModel(RigModel&&) noexcept;
   RigModel& operator=(RigModel&&) noexcept;
@@ -34,7 +26,9 @@ class RigModel {
   const RigSpec& spec() const;
   const RigConstants& constants() const;
 
-  // Integrates the trial and samples the truth at `trial.internal_rate_Hz`.
+  // Integrates the trial and samples the truth at `trial.internal_rate_Hz` (docs/physics.md:
+  // rest period, release, stop rule, interpolation). Thread-safe: each call owns its State.
+  // Throws std::invalid_argument on a trial out of range.
   TruthTrace simulate(const TrialSpec& trial, const ProgressFn& progress = {}) const;
 
   struct Impl;
@@ -45,7 +39,10 @@ class RigModel {
 };
 
 // Resamples a trace to another uniform rate (<= the trace's own) by the same interpolation
-// the trace was built with, so truth.csv can be written at the logger's rate.
+// the trace was built with, so truth.csv can be written at the logger's rate. Samples that
+// fall on the trace's own times are copied exactly (2000 -> 200 Hz takes every 10th); others
+// are quintic Hermite interpolated in theta, with the IMU columns recomputed exactly from the
+// interpolated motion. Throws std::invalid_argument if rate_Hz is not in (0, trace.rate_Hz].
 TruthTrace resample(const TruthTrace& trace, double rate_Hz);
 
 }  // namespace gyrorig::sim

@@ -45,21 +45,29 @@ struct ArmSpec {
 struct ImuSpec {
   std::string board = "idg300";  // channel prefix, e.g. idg300_gyro_y
   double distance_m = 0.30;      // board centre from the pivot axis along the arm
-  double offset_z_m = 0.012;     // board centre off the arm's mid-plane, along the pivot axis
+  // Board centre off the arm's mid-plane, along the pivot axis. The default puts the
+  // bracket's inner edge on the front face of the default arm: 0.003 + 0.035 / 2.
+  double offset_z_m = 0.0205;
   double mass_kg = 0.008;
   double size_x_m = 0.03, size_y_m = 0.03, size_z_m = 0.0016;  // in the board frame
   // Board frame I relative to B: body-fixed x-y-z rotation sequence in degrees. The default
-  // points the board's +y along the pivot axis (+z of B): the paper's "Z-X plane, YR axis".
-  std::array<double, 3> mounting_rpy_deg{-90.0, 0.0, 0.0};
+  // points the board's +y along the pivot axis (+z of B): the paper's "Z-X plane, YR axis",
+  // with the component side facing up the arm (+z_I = +y_B, so at rest the accelerometer's
+  // z reads +1 g) and +x_I = -x_B.
+  std::array<double, 3> mounting_rpy_deg{-90.0, 0.0, 180.0};
+  // The bracket is a plate in the board frame, directly under the board (along -z_I,
+  // touching it), centred on the board's x-y centre; its sizes are along I's axes.
   double bracket_mass_kg = 0.012;
   double bracket_size_x_m = 0.035, bracket_size_y_m = 0.035, bracket_size_z_m = 0.003;
 };
 
+// The defaults are the paper rig's (scenes/paper_idg300.yaml): assumed values, chosen so a
+// -40 deg release swings for about 70 s (docs/physics.md). Zero turns a loss off.
 struct PivotSpec {
-  double viscous_Nms_per_rad = 0.0;       // MobilityLinearDamper
-  double coulomb_Nm = 0.0;                // bearing friction torque magnitude
-  double coulomb_smoothing_rad_s = 1e-3;  // tanh regularisation speed (see docs/physics.md)
-  double air_drag_Nms2_per_rad2 = 0.0;    // torque = -k * omega * |omega|
+  double viscous_Nms_per_rad = 0.011;     // MobilityLinearDamper
+  double coulomb_Nm = 1e-3;               // bearing friction torque magnitude
+  double coulomb_smoothing_rad_s = 0.01;  // tanh regularisation speed (see docs/physics.md)
+  double air_drag_Nms2_per_rad2 = 2e-4;   // torque = -k * omega * |omega|
   double axle_radius_m = 0.004;           // drawn only
 };
 
@@ -79,9 +87,23 @@ struct EnvironmentSpec {
   double tilt_z_deg = 0.0;
 };
 
+// The paper rig's bob (assumed): a steel disc, 60 mm across and 25 mm thick, 0.45 m down.
+inline PartSpec default_bob() {
+  PartSpec p;
+  p.name = "bob";
+  p.shape = Shape::kCylinder;
+  p.radius_m = 0.03;
+  p.length_m = 0.025;
+  p.mass_kg = 0.55;
+  p.distance_m = 0.45;
+  p.color_rgb = {0.55, 0.57, 0.62};
+  return p;
+}
+
+// RigSpec{} is the paper rig (scenes/paper_idg300.yaml), with the IDG-300 board.
 struct RigSpec {
   ArmSpec arm;
-  PartSpec bob;
+  PartSpec bob = default_bob();
   std::vector<PartSpec> dead_weights;
   ImuSpec imu;
   PivotSpec pivot;
@@ -93,12 +115,15 @@ struct RigSpec {
 // One trial: hold at the stopper, release, swing until it dies out.
 struct TrialSpec {
   double release_deg = -40.0;
-  double rest_s = 5.0;                // held at the stopper before release (recorded)
-  double max_duration_s = 120.0;      // after release
-  double stop_amplitude_deg = 0.5;    // the trial ends when a swing peak falls below this
-  double post_stop_s = 0.0;           // recording continues this long after the stop
-  double internal_rate_Hz = 2000.0;   // truth trace rate
-  double integrator_accuracy = 1e-8;  // RungeKuttaMerson relative accuracy
+  double rest_s = 5.0;               // held at the stopper before release (recorded)
+  double max_duration_s = 120.0;     // after release
+  double stop_amplitude_deg = 0.5;   // the trial ends when a swing peak falls below this
+  double post_stop_s = 0.0;          // recording continues this long after the stop
+  double internal_rate_Hz = 2000.0;  // truth trace rate
+  // RungeKuttaMerson accuracy. 1e-6 keeps the truth's energy error near 1e-5 and its period
+  // error near 1e-6 over 60 s (docs/performance.md), far below what the 12-bit logger can
+  // see, at about 80 ms per simulated minute; tighten it for validation runs.
+  double integrator_accuracy = 1e-6;
 };
 
 }  // namespace gyrorig::sim

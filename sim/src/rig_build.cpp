@@ -1,0 +1,277 @@
+// Builds the rig's Simbody system from a RigSpec: bodies, welds, gravity, losses, decorations,
+// and reads back the combined mass properties (docs/physics.md).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "pivot_losses.hpp"
+#include "rig_model_impl.hpp"
+
+namespace gyrorig::sim {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+void require_positive(double v, const std::string& what) {
+  if (!(v > 0.0) || !std::isfinite(v)) {
+    throw std::invalid_argument("rig: " + what + " must be a finite number > 0, got " +
+                                std::to_string(v));
+  }
+}
+void require_non_negative(double v, const std::string& what) {
+  if (!(v >= 0.0) || !std::isfinite(v)) {
+    throw std::invalid_argument("rig: " + what + " must be a finite number >= 0, got " +
+                                std::to_string(v));
+  }
+}
+void require_finite(double v, const std::string& what) {
+  if (!std::isfinite(v)) throw std::invalid_argument("rig: " + what + " must be finite");
+}
+
+SimTK::Vec3 rgb(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
+
+// Cylinders in Simbody's decorations and unit inertias are along y; a part's cylinder is
+// along the pivot axis (z) unless axis_along_arm.
+const SimTK::Rotation kYtoZ(kPi / 2.0, SimTK::XAxis);
+
+void validate_part(const PartSpec& p, const std::string& what) {
+  require_positive(p.mass_kg, what + ".mass_kg");
+  require_finite(p.distance_m, what + ".distance_m");
+  require_finite(p.offset_z_m, what + ".offset_z_m");
+  switch (p.shape) {
+    case Shape::kBrick:
+      require_positive(p.size_x_m, what + ".size_x_m");
+      require_positive(p.size_y_m, what + ".size_y_m");
+      require_positive(p.size_z_m, what + ".size_z_m");
+      break;
+    case Shape::kCylinder:
+      require_positive(p.radius_m, what + ".radius_m");
+      require_positive(p.length_m, what + ".length_m");
+      break;
+    case Shape::kSphere:
+      require_positive(p.radius_m, what + ".radius_m");
+      break;
+  }
+}
+
+void validate(const RigSpec& s) {
+  require_positive(s.arm.length_m, "arm.length_m");
+  require_non_negative(s.arm.overhang_m, "arm.overhang_m");
+  require_positive(s.arm.width_m, "arm.width_m");
+  require_positive(s.arm.thickness_m, "arm.thickness_m");
+  if (s.arm.mass_kg) {
+    require_positive(*s.arm.mass_kg, "arm.mass_kg");
+  } else {
+    require_positive(s.arm.density_kg_m3, "arm.density_kg_m3");
+  }
+  validate_part(s.bob, "bob");
+  for (std::size_t i = 0; i < s.dead_weights.size(); ++i) {
+    validate_part(s.dead_weights[i], "dead_weights[" + std::to_string(i) + "]");
+  }
+  require_positive(s.imu.mass_kg, "imu.mass_kg");
+  require_positive(s.imu.size_x_m, "imu.size_x_m");
+  require_positive(s.imu.size_y_m, "imu.size_y_m");
+  require_positive(s.imu.size_z_m, "imu.size_z_m");
+  require_positive(s.imu.bracket_mass_kg, "imu.bracket_mass_kg");
+  require_positive(s.imu.bracket_size_x_m, "imu.bracket_size_x_m");
+  require_positive(s.imu.bracket_size_y_m, "imu.bracket_size_y_m");
+  require_positive(s.imu.bracket_size_z_m, "imu.bracket_size_z_m");
+  require_finite(s.imu.distance_m, "imu.distance_m");
+  require_finite(s.imu.offset_z_m, "imu.offset_z_m");
+  for (double a : s.imu.mounting_rpy_deg) require_finite(a, "imu.mounting_rpy_deg");
+  require_non_negative(s.pivot.viscous_Nms_per_rad, "pivot.viscous_Nms_per_rad");
+  require_non_negative(s.pivot.coulomb_Nm, "pivot.coulomb_Nm");
+  require_positive(s.pivot.coulomb_smoothing_rad_s, "pivot.coulomb_smoothing_rad_s");
+  require_non_negative(s.pivot.air_drag_Nms2_per_rad2, "pivot.air_drag_Nms2_per_rad2");
+  require_positive(s.environment.gravity_m_s2, "environment.gravity_m_s2");
+  if (!(std::abs(s.environment.tilt_x_deg) < 90.0) ||
+      !(std::abs(s.environment.tilt_z_deg) < 90.0)) {
+    throw std::invalid_argument("rig: environment tilts must be within (-90, 90) degrees");
+  }
+}
+
+// A part's mass properties about its own centre (its body origin) and its decoration.
+struct Solid {
+  SimTK::UnitInertia unit_inertia;
+  SimTK::DecorativeGeometry geometry;
+};
+
+Solid solid_of(const PartSpec& p) {
+  switch (p.shape) {
+    case Shape::kBrick: {
+      const SimTK::Vec3 h(p.size_x_m / 2, p.size_y_m / 2, p.size_z_m / 2);
+      return {SimTK::UnitInertia::brick(h), SimTK::DecorativeBrick(h)};
+    }
+    case Shape::kCylinder: {
+      const double hl = p.length_m / 2;
+      SimTK::DecorativeCylinder c(p.radius_m, hl);
+      if (p.axis_along_arm) return {SimTK::UnitInertia::cylinderAlongY(p.radius_m, hl), c};
+      c.setTransform(SimTK::Transform(kYtoZ));
+      return {SimTK::UnitInertia::cylinderAlongZ(p.radius_m, hl), c};
+    }
+    case Shape::kSphere:
+      return {SimTK::UnitInertia::sphere(p.radius_m), SimTK::DecorativeSphere(p.radius_m)};
+  }
+  throw std::logic_error("unknown shape");
+}
+
+// Ground decorations: the frame the pendulum hangs in. Colours and the few sizes the spec
+// does not carry are drawing choices only (no dynamics).
+void decorate_ground(SimTK::MobilizedBody& ground, const RigSpec& s, double stopper_rad) {
+  const FrameSpec& f = s.frame;
+  const SimTK::Vec3 base_rgb(0.45, 0.33, 0.22), post_rgb(0.30, 0.30, 0.32);
+  const double h = f.pivot_height_m;
+  ground.addBodyDecoration(
+      SimTK::Vec3(0, -h - f.base_size_y_m / 2, 0),
+      SimTK::DecorativeBrick(
+          SimTK::Vec3(f.base_size_x_m / 2, f.base_size_y_m / 2, f.base_size_z_m / 2))
+          .setColor(base_rgb));
+  // Posts in front of and behind the arm, from the base up past the axle.
+  const double top = 1.5 * f.post_size_m;
+  const double post_z = f.post_gap_m / 2 + f.post_size_m / 2;
+  for (double side : {-1.0, 1.0}) {
+    ground.addBodyDecoration(
+        SimTK::Vec3(0, (top - h) / 2, side * post_z),
+        SimTK::DecorativeBrick(SimTK::Vec3(f.post_size_m / 2, (top + h) / 2, f.post_size_m / 2))
+            .setColor(post_rgb));
+  }
+  // The axle spans both posts on the pivot axis.
+  ground.addBodyDecoration(
+      SimTK::Transform(kYtoZ),
+      SimTK::DecorativeCylinder(s.pivot.axle_radius_m, post_z + f.post_size_m / 2)
+          .setColor(SimTK::Vec3(0.8, 0.8, 0.82)));
+  // The potentiometer housing, on the axle behind the back post.
+  const double pot_len = 0.02;
+  ground.addBodyDecoration(
+      SimTK::Transform(kYtoZ, SimTK::Vec3(0, 0, -(post_z + f.post_size_m / 2 + pot_len / 2))),
+      SimTK::DecorativeCylinder(s.potentiometer_radius_m, pot_len / 2)
+          .setColor(SimTK::Vec3(0.15, 0.25, 0.55)));
+  // The stopper: a pin along z beside the arm at the release angle, on the side away from
+  // rest (the arm is held against it, then let go), carried by a small stand from the base.
+  const double pin_r = 0.006, r = 0.4 * s.arm.length_m;
+  const double side = stopper_rad < 0 ? -1.0 : 1.0;  // towards larger |theta|
+  const double perp = s.arm.width_m / 2 + pin_r;
+  const SimTK::Vec3 along(std::sin(stopper_rad), -std::cos(stopper_rad), 0);
+  const SimTK::Vec3 dtheta(std::cos(stopper_rad), std::sin(stopper_rad), 0);
+  const SimTK::Vec3 pin = r * along + side * perp * dtheta;
+  const double pin_back = -f.post_gap_m / 4, pin_front = s.arm.thickness_m / 2 + 0.002;
+  const SimTK::Vec3 stop_rgb(0.65, 0.12, 0.10);
+  ground.addBodyDecoration(
+      SimTK::Transform(kYtoZ, SimTK::Vec3(pin[0], pin[1], (pin_back + pin_front) / 2)),
+      SimTK::DecorativeCylinder(pin_r, (pin_front - pin_back) / 2).setColor(stop_rgb));
+  const double stand = 0.012;
+  ground.addBodyDecoration(
+      SimTK::Vec3(pin[0], (pin[1] - h) / 2, pin_back - stand / 2),
+      SimTK::DecorativeBrick(SimTK::Vec3(stand / 2, (pin[1] + h) / 2 + pin_r, stand / 2))
+          .setColor(stop_rgb));
+}
+
+}  // namespace
+
+RigModel::Impl::Impl(const RigSpec& s, double stopper_deg) : spec(s) {
+  validate(s);
+  require_finite(stopper_deg, "stopper angle");
+  matter.setShowDefaultGeometry(false);
+
+  // Gravity: the rig frame G is rotated from true level by tilt_x about x, then tilt_z about
+  // its own z (R_WG = Rx * Rz), so in G gravity is R_WG^T (0, -g, 0). This makes the rest
+  // angle exactly -tilt_z and the in-plane gravity g cos(tilt_x) (docs/physics.md).
+  const SimTK::Rotation R_WG(SimTK::BodyRotationSequence, s.environment.tilt_x_deg * kDeg,
+                             SimTK::XAxis, s.environment.tilt_z_deg * kDeg, SimTK::ZAxis);
+  gravity_G = ~R_WG * SimTK::Vec3(0, -s.environment.gravity_m_s2, 0);
+  SimTK::Force::Gravity(forces, matter, gravity_G);
+
+  // The arm: a bar from overhang_m above the pivot to length_m below it, body frame B on the
+  // pivot axis (the pin's frames coincide at theta = 0).
+  const ArmSpec& a = s.arm;
+  const double span = a.length_m + a.overhang_m;
+  const double arm_mass =
+      a.mass_kg ? *a.mass_kg : a.density_kg_m3 * span * a.width_m * a.thickness_m;
+  const SimTK::Vec3 arm_half(a.width_m / 2, span / 2, a.thickness_m / 2);
+  const SimTK::Vec3 arm_centre(0, (a.overhang_m - a.length_m) / 2, 0);
+  // MassProperties wants the inertia about the body origin: shift the bar's central inertia.
+  SimTK::Body::Rigid arm_body(SimTK::MassProperties(
+      arm_mass, arm_centre, SimTK::UnitInertia::brick(arm_half).shiftFromCentroid(arm_centre)));
+  arm_body.addDecoration(SimTK::Transform(arm_centre),
+                         SimTK::DecorativeBrick(arm_half).setColor(rgb(a.color_rgb)));
+  SimTK::MobilizedBody::Pin arm(matter.Ground(), SimTK::Transform(), arm_body, SimTK::Transform());
+  arm_index = arm.getMobilizedBodyIndex();
+  bodies.push_back({"arm", arm_index});
+
+  // Each part: its own body, origin at its centre, welded to the arm.
+  auto weld = [&](const std::string& name, double mass, const SimTK::UnitInertia& unit,
+                  const SimTK::DecorativeGeometry& geometry, const SimTK::Transform& X_BP) {
+    SimTK::Body::Rigid body(SimTK::MassProperties(mass, SimTK::Vec3(0), unit));
+    body.addDecoration(SimTK::Transform(), geometry);
+    SimTK::MobilizedBody::Weld part(arm, X_BP, body, SimTK::Transform());
+    bodies.push_back({name, part.getMobilizedBodyIndex()});
+  };
+  auto weld_part = [&](const PartSpec& p, const std::string& name) {
+    Solid solid = solid_of(p);
+    solid.geometry.setColor(rgb(p.color_rgb));
+    weld(name, p.mass_kg, solid.unit_inertia, solid.geometry,
+         SimTK::Transform(SimTK::Vec3(0, -p.distance_m, p.offset_z_m)));
+  };
+  weld_part(s.bob, "bob");
+  for (std::size_t i = 0; i < s.dead_weights.size(); ++i) {
+    const PartSpec& p = s.dead_weights[i];
+    weld_part(p, p.name.empty() ? "dead_weight_" + std::to_string(i) : p.name);
+  }
+
+  const ImuSpec& m = s.imu;
+  const SimTK::Rotation R_BI(SimTK::BodyRotationSequence, m.mounting_rpy_deg[0] * kDeg,
+                             SimTK::XAxis, m.mounting_rpy_deg[1] * kDeg, SimTK::YAxis,
+                             m.mounting_rpy_deg[2] * kDeg, SimTK::ZAxis);
+  const SimTK::Vec3 p_BI(0, -m.distance_m, m.offset_z_m);
+  const SimTK::Vec3 board_half(m.size_x_m / 2, m.size_y_m / 2, m.size_z_m / 2);
+  weld("imu_board", m.mass_kg, SimTK::UnitInertia::brick(board_half),
+       SimTK::DecorativeBrick(board_half).setColor(SimTK::Vec3(0.05, 0.45, 0.15)),
+       SimTK::Transform(R_BI, p_BI));
+  const SimTK::Vec3 bracket_half(m.bracket_size_x_m / 2, m.bracket_size_y_m / 2,
+                                 m.bracket_size_z_m / 2);
+  const SimTK::Vec3 p_IK(0, 0, -(m.size_z_m / 2 + m.bracket_size_z_m / 2));
+  weld("imu_bracket", m.bracket_mass_kg, SimTK::UnitInertia::brick(bracket_half),
+       SimTK::DecorativeBrick(bracket_half).setColor(SimTK::Vec3(0.55, 0.56, 0.58)),
+       SimTK::Transform(R_BI, p_BI + R_BI * p_IK));
+
+  add_pivot_losses(forces, arm, s.pivot);
+  decorate_ground(matter.updGround(), s, stopper_deg * kDeg);
+
+  system.realizeTopology();
+
+  // IMU placement for the exact kinematic relation (imu_kinematics.hpp).
+  for (int i = 0; i < 3; ++i) {
+    imu.p_BI_m[i] = p_BI[i];
+    imu.gravity_G_m_s2[i] = gravity_G[i];
+    for (int j = 0; j < 3; ++j) imu.R_BI[3 * i + j] = R_BI[i][j];
+  }
+
+  // Simbody combines the bodies: read the totals back at theta = 0, where B = G.
+  SimTK::State state = system.getDefaultState();
+  system.realize(state, SimTK::Stage::Position);
+  const SimTK::MassProperties mp = matter.calcSystemMassPropertiesInGround(state);
+  const SimTK::Vec3 com = mp.getMassCenter();
+  RigConstants& c = constants;
+  c.mass_kg = mp.getMass();
+  c.com_distance_m = std::hypot(com[0], com[1]);
+  c.inertia_pivot_kg_m2 = mp.getInertia().getMoments()[2];
+  c.gravity_effective_m_s2 = std::hypot(gravity_G[0], gravity_G[1]);
+  if (!(c.com_distance_m > 1e-9)) {
+    throw std::invalid_argument("rig: the centre of mass lies on the pivot axis: no pendulum");
+  }
+  c.omega_n_rad_s =
+      std::sqrt(c.mass_kg * c.gravity_effective_m_s2 * c.com_distance_m / c.inertia_pivot_kg_m2);
+  c.zeta = s.pivot.viscous_Nms_per_rad / (2.0 * c.omega_n_rad_s * c.inertia_pivot_kg_m2);
+  c.damped_period_s = c.zeta < 1.0
+                          ? 2.0 * kPi / (c.omega_n_rad_s * std::sqrt(1.0 - c.zeta * c.zeta))
+                          : std::numeric_limits<double>::infinity();
+  // At rest the centre of mass hangs along the in-plane gravity: theta + phi_com = phi_g,
+  // with angles measured like theta (from -y, counter-clockwise).
+  const double phi_g = std::atan2(gravity_G[0], -gravity_G[1]);
+  const double phi_com = std::atan2(com[0], -com[1]);
+  c.rest_angle_deg = (phi_g - phi_com) / kDeg;
+}
+
+}  // namespace gyrorig::sim

@@ -1,0 +1,153 @@
+// RigModel's public face and the trial: rest at the stopper, release, integrate with the
+// integrator's own steps, stop rule, and the uniform truth grid (docs/physics.md).
+#include "gyrorig/sim/rig_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "hermite.hpp"
+#include "rig_model_impl.hpp"
+#include "trace_rows.hpp"
+
+namespace gyrorig::sim {
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+void check_trial(const TrialSpec& t) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("trial: " + what); };
+  if (!(std::abs(t.release_deg) <= 170.0)) bad("release_deg must be within [-170, 170]");
+  if (!(t.rest_s >= 0.0) || !std::isfinite(t.rest_s)) bad("rest_s must be >= 0");
+  if (!(t.max_duration_s > 0.0) || !std::isfinite(t.max_duration_s)) {
+    bad("max_duration_s must be > 0");
+  }
+  if (!(t.stop_amplitude_deg >= 0.0) || !std::isfinite(t.stop_amplitude_deg)) {
+    bad("stop_amplitude_deg must be >= 0");
+  }
+  if (!(t.post_stop_s >= 0.0) || !std::isfinite(t.post_stop_s)) bad("post_stop_s must be >= 0");
+  if (!(t.internal_rate_Hz > 0.0) || !std::isfinite(t.internal_rate_Hz)) {
+    bad("internal_rate_Hz must be > 0");
+  }
+  if (!(t.integrator_accuracy > 0.0 && t.integrator_accuracy < 1.0)) {
+    bad("integrator_accuracy must be in (0, 1)");
+  }
+}
+
+// The swing's turning point inside [a, b], where u changes sign: Newton on the quintic's
+// velocity from the secant guess, kept inside the interval.
+double peak_time(const Knot& a, const Knot& b) {
+  double t = a.t + (b.t - a.t) * a.u / (a.u - b.u);
+  for (int i = 0; i < 8; ++i) {
+    const Motion m = hermite5(a, b, t);
+    if (m.a == 0.0) break;
+    t = std::clamp(t - m.u / m.a, a.t, b.t);
+  }
+  return t;
+}
+
+}  // namespace
+
+RigModel::RigModel(const RigSpec& spec, double stopper_deg)
+    : impl_(std::make_unique<Impl>(spec, stopper_deg)) {}
+RigModel::~RigModel() = default;
+RigModel::RigModel(RigModel&&) noexcept = default;
+RigModel& RigModel::operator=(RigModel&&) noexcept = default;
+
+const RigSpec& RigModel::spec() const { return impl_->spec; }
+const RigConstants& RigModel::constants() const { return impl_->constants; }
+
+TruthTrace RigModel::simulate(const TrialSpec& trial, const ProgressFn& progress) const {
+  check_trial(trial);
+  const Impl& m = *impl_;
+  const SimTK::MobilizedBody& arm = m.arm();
+  const double release = trial.release_deg * kDeg;
+  const double rest_angle = m.constants.rest_angle_deg * kDeg;
+  const double stop_amp = trial.stop_amplitude_deg * kDeg;
+  const double t0 = trial.rest_s;
+
+  // The free swing starts at the release, in recording time.
+  SimTK::State state = m.system.getDefaultState();
+  state.setTime(t0);
+  arm.setOneQ(state, 0, release);
+  arm.setOneU(state, 0, 0.0);
+
+  SimTK::RungeKuttaMersonIntegrator integ(m.system);
+  integ.setAccuracy(trial.integrator_accuracy);
+  integ.setReturnEveryInternalStep(true);
+  integ.initialize(state);
+
+  const double t_final = t0 + trial.max_duration_s + trial.post_stop_s;
+  double t_end = t_final;
+  TruthTrace trace;
+  trace.rate_Hz = trial.internal_rate_Hz;
+  trace.release_t_s = t0;
+  trace.stop_t_s = t0 + trial.max_duration_s;
+  trace.imu_geometry = m.imu;
+  if (std::abs(release - rest_angle) < stop_amp) {
+    trace.stop_t_s = t0;
+    trace.stopped_by_amplitude = true;
+    t_end = t0 + trial.post_stop_s;
+  }
+
+  auto knot_of = [&](const SimTK::State& s) {
+    if (s.getSystemStage() < SimTK::Stage::Acceleration) m.system.realize(s);
+    return Knot{s.getTime(), arm.getOneQ(s, 0), arm.getOneU(s, 0), arm.getOneUDot(s, 0)};
+  };
+  std::vector<Knot> knots;
+  knots.reserve(static_cast<std::size_t>(64.0 * (t_final - t0)) + 16);
+  knots.push_back(knot_of(integ.getState()));
+
+  int last_percent = -1;
+  while (integ.getTime() < t_end) {
+    const auto status = integ.stepTo(t_final);
+    if (status == SimTK::Integrator::StartOfContinuousInterval) continue;
+    if (status == SimTK::Integrator::EndOfSimulation && integ.getTime() < t_end) {
+      throw std::runtime_error("simulate: the integrator stopped early: " +
+                               integ.getTerminationReasonString(integ.getTerminationReason()));
+    }
+    knots.push_back(knot_of(integ.getState()));
+    const Knot& a = knots[knots.size() - 2];
+    const Knot& b = knots.back();
+    // A sign change of u is a turning point: the stop rule looks at its amplitude.
+    if (!trace.stopped_by_amplitude && a.u * b.u < 0.0) {
+      const double tp = peak_time(a, b);
+      if (std::abs(hermite5(a, b, tp).q - rest_angle) < stop_amp) {
+        trace.stopped_by_amplitude = true;
+        trace.stop_t_s = tp;
+        t_end = std::min(t_end, tp + trial.post_stop_s);
+      }
+    }
+    if (progress) {
+      const int percent = static_cast<int>(100.0 * (integ.getTime() - t0) / (t_end - t0));
+      if (percent != last_percent) {
+        last_percent = percent;
+        progress(std::min(1.0, percent / 100.0));
+      }
+    }
+  }
+
+  // The uniform grid: held at the stopper before the release, the quintic Hermite through
+  // the integrator's steps after it.
+  const double rate = trial.internal_rate_Hz;
+  const auto n = static_cast<std::size_t>(std::floor(t_end * rate + 1e-9)) + 1;
+  reserve_rows(trace, n);  // push_back touches each array once: first touches dominate
+  std::size_t seg = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) / rate;
+    Motion q{release, 0.0, 0.0};
+    if (t >= t0 && knots.size() == 1) {
+      q = {knots[0].q, knots[0].u, knots[0].a};
+    } else if (t >= t0) {
+      while (seg + 2 < knots.size() && knots[seg + 1].t <= t) ++seg;
+      q = hermite5(knots[seg], knots[seg + 1], t);
+    }
+    push_row(trace, t, q);
+  }
+  if (progress) progress(1.0);
+  return trace;
+}
+
+}  // namespace gyrorig::sim

@@ -1,0 +1,31 @@
+#pragma once
+// The Simbody side of RigModel: private to sim/ (and its tests through simbody_access.hpp).
+#include <Simbody.h>
+
+#include <string>
+#include <vector>
+
+#include "gyrorig/sim/rig_model.hpp"
+#include "gyrorig/sim/simbody_access.hpp"
+
+namespace gyrorig::sim {
+
+struct RigModel::Impl {
+  Impl(const RigSpec& spec, double stopper_deg);
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
+
+  RigSpec spec;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter{system};
+  SimTK::GeneralForceSubsystem forces{system};
+  SimTK::MobilizedBodyIndex arm_index;
+  std::vector<SimbodyBody> bodies;  // every body but ground, arm first
+  SimTK::Vec3 gravity_G;            // gravity in ground, level error applied
+  ImuGeometry imu;
+  RigConstants constants;
+
+  const SimTK::MobilizedBody& arm() const { return matter.getMobilizedBody(arm_index); }
+};
+
+}  // namespace gyrorig::sim
