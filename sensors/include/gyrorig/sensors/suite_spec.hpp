@@ -1,11 +1,165 @@
 #pragma once
-// PLACEHOLDER: the sensors issue replaces this with the full parameter structs. The one field
-// the app already relies on is logger.sample_rate_Hz.
+// Every sensor of the rig and the data logger as plain parameters (what scenes/ reads from the
+// `sensors:` YAML section). Each field: unit in its name, default in its initializer, bounds
+// and a one-line doc in its comment. "As-built" values are the true ones of this realisation
+// (written to truth.json); "nominal" values are the datasheet's (what a lab would know).
+// A zero error term is switched off; make_ideal() switches every error term off at once.
+// Discrete-time forms of every term: docs/sensors.md. C++17, Eigen-free.
+#include <array>
+#include <limits>
+#include <string>
+#include <vector>
+
 namespace gyrorig::sensors {
+
+inline constexpr double kNoRail = std::numeric_limits<double>::infinity();
+
+// A Butterworth low-pass filter, exactly discretised at the internal rate (first-order hold).
+struct FilterSpec {
+  int order = 0;           // 0..4; 0 = no filter
+  double corner_Hz = 0.0;  // Hz, > 0 and below the internal rate's Nyquist when order > 0
+};
+
+// The rotary potentiometer on the pivot. Wiper fraction u = 0.5 + (theta + offset) / travel
+// + linearity error; clamped to [0, 1] at the ends of the electrical travel.
+struct PotentiometerSpec {
+  double supply_V = 3.3;                 // V, > 0: across the track
+  double electrical_travel_deg = 300.0;  // deg, > 0: angle from one end of the track to the other
+  double mounting_offset_deg = 0.0;      // deg: shaft angle at theta = 0, from mid-travel
+  // %, >= 0: independent linearity, the largest deviation from the best straight line over the
+  // whole travel, % of the supply; shape: Legendre P3 over the travel (docs/sensors.md).
+  double linearity_pct = 0.0;
+  double wiper_noise_V_per_rtHz = 0.0;  // V/sqrt(Hz), >= 0: white noise at the wiper
+};
+
+// The paper's differential op-amp stage between the wiper and the logger:
+// out = output_offset + gain (wiper - reference) + (1 + gain)(input_offset + input noise).
+struct OpAmpSpec {
+  double nominal_gain = 3.0;            // 1, > 0: the design gain (what the lab knows)
+  double gain = 3.0;                    // 1, > 0: as-built (resistor tolerances)
+  double reference_V = 1.65;            // V: the inverting input (divider from the supply)
+  double output_offset_V = 1.65;        // V: output level for wiper = reference
+  double input_offset_V = 0.0;          // V: op-amp input offset voltage
+  double input_noise_V_per_rtHz = 0.0;  // V/sqrt(Hz), >= 0: input-referred voltage noise
+  double rail_low_V = -kNoRail;         // V: output saturates here (below rail_high_V)
+  double rail_high_V = kNoRail;         // V
+  FilterSpec lpf;                       // output low-pass (RC at the output)
+};
+
+// One output of a rate gyro. Rate-domain terms are in degrees per second.
+struct GyroAxisSpec {
+  std::string output = "y";                // channel suffix: <board>_gyro_<output> (x, y, x45, y45)
+  int sense_axis = 1;                      // 0..2: the chip axis it senses (x, y, z); x45 senses x
+  bool logged = true;                      // wired to the logger
+  double nominal_scale_V_per_dps = 0.002;  // V/(deg/s), != 0: datasheet sensitivity
+  double scale_tolerance_pct = 0.0;        // %, >= 0: datasheet tolerance of the sensitivity
+  double scale_V_per_dps = 0.002;          // V/(deg/s), != 0: as-built; negative = inverted output
+  double nominal_zero_rate_V = 1.5;        // V: datasheet zero-rate output
+  double zero_rate_V = 1.5;         // V: as-built zero-rate output at the reference temperature
+  double full_scale_dps = 500.0;    // deg/s, > 0: datasheet range (nonlinearity reference)
+  double saturation_dps = kNoRail;  // deg/s, > 0: the rate signal clips at +-this
+  double rail_low_V = -kNoRail;     // V: output rails (below rail_high_V)
+  double rail_high_V = kNoRail;     // V
+  double noise_density_dps_per_rtHz = 0.0;     // deg/s/sqrt(Hz), >= 0: white rate noise N
+  double bias_instability_dps = 0.0;           // deg/s, >= 0: flicker floor B (Allan 0.664 B)
+  double bias_instability_tau_min_s = 0.1;     // s, > 0: shortest correlation time of the floor
+  double bias_instability_tau_max_s = 1000.0;  // s, > tau_min: longest correlation time
+  double rate_random_walk_dps_per_rts = 0.0;   // (deg/s)/sqrt(s), >= 0: rate random walk K
+  double bias_tc_dps_per_C = 0.0;              // deg/s/degC: zero-rate drift with temperature
+  double scale_tc_pct_per_C = 0.0;             // %/degC: sensitivity drift with temperature
+  double nonlinearity_pct_fs = 0.0;  // % of full scale, >= 0: cubic, best-straight-line definition
+  // %: sensitivity to the rates about the chip's other axes, % of the main sensitivity; the
+  // component of the own axis must be 0.
+  std::array<double, 3> cross_axis_pct{0.0, 0.0, 0.0};
+  // deg/s per g of specific force along the chip's x, y, z (linear-acceleration sensitivity).
+  std::array<double, 3> g_sensitivity_dps_per_g{0.0, 0.0, 0.0};
+  FilterSpec lpf;  // the built-in output low-pass filter
+};
+
+struct GyroSpec {
+  std::string part = "IDG-300";
+  // deg: the chip's rotation on the board (body-fixed x-y-z), common to its axes.
+  std::array<double, 3> misalignment_deg{0.0, 0.0, 0.0};
+  std::vector<GyroAxisSpec> axes;  // in the part's output order
+};
+
+// One axis of a ratiometric accelerometer (specific force in standard g = 9.80665 m/s^2).
+struct AccelAxisSpec {
+  std::string output = "x";  // channel suffix: <board>_accel_<output>
+  int sense_axis = 0;        // 0..2
+  bool logged = true;
+  double nominal_scale_V_per_g = 0.3;     // V/g, != 0: datasheet at the board's supply
+  double scale_V_per_g = 0.3;             // V/g, != 0: as-built
+  double nominal_zero_g_V = 1.5;          // V: datasheet zero-g output (supply / 2)
+  double zero_g_V = 1.5;                  // V: as-built
+  double noise_density_g_per_rtHz = 0.0;  // g/sqrt(Hz), >= 0: white noise (Allan convention)
+  double range_g = kNoRail;               // g, > 0: the sensed force clips at +-this
+  double rail_low_V = -kNoRail;           // V: output rails
+  double rail_high_V = kNoRail;           // V
+  std::array<double, 3> cross_axis_pct{0.0, 0.0, 0.0};  // %, own component 0
+  FilterSpec lpf;  // output low-pass (the board's filter capacitor)
+};
+
+struct AccelSpec {
+  std::string part = "ADXL330";
+  std::array<double, 3> misalignment_deg{0.0, 0.0, 0.0};  // deg, body-fixed x-y-z
+  std::vector<AccelAxisSpec> axes;
+};
+
+// The IMU breakout on the arm: its frame is the rig's IMU board frame I.
+struct BoardSpec {
+  std::string name = "idg300";            // channel prefix; equals the rig's imu.board
+  double supply_V = 3.0;                  // V, > 0: the accelerometer is ratiometric to it
+  double temperature_C = 25.0;            // degC: board temperature at t = 0
+  double temperature_ramp_C_per_s = 0.0;  // degC/s: linear warm-up (0: constant)
+  double reference_temperature_C = 25.0;  // degC: where zero_rate_V and scale hold
+  GyroSpec gyro;
+  AccelSpec accel;
+};
+
+// The paper's customised logger: a multiplexed ADC on a crystal clock.
 struct LoggerSpec {
-  double sample_rate_Hz = 200.0;
+  double sample_rate_Hz = 200.0;  // Hz, > 0, at most the internal rate
+  int adc_bits = 12;              // 1..24
+  double vref_V = 3.3;            // V, > 0: the ADC's reference
+  double input_min_V = 0.0;       // V: the input range mapped onto the codes; clips outside
+  double input_max_V = 3.3;       // V, > input_min_V
+  // s, >= 0: channel k of the multiplexer is sampled k * skew after channel 0.
+  double channel_skew_s = 0.0;
+  double clock_offset_s = 0.0;   // s, >= 0: true time of the first sample
+  double clock_drift_ppm = 0.0;  // ppm, > -1e6: true sample period = (1 + drift) / rate
+  FilterSpec anti_alias;         // optional anti-alias filter ahead of every input
 };
+
+// The static potentiometer calibration: the pendulum held at protractor angles.
+struct PotStaticSpec {
+  double angle_min_deg = -40.0;
+  double angle_max_deg = 40.0;         // >= angle_min_deg
+  double angle_step_deg = 10.0;        // > 0
+  int trials = 5;                      // 1..1000
+  double hold_s = 2.0;                 // s, > 0: logged per angle
+  double angle_setting_std_deg = 0.0;  // deg, >= 0: how well the protractor is set per hold
+};
+
 struct SuiteSpec {
+  PotentiometerSpec potentiometer;
+  OpAmpSpec opamp;
+  BoardSpec board;
   LoggerSpec logger;
+  PotStaticSpec pot_static;
 };
+
+// Every error term off: noise, drifts, temperature coefficients, nonlinearity, cross-axis,
+// misalignment, g-sensitivity, filters, saturation and rails, the pot's offset and linearity,
+// the op-amp's offset, the logger's skew, clock offset, drift and anti-alias filter, the
+// protractor error. Kept: as-built sensitivities and zero outputs, the ADC and its range.
+SuiteSpec make_ideal(SuiteSpec spec);
+
+// Throws SpecError ("board.gyro.axes.y.lpf.corner_Hz: ...") on any parameter out of its bounds
+// or a filter at or above the Nyquist frequency of internal_rate_Hz.
+void validate(const SuiteSpec& spec, double internal_rate_Hz);
+
+// The protractor angles of the static calibration, from angle_min_deg up to angle_max_deg.
+std::vector<double> pot_static_angles_deg(const PotStaticSpec& spec);
+
 }  // namespace gyrorig::sensors

@@ -1,0 +1,20 @@
+#pragma once
+// Bounds checks shared by validate() and the sensors' constructors. Each throws SpecError
+// "PATH.key: message", PATH being the parameter's place in the `sensors:` section.
+#include <string>
+
+#include "gyrorig/sensors/suite_spec.hpp"
+
+namespace gyrorig::sensors::detail {
+
+void validate_potentiometer(const PotentiometerSpec& pot, const OpAmpSpec& opamp);
+void validate_gyro_axis(const GyroAxisSpec& axis, const std::string& path);
+void validate_accel_axis(const AccelAxisSpec& axis, const std::string& path);
+void validate_board(const BoardSpec& board);
+void validate_logger(const LoggerSpec& logger, double internal_rate_Hz);
+void validate_pot_static(const PotStaticSpec& spec);
+
+std::string gyro_axis_path(const GyroAxisSpec& axis);    // board.gyro.axes.<output>
+std::string accel_axis_path(const AccelAxisSpec& axis);  // board.accel.axes.<output>
+
+}  // namespace gyrorig::sensors::detail
