@@ -1,0 +1,77 @@
+# The paper's rig (Tee et al., "Dynamic calibration of a gyroscope using a compound
+# pendulum") with the SparkFun IMU-5DOF carrying the IDG-300 gyro and ADXL330 accelerometer.
+#
+# The paper gives no dimensions. Every size, mass and loss below is CHOSEN (assumed) for a
+# plausible bench pendulum: an aluminium flat bar with a steel disc bob, on a ball-bearing
+# axle that also turns a potentiometer. The pivot losses are set so that a -40 deg release
+# swings for about 73 s before a swing peak falls below 0.5 deg (the paper: "until the
+# pendulum stops gradually"), within the one to two minutes the issue asks for. With these
+# numbers omega_n = 4.78 rad/s (period 1.31 s) and the viscous zeta = 0.0088.
+scene:
+  name: paper_idg300
+  description: The paper's compound pendulum with the IDG-300 board, released at -40 deg.
+seed: 1
+
+rig:
+  arm:  # 6 x 25 mm aluminium flat bar (assumed), 0.53 m long: 0.215 kg
+    length_m: 0.50          # pivot axis to the far end
+    overhang_m: 0.03        # above the pivot axis
+    width_m: 0.025          # in the swing plane
+    thickness_m: 0.006      # along the pivot axis
+    density_kg_m3: 2700     # aluminium
+    color_rgb: [0.75, 0.76, 0.78]
+  bob:  # steel disc, 60 mm across, 25 mm thick, slotted onto the bar (assumed): 0.55 kg
+    shape: cylinder
+    radius_m: 0.03
+    length_m: 0.025
+    axis_along_arm: false   # the disc's axis is the pivot axis
+    mass_kg: 0.55
+    distance_m: 0.45
+    offset_z_m: 0.0
+    color_rgb: [0.55, 0.57, 0.62]
+  dead_weights: []
+  imu:  # the 5DOF breakout on an aluminium bracket, on the front face of the arm
+    board: idg300
+    distance_m: 0.30
+    offset_z_m: 0.0205      # bracket edge on the arm's front face: 0.003 + 0.035 / 2
+    mass_kg: 0.008          # assumed: a small PCB with pin headers
+    size_x_m: 0.03
+    size_y_m: 0.03
+    size_z_m: 0.0016
+    # Board +y along the pivot axis (the paper's "Z-X plane, YR axis"), component side
+    # facing up the arm.
+    mounting_rpy_deg: [-90, 0, 180]
+    bracket_mass_kg: 0.012  # assumed: 35 x 35 x 3 mm aluminium plate with screws
+    bracket_size_x_m: 0.035
+    bracket_size_y_m: 0.035
+    bracket_size_z_m: 0.003
+  pivot:
+    # Assumed losses: grease in two small ball bearings and the potentiometer's wiper
+    # (viscous), the wiper and seals' breakaway torque (Coulomb, about 0.1 N*cm, typical of
+    # a conductive-plastic potentiometer), and the air drag on the bob and the bar.
+    viscous_Nms_per_rad: 0.011
+    coulomb_Nm: 0.001
+    coulomb_smoothing_rad_s: 0.01
+    air_drag_Nms2_per_rad2: 0.0002
+    axle_radius_m: 0.004
+  frame:
+    pivot_height_m: 0.65
+    base_size_x_m: 0.40
+    base_size_y_m: 0.02
+    base_size_z_m: 0.25
+    post_size_m: 0.03
+    post_gap_m: 0.08
+    potentiometer_radius_m: 0.015
+  environment:
+    gravity_m_s2: 9.81
+    tilt_x_deg: 0.0         # levelled with an electronic spirit level, as in the paper
+    tilt_z_deg: 0.0
+
+trial:
+  release_deg: -40          # the paper's stopper
+  rest_s: 5.0               # held at the stopper before release, recorded
+  max_duration_s: 120
+  stop_amplitude_deg: 0.5   # "until the pendulum stops gradually"
+  post_stop_s: 0.0
+  internal_rate_Hz: 2000
+  integrator_accuracy: 1.0e-6
