@@ -1,0 +1,105 @@
+#pragma once
+// The whole calibration of one recording: the paper's method step by step, the estimators
+// beyond it, their uncertainties and the verdicts. Works on in-memory signals only; knows
+// nothing of files, of the simulator or of any truth.
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/estimate.hpp"
+#include "gyrorig/calib/histogram_mode.hpp"
+#include "gyrorig/calib/pendulum_id.hpp"
+#include "gyrorig/calib/pointwise_scale.hpp"
+#include "gyrorig/calib/pot_static.hpp"
+#include "gyrorig/calib/residuals.hpp"
+#include "gyrorig/calib/verdict.hpp"
+#include "gyrorig/calib/zero_bias.hpp"
+#include "gyrorig/calib/zplp.hpp"
+
+namespace gyrorig::calib {
+
+struct GyroSignal {
+  std::string name;   // channel name, e.g. "idg300_gyro_y"
+  Eigen::VectorXd V;  // volts, one per sample
+  GyroDatasheet datasheet;
+};
+
+struct CalibrationInput {
+  Eigen::VectorXd t_s;  // uniform logger time stamps, increasing
+  Eigen::VectorXd pot_V;
+  std::vector<GyroSignal> gyros;
+  std::vector<TimeWindow> rest_periods;  // where the pendulum is still (at least one)
+  std::optional<double> release_t_s;     // estimated from the swing when absent
+  double pot_lsb_V = 0.0;                // ADC step of the pot channel (0: unknown)
+  double gyro_lsb_V = 0.0;               // ADC step of the gyro channels (0: unknown)
+  // The potentiometer calibration: a static table (fitted here), or a fit given directly.
+  std::optional<PotStaticTable> pot_static;
+  std::optional<PotFit> pot_given;
+};
+
+struct CalibrationOptions {
+  double cutoff_Hz = 4.0;        // ZPLP pass-band edge
+  double stop_Hz = 8.0;          // ZPLP stop-band edge
+  double attenuation_dB = 60.0;  // ZPLP stop-band attenuation (one pass)
+  double min_rate_dps = 20.0;    // |omega_p| threshold for the pointwise Kc and the swing
+  int pot_order = 1;             // polynomial order of the pot fit used for the angle
+  int bootstrap_replicates = 400;
+  std::uint64_t seed = 1;
+  bool compensate_delay = true;
+  double max_delay_s = 0.05;  // cross-correlation search range
+  // Relative standard uncertainty of the pot slope when pot_given has none (0: ignored).
+  double pot_slope_rel_std = 0.0;
+};
+
+struct GyroCalibration {
+  std::string name;
+  GyroDatasheet datasheet;
+  ZeroBias zero_bias;
+  Estimate zero_bias_V;                        // ZB with its 95 % interval
+  Estimate histogram_mode;                     // V/(deg/s), the paper's method
+  Estimate least_squares;                      // V/(deg/s), joint fit, delay compensated
+  Estimate total_least_squares;                // V/(deg/s), Deming
+  Estimate integrated;                         // V/(deg/s), no differentiation
+  double least_squares_zero_bias_V = 0.0;      // the joint fit's intercept
+  double least_squares_naive_std_error = 0.0;  // OLS SE if residuals were independent
+  double integrated_zero_bias_offset_V = 0.0;
+  double deming_lambda = 0.0;                // var(gyro noise) / var(reference noise), filtered
+  double delay_s = 0.0;                      // gyro lag behind the reference (compensated)
+  Eigen::Index block_length = 0;             // moving-block bootstrap block, samples
+  Eigen::Index integrated_block_length = 0;  // the same, in half swings
+  Eigen::Index n_half_swings = 0;
+  PointwiseScale pointwise;
+  Histogram histogram;
+  ResidualAnalysis residuals;
+  Verdict verdict;
+  Eigen::VectorXd V_filtered;  // the gyro through the ZPLP (for the figures)
+};
+
+struct CalibrationResult {
+  double sample_rate_Hz = 0.0;
+  PotFit pot;
+  ZplpDesign zplp;
+  PendulumId pendulum;
+  double release_t_s = 0.0;
+  bool release_estimated = false;
+  double release_angle_deg = 0.0;
+  Eigen::Index swing_begin = 0, swing_end = 0;  // samples [begin, end) of the swing
+  double peak_rate_dps = 0.0;
+  std::vector<TimeWindow> rest_periods;
+  Eigen::VectorXd t_s;
+  Eigen::VectorXd angle_deg;        // step 2
+  Eigen::VectorXd omega_dps;        // steps 3-4: differentiated and ZPLP-filtered
+  Eigen::VectorXd model_angle_deg;  // step 8: the paper's second-order model
+  std::vector<GyroCalibration> gyros;
+};
+
+// Throws CalibError (a one-line message saying what to do) for input it cannot calibrate.
+CalibrationResult calibrate(const CalibrationInput& input, const CalibrationOptions& options);
+
+// The sample rate of uniform time stamps; throws CalibError (naming the sample) when the time
+// does not increase or a step differs from the median step by more than 5 %.
+double uniform_sample_rate_Hz(const Eigen::Ref<const Eigen::VectorXd>& t_s);
+
+}  // namespace gyrorig::calib

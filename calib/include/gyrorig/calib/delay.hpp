@@ -1,0 +1,19 @@
+#pragma once
+// The delay between the gyro and the potentiometer reference (the gyro's own low-pass, the
+// logger's channel skew), from their cross-correlation, and its compensation.
+#include <Eigen/Core>
+
+namespace gyrorig::calib {
+
+// Lag d (samples, fractional) maximizing |sum_t (sig(t + d) - mean)(ref(t) - mean)| over
+// samples [begin, end) and |d| <= max_lag; refined by a parabola through the correlation
+// peak and its neighbours. d > 0: the signal lags the reference.
+double estimate_delay_samples(const Eigen::Ref<const Eigen::VectorXd>& ref,
+                              const Eigen::Ref<const Eigen::VectorXd>& sig, Eigen::Index begin,
+                              Eigen::Index end, Eigen::Index max_lag);
+
+// y[i] = x(i + d) by four-point Lagrange interpolation, held at the ends: undoes a lag of d
+// samples.
+Eigen::VectorXd advance_signal(const Eigen::Ref<const Eigen::VectorXd>& x, double d_samples);
+
+}  // namespace gyrorig::calib

@@ -1,0 +1,186 @@
+#include "gyrorig/calib/pot_static.hpp"
+
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "gyrorig/calib/calib_error.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+// Angles are protractor set points; equal within a micro-degree means the same set point.
+long angle_key(double angle_deg) { return std::lround(angle_deg * 1e6); }
+
+double polyval(const Eigen::VectorXd& c, double x) {
+  double y = 0.0;
+  for (Eigen::Index k = c.size() - 1; k >= 0; --k) y = y * x + c(k);
+  return y;
+}
+
+double polyder(const Eigen::VectorXd& c, double x) {
+  double y = 0.0;
+  for (Eigen::Index k = c.size() - 1; k >= 1; --k) y = y * x + static_cast<double>(k) * c(k);
+  return y;
+}
+
+// Least squares polynomial of `order` (column-pivoted QR on a Vandermonde matrix of angles
+// scaled to [-1, 1], so high orders stay well conditioned), returned in unscaled powers.
+Eigen::VectorXd fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int order) {
+  const double scale = std::max(1e-12, x.cwiseAbs().maxCoeff());
+  Eigen::MatrixXd A(x.size(), order + 1);
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    double p = 1.0;
+    for (int k = 0; k <= order; ++k) {
+      A(i, k) = p;
+      p *= x(i) / scale;
+    }
+  }
+  Eigen::VectorXd c = A.colPivHouseholderQr().solve(y);
+  for (int k = 1; k <= order; ++k) c(k) /= std::pow(scale, k);
+  return c;
+}
+
+}  // namespace
+
+PotFit fit_pot_static(const PotStaticTable& table, int order) {
+  const auto n = static_cast<Eigen::Index>(table.angle_deg.size());
+  if (order < 1 || order > 5) {
+    throw CalibError("pot fit order " + std::to_string(order) + " is not in 1..5");
+  }
+  if (table.pot_V.size() != table.angle_deg.size() ||
+      table.trial.size() != table.angle_deg.size()) {
+    throw CalibError("pot static table: columns of different lengths");
+  }
+  Eigen::VectorXd x(n), y(n);
+  std::set<long> angles;
+  std::set<int> trials;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x(i) = table.angle_deg[static_cast<std::size_t>(i)];
+    y(i) = table.pot_V[static_cast<std::size_t>(i)];
+    if (!std::isfinite(x(i)) || !std::isfinite(y(i))) {
+      throw CalibError("pot static table row " + std::to_string(i + 1) + " is not a number");
+    }
+    angles.insert(angle_key(x(i)));
+    trials.insert(table.trial[static_cast<std::size_t>(i)]);
+  }
+  if (n < order + 2 || static_cast<int>(angles.size()) < order + 1) {
+    throw CalibError("pot static table: " + std::to_string(n) + " points at " +
+                     std::to_string(angles.size()) + " angles are too few for an order-" +
+                     std::to_string(order) + " fit; hold the pendulum at more angles");
+  }
+
+  PotFit fit;
+  fit.order = order;
+  fit.from_table = true;
+  fit.n_points = static_cast<int>(n);
+  fit.n_trials = static_cast<int>(trials.size());
+  fit.n_angles = static_cast<int>(angles.size());
+  fit.angle_min_deg = x.minCoeff();
+  fit.angle_max_deg = x.maxCoeff();
+
+  // The straight line in closed form (the paper's regression).
+  const double mx = x.mean(), my = y.mean();
+  const double sxx = (x.array() - mx).square().sum();
+  const double sxy = ((x.array() - mx) * (y.array() - my)).sum();
+  const double syy = (y.array() - my).square().sum();
+  fit.slope_V_per_deg = sxy / sxx;
+  fit.offset_V = my - fit.slope_V_per_deg * mx;
+  if (!(std::abs(fit.slope_V_per_deg) > 0.0) || syy <= 0.0) {
+    throw CalibError(
+        "pot static table: the voltage does not change with the angle; check the "
+        "potentiometer wiring");
+  }
+  const double sse_line = std::max(0.0, syy - sxy * sxy / sxx);
+  fit.slope_std_error_V_per_deg =
+      n > 2 ? std::sqrt(sse_line / static_cast<double>(n - 2) / sxx) : 0.0;
+
+  if (order == 1) {
+    fit.coefficients = Eigen::Vector2d(fit.offset_V, fit.slope_V_per_deg);
+  } else {
+    fit.coefficients = fit_polynomial(x, y, order);
+  }
+  double sse = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) sse += std::pow(y(i) - polyval(fit.coefficients, x(i)), 2);
+  fit.r2 = 1.0 - sse / syy;
+  fit.residual_std_V = std::sqrt(sse / static_cast<double>(n - order - 1));
+
+  // Per set angle: scatter across trials and the mean's distance from the line.
+  std::map<long, std::vector<double>> by_angle;
+  for (Eigen::Index i = 0; i < n; ++i) by_angle[angle_key(x(i))].push_back(y(i));
+  double max_dev = 0.0;
+  fit.max_std_V = 0.0;
+  for (const auto& [key, v] : by_angle) {
+    const Eigen::Map<const Eigen::VectorXd> vv(v.data(), static_cast<Eigen::Index>(v.size()));
+    const double m = vv.mean();
+    if (vv.size() > 1) {
+      fit.max_std_V = std::max(fit.max_std_V,
+                               std::sqrt((vv.array() - m).square().sum() / double(vv.size() - 1)));
+    }
+    const double a = static_cast<double>(key) * 1e-6;
+    max_dev = std::max(max_dev, std::abs(m - (fit.slope_V_per_deg * a + fit.offset_V)));
+  }
+  if (fit.n_trials < 2) fit.max_std_V = std::nan("");
+  const double span = std::abs(fit.slope_V_per_deg) * (fit.angle_max_deg - fit.angle_min_deg);
+  fit.nonlinearity_pct_fs = 100.0 * max_dev / span;
+  fit.max_hold_std_V = 0.0;
+  for (double s : table.pot_std_V) {
+    if (std::isfinite(s)) fit.max_hold_std_V = std::max(fit.max_hold_std_V, s);
+  }
+  return fit;
+}
+
+PotFit pot_fit_from_line(double slope_V_per_deg, double offset_V) {
+  if (!std::isfinite(slope_V_per_deg) || !std::isfinite(offset_V) || slope_V_per_deg == 0.0) {
+    throw CalibError("the pot slope must be a non-zero number and the offset a number");
+  }
+  PotFit fit;
+  fit.order = 1;
+  fit.slope_V_per_deg = slope_V_per_deg;
+  fit.offset_V = offset_V;
+  fit.coefficients = Eigen::Vector2d(offset_V, slope_V_per_deg);
+  fit.r2 = std::nan("");
+  fit.residual_std_V = std::nan("");
+  fit.max_std_V = std::nan("");
+  fit.max_hold_std_V = std::nan("");
+  fit.nonlinearity_pct_fs = std::nan("");
+  fit.slope_std_error_V_per_deg = 0.0;
+  fit.angle_min_deg = -90.0;
+  fit.angle_max_deg = 90.0;
+  return fit;
+}
+
+double pot_angle_deg(const PotFit& fit, double volts) {
+  const double linear = (volts - fit.offset_V) / fit.slope_V_per_deg;
+  if (fit.order == 1) return linear;
+  // Newton on the polynomial from the linear inverse: a few steps reach machine precision
+  // for the gentle curvature of a potentiometer.
+  double a = linear;
+  for (int it = 0; it < 20; ++it) {
+    const double d = polyder(fit.coefficients, a);
+    if (d == 0.0) break;
+    const double step = (polyval(fit.coefficients, a) - volts) / d;
+    a -= step;
+    if (std::abs(step) < 1e-12 * (1.0 + std::abs(a))) break;
+  }
+  return a;
+}
+
+Eigen::VectorXd pot_angles_deg(const PotFit& fit, const Eigen::Ref<const Eigen::VectorXd>& volts) {
+  if (fit.order == 1) {
+    return ((volts.array() - fit.offset_V) / fit.slope_V_per_deg).matrix();
+  }
+  Eigen::VectorXd out(volts.size());
+  for (Eigen::Index i = 0; i < volts.size(); ++i) out(i) = pot_angle_deg(fit, volts(i));
+  return out;
+}
+
+double pot_deg_per_V(const PotFit& fit, double volts) {
+  if (fit.order == 1) return 1.0 / fit.slope_V_per_deg;
+  return 1.0 / polyder(fit.coefficients, pot_angle_deg(fit, volts));
+}
+
+}  // namespace gyrorig::calib
