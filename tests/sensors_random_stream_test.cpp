@@ -1,0 +1,85 @@
+// Random streams: reproducible, independent per (seed, sensor, term), and normals with the
+// right distribution (moments and tail mass against the closed forms).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "gyrorig/sensors/random_stream.hpp"
+
+namespace gyrorig::sensors {
+namespace {
+
+TEST(RandomStream, SameSeedSameNumbersAndKnownFirstValue) {
+  RandomStream a(42), b(42);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.next_u64(), b.next_u64());
+  // The engine is our own code, so streams are the same on every platform. SplitMix64 from
+  // state 0 starts 0xe220a8397b1dcdaf, 0x6e789e6aa1b965f4 (Vigna's reference generator).
+  EXPECT_EQ(splitmix64(0), 0xe220a8397b1dcdafULL);
+  EXPECT_EQ(splitmix64(0x9e3779b97f4a7c15ULL), 0x6e789e6aa1b965f4ULL);
+}
+
+TEST(RandomStream, EveryTripleHasItsOwnSeed) {
+  std::set<std::uint64_t> seeds;
+  for (std::uint64_t s : {0ULL, 1ULL, 2ULL}) {
+    for (const char* sensor : {"pot", "idg300_gyro_x", "idg300_gyro_y", "idg300_accel_x"}) {
+      for (const char* term : {"white", "bias_instability", "rate_random_walk", "wiper"}) {
+        seeds.insert(stream_seed(s, sensor, term));
+      }
+    }
+  }
+  EXPECT_EQ(seeds.size(), 3u * 4u * 4u);
+  // Concatenation cannot collide: ("ab", "c") and ("a", "bc") differ.
+  EXPECT_NE(stream_seed(1, "ab", "c"), stream_seed(1, "a", "bc"));
+}
+
+TEST(RandomStream, UniformInUnitInterval) {
+  RandomStream r(7);
+  double sum = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double u = r.uniform();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+  }
+  // Mean 1/2 with standard error sqrt(1/12 / n) = 6.5e-4: 5 sigma.
+  EXPECT_NEAR(sum / n, 0.5, 5 * std::sqrt(1.0 / 12.0 / n));
+}
+
+TEST(RandomStream, NormalMomentsAndTails) {
+  RandomStream r(2024);
+  const int n = 2000000;
+  double s1 = 0, s2 = 0, s4 = 0;
+  int beyond2 = 0, beyond3 = 0, beyond_tail = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = r.normal();
+    s1 += x;
+    s2 += x * x;
+    s4 += x * x * x * x;
+    beyond2 += std::fabs(x) > 2.0;
+    beyond3 += std::fabs(x) > 3.0;
+    beyond_tail += std::fabs(x) > 3.442619855899;  // the ziggurat's tail start
+  }
+  const double mean = s1 / n, var = s2 / n - mean * mean, m4 = s4 / n;
+  // Standard errors: mean 1/sqrt(n) = 7e-4, variance sqrt(2/n) = 1e-3, fourth moment
+  // sqrt((105 - 9) / n) = 7e-3; 5 sigma each.
+  EXPECT_NEAR(mean, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(var, 1.0, 5.0 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(m4, 3.0, 5.0 * std::sqrt(96.0 / n));
+  // Tail masses erfc(k / sqrt 2), binomial standard errors, 5 sigma.
+  for (auto [count, k] : {std::pair{beyond2, 2.0}, {beyond3, 3.0}, {beyond_tail, 3.442619855899}}) {
+    const double p = std::erfc(k / std::sqrt(2.0));
+    EXPECT_NEAR(static_cast<double>(count) / n, p, 5.0 * std::sqrt(p * (1 - p) / n)) << k;
+  }
+}
+
+TEST(RandomStream, FillNormalScalesAndKeepsOrder) {
+  RandomStream a(5), b(5);
+  Eigen::VectorXd v(10);
+  a.fill_normal(v, 2.5);
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(v[i], 2.5 * b.normal());
+}
+
+}  // namespace
+}  // namespace gyrorig::sensors
