@@ -170,7 +170,7 @@ void decorate_ground(SimTK::MobilizedBody& ground, const RigSpec& s, double stop
 
 }  // namespace
 
-RigModel::Impl::Impl(const RigSpec& s, double stopper_deg) : spec(s) {
+RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(stopper) {
   validate(s);
   require_finite(stopper_deg, "stopper angle");
   matter.setShowDefaultGeometry(false);

@@ -58,10 +58,14 @@ RigModel& RigModel::operator=(RigModel&&) noexcept = default;
 
 const RigSpec& RigModel::spec() const { return impl_->spec; }
 const RigConstants& RigModel::constants() const { return impl_->constants; }
+const ImuGeometry& RigModel::imu_geometry() const { return impl_->imu; }
 
 TruthTrace RigModel::simulate(const TrialSpec& trial, const ProgressFn& progress) const {
   check_trial(trial);
-  const Impl& m = *impl_;
+  // Simbody 3.7's GeneralForceSubsystem keeps one force-calculation task per System, so two
+  // threads realizing Dynamics on one System race (results differ, or it throws). Each run
+  // therefore builds its own copy of the system from the spec: 0.2 ms, and bit-identical.
+  const Impl m(impl_->spec, impl_->stopper_deg);
   const SimTK::MobilizedBody& arm = m.arm();
   const double release = trial.release_deg * kDeg;
   const double rest_angle = m.constants.rest_angle_deg * kDeg;

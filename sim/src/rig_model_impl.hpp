@@ -16,6 +16,7 @@ struct RigModel::Impl {
   Impl& operator=(const Impl&) = delete;
 
   RigSpec spec;
+  double stopper_deg;
   SimTK::MultibodySystem system;
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};

@@ -25,6 +25,8 @@ class RigModel {
 
   const RigSpec& spec() const;
   const RigConstants& constants() const;
+  // The IMU board's placement on the arm and the gravity it sits in (the trace carries it).
+  const ImuGeometry& imu_geometry() const;
 
   // Integrates the trial and samples the truth at `trial.internal_rate_Hz` (docs/physics.md:
   // rest period, release, stop rule, interpolation). Thread-safe: each call owns its State.

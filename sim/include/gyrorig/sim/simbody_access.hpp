@@ -1,6 +1,8 @@
 #pragma once
 // Simbody-level access to a built RigModel, for C++17 code that draws or inspects it
-// (renders/, sim tests). Everything else uses rig_model.hpp only.
+// (renders/, sim tests). Everything else uses rig_model.hpp only. RigModel::simulate() never
+// touches this system (each run builds its own copy), but Simbody 3.7 cannot realize one
+// System to Stage::Dynamics or beyond from two threads at once: do that from one thread.
 #include <Simbody.h>
 
 #include <string>
