@@ -97,3 +97,25 @@ trial:
   post_stop_s: 0.0
   internal_rate_Hz: 2000
   integrator_accuracy: 1.0e-6
+
+camera:  # the virtual camera, a third angle reference beside the potentiometer (renders/)
+  eye_m: [0.75, 0.22, 1.00]     # front right and above: the arm is seen past the front post
+  target_m: [0.0, -0.30, 0.0]   # mid-height of the rig, on the pivot axis' plane
+  up: [0, 1, 0]
+  fov_y_deg: 34
+  width_px: 640
+  height_px: 480
+  supersample: 2                # 2 x 2 samples a pixel, box-filtered
+  background_rgb: [0.93, 0.94, 0.96]
+  overlay: true                 # time and angle in the corner
+  light:
+    direction: [-0.45, -0.65, -0.75]  # travelling down, left and away from the camera
+    color_rgb: [1, 1, 1]
+    ambient: 0.35
+    specular: 0.15
+  markers:  # flat unlit discs the optical tracker finds by colour
+    enabled: true
+    radius_m: 0.009
+    arm_distance_m: 0.25        # on the arm's front face, between pivot and IMU board
+    arm_color_rgb: [1, 0, 1]    # magenta
+    pivot_color_rgb: [0, 1, 1]  # cyan, on the front post's face at the pivot axis
