@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "atomic_file.hpp"
+#include "commands.hpp"
 #include "progress.hpp"
 #include "sensors_stage.hpp"
 
