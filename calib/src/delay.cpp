@@ -15,11 +15,15 @@ double estimate_delay_samples(const Eigen::Ref<const Eigen::VectorXd>& ref,
   if (e - b < 3) return 0.0;
   const Eigen::Index len = e - b;
   const Eigen::VectorXd r = ref.segment(b, len).array() - ref.segment(b, len).mean();
-  const double ms = sig.segment(b, len).mean();
+  // Normalized by the shifted segment's own spread: for a decaying swing the raw sum carries
+  // the envelope's exp(-sigma k), which tilts the peak by -sigma h / (w h)^2 samples (about
+  // half a sample for the paper's pendulum).
   std::vector<double> c(static_cast<std::size_t>(2 * max_lag + 1));
   for (Eigen::Index k = -max_lag; k <= max_lag; ++k) {
-    c[static_cast<std::size_t>(k + max_lag)] =
-        std::abs((sig.segment(b + k, len).array() - ms).matrix().dot(r));
+    const auto seg = sig.segment(b + k, len);
+    const Eigen::VectorXd s = seg.array() - seg.mean();
+    const double norm = s.norm();
+    c[static_cast<std::size_t>(k + max_lag)] = norm > 0.0 ? std::abs(s.dot(r)) / norm : 0.0;
   }
   const auto best = static_cast<Eigen::Index>(std::max_element(c.begin(), c.end()) - c.begin());
   double frac = 0.0;

@@ -36,7 +36,8 @@ Histogram make_histogram(const Eigen::Ref<const Eigen::VectorXd>& values, long m
       hi = med + 0.5 * width;
     }
   }
-  long bins = std::max(1L, static_cast<long>(std::ceil((hi - lo) / width)));
+  // floor + 1 so that the largest value falls inside the last half-open bin.
+  long bins = static_cast<long>(std::floor((hi - lo) / width)) + 1;
   if (bins > max_bins) {
     bins = max_bins;
     width = (hi - lo) / static_cast<double>(bins);

@@ -15,16 +15,16 @@ ResidualAnalysis analyze_residuals(const Eigen::Ref<const Eigen::VectorXd>& e,
   r.rms_V = std::sqrt(e.squaredNorm() / static_cast<double>(std::max<Eigen::Index>(1, n)));
   if (n < 20) return r;
   r.tau_samples = integrated_autocorrelation_time(e, n / 4);
-  const char* names[] = {"theta_deg", "theta_sq_deg2", "omega_sq_dps2", "omega_cube_dps3"};
-  Eigen::MatrixXd X(n, 5);
+  const char* names[] = {"theta_deg", "omega_sq_dps2", "omega_cube_dps3"};
+  constexpr int k = 4;
+  Eigen::MatrixXd X(n, k);
   X.col(0).setOnes();
   X.col(1) = theta;
-  X.col(2) = theta.array().square().matrix();
-  X.col(3) = omega.array().square().matrix();
-  X.col(4) = omega.array().cube().matrix();
+  X.col(2) = omega.array().square().matrix();
+  X.col(3) = omega.array().cube().matrix();
   // Scale the columns to unit size so the normal equations stay well conditioned.
-  Eigen::VectorXd scale(5);
-  for (int j = 0; j < 5; ++j) {
+  Eigen::VectorXd scale(k);
+  for (int j = 0; j < k; ++j) {
     scale(j) = std::max(1e-300, X.col(j).cwiseAbs().maxCoeff());
     X.col(j) /= scale(j);
   }
@@ -35,9 +35,9 @@ ResidualAnalysis analyze_residuals(const Eigen::Ref<const Eigen::VectorXd>& e,
   const double sse = (e - fitted).squaredNorm();
   const double sst = (e.array() - e.mean()).square().sum();
   r.explained_fraction = sst > 0.0 ? std::max(0.0, 1.0 - sse / sst) : 0.0;
-  const double sigma2 = sse / static_cast<double>(n - 5);
-  const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(5, 5)) * sigma2 * r.tau_samples;
-  for (int j = 1; j < 5; ++j) {
+  const double sigma2 = sse / static_cast<double>(n - k);
+  const Eigen::MatrixXd cov = ldlt.solve(Eigen::MatrixXd::Identity(k, k)) * sigma2 * r.tau_samples;
+  for (int j = 1; j < k; ++j) {
     ResidualTerm t;
     t.name = names[j - 1];
     t.coefficient = b(j) / scale(j);

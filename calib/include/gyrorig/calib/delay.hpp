@@ -5,9 +5,9 @@
 
 namespace gyrorig::calib {
 
-// Lag d (samples, fractional) maximizing |sum_t (sig(t + d) - mean)(ref(t) - mean)| over
-// samples [begin, end) and |d| <= max_lag; refined by a parabola through the correlation
-// peak and its neighbours. d > 0: the signal lags the reference.
+// Lag d (samples, fractional) maximizing the magnitude of the correlation coefficient between
+// ref over samples [begin, end) and sig shifted by d, for |d| <= max_lag; refined by a
+// parabola through the peak and its neighbours. d > 0: the signal lags the reference.
 double estimate_delay_samples(const Eigen::Ref<const Eigen::VectorXd>& ref,
                               const Eigen::Ref<const Eigen::VectorXd>& sig, Eigen::Index begin,
                               Eigen::Index end, Eigen::Index max_lag);

@@ -24,8 +24,9 @@ double integrated_autocorrelation_time(const Eigen::Ref<const Eigen::VectorXd>& 
 inline constexpr double kZ95 = 1.959963984540054;
 
 // The two-sided 95 % point of Student's t with `dof` degrees of freedom (the 0.975
-// quantile), by the Cornish-Fisher expansion in 1 / dof to the fourth term: within 2e-4 of
-// the exact value from 4 degrees of freedom up (0.1 % at 3); kZ95 for infinite dof.
+// quantile), by the Cornish-Fisher expansion in 1 / dof to the fourth term: low by 0.12 % at
+// 3 degrees of freedom, 1e-4 at 5, 4e-6 at 10 and less beyond (the block bootstraps here have
+// 10 or more); kZ95 for infinite dof.
 double student_t95(double dof);
 
 }  // namespace gyrorig::calib

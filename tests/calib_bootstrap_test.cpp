@@ -1,0 +1,108 @@
+#include "gyrorig/calib/bootstrap.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gyrorig/calib/estimate.hpp"
+#include "gyrorig/calib/stats.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+TEST(Rng, SameSeedSameStreamAndKnownFirstValue) {
+  Rng a(42), b(42), c(43);
+  const std::uint64_t first = a.next();
+  EXPECT_EQ(first, b.next());
+  EXPECT_NE(first, c.next());
+  EXPECT_NE(derive_seed(1, 0), derive_seed(1, 1));
+  EXPECT_NE(derive_seed(1, 0), derive_seed(2, 0));
+}
+
+TEST(Rng, UniformIntegersAreUniform) {
+  // Chi-square over 10 cells, 9 dof: the 99.9 % point is 27.9.
+  Rng r(3);
+  std::vector<int> cells(10, 0);
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const auto k = r.below(10);
+    ASSERT_LT(k, 10u);
+    ++cells[k];
+  }
+  double chi2 = 0.0;
+  for (int c : cells) chi2 += (c - n / 10.0) * (c - n / 10.0) / (n / 10.0);
+  EXPECT_LT(chi2, 27.9);
+}
+
+TEST(Rng, NormalMoments) {
+  Rng r(5);
+  const int n = 200000;
+  double s1 = 0, s2 = 0, s4 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double z = r.normal();
+    s1 += z;
+    s2 += z * z;
+    s4 += z * z * z * z;
+  }
+  // Standard errors: mean 1/sqrt(n) = 0.0022, variance sqrt(2/n) = 0.0032, kurtosis ~ 0.02.
+  EXPECT_NEAR(s1 / n, 0.0, 0.01);
+  EXPECT_NEAR(s2 / n, 1.0, 0.015);
+  EXPECT_NEAR(s4 / n, 3.0, 0.1);
+  double u = 0;
+  for (int i = 0; i < n; ++i) u += r.uniform();
+  EXPECT_NEAR(u / n, 0.5, 0.005);  // sd 0.29/sqrt(n) = 0.00065
+}
+
+TEST(Bootstrap, BlockLengthBounds) {
+  EXPECT_EQ(block_length(1000, 1.0), 10);     // n^(1/3) = 10 beats 3 tau
+  EXPECT_EQ(block_length(1000, 20.0), 60);    // 3 tau
+  EXPECT_EQ(block_length(1000, 500.0), 100);  // capped at n / 10
+  Rng r(1);
+  std::vector<Eigen::Index> s;
+  draw_block_starts(r, 100, 10, s);
+  ASSERT_EQ(s.size(), 10u);
+  for (auto v : s) {
+    EXPECT_GE(v, 0);
+    EXPECT_LE(v, 90);
+  }
+}
+
+TEST(Bootstrap, MovingBlocksRecoverTheVarianceOfACorrelatedMean) {
+  // AR(1) with phi = 0.8: var(mean) = var / n * (1 + phi) / (1 - phi) = 9 var / n. An
+  // independent-sample bootstrap would report var / n, three times too small a standard error.
+  Rng rng(11);
+  const Eigen::Index n = 20000;
+  const double phi = 0.8;
+  Eigen::VectorXd x(n);
+  double s = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) x(i) = s = phi * s + rng.normal();
+  const double var = 1.0 / (1.0 - phi * phi);
+  const double se_true = std::sqrt(var / static_cast<double>(n) * 9.0);
+  const Eigen::Index L = block_length(n, integrated_autocorrelation_time(x, 500));
+  std::vector<double> prefix(static_cast<std::size_t>(n + 1), 0.0);
+  for (Eigen::Index i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + x(i);
+  std::vector<Eigen::Index> starts;
+  std::vector<double> reps;
+  for (int b = 0; b < 1000; ++b) {
+    draw_block_starts(rng, n, L, starts);
+    double sum = 0.0;
+    for (auto st : starts) sum += prefix[st + L] - prefix[st];
+    reps.push_back(sum / static_cast<double>(starts.size() * L));
+  }
+  const auto spread = summarize_replicates(reps);
+  // The bootstrap SE from 1000 replicates of ~ n / L blocks is good to about 10 %.
+  EXPECT_NEAR(spread.std_error / se_true, 1.0, 0.15);
+  EXPECT_LT(spread.p025, spread.p975);
+}
+
+TEST(Estimate, NormalAndTIntervals) {
+  const Estimate e = normal_estimate(2.0, 0.5, "x");
+  EXPECT_DOUBLE_EQ(e.ci95_lo, 2.0 - kZ95 * 0.5);
+  EXPECT_DOUBLE_EQ(e.ci95_hi, 2.0 + kZ95 * 0.5);
+  const Estimate t = t_estimate(2.0, 0.5, 10, "x");
+  EXPECT_NEAR(t.ci95_hi - 2.0, 2.228139 * 0.5, 1e-4);
+  EXPECT_EQ(t.dof, 10);
+}
+
+}  // namespace
+}  // namespace gyrorig::calib

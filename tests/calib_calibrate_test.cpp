@@ -1,0 +1,245 @@
+#include "gyrorig/calib/calibrate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "calib_synthetic.hpp"
+#include "gyrorig/calib/calib_error.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+// The paper's two boards on one synthetic swing: an IDG-300-like axis in spec, and an
+// IDG-500-like axis inverted at less than half the scale, lagging by 4 ms (its built-in
+// low-pass), with a g-sensitive bias shift during the swing.
+test::SyntheticSpec two_boards() {
+  test::SyntheticSpec s;
+  s.gyros.clear();
+  test::SyntheticGyro a;
+  a.name = "idg300_gyro_y";
+  s.gyros.push_back(a);
+  test::SyntheticGyro b;
+  b.name = "idg500_gyro_y";
+  b.kc_V_per_dps = -0.00083;
+  b.zb_V = 1.30;
+  b.noise_V = 0.8e-3;
+  b.delay_s = 0.004;
+  b.swing_bias_V = 0.001;
+  b.sheet = GyroDatasheet{"IDG-500", 0.002, 10.0, 1.35, 500.0};
+  s.gyros.push_back(b);
+  return s;
+}
+
+bool covers(const Estimate& e, double truth) { return truth >= e.ci95_lo && truth <= e.ci95_hi; }
+
+TEST(Calibrate, RecoversBothBoardsAndThePendulum) {
+  const auto spec = two_boards();
+  const auto syn = test::make_synthetic(spec, 4);
+  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
+  ASSERT_EQ(r.gyros.size(), 2u);
+  EXPECT_NEAR(r.sample_rate_Hz, 200.0, 1e-9);
+  // The pendulum: the synthetic swing is exactly the paper's linear model.
+  EXPECT_NEAR(r.pendulum.zeta, spec.zeta, 2e-3 * spec.zeta);
+  EXPECT_NEAR(r.pendulum.omega_n_rad_s, spec.omega_n_rad_s, 1e-3);
+  EXPECT_NEAR(r.pendulum.equilibrium_deg, spec.theta_eq_deg, 0.1);
+  EXPECT_LT(r.pendulum.model_rms_error_deg, 0.2);  // pot noise 0.04 deg + static slope error
+  EXPECT_NEAR(r.release_angle_deg, -40.0, 0.2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto& g = r.gyros[k];
+    const auto& truth = spec.gyros[k];
+    SCOPED_TRACE(g.name);
+    // Every method within 4 of its own standard errors, and the SEs small (< 0.5 %).
+    for (const Estimate* e : {&g.least_squares, &g.total_least_squares, &g.integrated}) {
+      EXPECT_NEAR(e->value, truth.kc_V_per_dps, 4.0 * e->std_error);
+      EXPECT_LT(e->std_error, 0.005 * std::abs(truth.kc_V_per_dps));
+    }
+    EXPECT_NEAR(g.zero_bias_V.value, truth.zb_V, 4.0 * g.zero_bias_V.std_error + 1e-6);
+    EXPECT_NEAR(g.least_squares_zero_bias_V, truth.zb_V + truth.swing_bias_V, 2e-4);
+    EXPECT_NEAR(g.integrated_zero_bias_offset_V, truth.swing_bias_V, 2e-4);
+    EXPECT_NEAR(g.delay_s, truth.delay_s, 2e-4);  // a twentieth of a sample... well, of 5 ms
+    EXPECT_GT(g.histogram.counts.size(), 10u);
+  }
+  EXPECT_EQ(r.gyros[0].verdict.verdict, "in_spec");
+  EXPECT_EQ(r.gyros[0].verdict.polarity, "normal");
+  EXPECT_EQ(r.gyros[1].verdict.verdict, "out_of_spec");
+  EXPECT_EQ(r.gyros[1].verdict.polarity, "inverted");
+  // The paper's method on the clean board: close, but looser than least squares.
+  EXPECT_NEAR(r.gyros[0].histogram_mode.value, 0.0019, 4.0 * r.gyros[0].histogram_mode.std_error);
+}
+
+TEST(Calibrate, FindsTheReleaseWhenNotGiven) {
+  auto syn = test::make_synthetic(test::SyntheticSpec{}, 2);
+  syn.input.release_t_s.reset();
+  const auto r = calibrate(syn.input, CalibrationOptions{});
+  EXPECT_TRUE(r.release_estimated);
+  EXPECT_NEAR(r.release_t_s, 5.0, 0.01);  // half a period before the first turning point
+}
+
+TEST(Calibrate, DeterministicForASeed) {
+  const auto syn = test::make_synthetic(two_boards(), 5);
+  CalibrationOptions o;
+  const auto a = calibrate(syn.input, o), b = calibrate(syn.input, o);
+  o.seed = 99;
+  const auto c = calibrate(syn.input, o);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_EQ(a.gyros[k].least_squares.ci95_lo, b.gyros[k].least_squares.ci95_lo);
+    EXPECT_EQ(a.gyros[k].histogram_mode.std_error, b.gyros[k].histogram_mode.std_error);
+    EXPECT_EQ(a.gyros[k].least_squares.value, c.gyros[k].least_squares.value);  // no randomness
+    EXPECT_NE(a.gyros[k].least_squares.std_error, c.gyros[k].least_squares.std_error);
+  }
+}
+
+void expect_error(const CalibrationInput& in, const std::string& fragment) {
+  try {
+    calibrate(in, CalibrationOptions{});
+    ADD_FAILURE() << "no error; expected one with '" << fragment << "'";
+  } catch (const CalibError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(Calibrate, BadInputsSayWhatIsWrong) {
+  const auto good = test::make_synthetic(test::SyntheticSpec{}, 1).input;
+  auto in = good;
+  in.rest_periods.clear();
+  expect_error(in, "no rest period");
+  in = good;
+  in.rest_periods = {{3.0, 8.0, ""}};  // includes the release
+  expect_error(in, "moves during the rest period");
+  in = good;
+  in.rest_periods = {{100.0, 101.0, ""}};
+  expect_error(in, "holds 0 samples");
+  in = good;
+  in.gyros[0].V.setConstant(1.5);
+  expect_error(in, "is constant over the whole recording");
+  in = good;
+  in.pot_V.setConstant(1.2);
+  expect_error(in, "pot signal is constant");
+  in = good;
+  in.t_s(500) = in.t_s(499);
+  expect_error(in, "time does not increase at sample 500");
+  in = good;
+  in.t_s.tail(6000).array() += 0.5;  // a gap
+  expect_error(in, "a gap or jitter");
+  in = good;
+  in.gyros[0].V(700) = std::nan("");
+  expect_error(in, "sample 700 is not a number");
+  in = good;
+  in.pot_static.reset();
+  expect_error(in, "no potentiometer calibration");
+  // A swing of 3 degrees: 3 * 4.4 = 13 deg/s peak, below the 20 deg/s threshold.
+  test::SyntheticSpec small;
+  small.theta0_deg = -3.0 + small.theta_eq_deg;
+  expect_error(test::make_synthetic(small, 1).input, "swing too small");
+}
+
+// Monte Carlo over seeds: the motion is fixed, the noise and the static table change.
+struct MethodStats {
+  std::string name;
+  double truth = 0;
+  double sum_err = 0, sum_err2 = 0, sum_se = 0;
+  int covered = 0, n = 0;
+  void add(const Estimate& e) {
+    const double err = (e.value - truth) / std::abs(truth);
+    sum_err += err;
+    sum_err2 += err * err;
+    sum_se += e.std_error / std::abs(truth);
+    covered += covers(e, truth);
+    ++n;
+  }
+  double mean() const { return sum_err / n; }
+  double sd() const { return std::sqrt(std::max(0.0, sum_err2 / n - mean() * mean())); }
+  double coverage() const { return static_cast<double>(covered) / n; }
+};
+
+struct MonteCarlo {
+  MethodStats mode{"histogram_mode"}, ls{"least_squares"}, tls{"total_least_squares"},
+      integ{"integrated"}, zb{"zero_bias"};
+};
+
+MonteCarlo run_monte_carlo(const std::string& title, const test::SyntheticSpec& spec, int seeds) {
+  MonteCarlo mc;
+  for (auto* m : {&mc.mode, &mc.ls, &mc.tls, &mc.integ}) m->truth = spec.gyros[0].kc_V_per_dps;
+  mc.zb.truth = spec.gyros[0].zb_V;
+  CalibrationOptions opt;
+  for (int s = 1; s <= seeds; ++s) {
+    opt.seed = static_cast<std::uint64_t>(1000 + s);
+    const auto r = calibrate(test::make_synthetic(spec, static_cast<std::uint64_t>(s)).input, opt);
+    const auto& g = r.gyros[0];
+    mc.mode.add(g.histogram_mode);
+    mc.ls.add(g.least_squares);
+    mc.tls.add(g.total_least_squares);
+    mc.integ.add(g.integrated);
+    mc.zb.add(g.zero_bias_V);
+  }
+  std::printf("\n%s (%d seeds): error relative to truth, %%\n", title.c_str(), seeds);
+  std::printf("  %-20s %10s %10s %10s %9s\n", "method", "mean", "sd", "mean SE", "coverage");
+  for (const auto* m : {&mc.mode, &mc.ls, &mc.tls, &mc.integ, &mc.zb}) {
+    std::printf("  %-20s %+10.4f %10.4f %10.4f %9.3f\n", m->name.c_str(), 100 * m->mean(),
+                100 * m->sd(), 100 * m->sum_se / m->n, m->coverage());
+  }
+  return mc;
+}
+
+// 200 seeds: a correct 95 % interval then covers 95 +- 1.5 %, so [90, 99] fails only for a
+// real fault, not by chance (for 50 seeds the binomial spread alone is +- 3 %).
+constexpr int kSeeds = 200;
+
+void expect_covers(const MethodStats& m) {
+  EXPECT_GE(m.coverage(), 0.90) << m.name;
+  EXPECT_LE(m.coverage(), 0.99) << m.name;
+}
+
+TEST(CalibrateMonteCarlo, EveryMethodIsUnbiasedAndCoversOnTheRealisticRig) {
+  const MonteCarlo mc = run_monte_carlo("realistic rig", test::SyntheticSpec{}, kSeeds);
+  for (const auto* m : {&mc.mode, &mc.ls, &mc.tls, &mc.integ, &mc.zb}) {
+    expect_covers(*m);
+    // Unbiased: the mean error within 3 standard errors of the mean.
+    EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;
+  }
+  // The paper's method is the coarsest.
+  EXPECT_GT(mc.mode.sd(), mc.ls.sd());
+}
+
+TEST(CalibrateMonteCarlo, SwingOnlyErrorsShowTheHistogramModeIsCoarser) {
+  // An exactly known pot slope leaves only the swing's own noise: the histogram mode scatters
+  // several times more than least squares, which uses every sample weighted by omega^2.
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  const MonteCarlo mc = run_monte_carlo("swing noise only (exact pot slope)", spec, kSeeds);
+  for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) expect_covers(*m);
+  EXPECT_GT(mc.mode.sd(), 3.0 * mc.ls.sd());
+}
+
+TEST(CalibrateMonteCarlo, GSensitiveBiasShiftBiasesTheHistogramModeOnly) {
+  // A bias 3 mV higher while swinging than at rest (g-sensitivity): Kc(t) = Kc + e / omega(t)
+  // splits the distribution, and the mode moves; least squares fits its own intercept and the
+  // integrated form absorbs the shift, so they stay unbiased and keep their coverage.
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  spec.gyros[0].swing_bias_V = 0.003;
+  const MonteCarlo mc = run_monte_carlo("bias shift of 3 mV during the swing", spec, kSeeds);
+  for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) expect_covers(*m);
+  EXPECT_GT(std::abs(mc.mode.mean()), 10.0 * mc.ls.sd());
+  EXPECT_GT(mc.mode.sd(), 20.0 * mc.ls.sd());
+}
+
+TEST(CalibrateMonteCarlo, NoisyReferenceAttenuatesLeastSquaresNotDeming) {
+  // Pot noise 12 times larger: the reference rate is noisy, ordinary least squares is
+  // attenuated by var(noise) / var(omega) (regression dilution) and its interval misses;
+  // Deming with the noise ratio measured at rest is not.
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  spec.pot_noise_V = 5e-3;
+  const MonteCarlo mc = run_monte_carlo("noisy reference (pot noise 5 mV)", spec, kSeeds);
+  EXPECT_LT(mc.ls.mean(), -3.0 * mc.ls.sd());
+  EXPECT_LT(mc.ls.coverage(), 0.9);
+  EXPECT_LT(std::abs(mc.tls.mean()), 3.0 * mc.tls.sd() / std::sqrt(kSeeds));
+  EXPECT_GE(mc.tls.coverage(), 0.90);
+  EXPECT_GE(mc.integ.coverage(), 0.90);
+}
+
+}  // namespace
+}  // namespace gyrorig::calib

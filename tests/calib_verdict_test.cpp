@@ -1,0 +1,57 @@
+#include "gyrorig/calib/verdict.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace gyrorig::calib {
+namespace {
+
+Estimate kc(double v, double half) {
+  Estimate e;
+  e.value = v;
+  e.ci95_lo = v - half;
+  e.ci95_hi = v + half;
+  return e;
+}
+
+const GyroDatasheet kSheet{"IDG-300", 0.002, 10.0, 1.5, 500.0};
+
+TEST(Verdict, ThePapersTwoBoards) {
+  Estimate zb;
+  zb.value = 1.52;
+  const Verdict v300 = judge(kc(0.0019, 0.00002), zb, kSheet);
+  EXPECT_EQ(v300.verdict, "in_spec");
+  EXPECT_EQ(v300.polarity, "normal");
+  EXPECT_NEAR(v300.scale_deviation_pct, -5.0, 1e-9);
+  EXPECT_NEAR(v300.zero_bias_deviation_V, 0.02, 1e-12);
+  EXPECT_NEAR(v300.zero_bias_deviation_dps, 0.02 / 0.0019, 1e-9);
+  const Verdict v500 = judge(kc(-0.00083, 0.00001), zb, kSheet);
+  EXPECT_EQ(v500.verdict, "out_of_spec");
+  EXPECT_EQ(v500.polarity, "inverted");
+  EXPECT_NEAR(v500.scale_deviation_pct, -58.5, 1e-9);
+  EXPECT_NE(v500.reason.find("inverted"), std::string::npos);
+}
+
+TEST(Verdict, IntervalAcrossTheToleranceEdgeIsInconclusive) {
+  Estimate zb;
+  zb.value = 1.5;
+  EXPECT_EQ(judge(kc(0.00181, 0.00002), zb, kSheet).verdict, "inconclusive");  // 1.79..1.83 vs 1.8
+  EXPECT_EQ(judge(kc(0.00175, 0.00002), zb, kSheet).verdict, "out_of_spec");
+  EXPECT_EQ(judge(kc(-0.0021, 0.00002), zb, kSheet).verdict, "in_spec");  // magnitude in spec
+}
+
+TEST(Verdict, NoDatasheet) {
+  Estimate zb;
+  zb.value = 1.5;
+  const Verdict v = judge(kc(0.002, 0.0001), zb, GyroDatasheet{});
+  EXPECT_EQ(v.verdict, "no_datasheet");
+  EXPECT_EQ(v.polarity, "unknown");
+  GyroDatasheet no_tol = kSheet;
+  no_tol.scale_tolerance_pct = std::nan("");
+  EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).verdict, "no_datasheet");
+  EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).polarity, "normal");
+}
+
+}  // namespace
+}  // namespace gyrorig::calib
