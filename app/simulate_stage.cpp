@@ -20,6 +20,8 @@ std::string truth_csv(const sim::TruthTrace& t) {
   fmt::format_to(std::back_inserter(out),
                  "t_s,theta_deg,omega_dps,alpha_dps2,imu_wx_dps,imu_wy_dps,imu_wz_dps,"
                  "imu_fx_m_s2,imu_fy_m_s2,imu_fz_m_s2\n");
+  // Adding 0.0 turns -0 into 0, so a value at rest reads the same whatever its sign history.
+  const auto deg = [](double rad) { return rad * kDegPerRad + 0.0; };
   for (std::size_t k = 0; k < t.size(); ++k) {
     const auto& w = t.imu_w_I_rad_s[k];
     const auto& f = t.imu_f_I_m_s2[k];
@@ -27,9 +29,8 @@ std::string truth_csv(const sim::TruthTrace& t) {
     fmt::format_to(std::back_inserter(out),
                    "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
                    "{:.10g}\n",
-                   t.t_s[k], t.theta_rad[k] * kDegPerRad, t.omega_rad_s[k] * kDegPerRad,
-                   t.alpha_rad_s2[k] * kDegPerRad, w[0] * kDegPerRad, w[1] * kDegPerRad,
-                   w[2] * kDegPerRad, f[0], f[1], f[2]);
+                   t.t_s[k], deg(t.theta_rad[k]), deg(t.omega_rad_s[k]), deg(t.alpha_rad_s2[k]),
+                   deg(w[0]), deg(w[1]), deg(w[2]), f[0] + 0.0, f[1] + 0.0, f[2] + 0.0);
   }
   return fmt::to_string(out);
 }

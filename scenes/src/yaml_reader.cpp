@@ -1,5 +1,6 @@
 #include "yaml_reader.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -9,6 +10,14 @@ namespace {
 // Keys set with --set have no line in the file.
 std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) : file + " (--set)";
+}
+
+// Shortest text that reads back as the same double: scene.yaml shows 0.03, not
+// 0.029999999999999999, and still repeats the run exactly.
+YAML::Node number_node(double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return YAML::Node(std::string(buf, res.ptr));
 }
 
 std::string format_number(double v) {
@@ -106,7 +115,7 @@ double YamlReader::number(const std::string& key, double def, Range range) {
     v = to_number(scalar_node(key), key);
     check_range(v, key, range);
   }
-  (*resolved_)[key] = v;
+  (*resolved_)[key] = number_node(v);
   return v;
 }
 
@@ -115,7 +124,7 @@ double YamlReader::required_number(const std::string& key, Range range) {
   if (!has(key)) fail(key, "required key is missing");
   const double v = to_number(scalar_node(key), key);
   check_range(v, key, range);
-  (*resolved_)[key] = v;
+  (*resolved_)[key] = number_node(v);
   return v;
 }
 
@@ -124,7 +133,7 @@ std::optional<double> YamlReader::optional_number(const std::string& key, Range 
   if (!has(key)) return std::nullopt;
   const double v = to_number(scalar_node(key), key);
   check_range(v, key, range);
-  (*resolved_)[key] = v;
+  (*resolved_)[key] = number_node(v);
   return v;
 }
 
@@ -202,7 +211,7 @@ std::vector<double> YamlReader::numbers(const std::string& key, const std::vecto
   }
   YAML::Node out(YAML::NodeType::Sequence);
   out.SetStyle(YAML::EmitterStyle::Flow);
-  for (double x : v) out.push_back(x);
+  for (double x : v) out.push_back(number_node(x));
   (*resolved_)[key] = out;
   return v;
 }
