@@ -1,6 +1,7 @@
 #include "gyrorig/sensors/suite_spec.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "gyrorig/sensors/lowpass_filter.hpp"
@@ -248,14 +249,31 @@ SuiteSpec make_ideal(SuiteSpec s) {
   return s;
 }
 
+void validate_bounds(const SuiteSpec& spec) {
+  detail::validate_potentiometer(spec.potentiometer, spec.opamp);
+  detail::validate_board(spec.board);
+  detail::validate_logger(spec.logger, std::numeric_limits<double>::infinity());
+  detail::validate_pot_static(spec.pot_static);
+  auto filter = [](const FilterSpec& f, const std::string& path) {
+    if (f.order < 0 || f.order > 4) {
+      throw SpecError(path + ".order: must be 0 (no filter) to 4, got " + std::to_string(f.order));
+    }
+    if (f.order > 0 && !(f.corner_Hz > 0.0 && std::isfinite(f.corner_Hz))) {
+      throw SpecError(path + ".corner_Hz: must be above 0 Hz when the order is above 0");
+    }
+  };
+  filter(spec.opamp.lpf, "opamp.lpf");
+  filter(spec.logger.anti_alias, "logger.anti_alias");
+  for (const auto& a : spec.board.gyro.axes) filter(a.lpf, detail::gyro_axis_path(a) + ".lpf");
+  for (const auto& a : spec.board.accel.axes) filter(a.lpf, detail::accel_axis_path(a) + ".lpf");
+}
+
 void validate(const SuiteSpec& spec, double internal_rate_Hz) {
   if (!(internal_rate_Hz > 0.0) || !std::isfinite(internal_rate_Hz)) {
     throw SpecError("internal rate: must be above 0 Hz, got " + detail::show(internal_rate_Hz));
   }
-  detail::validate_potentiometer(spec.potentiometer, spec.opamp);
-  detail::validate_board(spec.board);
+  validate_bounds(spec);
   detail::validate_logger(spec.logger, internal_rate_Hz);
-  detail::validate_pot_static(spec.pot_static);
   // Constructing each filter checks its order and corner against the internal Nyquist rate.
   LowPassFilter(spec.opamp.lpf, internal_rate_Hz, "opamp.lpf");
   LowPassFilter(spec.logger.anti_alias, internal_rate_Hz, "logger.anti_alias");

@@ -158,6 +158,8 @@ SuiteSpec make_ideal(SuiteSpec spec);
 // Throws SpecError ("board.gyro.axes.y.lpf.corner_Hz: ...") on any parameter out of its bounds
 // or a filter at or above the Nyquist frequency of internal_rate_Hz.
 void validate(const SuiteSpec& spec, double internal_rate_Hz);
+// The same without the checks that need the internal rate (what a scene file alone decides).
+void validate_bounds(const SuiteSpec& spec);
 
 // The protractor angles of the static calibration, from angle_min_deg up to angle_max_deg.
 std::vector<double> pot_static_angles_deg(const PotStaticSpec& spec);
