@@ -6,6 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "gyrorig/sim/second_order_model.hpp"
 #include "progress.hpp"
 #include "sensors_stage.hpp"
 
@@ -33,6 +34,36 @@ std::string truth_csv(const sim::TruthTrace& t) {
                    deg(w[0]), deg(w[1]), deg(w[2]), f[0] + 0.0, f[1] + 0.0, f[2] + 0.0);
   }
   return fmt::to_string(out);
+}
+
+// The paper's linear model against the nonlinear Simbody run, in numbers: how far the
+// approximation drifts over the first swings and over the whole trial.
+nlohmann::json compare_second_order(const sim::RigConstants& c, const sim::TruthTrace& trace,
+                                    double release_deg) {
+  const auto model = sim::SecondOrderModel::from_rig(c, release_deg / kDegPerRad);
+  const double first_s = 10.0 * c.damped_period_s;
+  double max_first = 0.0, sq_first = 0.0, max_all = 0.0;
+  std::size_t n_first = 0;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const double t = trace.t_s[k] - trace.release_t_s;
+    if (t < 0.0) continue;
+    const double err_deg = std::abs(trace.theta_rad[k] - model.theta_rad(t)) * kDegPerRad;
+    max_all = std::max(max_all, err_deg);
+    if (t <= first_s) {
+      max_first = std::max(max_first, err_deg);
+      sq_first += err_deg * err_deg;
+      ++n_first;
+    }
+  }
+  return {
+      {"omega_n_rad_s", model.omega_n_rad_s()},
+      {"zeta", model.zeta()},
+      {"damped_period_s", model.damped_period_s()},
+      {"compared_first_s", first_s},
+      {"theta_rms_error_first_deg", n_first ? std::sqrt(sq_first / double(n_first)) : 0.0},
+      {"theta_max_error_first_deg", max_first},
+      {"theta_max_error_deg", max_all},
+  };
 }
 
 }  // namespace
@@ -107,6 +138,7 @@ nlohmann::json simulate_scene(const scene::Scene& scene, const std::filesystem::
       {"zeta", c.zeta},
       {"damped_period_s", c.damped_period_s},
       {"rest_angle_deg", c.rest_angle_deg},
+      {"second_order_model", compare_second_order(c, trace, scene.trial.release_deg)},
       {"sensors", sensors_truth},
       {"resolved_scene_yaml", scene.resolved_yaml},
   };
