@@ -81,6 +81,9 @@ TruthTrace RigModel::simulate(const TrialSpec& trial, const ProgressFn& progress
   SimTK::RungeKuttaMersonIntegrator integ(m.system);
   integ.setAccuracy(trial.integrator_accuracy);
   integ.setReturnEveryInternalStep(true);
+  // Every knot a true step: otherwise the last one, at the final time, is Simbody's own
+  // low-order interpolation back from a step past it.
+  integ.setAllowInterpolation(false);
   integ.initialize(state);
 
   const double t_final = t0 + trial.max_duration_s + trial.post_stop_s;
