@@ -76,6 +76,69 @@ trial:
   internal_rate_Hz: 2000
   integrator_accuracy: 1.0e-6
 
+sensors:  # the virtual sensors and the data logger (sensors/; scenes/README.md lists every key)
+  # A key left out takes its preset (sensors/presets.cpp: datasheet values, and values no
+  # source gives marked "assumed" there). The as-built values set here are this rig's truth,
+  # written to truth.json; the recording carries only the datasheet's nominal values, and
+  # `gyrorig calibrate` must find the as-built gyro scale and zero-rate output from it.
+  potentiometer:
+    supply_V: 3.3                 # the logger's 3.3 V rail: ratiometric with the ADC
+    electrical_travel_deg: 300
+    mounting_offset_deg: 1.2      # as-built: the shaft clamped 1.2 deg off mid-travel
+    linearity_pct: 1.0            # independent linearity, % of the supply
+    wiper_noise_V_per_rtHz: 2.0e-6
+  opamp:  # the paper's differential stage between the wiper and the logger
+    nominal_gain: 3.0
+    gain: 2.97                    # as-built: 1 % resistors
+    reference_V: 1.65
+    output_offset_V: 1.65
+    input_offset_V: 0.0012        # as-built
+    input_noise_V_per_rtHz: 2.0e-8
+    rail_low_V: 0.05
+    rail_high_V: 3.25
+    lpf: {order: 1, corner_Hz: 200}
+  board:
+    name: idg300                  # the rig's imu.board
+    supply_V: 3.0
+    temperature_C: 24.0
+    temperature_ramp_C_per_s: 0.0
+    gyro:
+      preset: IDG-300
+      misalignment_deg: [0.4, -0.3, 0.6]  # as-built: the chip sits a little askew
+      axes:
+        x:
+          scale_V_per_dps: 0.00204
+          zero_rate_V: 1.52       # the 1.52 V one user measured on an IDG-300
+        y:
+          # The paper's finding (its Table 1): this board's Y axis, the one aligned with the
+          # pivot, runs at 1.9 mV/(deg/s) against the datasheet's 2.0. The as-built scale
+          # 0.0019 V/(deg/s) and zero-rate output 1.487 V are what the calibration must find.
+          scale_V_per_dps: 0.0019
+          zero_rate_V: 1.487
+    accel:
+      preset: ADXL330
+      axes:
+        x: {scale_V_per_g: 0.297, zero_g_V: 1.508}
+        y: {scale_V_per_g: 0.304, zero_g_V: 1.493}
+        z: {scale_V_per_g: 0.295, zero_g_V: 1.521}
+  logger:  # the paper's customised logger
+    sample_rate_Hz: 200
+    adc_bits: 12
+    vref_V: 3.3
+    input_min_V: 0.0
+    input_max_V: 3.3
+    channel_skew_s: 2.0e-5        # channels converted back to back
+    clock_offset_s: 0.0
+    clock_drift_ppm: 20           # as-built: an uncalibrated crystal
+    anti_alias: {order: 0, corner_Hz: 0}
+  pot_static:  # the static potentiometer calibration before the trials
+    angle_min_deg: -40
+    angle_max_deg: 40
+    angle_step_deg: 10
+    trials: 5
+    hold_s: 2.0
+    angle_setting_std_deg: 0.25   # how well a protractor angle is set by hand
+
 camera:  # the virtual camera, a third angle reference beside the potentiometer (renders/)
   eye_m: [0.75, 0.22, 1.00]     # front right and above: the arm is seen past the front post
   target_m: [0.0, -0.30, 0.0]   # mid-height of the rig, on the pivot axis' plane

@@ -155,3 +155,28 @@ TEST(SensorsYaml, RejectsBadValuesNamingTheKey) {
 
 }  // namespace
 }  // namespace gyrorig::scene
+
+namespace gyrorig::scene {
+namespace {
+
+// The paper's findings live in the scenes: what the calibration must find.
+TEST(SensorsYaml, PaperScenesCarryThePapersAsBuiltGyros) {
+  const std::string dir = GYRORIG_SCENES_DIR;
+  for (const char* f : {"/paper_idg300.yaml", "/paper_dead_weights.yaml"}) {
+    const Scene s = load_scene(dir + f);
+    EXPECT_EQ(s.sensors.board.name, "idg300") << f;
+    EXPECT_EQ(s.sensors.board.gyro.part, "IDG-300");
+    EXPECT_EQ(s.sensors.board.gyro.axes[1].scale_V_per_dps, 0.0019) << f;
+    EXPECT_EQ(s.sensors.board.gyro.axes[1].nominal_scale_V_per_dps, 0.002) << f;
+    EXPECT_NO_THROW(sensors::validate(s.sensors, s.trial.internal_rate_Hz));
+  }
+  const Scene s = load_scene(dir + "/paper_idg500.yaml");
+  EXPECT_EQ(s.sensors.board.gyro.part, "IDG-500");
+  EXPECT_EQ(s.sensors.board.accel.part, "ADXL335");
+  EXPECT_EQ(s.sensors.board.gyro.axes[1].scale_V_per_dps, -0.00083);
+  EXPECT_EQ(s.sensors.board.gyro.axes[1].nominal_scale_V_per_dps, 0.002);
+  EXPECT_NO_THROW(sensors::validate(s.sensors, s.trial.internal_rate_Hz));
+}
+
+}  // namespace
+}  // namespace gyrorig::scene
