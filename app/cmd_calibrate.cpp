@@ -1,8 +1,140 @@
-// PLACEHOLDER: replaced when its issue lands.
+#include <fmt/core.h>
+
+#include <memory>
+
+#include "calibrate_stage.hpp"
 #include "commands.hpp"
+
 namespace gyrorig::app {
+
 void add_calibrate_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("calibrate", "(not yet available)");
-  cmd->callback([] { throw std::runtime_error("'calibrate' is not implemented yet"); });
+  struct Args {
+    std::string dir;
+    CalibrateOptions options;
+    std::string recording, metadata, pot_static, mapping, out;
+    std::optional<std::string> time_column;
+    std::vector<std::string> gyros, rests;
+    bool no_metadata = false, no_figures = false, no_delay = false, quiet = false;
+    std::optional<double> release;
+  };
+  auto a = std::make_shared<Args>();
+  auto& m = a->options.mapping;
+  auto& o = a->options.method;
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
+      "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
+      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
+      "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
+      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
+      "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
+      "fig5_<gyro>.png, and prints Table 1.");
+  cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)");
+  auto* g_in = "Inputs (defaults: the files gyrorig simulate writes)";
+  cmd->add_option("--recording", a->recording, "Logger CSV (default DIR/recording.csv)")
+      ->group(g_in);
+  cmd->add_option("--metadata", a->metadata,
+                  "recording.json (default DIR/recording.json if present)")
+      ->group(g_in);
+  cmd->add_flag("--no-metadata", a->no_metadata, "Ignore DIR/recording.json")->group(g_in);
+  cmd->add_option("--pot-static", a->pot_static, "Static pot table (default DIR/pot_static.csv)")
+      ->group(g_in);
+  cmd->add_option("--mapping", a->mapping,
+                  "JSON file describing a logger's file (docs/calibrate.md)")
+      ->check(CLI::ExistingFile)
+      ->group(g_in);
+  auto* g_map = "Logger layout (override recording.json and the mapping file)";
+  cmd->add_option("--time-column", a->time_column, "Time column (default t_s; '' for none)")
+      ->group(g_map);
+  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")->group(g_map);
+  cmd->add_option("--sample-rate-Hz", m.sample_rate_Hz,
+                  "Logger rate, for a file without time column")
+      ->group(g_map);
+  cmd->add_option("--pot-column", m.pot_column, "Potentiometer column (default pot_V)")
+      ->group(g_map);
+  cmd->add_option("--gyro", a->gyros, "Gyro axis to calibrate, NAME=COLUMN (repeatable)")
+      ->group(g_map);
+  cmd->add_option("--units", m.units, "Values in the file: V (default) or counts")->group(g_map);
+  cmd->add_option("--adc-bits", m.adc_bits,
+                  "ADC resolution, for counts: V = counts * vref / 2^bits")
+      ->group(g_map);
+  cmd->add_option("--adc-vref-V", m.adc_vref_V, "ADC reference voltage, for counts")->group(g_map);
+  cmd->add_option("--rest", a->rests, "Rest period START:END in s (repeatable)")->group(g_map);
+  cmd->add_option("--release-s", a->release,
+                  "Release time (default: recording.json, else estimated)")
+      ->group(g_map);
+  cmd->add_option("--pot-slope-V-per-deg", m.pot_slope_V_per_deg,
+                  "Pot slope, instead of pot_static.csv")
+      ->group(g_map);
+  cmd->add_option("--pot-offset-V", m.pot_offset_V, "Pot offset, with --pot-slope-V-per-deg")
+      ->group(g_map);
+  cmd->add_option("--part", m.part, "Datasheet part name, for gyros without metadata")
+      ->group(g_map);
+  cmd->add_option("--nominal-scale-V-per-dps", m.nominal_scale_V_per_dps,
+                  "Datasheet scale factor, for gyros without metadata")
+      ->group(g_map);
+  cmd->add_option("--scale-tolerance-pct", m.scale_tolerance_pct,
+                  "Datasheet tolerance of the scale (%)")
+      ->group(g_map);
+  cmd->add_option("--nominal-zero-rate-V", m.nominal_zero_rate_V, "Datasheet zero-rate output (V)")
+      ->group(g_map);
+  auto* g_m = "Method";
+  cmd->add_option("--cutoff-Hz", o.cutoff_Hz, "ZPLP pass-band edge")
+      ->capture_default_str()
+      ->group(g_m);
+  cmd->add_option("--stop-Hz", o.stop_Hz, "ZPLP stop-band edge")->capture_default_str()->group(g_m);
+  cmd->add_option("--attenuation-dB", o.attenuation_dB, "ZPLP stop-band attenuation")
+      ->capture_default_str()
+      ->group(g_m);
+  cmd->add_option("--min-rate-dps", o.min_rate_dps,
+                  "|omega| threshold for the pointwise Kc and the swing")
+      ->capture_default_str()
+      ->group(g_m);
+  cmd->add_option("--pot-order", o.pot_order, "Polynomial order of the pot fit used for the angle")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 5))
+      ->group(g_m);
+  cmd->add_option("--bootstrap", o.bootstrap_replicates, "Bootstrap replicates")
+      ->capture_default_str()
+      ->check(CLI::Range(20, 100000))
+      ->group(g_m);
+  cmd->add_option("--seed", o.seed, "Seed of the bootstrap")->capture_default_str()->group(g_m);
+  cmd->add_flag("--no-delay", a->no_delay, "Do not estimate and compensate the gyro delay")
+      ->group(g_m);
+  cmd->add_option("--max-delay-s", o.max_delay_s, "Largest gyro delay searched")
+      ->capture_default_str()
+      ->group(g_m);
+  cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
+  cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
+  cmd->callback([a] {
+    auto& mm = a->options.mapping;
+    if (!a->recording.empty()) mm.recording_csv = a->recording;
+    if (!a->metadata.empty()) mm.recording_json = a->metadata;
+    mm.no_recording_json = a->no_metadata;
+    if (!a->pot_static.empty()) mm.pot_static_csv = a->pot_static;
+    if (!a->mapping.empty()) a->options.mapping_file = a->mapping;
+    if (a->time_column) mm.time_column = *a->time_column;
+    for (const auto& g : a->gyros) {
+      const auto eq = g.find('=');
+      if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+        throw InputError("--gyro '" + g + "': give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
+      }
+      mm.gyros.push_back({g.substr(0, eq), g.substr(eq + 1), {}, {}, {}, {}, {}});
+    }
+    if (!a->rests.empty()) {
+      std::vector<calib::TimeWindow> w;
+      for (const auto& r : a->rests) w.push_back(parse_time_window(r));
+      mm.rest_periods = w;
+    }
+    if (a->release) mm.release_t_s = a->release;
+    a->options.method.compensate_delay = !a->no_delay;
+    if (!a->out.empty()) a->options.out = a->out;
+    const auto cal = calibrate_directory(a->dir, a->options, !a->no_figures);
+    if (!a->quiet) fmt::print("{}", format_table1(cal));
+  });
 }
+
 }  // namespace gyrorig::app

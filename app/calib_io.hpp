@@ -1,0 +1,73 @@
+#pragma once
+// Reading a lab's files into calib's in-memory input: recording.csv (+ recording.json) and
+// pot_static.csv as gyrorig simulate writes them (docs/formats.md), or a real logger's file
+// described by options or a small JSON mapping file (docs/calibrate.md). Every bad input
+// throws InputError naming the file, the line or column, and what to do.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
+
+namespace gyrorig::app {
+
+// One gyro axis to calibrate: its name (calibration.json gyros.<name>), its column, and the
+// datasheet values to judge it by (unset: taken from recording.json or the defaults below).
+struct GyroColumn {
+  std::string name;
+  std::string column;
+  std::optional<std::string> part;
+  std::optional<double> nominal_scale_V_per_dps, scale_tolerance_pct, nominal_zero_rate_V,
+      full_scale_dps;
+};
+
+// Where the inputs are and how to read them. Every field is optional: what is unset comes
+// from recording.json, then from the defaults of docs/formats.md. Options given on the
+// command line override the mapping file (merge_mappings).
+struct InputMapping {
+  std::optional<std::filesystem::path> recording_csv;   // default DIR/recording.csv
+  std::optional<std::filesystem::path> recording_json;  // default DIR/recording.json if present
+  bool no_recording_json = false;                       // ignore DIR/recording.json
+  std::optional<std::filesystem::path> pot_static_csv;  // default DIR/pot_static.csv
+  std::optional<std::string> time_column;               // default "t_s"
+  std::optional<std::string> time_unit;                 // "s" (default), "ms", "us"
+  std::optional<double> sample_rate_Hz;                 // with time_column "": t = row / rate
+  std::optional<std::string> pot_column;                // default "pot_V"
+  std::vector<GyroColumn> gyros;                        // default: recording.json's calibrate: true
+  std::optional<std::string> units;                     // "V" (default) or "counts"
+  std::optional<int> adc_bits;                          // counts -> V = counts * vref / 2^bits
+  std::optional<double> adc_vref_V;
+  std::optional<std::vector<calib::TimeWindow>> rest_periods;
+  std::optional<double> release_t_s;
+  std::optional<double> pot_slope_V_per_deg, pot_offset_V;  // instead of pot_static.csv
+  // Datasheet defaults for gyros that have none.
+  std::optional<std::string> part;
+  std::optional<double> nominal_scale_V_per_dps, scale_tolerance_pct, nominal_zero_rate_V;
+};
+
+// Reads a mapping file (JSON, layout in docs/calibrate.md). Relative paths in it are taken
+// relative to the mapping file's folder. Unknown keys are errors (a typo must not be ignored).
+InputMapping read_mapping_file(const std::filesystem::path& file);
+
+// `over`'s set fields replace `base`'s (gyros and rest periods as whole lists).
+InputMapping merge_mappings(const InputMapping& base, const InputMapping& over);
+
+// "START:END" in seconds, e.g. "0:4.9".
+calib::TimeWindow parse_time_window(const std::string& text);
+
+// What was read, for calibration.json's "inputs".
+struct LoadedInputs {
+  calib::CalibrationInput input;
+  std::vector<std::string> gyro_columns;  // the column of each input.gyros[k]
+  std::filesystem::path recording_csv;
+  std::optional<std::filesystem::path> recording_json;
+  std::optional<std::filesystem::path> pot_static_csv;
+  std::string units = "V";
+  Eigen::Index rows = 0;
+};
+
+// Reads and checks everything, and throws InputError before anything is calibrated.
+LoadedInputs load_calibration_inputs(const std::filesystem::path& dir, const InputMapping& mapping);
+
+}  // namespace gyrorig::app
