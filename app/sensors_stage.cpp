@@ -178,7 +178,7 @@ json pot_truth(const scene::Scene& scene, double rate_Hz) {
       {"electrical_travel_deg", p.electrical_travel_deg},
       {"mounting_offset_deg", p.mounting_offset_deg},
       {"linearity_pct", p.linearity_pct},
-      {"linearity_shape", "(P5 - P3) / 0.74111 of x = (theta + offset) / (travel / 2)"},
+      {"linearity_shape", "P3(x), x = (theta + offset) / (travel / 2), clamped to the track"},
       {"wiper_noise_V_per_rtHz", p.wiper_noise_V_per_rtHz},
       {"opamp",
        {{"nominal_gain", o.nominal_gain},

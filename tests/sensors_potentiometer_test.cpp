@@ -22,30 +22,36 @@ TEST(Potentiometer, IdealTransferIsTheStraightLine) {
   }
 }
 
-TEST(Potentiometer, LinearityErrorHasTheConfiguredPeakAndNoStraightLinePart) {
+TEST(Potentiometer, LinearityErrorIsTheLegendreShapeClampedToTheTrack) {
   PotentiometerSpec spec;
   spec.linearity_pct = 1.5;
   const Potentiometer p(spec, OpAmpSpec{}, 2000.0);
-  // Sample the wiper's error over the whole travel; fit a line by least squares.
-  const int n = 30001;
-  double peak = 0.0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (int i = 0; i < n; ++i) {
-    const double deg = -150.0 + 300.0 * i / (n - 1);
-    const double err = p.wiper_fraction(deg * kD) - (0.5 + deg / 300.0);
-    peak = std::max(peak, std::fabs(err));
-    sx += deg;
-    sy += err;
-    sxx += deg * deg;
-    sxy += deg * err;
+  // Over the track, away from the clamped ends (the last 0.015 / 0.59 of x = +-1), the
+  // deviation from the nominal line is exactly L P3(x).
+  for (double deg = -145.0; deg <= 145.0; deg += 2.5) {
+    const double x = deg / 150.0;
+    const double err = p.wiper_fraction(deg * kD) - (0.5 + 0.5 * x);
+    EXPECT_NEAR(err, 0.015 * 0.5 * x * (5 * x * x - 3), 1e-15) << deg;
   }
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), mean = sy / n;
-  EXPECT_NEAR(peak, 0.015, 1e-6);         // 1.5 % of the supply
-  EXPECT_NEAR(slope * 300.0, 0.0, 1e-6);  // the best straight line is the nominal one
-  EXPECT_NEAR(mean, 0.0, 1e-9);
-  // The track's ends are exact: 0 and the supply.
+  // P3 has no straight-line part over [-1, 1]: its least-squares line is zero, so the best
+  // line of the unclamped track is the nominal one (checked by quadrature of the shape).
+  double sxg = 0.0, sg = 0.0;
+  for (int i = 0; i < 2001; ++i) {
+    const double x = -1.0 + i / 1000.0, g = 0.5 * x * (5 * x * x - 3);
+    const double w = (i == 0 || i == 2000) ? 0.5 : 1.0;  // trapezoid rule
+    sxg += w * x * g;
+    sg += w * g;
+  }
+  EXPECT_NEAR(sxg / 1000.0, 0.0, 1e-5);
+  EXPECT_NEAR(sg / 1000.0, 0.0, 1e-12);
+  // Near mid-travel the slope changes by -3 L: 4.5 % for L = 1.5 %.
+  const double local = (p.wiper_fraction(0.01 * kD) - p.wiper_fraction(-0.01 * kD)) / 0.02;
+  EXPECT_NEAR(local * 300.0, 1.0 - 3 * 0.015, 1e-9);
+  // The track's ends are exact: 0 and the supply, and the end stop beyond them.
   EXPECT_DOUBLE_EQ(p.wiper_fraction(150.0 * kD), 1.0);
+  EXPECT_DOUBLE_EQ(p.wiper_fraction(149.0 * kD), 1.0);  // clamped: 1 - 1/300 + 0.015 * 0.96
   EXPECT_DOUBLE_EQ(p.wiper_fraction(-150.0 * kD), 0.0);
-  EXPECT_DOUBLE_EQ(p.wiper_fraction(170.0 * kD), 1.0);  // beyond the travel: the end stop
+  EXPECT_DOUBLE_EQ(p.wiper_fraction(170.0 * kD), 1.0);
 }
 
 TEST(Potentiometer, OpAmpOffsetSeesTheNoiseGainAndRailsClip) {

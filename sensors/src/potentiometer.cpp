@@ -9,15 +9,11 @@ namespace gyrorig::sensors {
 namespace {
 
 // The linearity error's shape over the travel, x in [-1, 1] from one track end to the other:
-// (P5 - P3) / 0.74111, Legendre polynomials. It is orthogonal to 1 and x (so the best
-// straight line over the whole travel is the nominal one), vanishes at both track ends and
-// peaks at +-1 (x = -+0.340).
-double linearity_shape(double x) {
-  const double x2 = x * x;
-  const double p3 = 0.5 * x * (5.0 * x2 - 3.0);
-  const double p5 = 0.125 * x * ((63.0 * x2 - 70.0) * x2 + 15.0);
-  return (p5 - p3) / 0.7411103994020932;
-}
+// the Legendre polynomial P3 = (5 x^3 - 3 x) / 2. It is orthogonal to 1 and x (the best
+// straight line over the whole travel is the nominal one) and peaks at +-1 at the track
+// ends, where the wiper fraction is clamped to the track (within L / (0.5 + 6 L) of an end);
+// near mid-travel it changes the slope by -3 L and bends it only a little.
+double linearity_shape(double x) { return 0.5 * x * (5.0 * x * x - 3.0); }
 
 }  // namespace
 
@@ -29,7 +25,7 @@ Potentiometer::Potentiometer(const PotentiometerSpec& pot, const OpAmpSpec& opam
 double Potentiometer::wiper_fraction(double theta_rad) const {
   const double shaft_deg = theta_rad * kDegPerRad + pot_.mounting_offset_deg;
   const double x = std::clamp(shaft_deg / (0.5 * pot_.electrical_travel_deg), -1.0, 1.0);
-  return 0.5 + 0.5 * x + 0.01 * pot_.linearity_pct * linearity_shape(x);
+  return std::clamp(0.5 + 0.5 * x + 0.01 * pot_.linearity_pct * linearity_shape(x), 0.0, 1.0);
 }
 
 double Potentiometer::static_V(double theta_rad) const {

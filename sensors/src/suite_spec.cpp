@@ -75,7 +75,7 @@ void validate_potentiometer(const PotentiometerSpec& pot, const OpAmpSpec& opamp
   }
   finite(p, "mounting_offset_deg", pot.mounting_offset_deg);
   finite(p, "linearity_pct", pot.linearity_pct);
-  // Beyond about 4.1 % the shape's slope near the track ends turns negative (docs/sensors.md).
+  // A few % already bends the track by degrees; the shape stays monotonic to -8 .. +33 %.
   if (std::fabs(pot.linearity_pct) > 4.0) {
     fail(p, "linearity_pct",
          "must be between -4 and 4 (a monotonic track), got " + show(pot.linearity_pct));

@@ -26,8 +26,9 @@ struct PotentiometerSpec {
   double supply_V = 3.3;                 // V, > 0: across the track
   double electrical_travel_deg = 300.0;  // deg, > 0: angle from one end of the track to the other
   double mounting_offset_deg = 0.0;      // deg: shaft angle at theta = 0, from mid-travel
-  // %, >= 0: independent linearity, the largest deviation from the best straight line over the
-  // whole travel, % of the supply; shape: Legendre P3 over the travel (docs/sensors.md).
+  // %, -4..4: independent linearity, the amplitude L of the error L P3(x) (Legendre, x from
+  // -1 to 1 over the travel: no straight-line part, largest at the track ends, slope change
+  // -3 L at mid-travel), in % of the supply; the wiper stays on the track (docs/sensors.md).
   double linearity_pct = 0.0;
   double wiper_noise_V_per_rtHz = 0.0;  // V/sqrt(Hz), >= 0: white noise at the wiper
 };
