@@ -74,7 +74,8 @@ TEST(Noise, FlickerBankFloorIsTheBiasInstability) {
 }
 
 TEST(Noise, SlowTermsAreLinearBetweenCoarseSamples) {
-  EXPECT_EQ(slow_noise_decimation(2000.0, 0.1), 10);   // 5 ms: tau_min / 20
+  EXPECT_EQ(slow_noise_decimation(2000.0, 0.1), 20);   // 10 ms: tau_min / 10
+  EXPECT_EQ(slow_noise_decimation(2000.0, 0.05), 10);  // 5 ms
   EXPECT_EQ(slow_noise_decimation(2000.0, 10.0), 20);  // capped at 10 ms
   EXPECT_EQ(slow_noise_decimation(50.0, 0.1), 1);
   RandomStream b1(1), w1(2);

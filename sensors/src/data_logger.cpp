@@ -39,8 +39,12 @@ double DataLogger::quantize(double volts) const {
 
 Eigen::VectorXd DataLogger::record(const Eigen::VectorXd& analog_V, int slot,
                                    Eigen::Index n_samples) const {
-  Eigen::VectorXd x = analog_V;
-  anti_alias_.apply(x);
+  Eigen::VectorXd filtered;
+  if (anti_alias_.active()) {
+    filtered = analog_V;
+    anti_alias_.apply(filtered);
+  }
+  const Eigen::VectorXd& x = anti_alias_.active() ? filtered : analog_V;
   const Eigen::Index last = x.size() - 1;
   auto at = [&](Eigen::Index i) { return x[std::clamp<Eigen::Index>(i, 0, last)]; };
   // Sample positions in internal samples, from terms that are exact in the default case

@@ -13,8 +13,7 @@ constexpr int kPerDecade = 2;  // ripple of the bank's Allan floor well under 1 
 void add_white_noise(Eigen::Ref<Eigen::VectorXd> x, double density_per_rtHz, double rate_Hz,
                      RandomStream& stream) {
   if (density_per_rtHz == 0.0) return;
-  const double sigma = density_per_rtHz * std::sqrt(rate_Hz);
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += sigma * stream.normal();
+  stream.add_normal(x, density_per_rtHz * std::sqrt(rate_Hz));
 }
 
 FlickerBank flicker_bank(double bias_instability, double tau_min_s, double tau_max_s) {
@@ -47,7 +46,7 @@ double flicker_bank_allan_variance(const FlickerBank& bank, double tau_s) {
 }
 
 int slow_noise_decimation(double rate_Hz, double tau_min_s) {
-  const double step_s = std::min(0.01, tau_min_s / 20.0);
+  const double step_s = std::min(0.01, tau_min_s / 10.0);
   return std::max(1, static_cast<int>(std::floor(step_s * rate_Hz + 1e-9)));
 }
 
@@ -79,10 +78,11 @@ Eigen::VectorXd slow_bias(const FlickerBank& bank, double random_walk_per_rts, d
       b += step * walk_stream.normal();
     }
   }
-  for (Eigen::Index k = 0; k < n; ++k) {
-    const Eigen::Index j = k / decimation;
-    const double a = static_cast<double>(k - j * decimation) / decimation;
-    out[k] = (1.0 - a) * c[j] + a * c[j + 1];
+  // Linear interpolation, one coarse interval at a time (no division per sample).
+  const double inv = 1.0 / decimation;
+  for (Eigen::Index j = 0, k = 0; k < n; ++j) {
+    const double c0 = c[j], dc = (c[j + 1] - c[j]) * inv;
+    for (int i = 0; i < decimation && k < n; ++i, ++k) out[k] = c0 + dc * i;
   }
   return out;
 }

@@ -116,4 +116,8 @@ void RandomStream::fill_normal(Eigen::Ref<Eigen::VectorXd> out, double sigma) {
   for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = sigma * normal();
 }
 
+void RandomStream::add_normal(Eigen::Ref<Eigen::VectorXd> x, double sigma) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += sigma * normal();
+}
+
 }  // namespace gyrorig::sensors

@@ -28,7 +28,7 @@ double flicker_bank_allan_variance(const FlickerBank& bank, double tau_s);
 
 // The step of the slow terms (bias instability, rate random walk) in internal samples: they
 // have no power at the internal rate, so they run on a coarser grid of at most 10 ms and at
-// most tau_min / 20, and are interpolated linearly onto the internal grid.
+// most tau_min / 10, and are interpolated linearly onto the internal grid.
 int slow_noise_decimation(double rate_Hz, double tau_min_s);
 
 // The sum of the bank's processes (each started in its steady state) and a rate random walk

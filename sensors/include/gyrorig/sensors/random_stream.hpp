@@ -27,6 +27,8 @@ class RandomStream {
   double normal();   // standard normal (ziggurat, 128 layers)
   // out[i] = sigma * normal(), in order.
   void fill_normal(Eigen::Ref<Eigen::VectorXd> out, double sigma);
+  // x[i] += sigma * normal(), in order (the same numbers as fill_normal).
+  void add_normal(Eigen::Ref<Eigen::VectorXd> x, double sigma);
 
  private:
   std::uint64_t s_[4];
