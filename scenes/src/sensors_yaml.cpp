@@ -102,14 +102,23 @@ void read_accel_axis(YamlReader& r, sensors::AccelAxisSpec& a) {
   r.finish();
 }
 
-template <typename Part, typename ReadAxis>
-void read_axes(YamlReader& part, Part& spec, ReadAxis read_axis) {
-  YamlReader axes = part.child("axes");
+// One part of the board (gyro or accel): its preset by name, the package misalignment, then
+// per-output overrides of the preset's values.
+template <typename Part, typename Preset, typename ReadAxis>
+Part read_part(YamlReader& board, const std::string& key, const std::string& default_part,
+               const std::vector<std::string>& names, Preset preset, ReadAxis read_axis) {
+  YamlReader r = board.child(key);
+  Part spec = preset(r.choice("preset", default_part, names));
+  spec.misalignment_deg =
+      read_vector(r, "misalignment_deg", spec.misalignment_deg, Range::between(-45.0, 45.0));
+  YamlReader axes = r.child("axes");
   for (auto& a : spec.axes) {
-    YamlReader r = axes.child(a.output);
-    read_axis(r, a);
+    YamlReader ax = axes.child(a.output);
+    read_axis(ax, a);
   }
   axes.finish();  // an output the part does not have is an unknown key
+  r.finish();
+  return spec;
 }
 
 sensors::BoardSpec read_board(YamlReader& r, const sim::RigSpec& rig) {
@@ -125,26 +134,14 @@ sensors::BoardSpec read_board(YamlReader& r, const sim::RigSpec& rig) {
       r.number("temperature_ramp_C_per_s", b.temperature_ramp_C_per_s, Range::between(-1.0, 1.0));
   b.reference_temperature_C =
       r.number("reference_temperature_C", b.reference_temperature_C, Range::between(-60.0, 150.0));
-  {
-    YamlReader g = r.child("gyro");
-    const std::string part =
-        g.choice("preset", sensors::default_gyro_part(b.name), sensors::gyro_preset_names());
-    b.gyro = sensors::gyro_preset(part, b.supply_V);
-    b.gyro.misalignment_deg =
-        read_vector(g, "misalignment_deg", b.gyro.misalignment_deg, Range::between(-45.0, 45.0));
-    read_axes(g, b.gyro, read_gyro_axis);
-    g.finish();
-  }
-  {
-    YamlReader a = r.child("accel");
-    const std::string part =
-        a.choice("preset", sensors::default_accel_part(b.name), sensors::accel_preset_names());
-    b.accel = sensors::accel_preset(part, b.supply_V);
-    b.accel.misalignment_deg =
-        read_vector(a, "misalignment_deg", b.accel.misalignment_deg, Range::between(-45.0, 45.0));
-    read_axes(a, b.accel, read_accel_axis);
-    a.finish();
-  }
+  const double supply = b.supply_V;
+  b.gyro = read_part<sensors::GyroSpec>(
+      r, "gyro", sensors::default_gyro_part(b.name), sensors::gyro_preset_names(),
+      [&](const std::string& part) { return sensors::gyro_preset(part, supply); }, read_gyro_axis);
+  b.accel = read_part<sensors::AccelSpec>(
+      r, "accel", sensors::default_accel_part(b.name), sensors::accel_preset_names(),
+      [&](const std::string& part) { return sensors::accel_preset(part, supply); },
+      read_accel_axis);
   r.finish();
   return b;
 }
