@@ -1,8 +1,78 @@
-// PLACEHOLDER: replaced when its issue lands.
+#include <fmt/core.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atomic_file.hpp"
 #include "commands.hpp"
+#include "gyrorig/renders/renderer.hpp"
+#include "progress.hpp"
+#include "render_stage.hpp"
+#include "simulate_stage.hpp"
+
 namespace gyrorig::app {
+
 void add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "(not yet available)");
-  cmd->callback([] { throw std::runtime_error("'render' is not implemented yet"); });
+  struct Args {
+    std::string scene;
+    std::string out;
+    std::optional<std::uint64_t> seed;
+    std::vector<std::string> sets;
+    RenderOptions render;
+    std::optional<double> fps;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Simulate one trial and render the swing off-screen (OSMesa) as the scene's camera sees "
+      "it.\nWrites DIR/frames/frame_NNNNN.png, DIR/frames.csv (time, true angle and the markers' "
+      "true\npixel positions per frame), DIR/camera.json (intrinsics, extrinsics, markers), "
+      "DIR/contact_sheet.png,\nDIR/animation.gif and DIR/scene.yaml.");
+  cmd->add_option("scene", args->scene,
+                  "Scene file (YAML); default: the paper's rig with the IDG-300 board")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--fps", args->fps, "Frames per second of trial time (default 30)");
+  cmd->add_option("--duration", args->render.duration_s,
+                  "Seconds of the trial to render (default 10, clipped to the trial's end)");
+  cmd->add_option("--start", args->render.start_s,
+                  "Time of the first frame in s (default: 0.5 s before release)");
+  cmd->add_option("--width", args->render.width_px, "Frame width in pixels (default: the scene's)");
+  cmd->add_option("--height", args->render.height_px,
+                  "Frame height in pixels (default: the scene's)");
+  cmd->add_option("--threads", args->render.threads,
+                  "Rendering threads, one OpenGL context each (default 0: one per core)");
+  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)");
+  cmd->add_option("--set", args->sets,
+                  "Override a scene key, e.g. --set camera.fov_y_deg=40 (repeatable)");
+  cmd->callback([args] {
+    const std::string path = args->scene.empty() ? scene::default_scene_path() : args->scene;
+    const scene::Scene s = load_scene_with_overrides(path, args->seed, args->sets);
+    RenderOptions opt = args->render;
+    if (args->fps) opt.fps = *args->fps;
+    camera_for(s, opt);  // size errors before the simulation, not after
+    const sim::RigModel model(s.rig, s.trial.release_deg);
+    sim::TruthTrace trace;
+    {
+      Progress progress("simulating " + s.name);
+      trace = model.simulate(s.trial, [&](double f) { progress.update(f); });
+    }
+    const std::filesystem::path out(args->out);
+    ensure_directory(out);
+    RenderSummary r;
+    try {
+      r = write_frames(s, model, trace, out, opt);
+    } catch (const renders::GlUnavailable& e) {
+      throw std::runtime_error(std::string("cannot render: no OpenGL context: ") + e.what() +
+                               " (everything but rendering works without it)");
+    }
+    write_file_atomic(out / "scene.yaml", s.resolved_yaml);
+    fmt::print(
+        "rendered {} frames of {} ({:.3f} to {:.3f} s) at {}x{} with {} thread{}\nwrote {}\n",
+        r.frames, s.name, r.first_t_s, r.last_t_s, r.width_px, r.height_px, r.threads,
+        r.threads == 1 ? "" : "s", args->out);
+  });
 }
+
 }  // namespace gyrorig::app

@@ -160,6 +160,6 @@ camera:  # the virtual camera, a third angle reference beside the potentiometer 
   markers:  # flat unlit discs the optical tracker finds by colour
     enabled: true
     radius_m: 0.009
-    arm_distance_m: 0.25        # on the arm's front face, between pivot and IMU board
+    arm_distance_m: 0.38        # on the arm's front face, between the IMU board and the bob
     arm_color_rgb: [1, 0, 1]    # magenta
     pivot_color_rgb: [0, 1, 1]  # cyan, on the front post's face at the pivot axis

@@ -76,8 +76,8 @@ std::vector<std::uint8_t> draw(const OpticalCamera& cam, int w, int h,
 OpticalTrackerParams params_for(const OpticalCamera& cam) {
   OpticalTrackerParams p;
   p.camera = cam;
-  p.arm = {Eigen::Vector3d(1, 0, 1), 0.0035};
-  p.pivot = {Eigen::Vector3d(0, 1, 1), 0.06};
+  p.arm = {Eigen::Vector3d(1, 0, 1), 0.0035, 0.012};
+  p.pivot = {Eigen::Vector3d(0, 1, 1), 0.06, 0.012};
   return p;
 }
 
@@ -115,6 +115,10 @@ TEST(OpticalTracker, AngleAndCentroidsAcrossTheSwingFromAnObliqueCamera) {
     // up to 0.053 deg each: 0.08 deg for the pair, independent errors.
     EXPECT_NEAR(fix.theta_rad * 180.0 / kPi, deg, 0.08);
     EXPECT_LT((fix.arm_G - arm.centre).norm(), 1e-3);
+    // The whole disc's area is found: the first-order projected area is good to (r/Z)^2,
+    // the 1/64 coverage steps to a fraction of a pixel of ~100: within 2 %.
+    EXPECT_NEAR(fix.arm.coverage_sum / fix.arm.expected_area_px, 1.0, 0.02) << deg;
+    EXPECT_NEAR(fix.pivot.coverage_sum / fix.pivot.expected_area_px, 1.0, 0.02) << deg;
   }
 }
 
@@ -130,6 +134,43 @@ TEST(OpticalTracker, IgnoresOtherHuesAndSmallerBlobsOfTheSameHue) {
   const OpticalFix fix = track_pendulum({w, h, rgb.data()}, params_for(cam));
   ASSERT_TRUE(fix.found);
   EXPECT_NEAR(fix.theta_rad, theta, 0.08 * kPi / 180.0);
+}
+
+TEST(OpticalTracker, RefusesAPartlyHiddenMarkerInsteadOfMismeasuringIt) {
+  const int w = 320, h = 240;
+  const OpticalCamera cam = oblique_camera(w, h);
+  const double theta = 0.2;
+  const Eigen::Vector3d c(0.2 * std::sin(theta), -0.2 * std::cos(theta), 0.0035);
+  const Disc arm{c, 0.012, {1, 0, 1}};
+  const Disc pivot{{0, 0, 0.06}, 0.012, {0, 1, 1}};
+  // A grey disc in front covering a sliver of the arm marker's edge.
+  const Disc cover{c + Eigen::Vector3d(0.02, 0.0, 0.01), 0.012, {0.3, 0.3, 0.3}};
+  const auto rgb = draw(cam, w, h, {arm, pivot, cover}, theta);
+  OpticalTrackerParams p = params_for(cam);
+  const OpticalFix fix = track_pendulum({w, h, rgb.data()}, p);
+  EXPECT_FALSE(fix.found);
+  EXPECT_NE(fix.problem.find("the arm marker covers"), std::string::npos) << fix.problem;
+  EXPECT_NE(fix.problem.find("partly hidden"), std::string::npos) << fix.problem;
+  // Without the radius the area is not checked, and the hidden sliver biases the angle.
+  p.arm.radius_m = 0.0;
+  const OpticalFix blind = track_pendulum({w, h, rgb.data()}, p);
+  ASSERT_TRUE(blind.found);
+  EXPECT_GT(std::abs(blind.theta_rad - theta), 0.1 * kPi / 180.0);
+}
+
+TEST(OpticalTracker, ProjectedDiscAreaIsTheSolidAngleInPixels) {
+  // Head-on at distance Z on the optical axis: a circle of radius f r / Z.
+  OpticalCamera cam;
+  cam.fx_px = cam.fy_px = 500.0;
+  cam.p_GC = {0, 0, 2.0};
+  cam.R_GC << 1, 0, 0, 0, -1, 0, 0, 0, -1;  // looking down -z, image y down = -y
+  const double r = 0.01;
+  EXPECT_NEAR(projected_disc_area_px(cam, Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), r),
+              kPi * std::pow(500.0 * r / 2.0, 2), 1e-9);
+  // Tilted by 60 deg about x: foreshortened by cos 60.
+  const Eigen::Vector3d n(0, std::sin(kPi / 3), std::cos(kPi / 3));
+  EXPECT_NEAR(projected_disc_area_px(cam, Eigen::Vector3d::Zero(), n, r),
+              0.5 * kPi * std::pow(500.0 * r / 2.0, 2), 1e-9);
 }
 
 TEST(OpticalTracker, SaysWhichMarkerIsMissing) {

@@ -4,11 +4,15 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
+#include <tuple>
 #include <vector>
 
 namespace gyrorig::calib {
 
 namespace {
+
+constexpr double kPi = 3.14159265358979323846;
 
 Eigen::Vector3d chroma(const Eigen::Vector3d& c) { return c - Eigen::Vector3d::Constant(c.mean()); }
 
@@ -102,18 +106,46 @@ MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_r
     }
   }
   const int e = std::max(0, params.edge_px);
-  double sw = 0.0, sx = 0.0, sy = 0.0;
-  for (int y = std::max(0, y0 - e); y <= std::min(H - 1, y1 + e); ++y) {
-    for (int x = std::max(0, x0 - e); x <= std::min(W - 1, x1 + e); ++x) {
-      bool near = false;
-      for (int dy = -e; dy <= e && !near; ++dy) {
-        for (int dx = -e; dx <= e && !near; ++dx) {
-          const int u = x + dx, v = y + dy;
-          near = u >= 0 && v >= 0 && u < W && v < H && label[idx(u, v)] == best_label;
+  // Chebyshev distance to the blob, up to e + 2: the blob grown by e holds the marker and its
+  // rim; the two pixels beyond are its surroundings.
+  const int g = e + 2;
+  const int bx0 = std::max(0, x0 - g), bx1 = std::min(W - 1, x1 + g);
+  const int by0 = std::max(0, y0 - g), by1 = std::min(H - 1, y1 + g);
+  const int bw = bx1 - bx0 + 1;
+  std::vector<int> dist(static_cast<std::size_t>(bw) * (by1 - by0 + 1), g + 1);
+  for (int y = by0; y <= by1; ++y) {
+    for (int x = bx0; x <= bx1; ++x) {
+      if (label[idx(x, y)] != best_label) continue;
+      for (int v = std::max(by0, y - g); v <= std::min(by1, y + g); ++v) {
+        for (int u = std::max(bx0, x - g); u <= std::min(bx1, x + g); ++u) {
+          int& d = dist[static_cast<std::size_t>(v - by0) * bw + (u - bx0)];
+          d = std::min(d, std::max(std::abs(u - x), std::abs(v - y)));
         }
       }
-      if (!near) continue;
-      const double w = std::clamp(coverage[idx(x, y)], 0.0, 1.0);
+    }
+  }
+  // A tinted background gives every pixel a small coverage of its own (a bluish grey reads
+  // as about 1 % cyan); its median over the surroundings is taken off every weight, so the
+  // rim adds the marker's area and nothing of the background's.
+  std::vector<double> around;
+  for (int y = by0; y <= by1; ++y) {
+    for (int x = bx0; x <= bx1; ++x) {
+      if (dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] > e &&
+          dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] <= g) {
+        around.push_back(coverage[idx(x, y)]);
+      }
+    }
+  }
+  double floor_cov = 0.0;
+  if (!around.empty()) {
+    std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
+    floor_cov = std::clamp(around[around.size() / 2], 0.0, 0.5);
+  }
+  double sw = 0.0, sx = 0.0, sy = 0.0;
+  for (int y = by0; y <= by1; ++y) {
+    for (int x = bx0; x <= bx1; ++x) {
+      if (dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] > e) continue;
+      const double w = std::clamp((coverage[idx(x, y)] - floor_cov) / (1.0 - floor_cov), 0.0, 1.0);
       sw += w;
       sx += w * x;
       sy += w * y;
@@ -149,6 +181,15 @@ Eigen::Vector2d project(const OpticalCamera& camera, const Eigen::Vector3d& p_G)
           camera.fy_px * p_C.y() / p_C.z() + camera.cy_px};
 }
 
+double projected_disc_area_px(const OpticalCamera& camera, const Eigen::Vector3d& p_G,
+                              const Eigen::Vector3d& normal, double radius_m) {
+  const Eigen::Vector3d to_eye = camera.p_GC - p_G;
+  const double depth = camera.R_GC.col(2).dot(-to_eye);
+  if (!(depth > 0.0)) throw std::domain_error("optical tracker: point behind the camera");
+  return kPi * radius_m * radius_m * camera.fx_px * camera.fy_px *
+         std::abs(normal.normalized().dot(to_eye)) / (depth * depth * depth);
+}
+
 OpticalFix track_pendulum(const OpticalImage& image, const OpticalTrackerParams& params) {
   const double n_norm = params.plane_normal.norm();
   if (!(n_norm > 0.0)) throw std::invalid_argument("optical tracker: zero plane normal");
@@ -172,6 +213,20 @@ OpticalFix track_pendulum(const OpticalImage& image, const OpticalTrackerParams&
   }
   fix.arm_G = back_project(params.camera, fix.arm.centroid_px, n, params.arm.plane_offset_m);
   fix.pivot_G = back_project(params.camera, fix.pivot.centroid_px, n, params.pivot.plane_offset_m);
+  for (auto [blob, marker, p, name] :
+       {std::tuple{&fix.arm, &params.arm, fix.arm_G, "arm"},
+        std::tuple{&fix.pivot, &params.pivot, fix.pivot_G, "pivot"}}) {
+    if (!(marker->radius_m > 0.0)) continue;
+    blob->expected_area_px = projected_disc_area_px(params.camera, p, n, marker->radius_m);
+    const double ratio = blob->coverage_sum / blob->expected_area_px;
+    if (ratio < params.min_area_fraction || ratio > params.max_area_fraction) {
+      fix.problem = std::string("the ") + name + " marker covers " +
+                    std::to_string(static_cast<int>(std::lround(100.0 * ratio))) +
+                    " % of its expected area: " +
+                    (ratio < 1.0 ? "partly hidden" : "merged with something of its colour");
+      return fix;
+    }
+  }
   const Eigen::Vector3d r = fix.arm_G - fix.pivot_G;
   fix.theta_rad = std::atan2(r.dot(v), r.dot(u));
   fix.found = true;

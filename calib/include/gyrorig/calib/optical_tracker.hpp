@@ -28,9 +28,12 @@ struct OpticalCamera {
 
 // A flat marker of one colour whose centre lies in the plane {p : n . p = plane_offset_m},
 // n the unit vector along OpticalTrackerParams::plane_normal.
+// A marker whose radius is known (radius_m > 0) is also checked for occlusion: the area found
+// must be what a whole disc of that radius covers at the back-projected place.
 struct OpticalMarker {
   Eigen::Vector3d color_rgb{1.0, 0.0, 1.0};  // in [0, 1]
   double plane_offset_m = 0.0;
+  double radius_m = 0.0;  // 0: area not checked
 };
 
 struct OpticalTrackerParams {
@@ -47,13 +50,18 @@ struct OpticalTrackerParams {
   double max_core_residual = 0.3;
   int min_core_pixels = 4;  // a blob smaller than this is noise, not a marker
   int edge_px = 2;          // the blob grown by this much supplies the edge pixels' weights
+  // Area found over the area a whole disc projects to. A part hidden behind something pulls
+  // the centroid towards the visible side, so such a marker is refused rather than used.
+  double min_area_fraction = 0.95;
+  double max_area_fraction = 1.05;
 };
 
 struct MarkerBlob {
   bool found = false;
   Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero();  // coverage-weighted
   int core_pixels = 0;
-  double coverage_sum = 0.0;  // the marker's area in pixels, edges counted by their fraction
+  double coverage_sum = 0.0;      // the marker's area in pixels, edges counted by their fraction
+  double expected_area_px = 0.0;  // what the whole disc would cover (0: radius not given)
 };
 
 struct OpticalFix {
@@ -77,9 +85,15 @@ Eigen::Vector3d back_project(const OpticalCamera& camera, const Eigen::Vector2d&
 // Pixel coordinates of a point in G (the forward model of back_project).
 Eigen::Vector2d project(const OpticalCamera& camera, const Eigen::Vector3d& p_G);
 
+// Image area in pixels of a small disc of radius r centred at p_G with unit normal n: its
+// solid angle times the pixels per steradian there, pi r^2 fx fy |n . (C - p)| / Z^3
+// (Z the depth along the optical axis), exact to first order in r / Z.
+double projected_disc_area_px(const OpticalCamera& camera, const Eigen::Vector3d& p_G,
+                              const Eigen::Vector3d& normal, double radius_m);
+
 // Both markers, back-projected, and the angle of pivot->arm in the swing plane. Throws
-// std::invalid_argument on an empty image or a degenerate plane; a frame without a marker is
-// not an error: found is false and problem says which marker is missing.
+// std::invalid_argument on an empty image or a degenerate plane; a frame without a marker,
+// or with one partly hidden, is not an error: found is false and problem says which.
 OpticalFix track_pendulum(const OpticalImage& image, const OpticalTrackerParams& params);
 
 }  // namespace gyrorig::calib

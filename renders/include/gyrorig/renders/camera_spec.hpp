@@ -23,7 +23,7 @@ struct MarkerSpec {
   double radius_m = 0.009;
   // On the arm, `arm_distance_m` from the pivot axis along the arm, in the plane z =
   // arm_offset_z_m of the arm frame B. Unset: just in front of the arm's front face.
-  double arm_distance_m = 0.25;
+  double arm_distance_m = 0.38;
   std::optional<double> arm_offset_z_m;
   std::array<double, 3> arm_color_rgb{1.0, 0.0, 1.0};  // magenta: no rig part has that hue
   // On the pivot axis, in the plane z = pivot_offset_z_m. Unset: just in front of the

@@ -7,13 +7,14 @@
 
 namespace gyrorig::renders {
 
-// zlib level 0-9 and the PNG row filter. Rendered frames are large flat areas with smooth
-// shading: level 1 with the Sub filter encodes 640x480 in a few milliseconds at about the
-// size of level 6 (see docs/performance.md, "Rendering").
+// zlib level 0-9 and the PNG row filter. Rendered frames are large flat areas: with no
+// filter, levels 1 to 3 encode a 640x480 frame in about 1.3 ms to about 15-17 kB, where the
+// adaptive filter costs 4 times as long for no smaller file and level 6 twice as long for
+// a third less (docs/performance.md, "Rendering"). The frames use level 3, no filter.
 enum class PngFilter { kNone, kSub, kUp, kPaeth, kAdaptive };
 struct PngOptions {
-  int level = 1;
-  PngFilter filter = PngFilter::kSub;
+  int level = 3;
+  PngFilter filter = PngFilter::kNone;
 };
 
 // The PNG file's bytes. Deterministic: no time stamp or text chunks.

@@ -1,0 +1,321 @@
+#include "render_stage.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "atomic_file.hpp"
+#include "commands.hpp"
+#include "gyrorig/renders/gif.hpp"
+#include "gyrorig/renders/image.hpp"
+#include "gyrorig/renders/overlay.hpp"
+#include "gyrorig/renders/pinhole.hpp"
+#include "gyrorig/renders/png.hpp"
+#include "gyrorig/renders/renderer.hpp"
+#include "progress.hpp"
+
+namespace gyrorig::app {
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr int kSheetTiles = 16;  // contact sheet: 4 x 4 frames spread over the render
+constexpr int kSheetColumns = 4;
+constexpr double kGifMaxFps = 15.0;  // the animation: every k-th frame, at most 15 per second
+constexpr std::size_t kGifMaxFrames = 300;
+
+struct Motion {
+  double theta_rad;
+  double omega_rad_s;
+};
+
+// Cubic Hermite in theta with the trace's own rates as slopes: exact for a cubic, and at
+// the 2 kHz internal rate its error (h^4 / 384 times theta'''') is far below 1e-9 rad.
+Motion motion_at(const sim::TruthTrace& tr, double t_s) {
+  const double h = 1.0 / tr.rate_Hz;
+  const std::size_t last = tr.size() - 1;
+  const double x = (t_s - tr.t_s.front()) / h;
+  std::size_t j = static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, double(last)));
+  if (j == last) {
+    if (last == 0) return {tr.theta_rad[0], tr.omega_rad_s[0]};
+    j = last - 1;
+  }
+  const double s = std::clamp(x - double(j), 0.0, 1.0);
+  const double p0 = tr.theta_rad[j], p1 = tr.theta_rad[j + 1];
+  const double m0 = tr.omega_rad_s[j] * h, m1 = tr.omega_rad_s[j + 1] * h;
+  const double s2 = s * s, s3 = s2 * s;
+  const double theta = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 +
+                       (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
+  const double dtheta = (6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 +
+                        (3 * s2 - 2 * s) * m1;
+  return {theta, dtheta / h};
+}
+
+void check_options(const RenderOptions& o) {
+  if (!(o.fps > 0.0 && o.fps <= 1000.0)) {
+    throw InputError(
+        fmt::format("--fps {} is out of range: must be above 0 and at most 1000", o.fps));
+  }
+  if (o.duration_s && !(*o.duration_s > 0.0 && std::isfinite(*o.duration_s))) {
+    throw InputError(
+        fmt::format("--duration {} is out of range: must be above 0 s", *o.duration_s));
+  }
+  if (o.start_s && !(*o.start_s >= 0.0 && std::isfinite(*o.start_s))) {
+    throw InputError(fmt::format("--start {} is out of range: must be at least 0 s", *o.start_s));
+  }
+  for (const auto& [name, v] :
+       {std::pair{"--width", o.width_px}, std::pair{"--height", o.height_px}}) {
+    if (v && (*v < 16 || *v > 8192)) {
+      throw InputError(fmt::format("{} {} is out of range: must be 16 to 8192 pixels", name, *v));
+    }
+  }
+  if (o.threads < 0 || o.threads > 64) {
+    throw InputError(
+        fmt::format("--threads {} is out of range: must be 0 (one per core) to 64", o.threads));
+  }
+  if (o.png_level < 0 || o.png_level > 9) {
+    throw InputError(fmt::format("PNG level {} is out of range: must be 0 to 9", o.png_level));
+  }
+}
+
+nlohmann::json camera_json(const renders::RigDrawing& drawing) {
+  const renders::PinholeCamera pin = renders::pinhole_camera(drawing.camera());
+  const renders::MarkerSpec& m = drawing.camera().markers;
+  const renders::MarkerPlacement& p = drawing.markers();
+  nlohmann::json j;
+  j["pixel_convention"] =
+      "pixel (i, j), column i from the left and row j from the top, has its centre at (i, j)";
+  j["camera_frame"] = "x right, y down, z along the view; R_GC columns are its axes in G";
+  j["ground_frame"] = "rig frame G: +y up, pivot axis along +z towards the camera";
+  j["width_px"] = pin.width_px;
+  j["height_px"] = pin.height_px;
+  j["fx_px"] = pin.fx_px;
+  j["fy_px"] = pin.fy_px;
+  j["cx_px"] = pin.cx_px;
+  j["cy_px"] = pin.cy_px;
+  j["R_GC"] = pin.X_GC.R;  // row-major
+  j["p_GC_m"] = pin.X_GC.p;
+  j["plane_normal"] = {0.0, 0.0, 1.0};
+  j["zero_direction"] = {0.0, -1.0, 0.0};
+  j["markers"]["radius_m"] = p.radius_m;
+  j["markers"]["arm"] = {
+      {"color_rgb", m.arm_color_rgb}, {"distance_m", -p.arm_B[1]}, {"plane_offset_m", p.arm_B[2]}};
+  j["markers"]["pivot"] = {{"color_rgb", m.pivot_color_rgb}, {"plane_offset_m", p.pivot_B[2]}};
+  return j;
+}
+
+std::string frame_name(std::size_t k) { return fmt::format("frame_{:05d}.png", k); }
+
+}  // namespace
+
+renders::CameraSpec camera_for(const scene::Scene& scene, const RenderOptions& options) {
+  renders::CameraSpec c = scene.camera;
+  if (options.width_px) c.width_px = *options.width_px;
+  if (options.height_px) c.height_px = *options.height_px;
+  if (c.width_px * c.supersample > 16384 || c.height_px * c.supersample > 16384) {
+    throw InputError(
+        fmt::format("{}x{} at camera.supersample {} exceeds OSMesa's largest frame "
+                    "(16384 a side)",
+                    c.width_px, c.height_px, c.supersample));
+  }
+  return c;
+}
+
+calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& drawing) {
+  const renders::PinholeCamera pin = renders::pinhole_camera(drawing.camera());
+  calib::OpticalTrackerParams t;
+  t.camera.fx_px = pin.fx_px;
+  t.camera.fy_px = pin.fy_px;
+  t.camera.cx_px = pin.cx_px;
+  t.camera.cy_px = pin.cy_px;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j)
+      t.camera.R_GC(i, j) = pin.X_GC.R[static_cast<std::size_t>(3 * i + j)];
+    t.camera.p_GC[i] = pin.X_GC.p[static_cast<std::size_t>(i)];
+  }
+  // The pin turns about G's z and the arm hangs along -y at theta = 0 (sim/rig_spec.hpp):
+  // a platform tilt rotates gravity, not G, so the tracked angle is the pin angle.
+  t.plane_normal = {0.0, 0.0, 1.0};
+  t.zero_direction = {0.0, -1.0, 0.0};
+  const renders::MarkerSpec& m = drawing.camera().markers;
+  t.arm.color_rgb = {m.arm_color_rgb[0], m.arm_color_rgb[1], m.arm_color_rgb[2]};
+  t.arm.plane_offset_m = drawing.markers().arm_B[2];
+  t.pivot.color_rgb = {m.pivot_color_rgb[0], m.pivot_color_rgb[1], m.pivot_color_rgb[2]};
+  t.pivot.plane_offset_m = drawing.markers().pivot_B[2];
+  t.arm.radius_m = drawing.markers().radius_m;
+  t.pivot.radius_m = drawing.markers().radius_m;
+  return t;
+}
+
+RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model,
+                           const sim::TruthTrace& trace, const std::filesystem::path& dir,
+                           const RenderOptions& options) {
+  check_options(options);
+  if (trace.size() < 2 || !(trace.rate_Hz > 0.0)) {
+    throw InputError("the truth trace has fewer than two samples: nothing to render");
+  }
+  const renders::CameraSpec camera = camera_for(scene, options);
+  std::optional<renders::RigDrawing> drawing;
+  try {
+    drawing.emplace(model, camera);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.file + ": camera: " + e.what());
+  }
+  const renders::PinholeCamera pin = renders::pinhole_camera(camera);
+
+  const double t_end = trace.t_s.back();
+  const double start = options.start_s.value_or(std::max(0.0, trace.release_t_s - 0.5));
+  if (start > t_end) {
+    throw InputError(
+        fmt::format("--start {} s is after the end of the trial ({:.3f} s)", start, t_end));
+  }
+  const double duration = options.duration_s.value_or(10.0);
+  // A tiny slack so 10 s at 30 fps is 300 frames despite rounding in duration * fps.
+  const auto wanted = static_cast<std::size_t>(std::floor(duration * options.fps + 1e-9));
+  std::vector<double> times;
+  for (std::size_t k = 0; k < wanted; ++k) {
+    const double t = start + static_cast<double>(k) / options.fps;
+    if (t > t_end + 1e-12) break;
+    times.push_back(t);
+  }
+  if (times.empty()) {
+    throw InputError(
+        fmt::format("--duration {} s at --fps {} gives no frame", duration, options.fps));
+  }
+  const std::size_t n = times.size();
+
+  // The walk runs here, serially: Simbody's System is shared (simbody_access.hpp) and the
+  // walk costs tens of microseconds a frame; the threads only draw and encode.
+  std::vector<renders::FrameScene> scenes(n);
+  std::vector<Motion> motion(n);
+  std::string csv =
+      "frame,t_s,theta_deg,omega_dps,arm_marker_x_px,arm_marker_y_px,pivot_marker_x_px,"
+      "pivot_marker_y_px\n";
+  for (std::size_t k = 0; k < n; ++k) {
+    motion[k] = motion_at(trace, times[k]);
+    scenes[k] = drawing->scene_at(motion[k].theta_rad);
+    const renders::MarkerPositions mk = drawing->markers_at(motion[k].theta_rad);
+    const auto a = pin.project(mk.arm_G), p = pin.project(mk.pivot_G);
+    csv += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
+                       motion[k].theta_rad * kRadToDeg, motion[k].omega_rad_s * kRadToDeg, a[0],
+                       a[1], p[0], p[1]);
+  }
+
+  const std::filesystem::path frames_dir = dir / "frames";
+  ensure_directory(frames_dir);
+
+  // Which frames feed the contact sheet and the animation.
+  std::vector<int> sheet_slot(n, -1);
+  const std::size_t tiles = std::min<std::size_t>(kSheetTiles, n);
+  for (std::size_t i = 0; i < tiles; ++i) {
+    const std::size_t k = tiles == 1 ? 0 : (i * (n - 1) + (tiles - 1) / 2) / (tiles - 1);
+    sheet_slot[k] = static_cast<int>(i);
+  }
+  const auto gif_step = static_cast<std::size_t>(std::ceil(options.fps / kGifMaxFps - 1e-9));
+  const std::size_t gif_frames = std::min(kGifMaxFrames, (n + gif_step - 1) / gif_step);
+  const int thumb = camera.width_px >= 320 ? 2 : 1;
+  const int thumb_w = camera.width_px / thumb * thumb, thumb_h = camera.height_px / thumb * thumb;
+  std::vector<renders::RgbImage> sheet(tiles);
+  std::vector<renders::GifFrame> gif(options.animation ? gif_frames : 0);
+
+  int threads = options.threads > 0
+                    ? options.threads
+                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  threads = std::min<int>(threads, static_cast<int>(n));
+
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> failed{false};
+  std::exception_ptr error;
+  std::mutex mutex;
+  std::condition_variable progressed;
+  const renders::PngOptions png{options.png_level, renders::PngFilter::kNone};
+
+  auto worker = [&] {
+    try {
+      renders::Renderer renderer(camera);
+      for (std::size_t k = next++; k < n && !failed; k = next++) {
+        renders::RgbImage img = renderer.render(scenes[k]);
+        if (camera.overlay) {
+          renders::draw_time_angle(img, times[k], motion[k].theta_rad * kRadToDeg);
+        }
+        write_file_atomic(frames_dir / frame_name(k), renders::encode_png(img, png));
+        const bool to_sheet = options.contact_sheet && sheet_slot[k] >= 0;
+        const bool to_gif = options.animation && k % gif_step == 0 && k / gif_step < gif_frames;
+        if (to_sheet || to_gif) {
+          renders::RgbImage small = img;
+          if (thumb > 1) {
+            if (thumb_w != img.width || thumb_h != img.height) {  // odd sizes: crop a pixel
+              renders::RgbImage even(thumb_w, thumb_h);
+              for (int y = 0; y < thumb_h; ++y) {
+                std::copy_n(img.at(0, y), 3 * thumb_w, even.at(0, y));
+              }
+              small = std::move(even);
+            }
+            small = renders::downsample(small, thumb);
+          }
+          if (to_gif) gif[k / gif_step] = renders::quantize_gif_frame(small);
+          if (to_sheet) sheet[static_cast<std::size_t>(sheet_slot[k])] = std::move(small);
+        }
+        ++done;
+        progressed.notify_one();
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::current_exception();
+      failed = true;
+      progressed.notify_one();
+    }
+  };
+
+  {
+    Progress progress("render");
+    std::vector<std::thread> pool;
+    pool.reserve(static_cast<std::size_t>(threads));
+    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      while (done < n && !failed) {
+        progressed.wait_for(lock, std::chrono::milliseconds(200));
+        progress.update(static_cast<double>(done) / static_cast<double>(n));
+      }
+    }
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+    progress.done();
+  }
+
+  write_file_atomic(dir / "frames.csv", csv);
+  write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
+  if (options.contact_sheet) {
+    const renders::RgbImage s =
+        renders::contact_sheet(sheet, kSheetColumns, 4, renders::to_bytes(camera.background_rgb));
+    write_file_atomic(dir / "contact_sheet.png",
+                      renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
+  }
+  if (options.animation) {
+    const int delay_cs =
+        std::max(1, static_cast<int>(std::lround(100.0 * double(gif_step) / options.fps)));
+    write_file_atomic(dir / "animation.gif", renders::encode_gif(gif, delay_cs));
+  }
+
+  RenderSummary out;
+  out.frames = static_cast<int>(n);
+  out.first_t_s = times.front();
+  out.last_t_s = times.back();
+  out.threads = threads;
+  out.width_px = camera.width_px;
+  out.height_px = camera.height_px;
+  return out;
+}
+
+}  // namespace gyrorig::app
