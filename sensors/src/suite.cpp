@@ -141,9 +141,11 @@ std::vector<PotStaticRow> record_pot_static(const SuiteSpec& spec, double intern
           Eigen::VectorXd::Constant(n_int, row.true_angle_deg / kDegPerRad);
       const std::string name = "pot_static/" + std::to_string(t) + "/" + std::to_string(i);
       const Eigen::VectorXd v = logger.record(pot.measure(theta, seed, name).V, 0, n);
-      row.pot_V = v.mean();
-      row.pot_std_V =
-          std::sqrt((v.array() - row.pot_V).square().sum() / static_cast<double>(n - 1));
+      // About the first sample, so a hold that stays on one ADC code has exactly zero spread.
+      const Eigen::ArrayXd d = v.array() - v[0];
+      const double mean_d = d.mean();
+      row.pot_V = v[0] + mean_d;
+      row.pot_std_V = std::sqrt((d - mean_d).square().sum() / static_cast<double>(n - 1));
       rows.push_back(row);
     }
   }
