@@ -26,9 +26,9 @@ void add_render_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "render",
       "Simulate one trial and render the swing off-screen (OSMesa) as the scene's camera sees "
-      "it.\nWrites DIR/frames/frame_NNNNN.png, DIR/frames.csv (time, true angle and the markers' "
-      "true\npixel positions per frame), DIR/camera.json (intrinsics, extrinsics, markers), "
-      "DIR/contact_sheet.png,\nDIR/animation.gif and DIR/scene.yaml.");
+      "it.\nWrites DIR/frames/frame_NNNNN.png, DIR/frames.csv (frame, time), DIR/frames_truth.csv "
+      "(true\nangle and the markers' true pixel positions per frame), DIR/camera.json (intrinsics, "
+      "extrinsics,\nmarkers), DIR/contact_sheet.png, DIR/animation.gif and DIR/scene.yaml.");
   cmd->add_option("scene", args->scene,
                   "Scene file (YAML); default: the paper's rig with the IDG-300 board")
       ->check(CLI::ExistingFile);

@@ -8,8 +8,11 @@
 #include <cmath>
 #include <condition_variable>
 #include <exception>
+#include <fstream>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 #include <vector>
 
@@ -156,6 +159,112 @@ calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& dr
   return t;
 }
 
+calib::OpticalTrackerParams tracker_params_from_json(const nlohmann::json& j) {
+  try {
+    calib::OpticalTrackerParams t;
+    t.camera.fx_px = j.at("fx_px").get<double>();
+    t.camera.fy_px = j.at("fy_px").get<double>();
+    t.camera.cx_px = j.at("cx_px").get<double>();
+    t.camera.cy_px = j.at("cy_px").get<double>();
+    const auto R = j.at("R_GC").get<std::vector<double>>();
+    const auto p = j.at("p_GC_m").get<std::vector<double>>();
+    const auto n = j.at("plane_normal").get<std::vector<double>>();
+    const auto z = j.at("zero_direction").get<std::vector<double>>();
+    if (R.size() != 9 || p.size() != 3 || n.size() != 3 || z.size() != 3) {
+      throw InputError(
+          "camera.json: R_GC needs 9 numbers, p_GC_m, plane_normal and "
+          "zero_direction 3 each");
+    }
+    for (int i = 0; i < 3; ++i) {
+      for (int k = 0; k < 3; ++k) t.camera.R_GC(i, k) = R[static_cast<std::size_t>(3 * i + k)];
+      t.camera.p_GC[i] = p[static_cast<std::size_t>(i)];
+      t.plane_normal[i] = n[static_cast<std::size_t>(i)];
+      t.zero_direction[i] = z[static_cast<std::size_t>(i)];
+    }
+    const auto& m = j.at("markers");
+    const double r = m.at("radius_m").get<double>();
+    for (auto [name, marker] : {std::pair{"arm", &t.arm}, std::pair{"pivot", &t.pivot}}) {
+      const auto c = m.at(name).at("color_rgb").get<std::vector<double>>();
+      if (c.size() != 3)
+        throw InputError(std::string("camera.json: markers.") + name +
+                         ".color_rgb needs 3 numbers");
+      marker->color_rgb = {c[0], c[1], c[2]};
+      marker->plane_offset_m = m.at(name).at("plane_offset_m").get<double>();
+      marker->radius_m = r;
+    }
+    return t;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(std::string("camera.json: ") + e.what());
+  }
+}
+
+OpticalTrack track_frames(const std::filesystem::path& dir, int threads) {
+  const auto read = [](const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    if (!in) throw InputError("cannot open " + p.string());
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  calib::OpticalTrackerParams params;
+  try {
+    params = tracker_params_from_json(nlohmann::json::parse(read(dir / "camera.json")));
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError((dir / "camera.json").string() + ": not JSON: " + e.what());
+  }
+  OpticalTrack out;
+  std::istringstream rows(read(dir / "frames.csv"));
+  std::string line;
+  if (!std::getline(rows, line) || line != "frame,t_s") {
+    throw InputError((dir / "frames.csv").string() + ":1: expected the header frame,t_s");
+  }
+  for (int row = 2; std::getline(rows, line); ++row) {
+    if (line.empty()) continue;
+    const auto comma = line.find(',');
+    try {
+      if (comma == std::string::npos) throw std::invalid_argument("no comma");
+      out.frame.push_back(std::stoi(line.substr(0, comma)));
+      out.t_s.push_back(std::stod(line.substr(comma + 1)));
+    } catch (const std::exception&) {
+      throw InputError(fmt::format("{}:{}: expected frame,t_s, got '{}'",
+                                   (dir / "frames.csv").string(), row, line));
+    }
+  }
+  const std::size_t n = out.frame.size();
+  out.theta_deg.assign(n, std::numeric_limits<double>::quiet_NaN());
+  out.problem.assign(n, "");
+  int pool_size =
+      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  pool_size = std::max(1, std::min<int>(pool_size, static_cast<int>(n)));
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex mutex;
+  auto worker = [&] {
+    try {
+      for (std::size_t k = next++; k < n; k = next++) {
+        const renders::RgbImage img =
+            renders::read_png(dir / "frames" / frame_name(static_cast<std::size_t>(out.frame[k])));
+        const calib::OpticalFix fix =
+            calib::track_pendulum({img.width, img.height, img.rgb.data()}, params);
+        if (fix.found) {
+          out.theta_deg[k] = fix.theta_rad * kRadToDeg;
+        } else {
+          out.problem[k] = fix.problem;
+        }
+      }
+    } catch (const std::exception& e) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!error) error = std::make_exception_ptr(InputError(e.what()));
+      next = n;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int i = 0; i < pool_size; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (error) std::rethrow_exception(error);
+  return out;
+}
+
 RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model,
                            const sim::TruthTrace& trace, const std::filesystem::path& dir,
                            const RenderOptions& options) {
@@ -197,7 +306,10 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
   // walk costs tens of microseconds a frame; the threads only draw and encode.
   std::vector<renders::FrameScene> scenes(n);
   std::vector<Motion> motion(n);
-  std::string csv =
+  // frames.csv is what the camera logs (a frame number and its time); the truth goes apart,
+  // into frames_truth.csv, so a tracker reading the frames never sees it.
+  std::string index = "frame,t_s\n";
+  std::string truth =
       "frame,t_s,theta_deg,omega_dps,arm_marker_x_px,arm_marker_y_px,pivot_marker_x_px,"
       "pivot_marker_y_px\n";
   for (std::size_t k = 0; k < n; ++k) {
@@ -205,9 +317,10 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
     scenes[k] = drawing->scene_at(motion[k].theta_rad);
     const renders::MarkerPositions mk = drawing->markers_at(motion[k].theta_rad);
     const auto a = pin.project(mk.arm_G), p = pin.project(mk.pivot_G);
-    csv += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
-                       motion[k].theta_rad * kRadToDeg, motion[k].omega_rad_s * kRadToDeg, a[0],
-                       a[1], p[0], p[1]);
+    index += fmt::format("{},{:.6f}\n", k, times[k]);
+    truth += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
+                         motion[k].theta_rad * kRadToDeg + 0.0,
+                         motion[k].omega_rad_s * kRadToDeg + 0.0, a[0], a[1], p[0], p[1]);
   }
 
   const std::filesystem::path frames_dir = dir / "frames";
@@ -294,7 +407,8 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
     progress.done();
   }
 
-  write_file_atomic(dir / "frames.csv", csv);
+  write_file_atomic(dir / "frames.csv", index);
+  write_file_atomic(dir / "frames_truth.csv", truth);
   write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
   if (options.contact_sheet) {
     const renders::RgbImage s =

@@ -2,7 +2,10 @@
 // Frames of a simulated swing: what `gyrorig render`, `gyrorig simulate --frames` and
 // `gyrorig run` write. The layout is in renders/README.md.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "gyrorig/calib/optical_tracker.hpp"
 #include "gyrorig/renders/rig_scene.hpp"
@@ -34,10 +37,11 @@ struct RenderSummary {
 };
 
 // Renders the trace's swing into dir/frames/frame_NNNNN.png (atomically, several threads,
-// byte-identical for any thread count), dir/frames.csv (time, truth angle and the markers'
-// true pixel positions per frame), dir/camera.json (the camera as the optical tracker takes
-// it), dir/contact_sheet.png and dir/animation.gif. Throws InputError on bad options and
-// renders::GlUnavailable when OpenGL cannot be had.
+// byte-identical for any thread count), dir/frames.csv (frame and time: what the camera
+// logs), dir/frames_truth.csv (the true angle and the markers' true pixel positions per
+// frame), dir/camera.json (the camera as the optical tracker takes it), dir/contact_sheet.png
+// and dir/animation.gif. Throws InputError on bad options and renders::GlUnavailable when
+// OpenGL cannot be had.
 RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model,
                            const sim::TruthTrace& trace, const std::filesystem::path& dir,
                            const RenderOptions& options = {});
@@ -45,6 +49,21 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
 // The camera, swing plane and markers of the scene as the optical tracker takes them: the
 // camera pose in the rig frame G, the plane normal along the pivot axis, angle zero hanging.
 calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& drawing);
+
+// camera.json's content back as tracker parameters. Throws InputError on a missing key.
+calib::OpticalTrackerParams tracker_params_from_json(const nlohmann::json& camera);
+
+// The optical angle reference from a frame folder alone: camera.json, frames.csv and the
+// PNGs, as a lab would have them (no truth). theta_deg is NaN where the tracker found no
+// fix, with the reason in problem. Frames are tracked in parallel; the result does not
+// depend on the thread count. Throws InputError on missing or malformed files.
+struct OpticalTrack {
+  std::vector<int> frame;
+  std::vector<double> t_s;
+  std::vector<double> theta_deg;
+  std::vector<std::string> problem;  // empty where tracked
+};
+OpticalTrack track_frames(const std::filesystem::path& dir, int threads = 0);
 
 // The scene's camera with the command line's size applied (validated like the YAML keys).
 renders::CameraSpec camera_for(const scene::Scene& scene, const RenderOptions& options);

@@ -15,8 +15,8 @@ TEST(RenderCommand, RendersAShortTrialAndRejectsBadInput) {
   const auto r = testing::run_gyrorig("render --out " + dir.str() + quick);
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("rendered 6 frames"), std::string::npos) << r.out;
-  for (const char* f : {"frames/frame_00005.png", "frames.csv", "camera.json", "contact_sheet.png",
-                        "animation.gif", "scene.yaml"}) {
+  for (const char* f : {"frames/frame_00005.png", "frames.csv", "frames_truth.csv", "camera.json",
+                        "contact_sheet.png", "animation.gif", "scene.yaml"}) {
     EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
   }
   EXPECT_EQ(testing::run_gyrorig("render --out " + dir.str() + quick + " --fps -3").status, 2);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "commands.hpp"
 #include "gyrorig/renders/overlay.hpp"
@@ -166,7 +167,8 @@ TEST(RenderStage, WritesFramesSheetAnimationAndTruthIdenticallyForAnyThreadCount
     EXPECT_EQ(bytes, testing::read_text(two.path() / name)) << name;
   }
   EXPECT_FALSE(std::filesystem::exists(one.path() / "frames/frame_00015.png"));
-  for (const char* f : {"frames.csv", "camera.json", "contact_sheet.png", "animation.gif"}) {
+  for (const char* f :
+       {"frames.csv", "frames_truth.csv", "camera.json", "contact_sheet.png", "animation.gif"}) {
     EXPECT_EQ(testing::read_text(one.path() / f), testing::read_text(two.path() / f)) << f;
   }
   const renders::RgbImage frame = renders::read_png(one.path() / "frames/frame_00000.png");
@@ -177,15 +179,49 @@ TEST(RenderStage, WritesFramesSheetAnimationAndTruthIdenticallyForAnyThreadCount
     EXPECT_EQ(e.path().extension(), ".png") << e.path();
   }
 
-  // frames.csv: one row a frame, the angle from the trace, the markers where the pinhole
-  // camera of camera.json puts them.
-  const std::string csv = testing::read_text(one.path() / "frames.csv");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 16);
+  // frames.csv: frame and time only; frames_truth.csv: the angle from the trace and the
+  // markers where the pinhole camera of camera.json puts them.
+  const std::string index = testing::read_text(one.path() / "frames.csv");
+  EXPECT_EQ(index.substr(0, index.find('\n')), "frame,t_s");
+  EXPECT_EQ(std::count(index.begin(), index.end(), '\n'), 16);
+  const std::string truth = testing::read_text(one.path() / "frames_truth.csv");
+  EXPECT_EQ(std::count(truth.begin(), truth.end(), '\n'), 16);
+  EXPECT_EQ(truth.substr(truth.find('\n') + 1, 15), "0,0.000000,-40,");  // at the stopper
   const auto cam = nlohmann::json::parse(testing::read_text(one.path() / "camera.json"));
   EXPECT_EQ(cam["width_px"], 160);
   EXPECT_NEAR(cam["fy_px"].get<double>(), 60.0 / std::tan(sc.camera.fov_y_deg / 2 * kPi / 180),
               1e-9);
-  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 12), "0,0.000000,-");  // held at the stopper
+}
+
+TEST(RenderStage, TrackingTheWrittenFramesGivesTheTruthWhereverAFixIsMade) {
+  const scene::Scene sc = short_scene();
+  const sim::RigModel model(sc.rig, sc.trial.release_deg);
+  const sim::TruthTrace trace = model.simulate(sc.trial);
+  testing::TempDir dir("render_track");
+  RenderOptions opt;
+  opt.duration_s = 0.7;  // from the stopper at -40 deg through the hidden band to past 0
+  write_frames(sc, model, trace, dir.path(), opt);
+  const OpticalTrack one = track_frames(dir.path(), 1);
+  const OpticalTrack two = track_frames(dir.path(), 2);
+  ASSERT_EQ(one.frame.size(), 21u);
+  std::istringstream truth(testing::read_text(dir.path() / "frames_truth.csv"));
+  std::string line;
+  std::getline(truth, line);
+  int fixes = 0;
+  for (std::size_t k = 0; k < one.frame.size(); ++k) {
+    ASSERT_TRUE(std::getline(truth, line));
+    const double theta = std::stod(line.substr(line.find(',', line.find(',') + 1) + 1));
+    EXPECT_EQ(std::isnan(one.theta_deg[k]), !one.problem[k].empty());
+    if (!std::isnan(one.theta_deg[k])) {
+      ++fixes;
+      EXPECT_NEAR(one.theta_deg[k], theta, 0.2) << k;
+      EXPECT_EQ(one.theta_deg[k], two.theta_deg[k]);
+    }
+  }
+  EXPECT_GE(fixes, 15);  // a few frames fall in the front post's shadow (renders/README.md)
+
+  std::filesystem::remove(dir.path() / "camera.json");
+  EXPECT_THROW(track_frames(dir.path()), InputError);
 }
 
 TEST(RenderStage, RejectsBadOptions) {
