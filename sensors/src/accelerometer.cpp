@@ -6,17 +6,10 @@
 
 namespace gyrorig::sensors {
 
-namespace {
-const AccelAxisSpec& pick(const BoardSpec& board, int i) {
-  if (i < 0 || i >= static_cast<int>(board.accel.axes.size())) {
-    throw SpecError("board.accel.axes: no axis number " + std::to_string(i));
-  }
-  return board.accel.axes[static_cast<std::size_t>(i)];
-}
-}  // namespace
+namespace {}  // namespace
 
 Accelerometer::Accelerometer(const BoardSpec& board, int axis_index, double rate_Hz)
-    : axis_(pick(board, axis_index)),
+    : axis_(detail::axis_at(board.accel.axes, axis_index, "board.accel.axes")),
       rate_Hz_(rate_Hz),
       lpf_(axis_.lpf, rate_Hz, detail::accel_axis_path(axis_) + ".lpf") {
   detail::validate_accel_axis(axis_, detail::accel_axis_path(axis_));

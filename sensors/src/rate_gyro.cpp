@@ -9,13 +9,6 @@ namespace gyrorig::sensors {
 
 namespace {
 
-const GyroAxisSpec& pick(const BoardSpec& board, int i) {
-  if (i < 0 || i >= static_cast<int>(board.gyro.axes.size())) {
-    throw SpecError("board.gyro.axes: no output number " + std::to_string(i));
-  }
-  return board.gyro.axes[static_cast<std::size_t>(i)];
-}
-
 // The cubic that gives a best-straight-line nonlinearity of p % of full scale: deviation
 // k FS u^3 (u = rate / FS) minus its least-squares line over [-1, 1] (0.6 u) peaks at
 // 0.4 k FS, so k = p / 100 / 0.4; the slope at zero rate stays the as-built sensitivity.
@@ -26,7 +19,7 @@ double cubic_coefficient(const GyroAxisSpec& a) {
 }  // namespace
 
 RateGyro::RateGyro(const BoardSpec& board, int axis_index, double rate_Hz)
-    : axis_(pick(board, axis_index)),
+    : axis_(detail::axis_at(board.gyro.axes, axis_index, "board.gyro.axes")),
       rate_Hz_(rate_Hz),
       temperature_C_(board.temperature_C),
       ramp_C_per_s_(board.temperature_ramp_C_per_s),

@@ -133,6 +133,19 @@ void validate_accel_axis(const AccelAxisSpec& a, const std::string& p) {
   cross_axis(p, a.cross_axis_pct, a.sense_axis);
 }
 
+// Each axis in bounds, and no two with the same output name (they would share a column).
+template <typename Axis, typename Path, typename Check>
+void check_axes(const std::vector<Axis>& axes, Path path, Check check, const char* what) {
+  for (std::size_t i = 0; i < axes.size(); ++i) {
+    check(axes[i], path(axes[i]));
+    for (std::size_t j = 0; j < i; ++j) {
+      if (axes[j].output == axes[i].output) {
+        fail(path(axes[i]), "output", std::string(what) + " are named '" + axes[i].output + "'");
+      }
+    }
+  }
+}
+
 void validate_board(const BoardSpec& b) {
   if (b.name.empty()) fail("board", "name", "must not be empty");
   positive("board", "supply_V", b.supply_V);
@@ -141,24 +154,8 @@ void validate_board(const BoardSpec& b) {
   finite("board", "reference_temperature_C", b.reference_temperature_C);
   for (double m : b.gyro.misalignment_deg) finite("board.gyro", "misalignment_deg", m);
   for (double m : b.accel.misalignment_deg) finite("board.accel", "misalignment_deg", m);
-  for (std::size_t i = 0; i < b.gyro.axes.size(); ++i) {
-    const auto& a = b.gyro.axes[i];
-    validate_gyro_axis(a, gyro_axis_path(a));
-    for (std::size_t j = 0; j < i; ++j) {
-      if (b.gyro.axes[j].output == a.output) {
-        fail(gyro_axis_path(a), "output", "two gyro outputs are named '" + a.output + "'");
-      }
-    }
-  }
-  for (std::size_t i = 0; i < b.accel.axes.size(); ++i) {
-    const auto& a = b.accel.axes[i];
-    validate_accel_axis(a, accel_axis_path(a));
-    for (std::size_t j = 0; j < i; ++j) {
-      if (b.accel.axes[j].output == a.output) {
-        fail(accel_axis_path(a), "output", "two accelerometer axes are named '" + a.output + "'");
-      }
-    }
-  }
+  check_axes(b.gyro.axes, gyro_axis_path, validate_gyro_axis, "two gyro outputs");
+  check_axes(b.accel.axes, accel_axis_path, validate_accel_axis, "two accelerometer axes");
 }
 
 void validate_logger(const LoggerSpec& l, double internal_rate_Hz) {
