@@ -8,7 +8,7 @@ packages=(
   libsimbody-dev libeigen3-dev
   libosmesa6-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
-  libpng-dev libplplot-dev plplot-driver-cairo
+  libpng-dev libgif-dev libplplot-dev plplot-driver-cairo
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 
