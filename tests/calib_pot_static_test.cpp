@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 
 #include "gyrorig/calib/calib_error.hpp"
@@ -66,6 +67,58 @@ TEST(PotStatic, NonlinearityAndHigherOrderFit) {
     EXPECT_NEAR(pot_deg_per_V(quad, v), 1.0 / (0.01 + 4e-5 * a), 1e-6);
   }
   EXPECT_GT(std::abs(pot_angle_deg(lin, 1.5 + 0.01 * 39 + 2e-5 * 39 * 39) - 39.0), 0.5);
+}
+
+TEST(PotStatic, AutoOrderAndCoefficientCovariance) {
+  // Nine angles, two trials, a cubic bend and repeatable scatter.
+  PotStaticTable t;
+  const double scatter[] = {1e-3, -2e-3, 0.5e-3, 1.5e-3, -1e-3, 2e-3, -0.5e-3, 0.0, -1.5e-3};
+  for (int trial = 1; trial <= 2; ++trial) {
+    for (int i = 0; i < 9; ++i) {
+      const double a = -40.0 + 10.0 * i;
+      t.trial.push_back(trial);
+      t.angle_deg.push_back(a);
+      t.pot_V.push_back(1.6 + 0.03 * a + 4e-7 * a * a * a + (trial == 1 ? 1 : -0.7) * scatter[i]);
+    }
+  }
+  const PotFit f = fit_pot_static(t, 0);
+  EXPECT_EQ(f.order, 3);
+  EXPECT_NE(f.order_rule.find("auto"), std::string::npos);
+  // Independent computation: the normal equations in plain powers of the angle.
+  Eigen::MatrixXd X(18, 4);
+  Eigen::VectorXd y(18);
+  for (int i = 0; i < 18; ++i) {
+    for (int k = 0; k < 4; ++k) X(i, k) = std::pow(t.angle_deg[i], k);
+    y(i) = t.pot_V[i];
+  }
+  const Eigen::MatrixXd XtX = X.transpose() * X;
+  const Eigen::VectorXd c = XtX.ldlt().solve(X.transpose() * y);
+  const double s2 = (y - X * c).squaredNorm() / (18 - 4);
+  const Eigen::MatrixXd cov = XtX.inverse() * s2;
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_NEAR(f.coefficients(k), c(k), 1e-9 * std::max(1e-6, std::abs(c(k))));
+    for (int j = 0; j < 4; ++j) {
+      EXPECT_NEAR(f.coefficient_covariance(k, j), cov(k, j),
+                  1e-6 * std::sqrt(cov(k, k) * cov(j, j)));
+    }
+  }
+  // The slope at 0 deg is c1: its relative uncertainty through the gradient (0, 1, 0, 0).
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(4);
+  g(1) = 1.0;
+  EXPECT_NEAR(pot_slope_rel_std(f, g), std::sqrt(cov(1, 1)) / c(1), 1e-9);
+  // Fewer than six angles: the line.
+  PotStaticTable five;
+  for (int i = 0; i < 5; ++i) {
+    five.trial.push_back(1);
+    five.angle_deg.push_back(-20.0 + 10.0 * i);
+    five.pot_V.push_back(1.6 + 0.03 * five.angle_deg.back() + scatter[i]);
+  }
+  EXPECT_EQ(fit_pot_static(five, 0).order, 1);
+  // The line's covariance is the textbook one: var(slope) = s^2 / Sxx.
+  const PotFit line = fit_pot_static(small_table(), 1);
+  EXPECT_NEAR(line.coefficient_covariance(1, 1), 6e-4 / 4.0 / 400.0, 1e-15);
+  EXPECT_NEAR(pot_slope_rel_std(line, Eigen::Vector2d(0.0, 1.0)),
+              line.slope_std_error_V_per_deg / line.slope_V_per_deg, 1e-12);
 }
 
 TEST(PotStatic, InverseOfTheLine) {

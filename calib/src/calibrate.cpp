@@ -1,5 +1,7 @@
 #include "gyrorig/calib/calibrate.hpp"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -78,6 +80,24 @@ double white_noise_gain(const ZplpDesign& z, bool differentiated) {
   return d.squaredNorm();
 }
 
+// d(effective slope)/d(coefficients) for the mean local slope p'(theta) over samples with
+// weights w: g_k = k E_w[theta^(k-1)].
+Eigen::VectorXd local_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
+                                     const std::vector<double>& w) {
+  const Eigen::Index m = pot.coefficients.size();
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(m);
+  double sw = 0.0;
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    double p = 1.0;  // theta^(k-1)
+    for (Eigen::Index k = 1; k < m; ++k) {
+      g(k) += w[i] * static_cast<double>(k) * p;
+      p *= theta[i];
+    }
+    sw += w[i];
+  }
+  return sw > 0.0 ? Eigen::VectorXd(g / sw) : g;
+}
+
 struct Swing {
   Index begin = 0, end = 0;  // |omega| above threshold from begin to end - 1
   Index motion_end = 0;      // where the next rest window starts (or n)
@@ -138,9 +158,6 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
   } else {
     throw CalibError("no potentiometer calibration: give a static table or slope and offset");
   }
-  const double slope_rel_std =
-      res.pot.from_table ? res.pot.slope_std_error_V_per_deg / std::abs(res.pot.slope_V_per_deg)
-                         : opt.pot_slope_rel_std;
   if (in.pot_V.maxCoeff() - in.pot_V.minCoeff() <= 0.0) {
     throw CalibError(
         "the pot signal is constant over the whole recording: the pendulum never "
@@ -310,8 +327,7 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     }
 
     // Steps 6-7: the paper's pointwise Kc and its frequency distribution.
-    out.pointwise =
-        pointwise_scale(out.V_filtered, zb, res.omega_dps, opt.min_rate_dps, sw.begin, sw.end);
+    out.pointwise = pointwise_scale(v_comp, zb, res.omega_dps, opt.min_rate_dps, sw.begin, sw.end);
     if (out.pointwise.kc_V_per_dps.size() < 50) {
       throw CalibError("swing too small: only " + std::to_string(out.pointwise.index.size()) +
                        " samples above " + num(opt.min_rate_dps, "%.1f") +
@@ -370,6 +386,65 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     const IntegratedFit integ = fit_integrated(hs, k0, k1);
     out.integrated_zero_bias_offset_V = integ.zero_bias_offset_V;
 
+    // The pot slope each method effectively uses, and its uncertainty: LS and TLS weight the
+    // local slope by omega^2, the histogram counts every sample above the threshold alike,
+    // the integrated form uses secants between turning points weighted by dtheta^2.
+    if (res.pot.from_table) {
+      std::vector<double> th, w;
+      for (Index i = sw.begin; i < sw.end; ++i) {
+        th.push_back(res.angle_deg(i));
+        w.push_back(res.omega_dps(i) * res.omega_dps(i));
+      }
+      out.pot_slope_rel_std_swing =
+          pot_slope_rel_std(res.pot, local_slope_gradient(res.pot, th, w));
+      th.clear();
+      w.clear();
+      for (Index i : out.pointwise.index) {
+        th.push_back(res.angle_deg(i));
+        w.push_back(1.0);
+      }
+      out.pot_slope_rel_std_pointwise =
+          pot_slope_rel_std(res.pot, local_slope_gradient(res.pot, th, w));
+      const Index m = res.pot.coefficients.size();
+      Eigen::VectorXd grad = Eigen::VectorXd::Zero(m);
+      double swt = 0.0;
+      for (Index k = k0; k < k1; ++k) {
+        const double a = res.angle_deg(ends[static_cast<std::size_t>(k)].index);
+        const double b = res.angle_deg(ends[static_cast<std::size_t>(k + 1)].index);
+        const double wk = (b - a) * (b - a);
+        for (Index j = 1; j < m; ++j) {
+          grad(j) += wk *
+                     (std::pow(b, static_cast<double>(j)) - std::pow(a, static_cast<double>(j))) /
+                     (b - a);
+        }
+        swt += wk;
+      }
+      out.pot_slope_rel_std_half_swings = pot_slope_rel_std(res.pot, grad / swt);
+    } else {
+      out.pot_slope_rel_std_swing = out.pot_slope_rel_std_pointwise =
+          out.pot_slope_rel_std_half_swings = opt.pot_slope_rel_std;
+    }
+
+    // The paper's method takes ZB from the rest period, but what matters to Kc(t) = (V - ZB)
+    // / omega is the bias during the swing: any difference e(t) shifts Kc(t) by e / omega,
+    // most near the threshold. The bias after the rest period wanders (bias instability,
+    // rate random walk, g-sensitivity); the joint fit measures it: in 5 s windows of the
+    // swing, b_w = mean(V - Kc_LS omega). Their RMS distance from ZB joins ZB's standard
+    // error as a Type B part of the ZB uncertainty the paper's method carries.
+    {
+      const Index win = std::max<Index>(1, static_cast<Index>(5.0 * fs));
+      double ss = 0.0;
+      Index nw = 0;
+      for (Index a = 0; a + win <= n_sw; a += win) {
+        const double b = (v_sw.segment(a, win) - ls.slope * omega_sw.segment(a, win)).mean();
+        ss += (b - zb) * (b - zb);
+        ++nw;
+      }
+      out.zero_bias_swing_shift_V = nw > 0 ? std::sqrt(ss / static_cast<double>(nw))
+                                           : std::abs(out.least_squares_zero_bias_V - zb);
+    }
+    const double zb_swing_std = std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V);
+
     // Moving-block bootstrap of every estimator at once. Each replicate also draws the pot
     // slope error (every Kc scales with the slope) and, for the paper's method which takes ZB
     // from the rest period, the ZB error.
@@ -400,13 +475,47 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
                     integ.zero_bias_offset_V * hs.duration_s(k0 + k);
     }
     const Index L_hs = block_length(m_hs, integrated_autocorrelation_time(resid_hs, m_hs / 4));
+    // For the histogram, the pot's error enters sample by sample: a coefficient error dc makes
+    // the local slope, and so Kc(t), wrong by the factor 1 + dp'(theta) / p'(theta), which
+    // differs along the swing for a curved fit. Each replicate draws dc ~ N(0, C) (C the
+    // static fit's covariance) and rescales every Kc(t); a single effective slope would miss
+    // how the mode samples that error.
+    const Index m_c = res.pot.coefficients.size();
+    const bool pot_per_sample =
+        res.pot.from_table && res.pot.coefficient_covariance.rows() == m_c && m_c > 1;
+    std::vector<double> slope_basis;  // n_sw x m_c, row major: d(ratio)/dc_k
+    Eigen::MatrixXd cov_root;         // cov_root * cov_root' = C
+    if (pot_per_sample) {
+      slope_basis.assign(static_cast<std::size_t>(n_sw * m_c), 0.0);
+      for (Index i0 : out.pointwise.index) {
+        const double th = res.angle_deg(i0);
+        double dp = 0.0, p = 1.0;
+        for (Index k = 1; k < m_c; ++k, p *= th)
+          dp += static_cast<double>(k) * res.pot.coefficients(k) * p;
+        p = 1.0;
+        for (Index k = 1; k < m_c; ++k, p *= th) {
+          slope_basis[static_cast<std::size_t>((i0 - sw.begin) * m_c + k)] =
+              static_cast<double>(k) * p / dp;
+        }
+      }
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(res.pot.coefficient_covariance);
+      cov_root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    }
+    Eigen::VectorXd dc = Eigen::VectorXd::Zero(m_c), zc(m_c);
     std::vector<Index> starts, hs_starts;
     Histogram hb = out.histogram;
     const double lo = hb.edges(0), inv_bw = 1.0 / hb.bin_width;
     const auto bins = static_cast<Index>(hb.counts.size());
     for (int b = 0; b < B; ++b) {
-      const double f = 1.0 + slope_rel_std * rng.normal();
-      const double dzb = out.zero_bias.std_error_V * rng.normal();
+      const double z = rng.normal();
+      const double f_pw = pot_per_sample ? 1.0 : 1.0 + out.pot_slope_rel_std_pointwise * z;
+      if (pot_per_sample) {
+        for (Index k = 0; k < m_c; ++k) zc(k) = rng.normal();
+        dc = cov_root * zc;
+      }
+      const double f_sw = 1.0 + out.pot_slope_rel_std_swing * z;
+      const double f_hs = 1.0 + out.pot_slope_rel_std_half_swings * z;
+      const double dzb = zb_swing_std * rng.normal();
       draw_block_starts(rng, n_sw, out.block_length, starts);
       LineSums s;
       std::fill(hb.counts.begin(), hb.counts.end(), 0L);
@@ -415,21 +524,26 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
              prefix[static_cast<std::size_t>(st)];
         for (Index i = st; i < st + out.block_length; ++i) {
           if (inv_w(i) == 0.0) continue;
-          const double pos = (kc_at(i) - dzb * inv_w(i) - lo) * inv_bw;
+          double ratio = 1.0;
+          if (pot_per_sample) {
+            const double* row = slope_basis.data() + i * m_c;
+            for (Index k = 1; k < m_c; ++k) ratio += row[k] * dc(k);
+          }
+          const double pos = ((kc_at(i) - dzb * inv_w(i)) * ratio - lo) * inv_bw;
           if (pos >= 0.0 && pos < static_cast<double>(bins))
             ++hb.counts[static_cast<std::size_t>(pos)];
         }
       }
       hb.modal_bin = std::max_element(hb.counts.begin(), hb.counts.end()) - hb.counts.begin();
-      r_mode.push_back(histogram_mode(hb) * f);
-      r_ls.push_back(ols_line(s, x0, y0).slope * f);
-      r_tls.push_back(deming_line(s, out.deming_lambda, x0, y0).slope * f);
+      r_mode.push_back(histogram_mode(hb) * f_pw);
+      r_ls.push_back(ols_line(s, x0, y0).slope * f_sw);
+      r_tls.push_back(deming_line(s, out.deming_lambda, x0, y0).slope * f_sw);
       draw_block_starts(rng, m_hs, L_hs, hs_starts);
       IntegratedSums is;
       for (Index st : hs_starts) {
         is += iprefix[static_cast<std::size_t>(st + L_hs)] - iprefix[static_cast<std::size_t>(st)];
       }
-      r_int.push_back(solve_integrated(is).kc_V_per_dps * f);
+      r_int.push_back(solve_integrated(is).kc_V_per_dps * f_hs);
     }
     // Degrees of freedom of a bootstrap variance: about one per independent block.
     const std::string how = "moving-block bootstrap";

@@ -28,8 +28,14 @@ double polyder(const Eigen::VectorXd& c, double x) {
 }
 
 // Least squares polynomial of `order` (column-pivoted QR on a Vandermonde matrix of angles
-// scaled to [-1, 1], so high orders stay well conditioned), returned in unscaled powers.
-Eigen::VectorXd fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int order) {
+// scaled to [-1, 1], so high orders stay well conditioned), returned in unscaled powers with
+// the OLS covariance sigma^2 (A'A)^-1 transformed alike.
+struct Poly {
+  Eigen::VectorXd c;
+  Eigen::MatrixXd cov;
+};
+
+Poly fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int order) {
   const double scale = std::max(1e-12, x.cwiseAbs().maxCoeff());
   Eigen::MatrixXd A(x.size(), order + 1);
   for (Eigen::Index i = 0; i < x.size(); ++i) {
@@ -39,17 +45,26 @@ Eigen::VectorXd fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& 
       p *= x(i) / scale;
     }
   }
-  Eigen::VectorXd c = A.colPivHouseholderQr().solve(y);
-  for (int k = 1; k <= order; ++k) c(k) /= std::pow(scale, k);
-  return c;
+  const Eigen::VectorXd b = A.colPivHouseholderQr().solve(y);
+  const double sse = (y - A * b).squaredNorm();
+  const double dof = static_cast<double>(x.size() - order - 1);
+  const Eigen::MatrixXd AtA = A.transpose() * A;
+  const Eigen::MatrixXd cov_b =
+      AtA.ldlt().solve(Eigen::MatrixXd::Identity(order + 1, order + 1)) * (sse / dof);
+  Eigen::VectorXd d(order + 1);
+  for (int k = 0; k <= order; ++k) d(k) = 1.0 / std::pow(scale, k);
+  Poly out;
+  out.c = b.cwiseProduct(d);
+  out.cov = d.asDiagonal() * cov_b * d.asDiagonal();
+  return out;
 }
 
 }  // namespace
 
 PotFit fit_pot_static(const PotStaticTable& table, int order) {
   const auto n = static_cast<Eigen::Index>(table.angle_deg.size());
-  if (order < 1 || order > 5) {
-    throw CalibError("pot fit order " + std::to_string(order) + " is not in 1..5");
+  if (order < 0 || order > 5) {
+    throw CalibError("pot fit order " + std::to_string(order) + " is not in 0 (auto)..5");
   }
   if (table.pot_V.size() != table.angle_deg.size() ||
       table.trial.size() != table.angle_deg.size()) {
@@ -67,6 +82,11 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
     angles.insert(angle_key(x(i)));
     trials.insert(table.trial[static_cast<std::size_t>(i)]);
   }
+  std::string rule = "as asked";
+  if (order == 0) {
+    order = angles.size() >= 6 && n >= 8 ? 3 : 1;
+    rule = order == 3 ? "auto: cubic (6 or more angles)" : "auto: line (fewer than 6 angles)";
+  }
   if (n < order + 2 || static_cast<int>(angles.size()) < order + 1) {
     throw CalibError("pot static table: " + std::to_string(n) + " points at " +
                      std::to_string(angles.size()) + " angles are too few for an order-" +
@@ -75,6 +95,7 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
 
   PotFit fit;
   fit.order = order;
+  fit.order_rule = rule;
   fit.from_table = true;
   fit.n_points = static_cast<int>(n);
   fit.n_trials = static_cast<int>(trials.size());
@@ -98,11 +119,14 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   fit.slope_std_error_V_per_deg =
       n > 2 ? std::sqrt(sse_line / static_cast<double>(n - 2) / sxx) : 0.0;
 
+  const Poly poly = fit_polynomial(x, y, order);
   if (order == 1) {
+    // The closed form (equal to rounding), so the reported line is the textbook one.
     fit.coefficients = Eigen::Vector2d(fit.offset_V, fit.slope_V_per_deg);
   } else {
-    fit.coefficients = fit_polynomial(x, y, order);
+    fit.coefficients = poly.c;
   }
+  fit.coefficient_covariance = poly.cov;
   double sse = 0.0;
   for (Eigen::Index i = 0; i < n; ++i) sse += std::pow(y(i) - polyval(fit.coefficients, x(i)), 2);
   fit.r2 = 1.0 - sse / syy;
@@ -148,9 +172,18 @@ PotFit pot_fit_from_line(double slope_V_per_deg, double offset_V) {
   fit.max_hold_std_V = std::nan("");
   fit.nonlinearity_pct_fs = std::nan("");
   fit.slope_std_error_V_per_deg = 0.0;
+  fit.order_rule = "given";
   fit.angle_min_deg = -90.0;
   fit.angle_max_deg = 90.0;
   return fit;
+}
+
+double pot_slope_rel_std(const PotFit& fit, const Eigen::Ref<const Eigen::VectorXd>& g) {
+  const auto m = fit.coefficients.size();
+  if (fit.coefficient_covariance.rows() != m || g.size() != m) return 0.0;
+  const double slope = g.dot(fit.coefficients);
+  const double var = g.dot(fit.coefficient_covariance * g);
+  return slope != 0.0 && var > 0.0 ? std::sqrt(var) / std::abs(slope) : 0.0;
 }
 
 double pot_angle_deg(const PotFit& fit, double volts) {

@@ -44,7 +44,7 @@ struct CalibrationOptions {
   double stop_Hz = 8.0;          // ZPLP stop-band edge
   double attenuation_dB = 60.0;  // ZPLP stop-band attenuation (one pass)
   double min_rate_dps = 20.0;    // |omega_p| threshold for the pointwise Kc and the swing
-  int pot_order = 1;             // polynomial order of the pot fit used for the angle
+  int pot_order = 0;             // pot fit order for the angle; 0: auto (fit_pot_static)
   int bootstrap_replicates = 400;
   std::uint64_t seed = 1;
   bool compensate_delay = true;
@@ -57,12 +57,20 @@ struct GyroCalibration {
   std::string name;
   GyroDatasheet datasheet;
   ZeroBias zero_bias;
-  Estimate zero_bias_V;                        // ZB with its 95 % interval
-  Estimate histogram_mode;                     // V/(deg/s), the paper's method
-  Estimate least_squares;                      // V/(deg/s), joint fit, delay compensated
-  Estimate total_least_squares;                // V/(deg/s), Deming
-  Estimate integrated;                         // V/(deg/s), no differentiation
-  double least_squares_zero_bias_V = 0.0;      // the joint fit's intercept
+  Estimate zero_bias_V;          // ZB with its 95 % interval
+  Estimate histogram_mode;       // V/(deg/s), the paper's method
+  Estimate least_squares;        // V/(deg/s), joint fit, delay compensated
+  Estimate total_least_squares;  // V/(deg/s), Deming
+  Estimate integrated;           // V/(deg/s), no differentiation
+  // Relative standard uncertainty of each method's effective pot slope (which every Kc
+  // scales with), from the static fit's coefficient covariance: pointwise (histogram), swing
+  // (LS, TLS), half swings (integrated).
+  double pot_slope_rel_std_pointwise = 0.0, pot_slope_rel_std_swing = 0.0,
+         pot_slope_rel_std_half_swings = 0.0;
+  double least_squares_zero_bias_V = 0.0;  // the joint fit's intercept
+  // RMS distance of the swing's bias (in 5 s windows) from ZB: the rest ZB's error as the
+  // paper's method sees it (a Type B part of its uncertainty).
+  double zero_bias_swing_shift_V = 0.0;
   double least_squares_naive_std_error = 0.0;  // OLS SE if residuals were independent
   double integrated_zero_bias_offset_V = 0.0;
   double deming_lambda = 0.0;                // var(gyro noise) / var(reference noise), filtered

@@ -2,6 +2,7 @@
 // Steps 1 and 2 of the paper: the static potentiometer calibration (voltage regressed on the
 // protractor angle over the trials) and the angle from a voltage through its inverse.
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 namespace gyrorig::calib {
@@ -15,8 +16,10 @@ struct PotStaticTable {
 };
 
 struct PotFit {
-  int order = 1;                 // polynomial order used for the angle (1 = the paper)
-  Eigen::VectorXd coefficients;  // V = sum_k c_k * angle_deg^k, k = 0..order
+  int order = 1;                           // polynomial order used for the angle (1 = the paper)
+  Eigen::VectorXd coefficients;            // V = sum_k c_k * angle_deg^k, k = 0..order
+  Eigen::MatrixXd coefficient_covariance;  // of `coefficients` (OLS, residual variance)
+  std::string order_rule;                  // how `order` was chosen
   // The straight line V = slope * angle + offset (always fitted: the paper's regression).
   double slope_V_per_deg = 0.0;
   double offset_V = 0.0;
@@ -32,9 +35,19 @@ struct PotFit {
   bool from_table = false;  // false: slope and offset were given directly
 };
 
-// Fits the table. Throws CalibError for fewer than order + 2 points, fewer than order + 1
-// distinct angles, non-finite values or a flat (zero-slope) response.
+// Fits the table with a polynomial of `order`, or with order 0 ("auto") a cubic when the
+// table has at least 6 distinct angles (4 coefficients and 2 degrees of freedom of lack of
+// fit), else the line. A potentiometer within its linearity spec still bends enough that the
+// line's slope, a secant over the calibrated range, differs from the slope near the middle
+// where the pendulum is fastest (for a 1 % linear pot over +-40 deg, by about 0.3 %: every
+// Kc inherits it); the cubic follows that bend. Throws CalibError for fewer than order + 2
+// points, fewer than order + 1 distinct angles, non-finite values or a flat response.
 PotFit fit_pot_static(const PotStaticTable& table, int order = 1);
+
+// Relative standard uncertainty of the effective slope g . c (g: d(effective slope)/dc, e.g.
+// g_k = k E[theta^(k-1)] for a weighted mean of the local slope), from the coefficient
+// covariance: sqrt(g' C g) / |g . c|. 0 when the fit carries no covariance.
+double pot_slope_rel_std(const PotFit& fit, const Eigen::Ref<const Eigen::VectorXd>& g);
 
 // A calibration given directly as slope and offset (no table).
 PotFit pot_fit_from_line(double slope_V_per_deg, double offset_V);
