@@ -49,14 +49,19 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
   j["zero_bias_V"] = zb;
   json sc;
   sc["histogram_mode"] = estimate_json(g.histogram_mode);
+  sc["histogram_mode"]["pot_slope_rel_std"] = g.pot_slope_rel_std_pointwise;
+  sc["histogram_mode"]["zero_bias_swing_shift_V"] = g.zero_bias_swing_shift_V;
   sc["least_squares"] = estimate_json(g.least_squares);
   sc["least_squares"]["zero_bias_V"] = g.least_squares_zero_bias_V;
   sc["least_squares"]["naive_std_error"] = number_or_null(g.least_squares_naive_std_error);
+  sc["least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
   sc["total_least_squares"] = estimate_json(g.total_least_squares);
   sc["total_least_squares"]["noise_variance_ratio_V2_per_dps2"] = number_or_null(g.deming_lambda);
+  sc["total_least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
   sc["integrated"] = estimate_json(g.integrated);
   sc["integrated"]["half_swings"] = g.n_half_swings;
   sc["integrated"]["zero_bias_offset_V"] = g.integrated_zero_bias_offset_V;
+  sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
   j["scale_V_per_dps"] = sc;
   j["delay_s"] = g.delay_s;
   j["bootstrap"] = {{"replicates", opt.bootstrap_replicates},
@@ -131,6 +136,8 @@ json calibration_json(const LoadedInputs& li, const calib::CalibrationResult& r,
       {"max_hold_std_V", number_or_null(p.max_hold_std_V)},
       {"nonlinearity_pct_fs", number_or_null(p.nonlinearity_pct_fs)},
       {"order", p.order},
+      {"order_rule", p.order_rule},
+      {"local_slope_at_zero_V_per_deg", p.coefficients.size() > 1 ? p.coefficients(1) : 0.0},
       {"coefficients_V",
        std::vector<double>(p.coefficients.data(), p.coefficients.data() + p.coefficients.size())},
       {"n_points", p.n_points},
