@@ -52,6 +52,15 @@ void add_render_command(CLI::App& app) {
     RenderOptions opt = args->render;
     if (args->fps) opt.fps = *args->fps;
     camera_for(s, opt);  // size errors before the simulation, not after
+    const auto no_gl = [](const renders::GlUnavailable& e) {
+      return std::runtime_error(std::string("cannot render: no OpenGL context: ") + e.what() +
+                                " (everything but rendering works without it)");
+    };
+    try {
+      renders::require_gl();
+    } catch (const renders::GlUnavailable& e) {
+      throw no_gl(e);
+    }
     const sim::RigModel model(s.rig, s.trial.release_deg);
     sim::TruthTrace trace;
     {
@@ -64,8 +73,7 @@ void add_render_command(CLI::App& app) {
     try {
       r = write_frames(s, model, trace, out, opt);
     } catch (const renders::GlUnavailable& e) {
-      throw std::runtime_error(std::string("cannot render: no OpenGL context: ") + e.what() +
-                               " (everything but rendering works without it)");
+      throw no_gl(e);
     }
     write_file_atomic(out / "scene.yaml", s.resolved_yaml);
     fmt::print(

@@ -269,6 +269,7 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
                            const sim::TruthTrace& trace, const std::filesystem::path& dir,
                            const RenderOptions& options) {
   check_options(options);
+  renders::require_gl();  // before anything is written
   if (trace.size() < 2 || !(trace.rate_Hz > 0.0)) {
     throw InputError("the truth trace has fewer than two samples: nothing to render");
   }

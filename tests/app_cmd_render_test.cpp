@@ -1,6 +1,7 @@
 // gyrorig render as a user runs it: the files, and bad input rejected with exit status 2.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "support/run_gyrorig.hpp"
@@ -24,6 +25,23 @@ TEST(RenderCommand, RendersAShortTrialAndRejectsBadInput) {
                                         " --set camera.markers.arm_color_rgb=[0.5,0.5,0.5]");
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("camera.markers.arm_color_rgb"), std::string::npos) << bad.err;
+}
+
+TEST(RenderCommand, WithoutOsmesaRenderSaysSoAndTheRestRuns) {
+  testing::TempDir dir("render_nogl");
+  // The child inherits this: gyrorig loads OSMesa at run time from the named file.
+  ::setenv("GYRORIG_OSMESA_LIBRARY", "/nonexistent/libOSMesa.so.8", 1);
+  const auto r =
+      testing::run_gyrorig("render --out " + dir.str() + "/r --set trial.max_duration_s=1");
+  const auto s =
+      testing::run_gyrorig("simulate --out " + dir.str() + "/s --set trial.max_duration_s=1");
+  ::unsetenv("GYRORIG_OSMESA_LIBRARY");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("cannot render: no OpenGL context: cannot load OSMesa"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "r"));  // nothing written
+  EXPECT_EQ(s.status, 0) << s.err;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "s" / "truth.csv"));
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "gl_context.hpp"
 
-#include <GL/gl.h>
+#include "gl_api.hpp"
 
 #include "gyrorig/renders/renderer.hpp"
 
@@ -12,20 +12,20 @@ GlContext::GlContext(int width_px, int height_px) : width_(width_px), height_(he
                         "x" + std::to_string(height_px));
   }
   GLint max_size[2] = {0, 0};
-  context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  context_ = gl().CreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
   if (context_ == nullptr) {
     throw GlUnavailable("OSMesa could not create an OpenGL context (is libosmesa6 installed?)");
   }
   buffer_.resize(4 * static_cast<std::size_t>(width_px) * static_cast<std::size_t>(height_px));
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
-    OSMesaDestroyContext(context_);
+  if (!gl().MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_px, height_px)) {
+    gl().DestroyContext(context_);
     throw GlUnavailable("OSMesa could not bind a " + std::to_string(width_px) + "x" +
                         std::to_string(height_px) + " buffer to its OpenGL context");
   }
-  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_size);
-  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
+  gl().GetIntegerv(GL_MAX_VIEWPORT_DIMS, max_size);
+  const auto* version = reinterpret_cast<const char*>(gl().GetString(GL_VERSION));
   if (version == nullptr || width_px > max_size[0] || height_px > max_size[1]) {
-    OSMesaDestroyContext(context_);
+    gl().DestroyContext(context_);
     throw GlUnavailable(version == nullptr
                             ? "OpenGL reports no version: calls are not reaching OSMesa "
                               "(is libGL linked before libOSMesa?)"
@@ -37,11 +37,11 @@ GlContext::GlContext(int width_px, int height_px) : width_(width_px), height_(he
 }
 
 GlContext::~GlContext() {
-  if (context_ != nullptr) OSMesaDestroyContext(context_);
+  if (context_ != nullptr) gl().DestroyContext(context_);
 }
 
 void GlContext::make_current() {
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+  if (!gl().MakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
     throw GlUnavailable("OSMesa could not make its context current");
   }
 }

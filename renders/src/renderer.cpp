@@ -1,12 +1,11 @@
 #include "gyrorig/renders/renderer.hpp"
 
-#include <GL/gl.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
+#include "gl_api.hpp"
 #include "gl_context.hpp"
 #include "gyrorig/renders/pinhole.hpp"
 
@@ -36,17 +35,17 @@ Mat4 model_matrix(const Pose& X, const Vec3& s) {
   return m;
 }
 
-void vertex(double x, double y, double z) { glVertex3d(x, y, z); }
+void vertex(double x, double y, double z) { gl().Vertex3d(x, y, z); }
 
 GLuint compile_cube() {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLES);
+  const GLuint list = gl().GenLists(1);
+  gl().NewList(list, GL_COMPILE);
+  gl().Begin(GL_TRIANGLES);
   for (int axis = 0; axis < 3; ++axis) {
     for (int sign = -1; sign <= 1; sign += 2) {
       double n[3] = {0, 0, 0};
       n[axis] = sign;
-      glNormal3d(n[0], n[1], n[2]);
+      gl().Normal3d(n[0], n[1], n[2]);
       const int u = (axis + 1) % 3, v = (axis + 2) % 3;
       double corner[4][3];
       const double uu[4] = {-1, 1, 1, -1}, vv[4] = {-1, -1, 1, 1};
@@ -58,123 +57,123 @@ GLuint compile_cube() {
       for (int k : {0, 1, 2, 0, 2, 3}) vertex(corner[k][0], corner[k][1], corner[k][2]);
     }
   }
-  glEnd();
-  glEndList();
+  gl().End();
+  gl().EndList();
   return list;
 }
 
 // Radius 1, axis along y from -1 to 1, with caps.
 GLuint compile_cylinder() {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLE_STRIP);
+  const GLuint list = gl().GenLists(1);
+  gl().NewList(list, GL_COMPILE);
+  gl().Begin(GL_TRIANGLE_STRIP);
   for (int i = 0; i <= kSegments; ++i) {
     const double a = 2.0 * M_PI * i / kSegments;
     const double c = std::cos(a), s = std::sin(a);
-    glNormal3d(c, 0, s);
+    gl().Normal3d(c, 0, s);
     vertex(c, 1, s);
     vertex(c, -1, s);
   }
-  glEnd();
+  gl().End();
   for (int sign = -1; sign <= 1; sign += 2) {
-    glBegin(GL_TRIANGLE_FAN);
-    glNormal3d(0, sign, 0);
+    gl().Begin(GL_TRIANGLE_FAN);
+    gl().Normal3d(0, sign, 0);
     vertex(0, sign, 0);
     for (int i = 0; i <= kSegments; ++i) {
       const double a = 2.0 * M_PI * i / kSegments;
       vertex(std::cos(a), sign, std::sin(a));
     }
-    glEnd();
+    gl().End();
   }
-  glEndList();
+  gl().EndList();
   return list;
 }
 
 GLuint compile_sphere() {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
+  const GLuint list = gl().GenLists(1);
+  gl().NewList(list, GL_COMPILE);
   for (int j = 0; j < kStacks; ++j) {
     const double t0 = M_PI * j / kStacks, t1 = M_PI * (j + 1) / kStacks;
-    glBegin(GL_TRIANGLE_STRIP);
+    gl().Begin(GL_TRIANGLE_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
       const double a = 2.0 * M_PI * i / kSegments;
       for (double t : {t0, t1}) {
         const double x = std::sin(t) * std::cos(a), y = std::cos(t), z = std::sin(t) * std::sin(a);
-        glNormal3d(x, y, z);
+        gl().Normal3d(x, y, z);
         vertex(x, y, z);
       }
     }
-    glEnd();
+    gl().End();
   }
-  glEndList();
+  gl().EndList();
   return list;
 }
 
 // Base radius 1 in the x-z plane at y = 0, apex at y = 1.
 GLuint compile_cone() {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLES);
+  const GLuint list = gl().GenLists(1);
+  gl().NewList(list, GL_COMPILE);
+  gl().Begin(GL_TRIANGLES);
   for (int i = 0; i < kSegments; ++i) {
     const double a0 = 2.0 * M_PI * i / kSegments, a1 = 2.0 * M_PI * (i + 1) / kSegments;
     const double am = 0.5 * (a0 + a1);
     const double k = 1.0 / std::sqrt(2.0);  // side normal of a unit-height, unit-radius cone
-    glNormal3d(k * std::cos(am), k, k * std::sin(am));
+    gl().Normal3d(k * std::cos(am), k, k * std::sin(am));
     vertex(0, 1, 0);
-    glNormal3d(k * std::cos(a1), k, k * std::sin(a1));
+    gl().Normal3d(k * std::cos(a1), k, k * std::sin(a1));
     vertex(std::cos(a1), 0, std::sin(a1));
-    glNormal3d(k * std::cos(a0), k, k * std::sin(a0));
+    gl().Normal3d(k * std::cos(a0), k, k * std::sin(a0));
     vertex(std::cos(a0), 0, std::sin(a0));
   }
-  glEnd();
-  glBegin(GL_TRIANGLE_FAN);
-  glNormal3d(0, -1, 0);
+  gl().End();
+  gl().Begin(GL_TRIANGLE_FAN);
+  gl().Normal3d(0, -1, 0);
   vertex(0, 0, 0);
   for (int i = 0; i <= kSegments; ++i) {
     const double a = 2.0 * M_PI * i / kSegments;
     vertex(std::cos(a), 0, std::sin(a));
   }
-  glEnd();
-  glEndList();
+  gl().End();
+  gl().EndList();
   return list;
 }
 
 // Radius 1 in the x-y plane, facing +z.
 GLuint compile_disc() {
-  const GLuint list = glGenLists(1);
-  glNewList(list, GL_COMPILE);
-  glBegin(GL_TRIANGLE_FAN);
-  glNormal3d(0, 0, 1);
+  const GLuint list = gl().GenLists(1);
+  gl().NewList(list, GL_COMPILE);
+  gl().Begin(GL_TRIANGLE_FAN);
+  gl().Normal3d(0, 0, 1);
   vertex(0, 0, 0);
   for (int i = 0; i <= kSegments; ++i) {
     const double a = 2.0 * M_PI * i / kSegments;
     vertex(std::cos(a), std::sin(a), 0);
   }
-  glEnd();
-  glEndList();
+  gl().End();
+  gl().EndList();
   return list;
 }
 
 void draw_torus(double ring, double tube) {
   for (int j = 0; j < kStacks; ++j) {
-    glBegin(GL_TRIANGLE_STRIP);
+    gl().Begin(GL_TRIANGLE_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
       const double a = 2.0 * M_PI * i / kSegments;
       for (int k : {j, j + 1}) {
         const double b = 2.0 * M_PI * k / kStacks;
         const double nx = std::cos(b) * std::cos(a), ny = std::cos(b) * std::sin(a);
         const double nz = std::sin(b);
-        glNormal3d(nx, ny, nz);
+        gl().Normal3d(nx, ny, nz);
         vertex(ring * std::cos(a) + tube * nx, ring * std::sin(a) + tube * ny, tube * nz);
       }
     }
-    glEnd();
+    gl().End();
   }
 }
 
 void draw_mesh(const TriangleMesh& mesh) {
   const auto n = static_cast<int>(mesh.vertices.size());
-  glBegin(GL_TRIANGLES);
+  gl().Begin(GL_TRIANGLES);
   for (const auto& t : mesh.triangles) {
     if (t[0] < 0 || t[1] < 0 || t[2] < 0 || t[0] >= n || t[1] >= n || t[2] >= n) {
       throw std::invalid_argument("renders: a mesh triangle names a vertex it does not have");
@@ -183,10 +182,10 @@ void draw_mesh(const TriangleMesh& mesh) {
     const Vec3& b = mesh.vertices[static_cast<std::size_t>(t[1])];
     const Vec3& c = mesh.vertices[static_cast<std::size_t>(t[2])];
     const Vec3 u{b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v{c[0] - a[0], c[1] - a[1], c[2] - a[2]};
-    glNormal3d(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
+    gl().Normal3d(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
     for (const Vec3* p : {&a, &b, &c}) vertex((*p)[0], (*p)[1], (*p)[2]);
   }
-  glEnd();
+  gl().End();
 }
 
 void line(const Vec3& a, const Vec3& b) {
@@ -239,16 +238,17 @@ struct Renderer::Impl {
   }
 
   void setup_state() {
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDisable(GL_CULL_FACE);  // discs and open meshes are seen from both sides
-    glEnable(GL_NORMALIZE);   // scaled shapes: normals through the inverse transpose, renormalised
-    glShadeModel(GL_SMOOTH);
-    glEnable(GL_LIGHT0);
-    glEnable(GL_COLOR_MATERIAL);
-    glColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
+    gl().Enable(GL_DEPTH_TEST);
+    gl().DepthFunc(GL_LESS);
+    gl().Disable(GL_CULL_FACE);  // discs and open meshes are seen from both sides
+    gl().Enable(
+        GL_NORMALIZE);  // scaled shapes: normals through the inverse transpose, renormalised
+    gl().ShadeModel(GL_SMOOTH);
+    gl().Enable(GL_LIGHT0);
+    gl().Enable(GL_COLOR_MATERIAL);
+    gl().ColorMaterial(GL_FRONT_AND_BACK, GL_AMBIENT_AND_DIFFUSE);
     const float zero[4] = {0, 0, 0, 1};
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+    gl().LightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
     const LightSpec& L = camera.light;
     auto f = [](double v) { return static_cast<float>(v); };
     const float amb[4] = {f(L.ambient * L.color_rgb[0]), f(L.ambient * L.color_rgb[1]),
@@ -258,63 +258,63 @@ struct Renderer::Impl {
     const float dif[4] = {f(d * L.color_rgb[0]), f(d * L.color_rgb[1]), f(d * L.color_rgb[2]), 1};
     const float spe[4] = {f(L.specular * L.color_rgb[0]), f(L.specular * L.color_rgb[1]),
                           f(L.specular * L.color_rgb[2]), 1};
-    glLightfv(GL_LIGHT0, GL_AMBIENT, amb);
-    glLightfv(GL_LIGHT0, GL_DIFFUSE, dif);
-    glLightfv(GL_LIGHT0, GL_SPECULAR, spe);
+    gl().Lightfv(GL_LIGHT0, GL_AMBIENT, amb);
+    gl().Lightfv(GL_LIGHT0, GL_DIFFUSE, dif);
+    gl().Lightfv(GL_LIGHT0, GL_SPECULAR, spe);
     const float white[4] = {1, 1, 1, 1};
-    glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
-    glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glViewport(0, 0, context.width(), context.height());
-    glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(projection.data());
-    glMatrixMode(GL_MODELVIEW);
+    gl().Materialfv(GL_FRONT_AND_BACK, GL_SPECULAR, white);
+    gl().Materialf(GL_FRONT_AND_BACK, GL_SHININESS, 40.0f);
+    gl().Enable(GL_BLEND);
+    gl().BlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    gl().Viewport(0, 0, context.width(), context.height());
+    gl().MatrixMode(GL_PROJECTION);
+    gl().LoadMatrixd(projection.data());
+    gl().MatrixMode(GL_MODELVIEW);
   }
 
   void draw(const FrameItem& it) {
     const Mat4 M = model_matrix(it.X_GD, it.scale);
-    glPushMatrix();
-    glMultMatrixd(M.data());
+    gl().PushMatrix();
+    gl().MultMatrixd(M.data());
     const bool lit = !it.unlit && it.kind != ShapeKind::kLine && it.kind != ShapeKind::kPoint &&
                      it.kind != ShapeKind::kFrame;
     if (lit) {
-      glEnable(GL_LIGHTING);
+      gl().Enable(GL_LIGHTING);
       // Closed solids carry outward normals and only their outside is seen: light them as
       // given. Discs and meshes may be seen from behind: two-sided lighting flips the
       // normal of back faces (meshes get normals from their winding, so that is consistent).
       const bool open = it.kind == ShapeKind::kCircle || it.kind == ShapeKind::kMesh;
-      glLightModeli(GL_LIGHT_MODEL_TWO_SIDE, open ? GL_TRUE : GL_FALSE);
+      gl().LightModeli(GL_LIGHT_MODEL_TWO_SIDE, open ? GL_TRUE : GL_FALSE);
     } else {
-      glDisable(GL_LIGHTING);
+      gl().Disable(GL_LIGHTING);
     }
-    glPolygonMode(GL_FRONT_AND_BACK, it.look == Look::kWireframe ? GL_LINE
-                                     : it.look == Look::kPoints  ? GL_POINT
-                                                                 : GL_FILL);
-    glLineWidth(static_cast<float>(it.line_width_px * S));
-    glPointSize(static_cast<float>(3 * S));
-    glColor4d(it.color_rgb[0], it.color_rgb[1], it.color_rgb[2], it.opacity);
-    auto scaled = [](const Vec3& d) { glScaled(d[0], d[1], d[2]); };
+    gl().PolygonMode(GL_FRONT_AND_BACK, it.look == Look::kWireframe ? GL_LINE
+                                        : it.look == Look::kPoints  ? GL_POINT
+                                                                    : GL_FILL);
+    gl().LineWidth(static_cast<float>(it.line_width_px * S));
+    gl().PointSize(static_cast<float>(3 * S));
+    gl().Color4d(it.color_rgb[0], it.color_rgb[1], it.color_rgb[2], it.opacity);
+    auto scaled = [](const Vec3& d) { gl().Scaled(d[0], d[1], d[2]); };
     switch (it.kind) {
       case ShapeKind::kBrick:
         scaled(it.dims);
-        glCallList(cube);
+        gl().CallList(cube);
         break;
       case ShapeKind::kCylinder:
         scaled({it.dims[0], it.dims[1], it.dims[0]});
-        glCallList(cylinder);
+        gl().CallList(cylinder);
         break;
       case ShapeKind::kEllipsoid:
         scaled(it.dims);
-        glCallList(sphere);
+        gl().CallList(sphere);
         break;
       case ShapeKind::kCircle:
         scaled({it.dims[0], it.dims[0], 1.0});
-        glCallList(disc);
+        gl().CallList(disc);
         break;
       case ShapeKind::kCone:
         scaled({it.dims[0], it.dims[1], it.dims[0]});
-        glCallList(cone);
+        gl().CallList(cone);
         break;
       case ShapeKind::kTorus:
         draw_torus(it.dims[0], it.dims[1]);
@@ -323,32 +323,32 @@ struct Renderer::Impl {
         if (it.mesh) draw_mesh(*it.mesh);
         break;
       case ShapeKind::kLine:
-        glBegin(GL_LINES);
+        gl().Begin(GL_LINES);
         line(it.p1, it.p2);
-        glEnd();
+        gl().End();
         break;
       case ShapeKind::kPoint:
-        glBegin(GL_POINTS);
+        gl().Begin(GL_POINTS);
         vertex(it.p1[0], it.p1[1], it.p1[2]);
-        glEnd();
+        gl().End();
         break;
       case ShapeKind::kFrame: {
         const double L = it.dims[0];
-        glBegin(GL_LINES);
+        gl().Begin(GL_LINES);
         for (int a = 0; a < 3; ++a) {
           Vec3 e{0, 0, 0};
           e[static_cast<std::size_t>(a)] = L;
-          if (!it.color_given) glColor3d(a == 0, a == 1, a == 2);  // x red, y green, z blue
+          if (!it.color_given) gl().Color3d(a == 0, a == 1, a == 2);  // x red, y green, z blue
           line({0, 0, 0}, e);
         }
-        glEnd();
+        gl().End();
         break;
       }
       case ShapeKind::kArrow:
         draw_arrow(it);
         break;
     }
-    glPopMatrix();
+    gl().PopMatrix();
   }
 
   void draw_arrow(const FrameItem& it) {
@@ -358,40 +358,40 @@ struct Renderer::Impl {
     const double tip = std::min(it.dims[0] > 0 ? it.dims[0] : 0.2 * len, len);
     const Vec3 u{d[0] / len, d[1] / len, d[2] / len};
     const Vec3 base{it.p2[0] - tip * u[0], it.p2[1] - tip * u[1], it.p2[2] - tip * u[2]};
-    glDisable(GL_LIGHTING);
-    glBegin(GL_LINES);
+    gl().Disable(GL_LIGHTING);
+    gl().Begin(GL_LINES);
     line(it.p1, base);
-    glEnd();
+    gl().End();
     // Tip: the unit cone turned so its +y runs along u (rotation about y x u).
-    glEnable(GL_LIGHTING);
-    glPushMatrix();
-    glTranslated(base[0], base[1], base[2]);
+    gl().Enable(GL_LIGHTING);
+    gl().PushMatrix();
+    gl().Translated(base[0], base[1], base[2]);
     const double angle = std::acos(std::clamp(u[1], -1.0, 1.0)) * 180.0 / M_PI;
     if (std::abs(u[0]) + std::abs(u[2]) > 1e-12) {
-      glRotated(angle, u[2], 0.0, -u[0]);
+      gl().Rotated(angle, u[2], 0.0, -u[0]);
     } else if (u[1] < 0) {
-      glRotated(180.0, 1.0, 0.0, 0.0);
+      gl().Rotated(180.0, 1.0, 0.0, 0.0);
     }
-    glScaled(tip / 3.0, tip, tip / 3.0);
-    glCallList(cone);
-    glPopMatrix();
+    gl().Scaled(tip / 3.0, tip, tip / 3.0);
+    gl().CallList(cone);
+    gl().PopMatrix();
   }
 
   RgbImage render(const FrameScene& scene) {
     context.make_current();
     const auto& bg = camera.background_rgb;
-    glClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
-                 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glLoadMatrixd(view.data());
+    gl().ClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
+                    1.0f);
+    gl().Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    gl().LoadMatrixd(view.data());
     const Vec3& dir = camera.light.direction;
     const float to_light[4] = {static_cast<float>(-dir[0]), static_cast<float>(-dir[1]),
                                static_cast<float>(-dir[2]), 0.0f};
-    glLightfv(GL_LIGHT0, GL_POSITION, to_light);  // in G: the view matrix is loaded
+    gl().Lightfv(GL_LIGHT0, GL_POSITION, to_light);  // in G: the view matrix is loaded
 
     // Opaque first, then translucent far to near.
     std::vector<std::size_t> translucent;
-    glDepthMask(GL_TRUE);
+    gl().DepthMask(GL_TRUE);
     for (std::size_t i = 0; i < scene.items.size(); ++i) {
       if (scene.items[i].opacity < 1.0) {
         if (scene.items[i].opacity > 0.0) translucent.push_back(i);
@@ -409,18 +409,18 @@ struct Renderer::Impl {
       // Each translucent item shows only its nearest surface, blended once: a depth-only
       // pass first, then colour where the depth is that surface's. Without it a solid's
       // back faces would blend in a second time.
-      glDepthFunc(GL_LEQUAL);
+      gl().DepthFunc(GL_LEQUAL);
       for (std::size_t i : translucent) {
-        glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+        gl().ColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
         draw(scene.items[i]);
-        glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-        glDepthMask(GL_FALSE);
+        gl().ColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+        gl().DepthMask(GL_FALSE);
         draw(scene.items[i]);
-        glDepthMask(GL_TRUE);
+        gl().DepthMask(GL_TRUE);
       }
-      glDepthFunc(GL_LESS);
+      gl().DepthFunc(GL_LESS);
     }
-    glFinish();
+    gl().Finish();
     return resolve();
   }
 
@@ -450,6 +450,8 @@ struct Renderer::Impl {
     return out;
   }
 };
+
+void require_gl() { gl(); }
 
 Renderer::Renderer(const CameraSpec& camera) {
   if (camera.width_px <= 0 || camera.height_px <= 0 || camera.supersample < 1) {
