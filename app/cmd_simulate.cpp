@@ -39,7 +39,7 @@ void add_simulate_command(CLI::App& app) {
     const scene::Scene s = load_scene_with_overrides(path, args->seed, args->sets);
     SimulateOptions opt;
     opt.truth_rate_Hz = args->truth_rate_Hz;
-    opt.frames = args->frames;
+    if (args->frames) opt.frames = RenderOptions{};
     const auto truth = simulate_scene(s, args->out, opt);
     fmt::print(
         "simulated {}: {:.1f} s recorded, release at {:.1f} s from {:.1f} deg; "

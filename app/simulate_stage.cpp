@@ -108,7 +108,7 @@ nlohmann::json simulate_scene(const scene::Scene& scene, const std::filesystem::
   }
   ensure_directory(out_dir);
 
-  const sim::RigModel model(scene.rig);
+  const sim::RigModel model(scene.rig, scene.trial.release_deg);
   sim::TruthTrace trace;
   {
     Progress progress("simulating " + scene.name);
@@ -128,6 +128,8 @@ nlohmann::json simulate_scene(const scene::Scene& scene, const std::filesystem::
       {"release_deg", scene.trial.release_deg},
       {"release_t_s", trace.release_t_s},
       {"duration_s", trace.t_s.empty() ? 0.0 : trace.t_s.back()},
+      {"stop_t_s", trace.stop_t_s},
+      {"stopped_by_amplitude", trace.stopped_by_amplitude},
       {"internal_rate_Hz", trace.rate_Hz},
       {"truth_rate_Hz", truth_Hz},
       {"mass_kg", c.mass_kg},
@@ -144,6 +146,7 @@ nlohmann::json simulate_scene(const scene::Scene& scene, const std::filesystem::
   };
   write_file_atomic(out_dir / "truth.json", truth.dump(2) + "\n");
   write_file_atomic(out_dir / "scene.yaml", scene.resolved_yaml);
+  if (options.frames) write_frames(scene, model, trace, out_dir, *options.frames);
   return truth;
 }
 

@@ -133,7 +133,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"typo_in_file", "", "scene: {name: x}\nrig:\n  arm: {lenght_m: 0.5}\n",
                  "scene.yaml:3: rig.arm.lenght_m: unknown key"},
         BadInput{"bad_set", "--set nonsense", "", "expected KEY=VALUE"}),
-    [](const auto& info) { return std::string(info.param.name); });
+    [](const auto& test_info) { return std::string(test_info.param.name); });
 
 TEST(Simulate, HelpExplainsEveryOption) {
   const auto r = run_gyrorig("simulate --help");
