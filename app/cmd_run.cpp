@@ -1,8 +1,199 @@
-// PLACEHOLDER: replaced when its issue lands.
+// gyrorig run: the main job. Simulates each scene, calibrates the recording as a lab would
+// (from the recorded files only), adds a few frames, and prints the paper's Table 1 beside
+// gyrorig's estimates and the as-built truth that the simulation knows.
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "atomic_file.hpp"
+#include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/renders/renderer.hpp"
+#include "render_stage.hpp"
+#include "simulate_stage.hpp"
+
 namespace gyrorig::app {
-void add_run_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("run", "(not yet available)");
-  cmd->callback([] { throw std::runtime_error("'run' is not implemented yet"); });
+
+namespace {
+
+using nlohmann::json;
+
+std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
 }
+
+// Table 1 of the paper (V/(deg/s)); it prints magnitudes: the IDG-500's output was inverted.
+std::optional<double> paper_table1_V_per_dps(const std::string& part) {
+  if (part == "IDG-300") return 0.0019;
+  if (part == "IDG-500") return 0.00083;
+  return std::nullopt;
+}
+
+std::string mV(const json& v) {
+  return v.is_number() ? fmt::format("{:+.4f}", v.get<double>() * 1e3) : std::string("-");
+}
+
+std::string interval_mV(const json& est) {
+  const json& ci = est["ci95"];
+  if (!ci.is_array() || !ci[0].is_number() || !ci[1].is_number()) return "-";
+  return fmt::format("[{:+.4f}, {:+.4f}]", ci[0].get<double>() * 1e3, ci[1].get<double>() * 1e3);
+}
+
+struct Row {
+  std::string scene, channel, part, polarity, verdict;
+  json spec, paper, truth, hist, ls, ls_ci, zb, zb_truth;
+  bool truth_in_ci = false;
+};
+
+std::vector<Row> rows_of(const std::string& scene, const json& calibration, const json& truth) {
+  std::vector<Row> rows;
+  for (const auto& [name, g] : calibration["gyros"].items()) {
+    Row r;
+    r.scene = scene;
+    r.channel = name;
+    r.part = g["specification"]["part"].is_string() ? g["specification"]["part"].get<std::string>()
+                                                    : std::string("?");
+    r.spec = g["specification"]["nominal_scale_V_per_dps"];
+    if (auto p = paper_table1_V_per_dps(r.part)) r.paper = *p;
+    const json& sensors = truth["sensors"];
+    if (sensors.contains(name)) {
+      r.truth = sensors[name].value("scale_V_per_dps", json());
+      r.zb_truth = sensors[name].value("zero_rate_V", json());
+    }
+    r.hist = g["scale_V_per_dps"]["histogram_mode"]["value"];
+    r.ls = g["scale_V_per_dps"]["least_squares"]["value"];
+    r.ls_ci = g["scale_V_per_dps"]["least_squares"];
+    r.zb = g["zero_bias_V"]["value"];
+    r.polarity = g.value("polarity", "?");
+    r.verdict = g.value("verdict", "?");
+    const json& ci = g["scale_V_per_dps"]["least_squares"]["ci95"];
+    if (r.truth.is_number() && ci.is_array() && ci[0].is_number() && ci[1].is_number()) {
+      const double t = r.truth.get<double>();
+      r.truth_in_ci = ci[0].get<double>() <= t && t <= ci[1].get<double>();
+    }
+    rows.push_back(std::move(r));
+  }
+  return rows;
+}
+
+std::string comparison_table(const std::vector<Row>& rows) {
+  std::string out =
+      "Table 1 of the paper against gyrorig: scale factor Kc in mV/(deg/s), zero bias ZB in V\n";
+  out += fmt::format("{:<22} {:<8} {:>8} {:>8} {:>10} {:>10} {:>22} {:>10} {:>8} {:>8}  {}\n",
+                     "channel", "part", "spec", "paper", "hist.mode", "LS", "LS 95% interval",
+                     "truth", "ZB", "ZB true", "verdict");
+  for (const auto& r : rows) {
+    out += fmt::format(
+        "{:<22} {:<8} {:>8} {:>8} {:>10} {:>10} {:>22} {:>10} {:>8} {:>8}  {} ({}{})\n", r.channel,
+        r.part, mV(r.spec),
+        r.paper.is_number() ? fmt::format("{:.2f}", r.paper.get<double>() * 1e3) : "-", mV(r.hist),
+        mV(r.ls), interval_mV(r.ls_ci), mV(r.truth),
+        r.zb.is_number() ? fmt::format("{:.4f}", r.zb.get<double>()) : "-",
+        r.zb_truth.is_number() ? fmt::format("{:.4f}", r.zb_truth.get<double>()) : "-", r.verdict,
+        r.polarity, r.truth_in_ci ? ", truth inside the interval" : ", truth OUTSIDE the interval");
+  }
+  out +=
+      "(paper: magnitudes as printed in its Table 1; truth: the simulated board's as-built "
+      "value)\n";
+  return out;
+}
+
+json row_json(const Row& r) {
+  return {{"scene", r.scene},
+          {"channel", r.channel},
+          {"part", r.part},
+          {"specification_V_per_dps", r.spec},
+          {"paper_V_per_dps", r.paper},
+          {"histogram_mode_V_per_dps", r.hist},
+          {"least_squares_V_per_dps", r.ls},
+          {"least_squares_ci95", r.ls_ci["ci95"]},
+          {"truth_V_per_dps", r.truth},
+          {"truth_inside_ci95", r.truth_in_ci},
+          {"zero_bias_V", r.zb},
+          {"zero_bias_truth_V", r.zb_truth},
+          {"polarity", r.polarity},
+          {"verdict", r.verdict}};
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app) {
+  struct Args {
+    std::vector<std::string> scenes;
+    std::string out;
+    std::optional<std::uint64_t> seed;
+    std::vector<std::string> sets;
+    bool no_frames = false;
+  };
+  auto args = std::make_shared<Args>();
+  auto* cmd = app.add_subcommand(
+      "run",
+      "The main job: simulate each scene, calibrate its recording from the recorded files only,\n"
+      "render a few frames, and print the paper's Table 1 beside gyrorig's estimates and the\n"
+      "as-built truth. Each scene goes to DIR/<scene name>/; DIR/summary.json holds the table.");
+  cmd->add_option("scenes", args->scenes,
+                  "Scene files (default: the paper's two boards, IDG-300 and IDG-500)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scenes')");
+  cmd->add_option("--set", args->sets, "Override a scene key in every scene (repeatable)");
+  cmd->add_flag("--no-frames", args->no_frames, "Skip the rendered frames");
+  cmd->callback([args] {
+    std::vector<std::string> paths = args->scenes;
+    if (paths.empty()) {
+      const auto dir = std::filesystem::path(scene::default_scene_path()).parent_path();
+      paths = {(dir / "paper_idg300.yaml").string(), (dir / "paper_idg500.yaml").string()};
+    }
+    // Every scene is validated before anything is simulated or written.
+    std::vector<scene::Scene> scenes;
+    for (const auto& p : paths)
+      scenes.push_back(load_scene_with_overrides(p, args->seed, args->sets));
+    for (std::size_t i = 0; i < scenes.size(); ++i) {
+      for (std::size_t j = 0; j < i; ++j) {
+        if (scenes[i].name == scenes[j].name) {
+          throw InputError(
+              fmt::format("{} and {} share the scene name '{}': each scene needs "
+                          "its own output folder",
+                          scenes[j].file, scenes[i].file, scenes[i].name));
+        }
+      }
+    }
+    const std::filesystem::path out = args->out;
+    ensure_directory(out);
+
+    std::vector<Row> rows;
+    for (const auto& s : scenes) {
+      const auto dir = out / s.name;
+      fmt::print("== {} -> {}\n", s.name, dir.string());
+      SimulateOptions sim_opt;
+      if (!args->no_frames) {
+        // A few frames: enough to see the rig and the swing, cheap next to the physics.
+        RenderOptions ro;
+        ro.fps = 10.0;
+        ro.duration_s = 2.0;
+        ro.animation = false;
+        sim_opt.frames = ro;
+      }
+      json truth;
+      try {
+        truth = simulate_scene(s, dir, sim_opt);
+      } catch (const renders::GlUnavailable& e) {
+        fmt::print(stderr, "gyrorig: warning: frames skipped, no OpenGL: {}\n", e.what());
+        truth = json::parse(read_file(dir / "truth.json"));
+      }
+      const json calibration = calibrate_directory(dir, CalibrateOptions{}, true);
+      fmt::print("{}\n", format_table1(calibration));
+      auto r = rows_of(s.name, calibration, truth);
+      rows.insert(rows.end(), r.begin(), r.end());
+    }
+    json summary = {{"format", "gyrorig-run-summary/1"}, {"rows", json::array()}};
+    for (const auto& r : rows) summary["rows"].push_back(row_json(r));
+    write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
+    fmt::print("\n{}", comparison_table(rows));
+  });
+}
+
 }  // namespace gyrorig::app
