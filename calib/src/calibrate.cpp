@@ -219,7 +219,7 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
       sw.end = i + 1;
     }
   }
-  if (sw.begin < 0 || sw.end - sw.begin < static_cast<Index>(2.0 * fs)) {
+  if (sw.begin < 0 || sw.end - sw.begin < static_cast<Index>(std::lround(2.0 * fs))) {
     throw CalibError("swing too small: the pendulum's speed peaks at " +
                      num(res.peak_rate_dps, "%.1f") + " deg/s and stays above the " +
                      num(opt.min_rate_dps, "%.1f") +
@@ -365,9 +365,9 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     // +- 5 % of a period around each turning point: (2 pi 0.05)^6 / 720 = 1.3e-6.
     const auto half_window = std::max<Eigen::Index>(
         4, static_cast<Eigen::Index>(std::lround(0.05 * res.pendulum.damped_period_s * fs)));
-    const auto ends =
-        align_to_zero_crossings(tps, (v_comp.array() - ls.intercept).matrix(),
-                                static_cast<Index>(0.2 * res.pendulum.damped_period_s * fs));
+    const auto ends = align_to_zero_crossings(
+        tps, (v_comp.array() - ls.intercept).matrix(),
+        static_cast<Index>(std::lround(0.2 * res.pendulum.damped_period_s * fs)));
     const HalfSwings hs = half_swings(v_raw_comp, zb, res.angle_deg, ends, fs, half_window);
     Index k0 = -1, k1 = -1;
     for (Index k = 0; k + 1 < static_cast<Index>(tps.size()); ++k) {
@@ -432,7 +432,7 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     // swing, b_w = mean(V - Kc_LS omega). Their RMS distance from ZB joins ZB's standard
     // error as a Type B part of the ZB uncertainty the paper's method carries.
     {
-      const Index win = std::max<Index>(1, static_cast<Index>(5.0 * fs));
+      const Index win = std::max<Index>(1, static_cast<Index>(std::lround(5.0 * fs)));
       double ss = 0.0;
       Index nw = 0;
       for (Index a = 0; a + win <= n_sw; a += win) {
