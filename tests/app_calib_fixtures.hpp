@@ -2,6 +2,9 @@
 // Writes a synthetic recording folder in the formats of docs/formats.md (recording.csv,
 // recording.json, pot_static.csv), from tests/calib_synthetic.hpp, for the app's calibrate
 // tests. Values are written with 17 significant digits so reading them back is exact.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +17,16 @@
 #include "calib_synthetic.hpp"
 
 namespace gyrorig::app::test {
+
+// A fresh folder for the running test: prefix, process id and test name.
+inline std::filesystem::path scratch_dir(const std::string& prefix) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (prefix + "_" + std::to_string(static_cast<long>(::getpid())) + "_" +
+                    (info ? info->name() : "none"));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
 
 inline std::string g17(double v) {
   char buf[40];

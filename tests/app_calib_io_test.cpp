@@ -17,10 +17,7 @@ namespace fs = std::filesystem;
 class CalibIo : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            ("gyrorig_calib_io_" + std::to_string(static_cast<long>(::getpid())) + "_" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
+    root_ = test::scratch_dir("gyrorig_calib_io");
     native_ = root_ / "native";
     test::write_synthetic_folder(native_, test::paper_pair(), 3);
   }

@@ -17,10 +17,7 @@ using nlohmann::json;
 class AppCalibrate : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("gyrorig_calibrate_" + std::to_string(static_cast<long>(::getpid())) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    dir_ = test::scratch_dir("gyrorig_calibrate");
     test::write_synthetic_folder(dir_, test::paper_pair(), 2);
   }
   void TearDown() override { fs::remove_all(dir_); }
