@@ -50,6 +50,10 @@ std::unique_ptr<plstream> open_png(const fs::path& tmp, int sub_rows) {
   pls->scol0(kPurple, 120, 60, 170);
   if (sub_rows > 1) pls->ssub(1, sub_rows);
   pls->init();
+  // Up to 8 digits before PLplot moves a common exponent to the axis end (Kc labels like
+  // -0.835 read better in full).
+  pls->sxax(8, 0);
+  pls->syax(8, 0);
   pls->schr(0.0, 1.25);
   pls->width(1.5);
   return pls;
@@ -66,7 +70,7 @@ void frame(plstream& pls, double x0, double x1, double y0, double y1, const char
   pls.box("g", 0.0, 0, "g", 0.0, 0);  // light grid
   pls.width(1.5);
   pls.col0(kInk);
-  pls.box("bcnst", 0.0, 0, "bcnstv", 0.0, 0);
+  pls.box("bcnstf", 0.0, 0, "bcnstvf", 0.0, 0);  // f: fixed-point labels
   pls.lab(xl, yl, title);
 }
 
