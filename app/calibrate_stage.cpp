@@ -259,7 +259,7 @@ std::string format_table1(const json& cal) {
   row("zero bias ZB, V", [](const json& g) {
     const double v = get(g, {"zero_bias_V", "value"}), se = get(g, {"zero_bias_V", "std_error"});
     const double nom = get(g, {"specification", "nominal_zero_rate_V"});
-    std::string s = fmt::format("{:.4f} +- {:.4f}", v, 1.959964 * se);
+    std::string s = fmt::format("{:.5f} +- {:.3f} mV", v, 1.959964 * se * 1e3);
     if (std::isfinite(nom)) s += fmt::format(" (nom. {:.2f})", nom);
     return s;
   });
