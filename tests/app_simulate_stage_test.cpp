@@ -94,6 +94,9 @@ struct BadInput {
   std::string message;  // expected in stderr
 };
 
+// Names the case in test listings instead of dumping its bytes.
+void PrintTo(const BadInput& c, std::ostream* os) { *os << c.name; }
+
 class SimulateRejects : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(SimulateRejects, WithExitStatus2AndWritesNothing) {
