@@ -93,9 +93,11 @@ void add_calibrate_command(CLI::App& app) {
                   "|omega| threshold for the pointwise Kc and the swing")
       ->capture_default_str()
       ->group(g_m);
-  cmd->add_option("--pot-order", o.pot_order, "Polynomial order of the pot fit used for the angle")
+  cmd->add_option("--pot-order", o.pot_order,
+                  "Pot fit order for the angle: 0 auto (a cubic with 6 or more angles), 1 the "
+                  "paper's line, up to 5")
       ->capture_default_str()
-      ->check(CLI::Range(1, 5))
+      ->check(CLI::Range(0, 5))
       ->group(g_m);
   cmd->add_option("--bootstrap", o.bootstrap_replicates, "Bootstrap replicates")
       ->capture_default_str()
