@@ -98,6 +98,16 @@ Eigen::VectorXd local_slope_gradient(const PotFit& pot, const std::vector<double
   return sw > 0.0 ? Eigen::VectorXd(g / sw) : g;
 }
 
+// FNV-1a: a fixed, platform-independent hash of a channel name.
+std::uint64_t name_hash(const std::string& name) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : name) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
 struct Swing {
   Index begin = 0, end = 0;  // |omega| above threshold from begin to end - 1
   Index motion_end = 0;      // where the next rest window starts (or n)
@@ -448,7 +458,9 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     // Moving-block bootstrap of every estimator at once. Each replicate also draws the pot
     // slope error (every Kc scales with the slope) and, for the paper's method which takes ZB
     // from the rest period, the ZB error.
-    Rng rng(derive_seed(opt.seed, gi));
+    // The stream follows the channel's name, not its place in the list, so a channel's
+    // intervals do not depend on which others are calibrated with it.
+    Rng rng(derive_seed(opt.seed, name_hash(g.name)));
     const int B = opt.bootstrap_replicates;
     std::vector<double> r_mode, r_ls, r_tls, r_int;
     r_mode.reserve(B);
