@@ -60,8 +60,11 @@ std::vector<Row> rows_of(const std::string& scene, const json& calibration, cons
     if (auto p = paper_table1_V_per_dps(r.part)) r.paper = *p;
     const json& sensors = truth["sensors"];
     if (sensors.contains(name)) {
-      r.truth = sensors[name].value("scale_V_per_dps", json());
-      r.zb_truth = sensors[name].value("zero_rate_V", json());
+      // What the calibration should find: the as-built scale along the pivot axis (with the
+      // mounting misalignment) and the output at rest (with the bias drift of the rest period).
+      const json& t = sensors[name];
+      r.truth = t.value("pivot_scale_V_per_dps", t.value("scale_V_per_dps", json()));
+      r.zb_truth = t.value("rest_zero_rate_V", t.value("zero_rate_V", json()));
     }
     r.hist = g["scale_V_per_dps"]["histogram_mode"]["value"];
     r.ls = g["scale_V_per_dps"]["least_squares"]["value"];
@@ -97,7 +100,7 @@ std::string comparison_table(const std::vector<Row>& rows) {
   }
   out +=
       "(paper: magnitudes as printed in its Table 1; truth: the simulated board's as-built "
-      "value)\n";
+      "scale along the\n pivot axis and its output at rest)\n";
   return out;
 }
 
