@@ -1,0 +1,100 @@
+#include "plot.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace gyrorig::app::plot {
+
+namespace fs = std::filesystem;
+
+std::mutex& plplot_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+std::unique_ptr<plstream> open_png(const fs::path& tmp, int sub_rows) {
+  auto pls = std::make_unique<plstream>();
+  pls->sdev("pngcairo");
+  pls->sfnam(tmp.c_str());
+  pls->setopt("geometry", sub_rows > 1 ? "1200x1000" : "1200x800");
+  pls->scmap0n(16);
+  pls->scol0(kBackground, 255, 255, 255);
+  pls->scol0(kInk, 0, 0, 0);
+  pls->scol0(kBlue, 31, 119, 180);
+  pls->scol0(kRed, 214, 39, 40);
+  pls->scol0(kGreen, 44, 160, 44);
+  pls->scol0(kOrange, 230, 120, 0);
+  pls->scol0(kGrey, 150, 150, 150);
+  pls->scol0(kPurple, 120, 60, 170);
+  if (sub_rows > 1) pls->ssub(1, sub_rows);
+  pls->init();
+  // Up to 8 digits before PLplot moves a common exponent to the axis end (Kc labels like
+  // -0.835 read better in full).
+  pls->sxax(8, 0);
+  pls->syax(8, 0);
+  pls->schr(0.0, 1.25);
+  pls->width(1.5);
+  return pls;
+}
+
+// Axes box with labels, drawn in ink.
+void frame(plstream& pls, double x0, double x1, double y0, double y1, const char* xl,
+           const char* yl, const char* title) {
+  pls.adv(0);
+  pls.vsta();
+  pls.wind(x0, x1, y0, y1);
+  pls.col0(kGrey);
+  pls.width(0.5);
+  pls.box("g", 0.0, 0, "g", 0.0, 0);  // light grid
+  pls.width(1.5);
+  pls.col0(kInk);
+  pls.box("bcnstf", 0.0, 0, "bcnstvf", 0.0, 0);  // f: fixed-point labels
+  pls.lab(xl, yl, title);
+}
+
+// A line of annotation inside the top-left corner (or, with bottom_right, the bottom-right
+// one), in a smaller font; the plots leave headroom for it.
+void note(plstream& pls, int colour, double line, const std::string& text, bool bottom_right) {
+  pls.col0(colour);
+  pls.schr(0.0, 0.95);
+  if (bottom_right) {
+    pls.mtex("b", -(line * 1.5 + 1.0), 0.98, 1.0, text.c_str());
+  } else {
+    pls.mtex("t", -(line * 1.5 + 1.5), 0.02, 0.0, text.c_str());
+  }
+  pls.schr(0.0, 1.25);
+}
+
+// The data range with 5 % margins, and `headroom` (a fraction of the span) on top for notes.
+Range padded(double lo, double hi, double headroom) {
+  if (!(hi > lo)) {
+    lo -= 1.0;
+    hi += 1.0;
+  }
+  const double d = (hi - lo) * 0.05;
+  return {lo - d, hi + d + (hi - lo) * headroom};
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+FigureFile::FigureFile(fs::path path) : path_(std::move(path)) {
+  tmp_ = path_.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) + ".png";
+}
+
+fs::path FigureFile::commit() {
+  std::error_code ec;
+  fs::rename(tmp_, path_, ec);
+  if (ec) {
+    fs::remove(tmp_, ec);
+    throw std::runtime_error("cannot write " + path_.string());
+  }
+  return path_;
+}
+
+}  // namespace gyrorig::app::plot
