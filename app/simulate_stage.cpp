@@ -6,6 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
+#include "figure_model.hpp"
 #include "gyrorig/sim/second_order_model.hpp"
 #include "progress.hpp"
 #include "sensors_stage.hpp"
@@ -146,6 +147,7 @@ nlohmann::json simulate_scene(const scene::Scene& scene, const std::filesystem::
   };
   write_file_atomic(out_dir / "truth.json", truth.dump(2) + "\n");
   write_file_atomic(out_dir / "scene.yaml", scene.resolved_yaml);
+  write_model_figure(out_dir, trace, c, scene.trial.release_deg);
   if (options.frames) write_frames(scene, model, trace, out_dir, *options.frames);
   return truth;
 }

@@ -148,3 +148,42 @@ TEST(Simulate, HelpExplainsEveryOption) {
 
 }  // namespace
 }  // namespace gyrorig
+
+namespace gyrorig {
+namespace {
+
+// truth.json's comparison of the paper's linear model with Simbody, against the closed form
+// of where they must part: the pendulum's period grows by theta0^2/16 (relative) over the
+// linear one, so over n periods the phase slips by 2 pi n theta0^2/16 and the angle by about
+// that times theta0.
+TEST(Simulate, SecondOrderModelComparisonMatchesTheAmplitudeLaw) {
+  const std::string lossless =
+      " --set rig.pivot.viscous_Nms_per_rad=0 --set rig.pivot.coulomb_Nm=0"
+      " --set rig.pivot.air_drag_Nms2_per_rad2=0 --set trial.max_duration_s=14"
+      " --set trial.rest_s=0.5 --set trial.integrator_accuracy=1e-9";
+  TempDir small("model_small"), large("model_large");
+  ASSERT_EQ(run_gyrorig("simulate --out " + small.str() + lossless + " --set trial.release_deg=-1")
+                .status,
+            0);
+  ASSERT_EQ(run_gyrorig("simulate --out " + large.str() + lossless + " --set trial.release_deg=-40")
+                .status,
+            0);
+  const auto cmp = [](const TempDir& d) {
+    return nlohmann::json::parse(read_text(d.path() / "truth.json"))["second_order_model"];
+  };
+  const auto expected_slip_deg = [](double theta0_deg) {
+    const double th = theta0_deg * M_PI / 180.0;
+    return 2.0 * M_PI * 10.0 * th * th / 16.0 * theta0_deg;
+  };
+  const double small_err = cmp(small)["theta_max_error_first_deg"];
+  // 1 deg: 0.0012 deg predicted. The factor 2 covers the second-order terms of the slip.
+  EXPECT_LT(small_err, 2.0 * expected_slip_deg(1.0));
+  EXPECT_GT(small_err, 0.5 * expected_slip_deg(1.0));
+  // 40 deg: the slip is a large part of a cycle, so the error is of the order of the
+  // amplitude; the linear model is no guide to the phase there.
+  EXPECT_GT(cmp(large)["theta_max_error_first_deg"].get<double>(), 10.0);
+  EXPECT_TRUE(std::filesystem::exists(large.path() / "fig_model_vs_simbody.png"));
+}
+
+}  // namespace
+}  // namespace gyrorig
