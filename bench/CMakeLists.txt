@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-# One benchmark executable per bench/bench_*.cpp; run them with scripts/bench.sh.
+# One benchmark executable per bench/bench_*.cpp; scripts/bench.sh builds and runs them all.
 file(GLOB GYRORIG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
 foreach(src ${GYRORIG_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
