@@ -5,6 +5,7 @@
 
 #include "gyrorig/scene/scene.hpp"
 #include "sections.hpp"
+#include "support/scene_error_of.hpp"
 
 namespace gyrorig::scene {
 namespace {
@@ -18,12 +19,7 @@ renders::CameraSpec read_text(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    read_text(text);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::scene_error_of([&] { read_text(text); });
 }
 
 TEST(CameraYaml, EmptySectionGivesTheStructDefaults) {

@@ -7,6 +7,7 @@
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sim/rig_model.hpp"
 #include "sections.hpp"
+#include "support/scene_error_of.hpp"
 
 namespace gyrorig::scene {
 namespace {
@@ -33,12 +34,7 @@ Read read_text(const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
-  try {
-    read_text(text);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "(no error)";
+  return testing::scene_error_of([&] { read_text(text); });
 }
 
 TEST(RigYaml, EmptySectionsGiveTheStructDefaults) {

@@ -3,20 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+
+#include "support/scene_error_of.hpp"
 
 namespace gyrorig::scene {
 namespace {
 
 YamlReader reader_of(const std::string& text) { return YamlReader(YAML::Load(text), "s.yaml", ""); }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return testing::scene_error_of(f); }
 
 TEST(YamlReader, ReadsValuesAndFallsBackToDefaults) {
   auto r = reader_of("a_m: 2.5\nn: 3\nflag: true\nname: arm\nv: [1, 2, 3]\n");
