@@ -2,9 +2,11 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "atomic_file.hpp"
+#include "camera_stage.hpp"
 #include "commands.hpp"
 #include "figures_calib.hpp"
 #include "gyrorig/calib/calib_error.hpp"
@@ -184,6 +186,7 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
   if (options.mapping_file)
     mapping = merge_mappings(read_mapping_file(*options.mapping_file), mapping);
   const LoadedInputs li = load_calibration_inputs(dir, mapping);
+  if (options.camera) require_camera_files(dir);
   calib::CalibrationResult result;
   try {
     result = calib::calibrate(li.input, options.method);
@@ -191,6 +194,13 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
     throw InputError(li.recording_csv.string() + ": " + e.what());
   }
   json j = calibration_json(li, result, options.method);
+  if (options.camera) {
+    for (const auto& c : calibrate_against_camera(dir, li, result)) {
+      json cam = estimate_json(c.scale.kc_V_per_dps);
+      cam.update(camera_json(c.scale));
+      j["gyros"][c.gyro]["scale_V_per_dps"]["camera"] = cam;
+    }
+  }
   const fs::path out = options.out.value_or(dir / "calibration.json");
   j["figures"] = json::array();
   if (write_figures) {
@@ -252,9 +262,17 @@ std::string format_table1(const json& cal) {
       {"histogram_mode", "histogram mode (paper)"},
       {"least_squares", "least squares"},
       {"total_least_squares", "total least squares"},
-      {"integrated", "integrated"}};
+      {"integrated", "integrated"},
+      {"camera", "camera (optical angle)"}};
   for (const auto& [key, label] : methods) {
-    row(label, [key = key](const json& g) { return cell_estimate(g["scale_V_per_dps"][key]); });
+    const bool any = std::any_of(names.begin(), names.end(), [&, key = key](const auto& n) {
+      return cal["gyros"][n]["scale_V_per_dps"].contains(key);
+    });
+    if (!any) continue;  // the camera row only with --camera
+    row(label, [key = key](const json& g) {
+      return g["scale_V_per_dps"].contains(key) ? cell_estimate(g["scale_V_per_dps"][key])
+                                                : std::string("-");
+    });
   }
   row("zero bias ZB, V", [](const json& g) {
     const double v = get(g, {"zero_bias_V", "value"}), se = get(g, {"zero_bias_V", "std_error"});

@@ -16,6 +16,7 @@ struct CalibrateOptions {
   std::optional<std::filesystem::path> mapping_file;  // read first; `mapping` overrides it
   calib::CalibrationOptions method;                   // filter, threshold, bootstrap, seed
   std::optional<std::filesystem::path> out;           // default DIR/calibration.json
+  bool camera = false;  // also fit Kc against DIR's frames (app/camera_stage.hpp)
 };
 
 // Reads DIR's recording (or the mapped files), calibrates, writes the JSON (atomically; and

@@ -109,6 +109,10 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--max-delay-s", o.max_delay_s, "Largest gyro delay searched")
       ->capture_default_str()
       ->group(g_m);
+  cmd->add_flag("--camera", a->options.camera,
+                "Also calibrate against the optical angle of DIR's frames (frames.csv, "
+                "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`)")
+      ->group(g_m);
   cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
   cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
   cmd->callback([a] {

@@ -1,0 +1,129 @@
+// gyrorig calibrate --camera as a user runs it: Kc against the optical angle of the rendered
+// frames of a simulated trial, checked against the simulator's truth, and the missing-frames
+// error.
+#include "camera_stage.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "commands.hpp"
+#include "support/run_gyrorig.hpp"
+
+namespace gyrorig {
+namespace {
+
+using nlohmann::json;
+
+// The slope the camera fit must find for a gyro whose output follows w + k w^3 (the sensors'
+// cubic nonlinearity, k = p / 100 / 0.4 / FS^2, rate_gyro.cpp): a least-squares line through
+// the intervals, whose weights are dtheta^2 ~ w^2 T^2, has slope 1 + k sum w^4 / sum w^2 over
+// the frames. The true rates of the frames are in frames_truth.csv (which the tracker never
+// reads).
+double expected_scale(const std::filesystem::path& dir, const json& gyro_truth) {
+  const double fs = gyro_truth.at("full_scale_dps").get<double>();
+  const double k = 0.01 * gyro_truth.at("nonlinearity_pct_fs").get<double>() / 0.4 / (fs * fs);
+  std::ifstream in(dir / "frames_truth.csv");
+  std::string line;
+  std::getline(in, line);
+  double s2 = 0.0, s4 = 0.0;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    for (int c = 0; c < 4 && std::getline(row, cell, ','); ++c) {
+    }
+    const double w = std::stod(cell);  // omega_dps, the fourth column
+    s2 += w * w;
+    s4 += w * w * w * w;
+  }
+  return gyro_truth.at("pivot_scale_V_per_dps").get<double>() * (1.0 + k * s4 / s2);
+}
+
+TEST(CameraStage, CalibratesAgainstTheRenderedFramesAndNeedsThem) {
+  testing::TempDir dir("camera_stage");
+  const auto sim = testing::run_gyrorig("simulate --out " + dir.str() +
+                                        " --frames --set trial.max_duration_s=6"
+                                        " --set trial.rest_s=1");
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto cal = testing::run_gyrorig("calibrate " + dir.str() + " --camera --no-figures");
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  EXPECT_NE(cal.out.find("camera (optical angle)"), std::string::npos) << cal.out;
+
+  const json c = json::parse(testing::read_text(dir.path() / "calibration.json"));
+  const json truth = json::parse(testing::read_text(dir.path() / "truth.json"));
+  const json& g = c.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps");
+  const json& cam = g.at("camera");
+  const double kc = cam.at("value").get<double>();
+  const double lo = cam.at("ci95")[0].get<double>(), hi = cam.at("ci95")[1].get<double>();
+  const double linear = truth.at("sensors").at("idg300_gyro_y").at("pivot_scale_V_per_dps");
+  const double expected = expected_scale(dir.path(), truth.at("sensors").at("idg300_gyro_y"));
+  // The preset's 1 % FS nonlinearity lifts the best line over this swing by ~0.2 %; a fit that
+  // missed it would still be within 0.3 % of the linear truth, so it is checked separately.
+  EXPECT_GT(expected / linear - 1.0, 1e-3);
+  // The camera interval (half-width ~0.17 % here: the tracker's sub-pixel angle errors, which
+  // persist over frames) must cover the slope the gyro really has over the swing, and its
+  // value lie within 0.3 % of it: well under the 10 % datasheet tolerance it is to judge, and
+  // the pot methods' own intervals (~0.4 %) here.
+  EXPECT_LE(lo, expected);
+  EXPECT_GE(hi, expected);
+  EXPECT_NEAR(kc / expected, 1.0, 3e-3);
+  // Two independent references of one gyro agree: camera and pot least squares within the
+  // pot's interval.
+  const json& ls = g.at("least_squares");
+  EXPECT_GE(kc, ls.at("ci95")[0].get<double>());
+  EXPECT_LE(kc, ls.at("ci95")[1].get<double>());
+  // Every frame accounted for: used, refused by the tracker (the arm hides a marker), or past
+  // the recording's last sample.
+  std::ifstream frames(dir.path() / "frames.csv");
+  int rows = -1;
+  for (std::string line; std::getline(frames, line);) rows += line.empty() ? 0 : 1;
+  EXPECT_EQ(cam.at("frames_used").get<int>() + cam.at("frames_rejected").get<int>() +
+                cam.at("frames_outside_recording").get<int>(),
+            rows);
+  EXPECT_GT(cam.at("frames_used").get<int>(), rows / 2);
+
+  // Without the camera's files: exit 2, the file named, how to make it, nothing written.
+  const std::string before = testing::read_text(dir.path() / "calibration.json");
+  std::filesystem::remove(dir.path() / "camera.json");
+  const auto no_cam = testing::run_gyrorig("calibrate " + dir.str() + " --camera --no-figures");
+  EXPECT_EQ(no_cam.status, 2);
+  EXPECT_NE(no_cam.err.find("camera.json not found"), std::string::npos) << no_cam.err;
+  EXPECT_NE(no_cam.err.find("gyrorig simulate --frames"), std::string::npos) << no_cam.err;
+  std::filesystem::remove(dir.path() / "frames.csv");
+  const auto no_csv = testing::run_gyrorig("calibrate " + dir.str() + " --camera --no-figures");
+  EXPECT_EQ(no_csv.status, 2);
+  EXPECT_NE(no_csv.err.find("frames.csv not found"), std::string::npos) << no_csv.err;
+  EXPECT_EQ(testing::read_text(dir.path() / "calibration.json"), before);
+  // Without --camera the folder still calibrates, and the camera key is absent.
+  ASSERT_EQ(testing::run_gyrorig("calibrate " + dir.str() + " --no-figures -q").status, 0);
+  const json plain = json::parse(testing::read_text(dir.path() / "calibration.json"));
+  EXPECT_FALSE(plain["gyros"]["idg300_gyro_y"]["scale_V_per_dps"].contains("camera"));
+}
+
+TEST(CameraStage, RequireCameraFilesNamesWhatIsMissing) {
+  testing::TempDir dir("camera_files");
+  try {
+    app::require_camera_files(dir.path());
+    FAIL() << "no error for an empty folder";
+  } catch (const app::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames.csv not found"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir.path() / "frames.csv") << "frame,t_s\n";
+  std::ofstream(dir.path() / "camera.json") << "{}";
+  try {
+    app::require_camera_files(dir.path());
+    FAIL() << "no error without frames/";
+  } catch (const app::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames/ not found"), std::string::npos) << e.what();
+  }
+  std::filesystem::create_directories(dir.path() / "frames");
+  EXPECT_NO_THROW(app::require_camera_files(dir.path()));
+}
+
+}  // namespace
+}  // namespace gyrorig
