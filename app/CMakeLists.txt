@@ -4,8 +4,8 @@ list(FILTER GYRORIG_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(gyrorig_app ${GYRORIG_APP_SOURCES})
 add_library(gyrorig::app ALIAS gyrorig_app)
 target_include_directories(gyrorig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gyrorig_app PUBLIC gyrorig::scene gyrorig::sim gyrorig::sensors
-                                  gyrorig::calib gyrorig::renders CLI11::CLI11 fmt::fmt
+target_link_libraries(gyrorig_app PUBLIC gyrorig::pipeline gyrorig::io gyrorig::scene gyrorig::sim
+                                  gyrorig::sensors gyrorig::calib gyrorig::renders CLI11::CLI11 fmt::fmt
                                   nlohmann_json::nlohmann_json PkgConfig::PLPLOT
                                   Threads::Threads)
 gyrorig_target_options(gyrorig_app)

@@ -5,203 +5,40 @@
 #include <algorithm>
 #include <cmath>
 
-#include "atomic_file.hpp"
 #include "camera_stage.hpp"
 #include "commands.hpp"
 #include "figures_calib.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/calibration_json.hpp"
+#include "gyrorig/io/formats.hpp"
 #include "progress.hpp"
 
 namespace gyrorig::app {
-namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json estimate_json(const calib::Estimate& e) {
-  json j;
-  j["value"] = number_or_null(e.value);
-  j["std_error"] = number_or_null(e.std_error);
-  j["ci95"] = json::array({number_or_null(e.ci95_lo), number_or_null(e.ci95_hi)});
-  j["uncertainty"] = e.uncertainty;
-  j["dof"] = number_or_null(e.dof);
-  return j;
-}
-
-json window_json(const calib::TimeWindow& w) {
-  return {{"start_s", w.start_s}, {"end_s", w.end_s}, {"what", w.what}};
-}
-
-json gyro_json(const calib::GyroCalibration& g, const std::string& column,
-               const calib::CalibrationResult& r, const calib::CalibrationOptions& opt) {
-  json j;
-  j["column"] = column;
-  const auto& s = g.datasheet;
-  j["specification"] = {{"part", s.part},
-                        {"nominal_scale_V_per_dps", number_or_null(s.nominal_scale_V_per_dps)},
-                        {"scale_tolerance_pct", number_or_null(s.scale_tolerance_pct)},
-                        {"nominal_zero_rate_V", number_or_null(s.nominal_zero_rate_V)},
-                        {"full_scale_dps", number_or_null(s.full_scale_dps)}};
-  json zb = estimate_json(g.zero_bias_V);
-  zb["n_samples"] = g.zero_bias.n_samples;
-  zb["std_V"] = g.zero_bias.std_V;
-  zb["tau_samples"] = g.zero_bias.tau_samples;
-  j["zero_bias_V"] = zb;
-  json sc;
-  sc["histogram_mode"] = estimate_json(g.histogram_mode);
-  sc["histogram_mode"]["pot_slope_rel_std"] = g.pot_slope_rel_std_pointwise;
-  sc["histogram_mode"]["zero_bias_swing_shift_V"] = g.zero_bias_swing_shift_V;
-  sc["least_squares"] = estimate_json(g.least_squares);
-  sc["least_squares"]["zero_bias_V"] = g.least_squares_zero_bias_V;
-  sc["least_squares"]["naive_std_error"] = number_or_null(g.least_squares_naive_std_error);
-  sc["least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
-  sc["total_least_squares"] = estimate_json(g.total_least_squares);
-  sc["total_least_squares"]["noise_variance_ratio_V2_per_dps2"] = number_or_null(g.deming_lambda);
-  sc["total_least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
-  sc["integrated"] = estimate_json(g.integrated);
-  sc["integrated"]["half_swings"] = g.n_half_swings;
-  sc["integrated"]["zero_bias_offset_V"] = g.integrated_zero_bias_offset_V;
-  sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
-  j["scale_V_per_dps"] = sc;
-  j["delay_s"] = g.delay_s;
-  j["bootstrap"] = {{"replicates", opt.bootstrap_replicates},
-                    {"seed", opt.seed},
-                    {"block_length_samples", g.block_length},
-                    {"block_length_half_swings", g.integrated_block_length}};
-  j["polarity"] = g.verdict.polarity;
-  j["verdict"] = g.verdict.verdict;
-  j["verdict_detail"] = {
-      {"reason", g.verdict.reason},
-      {"judged_on", "least_squares"},
-      {"scale_deviation_pct", number_or_null(g.verdict.scale_deviation_pct)},
-      {"zero_bias_deviation_V", number_or_null(g.verdict.zero_bias_deviation_V)},
-      {"zero_bias_deviation_dps", number_or_null(g.verdict.zero_bias_deviation_dps)}};
-  json terms = json::object();
-  for (const auto& t : g.residuals.terms) {
-    terms[t.name] = {{"coefficient", t.coefficient}, {"peak_V", t.peak_V}, {"t_value", t.t_value}};
-  }
-  j["residuals"] = {{"rms_V", g.residuals.rms_V},
-                    {"tau_samples", g.residuals.tau_samples},
-                    {"explained_fraction", g.residuals.explained_fraction},
-                    {"terms", terms}};
-  const auto& h = g.histogram;
-  j["histogram"] = {
-      {"bin_rule", h.bin_rule},
-      {"bin_width_V_per_dps", h.bin_width},
-      {"edges_V_per_dps", std::vector<double>(h.edges.data(), h.edges.data() + h.edges.size())},
-      {"counts", h.counts},
-      {"outside", h.outside},
-      {"samples", g.pointwise.kc_V_per_dps.size()},
-      {"threshold_dps", g.pointwise.threshold_dps},
-      {"mode_V_per_dps", g.histogram_mode.value}};
-  (void)r;
-  return j;
-}
-
-}  // namespace
-
-json calibration_json(const LoadedInputs& li, const calib::CalibrationResult& r,
-                      const calib::CalibrationOptions& opt) {
-  json j;
-  j["format"] = "gyrorig-calibration/1";
-  json inputs;
-  inputs["recording"] = li.recording_csv.filename().string();
-  inputs["metadata"] =
-      li.recording_json ? json(li.recording_json->filename().string()) : json(nullptr);
-  inputs["pot_static"] =
-      li.pot_static_csv ? json(li.pot_static_csv->filename().string()) : json(nullptr);
-  inputs["units"] = li.units;
-  inputs["rows"] = li.rows;
-  inputs["sample_rate_Hz"] = r.sample_rate_Hz;
-  inputs["rest_periods"] = json::array();
-  for (const auto& w : r.rest_periods) inputs["rest_periods"].push_back(window_json(w));
-  j["inputs"] = inputs;
-  j["options"] = {{"cutoff_Hz", opt.cutoff_Hz},
-                  {"stop_Hz", opt.stop_Hz},
-                  {"attenuation_dB", opt.attenuation_dB},
-                  {"min_rate_dps", opt.min_rate_dps},
-                  {"pot_order", opt.pot_order},
-                  {"bootstrap_replicates", opt.bootstrap_replicates},
-                  {"seed", opt.seed},
-                  {"compensate_delay", opt.compensate_delay},
-                  {"max_delay_s", opt.max_delay_s}};
-  const auto& p = r.pot;
-  j["potentiometer"] = {
-      {"slope_V_per_deg", p.slope_V_per_deg},
-      {"offset_V", p.offset_V},
-      {"r2", number_or_null(p.r2)},
-      {"max_std_V", number_or_null(p.max_std_V)},
-      {"slope_std_error_V_per_deg", p.slope_std_error_V_per_deg},
-      {"residual_std_V", number_or_null(p.residual_std_V)},
-      {"max_hold_std_V", number_or_null(p.max_hold_std_V)},
-      {"nonlinearity_pct_fs", number_or_null(p.nonlinearity_pct_fs)},
-      {"order", p.order},
-      {"order_rule", p.order_rule},
-      {"local_slope_at_zero_V_per_deg", p.coefficients.size() > 1 ? p.coefficients(1) : 0.0},
-      {"coefficients_V",
-       std::vector<double>(p.coefficients.data(), p.coefficients.data() + p.coefficients.size())},
-      {"n_points", p.n_points},
-      {"n_trials", p.n_trials},
-      {"n_angles", p.n_angles},
-      {"source", p.from_table ? "pot_static table" : "given slope and offset"}};
-  const auto& z = r.zplp;
-  j["zplp"] = {{"window", "kaiser"},
-               {"taps", z.taps},
-               {"cutoff_Hz", z.cutoff_Hz},
-               {"stop_Hz", z.stop_Hz},
-               {"attenuation_dB", z.attenuation_dB},
-               {"ideal_cutoff_Hz", z.ideal_cutoff_Hz},
-               {"kaiser_beta", z.kaiser_beta},
-               {"pad_length", z.pad_length},
-               {"padding", "odd reflection"},
-               {"passes", "forward and backward (zero phase, magnitude squared)"}};
-  const auto& pe = r.pendulum;
-  j["pendulum"] = {
-      {"omega_n_rad_s", pe.omega_n_rad_s},
-      {"zeta", pe.zeta},
-      {"damped_period_s", pe.damped_period_s},
-      {"log_decrement", pe.log_decrement},
-      {"equilibrium_deg", pe.equilibrium_deg},
-      {"release_angle_deg", r.release_angle_deg},
-      {"release_t_s", r.release_t_s},
-      {"release_estimated", r.release_estimated},
-      {"turning_points", pe.n_peaks},
-      {"zeta_per_cycle", pe.zeta_per_cycle},
-      {"model_rms_error_deg", pe.model_rms_error_deg},
-      {"model_rms_error_first_10s_deg", pe.model_rms_error_first_10s_deg},
-      {"peak_rate_dps", r.peak_rate_dps},
-      {"swing", {{"start_s", r.t_s(r.swing_begin)}, {"end_s", r.t_s(r.swing_end - 1)}}}};
-  json gyros = json::object();
-  for (std::size_t k = 0; k < r.gyros.size(); ++k) {
-    gyros[r.gyros[k].name] = gyro_json(r.gyros[k], li.gyro_columns[k], r, opt);
-  }
-  j["gyros"] = gyros;
-  return j;
-}
-
-json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, bool write_figures) {
-  InputMapping mapping = options.mapping;
-  if (options.mapping_file)
-    mapping = merge_mappings(read_mapping_file(*options.mapping_file), mapping);
-  const LoadedInputs li = load_calibration_inputs(dir, mapping);
-  if (options.camera) require_camera_files(dir);
-  calib::CalibrationResult result;
+calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& li,
+                                          const calib::CalibrationOptions& method) {
   try {
-    result = calib::calibrate(li.input, options.method);
-  } catch (const calib::CalibError& e) {
-    throw InputError(li.recording_csv.string() + ": " + e.what());
+    return calib::calibrate(li.input, method);
+  } catch (const core::InputError& e) {
+    throw InputError(li.recording_where + ": " + e.what());
   }
-  json j = calibration_json(li, result, options.method);
+}
+
+json write_calibration(const fs::path& dir, const pipeline::LoadedInputs& li,
+                       const calib::CalibrationResult& result, const CalibrateOptions& options,
+                       bool write_figures) {
+  json j = io::calibration_json(li.sources, result, options.method);
   if (options.camera) {
     for (const auto& c : calibrate_against_camera(dir, li, result)) {
-      json cam = estimate_json(c.scale.kc_V_per_dps);
+      json cam = io::estimate_json(c.scale.kc_V_per_dps);
       cam.update(camera_json(c.scale));
       j["gyros"][c.gyro]["scale_V_per_dps"]["camera"] = cam;
     }
   }
-  const fs::path out = options.out.value_or(dir / "calibration.json");
+  const fs::path out = options.out.value_or(dir / io::kCalibrationJson);
   j["figures"] = json::array();
   if (write_figures) {
     Progress progress("figures");
@@ -211,8 +48,18 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
     progress.done();
     for (const auto& f : files) j["figures"].push_back(f.filename().string());
   }
-  write_file_atomic(out, j.dump(2) + "\n");
+  io::write_file_atomic(out, j.dump(2) + "\n");
   return j;
+}
+
+json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, bool write_figures) {
+  io::InputMapping mapping = options.mapping;
+  if (options.mapping_file)
+    mapping = io::merge_mappings(io::read_mapping_file(*options.mapping_file), mapping);
+  const pipeline::LoadedInputs li = pipeline::load_calibration_inputs(dir, mapping);
+  if (options.camera) require_camera_files(dir);
+  const calib::CalibrationResult result = calibrate_inputs(li, options.method);
+  return write_calibration(dir, li, result, options, write_figures);
 }
 
 namespace {

@@ -6,13 +6,14 @@
 #include <optional>
 #include <string>
 
-#include "calib_io.hpp"
 #include "gyrorig/calib/calibrate.hpp"
+#include "gyrorig/io/mapping_file.hpp"
+#include "gyrorig/pipeline/calibration_inputs.hpp"
 
 namespace gyrorig::app {
 
 struct CalibrateOptions {
-  InputMapping mapping;                               // what to read (docs/calibrate.md)
+  io::InputMapping mapping;                           // what to read (docs/calibrate.md)
   std::optional<std::filesystem::path> mapping_file;  // read first; `mapping` overrides it
   calib::CalibrationOptions method;                   // filter, threshold, bootstrap, seed
   std::optional<std::filesystem::path> out;           // default DIR/calibration.json
@@ -25,9 +26,16 @@ struct CalibrateOptions {
 nlohmann::json calibrate_directory(const std::filesystem::path& dir,
                                    const CalibrateOptions& options, bool write_figures);
 
-// The calibration JSON of a result (what calibrate_directory writes).
-nlohmann::json calibration_json(const LoadedInputs& inputs, const calib::CalibrationResult& result,
-                                const calib::CalibrationOptions& method);
+// calib::calibrate, its InputError prefixed with the recording's path.
+calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& inputs,
+                                          const calib::CalibrationOptions& method);
+
+// Writes DIR/calibration.json (options.out) for a calibration already made, with the camera
+// fit (options.camera) and, with write_figures, the PNG figures beside it; returns the JSON.
+nlohmann::json write_calibration(const std::filesystem::path& dir,
+                                 const pipeline::LoadedInputs& inputs,
+                                 const calib::CalibrationResult& result,
+                                 const CalibrateOptions& options, bool write_figures);
 
 // The paper's Table 1 for a calibration JSON: the specification, the calibrated scale factor
 // per method with its 95 % interval, ZB, polarity and verdict, one column per gyro axis.

@@ -25,7 +25,8 @@ void require_camera_files(const fs::path& dir) {
   }
 }
 
-std::vector<CameraCalibration> calibrate_against_camera(const fs::path& dir, const LoadedInputs& li,
+std::vector<CameraCalibration> calibrate_against_camera(const fs::path& dir,
+                                                        const pipeline::LoadedInputs& li,
                                                         const calib::CalibrationResult& r) {
   require_camera_files(dir);
   OpticalTrack track;

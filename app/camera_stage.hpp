@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "calib_io.hpp"
 #include "gyrorig/calib/calibrate.hpp"
 #include "gyrorig/calib/camera_reference.hpp"
+#include "gyrorig/pipeline/calibration_inputs.hpp"
 
 namespace gyrorig::app {
 
@@ -26,7 +26,7 @@ struct CameraCalibration {
 // angle, with the zero bias at rest and the gyro delay the main pipeline found. Throws
 // InputError for missing or unreadable frame files and for frames it cannot calibrate on.
 std::vector<CameraCalibration> calibrate_against_camera(const std::filesystem::path& dir,
-                                                        const LoadedInputs& inputs,
+                                                        const pipeline::LoadedInputs& inputs,
                                                         const calib::CalibrationResult& result);
 
 // What gyros.<name>.scale_V_per_dps.camera of calibration.json holds beside the estimate

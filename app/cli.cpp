@@ -3,7 +3,6 @@
 #include <cstdio>
 
 #include "commands.hpp"
-#include "gyrorig/scene/scene_error.hpp"
 
 namespace gyrorig::app {
 
@@ -24,10 +23,7 @@ int run_cli(int argc, const char* const* argv) {
     const int code = app.exit(e);
     // CLI11 returns 0 for --help; any other parse failure is bad input.
     return code == 0 ? 0 : 2;
-  } catch (const scene::SceneError& e) {
-    fmt::print(stderr, "gyrorig: error: {}\n", e.what());
-    return 2;
-  } catch (const InputError& e) {
+  } catch (const core::InputError& e) {
     fmt::print(stderr, "gyrorig: error: {}\n", e.what());
     return 2;
   } catch (const std::exception& e) {

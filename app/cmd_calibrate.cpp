@@ -132,7 +132,7 @@ void add_calibrate_command(CLI::App& app) {
     }
     if (!a->rests.empty()) {
       std::vector<calib::TimeWindow> w;
-      for (const auto& r : a->rests) w.push_back(parse_time_window(r));
+      for (const auto& r : a->rests) w.push_back(io::parse_time_window(r));
       mm.rest_periods = w;
     }
     if (a->release) mm.release_t_s = a->release;

@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
 #include "commands.hpp"
+#include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/renders/renderer.hpp"
 #include "progress.hpp"
 #include "render_stage.hpp"
@@ -68,14 +68,14 @@ void add_render_command(CLI::App& app) {
       trace = model.simulate(s.trial, [&](double f) { progress.update(f); });
     }
     const std::filesystem::path out(args->out);
-    ensure_directory(out);
+    io::ensure_directory(out);
     RenderSummary r;
     try {
       r = write_frames(s, model, trace, out, opt);
     } catch (const renders::GlUnavailable& e) {
       throw no_gl(e);
     }
-    write_file_atomic(out / "scene.yaml", s.resolved_yaml);
+    io::write_file_atomic(out / "scene.yaml", s.resolved_yaml);
     fmt::print(
         "rendered {} frames of {} ({:.3f} to {:.3f} s) at {}x{} with {} thread{}\nwrote {}\n",
         r.frames, s.name, r.first_t_s, r.last_t_s, r.width_px, r.height_px, r.threads,

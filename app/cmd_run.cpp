@@ -3,14 +3,18 @@
 // gyrorig's estimates and the as-built truth that the simulation knows.
 #include <fmt/core.h>
 
+#include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "atomic_file.hpp"
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/outcomes.hpp"
+#include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/formats.hpp"
+#include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/renders/renderer.hpp"
+#include "progress.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"
 
@@ -20,11 +24,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string read_file(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // Table 1 of the paper (V/(deg/s)); it prints magnitudes: the IDG-500's output was inverted.
 std::optional<double> paper_table1_V_per_dps(const std::string& part) {
   if (part == "IDG-300") return 0.0019;
@@ -32,12 +31,13 @@ std::optional<double> paper_table1_V_per_dps(const std::string& part) {
   return std::nullopt;
 }
 
+json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
 std::string mV(const json& v) {
   return v.is_number() ? fmt::format("{:+.4f}", v.get<double>() * 1e3) : std::string("-");
 }
 
-std::string interval_mV(const json& est) {
-  const json& ci = est["ci95"];
+std::string interval_mV(const json& ci) {
   if (!ci.is_array() || !ci[0].is_number() || !ci[1].is_number()) return "-";
   return fmt::format("[{:+.4f}, {:+.4f}]", ci[0].get<double>() * 1e3, ci[1].get<double>() * 1e3);
 }
@@ -48,35 +48,27 @@ struct Row {
   bool truth_in_ci = false;
 };
 
-std::vector<Row> rows_of(const std::string& scene, const json& calibration, const json& truth) {
+// The Table 1 rows of one trial, from its typed calibration and comparison with the truth.
+std::vector<Row> rows_of(const pipeline::TrialResult& trial) {
   std::vector<Row> rows;
-  for (const auto& [name, g] : calibration["gyros"].items()) {
+  for (const auto& g : trial.calibration->gyros) {
+    const pipeline::ChannelComparison& cmp = *trial.comparison->channel(g.name);
     Row r;
-    r.scene = scene;
-    r.channel = name;
-    r.part = g["specification"]["part"].is_string() ? g["specification"]["part"].get<std::string>()
-                                                    : std::string("?");
-    r.spec = g["specification"]["nominal_scale_V_per_dps"];
+    r.scene = trial.scene.name;
+    r.channel = g.name;
+    r.part = g.datasheet.part;
+    r.spec = number_or_null(g.datasheet.nominal_scale_V_per_dps);
     if (auto p = paper_table1_V_per_dps(r.part)) r.paper = *p;
-    const json& sensors = truth["sensors"];
-    if (sensors.contains(name)) {
-      // What the calibration should find: the as-built scale along the pivot axis (with the
-      // mounting misalignment) and the output at rest (with the bias drift of the rest period).
-      const json& t = sensors[name];
-      r.truth = t.value("pivot_scale_V_per_dps", t.value("scale_V_per_dps", json()));
-      r.zb_truth = t.value("rest_zero_rate_V", t.value("zero_rate_V", json()));
-    }
-    r.hist = g["scale_V_per_dps"]["histogram_mode"]["value"];
-    r.ls = g["scale_V_per_dps"]["least_squares"]["value"];
-    r.ls_ci = g["scale_V_per_dps"]["least_squares"];
-    r.zb = g["zero_bias_V"]["value"];
-    r.polarity = g.value("polarity", "?");
-    r.verdict = g.value("verdict", "?");
-    const json& ci = g["scale_V_per_dps"]["least_squares"]["ci95"];
-    if (r.truth.is_number() && ci.is_array() && ci[0].is_number() && ci[1].is_number()) {
-      const double t = r.truth.get<double>();
-      r.truth_in_ci = ci[0].get<double>() <= t && t <= ci[1].get<double>();
-    }
+    r.truth = cmp.truth_scale_V_per_dps;
+    r.zb_truth = cmp.truth_zero_bias_V;
+    r.hist = number_or_null(g.histogram_mode.value);
+    r.ls = number_or_null(g.least_squares.value);
+    r.ls_ci = json::array(
+        {number_or_null(g.least_squares.ci95_lo), number_or_null(g.least_squares.ci95_hi)});
+    r.zb = number_or_null(g.zero_bias_V.value);
+    r.polarity = core::to_string(cmp.polarity);
+    r.verdict = core::to_string(cmp.verdict);
+    r.truth_in_ci = cmp.method("least_squares")->covers;
     rows.push_back(std::move(r));
   }
   return rows;
@@ -112,13 +104,42 @@ json row_json(const Row& r) {
           {"paper_V_per_dps", r.paper},
           {"histogram_mode_V_per_dps", r.hist},
           {"least_squares_V_per_dps", r.ls},
-          {"least_squares_ci95", r.ls_ci["ci95"]},
+          {"least_squares_ci95", r.ls_ci},
           {"truth_V_per_dps", r.truth},
           {"truth_inside_ci95", r.truth_in_ci},
           {"zero_bias_V", r.zb},
           {"zero_bias_truth_V", r.zb_truth},
           {"polarity", r.polarity},
           {"verdict", r.verdict}};
+}
+
+// One scene in memory (physics, sensors, calibration, comparison), then its simulate files
+// and frames. Frames are skipped, with a warning, where OpenGL cannot be had.
+pipeline::TrialResult run_scene(const scene::Scene& s, const std::filesystem::path& dir,
+                                bool frames, bool figures) {
+  pipeline::TrialResult trial;
+  {
+    Progress progress("simulating " + s.name);
+    pipeline::TrialOptions topt;
+    topt.progress = [&](double f) { progress.update(f); };
+    trial = pipeline::run_trial(s, topt);
+  }
+  SimulateOptions sim_opt;
+  sim_opt.figures = figures;
+  if (frames) {
+    // A few frames: enough to see the rig and the swing, cheap next to the physics.
+    RenderOptions ro;
+    ro.fps = 10.0;
+    ro.duration_s = 2.0;
+    ro.animation = false;
+    sim_opt.frames = ro;
+  }
+  try {
+    write_simulation(trial, dir, sim_opt);
+  } catch (const renders::GlUnavailable& e) {
+    fmt::print(stderr, "gyrorig: warning: frames skipped, no OpenGL: {}\n", e.what());
+  }
+  return trial;
 }
 
 }  // namespace
@@ -130,6 +151,7 @@ void add_run_command(CLI::App& app) {
     std::optional<std::uint64_t> seed;
     std::vector<std::string> sets;
     bool no_frames = false;
+    bool no_figures = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -144,6 +166,7 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scenes')");
   cmd->add_option("--set", args->sets, "Override a scene key in every scene (repeatable)");
   cmd->add_flag("--no-frames", args->no_frames, "Skip the rendered frames");
+  cmd->add_flag("--no-figures", args->no_figures, "Skip the PNG figures (numbers only)");
   cmd->callback([args] {
     std::vector<std::string> paths = args->scenes;
     if (paths.empty()) {
@@ -165,36 +188,22 @@ void add_run_command(CLI::App& app) {
       }
     }
     const std::filesystem::path out = args->out;
-    ensure_directory(out);
+    io::ensure_directory(out);
 
     std::vector<Row> rows;
     for (const auto& s : scenes) {
       const auto dir = out / s.name;
       fmt::print("== {} -> {}\n", s.name, dir.string());
-      SimulateOptions sim_opt;
-      if (!args->no_frames) {
-        // A few frames: enough to see the rig and the swing, cheap next to the physics.
-        RenderOptions ro;
-        ro.fps = 10.0;
-        ro.duration_s = 2.0;
-        ro.animation = false;
-        sim_opt.frames = ro;
-      }
-      json truth;
-      try {
-        truth = simulate_scene(s, dir, sim_opt);
-      } catch (const renders::GlUnavailable& e) {
-        fmt::print(stderr, "gyrorig: warning: frames skipped, no OpenGL: {}\n", e.what());
-        truth = json::parse(read_file(dir / "truth.json"));
-      }
-      const json calibration = calibrate_directory(dir, CalibrateOptions{}, true);
+      const pipeline::TrialResult trial = run_scene(s, dir, !args->no_frames, !args->no_figures);
+      const json calibration = write_calibration(dir, *trial.inputs, *trial.calibration,
+                                                 CalibrateOptions{}, !args->no_figures);
       fmt::print("{}\n", format_table1(calibration));
-      auto r = rows_of(s.name, calibration, truth);
+      auto r = rows_of(trial);
       rows.insert(rows.end(), r.begin(), r.end());
     }
-    json summary = {{"format", "gyrorig-run-summary/1"}, {"rows", json::array()}};
+    json summary = {{"format", io::kRunSummaryFormat}, {"rows", json::array()}};
     for (const auto& r : rows) summary["rows"].push_back(row_json(r));
-    write_file_atomic(out / "summary.json", summary.dump(2) + "\n");
+    io::write_file_atomic(out / io::kRunSummaryJson, summary.dump(2) + "\n");
     fmt::print("\n{}", comparison_table(rows));
   });
 }

@@ -13,6 +13,7 @@ void add_simulate_command(CLI::App& app) {
     std::vector<std::string> sets;
     std::optional<double> truth_rate_Hz;
     bool frames = false;
+    bool no_figures = false;
   };
   auto args = std::make_shared<Args>();
   auto* cmd = app.add_subcommand(
@@ -34,19 +35,22 @@ void add_simulate_command(CLI::App& app) {
                   "Rate of truth.csv in Hz (default: the logger's rate; at most the internal "
                   "rate)");
   cmd->add_flag("--frames", args->frames, "Also render frames of the swing into DIR/frames/");
+  cmd->add_flag("--no-figures", args->no_figures, "Skip fig_model_vs_simbody.png");
   cmd->callback([args] {
     const std::string path = args->scene.empty() ? scene::default_scene_path() : args->scene;
     const scene::Scene s = load_scene_with_overrides(path, args->seed, args->sets);
     SimulateOptions opt;
     opt.truth_rate_Hz = args->truth_rate_Hz;
     if (args->frames) opt.frames = RenderOptions{};
-    const auto truth = simulate_scene(s, args->out, opt);
+    opt.figures = !args->no_figures;
+    const pipeline::TrialResult trial = simulate_scene(s, args->out, opt);
+    const auto& tr = trial.physics->trace;
+    const auto& c = trial.physics->constants;
     fmt::print(
         "simulated {}: {:.1f} s recorded, release at {:.1f} s from {:.1f} deg; "
         "omega_n {:.4f} rad/s, zeta {:.5f}, damped period {:.4f} s\nwrote {}\n",
-        s.name, truth["duration_s"].get<double>(), truth["release_t_s"].get<double>(),
-        truth["release_deg"].get<double>(), truth["omega_n_rad_s"].get<double>(),
-        truth["zeta"].get<double>(), truth["damped_period_s"].get<double>(), args->out);
+        s.name, tr.t_s.empty() ? 0.0 : tr.t_s.back(), tr.release_t_s, s.trial.release_deg,
+        c.omega_n_rad_s, c.zeta, c.damped_period_s, args->out);
   });
 }
 

@@ -4,13 +4,12 @@
 #include <CLI/CLI.hpp>
 #include <stdexcept>
 
+#include "gyrorig/core/error.hpp"
+
 namespace gyrorig::app {
 
-// Bad input from the user: a file, an option or a value. Exit status 2, one-line message.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+// Bad input from the user, a file or a library below: exit status 2, one-line message.
+using core::InputError;
 
 void add_simulate_command(CLI::App& app);   // cmd_simulate.cpp
 void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp

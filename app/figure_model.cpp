@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sim/second_order_model.hpp"
 #include "plot.hpp"
 
@@ -14,8 +15,8 @@ using namespace plot;
 
 fs::path write_model_figure(const fs::path& dir, const sim::TruthTrace& trace,
                             const sim::RigConstants& c, double release_deg) {
-  constexpr double kDeg = 180.0 / M_PI;
-  const auto model = sim::SecondOrderModel::from_rig(c, release_deg / kDeg);
+  constexpr double kDeg = core::kDegPerRad;
+  const auto model = sim::second_order_model(c, release_deg / kDeg);
   // The first five swings show the shapes; the difference panel shows the whole drift.
   const double first_s = 5.0 * c.damped_period_s;
   // At most ~4000 points a curve: more is invisible at 1200 px and slows the cairo driver.

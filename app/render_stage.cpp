@@ -16,8 +16,9 @@
 #include <thread>
 #include <vector>
 
-#include "atomic_file.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/renders/gif.hpp"
 #include "gyrorig/renders/image.hpp"
 #include "gyrorig/renders/overlay.hpp"
@@ -30,7 +31,7 @@ namespace gyrorig::app {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+constexpr double kRadToDeg = core::kDegPerRad;
 constexpr int kSheetTiles = 16;  // contact sheet: 4 x 4 frames spread over the render
 constexpr int kSheetColumns = 4;
 constexpr double kGifMaxFps = 15.0;  // the animation: every k-th frame, at most 15 per second
@@ -325,7 +326,7 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
   }
 
   const std::filesystem::path frames_dir = dir / "frames";
-  ensure_directory(frames_dir);
+  io::ensure_directory(frames_dir);
 
   // Which frames feed the contact sheet and the animation.
   std::vector<int> sheet_slot(n, -1);
@@ -362,7 +363,7 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
         if (camera.overlay) {
           renders::draw_time_angle(img, times[k], motion[k].theta_rad * kRadToDeg);
         }
-        write_file_atomic(frames_dir / frame_name(k), renders::encode_png(img, png));
+        io::write_file_atomic(frames_dir / frame_name(k), renders::encode_png(img, png));
         const bool to_sheet = options.contact_sheet && sheet_slot[k] >= 0;
         const bool to_gif = options.animation && k % gif_step == 0 && k / gif_step < gif_frames;
         if (to_sheet || to_gif) {
@@ -408,19 +409,19 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
     progress.done();
   }
 
-  write_file_atomic(dir / "frames.csv", index);
-  write_file_atomic(dir / "frames_truth.csv", truth);
-  write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
+  io::write_file_atomic(dir / "frames.csv", index);
+  io::write_file_atomic(dir / "frames_truth.csv", truth);
+  io::write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
   if (options.contact_sheet) {
     const renders::RgbImage s =
         renders::contact_sheet(sheet, kSheetColumns, 4, renders::to_bytes(camera.background_rgb));
-    write_file_atomic(dir / "contact_sheet.png",
-                      renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
+    io::write_file_atomic(dir / "contact_sheet.png",
+                          renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
   }
   if (options.animation) {
     const int delay_cs =
         std::max(1, static_cast<int>(std::lround(100.0 * double(gif_step) / options.fps)));
-    write_file_atomic(dir / "animation.gif", renders::encode_gif(gif, delay_cs));
+    io::write_file_atomic(dir / "animation.gif", renders::encode_gif(gif, delay_cs));
   }
 
   RenderSummary out;

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sim/rig_model.hpp"
 
 namespace {
@@ -15,7 +16,7 @@ using gyrorig::sim::RigSpec;
 using gyrorig::sim::TrialSpec;
 using gyrorig::sim::TruthTrace;
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // The default trial, made to run exactly 60 s after an immediate release.
 TrialSpec minute(double accuracy) {

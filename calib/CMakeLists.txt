@@ -3,5 +3,5 @@ add_library(gyrorig_calib ${GYRORIG_CALIB_SOURCES})
 add_library(gyrorig::calib ALIAS gyrorig_calib)
 target_include_directories(gyrorig_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gyrorig_calib PUBLIC Eigen3::Eigen)
+target_link_libraries(gyrorig_calib PUBLIC gyrorig::core)
 gyrorig_target_options(gyrorig_calib)

@@ -16,6 +16,7 @@ function(gyrorig_add_tests lib)
   gtest_discover_tests(${lib}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+gyrorig_add_tests(core gyrorig::core)
 # sim and renders tests may include Simbody directly, so they build as C++17.
 gyrorig_add_tests(sim gyrorig::sim SimTKsimbody)
 if(TARGET sim_tests)
@@ -32,6 +33,7 @@ if(TARGET scene_tests)
   # The section readers and the YAML reader are internal to the library: tested directly.
   target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenes/src)
 endif()
+gyrorig_add_tests(pipeline gyrorig::pipeline)
 gyrorig_add_tests(app gyrorig::app)
 if(TARGET app_tests)
   add_dependencies(app_tests gyrorig)

@@ -14,9 +14,12 @@
 #include "app_calib_fixtures.hpp"
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/io/calibration_json.hpp"
+#include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sim/rig_model.hpp"
-#include "sensors_stage.hpp"
 #include "simulate_stage.hpp"
 
 namespace gyrorig::app {
@@ -37,70 +40,80 @@ fs::path scratch(const std::string& what) {
   return d;
 }
 
-struct Trace {
-  scene::Scene scene;
-  sensors::MotionTruth motion;
-};
-
 // The physics once per scene; each seed below redraws only the sensors (noise, drift, the
-// static pot table): the Monte Carlo then costs a recording and a calibration per seed.
-const Trace& trace_of(const std::string& file) {
-  static std::map<std::string, Trace> cache;
-  auto it = cache.find(file);
-  if (it == cache.end()) {
-    Trace t;
-    t.scene = scene::load_scene((scenes_dir() / file).string());
-    const sim::RigModel model(t.scene.rig, t.scene.trial.release_deg);
-    t.motion = to_motion_truth(model.simulate(t.scene.trial));
-    it = cache.emplace(file, std::move(t)).first;
+// static pot table): the Monte Carlo then costs a recording and a calibration per seed, in
+// memory.
+pipeline::PhysicsCache& physics_cache() {
+  static pipeline::PhysicsCache cache;
+  return cache;
+}
+
+const scene::Scene& scene_of(const std::string& file) {
+  static std::map<std::string, scene::Scene> scenes;
+  auto it = scenes.find(file);
+  if (it == scenes.end()) {
+    it = scenes.emplace(file, scene::load_scene((scenes_dir() / file).string())).first;
   }
   return it->second;
 }
 
-struct Outcome {
-  json truth;  // truth.json's sensors section
-  json cal;    // calibration.json
-};
-
-Outcome record_and_calibrate(const std::string& file, std::uint64_t seed, const fs::path& dir) {
-  const Trace& tr = trace_of(file);
-  Outcome r;
-  r.truth = record_sensors(tr.scene, tr.motion, seed, dir);
-  CalibrateOptions o;
-  o.method.seed = seed;
-  r.cal = calibrate_directory(dir, o, false);
-  return r;
+pipeline::TrialResult trial_of(const std::string& file, std::uint64_t seed) {
+  pipeline::TrialOptions o;
+  o.cache = &physics_cache();
+  o.sensor_seed = seed;
+  o.calibration.seed = seed;
+  return pipeline::run_trial(scene_of(file), o);
 }
 
-double value(const json& e) { return e["value"].get<double>(); }
-bool covers(const json& e, double truth) {
-  return e["ci95"][0].get<double>() <= truth && truth <= e["ci95"][1].get<double>();
+const calib::GyroCalibration& gyro_of(const pipeline::TrialResult& r, const std::string& name) {
+  for (const auto& g : r.calibration->gyros) {
+    if (g.name == name) return g;
+  }
+  throw std::logic_error("no gyro " + name);
 }
 
-// What a pendulum can measure: the scale along the pivot axis (misalignment included).
-double truth_scale(const json& t) { return t["pivot_scale_V_per_dps"].get<double>(); }
+const io::GyroTruth& truth_of(const pipeline::TrialResult& r, const std::string& name) {
+  for (const auto& t : r.sensors.gyro_truth) {
+    if (t.name == name) return t;
+  }
+  throw std::logic_error("no truth for " + name);
+}
+
+const calib::Estimate& estimate(const calib::GyroCalibration& g, const std::string& method) {
+  if (method == "histogram_mode") return g.histogram_mode;
+  if (method == "least_squares") return g.least_squares;
+  if (method == "total_least_squares") return g.total_least_squares;
+  return g.integrated;
+}
+
+bool covers(const calib::Estimate& e, double truth) {
+  return e.ci95_lo <= truth && truth <= e.ci95_hi;
+}
 
 // The straight line a least-squares fit over the swing should find for this gyro, from the
 // as-built parameters and the true motion: the sensors model outputs
 // S (1 + tc dT) (r + k3 r^3) with r the rate along the sensing vector, and the line through
 // r + k3 r^3 against r has slope 1 + k3 <r^4> / <r^2> for a zero-mean swing.
-double expected_straight_line(const json& t, const json& board, const sensors::MotionTruth& m,
-                              double t0, double t1) {
-  const double S = truth_scale(t);
-  const double dT =
-      board["temperature_C"].get<double>() - board["reference_temperature_C"].get<double>();
-  const double fs = t["full_scale_dps"].get<double>();
-  const double k3 = 0.01 * t["nonlinearity_pct_fs"].get<double>() / 0.4 / (fs * fs);
-  const double c = truth_scale(t) / t["scale_V_per_dps"].get<double>();  // sensing projection
+double expected_straight_line(const pipeline::TrialResult& r, const io::GyroTruth& t, double t0,
+                              double t1) {
+  const auto& b = r.scene.sensors.board;
+  const sensors::RateGyro gyro(b, t.index, r.physics->motion.rate_Hz);
+  const auto& a = gyro.axis();
+  const sensors::MotionTruth& m = r.physics->motion;
+  const double S = t.pivot_scale_V_per_dps;
+  const double dT = b.temperature_C - b.reference_temperature_C;
+  const double fs = a.full_scale_dps;
+  const double k3 = 0.01 * a.nonlinearity_pct_fs / 0.4 / (fs * fs);
+  const double c = S / a.scale_V_per_dps;  // sensing projection
   double s2 = 0.0, s4 = 0.0;
   for (Eigen::Index i = 1; i + 1 < m.t_s.size(); ++i) {
     if (m.t_s(i) < t0 || m.t_s(i) > t1) continue;
-    const double r = c * (m.theta_rad(i + 1) - m.theta_rad(i - 1)) / (m.t_s(i + 1) - m.t_s(i - 1)) *
-                     180.0 / 3.14159265358979323846;
-    s2 += r * r;
-    s4 += r * r * r * r;
+    const double w = c * (m.theta_rad(i + 1) - m.theta_rad(i - 1)) / (m.t_s(i + 1) - m.t_s(i - 1)) *
+                     core::kDegPerRad;
+    s2 += w * w;
+    s4 += w * w * w * w;
   }
-  return S * (1.0 + 0.01 * t["scale_tc_pct_per_C"].get<double>() * dT) * (1.0 + k3 * s4 / s2);
+  return S * (1.0 + 0.01 * a.scale_tc_pct_per_C * dT) * (1.0 + k3 * s4 / s2);
 }
 
 struct Case {
@@ -116,28 +129,50 @@ const Case kCases[] = {{"paper_idg300.yaml", "idg300_gyro_y", 1.9, "in_spec", "n
 TEST(GroundTruth, DefaultScenesMatchTheAsBuiltSensorsAndThePaper) {
   for (const Case& c : kCases) {
     SCOPED_TRACE(c.scene);
-    const fs::path dir = scratch("default");
-    const Outcome r = record_and_calibrate(c.scene, trace_of(c.scene).scene.seed, dir);
-    const json& t = r.truth[c.channel];
-    const json& g = r.cal["gyros"][c.channel];
-    const json& ls = g["scale_V_per_dps"]["least_squares"];
-    EXPECT_NEAR(value(ls), truth_scale(t), 0.005 * std::abs(truth_scale(t)));
-    EXPECT_NEAR(value(ls), t["scale_V_per_dps"].get<double>(), 0.005 * std::abs(truth_scale(t)));
-    EXPECT_TRUE(covers(ls, truth_scale(t))) << ls.dump();
-    // ZB against the zero-rate output at rest (drift included) and the as-built constant.
-    EXPECT_NEAR(value(g["zero_bias_V"]), t["rest_zero_rate_V"].get<double>(), 1e-3);
-    EXPECT_NEAR(value(g["zero_bias_V"]), t["zero_rate_V"].get<double>(), 1e-3);
+    const pipeline::TrialResult r = trial_of(c.scene, scene_of(c.scene).seed);
+    const io::GyroTruth& t = truth_of(r, c.channel);
+    const calib::GyroCalibration& g = gyro_of(r, c.channel);
+    const double k = t.pivot_scale_V_per_dps;
+    const double built =
+        sensors::RateGyro(r.scene.sensors.board, t.index, r.physics->motion.rate_Hz)
+            .axis()
+            .scale_V_per_dps;
+    EXPECT_NEAR(g.least_squares.value, k, 0.005 * std::abs(k));
+    EXPECT_NEAR(g.least_squares.value, built, 0.005 * std::abs(k));
+    EXPECT_TRUE(covers(g.least_squares, k));
+    // ZB against the zero-rate output at rest (drift included).
+    EXPECT_NEAR(g.zero_bias_V.value, t.rest_zero_rate_V, 1e-3);
     // The paper's Table 1: 1.9 mV/(deg/s) in spec; -0.83, inverted and out of spec (2 % is
     // the rounding of the printed values).
     for (const char* m : {"histogram_mode", "least_squares", "total_least_squares", "integrated"}) {
-      EXPECT_NEAR(value(g["scale_V_per_dps"][m]) * 1e3, c.paper_mV_per_dps,
+      EXPECT_NEAR(estimate(g, m).value * 1e3, c.paper_mV_per_dps,
                   0.02 * std::abs(c.paper_mV_per_dps))
           << m;
     }
-    EXPECT_EQ(g["verdict"], c.verdict);
-    EXPECT_EQ(g["polarity"], c.polarity);
-    fs::remove_all(dir);
+    // The typed comparison says the same as the numbers above.
+    const pipeline::ChannelComparison& cmp = *r.comparison->channel(c.channel);
+    EXPECT_EQ(core::to_string(cmp.verdict), c.verdict);
+    EXPECT_EQ(core::to_string(cmp.polarity), c.polarity);
+    EXPECT_DOUBLE_EQ(cmp.method("least_squares")->error_V_per_dps, g.least_squares.value - k);
+    EXPECT_EQ(cmp.method("least_squares")->covers, covers(g.least_squares, k));
+    EXPECT_DOUBLE_EQ(cmp.zero_bias_error_V, g.zero_bias_V.value - t.rest_zero_rate_V);
   }
+}
+
+// A trial calibrated in memory and the same trial written to files and calibrated from them
+// give the same calibration.json, byte for byte: one mapping serves both.
+TEST(GroundTruth, InMemoryCalibrationIsTheFilesCalibration) {
+  const fs::path dir = scratch("same");
+  const pipeline::TrialResult r = trial_of("paper_idg500.yaml", 3);
+  write_simulation(r, dir, SimulateOptions{.truth_rate_Hz = {}, .frames = {}, .figures = false});
+  CalibrateOptions o;
+  o.method.seed = 3;
+  const json from_files = calibrate_directory(dir, o, false);
+  const json in_memory = io::calibration_json(r.inputs->sources, *r.calibration, o.method);
+  json a = from_files;
+  a.erase("figures");
+  EXPECT_EQ(a.dump(2), in_memory.dump(2));
+  fs::remove_all(dir);
 }
 
 TEST(GroundTruth, MonteCarloOverSeedsOnTheSimulatedRig) {
@@ -149,30 +184,27 @@ TEST(GroundTruth, MonteCarloOverSeedsOnTheSimulatedRig) {
     std::map<std::string, double> s1, s2, se;
     std::map<std::string, int> cov;
     double zb_max = 0.0, line_err = 0.0;
-    const fs::path dir = scratch("mc");
     for (int s = 1; s <= kSeeds; ++s) {
-      const Outcome r = record_and_calibrate(c.scene, static_cast<std::uint64_t>(s), dir);
-      const json& t = r.truth[c.channel];
-      const json& g = r.cal["gyros"][c.channel];
-      const double k = truth_scale(t);
+      const pipeline::TrialResult r = trial_of(c.scene, static_cast<std::uint64_t>(s));
+      const io::GyroTruth& t = truth_of(r, c.channel);
+      const calib::GyroCalibration& g = gyro_of(r, c.channel);
+      const double k = t.pivot_scale_V_per_dps;
       for (const char* m : methods) {
-        const json& e = g["scale_V_per_dps"][m];
-        const double err = value(e) / k - 1.0;
+        const calib::Estimate& e = estimate(g, m);
+        const double err = e.value / k - 1.0;
         s1[m] += err;
         s2[m] += err * err;
-        se[m] += e["std_error"].get<double>() / std::abs(k);
+        se[m] += e.std_error / std::abs(k);
         cov[m] += covers(e, k);
       }
-      const json& sw = r.cal["pendulum"]["swing"];
-      line_err +=
-          value(g["scale_V_per_dps"]["least_squares"]) /
-              expected_straight_line(t, r.truth["board"], trace_of(c.scene).motion,
-                                     sw["start_s"].get<double>(), sw["end_s"].get<double>()) -
-          1.0;
-      zb_max =
-          std::max(zb_max, std::abs(value(g["zero_bias_V"]) - t["rest_zero_rate_V"].get<double>()));
+      const auto& cal = *r.calibration;
+      line_err += g.least_squares.value / expected_straight_line(r, t, cal.t_s(cal.swing_begin),
+                                                                 cal.t_s(cal.swing_end - 1)) -
+                  1.0;
+      zb_max = std::max(zb_max, std::abs(g.zero_bias_V.value - t.rest_zero_rate_V));
     }
-    fs::remove_all(dir);
+    // One simulation per board, whatever the number of seeds.
+    EXPECT_LE(physics_cache().simulations(), 2u);
     std::printf("\n%s, %s (%d seeds, physics shared): error against the as-built scale, %%\n",
                 c.scene, c.channel, kSeeds);
     std::printf("  %-20s %9s %9s %9s %9s\n", "method", "mean", "sd", "mean SE", "coverage");
@@ -201,7 +233,11 @@ TEST(GroundTruth, MonteCarloOverSeedsOnTheSimulatedRig) {
 
 TEST(GroundTruth, CountsInAnotherLayoutWithTheMappingOptionsGiveTheSameAnswer) {
   const fs::path native = scratch("native"), lab = scratch("lab");
-  record_and_calibrate("paper_idg500.yaml", 7, native);
+  write_simulation(trial_of("paper_idg500.yaml", 7), native,
+                   SimulateOptions{.truth_rate_Hz = {}, .frames = {}, .figures = false});
+  CalibrateOptions o;
+  o.method.seed = 7;
+  calibrate_directory(native, o, false);
   const json a = json::parse(std::ifstream(native / "calibration.json"));
   test::write_counts_layout(native, lab / "log.csv", {{"idg500_gyro_y_V", "ch2"}});
   fs::copy_file(native / "pot_static.csv", lab / "static.csv");
@@ -262,7 +298,8 @@ TEST(GroundTruth, CountsInAnotherLayoutWithTheMappingOptionsGiveTheSameAnswer) {
           << m << " " << k;
     }
   }
-  EXPECT_NEAR(value(gb["zero_bias_V"]), value(ga["zero_bias_V"]), 1e-12);
+  EXPECT_NEAR(gb["zero_bias_V"]["value"].get<double>(), ga["zero_bias_V"]["value"].get<double>(),
+              1e-12);
   EXPECT_EQ(gb["verdict"], ga["verdict"]);
   EXPECT_EQ(gb["polarity"], ga["polarity"]);
   EXPECT_NEAR(b["pendulum"]["zeta"].get<double>(), a["pendulum"]["zeta"].get<double>(), 1e-12);

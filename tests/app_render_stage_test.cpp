@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/renders/overlay.hpp"
 #include "gyrorig/renders/pinhole.hpp"
 #include "gyrorig/renders/png.hpp"
@@ -23,7 +24,7 @@
 namespace gyrorig::app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // Whether the segment from p to the eye passes through the box of any solid in the scene
 // (bricks, cylinders and ellipsoids by their bounding boxes, slab test). The markers (discs)

@@ -9,8 +9,12 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/recording_files.hpp"
+#include "gyrorig/io/truth_files.hpp"
+#include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/scene/scene.hpp"
-#include "sensors_stage.hpp"
 #include "support/run_gyrorig.hpp"
 #include "support/sensors_fixtures.hpp"
 
@@ -20,6 +24,18 @@ namespace {
 using gyrorig::testing::read_text;
 using gyrorig::testing::TempDir;
 using nlohmann::json;
+
+// What simulate writes of the sensors (recording.csv, recording.json, pot_static.csv), and
+// truth.json's sensors section.
+json record_sensors(const scene::Scene& s, const sensors::MotionTruth& m, std::uint64_t seed,
+                    const std::filesystem::path& dir) {
+  const pipeline::SensorsResult r = pipeline::record_sensors(s, m, seed);
+  io::ensure_directory(dir);
+  io::write_file_atomic(dir / "recording.csv", io::recording_csv(r.recording));
+  io::write_file_atomic(dir / "recording.json", io::recording_json(s, r.recording).dump(2) + "\n");
+  io::write_file_atomic(dir / "pot_static.csv", io::pot_static_csv(r.pot_static));
+  return io::sensors_truth_json(s, r.recording, r.pot_static, r.gyro_truth, m.rate_Hz);
+}
 
 struct Csv {
   std::vector<std::string> header;
@@ -149,7 +165,7 @@ TEST(SensorsStage, InvertedIdg500IsCalibratedAgainstThePivot) {
   gyrorig::testing::Swing w;
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (const auto& row : csv.rows) {
-    const double x = gyrorig::testing::swing_rate_rad_s(w, row[0]) * 180 / M_PI, y = row[3];
+    const double x = gyrorig::testing::swing_rate_rad_s(w, row[0]) * 180 / core::kPi, y = row[3];
     sx += x, sy += y, sxx += x * x, sxy += x * y;
   }
   const double n = static_cast<double>(csv.rows.size());

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "support/run_gyrorig.hpp"
 
@@ -172,8 +173,8 @@ TEST(Simulate, SecondOrderModelComparisonMatchesTheAmplitudeLaw) {
     return nlohmann::json::parse(read_text(d.path() / "truth.json"))["second_order_model"];
   };
   const auto expected_slip_deg = [](double theta0_deg) {
-    const double th = theta0_deg * M_PI / 180.0;
-    return 2.0 * M_PI * 10.0 * th * th / 16.0 * theta0_deg;
+    const double th = theta0_deg * core::kPi / 180.0;
+    return 2.0 * core::kPi * 10.0 * th * th / 16.0 * theta0_deg;
   };
   const double small_err = cmp(small)["theta_max_error_first_deg"];
   // 1 deg: 0.0012 deg predicted. The factor 2 covers the second-order terms of the slip.

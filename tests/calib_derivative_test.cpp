@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -32,7 +33,7 @@ TEST(Derivative, ExactForQuadraticsEverywhereAndQuarticsInside) {
 TEST(Derivative, SineGainIsTheFivePointStencilsResponse) {
   // Inside, the stencil's gain at w is (8 sin wh - sin 2wh) / (6 wh): for the pendulum's
   // 0.7 Hz at 200 Hz that is 1 - 1e-8, where three points would give 1 - 8e-5.
-  const double fs = 200.0, f = 0.7, w = 2.0 * std::numbers::pi * f, h = 1.0 / fs;
+  const double fs = 200.0, f = 0.7, w = 2.0 * core::kPi * f, h = 1.0 / fs;
   const Eigen::Index n = 400;
   Eigen::VectorXd x(n);
   for (Eigen::Index i = 0; i < n; ++i) x(i) = std::sin(w * static_cast<double>(i) * h);

@@ -8,11 +8,12 @@
 #include <vector>
 
 #include "gyrorig/calib/optical_tracker.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 struct Disc {
   Eigen::Vector3d centre;  // in G, in a plane z = centre.z()

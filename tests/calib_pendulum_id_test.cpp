@@ -7,6 +7,7 @@
 
 #include "calib_synthetic.hpp"
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -26,13 +27,12 @@ TEST(PendulumId, LogDecrementOnAClosedFormDampedSine) {
   const double wd = s.omega_n_rad_s * std::sqrt(1 - s.zeta * s.zeta);
   for (std::size_t k = 0; k < tps.size(); ++k) {
     // A parabola through three samples of a cosine peak: time error ~ (w h)^2 h / 24, ~1e-7 s.
-    EXPECT_NEAR(tps[k].t_s, s.release_t_s + static_cast<double>(k + 1) * std::numbers::pi / wd,
-                2e-6);
+    EXPECT_NEAR(tps[k].t_s, s.release_t_s + static_cast<double>(k + 1) * core::kPi / wd, 2e-6);
   }
   const PendulumId id = identify_pendulum(tps);
   EXPECT_NEAR(id.zeta, 0.013, 1e-6);
   EXPECT_NEAR(id.omega_n_rad_s, 4.1, 1e-6);
-  EXPECT_NEAR(id.damped_period_s, 2 * std::numbers::pi / wd, 1e-7);
+  EXPECT_NEAR(id.damped_period_s, 2 * core::kPi / wd, 1e-7);
   EXPECT_NEAR(id.equilibrium_deg, 1.2, 1e-4);
   for (double z : id.zeta_per_cycle) EXPECT_NEAR(z, 0.013, 1e-5);
 }

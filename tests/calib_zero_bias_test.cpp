@@ -7,6 +7,7 @@
 
 #include "gyrorig/calib/bootstrap.hpp"
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -62,7 +63,7 @@ TEST(ZeroBias, QuantizedFlatRestKeepsAnHonestFloor) {
   const double lsb = 3.3 / 4096.0;
   const Eigen::VectorXd V = Eigen::VectorXd::Constant(500, 1860 * lsb);
   const ZeroBias zb = estimate_zero_bias(V, {range(0, 500)}, lsb);
-  EXPECT_NEAR(zb.std_error_V, lsb / std::numbers::pi / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(zb.std_error_V, lsb / core::kPi / std::sqrt(3.0), 1e-12);
   const ZeroBias unknown = estimate_zero_bias(V, {range(0, 500)}, 0.0);
   EXPECT_EQ(unknown.std_error_V, 0.0);
 }

@@ -7,11 +7,12 @@
 
 #include "gyrorig/calib/bootstrap.hpp"
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 
 TEST(Zplp, KaiserDesignParameters) {
   const ZplpDesign d = design_zplp(200.0, 4.0, 8.0, 60.0);

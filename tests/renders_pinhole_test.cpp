@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::renders {
 namespace {
@@ -20,7 +21,7 @@ CameraSpec looking_down_z(double distance_m) {
 
 TEST(Pinhole, IntrinsicsFollowFromFieldOfViewAndSize) {
   const PinholeCamera cam = pinhole_camera(looking_down_z(2.0));
-  EXPECT_NEAR(cam.fy_px, 240.0 / std::tan(20.0 * M_PI / 180.0), 1e-9);
+  EXPECT_NEAR(cam.fy_px, 240.0 / std::tan(20.0 * core::kPi / 180.0), 1e-9);
   EXPECT_EQ(cam.fx_px, cam.fy_px);
   EXPECT_EQ(cam.cx_px, 319.5);
   EXPECT_EQ(cam.cy_px, 239.5);
@@ -36,7 +37,7 @@ TEST(Pinhole, ProjectsWithXRightAndYDown) {
   EXPECT_NEAR(r[0], 319.5 + cam.fx_px * 0.05, 1e-9);
   EXPECT_NEAR(r[1], 239.5 - cam.fy_px * 0.10, 1e-9);
   // A point on the upper edge of the field of view lands on the image's top edge (-0.5).
-  const double y_top = 2.0 * std::tan(20.0 * M_PI / 180.0);
+  const double y_top = 2.0 * std::tan(20.0 * core::kPi / 180.0);
   EXPECT_NEAR(cam.project({0.0, y_top, 0.0})[1], -0.5, 1e-9);
   EXPECT_THROW(cam.project({0.0, 0.0, 3.0}), std::domain_error);  // behind the eye
 }

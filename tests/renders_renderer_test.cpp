@@ -8,6 +8,7 @@
 #include <cmath>
 #include <thread>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/renders/pinhole.hpp"
 
 namespace gyrorig::renders {
@@ -91,7 +92,7 @@ TEST(Renderer, ASphereLandsOnItsPinholeProjectionWithItsApparentSize) {
       std::sqrt(std::pow(centre[0] - cam.eye_m[0], 2) + std::pow(centre[1] - cam.eye_m[1], 2) +
                 std::pow(centre[2] - cam.eye_m[2], 2));
   const double rho = pin.fy_px * std::tan(std::asin(radius / D));
-  EXPECT_NEAR(sw, M_PI * rho * rho, 0.01 * M_PI * rho * rho);
+  EXPECT_NEAR(sw, core::kPi * rho * rho, 0.01 * core::kPi * rho * rho);
 }
 
 TEST(Renderer, LitFacesFollowLambertsLaw) {
@@ -111,7 +112,7 @@ TEST(Renderer, LitFacesFollowLambertsLaw) {
   for (FrameItem* it : {&cap, &disc}) it->color_rgb = colour;
   const FrameItem shapes[] = {brick({0, 0, 0}, {0.5, 0.5, 0.05}, colour), cap, disc, ball};
   for (double angle_deg : {0.0, 60.0}) {
-    const double a = angle_deg * M_PI / 180.0;
+    const double a = angle_deg * core::kPi / 180.0;
     cam.light.direction = {std::sin(a), 0.0, -std::cos(a)};  // travels onto the +z face
     Renderer r(cam);
     for (const FrameItem& shape : shapes) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <string>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/renders/png.hpp"
 #include "gyrorig/renders/renderer.hpp"
 #include "gyrorig/scene/scene.hpp"
@@ -220,7 +221,7 @@ TEST(RigScene, GoldenFrameOfThePaperRig) {
   const sim::RigModel model(sc.rig, sc.trial.release_deg);
   const RigDrawing drawing(model, sc.camera);
   Renderer renderer(sc.camera);
-  const double theta = -20.0 * M_PI / 180.0;
+  const double theta = -20.0 * core::kPi / 180.0;
   const RgbImage frame = renderer.render(drawing.scene_at(theta));
   const std::filesystem::path golden =
       std::filesystem::path(GYRORIG_TEST_DATA_DIR) / "renders_golden_paper_idg300.png";
@@ -235,7 +236,7 @@ TEST(RigScene, GoldenFrameOfThePaperRig) {
   EXPECT_TRUE(within_tolerance(d)) << "mean " << d.mean_abs << ", far " << d.fraction_far;
 
   // The tolerance is tight enough to see a small real change.
-  const RgbImage turned = renderer.render(drawing.scene_at(theta + 0.3 * M_PI / 180.0));
+  const RgbImage turned = renderer.render(drawing.scene_at(theta + 0.3 * core::kPi / 180.0));
   const Difference t = compare(turned, want);
   EXPECT_FALSE(within_tolerance(t)) << "mean " << t.mean_abs << ", far " << t.fraction_far;
 }

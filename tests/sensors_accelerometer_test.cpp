@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
@@ -31,7 +32,7 @@ TEST(Accelerometer, IdealOutputIsTheIdealTransfer) {
   }
   // Held at -40 deg, the board's z (up the arm) reads the fixture's 9.81 m/s^2 times cos 40.
   EXPECT_NEAR(Accelerometer(b, 2, 2000.0).ideal_V(m)[0],
-              1.5 + 0.3 * 9.81 / kG * std::cos(40 * M_PI / 180), 1e-12);
+              1.5 + 0.3 * 9.81 / kG * std::cos(40 * core::kPi / 180), 1e-12);
 }
 
 TEST(Accelerometer, PresetsAreRatiometric) {
@@ -57,7 +58,7 @@ TEST(Accelerometer, CrossAxisAndMisalignmentAtTheirFractions) {
   b = ideal_board();
   b.accel.misalignment_deg = {0.0, 0.0, 3.0};  // x leans +sin(3 deg) towards y
   EXPECT_NEAR(Accelerometer(b, 0, 1000.0).measure(m, 1).V[10] - 1.5,
-              0.3 * 2 * std::sin(3 * M_PI / 180), 1e-12);
+              0.3 * 2 * std::sin(3 * core::kPi / 180), 1e-12);
 }
 
 TEST(Accelerometer, WhiteNoiseLevel) {

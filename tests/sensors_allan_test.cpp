@@ -4,14 +4,14 @@
 
 #include <cmath>
 
+#include "gyrorig/core/random.hpp"
 #include "gyrorig/sensors/allan.hpp"
-#include "gyrorig/sensors/random_stream.hpp"
 
 namespace gyrorig::sensors {
 namespace {
 
 TEST(Allan, WhiteNoiseFallsAsOneOverRootTau) {
-  RandomStream s(1);
+  core::RandomStream s(1);
   Eigen::VectorXd y(200000);
   s.fill_normal(y, 0.5);
   y.array() += 7.0;  // an offset cancels

@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 
 namespace gyrorig::sensors {
@@ -20,7 +21,7 @@ TEST(AxisGeometry, DefaultMountingPutsBoardYOnThePivotAxis) {
 
 TEST(AxisGeometry, BodyFixedSequenceOrder) {
   // Body-fixed x, then y, then z: the product Rx Ry Rz, as Simbody's BodyRotationSequence.
-  const double a = 30.0, b = -50.0, c = 10.0, d = M_PI / 180.0;
+  const double a = 30.0, b = -50.0, c = 10.0, d = core::kPi / 180.0;
   const Eigen::Matrix3d want = (Eigen::AngleAxisd(a * d, Eigen::Vector3d::UnitX()) *
                                 Eigen::AngleAxisd(b * d, Eigen::Vector3d::UnitY()) *
                                 Eigen::AngleAxisd(c * d, Eigen::Vector3d::UnitZ()))
@@ -36,8 +37,8 @@ TEST(AxisGeometry, CrossAxisIsAdditiveAndExactlyTheFraction) {
 TEST(AxisGeometry, MisalignmentRotatesTheAxis) {
   // The y axis turned by 2 deg about z leans -sin(2 deg) towards x.
   const Eigen::Vector3d s = sensing_vector(1, {0.0, 0.0, 0.0}, {0.0, 0.0, 2.0});
-  EXPECT_NEAR(s.x(), -std::sin(2.0 * M_PI / 180.0), 1e-15);
-  EXPECT_NEAR(s.y(), std::cos(2.0 * M_PI / 180.0), 1e-15);
+  EXPECT_NEAR(s.x(), -std::sin(2.0 * core::kPi / 180.0), 1e-15);
+  EXPECT_NEAR(s.y(), std::cos(2.0 * core::kPi / 180.0), 1e-15);
   EXPECT_NEAR(s.z(), 0.0, 1e-15);
 }
 

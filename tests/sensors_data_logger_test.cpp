@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
 
@@ -103,7 +104,7 @@ TEST(DataLogger, AntiAliasFilterAttenuatesAboveItsCorner) {
   // 170 Hz aliases to 30 Hz at 200 Hz; the filter leaves |H(170)| of it.
   Eigen::VectorXd x(20001);
   for (Eigen::Index k = 0; k < x.size(); ++k) {
-    x[k] = 1.5 + std::sin(2 * M_PI * 170.0 * static_cast<double>(k) / fs);
+    x[k] = 1.5 + std::sin(2 * core::kPi * 170.0 * static_cast<double>(k) / fs);
   }
   const Eigen::VectorXd v = d.record(x, 0, d.sample_count(10.0));
   const double h = std::abs(LowPassFilter({4, 40.0}, fs).response(170.0));

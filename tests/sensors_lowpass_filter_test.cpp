@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/lowpass_filter.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
 
@@ -18,13 +19,13 @@ std::complex<double> measured_gain(const LowPassFilter& lpf, double rate_Hz, dou
   const auto n = static_cast<Eigen::Index>(std::round((periods + 10.0) / f_Hz * rate_Hz));
   Eigen::VectorXd x(n);
   for (Eigen::Index k = 0; k < n; ++k)
-    x[k] = std::sin(2 * M_PI * f_Hz * static_cast<double>(k) / rate_Hz);
+    x[k] = std::sin(2 * core::kPi * f_Hz * static_cast<double>(k) / rate_Hz);
   lpf.apply(x);
   const auto start = static_cast<Eigen::Index>(std::round(10.0 / f_Hz * rate_Hz));
   const Eigen::Index m = n - start;
   Eigen::MatrixXd a(m, 2);
   for (Eigen::Index k = 0; k < m; ++k) {
-    const double ph = 2 * M_PI * f_Hz * static_cast<double>(start + k) / rate_Hz;
+    const double ph = 2 * core::kPi * f_Hz * static_cast<double>(start + k) / rate_Hz;
     a(k, 0) = std::sin(ph);
     a(k, 1) = std::cos(ph);
   }
@@ -66,7 +67,8 @@ TEST(LowPassFilter, GainAndPhaseMatchTheTransferFunction) {
     }
     // Butterworth: |H(fc)| = 1/sqrt(2) and phase -order * 45 deg at the corner.
     EXPECT_NEAR(std::abs(lpf.response(c.corner_Hz)), std::sqrt(0.5), 1e-12);
-    EXPECT_NEAR(unwrapped_phase(lpf, c.corner_Hz) * 180 / M_PI, -45.0 * c.order, 1e-6) << c.order;
+    EXPECT_NEAR(unwrapped_phase(lpf, c.corner_Hz) * 180 / core::kPi, -45.0 * c.order, 1e-6)
+        << c.order;
   }
 }
 
@@ -80,7 +82,7 @@ TEST(LowPassFilter, StartsSteadyAndPassesDc) {
 TEST(LowPassFilter, ExactForARamp) {
   // A ramp is linear between samples, so the output equals the continuous filter's exact
   // response: for one pole, u(t) = t gives t - tau (1 - exp(-t / tau)) from rest at 0.
-  const double fc = 10.0, tau = 1.0 / (2 * M_PI * fc), fs = 1000.0;
+  const double fc = 10.0, tau = 1.0 / (2 * core::kPi * fc), fs = 1000.0;
   const LowPassFilter lpf({1, fc}, fs);
   Eigen::VectorXd x = Eigen::VectorXd::LinSpaced(2000, 0.0, 1999.0) / fs;
   lpf.apply(x);

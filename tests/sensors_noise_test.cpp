@@ -13,7 +13,7 @@ namespace {
 constexpr double kFloor = 0.6642824702;  // sqrt(2 ln 2 / pi): flicker Allan floor per unit B
 
 TEST(Noise, WhiteNoiseSigmaIsDensityTimesRootRate) {
-  RandomStream s(11);
+  core::RandomStream s(11);
   const double density = 0.02, rate = 2000.0;
   Eigen::VectorXd x = Eigen::VectorXd::Constant(400000, 3.0);
   add_white_noise(x, density, rate, s);
@@ -23,7 +23,7 @@ TEST(Noise, WhiteNoiseSigmaIsDensityTimesRootRate) {
 }
 
 TEST(Noise, ZeroDensityDrawsNothing) {
-  RandomStream a(3), b(3);
+  core::RandomStream a(3), b(3);
   Eigen::VectorXd x = Eigen::VectorXd::Ones(10);
   add_white_noise(x, 0.0, 100.0, a);
   EXPECT_EQ(x, Eigen::VectorXd::Ones(10));
@@ -32,7 +32,7 @@ TEST(Noise, ZeroDensityDrawsNothing) {
 
 TEST(Noise, GaussMarkovKeepsItsVarianceAndCorrelation) {
   const FlickerBank one{{1.0}, {2.0}};  // tau 1 s, sigma 2
-  RandomStream bias(5), walk(6);
+  core::RandomStream bias(5), walk(6);
   const double rate = 100.0;
   const Eigen::VectorXd x = slow_bias(one, 0.0, rate, 1000000, 1, bias, walk);
   const double var = (x.array() - x.mean()).square().mean();
@@ -50,7 +50,7 @@ TEST(Noise, RateRandomWalkVarianceGrowsAsKSquaredT) {
   const int runs = 2000;
   double sum2 = 0.0;
   for (int r = 0; r < runs; ++r) {
-    RandomStream bias(1), walk(stream_seed(9, "walk", std::to_string(r)));
+    core::RandomStream bias(1), walk(core::stream_seed(9, "walk", std::to_string(r)));
     const Eigen::VectorXd b = slow_bias(FlickerBank{}, k, rate, 1001, 1, bias, walk);
     EXPECT_EQ(b[0], 0.0);
     sum2 += b[1000] * b[1000];  // at t = 10 s
@@ -78,7 +78,7 @@ TEST(Noise, SlowTermsAreLinearBetweenCoarseSamples) {
   EXPECT_EQ(slow_noise_decimation(2000.0, 0.05), 10);  // 5 ms
   EXPECT_EQ(slow_noise_decimation(2000.0, 10.0), 20);  // capped at 10 ms
   EXPECT_EQ(slow_noise_decimation(50.0, 0.1), 1);
-  RandomStream b1(1), w1(2);
+  core::RandomStream b1(1), w1(2);
   const Eigen::VectorXd x = slow_bias(flicker_bank(1.0, 0.1, 10.0), 0.1, 2000.0, 95, 10, b1, w1);
   for (int k = 0; k + 10 < 95; k += 10) {
     for (int i = 1; i < 10; ++i) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
@@ -11,7 +12,7 @@
 namespace gyrorig::sensors {
 namespace {
 
-constexpr double kD = M_PI / 180.0;
+constexpr double kD = core::kPi / 180.0;
 
 TEST(Potentiometer, IdealTransferIsTheStraightLine) {
   const Potentiometer p(PotentiometerSpec{}, OpAmpSpec{}, 2000.0);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <unsupported/Eigen/FFT>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/allan.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
@@ -17,7 +18,7 @@ namespace gyrorig::sensors {
 namespace {
 
 constexpr double kFloor = 0.6642824702;  // sqrt(2 ln 2 / pi)
-constexpr double kD = M_PI / 180.0;
+constexpr double kD = core::kPi / 180.0;
 
 // An IDG-300 board with every error off on the y output (index 1).
 BoardSpec ideal_board() {
@@ -247,7 +248,7 @@ Eigen::VectorXd welch_psd(const Eigen::VectorXd& x, double rate_Hz, Eigen::Index
   Eigen::FFT<double> fft;
   Eigen::VectorXd w(len), psd = Eigen::VectorXd::Zero(len);
   for (Eigen::Index i = 0; i < len; ++i) {
-    w[i] = 0.5 - 0.5 * std::cos(2 * M_PI * static_cast<double>(i) / static_cast<double>(len));
+    w[i] = 0.5 - 0.5 * std::cos(2 * core::kPi * static_cast<double>(i) / static_cast<double>(len));
   }
   const double norm = rate_Hz * w.squaredNorm();
   int segments = 0;

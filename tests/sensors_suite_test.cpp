@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
@@ -109,7 +110,7 @@ TEST(Suite, RestPeriodsBeforeReleaseAndAfterAStop) {
   EXPECT_NEAR(r.release_t_s, logger.logger_time_s(2.0), 1e-15);
   EXPECT_EQ(r.rest_periods[0].start_s, 0.0);
   // Margin: 0.1 s plus five time constants of the slowest filter (the 50 Hz accelerometers).
-  const double margin = 0.1 + 5.0 / (2 * M_PI * 50.0);
+  const double margin = 0.1 + 5.0 / (2 * core::kPi * 50.0);
   EXPECT_NEAR(r.rest_periods[0].end_s, r.release_t_s - margin, 1e-12);
   EXPECT_EQ(r.rest_periods[0].what, "held at the stopper");
   EXPECT_NEAR(r.rest_periods[1].start_s, logger.logger_time_s(8.0) + margin, 1e-12);
@@ -141,7 +142,7 @@ TEST(Suite, PotStaticCalibration) {
   for (const auto& row : rows) {
     // The hold's mean is the true transfer at the angle actually held: the output noise
     // (~0.2 mV rms) averaged over 400 samples and rounding to 0.8 mV steps leave < 1 mV.
-    EXPECT_NEAR(row.pot_V, pot.static_V(row.true_angle_deg * M_PI / 180), 1e-3);
+    EXPECT_NEAR(row.pot_V, pot.static_V(row.true_angle_deg * core::kPi / 180), 1e-3);
     EXPECT_LT(row.pot_std_V, 2e-3);
     spread = std::max(spread, std::fabs(row.true_angle_deg - row.angle_deg));
   }

@@ -6,11 +6,12 @@
 #include <cmath>
 #include <vector>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sim/rig_model.hpp"
 
 namespace gyrorig::sim::testing {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 // Times at which theta crosses `level` going down (theta decreasing), after t_from.

@@ -7,12 +7,13 @@
 #include <string>
 #include <tuple>
 #include <vector>
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 Eigen::Vector3d chroma(const Eigen::Vector3d& c) { return c - Eigen::Vector3d::Constant(c.mean()); }
 

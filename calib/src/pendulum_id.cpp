@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -87,7 +88,7 @@ PendulumId identify_pendulum(const std::vector<TurningPoint>& tps) {
   const auto [s_lnP, c_lnP] = line_fit(k, lnP);
   (void)c_lnP;
   id.log_decrement = -2.0 * s_lnP;  // two half swings per period
-  const double two_pi = 2.0 * std::numbers::pi;
+  const double two_pi = 2.0 * core::kPi;
   id.zeta = id.log_decrement / std::sqrt(two_pi * two_pi + id.log_decrement * id.log_decrement);
   id.damped_period_s = 2.0 * line_fit(kt, t).first;
   id.omega_n_rad_s = two_pi / (id.damped_period_s * std::sqrt(1.0 - id.zeta * id.zeta));

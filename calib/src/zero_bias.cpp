@@ -6,6 +6,7 @@
 
 #include "gyrorig/calib/calib_error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 
@@ -63,8 +64,7 @@ ZeroBias estimate_zero_bias(const Eigen::Ref<const Eigen::VectorXd>& V,
   if (lsb_V > 0.0) {
     const double s = zb.std_V;
     const double bound =
-        lsb_V / std::numbers::pi *
-        std::exp(-2.0 * std::numbers::pi * std::numbers::pi * s * s / (lsb_V * lsb_V));
+        lsb_V / core::kPi * std::exp(-2.0 * core::kPi * core::kPi * s * s / (lsb_V * lsb_V));
     var_mean += bound * bound / 3.0;
   }
   zb.std_error_V = std::sqrt(var_mean);

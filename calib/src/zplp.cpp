@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -33,7 +34,7 @@ ZplpDesign design_zplp(double fs, double cutoff_Hz, double stop_Hz, double atten
   d.ideal_cutoff_Hz = 0.5 * (cutoff_Hz + stop_Hz);
   d.kaiser_beta = kaiser_beta_for(attenuation_dB);
   // Kaiser's length formula: order M = (A - 7.95) / (2.285 * transition width in rad/sample).
-  const double dw = 2.0 * std::numbers::pi * (stop_Hz - cutoff_Hz) / fs;
+  const double dw = 2.0 * core::kPi * (stop_Hz - cutoff_Hz) / fs;
   auto M = static_cast<Eigen::Index>(std::ceil((attenuation_dB - 7.95) / (2.285 * dw)));
   if (M < 2) M = 2;
   if (M % 2 != 0) ++M;  // even order: odd length, type I, a whole-sample delay
@@ -46,8 +47,7 @@ ZplpDesign design_zplp(double fs, double cutoff_Hz, double stop_Hz, double atten
     const double m = static_cast<double>(k) - 0.5 * static_cast<double>(M);
     const double arg = 2.0 * static_cast<double>(k) / static_cast<double>(M) - 1.0;
     const double w = std::cyl_bessel_i(0.0, d.kaiser_beta * std::sqrt(1.0 - arg * arg)) / i0b;
-    const double ideal =
-        m == 0.0 ? 2.0 * fc : std::sin(2.0 * std::numbers::pi * fc * m) / (std::numbers::pi * m);
+    const double ideal = m == 0.0 ? 2.0 * fc : std::sin(2.0 * core::kPi * fc * m) / (core::kPi * m);
     d.h(k) = ideal * w;
   }
   d.h /= d.h.sum();  // unit gain at DC: a constant rate passes exactly
@@ -90,7 +90,7 @@ Eigen::VectorXd zero_phase_filter(const ZplpDesign& design,
 std::complex<double> fir_response(const Eigen::Ref<const Eigen::VectorXd>& h, double f_Hz,
                                   double sample_rate_Hz) {
   std::complex<double> H = 0.0;
-  const double w = 2.0 * std::numbers::pi * f_Hz / sample_rate_Hz;
+  const double w = 2.0 * core::kPi * f_Hz / sample_rate_Hz;
   for (Eigen::Index k = 0; k < h.size(); ++k) {
     H += h(k) * std::polar(1.0, -w * static_cast<double>(k));
   }

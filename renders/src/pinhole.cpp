@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::renders {
 
@@ -31,7 +32,7 @@ PinholeCamera pinhole_camera(const CameraSpec& camera) {
   PinholeCamera c;
   c.width_px = camera.width_px;
   c.height_px = camera.height_px;
-  const double half_fov = 0.5 * camera.fov_y_deg * M_PI / 180.0;
+  const double half_fov = 0.5 * camera.fov_y_deg * core::kPi / 180.0;
   c.fy_px = 0.5 * camera.height_px / std::tan(half_fov);
   c.fx_px = c.fy_px;
   c.cx_px = 0.5 * camera.width_px - 0.5;

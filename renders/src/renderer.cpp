@@ -7,6 +7,7 @@
 
 #include "gl_api.hpp"
 #include "gl_context.hpp"
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/renders/pinhole.hpp"
 
 namespace gyrorig::renders {
@@ -68,7 +69,7 @@ GLuint compile_cylinder() {
   gl().NewList(list, GL_COMPILE);
   gl().Begin(GL_TRIANGLE_STRIP);
   for (int i = 0; i <= kSegments; ++i) {
-    const double a = 2.0 * M_PI * i / kSegments;
+    const double a = 2.0 * core::kPi * i / kSegments;
     const double c = std::cos(a), s = std::sin(a);
     gl().Normal3d(c, 0, s);
     vertex(c, 1, s);
@@ -80,7 +81,7 @@ GLuint compile_cylinder() {
     gl().Normal3d(0, sign, 0);
     vertex(0, sign, 0);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2.0 * M_PI * i / kSegments;
+      const double a = 2.0 * core::kPi * i / kSegments;
       vertex(std::cos(a), sign, std::sin(a));
     }
     gl().End();
@@ -93,10 +94,10 @@ GLuint compile_sphere() {
   const GLuint list = gl().GenLists(1);
   gl().NewList(list, GL_COMPILE);
   for (int j = 0; j < kStacks; ++j) {
-    const double t0 = M_PI * j / kStacks, t1 = M_PI * (j + 1) / kStacks;
+    const double t0 = core::kPi * j / kStacks, t1 = core::kPi * (j + 1) / kStacks;
     gl().Begin(GL_TRIANGLE_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2.0 * M_PI * i / kSegments;
+      const double a = 2.0 * core::kPi * i / kSegments;
       for (double t : {t0, t1}) {
         const double x = std::sin(t) * std::cos(a), y = std::cos(t), z = std::sin(t) * std::sin(a);
         gl().Normal3d(x, y, z);
@@ -115,7 +116,7 @@ GLuint compile_cone() {
   gl().NewList(list, GL_COMPILE);
   gl().Begin(GL_TRIANGLES);
   for (int i = 0; i < kSegments; ++i) {
-    const double a0 = 2.0 * M_PI * i / kSegments, a1 = 2.0 * M_PI * (i + 1) / kSegments;
+    const double a0 = 2.0 * core::kPi * i / kSegments, a1 = 2.0 * core::kPi * (i + 1) / kSegments;
     const double am = 0.5 * (a0 + a1);
     const double k = 1.0 / std::sqrt(2.0);  // side normal of a unit-height, unit-radius cone
     gl().Normal3d(k * std::cos(am), k, k * std::sin(am));
@@ -130,7 +131,7 @@ GLuint compile_cone() {
   gl().Normal3d(0, -1, 0);
   vertex(0, 0, 0);
   for (int i = 0; i <= kSegments; ++i) {
-    const double a = 2.0 * M_PI * i / kSegments;
+    const double a = 2.0 * core::kPi * i / kSegments;
     vertex(std::cos(a), 0, std::sin(a));
   }
   gl().End();
@@ -146,7 +147,7 @@ GLuint compile_disc() {
   gl().Normal3d(0, 0, 1);
   vertex(0, 0, 0);
   for (int i = 0; i <= kSegments; ++i) {
-    const double a = 2.0 * M_PI * i / kSegments;
+    const double a = 2.0 * core::kPi * i / kSegments;
     vertex(std::cos(a), std::sin(a), 0);
   }
   gl().End();
@@ -158,9 +159,9 @@ void draw_torus(double ring, double tube) {
   for (int j = 0; j < kStacks; ++j) {
     gl().Begin(GL_TRIANGLE_STRIP);
     for (int i = 0; i <= kSegments; ++i) {
-      const double a = 2.0 * M_PI * i / kSegments;
+      const double a = 2.0 * core::kPi * i / kSegments;
       for (int k : {j, j + 1}) {
-        const double b = 2.0 * M_PI * k / kStacks;
+        const double b = 2.0 * core::kPi * k / kStacks;
         const double nx = std::cos(b) * std::cos(a), ny = std::cos(b) * std::sin(a);
         const double nz = std::sin(b);
         gl().Normal3d(nx, ny, nz);
@@ -366,7 +367,7 @@ struct Renderer::Impl {
     gl().Enable(GL_LIGHTING);
     gl().PushMatrix();
     gl().Translated(base[0], base[1], base[2]);
-    const double angle = std::acos(std::clamp(u[1], -1.0, 1.0)) * 180.0 / M_PI;
+    const double angle = std::acos(std::clamp(u[1], -1.0, 1.0)) * 180.0 / core::kPi;
     if (std::abs(u[0]) + std::abs(u[2]) > 1e-12) {
       gl().Rotated(angle, u[2], 0.0, -u[0]);
     } else if (u[1] < 0) {

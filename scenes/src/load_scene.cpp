@@ -51,6 +51,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   YAML::Emitter out;
   out << r.resolved();
   s.resolved_yaml = std::string(out.c_str()) + "\n";
+  // The physics depends on rig: and trial: alone, so trials that differ only in their sensors,
+  // seeds or camera share one simulation (pipeline's physics cache).
+  YAML::Node physics(YAML::NodeType::Map);
+  physics["rig"] = r.resolved()["rig"];
+  physics["trial"] = r.resolved()["trial"];
+  YAML::Emitter key;
+  key << physics;
+  s.physics_key = key.c_str();
   return s;
 }
 

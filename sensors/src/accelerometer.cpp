@@ -28,7 +28,7 @@ AnalogOutput Accelerometer::measure(const MotionTruth& m, std::uint64_t seed) co
   AnalogOutput out;
   Eigen::VectorXd a = m.f_I_m_s2 * (sense_ / kStandardGravity_m_s2);
   {
-    RandomStream white(seed, name_, "white");
+    core::RandomStream white(seed, name_, "white");
     add_white_noise(a, axis_.noise_density_g_per_rtHz, rate_Hz_, white);
   }
   const double range = axis_.range_g;

@@ -5,13 +5,14 @@
 #include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
 
 namespace gyrorig::sensors {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
   throw SpecError(path + "." + key + ": " + what);

@@ -2,16 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
+#include "gyrorig/core/units.hpp"
 
 namespace gyrorig::sensors {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr int kPerDecade = 2;  // ripple of the bank's Allan floor well under 1 % (docs/sensors.md)
 }  // namespace
 
 void add_white_noise(Eigen::Ref<Eigen::VectorXd> x, double density_per_rtHz, double rate_Hz,
-                     RandomStream& stream) {
+                     core::RandomStream& stream) {
   if (density_per_rtHz == 0.0) return;
   stream.add_normal(x, density_per_rtHz * std::sqrt(rate_Hz));
 }
@@ -51,8 +52,8 @@ int slow_noise_decimation(double rate_Hz, double tau_min_s) {
 }
 
 Eigen::VectorXd slow_bias(const FlickerBank& bank, double random_walk_per_rts, double rate_Hz,
-                          Eigen::Index n, int decimation, RandomStream& bias_stream,
-                          RandomStream& walk_stream) {
+                          Eigen::Index n, int decimation, core::RandomStream& bias_stream,
+                          core::RandomStream& walk_stream) {
   Eigen::VectorXd out = Eigen::VectorXd::Zero(n);
   if (n == 0 || (bank.tau_s.empty() && random_walk_per_rts == 0.0)) return out;
   const double h = decimation / rate_Hz;

@@ -45,11 +45,11 @@ AnalogOutput Potentiometer::measure(const Eigen::VectorXd& theta_rad, std::uint6
   const Eigen::Index n = theta_rad.size();
   Eigen::VectorXd wiper_noise = Eigen::VectorXd::Zero(n), input_noise = Eigen::VectorXd::Zero(n);
   {
-    RandomStream s(seed, name, "wiper");
+    core::RandomStream s(seed, name, "wiper");
     add_white_noise(wiper_noise, pot_.wiper_noise_V_per_rtHz, rate_Hz_, s);
   }
   {
-    RandomStream s(seed, name, "opamp_input");
+    core::RandomStream s(seed, name, "opamp_input");
     add_white_noise(input_noise, opamp_.input_noise_V_per_rtHz, rate_Hz_, s);
   }
   AnalogOutput out;

@@ -55,15 +55,15 @@ AnalogOutput RateGyro::measure(const MotionTruth& m, std::uint64_t seed) const {
   AnalogOutput out;
   Eigen::VectorXd r = sensed_rate_dps(m);
   {
-    RandomStream bias(seed, noise_name_, "bias_instability");
-    RandomStream walk(seed, noise_name_, "rate_random_walk");
+    core::RandomStream bias(seed, noise_name_, "bias_instability");
+    core::RandomStream walk(seed, noise_name_, "rate_random_walk");
     out.drift =
         slow_bias(bank_, axis_.rate_random_walk_dps_per_rts, rate_Hz_, n,
                   slow_noise_decimation(rate_Hz_, axis_.bias_instability_tau_min_s), bias, walk);
   }
   r += out.drift;
   {
-    RandomStream white(seed, noise_name_, "white");
+    core::RandomStream white(seed, noise_name_, "white");
     add_white_noise(r, axis_.noise_density_dps_per_rtHz, rate_Hz_, white);
   }
   const double k3 = cubic_coefficient(axis_);

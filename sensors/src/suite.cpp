@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
@@ -11,7 +12,7 @@ namespace gyrorig::sensors {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr double kRestRate_dps = 0.05;  // "stopped": far below every gyro's noise and LSB
 constexpr double kRestMin_s = 1.0;
 
@@ -129,7 +130,7 @@ std::vector<PotStaticRow> record_pot_static(const SuiteSpec& spec, double intern
   // Internal samples covering the last logger instant, with the interpolation's neighbours.
   const auto n_int =
       static_cast<Eigen::Index>(std::ceil(logger.true_time_s(n - 1, 0) * internal_rate_Hz)) + 3;
-  RandomStream setting(seed, "pot_static", "setting");
+  core::RandomStream setting(seed, "pot_static", "setting");
   std::vector<PotStaticRow> rows;
   for (int t = 1; t <= spec.pot_static.trials; ++t) {
     for (std::size_t i = 0; i < angles.size(); ++i) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gyrorig/core/units.hpp"
 #include "pivot_losses.hpp"
 #include "rig_model_impl.hpp"
 
@@ -11,7 +12,7 @@ namespace gyrorig::sim {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr double kDeg = kPi / 180.0;
 
 void require_positive(double v, const std::string& what) {

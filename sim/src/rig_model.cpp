@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "gyrorig/core/units.hpp"
 #include "hermite.hpp"
 #include "rig_model_impl.hpp"
 #include "trace_rows.hpp"
@@ -15,7 +16,7 @@ namespace gyrorig::sim {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = core::kRadPerDeg;
 
 void check_trial(const TrialSpec& t) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("trial: " + what); };

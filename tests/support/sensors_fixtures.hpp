@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/motion_truth.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 
@@ -48,7 +49,7 @@ inline sensors::MotionTruth swing_motion(const Swing& w) {
   m.theta_rad.resize(n);
   m.w_I_rad_s.resize(n, 3);
   m.f_I_m_s2.resize(n, 3);
-  const double a = w.release_deg / sensors::kDegPerRad, om = 2.0 * M_PI * w.frequency_Hz;
+  const double a = w.release_deg / sensors::kDegPerRad, om = 2.0 * core::kPi * w.frequency_Hz;
   const double lam = 1.0 / w.decay_s;
   for (Eigen::Index k = 0; k < n; ++k) {
     const double s = m.t_s[k] - w.release_t_s;
@@ -77,7 +78,7 @@ inline sensors::MotionTruth swing_motion(const Swing& w) {
 inline double swing_rate_rad_s(const Swing& w, double t) {
   const double s = t - w.release_t_s;
   if (s <= 0.0) return 0.0;
-  const double a = w.release_deg / sensors::kDegPerRad, om = 2.0 * M_PI * w.frequency_Hz;
+  const double a = w.release_deg / sensors::kDegPerRad, om = 2.0 * core::kPi * w.frequency_Hz;
   const double lam = 1.0 / w.decay_s;
   return a * std::exp(-lam * s) * (-lam * std::cos(om * s) - om * std::sin(om * s));
 }

@@ -6,26 +6,28 @@
 #include <cstdint>
 #include <vector>
 
+#include "gyrorig/core/random.hpp"
+
 namespace gyrorig::calib {
 
-// xoshiro256** seeded through splitmix64.
+// The bootstrap's stream: core's engine, with Box-Muller normals (the draws every interval
+// gyrorig has published was made with; a stream keeps its numbers).
 class Rng {
  public:
-  explicit Rng(std::uint64_t seed);
-  std::uint64_t next();
-  double uniform();                      // [0, 1), 53 random bits
-  std::uint64_t below(std::uint64_t n);  // uniform integer in [0, n), unbiased
-  double normal();                       // standard normal (Box-Muller)
+  explicit Rng(std::uint64_t seed) : engine_(seed) {}
+  std::uint64_t next() { return engine_.next_u64(); }
+  double uniform() { return engine_.uniform(); }                     // [0, 1)
+  std::uint64_t below(std::uint64_t n) { return engine_.below(n); }  // [0, n), unbiased
+  double normal() { return normal_(engine_); }                       // standard normal
 
  private:
-  std::uint64_t s_[4];
-  double spare_ = 0.0;
-  bool has_spare_ = false;
+  core::RandomStream engine_;
+  core::BoxMullerNormal normal_;
 };
 
 // A derived seed for stream `stream` of `seed`, so each channel and method draws its own
 // independent numbers whatever order they run in.
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+using core::derive_seed;
 
 // Block length for a moving-block bootstrap of n correlated samples whose integrated
 // autocorrelation time is tau (samples): long enough to hold the correlation (3 tau), never

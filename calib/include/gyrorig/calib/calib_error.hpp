@@ -1,13 +1,9 @@
 #pragma once
-#include <stdexcept>
+// Kept while the tree moves to core::InputError, the one error type for bad input.
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 
-// Input the calibration cannot work with (no rest period, a swing too small, a constant
-// signal...). The message says what is wrong and what to do; the caller adds the file name.
-class CalibError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using CalibError = core::InputError;
 
 }  // namespace gyrorig::calib

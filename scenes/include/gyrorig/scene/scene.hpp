@@ -21,6 +21,7 @@ struct Scene {
   sensors::SuiteSpec sensors;
   renders::CameraSpec camera;
   std::string resolved_yaml;  // every key with the value used: write as scene.yaml
+  std::string physics_key;    // the resolved rig: and trial: alone (what the physics depends on)
 };
 
 // Loads and validates a scene file, applying "a.b.c=value" overrides first. Throws

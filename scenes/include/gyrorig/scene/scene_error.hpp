@@ -1,14 +1,9 @@
 #pragma once
-#include <stdexcept>
-#include <string>
+// Kept while the tree moves to core::InputError, the one error type for bad input.
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::scene {
 
-// A scene that failed to load or validate. what() is one line:
-// "FILE:LINE: KEY.PATH: what is wrong". The command maps it to exit status 2.
-class SceneError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using SceneError = core::InputError;
 
 }  // namespace gyrorig::scene

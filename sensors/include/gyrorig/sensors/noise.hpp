@@ -6,13 +6,13 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "gyrorig/sensors/random_stream.hpp"
+#include "gyrorig/core/random.hpp"
 
 namespace gyrorig::sensors {
 
 // x[i] += N sqrt(rate_Hz) * normal(): white noise of (two-sided) density N sampled at rate_Hz.
 void add_white_noise(Eigen::Ref<Eigen::VectorXd> x, double density_per_rtHz, double rate_Hz,
-                     RandomStream& stream);
+                     core::RandomStream& stream);
 
 // Gauss-Markov processes x' = -x / tau + w whose sum approximates flicker noise of
 // coefficient B between the correlation times tau_min and tau_max: two processes per decade,
@@ -34,7 +34,7 @@ int slow_noise_decimation(double rate_Hz, double tau_min_s);
 // The sum of the bank's processes (each started in its steady state) and a rate random walk
 // (started at 0), n samples at rate_Hz. Either part may be zero (its stream is not drawn).
 Eigen::VectorXd slow_bias(const FlickerBank& bank, double random_walk_per_rts, double rate_Hz,
-                          Eigen::Index n, int decimation, RandomStream& bias_stream,
-                          RandomStream& walk_stream);
+                          Eigen::Index n, int decimation, core::RandomStream& bias_stream,
+                          core::RandomStream& walk_stream);
 
 }  // namespace gyrorig::sensors

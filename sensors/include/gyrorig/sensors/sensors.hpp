@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <string>
 
+#include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/lowpass_filter.hpp"
 #include "gyrorig/sensors/motion_truth.hpp"
 #include "gyrorig/sensors/noise.hpp"
@@ -19,7 +20,7 @@
 namespace gyrorig::sensors {
 
 inline constexpr double kStandardGravity_m_s2 = 9.80665;  // the "g" of accelerometer data
-inline constexpr double kDegPerRad = 57.29577951308232;
+using core::kDegPerRad;
 
 // Body-fixed x-y-z rotation R = Rx(a) Ry(b) Rz(c) (Simbody's BodyRotationSequence XYZ), angles
 // in degrees; column i is the rotated frame's axis i in the original frame.

@@ -1,14 +1,9 @@
 #pragma once
-#include <stdexcept>
-#include <string>
+// Kept while the tree moves to core::InputError, the one error type for bad input.
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 
-// A sensor or logger parameter out of its bounds. what() is one line, "PATH: what is wrong",
-// with PATH the parameter's place in the `sensors:` section (board.gyro.axes.y.lpf.corner_Hz).
-class SpecError : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
+using SpecError = core::InputError;
 
 }  // namespace gyrorig::sensors

@@ -1,20 +1,16 @@
-#include "gyrorig/sensors/random_stream.hpp"
+#include "gyrorig/core/random.hpp"
 
 #include <array>
 #include <cmath>
 
-namespace gyrorig::sensors {
+#include "gyrorig/core/units.hpp"
+
+namespace gyrorig::core {
 
 namespace {
 
-std::uint64_t fnv1a64(std::string_view s) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const char c : s) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
+// GCC and Clang's 128-bit integer; __extension__ keeps -Wpedantic quiet about it.
+__extension__ typedef unsigned __int128 u128;
 
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
@@ -48,6 +44,15 @@ const ZigguratTables& tables() {
 
 }  // namespace
 
+std::uint64_t fnv1a64(std::string_view s) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
 std::uint64_t splitmix64(std::uint64_t x) {
   x += 0x9e3779b97f4a7c15ULL;
   x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -55,13 +60,18 @@ std::uint64_t splitmix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-std::uint64_t stream_seed(std::uint64_t scene_seed, std::string_view sensor,
-                          std::string_view term) {
-  std::uint64_t h = splitmix64(scene_seed);
-  h = splitmix64(h ^ fnv1a64(sensor));
+std::uint64_t stream_seed(std::uint64_t seed, std::string_view source, std::string_view term) {
+  std::uint64_t h = splitmix64(seed);
+  h = splitmix64(h ^ fnv1a64(source));
   // A separator keeps ("ab", "c") and ("a", "bc") apart.
   h = splitmix64(h ^ 0x5bd1e9955bd1e995ULL);
   return splitmix64(h ^ fnv1a64(term));
+}
+
+std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t index) {
+  // The second output of a SplitMix64 sequence started at a per-index offset of the seed.
+  const std::uint64_t state = seed ^ (0xD1B54A32D192ED03ULL * (index + 1));
+  return splitmix64(state + 0x9e3779b97f4a7c15ULL);
 }
 
 RandomStream::RandomStream(std::uint64_t seed) {
@@ -86,6 +96,21 @@ std::uint64_t RandomStream::next_u64() {
 }
 
 double RandomStream::uniform() { return static_cast<double>(next_u64() >> 11) * 0x1.0p-53; }
+
+std::uint64_t RandomStream::below(std::uint64_t n) {
+  // Lemire's multiply-shift with rejection: unbiased and the same everywhere.
+  if (n == 0) return 0;
+  u128 m = static_cast<u128>(next_u64()) * n;
+  auto low = static_cast<std::uint64_t>(m);
+  if (low < n) {
+    const std::uint64_t threshold = (0 - n) % n;
+    while (low < threshold) {
+      m = static_cast<u128>(next_u64()) * n;
+      low = static_cast<std::uint64_t>(m);
+    }
+  }
+  return static_cast<std::uint64_t>(m >> 64);
+}
 
 double RandomStream::normal() {
   const ZigguratTables& z = tables();
@@ -120,4 +145,18 @@ void RandomStream::add_normal(Eigen::Ref<Eigen::VectorXd> x, double sigma) {
   for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += sigma * normal();
 }
 
-}  // namespace gyrorig::sensors
+double BoxMullerNormal::operator()(RandomStream& rng) {
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u1 = rng.uniform();
+  while (u1 <= 0.0) u1 = rng.uniform();
+  const double u2 = rng.uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  spare_ = r * std::sin(kTwoPi * u2);
+  has_spare_ = true;
+  return r * std::cos(kTwoPi * u2);
+}
+
+}  // namespace gyrorig::core

@@ -1,8 +1,6 @@
 #pragma once
-// Reading a lab's files into calib's in-memory input: recording.csv (+ recording.json) and
-// pot_static.csv as gyrorig simulate writes them (docs/formats.md), or a real logger's file
-// described by options or a small JSON mapping file (docs/calibrate.md). Every bad input
-// throws InputError naming the file, the line or column, and what to do.
+// The mapping file (JSON, docs/calibrate.md): how to read a real logger's files, which columns,
+// units, ADC, gyros, rest periods and datasheet values; and the same as options.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -10,7 +8,7 @@
 
 #include "gyrorig/calib/calibrate.hpp"
 
-namespace gyrorig::app {
+namespace gyrorig::io {
 
 // One gyro axis to calibrate: its name (calibration.json gyros.<name>), its column, and the
 // datasheet values to judge it by (unset: taken from recording.json or the defaults below).
@@ -56,18 +54,4 @@ InputMapping merge_mappings(const InputMapping& base, const InputMapping& over);
 // "START:END" in seconds, e.g. "0:4.9".
 calib::TimeWindow parse_time_window(const std::string& text);
 
-// What was read, for calibration.json's "inputs".
-struct LoadedInputs {
-  calib::CalibrationInput input;
-  std::vector<std::string> gyro_columns;  // the column of each input.gyros[k]
-  std::filesystem::path recording_csv;
-  std::optional<std::filesystem::path> recording_json;
-  std::optional<std::filesystem::path> pot_static_csv;
-  std::string units = "V";
-  Eigen::Index rows = 0;
-};
-
-// Reads and checks everything, and throws InputError before anything is calibrated.
-LoadedInputs load_calibration_inputs(const std::filesystem::path& dir, const InputMapping& mapping);
-
-}  // namespace gyrorig::app
+}  // namespace gyrorig::io

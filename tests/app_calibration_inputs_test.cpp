@@ -1,4 +1,4 @@
-#include "calib_io.hpp"
+#include "gyrorig/pipeline/calibration_inputs.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -11,6 +11,12 @@
 
 namespace gyrorig::app {
 namespace {
+
+using io::InputMapping;
+using io::parse_time_window;
+using io::read_mapping_file;
+using pipeline::load_calibration_inputs;
+using pipeline::LoadedInputs;
 
 namespace fs = std::filesystem;
 
@@ -73,7 +79,7 @@ TEST_F(CalibIo, NativeLayoutReadsEveryInput) {
   EXPECT_DOUBLE_EQ(in.gyro_lsb_V, 3.3 / 4096.0);
   ASSERT_TRUE(in.pot_static.has_value());
   EXPECT_EQ(in.pot_static->trial.size(), 45u);
-  EXPECT_EQ(li.gyro_columns[0], "idg300_gyro_y_V");
+  EXPECT_EQ(li.sources.gyro_columns[0], "idg300_gyro_y_V");
 }
 
 TEST_F(CalibIo, CountsLayoutThroughAMappingFileGivesTheSameVolts) {
@@ -105,7 +111,7 @@ TEST_F(CalibIo, CountsLayoutThroughAMappingFileGivesTheSameVolts) {
   EXPECT_DOUBLE_EQ(lab_in.input.gyros[0].datasheet.nominal_zero_rate_V, 1.5);   // the default
   EXPECT_DOUBLE_EQ(lab_in.input.gyros[1].datasheet.nominal_zero_rate_V, 1.35);  // its own
   EXPECT_DOUBLE_EQ(lab_in.input.gyro_lsb_V, 3.3 / 4096.0);
-  EXPECT_EQ(lab_in.units, "counts");
+  EXPECT_EQ(lab_in.sources.units, "counts");
 }
 
 TEST_F(CalibIo, SampleCountInsteadOfTimeAndPotGivenDirectly) {

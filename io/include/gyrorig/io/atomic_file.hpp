@@ -2,7 +2,7 @@
 #include <filesystem>
 #include <string_view>
 
-namespace gyrorig::app {
+namespace gyrorig::io {
 
 // Writes `content` to `path` through a temporary file in the same directory and a rename,
 // so an interrupted run never leaves a half-written file behind.
@@ -11,4 +11,4 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 // Creates `dir` (and parents) if needed; throws InputError if it exists and is not a folder.
 void ensure_directory(const std::filesystem::path& dir);
 
-}  // namespace gyrorig::app
+}  // namespace gyrorig::io

@@ -1,13 +1,16 @@
-// Random streams: reproducible, independent per (seed, sensor, term), and normals with the
-// right distribution (moments and tail mass against the closed forms).
+// Random streams (core/src/random.cpp): reproducible, independent per (seed, source, term)
+// and per index, uniform integers and normals with the right distribution (moments and tail
+// mass against the closed forms).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <set>
 
-#include "gyrorig/sensors/random_stream.hpp"
+#include "gyrorig/core/random.hpp"
+#include "gyrorig/core/units.hpp"
 
-namespace gyrorig::sensors {
+namespace gyrorig::core {
 namespace {
 
 TEST(RandomStream, SameSeedSameNumbersAndKnownFirstValue) {
@@ -81,5 +84,62 @@ TEST(RandomStream, FillNormalScalesAndKeepsOrder) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(v[i], 2.5 * b.normal());
 }
 
+// derive_seed(s, i) is the second output of SplitMix64 started at s ^ (c * (i + 1)): written
+// out here from SplitMix64's definition, independently of random.cpp's expression.
+TEST(RandomStream, DerivedSeedsFollowSplitMix) {
+  const auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    return z ^ (z >> 31);
+  };
+  for (std::uint64_t s : {0ULL, 1ULL, 0xdeadbeefULL}) {
+    for (std::uint64_t i : {0ULL, 1ULL, 77ULL}) {
+      const std::uint64_t start = s ^ (0xD1B54A32D192ED03ULL * (i + 1));
+      EXPECT_EQ(derive_seed(s, i), mix(start + 2 * 0x9e3779b97f4a7c15ULL));
+    }
+  }
+  std::set<std::uint64_t> seen;
+  for (std::uint64_t i = 0; i < 1000; ++i) seen.insert(derive_seed(9, i));
+  EXPECT_EQ(seen.size(), 1000u);
+}
+
+// below(n) is uniform on [0, n): chi-square of 20 000 draws over 7 cells, against its 99.9 %
+// point (24.3 for 6 degrees of freedom); never n or above; 0 for n = 0.
+TEST(RandomStream, BelowIsUniformAndInRange) {
+  RandomStream r(3);
+  const int n = 20000;
+  std::array<int, 7> count{};
+  for (int i = 0; i < n; ++i) {
+    const auto k = r.below(7);
+    ASSERT_LT(k, 7u);
+    ++count[k];
+  }
+  double chi2 = 0.0;
+  for (int c : count) chi2 += (c - n / 7.0) * (c - n / 7.0) / (n / 7.0);
+  EXPECT_LT(chi2, 24.3);
+  EXPECT_EQ(r.below(0), 0u);
+  EXPECT_EQ(r.below(1), 0u);
+}
+
+// Box-Muller pairs: the second of a pair is the sine partner of the first, both built from
+// the same two uniforms; moments against the standard normal's.
+TEST(RandomStream, BoxMullerPairsAndMoments) {
+  RandomStream a(8), b(8);
+  BoxMullerNormal bm;
+  const double u1 = b.uniform(), u2 = b.uniform();
+  const double r = std::sqrt(-2.0 * std::log(u1));
+  EXPECT_DOUBLE_EQ(bm(a), r * std::cos(kTwoPi * u2));
+  EXPECT_DOUBLE_EQ(bm(a), r * std::sin(kTwoPi * u2));
+  const int n = 200000;
+  double s1 = 0, s2 = 0;
+  for (int i = 0; i < n; ++i) {
+    const double x = bm(a);
+    s1 += x;
+    s2 += x * x;
+  }
+  EXPECT_NEAR(s1 / n, 0.0, 5.0 / std::sqrt(n));
+  EXPECT_NEAR(s2 / n, 1.0, 5.0 * std::sqrt(2.0 / n));
+}
+
 }  // namespace
-}  // namespace gyrorig::sensors
+}  // namespace gyrorig::core

@@ -1,4 +1,4 @@
-#include "atomic_file.hpp"
+#include "gyrorig/io/atomic_file.hpp"
 
 #include <unistd.h>
 
@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "commands.hpp"
+#include "gyrorig/core/error.hpp"
 
-namespace gyrorig::app {
+namespace gyrorig::io {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   // The pid keeps concurrent writers (threads write distinct paths; processes may share a
@@ -40,12 +40,13 @@ void ensure_directory(const std::filesystem::path& dir) {
   std::error_code ec;
   if (std::filesystem::exists(dir, ec)) {
     if (!std::filesystem::is_directory(dir, ec)) {
-      throw InputError("--out " + dir.string() + ": exists and is not a folder");
+      throw core::InputError("--out " + dir.string() + ": exists and is not a folder");
     }
     return;
   }
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw InputError("--out " + dir.string() + ": cannot create folder: " + ec.message());
+  if (ec)
+    throw core::InputError("--out " + dir.string() + ": cannot create folder: " + ec.message());
 }
 
-}  // namespace gyrorig::app
+}  // namespace gyrorig::io

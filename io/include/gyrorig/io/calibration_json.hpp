@@ -1,0 +1,32 @@
+#pragma once
+// calibration.json (docs/calibrate.md "calibration.json"): the estimates with their 95 %
+// intervals, ZB, delay, polarity and verdict per gyro, the potentiometer's calibration, the
+// ZPLP design and the pendulum's identification.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
+
+namespace gyrorig::io {
+
+// Where the calibration's inputs came from, by file name (the same names for a trial
+// calibrated in memory, so both give the same file).
+struct CalibrationSources {
+  std::string recording = "recording.csv";
+  std::optional<std::string> metadata;    // recording.json, when read
+  std::optional<std::string> pot_static;  // pot_static.csv, when read
+  std::string units = "V";
+  long rows = 0;
+  std::vector<std::string> gyro_columns;  // the column of each calibrated gyro, in order
+};
+
+nlohmann::json calibration_json(const CalibrationSources& sources,
+                                const calib::CalibrationResult& result,
+                                const calib::CalibrationOptions& options);
+
+// One estimate: value, std_error, ci95, uncertainty, dof (null where not finite).
+nlohmann::json estimate_json(const calib::Estimate& e);
+
+}  // namespace gyrorig::io

@@ -1,0 +1,31 @@
+#pragma once
+// Comma-separated files as labs write them: one header line, then numbers; '#' lines and
+// blank lines are skipped, fields may be quoted or padded. Only the columns asked for are
+// parsed, so a logger's extra text columns do no harm. Every bad input throws
+// core::InputError naming the file, the line and the column, and what to do.
+#include <Eigen/Core>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gyrorig::io {
+
+struct CsvColumns {
+  std::filesystem::path file;
+  std::vector<std::string> header;
+  std::vector<Eigen::VectorXd> columns;  // the requested ones, in request order
+  std::vector<long> line;                // file line of each row (1-based)
+};
+
+// A request for one column: its name and what to tell the user if it is missing.
+struct ColumnRequest {
+  std::string name;
+  std::string hint;
+};
+
+CsvColumns read_csv(const std::filesystem::path& file, const std::vector<ColumnRequest>& wanted);
+
+// The whole file as text; throws InputError ("cannot be read; <what_to_do>").
+std::string read_text(const std::filesystem::path& file, const std::string& what_to_do);
+
+}  // namespace gyrorig::io

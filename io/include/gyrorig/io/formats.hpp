@@ -1,0 +1,24 @@
+#pragma once
+// The name and version every gyrorig file carries in its "format" key. A reader refuses a
+// file of another format; a change to a file's layout bumps its version here, once.
+namespace gyrorig::io {
+
+inline constexpr const char* kRecordingFormat = "gyrorig-recording/1";
+inline constexpr const char* kTruthFormat = "gyrorig-truth/1";
+inline constexpr const char* kCalibrationFormat = "gyrorig-calibration/1";
+inline constexpr const char* kRunSummaryFormat = "gyrorig-run-summary/1";
+
+// The files of a trial's folder (docs/formats.md).
+inline constexpr const char* kRecordingCsv = "recording.csv";
+inline constexpr const char* kRecordingJson = "recording.json";
+inline constexpr const char* kPotStaticCsv = "pot_static.csv";
+inline constexpr const char* kTruthCsv = "truth.csv";
+inline constexpr const char* kTruthJson = "truth.json";
+inline constexpr const char* kSceneYaml = "scene.yaml";
+inline constexpr const char* kCalibrationJson = "calibration.json";
+inline constexpr const char* kCameraJson = "camera.json";
+inline constexpr const char* kFramesCsv = "frames.csv";
+inline constexpr const char* kFramesTruthCsv = "frames_truth.csv";
+inline constexpr const char* kRunSummaryJson = "summary.json";
+
+}  // namespace gyrorig::io

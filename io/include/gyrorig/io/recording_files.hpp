@@ -1,0 +1,49 @@
+#pragma once
+// What a lab's logger has: recording.csv (time and one column per channel, volts),
+// recording.json (the logger, the channels and their datasheet values, rest periods and
+// release) and pot_static.csv (the potentiometer's static calibration holds). Layouts in
+// docs/formats.md. The readers return the structs the pipeline builds in memory, so a
+// recording calibrates the same from a file as from a trial.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
+#include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sensors/suite.hpp"
+
+namespace gyrorig::io {
+
+struct ChannelMeta {
+  std::string name, column, unit, kind, part;
+  bool calibrate = false;
+  calib::GyroDatasheet sheet;
+};
+
+struct RecordingMeta {
+  std::optional<double> sample_rate_Hz, release_t_s, lsb_V, vref_V;
+  std::optional<int> bits;
+  std::optional<std::vector<calib::TimeWindow>> rest_periods;
+  std::vector<ChannelMeta> channels;
+};
+
+// recording.json's content, written by simulate, read by calibrate.
+nlohmann::json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r);
+// Its channels, rest periods and logger facts; `where` names it in errors. Throws InputError.
+RecordingMeta recording_meta(const nlohmann::json& j, const std::string& where);
+RecordingMeta read_recording_json(const std::filesystem::path& file);
+
+// recording.csv: t_s, then <channel>_V per channel; shortest round-trip numbers.
+std::string recording_csv(const sensors::SuiteRecording& r);
+
+// pot_static.csv: trial, angle_deg, pot_V, pot_std_V (or pot_counts, pot_std_counts: then
+// volts_per_count converts them, and must be > 0).
+std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows);
+calib::PotStaticTable read_pot_static_csv(const std::filesystem::path& file, bool counts,
+                                          double volts_per_count);
+// The table as the reader would return it from pot_static_csv(rows)'s text.
+calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows);
+
+}  // namespace gyrorig::io

@@ -1,0 +1,25 @@
+#pragma once
+// Reading JSON input with errors that name the file and key path (private to io/).
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
+
+namespace gyrorig::io::detail {
+
+// Throws InputError on a key of j not in `allowed` (a typo must not be ignored).
+void check_keys(const nlohmann::json& j, const std::set<std::string>& allowed,
+                const std::string& where);
+std::optional<double> opt_number(const nlohmann::json& j, const char* key,
+                                 const std::string& where);
+std::optional<std::string> opt_string(const nlohmann::json& j, const char* key,
+                                      const std::string& where);
+// A list of {start_s, end_s, what}, each with start_s < end_s.
+std::vector<calib::TimeWindow> read_windows(const nlohmann::json& j, const std::string& where);
+nlohmann::json parse_json_file(const std::filesystem::path& file);
+
+}  // namespace gyrorig::io::detail

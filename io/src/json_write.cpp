@@ -1,0 +1,28 @@
+#include "json_write.hpp"
+
+#include <charconv>
+
+#include "gyrorig/sensors/sensors.hpp"
+
+namespace gyrorig::io::detail {
+
+using nlohmann::json;
+
+void append_number(std::string& out, double v) {
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  out.append(buf.data(), r.ptr);
+}
+
+json filter_json(const sensors::FilterSpec& f) {
+  return {{"order", f.order}, {"corner_Hz", f.corner_Hz}};
+}
+
+json vec3(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
+json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
+
+Eigen::Vector3d pivot_axis_I(const sim::RigSpec& rig) {
+  return sensors::rotation_xyz_deg(rig.imu.mounting_rpy_deg).row(2).transpose();
+}
+
+}  // namespace gyrorig::io::detail

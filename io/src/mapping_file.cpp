@@ -1,0 +1,157 @@
+#include "gyrorig/io/mapping_file.hpp"
+
+#include <charconv>
+
+#include "gyrorig/core/error.hpp"
+#include "json_read.hpp"
+
+namespace gyrorig::io {
+
+using core::InputError;
+using namespace detail;
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+calib::TimeWindow parse_time_window(const std::string& text) {
+  const auto colon = text.find(':');
+  double a = 0, b = 0;
+  bool ok = colon != std::string::npos;
+  if (ok) {
+    const std::string_view s1(text.data(), colon),
+        s2(text.data() + colon + 1, text.size() - colon - 1);
+    const auto r1 = std::from_chars(s1.data(), s1.data() + s1.size(), a);
+    const auto r2 = std::from_chars(s2.data(), s2.data() + s2.size(), b);
+    ok = r1.ec == std::errc() && r1.ptr == s1.data() + s1.size() && r2.ec == std::errc() &&
+         r2.ptr == s2.data() + s2.size() && b > a;
+  }
+  if (!ok)
+    throw InputError("--rest '" + text + "': give START:END in seconds, START < END, e.g. 0:4.9");
+  return {a, b, "given"};
+}
+
+namespace {
+
+std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w) {
+  if (!list.is_array()) throw InputError(w + ": must be a list");
+  std::vector<GyroColumn> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const json& g = list[i];
+    const std::string gw = w + "[" + std::to_string(i) + "]";
+    check_keys(g,
+               {"name", "column", "part", "nominal_scale_V_per_dps", "scale_tolerance_pct",
+                "nominal_zero_rate_V", "full_scale_dps"},
+               gw);
+    GyroColumn c;
+    c.column = opt_string(g, "column", gw).value_or("");
+    if (c.column.empty()) throw InputError(gw + ": needs a column");
+    c.name = opt_string(g, "name", gw).value_or(c.column);
+    c.part = opt_string(g, "part", gw);
+    c.nominal_scale_V_per_dps = opt_number(g, "nominal_scale_V_per_dps", gw);
+    c.scale_tolerance_pct = opt_number(g, "scale_tolerance_pct", gw);
+    c.nominal_zero_rate_V = opt_number(g, "nominal_zero_rate_V", gw);
+    c.full_scale_dps = opt_number(g, "full_scale_dps", gw);
+    out.push_back(c);
+  }
+  return out;
+}
+
+}  // namespace
+
+InputMapping read_mapping_file(const fs::path& file) {
+  const json j = parse_json_file(file);
+  const std::string w = file.string();
+  check_keys(j,
+             {"recording", "metadata", "pot_static", "time", "pot", "units", "adc", "gyros",
+              "rest_periods", "release_t_s", "pot_calibration", "datasheet"},
+             w);
+  const fs::path base = file.parent_path();
+  auto rel = [&](const std::string& p) {
+    return fs::path(p).is_absolute() ? fs::path(p) : base / p;
+  };
+  InputMapping m;
+  try {
+    if (const auto r = opt_string(j, "recording", w)) m.recording_csv = rel(*r);
+    if (j.contains("metadata")) {
+      if (j["metadata"].is_null()) {
+        m.no_recording_json = true;
+      } else {
+        m.recording_json = rel(opt_string(j, "metadata", w).value());
+      }
+    }
+    if (const auto p = opt_string(j, "pot_static", w)) m.pot_static_csv = rel(*p);
+    if (j.contains("time")) {
+      check_keys(j["time"], {"column", "unit", "sample_rate_Hz"}, w + ".time");
+      if (j["time"].contains("column") && j["time"]["column"].is_null()) {
+        m.time_column = "";
+      } else {
+        m.time_column = opt_string(j["time"], "column", w + ".time");
+      }
+      m.time_unit = opt_string(j["time"], "unit", w + ".time");
+      m.sample_rate_Hz = opt_number(j["time"], "sample_rate_Hz", w + ".time");
+    }
+    if (j.contains("pot")) {
+      check_keys(j["pot"], {"column"}, w + ".pot");
+      m.pot_column = opt_string(j["pot"], "column", w + ".pot");
+    }
+    m.units = opt_string(j, "units", w);
+    if (j.contains("adc")) {
+      check_keys(j["adc"], {"bits", "vref_V"}, w + ".adc");
+      if (const auto b = opt_number(j["adc"], "bits", w + ".adc"))
+        m.adc_bits = static_cast<int>(*b);
+      m.adc_vref_V = opt_number(j["adc"], "vref_V", w + ".adc");
+    }
+    if (j.contains("gyros")) m.gyros = read_gyro_columns(j["gyros"], w + ".gyros");
+    if (j.contains("rest_periods"))
+      m.rest_periods = read_windows(j["rest_periods"], w + ".rest_periods");
+    m.release_t_s = opt_number(j, "release_t_s", w);
+    if (j.contains("pot_calibration")) {
+      check_keys(j["pot_calibration"], {"slope_V_per_deg", "offset_V"}, w + ".pot_calibration");
+      m.pot_slope_V_per_deg =
+          opt_number(j["pot_calibration"], "slope_V_per_deg", w + ".pot_calibration");
+      m.pot_offset_V = opt_number(j["pot_calibration"], "offset_V", w + ".pot_calibration");
+    }
+    if (j.contains("datasheet")) {
+      const std::string dw = w + ".datasheet";
+      check_keys(j["datasheet"],
+                 {"part", "nominal_scale_V_per_dps", "scale_tolerance_pct", "nominal_zero_rate_V"},
+                 dw);
+      m.part = opt_string(j["datasheet"], "part", dw);
+      m.nominal_scale_V_per_dps = opt_number(j["datasheet"], "nominal_scale_V_per_dps", dw);
+      m.scale_tolerance_pct = opt_number(j["datasheet"], "scale_tolerance_pct", dw);
+      m.nominal_zero_rate_V = opt_number(j["datasheet"], "nominal_zero_rate_V", dw);
+    }
+  } catch (const json::exception& e) {
+    throw InputError(w + ": " + e.what());
+  }
+  return m;
+}
+
+InputMapping merge_mappings(const InputMapping& base, const InputMapping& over) {
+  InputMapping m = base;
+  auto take = [](auto& dst, const auto& src) {
+    if (src) dst = src;
+  };
+  take(m.recording_csv, over.recording_csv);
+  take(m.recording_json, over.recording_json);
+  m.no_recording_json = base.no_recording_json || over.no_recording_json;
+  take(m.pot_static_csv, over.pot_static_csv);
+  take(m.time_column, over.time_column);
+  take(m.time_unit, over.time_unit);
+  take(m.sample_rate_Hz, over.sample_rate_Hz);
+  take(m.pot_column, over.pot_column);
+  if (!over.gyros.empty()) m.gyros = over.gyros;
+  take(m.units, over.units);
+  take(m.adc_bits, over.adc_bits);
+  take(m.adc_vref_V, over.adc_vref_V);
+  take(m.rest_periods, over.rest_periods);
+  take(m.release_t_s, over.release_t_s);
+  take(m.pot_slope_V_per_deg, over.pot_slope_V_per_deg);
+  take(m.pot_offset_V, over.pot_offset_V);
+  take(m.part, over.part);
+  take(m.nominal_scale_V_per_dps, over.nominal_scale_V_per_dps);
+  take(m.scale_tolerance_pct, over.scale_tolerance_pct);
+  take(m.nominal_zero_rate_V, over.nominal_zero_rate_V);
+  return m;
+}
+
+}  // namespace gyrorig::io

@@ -1,0 +1,246 @@
+#include "gyrorig/io/truth_files.hpp"
+
+#include <fmt/format.h>
+
+#include <stdexcept>
+
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/io/formats.hpp"
+#include "gyrorig/sensors/sensors.hpp"
+#include "json_write.hpp"
+
+namespace gyrorig::io {
+
+using namespace detail;
+using core::kDegPerRad;
+using nlohmann::json;
+using sensors::ChannelKind;
+
+namespace {
+
+json pot_truth(const scene::Scene& scene, double rate_Hz) {
+  const auto& s = scene.sensors;
+  const sensors::Potentiometer pot(s.potentiometer, s.opamp, rate_Hz);
+  constexpr double d = core::kRadPerDeg;
+  // The noise-free transfer at the static calibration's angles, and its least-squares line:
+  // what a perfect static calibration would find.
+  json table = json::array();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const auto angles = sensors::pot_static_angles_deg(s.pot_static);
+  for (const double a : angles) {
+    const double v = pot.static_V(a * d);
+    table.push_back({{"angle_deg", a}, {"V", v}});
+    sx += a;
+    sy += v;
+    sxx += a * a;
+    sxy += a * v;
+  }
+  const double n = static_cast<double>(angles.size());
+  const double den = n * sxx - sx * sx;
+  const double fit_slope = den > 0.0 ? (n * sxy - sx * sy) / den : 0.0;
+  const double h = 1e-3;  // deg: central difference of a smooth polynomial
+  const auto& p = s.potentiometer;
+  const auto& o = s.opamp;
+  return {
+      {"kind", "potentiometer"},
+      {"supply_V", p.supply_V},
+      {"electrical_travel_deg", p.electrical_travel_deg},
+      {"mounting_offset_deg", p.mounting_offset_deg},
+      {"linearity_pct", p.linearity_pct},
+      {"linearity_shape", "P3(x), x = (theta + offset) / (travel / 2), clamped to the track"},
+      {"wiper_noise_V_per_rtHz", p.wiper_noise_V_per_rtHz},
+      {"opamp",
+       {{"nominal_gain", o.nominal_gain},
+        {"gain", o.gain},
+        {"reference_V", o.reference_V},
+        {"output_offset_V", o.output_offset_V},
+        {"input_offset_V", o.input_offset_V},
+        {"input_noise_V_per_rtHz", o.input_noise_V_per_rtHz},
+        {"rail_low_V", o.rail_low_V},
+        {"rail_high_V", o.rail_high_V},
+        {"lpf", filter_json(o.lpf)}}},
+      {"V_at_zero_deg", pot.static_V(0.0)},
+      {"slope_V_per_deg_at_zero", (pot.static_V(h * d) - pot.static_V(-h * d)) / (2 * h)},
+      {"static_fit_slope_V_per_deg", fit_slope},
+      {"static_fit_intercept_V", n > 0 ? (sy - fit_slope * sx) / n : 0.0},
+      {"static_table", table},
+  };
+}
+
+json gyro_truth(const scene::Scene& scene, const GyroTruth& t, double rate_Hz) {
+  const auto& b = scene.sensors.board;
+  const sensors::RateGyro g(b, t.index, rate_Hz);
+  const auto& a = g.axis();
+  return {
+      {"kind", "gyro"},
+      {"board", b.name},
+      {"part", b.gyro.part},
+      {"output", a.output},
+      {"axis", kAxis[a.sense_axis]},
+      {"scale_V_per_dps", a.scale_V_per_dps},
+      {"nominal_scale_V_per_dps", a.nominal_scale_V_per_dps},
+      {"zero_rate_V", a.zero_rate_V},
+      {"nominal_zero_rate_V", a.nominal_zero_rate_V},
+      {"full_scale_dps", a.full_scale_dps},
+      {"saturation_dps", a.saturation_dps},
+      {"rail_low_V", a.rail_low_V},
+      {"rail_high_V", a.rail_high_V},
+      {"noise_density_dps_per_rtHz", a.noise_density_dps_per_rtHz},
+      {"bias_instability_dps", a.bias_instability_dps},
+      {"bias_instability_tau_min_s", a.bias_instability_tau_min_s},
+      {"bias_instability_tau_max_s", a.bias_instability_tau_max_s},
+      {"rate_random_walk_dps_per_rts", a.rate_random_walk_dps_per_rts},
+      {"bias_tc_dps_per_C", a.bias_tc_dps_per_C},
+      {"scale_tc_pct_per_C", a.scale_tc_pct_per_C},
+      {"nonlinearity_pct_fs", a.nonlinearity_pct_fs},
+      {"cross_axis_pct", vec3(a.cross_axis_pct)},
+      {"g_sensitivity_dps_per_g", vec3(a.g_sensitivity_dps_per_g)},
+      {"misalignment_deg", vec3(b.gyro.misalignment_deg)},
+      {"lpf", filter_json(a.lpf)},
+      {"sensing_vector_I", vec3(g.sensing_vector())},
+      {"pivot_scale_V_per_dps", t.pivot_scale_V_per_dps},
+      {"rest_drift_mean_dps", t.rest_drift_mean_dps},
+      {"drift_mean_dps", t.drift_mean_dps},
+      {"rest_zero_rate_V", t.rest_zero_rate_V},
+  };
+}
+
+json accel_truth(const scene::Scene& scene, int index, double rate_Hz) {
+  const auto& b = scene.sensors.board;
+  const sensors::Accelerometer acc(b, index, rate_Hz);
+  const auto& a = acc.axis();
+  return {
+      {"kind", "accelerometer"},
+      {"board", b.name},
+      {"part", b.accel.part},
+      {"axis", kAxis[a.sense_axis]},
+      {"scale_V_per_g", a.scale_V_per_g},
+      {"nominal_scale_V_per_g", a.nominal_scale_V_per_g},
+      {"zero_g_V", a.zero_g_V},
+      {"nominal_zero_g_V", a.nominal_zero_g_V},
+      {"noise_density_g_per_rtHz", a.noise_density_g_per_rtHz},
+      {"range_g", a.range_g},
+      {"rail_low_V", a.rail_low_V},
+      {"rail_high_V", a.rail_high_V},
+      {"cross_axis_pct", vec3(a.cross_axis_pct)},
+      {"misalignment_deg", vec3(b.accel.misalignment_deg)},
+      {"lpf", filter_json(a.lpf)},
+      {"sensing_vector_I", vec3(acc.sensing_vector())},
+  };
+}
+
+const GyroTruth& gyro_truth_of(const std::vector<GyroTruth>& gyros, const std::string& name) {
+  for (const auto& g : gyros) {
+    if (g.name == name) return g;
+  }
+  throw std::logic_error("no gyro truth for channel " + name);
+}
+
+}  // namespace
+
+std::string truth_csv(const sim::TruthTrace& t) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out),
+                 "t_s,theta_deg,omega_dps,alpha_dps2,imu_wx_dps,imu_wy_dps,imu_wz_dps,"
+                 "imu_fx_m_s2,imu_fy_m_s2,imu_fz_m_s2\n");
+  // Adding 0.0 turns -0 into 0, so a value at rest reads the same whatever its sign history.
+  const auto deg = [](double rad) { return rad * kDegPerRad + 0.0; };
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    const auto& w = t.imu_w_I_rad_s[k];
+    const auto& f = t.imu_f_I_m_s2[k];
+    // 10 significant digits: far below any sensor's resolution, and stable text.
+    fmt::format_to(std::back_inserter(out),
+                   "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
+                   "{:.10g}\n",
+                   t.t_s[k], deg(t.theta_rad[k]), deg(t.omega_rad_s[k]), deg(t.alpha_rad_s2[k]),
+                   deg(w[0]), deg(w[1]), deg(w[2]), f[0] + 0.0, f[1] + 0.0, f[2] + 0.0);
+  }
+  return fmt::to_string(out);
+}
+
+json sensors_truth_json(const scene::Scene& scene, const sensors::SuiteRecording& rec,
+                        const std::vector<sensors::PotStaticRow>& rows,
+                        const std::vector<GyroTruth>& gyros, double rate_Hz) {
+  const auto& s = scene.sensors;
+  json truth = json::object();
+  for (std::size_t i = 0; i < rec.channels.size(); ++i) {
+    const auto& c = rec.channels[i];
+    if (c.kind == ChannelKind::kPotentiometer) {
+      truth[c.name] = pot_truth(scene, rate_Hz);
+    } else if (c.kind == ChannelKind::kGyro) {
+      truth[c.name] = gyro_truth(scene, gyro_truth_of(gyros, c.name), rate_Hz);
+    } else {
+      truth[c.name] = accel_truth(scene, c.index, rate_Hz);
+    }
+    truth[c.name]["mux_slot"] = c.slot;
+  }
+  const auto& l = s.logger;
+  truth["logger"] = {{"kind", "logger"},
+                     {"sample_rate_Hz", l.sample_rate_Hz},
+                     {"adc_bits", l.adc_bits},
+                     {"vref_V", l.vref_V},
+                     {"input_min_V", l.input_min_V},
+                     {"input_max_V", l.input_max_V},
+                     {"lsb_V", rec.lsb_V},
+                     {"channel_skew_s", l.channel_skew_s},
+                     {"clock_offset_s", l.clock_offset_s},
+                     {"clock_drift_ppm", l.clock_drift_ppm},
+                     {"anti_alias", filter_json(l.anti_alias)}};
+  truth["board"] = {{"kind", "board"},
+                    {"name", s.board.name},
+                    {"supply_V", s.board.supply_V},
+                    {"temperature_C", s.board.temperature_C},
+                    {"temperature_ramp_C_per_s", s.board.temperature_ramp_C_per_s},
+                    {"reference_temperature_C", s.board.reference_temperature_C}};
+  json holds = json::array();
+  for (const auto& row : rows) {
+    holds.push_back({{"trial", row.trial},
+                     {"angle_deg", row.angle_deg},
+                     {"true_angle_deg", row.true_angle_deg}});
+  }
+  truth["pot_static"] = {{"kind", "pot_static"},
+                         {"angle_setting_std_deg", s.pot_static.angle_setting_std_deg},
+                         {"hold_s", s.pot_static.hold_s},
+                         {"holds", holds}};
+  return truth;
+}
+
+json truth_json(const scene::Scene& scene, const sim::TruthTrace& trace, double truth_rate_Hz,
+                const sim::RigConstants& constants, const SecondOrderComparison& second_order,
+                json sensors) {
+  const sim::RigConstants& c = constants;
+  const SecondOrderComparison& so = second_order;
+  return {
+      {"format", kTruthFormat},
+      {"scene", scene.name},
+      {"scene_file", scene.file},
+      {"seed", scene.seed},
+      {"release_deg", scene.trial.release_deg},
+      {"release_t_s", trace.release_t_s},
+      {"duration_s", trace.t_s.empty() ? 0.0 : trace.t_s.back()},
+      {"stop_t_s", trace.stop_t_s},
+      {"stopped_by_amplitude", trace.stopped_by_amplitude},
+      {"internal_rate_Hz", trace.rate_Hz},
+      {"truth_rate_Hz", truth_rate_Hz},
+      {"mass_kg", c.mass_kg},
+      {"com_distance_m", c.com_distance_m},
+      {"inertia_pivot_kg_m2", c.inertia_pivot_kg_m2},
+      {"gravity_effective_m_s2", c.gravity_effective_m_s2},
+      {"omega_n_rad_s", c.omega_n_rad_s},
+      {"zeta", c.zeta},
+      {"damped_period_s", c.damped_period_s},
+      {"rest_angle_deg", c.rest_angle_deg},
+      {"second_order_model",
+       {{"omega_n_rad_s", so.omega_n_rad_s},
+        {"zeta", so.zeta},
+        {"damped_period_s", so.damped_period_s},
+        {"compared_first_s", so.compared_first_s},
+        {"theta_rms_error_first_deg", so.theta_rms_error_first_deg},
+        {"theta_max_error_first_deg", so.theta_max_error_first_deg},
+        {"theta_max_error_deg", so.theta_max_error_deg}}},
+      {"sensors", std::move(sensors)},
+      {"resolved_scene_yaml", scene.resolved_yaml},
+  };
+}
+
+}  // namespace gyrorig::io

@@ -1,0 +1,59 @@
+#pragma once
+// From a recording to calib's input: which columns are the time, the potentiometer and the
+// gyros, their units, the ADC, the datasheet values, the rest periods, the release and the
+// potentiometer's calibration. One mapping for a lab's files (load_calibration_inputs) and
+// for a trial in memory (calibration_inputs on a LabRecording built from it), so both give
+// the same numbers. Every bad input throws core::InputError naming the file, the line or
+// column, and what to do.
+#include <Eigen/Core>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
+#include "gyrorig/io/calibration_json.hpp"
+#include "gyrorig/io/mapping_file.hpp"
+#include "gyrorig/io/recording_files.hpp"
+
+namespace gyrorig::pipeline {
+
+// What a lab's logger has, as calibrate reads it.
+struct LabRecording {
+  std::string csv_where = "recording.csv";  // the recording's name in messages
+  std::string csv_name = "recording.csv";   // its file name in calibration.json
+  std::vector<std::string> header;
+  std::map<std::string, Eigen::VectorXd> columns;  // by header name; files: the ones asked for
+  std::vector<long> line;                          // file line of each row (1-based)
+  std::optional<io::RecordingMeta> meta;           // recording.json
+  std::optional<std::string> meta_name;
+  std::optional<calib::PotStaticTable> pot_static;  // pot_static.csv
+  std::optional<std::string> pot_static_name;
+  std::string pot_static_where = "pot_static.csv";  // where it was looked for, in messages
+};
+
+// Which columns to read, from the mapping and recording.json.
+struct ColumnPlan {
+  std::string time_column;  // "" for a file without one
+  std::string pot_column;
+  std::vector<io::GyroColumn> gyros;
+};
+ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta,
+                        const std::optional<std::string>& meta_name);
+
+// What was read, and calib's input made of it.
+struct LoadedInputs {
+  calib::CalibrationInput input;
+  io::CalibrationSources sources;  // for calibration.json's "inputs"
+  std::string recording_where;     // the recording's path, for messages
+};
+
+// The whole mapping on a recording in memory. `lab.pot_static` is used unless the mapping
+// gives the pot's slope and offset.
+LoadedInputs calibration_inputs(const LabRecording& lab, const io::InputMapping& m);
+
+// Reads DIR's files (or the mapped ones) and maps them; throws before anything is calibrated.
+LoadedInputs load_calibration_inputs(const std::filesystem::path& dir, const io::InputMapping& m);
+
+}  // namespace gyrorig::pipeline

@@ -1,0 +1,59 @@
+#pragma once
+// The physics of one rig design, run once and shared: the built Simbody model, the truth
+// trace at the internal rate, the rig's constants and how the paper's linear model compares.
+// Immutable once made, so any number of trials (other seeds, other sensors) read it from any
+// thread. The cache keys it by the resolved rig: and trial: of the scene.
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "gyrorig/io/truth_files.hpp"
+#include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sensors/motion_truth.hpp"
+#include "gyrorig/sim/rig_model.hpp"
+#include "gyrorig/sim/truth_trace.hpp"
+
+namespace gyrorig::pipeline {
+
+struct Physics {
+  std::shared_ptr<const sim::RigModel> model;
+  sim::TruthTrace trace;  // at trial.internal_rate_Hz
+  sim::RigConstants constants;
+  io::SecondOrderComparison second_order;
+  sensors::MotionTruth motion;  // the trace as sensors/ takes it
+};
+
+using ProgressFn = std::function<void(double)>;
+
+// Builds the model and integrates the trial. Throws what sim/ throws for a spec it refuses.
+std::shared_ptr<const Physics> simulate_physics(const scene::Scene& scene,
+                                                const ProgressFn& progress = {});
+
+// The paper's linear model against the nonlinear run (truth.json "second_order_model").
+io::SecondOrderComparison compare_second_order(const sim::RigConstants& c,
+                                               const sim::TruthTrace& trace, double release_deg);
+
+// Copies the physics truth into what sensors/ takes.
+sensors::MotionTruth to_motion_truth(const sim::TruthTrace& trace);
+
+// Thread-safe: concurrent requests for one design wait for a single simulation. Entries are
+// kept until the cache goes (a sweep's designs are few next to its seeds).
+class PhysicsCache {
+ public:
+  std::shared_ptr<const Physics> get(const scene::Scene& scene, const ProgressFn& progress = {});
+  std::size_t size() const;
+  std::size_t simulations() const;  // how many get() calls had to simulate
+
+ private:
+  struct Entry {
+    std::once_flag once;
+    std::shared_ptr<const Physics> physics;
+  };
+  mutable std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<Entry>> entries_;
+  std::size_t simulations_ = 0;
+};
+
+}  // namespace gyrorig::pipeline

@@ -1,0 +1,268 @@
+#include "gyrorig/pipeline/calibration_inputs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/io/csv.hpp"
+#include "gyrorig/io/formats.hpp"
+#include "time_checks.hpp"
+
+namespace gyrorig::pipeline {
+
+using core::InputError;
+namespace fs = std::filesystem;
+
+namespace {
+
+double time_scale(const std::string& unit, const std::string& where) {
+  if (unit == "s") return 1.0;
+  if (unit == "ms") return 1e-3;
+  if (unit == "us") return 1e-6;
+  throw InputError(where + ": time unit '" + unit + "' is not s, ms or us");
+}
+
+// The recording's units and the ADC that turns counts into volts.
+struct Adc {
+  std::string units = "V";
+  double volts_per_count = 0.0;
+  double lsb_V = 0.0;  // the quantisation step of the signals, in volts (0: unknown)
+  double to_V = 1.0;
+};
+
+Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
+  Adc a;
+  a.units = m.units.value_or("V");
+  if (a.units != "V" && a.units != "counts") {
+    throw InputError("--units '" + a.units + "': give V or counts");
+  }
+  const std::optional<int> bits = m.adc_bits ? m.adc_bits : meta.bits;
+  const std::optional<double> vref = m.adc_vref_V ? m.adc_vref_V : meta.vref_V;
+  if (bits && vref) {
+    if (*bits < 1 || *bits > 32 || !(*vref > 0.0)) {
+      throw InputError("ADC: bits must be 1..32 and vref_V positive");
+    }
+    a.volts_per_count = *vref / std::ldexp(1.0, *bits);
+  }
+  const bool counts = a.units == "counts";
+  if (counts && !(a.volts_per_count > 0.0)) {
+    throw InputError("--units counts needs the ADC: give --adc-bits N and --adc-vref-V V");
+  }
+  a.lsb_V = counts ? a.volts_per_count : meta.lsb_V.value_or(a.volts_per_count);
+  a.to_V = counts ? a.volts_per_count : 1.0;
+  return a;
+}
+
+const Eigen::VectorXd& column(const LabRecording& lab, const std::string& name) {
+  const auto it = lab.columns.find(name);
+  if (it == lab.columns.end()) {
+    std::string names;
+    for (const auto& h : lab.header) names += (names.empty() ? "" : ", ") + h;
+    throw InputError(lab.csv_where + ": no column '" + name + "' (the header has: " + names + ")");
+  }
+  return it->second;
+}
+
+// Datasheet: the gyro's own entry, then recording.json's channel, then the mapping's defaults.
+calib::GyroDatasheet datasheet_of(const io::GyroColumn& g, const io::RecordingMeta& meta,
+                                  const io::InputMapping& m) {
+  calib::GyroDatasheet sheet;
+  for (const auto& c : meta.channels) {
+    if (c.column == g.column) sheet = c.sheet;
+  }
+  auto pick = [](double& dst, const std::optional<double>& own, const std::optional<double>& dflt) {
+    if (own) {
+      dst = *own;
+    } else if (std::isnan(dst) && dflt) {
+      dst = *dflt;
+    }
+  };
+  pick(sheet.nominal_scale_V_per_dps, g.nominal_scale_V_per_dps, m.nominal_scale_V_per_dps);
+  pick(sheet.scale_tolerance_pct, g.scale_tolerance_pct, m.scale_tolerance_pct);
+  pick(sheet.nominal_zero_rate_V, g.nominal_zero_rate_V, m.nominal_zero_rate_V);
+  pick(sheet.full_scale_dps, g.full_scale_dps, std::nullopt);
+  if (g.part) {
+    sheet.part = *g.part;
+  } else if (sheet.part.empty() && m.part) {
+    sheet.part = *m.part;
+  }
+  return sheet;
+}
+
+void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::InputMapping& m,
+                  const Adc& adc, LoadedInputs& out) {
+  auto& in = out.input;
+  const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
+  const auto rows = static_cast<Eigen::Index>(lab.line.size());
+  out.sources.rows = static_cast<long>(rows);
+  if (!plan.time_column.empty()) {
+    in.t_s = column(lab, plan.time_column) * time_scale(m.time_unit.value_or("s"), "--time-unit");
+    check_time(lab.csv_where, lab.line, in.t_s, plan.time_column);
+  } else {
+    const std::optional<double> rate = m.sample_rate_Hz ? m.sample_rate_Hz : meta.sample_rate_Hz;
+    if (!rate || !(*rate > 0.0)) {
+      throw InputError("no time column: give the logger's rate with --sample-rate-Hz");
+    }
+    in.t_s = Eigen::VectorXd::LinSpaced(rows, 0.0, static_cast<double>(rows - 1)) / *rate;
+    if (rows < 3) throw InputError(lab.csv_where + ": fewer than 3 rows of data");
+  }
+  in.pot_V = column(lab, plan.pot_column) * adc.to_V;
+  check_not_constant(lab.csv_where, in.pot_V, plan.pot_column,
+                     "the pendulum never moved, or this is not the potentiometer's column");
+  for (const auto& g : plan.gyros) {
+    calib::GyroSignal s;
+    s.name = g.name;
+    s.V = column(lab, g.column) * adc.to_V;
+    check_not_constant(lab.csv_where, s.V, g.column,
+                       "is the gyro connected, and is this its column?");
+    s.datasheet = datasheet_of(g, meta, m);
+    in.gyros.push_back(std::move(s));
+    out.sources.gyro_columns.push_back(g.column);
+  }
+}
+
+// When the pendulum was still, and when it was let go.
+void read_timing(const LabRecording& lab, const io::InputMapping& m, LoadedInputs& out) {
+  auto& in = out.input;
+  const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
+  if (m.rest_periods) {
+    in.rest_periods = *m.rest_periods;
+  } else if (meta.rest_periods) {
+    in.rest_periods = *meta.rest_periods;
+  }
+  if (in.rest_periods.empty()) {
+    throw InputError(
+        std::string("no rest period: ") +
+        (lab.meta_name ? *lab.meta_name + " lists none" : "there is no recording.json") +
+        "; say when the pendulum was still with --rest START:END (seconds), e.g. "
+        "--rest 0:4.9");
+  }
+  for (const auto& w : in.rest_periods) check_rest_period(w, in.t_s, lab.csv_name);
+  in.release_t_s = m.release_t_s ? m.release_t_s : meta.release_t_s;
+}
+
+void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, LoadedInputs& out) {
+  auto& in = out.input;
+  if (m.pot_slope_V_per_deg || m.pot_offset_V) {
+    if (!m.pot_slope_V_per_deg || !m.pot_offset_V) {
+      throw InputError("give both --pot-slope-V-per-deg and --pot-offset-V, or a pot_static.csv");
+    }
+    try {
+      in.pot_given = calib::pot_fit_from_line(*m.pot_slope_V_per_deg, *m.pot_offset_V);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--pot-slope-V-per-deg/--pot-offset-V: ") + e.what());
+    }
+    return;
+  }
+  if (!lab.pot_static) {
+    throw InputError(lab.pot_static_where +
+                     ": not found; give the static calibration with --pot-static "
+                     "FILE, or --pot-slope-V-per-deg and --pot-offset-V");
+  }
+  out.sources.pot_static = lab.pot_static_name;
+  in.pot_static = *lab.pot_static;
+}
+
+}  // namespace
+
+ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta,
+                        const std::optional<std::string>& meta_name) {
+  ColumnPlan plan;
+  plan.time_column = m.time_column.value_or("t_s");
+  plan.pot_column = m.pot_column.value_or("");
+  if (plan.pot_column.empty()) {
+    plan.pot_column = "pot_V";
+    for (const auto& c : meta.channels) {
+      if (c.kind == "potentiometer") plan.pot_column = c.column;
+    }
+  }
+  plan.gyros = m.gyros;
+  if (plan.gyros.empty()) {
+    for (const auto& c : meta.channels) {
+      if (c.kind == "gyro" && c.calibrate)
+        plan.gyros.push_back({c.name, c.column, {}, {}, {}, {}, {}});
+    }
+  }
+  if (plan.gyros.empty()) {
+    throw InputError(meta_name ? *meta_name +
+                                     " marks no gyro channel with \"calibrate\": true; name the "
+                                     "gyro axes to calibrate with --gyro NAME=COLUMN"
+                               : "no gyro channel to calibrate: without recording.json, name "
+                                 "them with --gyro NAME=COLUMN (or \"gyros\" in a mapping file)");
+  }
+  return plan;
+}
+
+LoadedInputs calibration_inputs(const LabRecording& lab, const io::InputMapping& m) {
+  LoadedInputs out;
+  out.recording_where = lab.csv_where;
+  out.sources.recording = lab.csv_name;
+  out.sources.metadata = lab.meta_name;
+  const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
+  const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
+  const Adc adc = adc_of(m, meta);
+  out.sources.units = adc.units;
+  out.input.pot_lsb_V = out.input.gyro_lsb_V = adc.lsb_V;
+  read_signals(lab, plan, m, adc, out);
+  read_timing(lab, m, out);
+  read_pot_calibration(lab, m, out);
+  return out;
+}
+
+LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping& m) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) throw InputError(dir.string() + ": not a folder");
+  const fs::path csv = m.recording_csv.value_or(dir / io::kRecordingCsv);
+  if (!fs::exists(csv, ec)) {
+    throw InputError(csv.string() +
+                     ": not found; run gyrorig simulate --out DIR, or give the logger's file "
+                     "with --recording FILE");
+  }
+  LabRecording lab;
+  lab.csv_where = csv.string();
+  lab.csv_name = csv.filename().string();
+  std::optional<fs::path> meta_file;
+  if (!m.no_recording_json) {
+    if (m.recording_json) {
+      if (!fs::exists(*m.recording_json, ec)) {
+        throw InputError(m.recording_json->string() + ": not found (given as the metadata file)");
+      }
+      meta_file = *m.recording_json;
+    } else if (fs::exists(dir / io::kRecordingJson, ec)) {
+      meta_file = dir / io::kRecordingJson;
+    }
+  }
+  if (meta_file) {
+    lab.meta = io::read_recording_json(*meta_file);
+    lab.meta_name = meta_file->filename().string();
+  }
+  const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
+  const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
+  const Adc adc = adc_of(m, meta);
+  std::vector<io::ColumnRequest> req;
+  if (!plan.time_column.empty()) {
+    req.push_back({plan.time_column,
+                   "name the time column with --time-column (or give --time-column '' "
+                   "and --sample-rate-Hz for a file without one)"});
+  }
+  req.push_back({plan.pot_column, "name the potentiometer column with --pot-column"});
+  for (const auto& g : plan.gyros)
+    req.push_back({g.column, "name the gyro columns with --gyro NAME=COLUMN"});
+  io::CsvColumns table = io::read_csv(csv, req);
+  lab.header = table.header;
+  lab.line = std::move(table.line);
+  for (std::size_t k = 0; k < req.size(); ++k)
+    lab.columns[req[k].name] = std::move(table.columns[k]);
+  if (!m.pot_slope_V_per_deg && !m.pot_offset_V) {
+    const fs::path p = m.pot_static_csv.value_or(dir / io::kPotStaticCsv);
+    lab.pot_static_where = p.string();
+    if (fs::exists(p, ec)) {
+      lab.pot_static = io::read_pot_static_csv(p, adc.units == "counts", adc.volts_per_count);
+      lab.pot_static_name = p.filename().string();
+    }
+  }
+  return calibration_inputs(lab, m);
+}
+
+}  // namespace gyrorig::pipeline

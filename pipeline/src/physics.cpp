@@ -1,0 +1,99 @@
+#include "gyrorig/pipeline/physics.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/sim/second_order_model.hpp"
+
+namespace gyrorig::pipeline {
+
+using core::kDegPerRad;
+
+io::SecondOrderComparison compare_second_order(const sim::RigConstants& c,
+                                               const sim::TruthTrace& trace, double release_deg) {
+  const auto model = sim::second_order_model(c, release_deg / kDegPerRad);
+  const double first_s = 10.0 * c.damped_period_s;
+  double max_first = 0.0, sq_first = 0.0, max_all = 0.0;
+  std::size_t n_first = 0;
+  for (std::size_t k = 0; k < trace.size(); ++k) {
+    const double t = trace.t_s[k] - trace.release_t_s;
+    if (t < 0.0) continue;
+    const double err_deg = std::abs(trace.theta_rad[k] - model.theta_rad(t)) * kDegPerRad;
+    max_all = std::max(max_all, err_deg);
+    if (t <= first_s) {
+      max_first = std::max(max_first, err_deg);
+      sq_first += err_deg * err_deg;
+      ++n_first;
+    }
+  }
+  io::SecondOrderComparison s;
+  s.omega_n_rad_s = model.omega_n_rad_s();
+  s.zeta = model.zeta();
+  s.damped_period_s = model.damped_period_s();
+  s.compared_first_s = first_s;
+  s.theta_rms_error_first_deg = n_first ? std::sqrt(sq_first / double(n_first)) : 0.0;
+  s.theta_max_error_first_deg = max_first;
+  s.theta_max_error_deg = max_all;
+  return s;
+}
+
+sensors::MotionTruth to_motion_truth(const sim::TruthTrace& trace) {
+  const auto n = static_cast<Eigen::Index>(trace.size());
+  sensors::MotionTruth m;
+  m.rate_Hz = trace.rate_Hz;
+  m.release_t_s = trace.release_t_s;
+  m.t_s = Eigen::Map<const Eigen::VectorXd>(trace.t_s.data(), n);
+  m.theta_rad = Eigen::Map<const Eigen::VectorXd>(trace.theta_rad.data(), n);
+  m.w_I_rad_s.resize(n, 3);
+  m.f_I_m_s2.resize(n, 3);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    const auto row = static_cast<std::size_t>(k);
+    for (int i = 0; i < 3; ++i) {
+      m.w_I_rad_s(k, i) = trace.imu_w_I_rad_s[row][static_cast<std::size_t>(i)];
+      m.f_I_m_s2(k, i) = trace.imu_f_I_m_s2[row][static_cast<std::size_t>(i)];
+    }
+  }
+  return m;
+}
+
+std::shared_ptr<const Physics> simulate_physics(const scene::Scene& scene,
+                                                const ProgressFn& progress) {
+  auto p = std::make_shared<Physics>();
+  p->model = std::make_shared<const sim::RigModel>(scene.rig, scene.trial.release_deg);
+  p->trace = p->model->simulate(scene.trial, progress);
+  p->constants = p->model->constants();
+  p->second_order = compare_second_order(p->constants, p->trace, scene.trial.release_deg);
+  p->motion = to_motion_truth(p->trace);
+  return p;
+}
+
+std::shared_ptr<const Physics> PhysicsCache::get(const scene::Scene& scene,
+                                                 const ProgressFn& progress) {
+  std::shared_ptr<Entry> e;
+  {
+    const std::lock_guard lock(mutex_);
+    auto& slot = entries_[scene.physics_key];
+    if (!slot) slot = std::make_shared<Entry>();
+    e = slot;
+  }
+  // One simulation per design; a throw leaves the flag unset, so the next caller retries.
+  std::call_once(e->once, [&] {
+    e->physics = simulate_physics(scene, progress);
+    const std::lock_guard lock(mutex_);
+    ++simulations_;
+  });
+  return e->physics;
+}
+
+std::size_t PhysicsCache::size() const {
+  const std::lock_guard lock(mutex_);
+  return entries_.size();
+}
+
+std::size_t PhysicsCache::simulations() const {
+  const std::lock_guard lock(mutex_);
+  return simulations_;
+}
+
+}  // namespace gyrorig::pipeline

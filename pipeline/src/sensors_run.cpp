@@ -1,0 +1,84 @@
+// The sensors of a trial: the suite and the logger on the physics, and what each gyro's
+// calibration should find (truth.json's pivot_scale_V_per_dps and rest_zero_rate_V).
+#include <algorithm>
+#include <cmath>
+
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/io/formats.hpp"
+#include "gyrorig/pipeline/trial.hpp"
+#include "gyrorig/sensors/sensors.hpp"
+
+namespace gyrorig::pipeline {
+
+namespace {
+
+io::GyroTruth gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m,
+                         const sensors::ChannelPlan& c, double rest_drift_dps, double drift_dps) {
+  const auto& b = scene.sensors.board;
+  const sensors::RateGyro g(b, c.index, m.rate_Hz);
+  const auto& a = g.axis();
+  // Pivot axis (z of the arm frame B) in the board frame I: the third row of R_BI.
+  const Eigen::Vector3d pivot =
+      sensors::rotation_xyz_deg(scene.rig.imu.mounting_rpy_deg).row(2).transpose();
+  // What the output averages to over the hold at the stopper: zero-rate output plus the
+  // g-sensitivity, the slow bias and the temperature term, at the as-built sensitivity.
+  const auto rest_n = static_cast<Eigen::Index>(
+      std::clamp(std::floor(m.release_t_s * m.rate_Hz), 1.0, static_cast<double>(m.t_s.size())));
+  const double sensed_rest = g.sensed_rate_dps(m).head(rest_n).mean();
+  const double dT = b.temperature_C + b.temperature_ramp_C_per_s * 0.5 * m.t_s[rest_n - 1] -
+                    b.reference_temperature_C;
+  io::GyroTruth t;
+  t.name = c.name;
+  t.index = c.index;
+  // The sensitivity to the pendulum's rate: the sensing vector's component along the pivot.
+  t.pivot_scale_V_per_dps = a.scale_V_per_dps * g.sensing_vector().dot(pivot);
+  t.rest_drift_mean_dps = rest_drift_dps;
+  t.drift_mean_dps = drift_dps;
+  t.rest_zero_rate_V =
+      a.zero_rate_V + a.scale_V_per_dps * (sensed_rest + rest_drift_dps + a.bias_tc_dps_per_C * dT);
+  return t;
+}
+
+}  // namespace
+
+SensorsResult record_sensors(const scene::Scene& scene, const sensors::MotionTruth& motion,
+                             std::uint64_t seed) {
+  SensorsResult out;
+  try {
+    out.recording = sensors::record_suite(scene.sensors, motion, seed);
+    out.pot_static = sensors::record_pot_static(scene.sensors, motion.rate_Hz, seed);
+  } catch (const core::InputError& e) {
+    throw core::InputError(std::string("sensors.") + e.what() +
+                           " (trial.internal_rate_Hz = " + std::to_string(motion.rate_Hz) + " Hz)");
+  }
+  const auto& rec = out.recording;
+  for (std::size_t i = 0; i < rec.channels.size(); ++i) {
+    const auto& c = rec.channels[i];
+    if (c.kind != sensors::ChannelKind::kGyro) continue;
+    out.gyro_truth.push_back(
+        gyro_truth(scene, motion, c, rec.rest_drift_mean[i], rec.drift_mean[i]));
+  }
+  return out;
+}
+
+LabRecording lab_recording(const scene::Scene& scene, const SensorsResult& sensors) {
+  const auto& rec = sensors.recording;
+  LabRecording lab;
+  lab.header.push_back("t_s");
+  lab.columns["t_s"] = rec.t_s;
+  for (std::size_t c = 0; c < rec.channels.size(); ++c) {
+    const std::string name = rec.channels[c].name + "_V";
+    lab.header.push_back(name);
+    lab.columns[name] = rec.V.col(static_cast<Eigen::Index>(c));
+  }
+  // As the file would number them: the header is line 1.
+  lab.line.resize(static_cast<std::size_t>(rec.t_s.size()));
+  for (std::size_t i = 0; i < lab.line.size(); ++i) lab.line[i] = static_cast<long>(i) + 2;
+  lab.meta = io::recording_meta(io::recording_json(scene, rec), io::kRecordingJson);
+  lab.meta_name = io::kRecordingJson;
+  lab.pot_static = io::pot_static_table(sensors.pot_static);
+  lab.pot_static_name = io::kPotStaticCsv;
+  return lab;
+}
+
+}  // namespace gyrorig::pipeline

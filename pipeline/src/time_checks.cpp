@@ -1,0 +1,75 @@
+#include "time_checks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "gyrorig/core/error.hpp"
+
+namespace gyrorig::pipeline {
+
+using core::InputError;
+
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
+}  // namespace
+
+void check_time(const std::string& where, const std::vector<long>& line, const Eigen::VectorXd& t,
+                const std::string& col) {
+  const Eigen::Index n = t.size();
+  if (n < 3) throw InputError(where + ": fewer than 3 rows of data");
+  std::vector<double> dt(static_cast<std::size_t>(n - 1));
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const double d = t(i) - t(i - 1);
+    if (!(d > 0.0)) {
+      throw InputError(where + " line " + std::to_string(line[static_cast<std::size_t>(i)]) +
+                       ": time " + num(t(i)) + " s is " + (d == 0.0 ? "the same as" : "before") +
+                       " the previous line's " + num(t(i - 1)) + " s (" +
+                       (d == 0.0 ? "duplicated" : "non-monotonic") + " time in column '" + col +
+                       "'); the time stamps must increase: remove the repeated or misordered rows");
+    }
+    dt[static_cast<std::size_t>(i - 1)] = d;
+  }
+  std::vector<double> sorted = dt;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
+                   sorted.end());
+  const double med = sorted[sorted.size() / 2];
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const double d = dt[static_cast<std::size_t>(i - 1)];
+    if (std::abs(d - med) > 0.05 * med) {
+      throw InputError(where + " line " + std::to_string(line[static_cast<std::size_t>(i)]) +
+                       ": the time step is " + num(d) + " s where the usual step is " + num(med) +
+                       " s (a gap, dropped samples or jitter); the filters need a uniform sample "
+                       "clock: recalibrate a stretch without gaps");
+    }
+  }
+}
+
+void check_not_constant(const std::string& where, const Eigen::VectorXd& v, const std::string& col,
+                        const std::string& what) {
+  if (v.size() > 0 && v.maxCoeff() - v.minCoeff() <= 0.0) {
+    throw InputError(where + ", column '" + col + "': constant (" + num(v(0)) +
+                     " on every line): " + what);
+  }
+}
+
+void check_rest_period(const calib::TimeWindow& w, const Eigen::VectorXd& t_s,
+                       const std::string& csv_name) {
+  Eigen::Index inside = 0;
+  for (Eigen::Index i = 0; i < t_s.size(); ++i)
+    inside += (t_s(i) >= w.start_s && t_s(i) <= w.end_s);
+  if (inside < 10) {
+    throw InputError("rest period " + num(w.start_s) + ":" + num(w.end_s) + " s holds " +
+                     std::to_string(inside) + " samples of " + csv_name + " (which spans " +
+                     num(t_s(0)) + " to " + num(t_s(t_s.size() - 1)) +
+                     " s); give a rest period inside the recording");
+  }
+}
+
+}  // namespace gyrorig::pipeline

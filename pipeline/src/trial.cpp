@@ -1,0 +1,84 @@
+#include "gyrorig/pipeline/trial.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace gyrorig::pipeline {
+
+namespace {
+
+MethodComparison compare(const std::string& method, const calib::Estimate& e, double truth) {
+  MethodComparison m;
+  m.method = method;
+  m.estimate_V_per_dps = e.value;
+  m.error_V_per_dps = e.value - truth;
+  m.relative_error_pct = 100.0 * m.error_V_per_dps / truth;
+  m.ci95_lo_V_per_dps = e.ci95_lo;
+  m.ci95_hi_V_per_dps = e.ci95_hi;
+  m.covers = e.ci95_lo <= truth && truth <= e.ci95_hi;
+  return m;
+}
+
+}  // namespace
+
+const MethodComparison* ChannelComparison::method(const std::string& name) const {
+  for (const auto& m : methods) {
+    if (m.method == name) return &m;
+  }
+  return nullptr;
+}
+
+const ChannelComparison* TruthComparison::channel(const std::string& name) const {
+  for (const auto& c : channels) {
+    if (c.channel == name) return &c;
+  }
+  return nullptr;
+}
+
+TruthComparison compare_with_truth(const std::vector<io::GyroTruth>& truth,
+                                   const calib::CalibrationResult& calibration) {
+  TruthComparison out;
+  for (const auto& g : calibration.gyros) {
+    const io::GyroTruth* t = nullptr;
+    for (const auto& candidate : truth) {
+      if (candidate.name == g.name) t = &candidate;
+    }
+    if (!t) throw std::logic_error("no truth for the calibrated channel " + g.name);
+    ChannelComparison c;
+    c.channel = g.name;
+    c.truth_scale_V_per_dps = t->pivot_scale_V_per_dps;
+    c.truth_zero_bias_V = t->rest_zero_rate_V;
+    const double k = t->pivot_scale_V_per_dps;
+    c.methods = {compare("histogram_mode", g.histogram_mode, k),
+                 compare("least_squares", g.least_squares, k),
+                 compare("total_least_squares", g.total_least_squares, k),
+                 compare("integrated", g.integrated, k)};
+    c.zero_bias_V = g.zero_bias_V.value;
+    c.zero_bias_error_V = g.zero_bias_V.value - t->rest_zero_rate_V;
+    c.verdict = core::parse_verdict(g.verdict.verdict).value_or(core::Verdict::kNoDatasheet);
+    c.polarity = core::parse_polarity(g.verdict.polarity).value_or(core::Polarity::kUnknown);
+    out.channels.push_back(std::move(c));
+  }
+  return out;
+}
+
+TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options) {
+  TrialResult r;
+  r.scene = scene;
+  if (options.physics) {
+    r.physics = options.physics;
+  } else if (options.cache) {
+    r.physics = options.cache->get(scene, options.progress);
+  } else {
+    r.physics = simulate_physics(scene, options.progress);
+  }
+  r.sensors =
+      record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed));
+  if (!options.calibrate) return r;
+  r.inputs = calibration_inputs(lab_recording(scene, r.sensors), options.mapping);
+  r.calibration = calib::calibrate(r.inputs->input, options.calibration);
+  r.comparison = compare_with_truth(r.sensors.gyro_truth, *r.calibration);
+  return r;
+}
+
+}  // namespace gyrorig::pipeline

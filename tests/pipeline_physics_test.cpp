@@ -1,0 +1,63 @@
+// The physics of a design, run once and shared (pipeline/src/physics.cpp): the cache keys it
+// by rig: and trial: alone, concurrent requests share one simulation, and the shared trace is
+// the one a fresh simulation makes.
+#include "gyrorig/pipeline/physics.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+#include <vector>
+
+namespace gyrorig::pipeline {
+namespace {
+
+scene::Scene short_scene(const std::vector<std::string>& sets = {}) {
+  std::vector<std::string> s = {"trial.max_duration_s=3", "trial.rest_s=1"};
+  s.insert(s.end(), sets.begin(), sets.end());
+  return scene::load_scene(scene::default_scene_path(), s);
+}
+
+TEST(PhysicsCache, SensorsAndSeedsShareOneSimulationTheRigDoesNot) {
+  PhysicsCache cache;
+  const auto a = cache.get(short_scene());
+  const auto b = cache.get(
+      short_scene({"seed=9", "sensors.board.gyro.axes.y.noise_density_dps_per_rtHz=0.05"}));
+  EXPECT_EQ(a.get(), b.get());
+  const auto c = cache.get(short_scene({"rig.bob.mass_kg=0.6"}));
+  EXPECT_NE(a.get(), c.get());
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.simulations(), 2u);
+  // A heavier bob swings slower: the cache did not hand back the other design's trace.
+  EXPECT_NE(a->constants.omega_n_rad_s, c->constants.omega_n_rad_s);
+}
+
+TEST(PhysicsCache, ConcurrentRequestsSimulateOnce) {
+  PhysicsCache cache;
+  const scene::Scene s = short_scene();
+  std::vector<std::shared_ptr<const Physics>> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    threads.emplace_back([&, i] { got[i] = cache.get(s); });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& p : got) EXPECT_EQ(p.get(), got[0].get());
+  EXPECT_EQ(cache.simulations(), 1u);
+}
+
+TEST(Physics, CachedIsTheFreshSimulation) {
+  PhysicsCache cache;
+  const scene::Scene s = short_scene();
+  const auto cached = cache.get(s);
+  const auto fresh = simulate_physics(s);
+  ASSERT_EQ(cached->trace.size(), fresh->trace.size());
+  for (std::size_t k = 0; k < fresh->trace.size(); ++k) {
+    ASSERT_EQ(cached->trace.theta_rad[k], fresh->trace.theta_rad[k]) << k;
+  }
+  // The motion sensors/ reads is the trace, copied.
+  ASSERT_EQ(static_cast<std::size_t>(fresh->motion.t_s.size()), fresh->trace.size());
+  EXPECT_EQ(fresh->motion.theta_rad(7), fresh->trace.theta_rad[7]);
+  EXPECT_EQ(fresh->motion.w_I_rad_s(7, 2), fresh->trace.imu_w_I_rad_s[7][2]);
+}
+
+}  // namespace
+}  // namespace gyrorig::pipeline

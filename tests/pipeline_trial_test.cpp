@@ -1,0 +1,103 @@
+// One trial in memory (pipeline/src/trial.cpp, sensors_run.cpp): the same scene and seed give
+// the same numbers whether the physics is fresh or shared and whatever thread runs it; seeds
+// change the sensors only; the comparison with the truth is the arithmetic it says.
+#include "gyrorig/pipeline/trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <future>
+
+namespace gyrorig::pipeline {
+namespace {
+
+scene::Scene paper(const std::string& file = "paper_idg300.yaml") {
+  const auto dir = std::filesystem::path(scene::default_scene_path()).parent_path();
+  return scene::load_scene((dir / file).string(), {"trial.max_duration_s=30"});
+}
+
+TrialOptions with_seed(std::uint64_t seed, const std::shared_ptr<const Physics>& physics) {
+  TrialOptions o;
+  o.physics = physics;
+  o.sensor_seed = seed;
+  o.calibration.seed = seed;
+  o.calibration.bootstrap_replicates = 50;
+  return o;
+}
+
+TEST(RunTrial, SharedPhysicsAndThreadsGiveTheSameNumbers) {
+  const scene::Scene s = paper();
+  const auto physics = simulate_physics(s);
+  const TrialResult a = run_trial(s, with_seed(4, physics));
+  auto later = std::async(std::launch::async, [&] { return run_trial(s, with_seed(4, physics)); });
+  TrialOptions fresh = with_seed(4, nullptr);
+  const TrialResult b = run_trial(s, fresh);
+  const TrialResult c = later.get();
+  for (const TrialResult* r : {&b, &c}) {
+    ASSERT_EQ(r->calibration->gyros.size(), a.calibration->gyros.size());
+    EXPECT_EQ(r->sensors.recording.V, a.sensors.recording.V);
+    EXPECT_EQ(r->calibration->gyros[0].least_squares.value,
+              a.calibration->gyros[0].least_squares.value);
+    EXPECT_EQ(r->calibration->gyros[0].least_squares.ci95_hi,
+              a.calibration->gyros[0].least_squares.ci95_hi);
+  }
+}
+
+TEST(RunTrial, SeedsRedrawTheSensorsNotThePhysics) {
+  const scene::Scene s = paper();
+  const auto physics = simulate_physics(s);
+  const TrialResult a = run_trial(s, with_seed(1, physics));
+  const TrialResult b = run_trial(s, with_seed(2, physics));
+  EXPECT_EQ(a.physics.get(), b.physics.get());
+  EXPECT_NE(a.sensors.recording.V, b.sensors.recording.V);
+  // The as-built sensitivity is the spec's, whatever the seed; the rest output carries the
+  // seed's drift.
+  EXPECT_EQ(a.sensors.gyro_truth[1].pivot_scale_V_per_dps,
+            b.sensors.gyro_truth[1].pivot_scale_V_per_dps);
+  EXPECT_NE(a.sensors.gyro_truth[1].rest_zero_rate_V, b.sensors.gyro_truth[1].rest_zero_rate_V);
+}
+
+TEST(RunTrial, WithoutCalibrationStopsAtTheSensors) {
+  TrialOptions o;
+  o.calibrate = false;
+  const TrialResult r = run_trial(paper(), o);
+  EXPECT_GT(r.sensors.recording.t_s.size(), 1000);
+  EXPECT_FALSE(r.calibration.has_value());
+  EXPECT_FALSE(r.comparison.has_value());
+}
+
+// compare_with_truth on a made-up calibration: errors, relative errors and coverage by hand.
+TEST(CompareWithTruth, IsTheArithmeticItNames) {
+  io::GyroTruth t;
+  t.name = "g";
+  t.pivot_scale_V_per_dps = -0.0008;
+  t.rest_zero_rate_V = 1.25;
+  calib::CalibrationResult r;
+  calib::GyroCalibration g;
+  g.name = "g";
+  g.least_squares.value = -0.00082;
+  g.least_squares.ci95_lo = -0.00083;
+  g.least_squares.ci95_hi = -0.00081;  // excludes the truth
+  g.histogram_mode.value = -0.0008;
+  g.histogram_mode.ci95_lo = -0.00081;
+  g.histogram_mode.ci95_hi = -0.00079;  // holds it
+  g.zero_bias_V.value = 1.2503;
+  g.verdict.verdict = "out_of_spec";
+  g.verdict.polarity = "inverted";
+  r.gyros.push_back(g);
+  const TruthComparison c = compare_with_truth({t}, r);
+  const ChannelComparison& ch = *c.channel("g");
+  EXPECT_NEAR(ch.method("least_squares")->error_V_per_dps, -0.00002, 1e-18);
+  EXPECT_NEAR(ch.method("least_squares")->relative_error_pct, 2.5, 1e-12);
+  EXPECT_FALSE(ch.method("least_squares")->covers);
+  EXPECT_TRUE(ch.method("histogram_mode")->covers);
+  EXPECT_NEAR(ch.zero_bias_error_V, 0.0003, 1e-15);
+  EXPECT_EQ(ch.verdict, core::Verdict::kOutOfSpec);
+  EXPECT_EQ(ch.polarity, core::Polarity::kInverted);
+  EXPECT_EQ(c.channel("other"), nullptr);
+  t.name = "not g";
+  EXPECT_THROW(compare_with_truth({t}, r), std::logic_error);
+}
+
+}  // namespace
+}  // namespace gyrorig::pipeline
