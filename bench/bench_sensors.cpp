@@ -84,7 +84,7 @@ void BM_LoggerChannel(benchmark::State& state) {
 BENCHMARK(BM_LoggerChannel)->Unit(benchmark::kMillisecond);
 
 void BM_Normals(benchmark::State& state) {
-  core::RandomStream s(1);
+  gyrorig::core::RandomStream s(1);
   Eigen::VectorXd x(120001);
   for (auto _ : state) {
     s.fill_normal(x, 1.0);

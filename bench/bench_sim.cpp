@@ -16,7 +16,7 @@ using gyrorig::sim::RigSpec;
 using gyrorig::sim::TrialSpec;
 using gyrorig::sim::TruthTrace;
 
-using core::kPi;
+using gyrorig::core::kPi;
 
 // The default trial, made to run exactly 60 s after an immediate release.
 TrialSpec minute(double accuracy) {

@@ -38,3 +38,17 @@ gyrorig_add_tests(app gyrorig::app)
 if(TARGET app_tests)
   add_dependencies(app_tests gyrorig)
 endif()
+
+# The layers: no library includes a header of one above it (tests/check_layers.sh).
+add_test(NAME layering.includes_follow_the_layers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh)
+
+# The examples run and say what they should.
+if(TARGET calibrate_in_memory)
+  add_test(NAME examples.calibrate_in_memory COMMAND calibrate_in_memory)
+  set_tests_properties(examples.calibrate_in_memory PROPERTIES
+                       PASS_REGULAR_EXPRESSION "idg300_gyro_y: Kc = 1\\.[89][0-9]+ mV")
+  add_test(NAME examples.monte_carlo_seeds COMMAND monte_carlo_seeds)
+  set_tests_properties(examples.monte_carlo_seeds PROPERTIES
+                       PASS_REGULAR_EXPRESSION "20 seeds: least-squares Kc error")
+endif()

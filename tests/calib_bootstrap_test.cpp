@@ -19,38 +19,18 @@ TEST(Rng, SameSeedSameStreamAndKnownFirstValue) {
   EXPECT_NE(derive_seed(1, 0), derive_seed(2, 0));
 }
 
-TEST(Rng, UniformIntegersAreUniform) {
-  // Chi-square over 10 cells, 9 dof: the 99.9 % point is 27.9.
-  Rng r(3);
-  std::vector<int> cells(10, 0);
-  const int n = 100000;
-  for (int i = 0; i < n; ++i) {
-    const auto k = r.below(10);
-    ASSERT_LT(k, 10u);
-    ++cells[k];
-  }
-  double chi2 = 0.0;
-  for (int c : cells) chi2 += (c - n / 10.0) * (c - n / 10.0) / (n / 10.0);
-  EXPECT_LT(chi2, 27.9);
-}
-
-TEST(Rng, NormalMoments) {
+// The bootstrap's stream is core's engine with Box-Muller normals, draw for draw (their
+// distributions are tested in core_random_test.cpp): the intervals keep their numbers.
+TEST(Rng, IsCoresEngineWithBoxMullerNormals) {
   Rng r(5);
-  const int n = 200000;
-  double s1 = 0, s2 = 0, s4 = 0;
-  for (int i = 0; i < n; ++i) {
-    const double z = r.normal();
-    s1 += z;
-    s2 += z * z;
-    s4 += z * z * z * z;
+  core::RandomStream engine(5);
+  core::BoxMullerNormal normal;
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_EQ(r.next(), engine.next_u64());
+    ASSERT_EQ(r.below(10), engine.below(10));
+    ASSERT_EQ(r.uniform(), engine.uniform());
+    ASSERT_EQ(r.normal(), normal(engine));
   }
-  // Standard errors: mean 1/sqrt(n) = 0.0022, variance sqrt(2/n) = 0.0032, kurtosis ~ 0.02.
-  EXPECT_NEAR(s1 / n, 0.0, 0.01);
-  EXPECT_NEAR(s2 / n, 1.0, 0.015);
-  EXPECT_NEAR(s4 / n, 3.0, 0.1);
-  double u = 0;
-  for (int i = 0; i < n; ++i) u += r.uniform();
-  EXPECT_NEAR(u / n, 0.5, 0.005);  // sd 0.29/sqrt(n) = 0.00065
 }
 
 TEST(Bootstrap, BlockLengthBounds) {
