@@ -74,7 +74,7 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
   j["verdict"] = g.verdict.verdict;
   j["verdict_detail"] = {
       {"reason", g.verdict.reason},
-      {"judged_on", "least_squares"},
+      {"judged_on", calib::scale_method_name(g.verdict.method)},
       {"scale_deviation_pct", number_or_null(g.verdict.scale_deviation_pct)},
       {"zero_bias_deviation_V", number_or_null(g.verdict.zero_bias_deviation_V)},
       {"zero_bias_deviation_dps", number_or_null(g.verdict.zero_bias_deviation_dps)}};

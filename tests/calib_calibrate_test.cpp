@@ -69,6 +69,28 @@ TEST(Calibrate, RecoversBothBoardsAndThePendulum) {
   EXPECT_NEAR(r.gyros[0].histogram_mode.value, 0.0019, 4.0 * r.gyros[0].histogram_mode.std_error);
 }
 
+// The verdict is on least squares, and says so: its deviation is least squares' and no other
+// method's (their values differ in the last digits at least).
+TEST(Calibrate, TheVerdictNamesTheMethodItJudged) {
+  const auto syn = test::make_synthetic(test::SyntheticSpec{}, 3);
+  const auto r = calibrate(syn.input, CalibrationOptions{});
+  const auto& g = r.gyros.at(0);
+  EXPECT_EQ(g.histogram_mode.method, ScaleMethod::histogram_mode);
+  EXPECT_EQ(g.least_squares.method, ScaleMethod::least_squares);
+  EXPECT_EQ(g.total_least_squares.method, ScaleMethod::total_least_squares);
+  EXPECT_EQ(g.integrated.method, ScaleMethod::integrated);
+  EXPECT_EQ(g.verdict.method, ScaleMethod::least_squares);
+  const double nominal = g.datasheet.nominal_scale_V_per_dps;
+  EXPECT_EQ(g.verdict.scale_deviation_pct,
+            100.0 * (std::abs(g.least_squares.value) / std::abs(nominal) - 1.0));
+  for (const Estimate* other : {static_cast<const Estimate*>(&g.histogram_mode),
+                                static_cast<const Estimate*>(&g.total_least_squares),
+                                static_cast<const Estimate*>(&g.integrated)}) {
+    EXPECT_NE(g.verdict.scale_deviation_pct,
+              100.0 * (std::abs(other->value) / std::abs(nominal) - 1.0));
+  }
+}
+
 TEST(Calibrate, FindsTheReleaseWhenNotGiven) {
   auto syn = test::make_synthetic(test::SyntheticSpec{}, 2);
   syn.input.release_t_s.reset();

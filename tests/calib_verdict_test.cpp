@@ -7,8 +7,8 @@
 namespace gyrorig::calib {
 namespace {
 
-Estimate kc(double v, double half) {
-  Estimate e;
+ScaleEstimate kc(double v, double half) {
+  ScaleEstimate e;
   e.value = v;
   e.ci95_lo = v - half;
   e.ci95_hi = v + half;
@@ -51,6 +51,18 @@ TEST(Verdict, NoDatasheet) {
   no_tol.scale_tolerance_pct = std::nan("");
   EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).verdict, "no_datasheet");
   EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).polarity, "normal");
+}
+
+TEST(Verdict, NamesTheMethodWhoseScaleFactorItJudged) {
+  Estimate zb;
+  zb.value = 1.5;
+  for (const ScaleMethod m : {ScaleMethod::histogram_mode, ScaleMethod::least_squares,
+                              ScaleMethod::total_least_squares, ScaleMethod::integrated}) {
+    ScaleEstimate e = kc(0.0019, 0.00002);
+    e.method = m;
+    EXPECT_EQ(judge(e, zb, kSheet).method, m);
+    EXPECT_EQ(judge(e, zb, GyroDatasheet{}).method, m);  // also when there is nothing to judge
+  }
 }
 
 }  // namespace

@@ -561,12 +561,18 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
     const std::string how = "moving-block bootstrap";
     const auto dof_sw = static_cast<double>(std::max<Index>(1, n_sw / out.block_length - 1));
     const auto dof_hs = static_cast<double>(std::max<Index>(1, m_hs / L_hs - 1));
-    out.histogram_mode = t_estimate(kc_mode, summarize_replicates(r_mode).std_error, dof_sw, how);
-    out.least_squares = t_estimate(ls.slope, summarize_replicates(r_ls).std_error, dof_sw, how);
+    out.histogram_mode =
+        scale_estimate(ScaleMethod::histogram_mode,
+                       t_estimate(kc_mode, summarize_replicates(r_mode).std_error, dof_sw, how));
+    out.least_squares =
+        scale_estimate(ScaleMethod::least_squares,
+                       t_estimate(ls.slope, summarize_replicates(r_ls).std_error, dof_sw, how));
     out.total_least_squares =
-        t_estimate(tls.slope, summarize_replicates(r_tls).std_error, dof_sw, how);
-    out.integrated =
-        t_estimate(integ.kc_V_per_dps, summarize_replicates(r_int).std_error, dof_hs, how);
+        scale_estimate(ScaleMethod::total_least_squares,
+                       t_estimate(tls.slope, summarize_replicates(r_tls).std_error, dof_sw, how));
+    out.integrated = scale_estimate(
+        ScaleMethod::integrated,
+        t_estimate(integ.kc_V_per_dps, summarize_replicates(r_int).std_error, dof_hs, how));
     out.integrated_block_length = L_hs;
 
     out.residuals = analyze_residuals(

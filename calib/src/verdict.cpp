@@ -15,8 +15,9 @@ std::string fmt_mV(double v) {
 
 }  // namespace
 
-Verdict judge(const Estimate& kc, const Estimate& zb, const GyroDatasheet& sheet) {
+Verdict judge(const ScaleEstimate& kc, const Estimate& zb, const GyroDatasheet& sheet) {
   Verdict v;
+  v.method = kc.method;
   const double nominal = sheet.nominal_scale_V_per_dps;
   if (!std::isfinite(nominal) || nominal == 0.0) {
     v.polarity = "unknown";

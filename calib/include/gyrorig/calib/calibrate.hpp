@@ -14,6 +14,7 @@
 #include "gyrorig/calib/pointwise_scale.hpp"
 #include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/calib/residuals.hpp"
+#include "gyrorig/calib/scale_estimate.hpp"
 #include "gyrorig/calib/verdict.hpp"
 #include "gyrorig/calib/zero_bias.hpp"
 #include "gyrorig/calib/zplp.hpp"
@@ -57,11 +58,11 @@ struct GyroCalibration {
   std::string name;
   GyroDatasheet datasheet;
   ZeroBias zero_bias;
-  Estimate zero_bias_V;          // ZB with its 95 % interval
-  Estimate histogram_mode;       // V/(deg/s), the paper's method
-  Estimate least_squares;        // V/(deg/s), joint fit, delay compensated
-  Estimate total_least_squares;  // V/(deg/s), Deming
-  Estimate integrated;           // V/(deg/s), no differentiation
+  Estimate zero_bias_V;               // ZB with its 95 % interval
+  ScaleEstimate histogram_mode;       // V/(deg/s), the paper's method
+  ScaleEstimate least_squares;        // V/(deg/s), joint fit, delay compensated
+  ScaleEstimate total_least_squares;  // V/(deg/s), Deming
+  ScaleEstimate integrated;           // V/(deg/s), no differentiation
   // Relative standard uncertainty of each method's effective pot slope (which every Kc
   // scales with), from the static fit's coefficient covariance: pointwise (histogram), swing
   // (LS, TLS), half swings (integrated).
@@ -81,7 +82,7 @@ struct GyroCalibration {
   PointwiseScale pointwise;
   Histogram histogram;
   ResidualAnalysis residuals;
-  Verdict verdict;
+  Verdict verdict;             // judged on least_squares
   Eigen::VectorXd V_filtered;  // the gyro through the ZPLP (for the figures)
 };
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "gyrorig/calib/estimate.hpp"
+#include "gyrorig/calib/scale_estimate.hpp"
 
 namespace gyrorig::calib {
 
@@ -17,6 +18,7 @@ struct GyroDatasheet {
 };
 
 struct Verdict {
+  ScaleMethod method = ScaleMethod::least_squares;  // whose scale factor was judged
   std::string polarity;  // "normal", "inverted" (against the datasheet's sign), "unknown"
   std::string verdict;   // "in_spec", "out_of_spec", "inconclusive", "no_datasheet"
   std::string reason;    // one line a person reads
@@ -29,7 +31,7 @@ struct Verdict {
 // |Kc| lies inside the band, out of spec when it lies wholly outside, inconclusive otherwise.
 // Polarity is reported apart (an inverted output is a wiring or mounting fact, corrected by a
 // sign). ZB is compared with the nominal zero-rate output and expressed in deg/s.
-Verdict judge(const Estimate& scale_V_per_dps, const Estimate& zero_bias_V,
+Verdict judge(const ScaleEstimate& scale_V_per_dps, const Estimate& zero_bias_V,
               const GyroDatasheet& sheet);
 
 }  // namespace gyrorig::calib
