@@ -1,0 +1,214 @@
+#include "calibration_bootstrap.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <limits>
+#include <vector>
+
+#include "gyrorig/calib/bootstrap.hpp"
+#include "gyrorig/calib/stats.hpp"
+
+namespace gyrorig::calib {
+
+using Eigen::Index;
+using Eigen::VectorXd;
+
+std::uint64_t name_hash(const std::string& name) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const unsigned char c : name) {
+    h ^= c;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+namespace {
+
+// Pointwise Kc by sample of the swing (NaN where not used), and its ZB sensitivity 1 / omega
+// (0 where not used).
+struct SwingPointwise {
+  VectorXd kc_at, inv_w;
+};
+
+SwingPointwise swing_pointwise(const BootstrapInput& in) {
+  const Index n_sw = in.omega_swing.size();
+  SwingPointwise p;
+  p.kc_at = VectorXd::Constant(n_sw, std::numeric_limits<double>::quiet_NaN());
+  p.inv_w = VectorXd::Zero(n_sw);
+  const PointwiseScale& pw = in.paper.pointwise;
+  for (std::size_t j = 0; j < pw.index.size(); ++j) {
+    const Index i = pw.index[j] - in.swing.begin;
+    p.kc_at(i) = pw.kc_V_per_dps(static_cast<Index>(j));
+    p.inv_w(i) = 1.0 / in.omega_swing(i);
+  }
+  return p;
+}
+
+// The integrated form's sums as prefix sums over the half swings used, so a replicate adds
+// up blocks of them.
+struct HalfSwingBlocks {
+  std::vector<IntegratedSums> prefix;
+  Index count = 0, block_length = 0;
+};
+
+HalfSwingBlocks half_swing_blocks(const HalfSwingFit& h) {
+  const Index k0 = h.begin, k1 = h.end;
+  HalfSwingBlocks out;
+  out.prefix.resize(static_cast<std::size_t>(k1 - k0 + 1));
+  for (Index k = k0; k < k1; ++k) {
+    out.prefix[static_cast<std::size_t>(k - k0 + 1)] = out.prefix[static_cast<std::size_t>(k - k0)];
+    out.prefix[static_cast<std::size_t>(k - k0 + 1)] += integrated_sums(h.half_swings, k, k + 1);
+  }
+  out.count = k1 - k0;
+  VectorXd resid(out.count);
+  for (Index k = 0; k < out.count; ++k) {
+    resid(k) = h.half_swings.integral_Vs(k0 + k) -
+               h.fit.kc_V_per_dps * h.half_swings.delta_theta_deg(k0 + k) -
+               h.fit.zero_bias_offset_V * h.half_swings.duration_s(k0 + k);
+  }
+  out.block_length = block_length(out.count, integrated_autocorrelation_time(resid, out.count / 4));
+  return out;
+}
+
+// For the histogram, the pot's error enters sample by sample: a coefficient error dc makes
+// the local slope, and so Kc(t), wrong by the factor 1 + dp'(theta) / p'(theta), which
+// differs along the swing for a curved fit. Each replicate draws dc ~ N(0, C) (C the static
+// fit's covariance) and rescales every Kc(t); a single effective slope would miss how the
+// mode samples that error.
+struct PotErrorBasis {
+  bool per_sample = false;
+  Index m = 0;                      // coefficients
+  std::vector<double> slope_basis;  // n_sw x m, row major: d(ratio)/dc_k
+  Eigen::MatrixXd cov_root;         // cov_root * cov_root' = C
+};
+
+PotErrorBasis pot_error_basis(const BootstrapInput& in) {
+  const PotFit& pot = in.pot;
+  PotErrorBasis e;
+  e.m = pot.coefficients.size();
+  e.per_sample = pot.from_table && pot.coefficient_covariance.rows() == e.m && e.m > 1;
+  if (!e.per_sample) return e;
+  const Index n_sw = in.omega_swing.size(), m_c = e.m;
+  e.slope_basis.assign(static_cast<std::size_t>(n_sw * m_c), 0.0);
+  for (Index i0 : in.paper.pointwise.index) {
+    const double th = in.angle_deg(i0);
+    double dp = 0.0, p = 1.0;
+    for (Index k = 1; k < m_c; ++k, p *= th) dp += static_cast<double>(k) * pot.coefficients(k) * p;
+    p = 1.0;
+    for (Index k = 1; k < m_c; ++k, p *= th) {
+      e.slope_basis[static_cast<std::size_t>((i0 - in.swing.begin) * m_c + k)] =
+          static_cast<double>(k) * p / dp;
+    }
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(pot.coefficient_covariance);
+  e.cov_root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+  return e;
+}
+
+struct ReplicateSetup {
+  SwingPointwise pointwise;
+  HalfSwingBlocks half;
+  PotErrorBasis pot;
+};
+
+struct Replicates {
+  std::vector<double> mode, ls, tls, integ;
+};
+
+// Recounts hb with the replicate's blocks of pointwise Kc, shifted by the ZB error dzb and
+// rescaled by the pot coefficient error dc; returns the replicate's mode.
+double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& dc, double dzb,
+                      const std::vector<Index>& starts, Index L) {
+  const double lo = hb.edges(0), inv_bw = 1.0 / hb.bin_width;
+  const auto bins = static_cast<Index>(hb.counts.size());
+  const Index m_c = su.pot.m;
+  std::fill(hb.counts.begin(), hb.counts.end(), 0L);
+  for (Index st : starts) {
+    for (Index i = st; i < st + L; ++i) {
+      if (su.pointwise.inv_w(i) == 0.0) continue;
+      double ratio = 1.0;
+      if (su.pot.per_sample) {
+        const double* row = su.pot.slope_basis.data() + i * m_c;
+        for (Index k = 1; k < m_c; ++k) ratio += row[k] * dc(k);
+      }
+      const double pos =
+          ((su.pointwise.kc_at(i) - dzb * su.pointwise.inv_w(i)) * ratio - lo) * inv_bw;
+      if (pos >= 0.0 && pos < static_cast<double>(bins)) ++hb.counts[static_cast<std::size_t>(pos)];
+    }
+  }
+  hb.modal_bin = std::max_element(hb.counts.begin(), hb.counts.end()) - hb.counts.begin();
+  return histogram_mode(hb);
+}
+
+// The draws keep one order per replicate (slope, coefficients, ZB, swing blocks, half-swing
+// blocks): the intervals are reproducible only as long as that order is.
+Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, Rng& rng, int B) {
+  const Index n_sw = in.omega_swing.size(), L = in.lines.block_length;
+  const Index m_hs = su.half.count, L_hs = su.half.block_length;
+  Replicates r;
+  r.mode.reserve(B);
+  r.ls.reserve(B);
+  r.tls.reserve(B);
+  r.integ.reserve(B);
+  VectorXd dc = VectorXd::Zero(su.pot.m), zc(su.pot.m);
+  std::vector<Index> starts, hs_starts;
+  Histogram hb = in.paper.histogram;
+  for (int b = 0; b < B; ++b) {
+    const double z = rng.normal();
+    const double f_pw = su.pot.per_sample ? 1.0 : 1.0 + in.pot_slope.pointwise * z;
+    if (su.pot.per_sample) {
+      for (Index k = 0; k < su.pot.m; ++k) zc(k) = rng.normal();
+      dc = su.pot.cov_root * zc;
+    }
+    const double f_sw = 1.0 + in.pot_slope.swing * z;
+    const double f_hs = 1.0 + in.pot_slope.half_swings * z;
+    const double dzb = in.zero_bias_std_V * rng.normal();
+    draw_block_starts(rng, n_sw, L, starts);
+    LineSums s;
+    for (Index st : starts) {
+      s += in.lines.prefix[static_cast<std::size_t>(st + L)] -
+           in.lines.prefix[static_cast<std::size_t>(st)];
+    }
+    r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L) * f_pw);
+    r.ls.push_back(ols_line(s, in.lines.x0, in.lines.y0).slope * f_sw);
+    r.tls.push_back(deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope * f_sw);
+    draw_block_starts(rng, m_hs, L_hs, hs_starts);
+    IntegratedSums is;
+    for (Index st : hs_starts) {
+      is += su.half.prefix[static_cast<std::size_t>(st + L_hs)] -
+            su.half.prefix[static_cast<std::size_t>(st)];
+    }
+    r.integ.push_back(solve_integrated(is).kc_V_per_dps * f_hs);
+  }
+  return r;
+}
+
+}  // namespace
+
+BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, int B) {
+  // The stream follows the channel's name, not its place in the list, so a channel's
+  // intervals do not depend on which others are calibrated with it.
+  Rng rng(derive_seed(seed, name_hash(in.channel)));
+  const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in)};
+  const Replicates r = draw_replicates(in, su, rng, B);
+  // Degrees of freedom of a bootstrap variance: about one per independent block.
+  const std::string how = "moving-block bootstrap";
+  const Index n_sw = in.omega_swing.size();
+  const auto dof_sw = static_cast<double>(std::max<Index>(1, n_sw / in.lines.block_length - 1));
+  const auto dof_hs =
+      static_cast<double>(std::max<Index>(1, su.half.count / su.half.block_length - 1));
+  const auto scale = [&](ScaleMethod m, double value, const std::vector<double>& reps, double dof) {
+    return scale_estimate(m, t_estimate(value, summarize_replicates(reps).std_error, dof, how));
+  };
+  BootstrapScales out;
+  out.histogram_mode = scale(ScaleMethod::histogram_mode, in.paper.kc_V_per_dps, r.mode, dof_sw);
+  out.least_squares = scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_sw);
+  out.total_least_squares =
+      scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_sw);
+  out.integrated = scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ, dof_hs);
+  out.integrated_block_length = su.half.block_length;
+  return out;
+}
+
+}  // namespace gyrorig::calib

@@ -1,0 +1,82 @@
+#include "scale_methods.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "calib_steps.hpp"
+#include "gyrorig/calib/calib_error.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+// Noiseless, so each method is off only by its discretization: the five-point difference
+// by (w h)^4 / 30 = 8e-9 at w = 4.4 rad/s, h = 5 ms (the ZPLP's ripple is the same on V and
+// on omega and cancels); the integrated form's trapezoid rule by (w h)^2 / 12 = 4e-5 of a half
+// swing's integral. 2e-4 holds both with room.
+constexpr double kRel = 2e-4;
+
+struct Fits {
+  test::Steps s;
+  PaperScale paper;
+  SwingLineFits lines;
+  HalfSwingFit half;
+};
+
+Fits fit_all(const test::SyntheticSpec& spec) {
+  Fits f{test::run_steps(spec, 1), {}, {}, {}};
+  const auto& s = f.s;
+  f.paper = paper_scale(s.gyro.filtered_aligned, s.zero_bias_V, s.ref.omega_dps,
+                        s.options.min_rate_dps, s.swing);
+  f.lines =
+      fit_swing_lines(s.omega_swing, s.gyro.filtered_aligned, s.swing, s.ref.zplp.taps, 1e-4, 1e-8);
+  f.half = fit_half_swings(
+      {s.gyro.filtered_aligned, s.gyro.raw_aligned, s.ref.angle_deg, s.ref.omega_dps}, s.pendulum,
+      s.zero_bias_V, f.lines.least_squares.intercept, s.fs_Hz, s.options.min_rate_dps);
+  return f;
+}
+
+TEST(ScaleMethods, EveryMethodRecoversAKnownScaleFactor) {
+  const auto spec = test::noiseless_spec();
+  const auto f = fit_all(spec);
+  const double kc = spec.gyros[0].kc_V_per_dps, zb = spec.gyros[0].zb_V;
+  EXPECT_NEAR(f.lines.least_squares.slope, kc, kRel * kc);
+  EXPECT_NEAR(f.lines.least_squares.intercept, zb, 1e-6);
+  EXPECT_NEAR(f.lines.deming.slope, kc, kRel * kc);
+  EXPECT_DOUBLE_EQ(f.lines.deming_lambda, 1e-4);
+  EXPECT_NEAR(f.half.fit.kc_V_per_dps, kc, kRel * kc);
+  EXPECT_GE(f.half.end - f.half.begin, 4);
+  EXPECT_NEAR(f.paper.kc_V_per_dps, kc, kRel * kc + f.paper.histogram.bin_width);
+  EXPECT_EQ(f.paper.pointwise.kc_V_per_dps.size(),
+            static_cast<Eigen::Index>(f.paper.pointwise.index.size()));
+  EXPECT_LT(std::abs(f.lines.residual.mean()), 1e-12);  // least squares with an intercept
+  EXPECT_GE(f.lines.block_length, 2 * f.s.ref.zplp.taps - 1);
+  EXPECT_EQ(f.lines.prefix.size(), static_cast<std::size_t>(f.lines.V.size() + 1));
+}
+
+// A bias that only the swing sees (a g-sensitive gyro). The integrated form works on the raw
+// signals, so its offset column takes the bias whole. The line's intercept sees it through
+// the ZPLP, which smears the step at the release into the swing's first second: a deficit of
+// under 1e-3 V over under 1 s of a swing longer than 30 s, so within 5e-5 V.
+TEST(ScaleMethods, TheSwingsOwnBiasGoesToTheOffsetsNotTheScale) {
+  auto spec = test::noiseless_spec();
+  spec.gyros[0].swing_bias_V = 2e-3;
+  const auto f = fit_all(spec);
+  const double kc = spec.gyros[0].kc_V_per_dps, zb = spec.gyros[0].zb_V;
+  EXPECT_NEAR(f.half.fit.zero_bias_offset_V, 2e-3, 1e-6);
+  EXPECT_NEAR(f.half.fit.kc_V_per_dps, kc, kRel * kc);
+  EXPECT_NEAR(f.lines.least_squares.intercept, zb + 2e-3, 5e-5);
+}
+
+TEST(ScaleMethods, TooFewSamplesOrHalfSwingsAboveTheThresholdAreRefused) {
+  const auto s = test::run_steps(test::noiseless_spec(), 1);
+  EXPECT_THROW(paper_scale(s.gyro.filtered_aligned, s.zero_bias_V, s.ref.omega_dps, 179.9, s.swing),
+               CalibError);
+  EXPECT_THROW(fit_half_swings(
+                   {s.gyro.filtered_aligned, s.gyro.raw_aligned, s.ref.angle_deg, s.ref.omega_dps},
+                   s.pendulum, s.zero_bias_V, s.zero_bias_V, s.fs_Hz, 500.0),
+               CalibError);
+}
+
+}  // namespace
+}  // namespace gyrorig::calib
