@@ -59,55 +59,42 @@ Poly fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int orde
   return out;
 }
 
-}  // namespace
+// The table's columns as vectors, with its distinct set angles and trials.
+struct TablePoints {
+  Eigen::VectorXd x, y;  // angle, voltage
+  std::set<long> angles;
+  std::set<int> trials;
+};
 
-PotFit fit_pot_static(const PotStaticTable& table, int order) {
+TablePoints table_points(const PotStaticTable& table) {
   const auto n = static_cast<Eigen::Index>(table.angle_deg.size());
-  if (order < 0 || order > 5) {
-    throw CalibError("pot fit order " + std::to_string(order) + " is not in 0 (auto)..5");
-  }
   if (table.pot_V.size() != table.angle_deg.size() ||
       table.trial.size() != table.angle_deg.size()) {
     throw CalibError("pot static table: columns of different lengths");
   }
-  Eigen::VectorXd x(n), y(n);
-  std::set<long> angles;
-  std::set<int> trials;
+  TablePoints p;
+  p.x.resize(n);
+  p.y.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    x(i) = table.angle_deg[static_cast<std::size_t>(i)];
-    y(i) = table.pot_V[static_cast<std::size_t>(i)];
-    if (!std::isfinite(x(i)) || !std::isfinite(y(i))) {
+    p.x(i) = table.angle_deg[static_cast<std::size_t>(i)];
+    p.y(i) = table.pot_V[static_cast<std::size_t>(i)];
+    if (!std::isfinite(p.x(i)) || !std::isfinite(p.y(i))) {
       throw CalibError("pot static table row " + std::to_string(i + 1) + " is not a number");
     }
-    angles.insert(angle_key(x(i)));
-    trials.insert(table.trial[static_cast<std::size_t>(i)]);
+    p.angles.insert(angle_key(p.x(i)));
+    p.trials.insert(table.trial[static_cast<std::size_t>(i)]);
   }
-  std::string rule = "as asked";
-  if (order == 0) {
-    order = angles.size() >= 6 && n >= 8 ? 3 : 1;
-    rule = order == 3 ? "auto: cubic (6 or more angles)" : "auto: line (fewer than 6 angles)";
-  }
-  if (n < order + 2 || static_cast<int>(angles.size()) < order + 1) {
-    throw CalibError("pot static table: " + std::to_string(n) + " points at " +
-                     std::to_string(angles.size()) + " angles are too few for an order-" +
-                     std::to_string(order) + " fit; hold the pendulum at more angles");
-  }
+  return p;
+}
 
-  PotFit fit;
-  fit.order = order;
-  fit.order_rule = rule;
-  fit.from_table = true;
-  fit.n_points = static_cast<int>(n);
-  fit.n_trials = static_cast<int>(trials.size());
-  fit.n_angles = static_cast<int>(angles.size());
-  fit.angle_min_deg = x.minCoeff();
-  fit.angle_max_deg = x.maxCoeff();
-
-  // The straight line in closed form (the paper's regression).
-  const double mx = x.mean(), my = y.mean();
-  const double sxx = (x.array() - mx).square().sum();
-  const double sxy = ((x.array() - mx) * (y.array() - my)).sum();
-  const double syy = (y.array() - my).square().sum();
+// The straight line in closed form (the paper's regression); returns the voltage's sum of
+// squares about its mean, which the curve's r2 is measured against.
+double fit_line(const TablePoints& p, PotFit& fit) {
+  const auto n = p.x.size();
+  const double mx = p.x.mean(), my = p.y.mean();
+  const double sxx = (p.x.array() - mx).square().sum();
+  const double sxy = ((p.x.array() - mx) * (p.y.array() - my)).sum();
+  const double syy = (p.y.array() - my).square().sum();
   fit.slope_V_per_deg = sxy / sxx;
   fit.offset_V = my - fit.slope_V_per_deg * mx;
   if (!(std::abs(fit.slope_V_per_deg) > 0.0) || syy <= 0.0) {
@@ -118,9 +105,13 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   const double sse_line = std::max(0.0, syy - sxy * sxy / sxx);
   fit.slope_std_error_V_per_deg =
       n > 2 ? std::sqrt(sse_line / static_cast<double>(n - 2) / sxx) : 0.0;
+  return syy;
+}
 
-  const Poly poly = fit_polynomial(x, y, order);
-  if (order == 1) {
+void fit_curve(const TablePoints& p, double syy, PotFit& fit) {
+  const auto n = p.x.size();
+  const Poly poly = fit_polynomial(p.x, p.y, fit.order);
+  if (fit.order == 1) {
     // The closed form (equal to rounding), so the reported line is the textbook one.
     fit.coefficients = Eigen::Vector2d(fit.offset_V, fit.slope_V_per_deg);
   } else {
@@ -128,13 +119,17 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   }
   fit.coefficient_covariance = poly.cov;
   double sse = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) sse += std::pow(y(i) - polyval(fit.coefficients, x(i)), 2);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    sse += std::pow(p.y(i) - polyval(fit.coefficients, p.x(i)), 2);
+  }
   fit.r2 = 1.0 - sse / syy;
-  fit.residual_std_V = std::sqrt(sse / static_cast<double>(n - order - 1));
+  fit.residual_std_V = std::sqrt(sse / static_cast<double>(n - fit.order - 1));
+}
 
-  // Per set angle: scatter across trials and the mean's distance from the line.
+// Per set angle: scatter across trials and the mean's distance from the line.
+void per_angle_spread(const TablePoints& p, const PotStaticTable& table, PotFit& fit) {
   std::map<long, std::vector<double>> by_angle;
-  for (Eigen::Index i = 0; i < n; ++i) by_angle[angle_key(x(i))].push_back(y(i));
+  for (Eigen::Index i = 0; i < p.x.size(); ++i) by_angle[angle_key(p.x(i))].push_back(p.y(i));
   double max_dev = 0.0;
   fit.max_std_V = 0.0;
   for (const auto& [key, v] : by_angle) {
@@ -154,6 +149,39 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   for (double s : table.pot_std_V) {
     if (std::isfinite(s)) fit.max_hold_std_V = std::max(fit.max_hold_std_V, s);
   }
+}
+
+}  // namespace
+
+PotFit fit_pot_static(const PotStaticTable& table, int order) {
+  if (order < 0 || order > 5) {
+    throw CalibError("pot fit order " + std::to_string(order) + " is not in 0 (auto)..5");
+  }
+  const TablePoints p = table_points(table);
+  const Eigen::Index n = p.x.size();
+  std::string rule = "as asked";
+  if (order == 0) {
+    order = p.angles.size() >= 6 && n >= 8 ? 3 : 1;
+    rule = order == 3 ? "auto: cubic (6 or more angles)" : "auto: line (fewer than 6 angles)";
+  }
+  if (n < order + 2 || static_cast<int>(p.angles.size()) < order + 1) {
+    throw CalibError("pot static table: " + std::to_string(n) + " points at " +
+                     std::to_string(p.angles.size()) + " angles are too few for an order-" +
+                     std::to_string(order) + " fit; hold the pendulum at more angles");
+  }
+
+  PotFit fit;
+  fit.order = order;
+  fit.order_rule = rule;
+  fit.from_table = true;
+  fit.n_points = static_cast<int>(n);
+  fit.n_trials = static_cast<int>(p.trials.size());
+  fit.n_angles = static_cast<int>(p.angles.size());
+  fit.angle_min_deg = p.x.minCoeff();
+  fit.angle_max_deg = p.x.maxCoeff();
+  const double syy = fit_line(p, fit);
+  fit_curve(p, syy, fit);
+  per_angle_spread(p, table, fit);
   return fit;
 }
 
