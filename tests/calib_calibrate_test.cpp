@@ -61,10 +61,10 @@ TEST(Calibrate, RecoversBothBoardsAndThePendulum) {
     EXPECT_NEAR(g.delay_s, truth.delay_s, 2e-4);  // a twentieth of a sample... well, of 5 ms
     EXPECT_GT(g.histogram.counts.size(), 10u);
   }
-  EXPECT_EQ(r.gyros[0].verdict.verdict, "in_spec");
-  EXPECT_EQ(r.gyros[0].verdict.polarity, "normal");
-  EXPECT_EQ(r.gyros[1].verdict.verdict, "out_of_spec");
-  EXPECT_EQ(r.gyros[1].verdict.polarity, "inverted");
+  EXPECT_EQ(core::to_string(r.gyros[0].verdict.verdict), "in_spec");
+  EXPECT_EQ(core::to_string(r.gyros[0].verdict.polarity), "normal");
+  EXPECT_EQ(core::to_string(r.gyros[1].verdict.verdict), "out_of_spec");
+  EXPECT_EQ(core::to_string(r.gyros[1].verdict.polarity), "inverted");
   // The paper's method on the clean board: close, but looser than least squares.
   EXPECT_NEAR(r.gyros[0].histogram_mode.value, 0.0019, 4.0 * r.gyros[0].histogram_mode.std_error);
 }

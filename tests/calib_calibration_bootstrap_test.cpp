@@ -9,13 +9,6 @@
 namespace gyrorig::calib {
 namespace {
 
-// The FNV-1a test vectors (Fowler, Noll, Vo).
-TEST(CalibrationBootstrap, NameHashIsFnv1a) {
-  EXPECT_EQ(name_hash(""), 0xcbf29ce484222325ULL);
-  EXPECT_EQ(name_hash("a"), 0xaf63dc4c8601ec8cULL);
-  EXPECT_EQ(name_hash("foobar"), 0x85944171f73967e8ULL);
-}
-
 // The fits of a noiseless swing, so the only spread the bootstrap finds is what a test
 // injects through the pot slope and ZB errors.
 // Bins 0.1 % of Kc wide over Kc +- 20 %: a noiseless swing's own histogram is so narrow that

@@ -21,14 +21,14 @@ TEST(Verdict, ThePapersTwoBoards) {
   Estimate zb;
   zb.value = 1.52;
   const Verdict v300 = judge(kc(0.0019, 0.00002), zb, kSheet);
-  EXPECT_EQ(v300.verdict, "in_spec");
-  EXPECT_EQ(v300.polarity, "normal");
+  EXPECT_EQ(core::to_string(v300.verdict), "in_spec");
+  EXPECT_EQ(core::to_string(v300.polarity), "normal");
   EXPECT_NEAR(v300.scale_deviation_pct, -5.0, 1e-9);
   EXPECT_NEAR(v300.zero_bias_deviation_V, 0.02, 1e-12);
   EXPECT_NEAR(v300.zero_bias_deviation_dps, 0.02 / 0.0019, 1e-9);
   const Verdict v500 = judge(kc(-0.00083, 0.00001), zb, kSheet);
-  EXPECT_EQ(v500.verdict, "out_of_spec");
-  EXPECT_EQ(v500.polarity, "inverted");
+  EXPECT_EQ(core::to_string(v500.verdict), "out_of_spec");
+  EXPECT_EQ(core::to_string(v500.polarity), "inverted");
   EXPECT_NEAR(v500.scale_deviation_pct, -58.5, 1e-9);
   EXPECT_NE(v500.reason.find("inverted"), std::string::npos);
 }
@@ -36,21 +36,23 @@ TEST(Verdict, ThePapersTwoBoards) {
 TEST(Verdict, IntervalAcrossTheToleranceEdgeIsInconclusive) {
   Estimate zb;
   zb.value = 1.5;
-  EXPECT_EQ(judge(kc(0.00181, 0.00002), zb, kSheet).verdict, "inconclusive");  // 1.79..1.83 vs 1.8
-  EXPECT_EQ(judge(kc(0.00175, 0.00002), zb, kSheet).verdict, "out_of_spec");
-  EXPECT_EQ(judge(kc(-0.0021, 0.00002), zb, kSheet).verdict, "in_spec");  // magnitude in spec
+  EXPECT_EQ(core::to_string(judge(kc(0.00181, 0.00002), zb, kSheet).verdict),
+            "inconclusive");  // 1.79..1.83 vs 1.8
+  EXPECT_EQ(core::to_string(judge(kc(0.00175, 0.00002), zb, kSheet).verdict), "out_of_spec");
+  EXPECT_EQ(core::to_string(judge(kc(-0.0021, 0.00002), zb, kSheet).verdict),
+            "in_spec");  // magnitude in spec
 }
 
 TEST(Verdict, NoDatasheet) {
   Estimate zb;
   zb.value = 1.5;
   const Verdict v = judge(kc(0.002, 0.0001), zb, GyroDatasheet{});
-  EXPECT_EQ(v.verdict, "no_datasheet");
-  EXPECT_EQ(v.polarity, "unknown");
+  EXPECT_EQ(core::to_string(v.verdict), "no_datasheet");
+  EXPECT_EQ(core::to_string(v.polarity), "unknown");
   GyroDatasheet no_tol = kSheet;
   no_tol.scale_tolerance_pct = std::nan("");
-  EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).verdict, "no_datasheet");
-  EXPECT_EQ(judge(kc(0.002, 0.0001), zb, no_tol).polarity, "normal");
+  EXPECT_EQ(core::to_string(judge(kc(0.002, 0.0001), zb, no_tol).verdict), "no_datasheet");
+  EXPECT_EQ(core::to_string(judge(kc(0.002, 0.0001), zb, no_tol).polarity), "normal");
 }
 
 TEST(Verdict, NamesTheMethodWhoseScaleFactorItJudged) {

@@ -84,6 +84,13 @@ TEST(RandomStream, FillNormalScalesAndKeepsOrder) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(v[i], 2.5 * b.normal());
 }
 
+// The FNV-1a test vectors (Fowler, Noll, Vo): a channel's name hashes the same everywhere.
+TEST(RandomStream, NameHashIsFnv1a) {
+  EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);
+  EXPECT_EQ(fnv1a64("a"), 0xaf63dc4c8601ec8cULL);
+  EXPECT_EQ(fnv1a64("foobar"), 0x85944171f73967e8ULL);
+}
+
 // derive_seed(s, i) is the second output of SplitMix64 started at s ^ (c * (i + 1)): written
 // out here from SplitMix64's definition, independently of random.cpp's expression.
 TEST(RandomStream, DerivedSeedsFollowSplitMix) {

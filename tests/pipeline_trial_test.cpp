@@ -82,8 +82,8 @@ TEST(CompareWithTruth, IsTheArithmeticItNames) {
   g.histogram_mode.ci95_lo = -0.00081;
   g.histogram_mode.ci95_hi = -0.00079;  // holds it
   g.zero_bias_V.value = 1.2503;
-  g.verdict.verdict = "out_of_spec";
-  g.verdict.polarity = "inverted";
+  g.verdict.verdict = core::Verdict::kOutOfSpec;
+  g.verdict.polarity = core::Polarity::kInverted;
   r.gyros.push_back(g);
   const TruthComparison c = compare_with_truth({t}, r);
   const ChannelComparison& ch = *c.channel("g");

@@ -14,15 +14,6 @@ namespace gyrorig::calib {
 using Eigen::Index;
 using Eigen::VectorXd;
 
-std::uint64_t name_hash(const std::string& name) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (const unsigned char c : name) {
-    h ^= c;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
-}
-
 namespace {
 
 // Pointwise Kc by sample of the swing (NaN where not used), and its ZB sensitivity 1 / omega
@@ -189,7 +180,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
 BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, int B) {
   // The stream follows the channel's name, not its place in the list, so a channel's
   // intervals do not depend on which others are calibrated with it.
-  Rng rng(derive_seed(seed, name_hash(in.channel)));
+  Rng rng(derive_seed(seed, core::fnv1a64(in.channel)));
   const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in)};
   const Replicates r = draw_replicates(in, su, rng, B);
   // Degrees of freedom of a bootstrap variance: about one per independent block.

@@ -12,9 +12,6 @@
 
 namespace gyrorig::calib {
 
-// FNV-1a: a fixed, platform-independent hash of a channel name, the channel's random stream.
-std::uint64_t name_hash(const std::string& name);
-
 struct BootstrapInput {
   const std::string& channel;  // names the random stream
   const Swing& swing;
@@ -33,7 +30,7 @@ struct BootstrapScales {
   Eigen::Index integrated_block_length = 0;  // in half swings
 };
 
-// `replicates` replicates from the stream derive_seed(seed, name_hash(channel)). Each also
+// `replicates` replicates from the stream derive_seed(seed, core::fnv1a64(channel)). Each also
 // draws the pot slope error (every Kc scales with the slope) and, for the paper's method
 // which takes ZB from the rest period, the ZB error.
 BootstrapScales bootstrap_scales(const BootstrapInput& input, std::uint64_t seed, int replicates);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/second_order.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -115,14 +116,12 @@ Eigen::VectorXd second_order_response(const Eigen::Ref<const Eigen::VectorXd>& t
   if (!(zeta >= 0.0 && zeta < 1.0) || !(omega_n_rad_s > 0.0)) {
     throw CalibError("the second-order model needs 0 <= zeta < 1 and wn > 0");
   }
-  const double sigma = zeta * omega_n_rad_s;
-  const double wd = omega_n_rad_s * std::sqrt(1.0 - zeta * zeta);
+  // The model is linear, so core's closed form runs in degrees as well as in radians.
+  const core::SecondOrderModel model(omega_n_rad_s, zeta, theta0_deg, theta_eq_deg);
   Eigen::VectorXd out(t_s.size());
   for (Eigen::Index i = 0; i < t_s.size(); ++i) {
     const double tau = t_s(i) - t_release_s;
-    out(i) = tau <= 0.0 ? theta0_deg
-                        : theta_eq_deg + (theta0_deg - theta_eq_deg) * std::exp(-sigma * tau) *
-                                             (std::cos(wd * tau) + sigma / wd * std::sin(wd * tau));
+    out(i) = tau <= 0.0 ? theta0_deg : model.theta_rad(tau);
   }
   return out;
 }

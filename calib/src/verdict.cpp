@@ -20,12 +20,13 @@ Verdict judge(const ScaleEstimate& kc, const Estimate& zb, const GyroDatasheet& 
   v.method = kc.method;
   const double nominal = sheet.nominal_scale_V_per_dps;
   if (!std::isfinite(nominal) || nominal == 0.0) {
-    v.polarity = "unknown";
-    v.verdict = "no_datasheet";
+    v.polarity = core::Polarity::kUnknown;
+    v.verdict = core::Verdict::kNoDatasheet;
     v.reason = "no nominal scale factor to compare with";
     return v;
   }
-  v.polarity = (kc.value > 0.0) == (nominal > 0.0) ? "normal" : "inverted";
+  v.polarity =
+      (kc.value > 0.0) == (nominal > 0.0) ? core::Polarity::kNormal : core::Polarity::kInverted;
   const double mag = std::abs(kc.value);
   v.scale_deviation_pct = 100.0 * (mag / std::abs(nominal) - 1.0);
   if (std::isfinite(sheet.nominal_zero_rate_V) && std::isfinite(zb.value)) {
@@ -35,7 +36,7 @@ Verdict judge(const ScaleEstimate& kc, const Estimate& zb, const GyroDatasheet& 
   std::string what = "|Kc| = " + fmt_mV(mag) + " mV/(deg/s) against " + fmt_mV(std::abs(nominal));
   const double tol = sheet.scale_tolerance_pct;
   if (!std::isfinite(tol)) {
-    v.verdict = "no_datasheet";
+    v.verdict = core::Verdict::kNoDatasheet;
     v.reason = what + " nominal, no tolerance stated";
   } else {
     // The interval of |Kc|: |.| of an interval that does not straddle zero.
@@ -48,16 +49,16 @@ Verdict judge(const ScaleEstimate& kc, const Estimate& zb, const GyroDatasheet& 
     std::snprintf(pct, sizeof pct, " +- %.1f %% (%+.1f %%)", tol, v.scale_deviation_pct);
     what += pct;
     if (lo >= band_lo && hi <= band_hi) {
-      v.verdict = "in_spec";
+      v.verdict = core::Verdict::kInSpec;
     } else if (hi < band_lo || lo > band_hi) {
-      v.verdict = "out_of_spec";
+      v.verdict = core::Verdict::kOutOfSpec;
     } else {
-      v.verdict = "inconclusive";
+      v.verdict = core::Verdict::kInconclusive;
       what += ", 95 % interval crosses the tolerance edge";
     }
     v.reason = what;
   }
-  if (v.polarity == "inverted") v.reason += "; output inverted";
+  if (v.polarity == core::Polarity::kInverted) v.reason += "; output inverted";
   return v;
 }
 

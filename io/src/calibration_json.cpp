@@ -66,8 +66,8 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
                     {"seed", opt.seed},
                     {"block_length_samples", g.block_length},
                     {"block_length_half_swings", g.integrated_block_length}};
-  j["polarity"] = g.verdict.polarity;
-  j["verdict"] = g.verdict.verdict;
+  j["polarity"] = core::to_string(g.verdict.polarity);
+  j["verdict"] = core::to_string(g.verdict.verdict);
   j["verdict_detail"] = {
       {"reason", g.verdict.reason},
       {"judged_on", calib::scale_method_name(g.verdict.method)},

@@ -55,8 +55,8 @@ TruthComparison compare_with_truth(const std::vector<io::GyroTruth>& truth,
                  compare("integrated", g.integrated, k)};
     c.zero_bias_V = g.zero_bias_V.value;
     c.zero_bias_error_V = g.zero_bias_V.value - t->rest_zero_rate_V;
-    c.verdict = core::parse_verdict(g.verdict.verdict).value_or(core::Verdict::kNoDatasheet);
-    c.polarity = core::parse_polarity(g.verdict.polarity).value_or(core::Polarity::kUnknown);
+    c.verdict = g.verdict.verdict;
+    c.polarity = g.verdict.polarity;
     out.channels.push_back(std::move(c));
   }
   return out;
@@ -72,8 +72,7 @@ TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options) {
   } else {
     r.physics = simulate_physics(scene, options.progress);
   }
-  r.sensors =
-      record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed));
+  r.sensors = record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed));
   if (!options.calibrate) return r;
   r.inputs = calibration_inputs(lab_recording(scene, r.sensors), options.mapping);
   r.calibration = calib::calibrate(r.inputs->input, options.calibration);

@@ -3,6 +3,8 @@
 #include <limits>
 #include <string>
 
+#include "gyrorig/core/outcomes.hpp"
+
 #include "gyrorig/calib/estimate.hpp"
 #include "gyrorig/calib/scale_estimate.hpp"
 
@@ -18,10 +20,10 @@ struct GyroDatasheet {
 };
 
 struct Verdict {
-  ScaleMethod method = ScaleMethod::least_squares;  // whose scale factor was judged
-  std::string polarity;  // "normal", "inverted" (against the datasheet's sign), "unknown"
-  std::string verdict;   // "in_spec", "out_of_spec", "inconclusive", "no_datasheet"
-  std::string reason;    // one line a person reads
+  ScaleMethod method = ScaleMethod::least_squares;     // whose scale factor was judged
+  core::Polarity polarity = core::Polarity::kUnknown;  // against the datasheet's sign
+  core::Verdict verdict = core::Verdict::kNoDatasheet;
+  std::string reason;                                                     // one line a person reads
   double scale_deviation_pct = std::numeric_limits<double>::quiet_NaN();  // |Kc|/|nom| - 1
   double zero_bias_deviation_V = std::numeric_limits<double>::quiet_NaN();
   double zero_bias_deviation_dps = std::numeric_limits<double>::quiet_NaN();
