@@ -31,6 +31,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
+add_subdirectory(core)
 add_subdirectory(sim)
 add_subdirectory(sensors)
 add_subdirectory(calib)

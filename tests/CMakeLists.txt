@@ -17,6 +17,7 @@ function(gyrorig_add_tests lib)
 endfunction()
 
 # sim and renders tests may include Simbody directly, so they build as C++17.
+gyrorig_add_tests(core gyrorig::core)
 gyrorig_add_tests(sim gyrorig::sim SimTKsimbody)
 if(TARGET sim_tests)
   gyrorig_simbody_cxx17(sim_tests)
