@@ -10,7 +10,7 @@ find_package(GIF 5 REQUIRED)
 # a dispatcher with no current context (shared/pitfalls.md). Only OSMesa's headers are used
 # at build time. Without the library gyrorig still runs; rendering says why it cannot.
 target_include_directories(gyrorig_renders PRIVATE ${OSMESA_INCLUDE_DIRS})
-target_link_libraries(gyrorig_renders PUBLIC gyrorig::sim PRIVATE SimTKsimbody PNG::PNG GIF::GIF
+target_link_libraries(gyrorig_renders PUBLIC gyrorig::core gyrorig::sim PRIVATE SimTKsimbody PNG::PNG GIF::GIF
                                       Threads::Threads ${CMAKE_DL_LIBS})
 gyrorig_simbody_cxx17(gyrorig_renders)
 gyrorig_target_options(gyrorig_renders)

@@ -3,5 +3,5 @@ add_library(gyrorig_sensors ${GYRORIG_SENSORS_SOURCES})
 add_library(gyrorig::sensors ALIAS gyrorig_sensors)
 target_include_directories(gyrorig_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(gyrorig_sensors PUBLIC Eigen3::Eigen)
+target_link_libraries(gyrorig_sensors PUBLIC gyrorig::core Eigen3::Eigen)
 gyrorig_target_options(gyrorig_sensors)

@@ -1,9 +1,13 @@
 #pragma once
 // The virtual camera as plain parameters: what scenes/ reads from the `camera:` section and
 // renders/ draws with. Ground frame G as in sim/rig_spec.hpp (+y up, pivot axis along +z
-// towards the camera, origin on the pivot axis). Public headers stay C++17 and Simbody-free.
+// towards the camera, origin on the pivot axis). Each struct's visit_fields lists its keys
+// (unit, range, doc) for the scene reader and scenes/README.md. Public headers stay C++17 and
+// Simbody-free.
 #include <array>
 #include <optional>
+
+#include "gyrorig/core/fields.hpp"
 
 namespace gyrorig::renders {
 
@@ -50,5 +54,71 @@ struct CameraSpec {
   bool overlay = true;  // time and angle in the top-left corner
   MarkerSpec markers;
 };
+
+// ---- The scene keys of each struct (scenes/README.md's "camera" table is made from these).
+
+template <class V, class S, core::if_is<S, LightSpec> = 0>
+void visit_fields(V& v, S& l) {
+  using core::FieldInfo;
+  const core::Range unit = core::Range::between(0.0, 1.0);
+  v.field(
+      "direction", l.direction,
+      FieldInfo("–", "the way the light travels, in G (need not be unit)").and_also("not zero"));
+  v.field("color_rgb", l.color_rgb, {"–", "light colour", unit});
+  v.field("ambient", l.ambient,
+          {"–", "share of each surface's colour lit without the light (the light adds the rest)",
+           unit});
+  v.field("specular", l.specular, {"–", "strength of the highlight", unit});
+}
+
+template <class V, class S, core::if_is<S, MarkerSpec> = 0>
+void visit_fields(V& v, S& m) {
+  using core::FieldInfo;
+  using core::Range;
+  const Range unit = Range::between(0.0, 1.0), plane = Range::between(-1.0, 1.0);
+  v.field("enabled", m.enabled, {"–", "draw the markers"});
+  v.field("radius_m", m.radius_m, {"m", "disc radius (both markers)", Range::above(0.0, 0.05)});
+  v.field(
+      "arm_distance_m", m.arm_distance_m,
+      FieldInfo("m", "arm marker's distance from the pivot axis along the arm", Range::positive())
+          .and_also("on the arm"));
+  v.field("arm_offset_z_m", m.arm_offset_z_m,
+          FieldInfo("m", "arm marker's plane along the pivot axis (arm frame)", plane)
+              .shown_default("0.5 mm in front of the arm"));
+  v.field("arm_color_rgb", m.arm_color_rgb,
+          FieldInfo("–", "arm marker colour (magenta)", unit).and_also("a strong hue"));
+  v.field("pivot_offset_z_m", m.pivot_offset_z_m,
+          FieldInfo("m", "pivot marker's plane: by default on the front post's face", plane)
+              .shown_default("0.5 mm in front of what is on the axis"));
+  v.field("pivot_color_rgb", m.pivot_color_rgb,
+          FieldInfo("–", "pivot marker colour (cyan)", unit)
+              .and_also("a strong hue ≥ 60° from the arm's"));
+}
+
+template <class V, class S, core::if_is<S, CameraSpec> = 0>
+void visit_fields(V& v, S& c) {
+  using core::FieldInfo;
+  using core::Range;
+  const Range unit = Range::between(0.0, 1.0), pixels = Range::between(16, 8192);
+  v.field("eye_m", c.eye_m,
+          FieldInfo("m", "camera centre in G").and_also("at least 1 mm from the target"));
+  v.field("target_m", c.target_m, {"m", "point on the optical axis, drawn at the image centre"});
+  v.field("up", c.up,
+          FieldInfo("–", "which way is up in the image").and_also("not zero, not along the view"));
+  v.field("fov_y_deg", c.fov_y_deg,
+          {"deg", "vertical field of view (square pixels)", Range::between(1.0, 150.0)});
+  v.field("width_px", c.width_px, {"px", "image width", pixels});
+  v.field("height_px", c.height_px, {"px", "image height", pixels});
+  v.field(
+      "supersample", c.supersample,
+      FieldInfo("–", "antialiasing: drawn at this many times the size per axis and box-filtered",
+                Range::between(1, 4))
+          .and_also("size × it ≤ 16384"));
+  v.field("background_rgb", c.background_rgb, {"–", "background colour", unit});
+  v.field("overlay", c.overlay, {"–", "time and angle in the top-left corner"});
+  v.child("light", c.light, {"", "one directional light plus an ambient term"});
+  v.child("markers", c.markers,
+          {"", "the two fiducial markers the optical tracker finds by colour"});
+}
 
 }  // namespace gyrorig::renders

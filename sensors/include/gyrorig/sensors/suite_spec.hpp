@@ -1,8 +1,10 @@
 #pragma once
 // Every sensor of the rig and the data logger as plain parameters (what scenes/ reads from the
-// `sensors:` YAML section). Each field: unit in its name, default in its initializer, bounds
-// and a one-line doc in its comment. "As-built" values are the true ones of this realisation
-// (written to truth.json); "nominal" values are the datasheet's (what a lab would know).
+// `sensors:` YAML section). Each field: unit in its name, default in its initializer (the
+// presets' in presets.hpp); its range and doc, which the reader, validate(), truth.json and
+// scenes/README.md use, are in its struct's list in suite_fields.hpp. "As-built" values are
+// the true ones of this realisation (written to truth.json); "nominal" values are the
+// datasheet's (what a lab would know).
 // A zero error term is switched off; make_ideal() switches every error term off at once.
 // Discrete-time forms of every term: docs/sensors.md. C++17, Eigen-free.
 #include <array>

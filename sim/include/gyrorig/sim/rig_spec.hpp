@@ -1,11 +1,15 @@
 #pragma once
 // The rig as plain parameters: what scenes/ reads from YAML and sim/ builds in Simbody.
 // Units are in every name; angles are degrees here (they come from files) and are converted
-// to radians inside the physics. Public headers stay C++17 and Simbody-free.
+// to radians inside the physics. Each struct's visit_fields lists its keys (unit, range, doc)
+// for the scene reader and scenes/README.md. Public headers stay C++17 and Simbody-free.
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "gyrorig/core/fields.hpp"
 
 namespace gyrorig::sim {
 
@@ -15,6 +19,11 @@ namespace gyrorig::sim {
 // down and B coincides with G. theta is positive counter-clockwise seen from +z.
 
 enum class Shape { kBrick, kCylinder, kSphere };
+
+// In the order the scene reader lists them in its error message.
+inline std::array<std::pair<Shape, const char*>, 3> enum_names(Shape) {
+  return {{{Shape::kCylinder, "cylinder"}, {Shape::kBrick, "brick"}, {Shape::kSphere, "sphere"}}};
+}
 
 // A solid part welded to the arm, with its own Simbody body and decoration.
 struct PartSpec {
@@ -125,5 +134,209 @@ struct TrialSpec {
   // see, at about 80 ms per simulated minute; tighten it for validation runs.
   double integrator_accuracy = 1e-6;
 };
+
+// ---- The scene keys of each struct (scenes/README.md's "rig, trial" table is made from these).
+
+namespace fields {
+using core::FieldInfo;
+using core::Range;
+inline const Range kLength = Range::positive();           // m
+inline const Range kMass = Range::positive();             // kg
+inline const Range kPlace = Range::between(-10.0, 10.0);  // m: positions may be negative
+inline const Range kColour = Range::between(0.0, 1.0);
+
+inline const char* shape_name(Shape s) {
+  for (const auto& [e, name] : enum_names(s)) {
+    if (e == s) return name;
+  }
+  return "cylinder";
+}
+}  // namespace fields
+
+// `named`: a dead weight (its name is a key, its placement has no default); else the bob.
+// A size key is required when its default cannot serve (zero) and rejected by name when the
+// shape does not use it.
+template <class V, class S, core::if_is<S, PartSpec> = 0>
+void visit_part_fields(V& v, S& p, bool named) {
+  using namespace fields;
+  if (named) {
+    v.field("name", p.name,
+            FieldInfo("–", "the body's name")
+                .shown_default("dead_weight_<i>")
+                .and_also("unique, not arm/bob/imu_board/imu_bracket"));
+  }
+  v.field("shape", p.shape, {"–", "the part's solid"});
+  const bool brick = p.shape == Shape::kBrick, cylinder = p.shape == Shape::kCylinder;
+  const std::string by = std::string("shape '") + shape_name(p.shape) + "'";
+  auto size = [&](const char* doc, double value, bool used) {
+    return FieldInfo("m", doc, kLength).set_if(value == 0.0, core::kRequired).unused_if(!used, by);
+  };
+  v.field("size_x_m", p.size_x_m,
+          size("brick edge along the arm frame's x (swing plane); brick only", p.size_x_m, brick));
+  v.field(
+      "size_y_m", p.size_y_m,
+      size("brick edge along the arm frame's y (along the arm); brick only", p.size_y_m, brick));
+  v.field("size_z_m", p.size_z_m,
+          size("brick edge along the arm frame's z (pivot axis); brick only", p.size_z_m, brick));
+  v.field("radius_m", p.radius_m,
+          size("cylinder or sphere radius (not for a brick)", p.radius_m, !brick));
+  v.field("length_m", p.length_m,
+          size("cylinder length along its axis (cylinder only)", p.length_m, cylinder));
+  v.field("axis_along_arm", p.axis_along_arm,
+          FieldInfo("–", "cylinder axis along the arm instead of the pivot axis (cylinder only)")
+              .unused_if(!cylinder, by));
+  v.field("mass_kg", p.mass_kg,
+          FieldInfo("kg", "mass (uniform solid)", kMass).set_if(p.mass_kg == 0.0, core::kRequired));
+  v.field("distance_m", p.distance_m,
+          FieldInfo("m", "centre from the pivot axis, along the arm", kPlace)
+              .set_if(named, core::kRequired));
+  v.field("offset_z_m", p.offset_z_m,
+          {"m", "centre off the arm's mid-plane, along the pivot axis", kPlace});
+  v.field("color_rgb", p.color_rgb, {"–", "drawing colour", kColour});
+}
+
+template <class V, class S, core::if_is<S, PartSpec> = 0>
+void visit_fields(V& v, S& p) {
+  visit_part_fields(v, p, true);
+}
+
+template <class V, class S, core::if_is<S, ArmSpec> = 0>
+void visit_fields(V& v, S& a) {
+  using namespace fields;
+  v.field("length_m", a.length_m, {"m", "pivot axis to the arm's far end", kLength});
+  v.field("overhang_m", a.overhang_m,
+          {"m", "how far the bar extends above the pivot axis", Range::between(0.0, 10.0)});
+  v.field("width_m", a.width_m, {"m", "bar width, in the swing plane", kLength});
+  v.field("thickness_m", a.thickness_m, {"m", "bar thickness, along the pivot axis", kLength});
+  v.field("density_kg_m3", a.density_kg_m3,
+          {"kg/m³", "bar material (aluminium), used without `mass_kg`", Range::positive()});
+  v.field(
+      "mass_kg", a.mass_kg,
+      FieldInfo("kg", "bar mass; overrides the density", kMass).shown_default("(from density)"));
+  v.field("color_rgb", a.color_rgb, {"–", "drawing colour", kColour});
+}
+
+template <class V, class S, core::if_is<S, ImuSpec> = 0>
+void visit_fields(V& v, S& m) {
+  using namespace fields;
+  v.field(
+      "board", m.board,
+      FieldInfo("–", "which breakout: the sensors' channel prefix").one_of({"idg300", "idg500"}));
+  v.field("distance_m", m.distance_m,
+          {"m", "board centre from the pivot axis, along the arm", kPlace});
+  v.field(
+      "offset_z_m", m.offset_z_m,
+      {"m", "board centre off the arm's mid-plane (default: the bracket's edge on the arm's face)",
+       kPlace});
+  v.field("mass_kg", m.mass_kg, {"kg", "board mass", kMass});
+  v.field("size_x_m", m.size_x_m, {"m", "board edge along its own x", kLength});
+  v.field("size_y_m", m.size_y_m, {"m", "board edge along its own y", kLength});
+  v.field("size_z_m", m.size_z_m, {"m", "board edge along its own z (thickness)", kLength});
+  v.field("mounting_rpy_deg", m.mounting_rpy_deg,
+          {"°",
+           "board frame from the arm frame, body-fixed x-y-z; the default puts the board's y on "
+           "the pivot axis (the paper's \"Z-X plane, YR axis\"), component side up the arm",
+           Range::between(-360.0, 360.0)});
+  v.field("bracket_mass_kg", m.bracket_mass_kg, {"kg", "the mounting bracket's mass", kMass});
+  v.field("bracket_size_x_m", m.bracket_size_x_m,
+          {"m", "bracket plate under the board, edge along the board's x", kLength});
+  v.field("bracket_size_y_m", m.bracket_size_y_m,
+          {"m", "bracket plate edge along the board's y", kLength});
+  v.field("bracket_size_z_m", m.bracket_size_z_m,
+          {"m", "bracket plate edge along the board's z (thickness)", kLength});
+}
+
+template <class V, class S, core::if_is<S, PivotSpec> = 0>
+void visit_fields(V& v, S& p) {
+  using namespace fields;
+  const Range loss = Range::between(0.0, 100.0);
+  v.field("viscous_Nms_per_rad", p.viscous_Nms_per_rad,
+          {"N·m·s/rad", "viscous damping c (Simbody MobilityLinearDamper); 0 turns it off", loss});
+  v.field("coulomb_Nm", p.coulomb_Nm, {"N·m", "Coulomb friction torque T_c; 0 turns it off", loss});
+  // Far below 1e-4 rad/s the tanh is so steep the integrator crawls through every reversal.
+  v.field("coulomb_smoothing_rad_s", p.coulomb_smoothing_rad_s,
+          {"rad/s", "ω_s of the regularised friction −T_c tanh(ω/ω_s) (docs/physics.md)",
+           Range::between(1e-4, 1.0)});
+  v.field("air_drag_Nms2_per_rad2", p.air_drag_Nms2_per_rad2,
+          {"N·m·s²/rad²", "quadratic drag k: torque −k ω\\|ω\\|; 0 turns it off", loss});
+  v.field("axle_radius_m", p.axle_radius_m, {"m", "drawn only", kLength});
+}
+
+template <class V, class S, core::if_is<S, FrameSpec> = 0>
+void visit_fields(V& v, S& f) {
+  using namespace fields;
+  v.field("pivot_height_m", f.pivot_height_m,
+          FieldInfo("m", "pivot axis above the base platform's top (drawn)", kLength)
+              .and_also("> `rig.arm.length_m`"));
+  v.field("base_size_x_m", f.base_size_x_m, {"m", "base platform edge along x (drawn)", kLength});
+  v.field("base_size_y_m", f.base_size_y_m, {"m", "base platform thickness (drawn)", kLength});
+  v.field("base_size_z_m", f.base_size_z_m, {"m", "base platform edge along z (drawn)", kLength});
+  v.field("post_size_m", f.post_size_m,
+          {"m", "square posts either side of the arm (drawn)", kLength});
+  v.field("post_gap_m", f.post_gap_m, {"m", "between the posts' inner faces (drawn)", kLength});
+}
+
+template <class V, class S, core::if_is<S, EnvironmentSpec> = 0>
+void visit_fields(V& v, S& e) {
+  using namespace fields;
+  // Anywhere from the Moon to Jupiter; zero would leave no pendulum.
+  v.field("gravity_m_s2", e.gravity_m_s2,
+          {"m/s²", "gravity's magnitude", Range::between(1.0, 30.0)});
+  // A platform levelled by eye and spirit level is off by a degree or two, not tens.
+  const Range tilt = Range::between(-30.0, 30.0);
+  v.field("tilt_x_deg", e.tilt_x_deg,
+          {"°",
+           "platform level error about x: tilts the pivot axis, leaves g cos(tilt) in the "
+           "swing plane",
+           tilt});
+  v.field("tilt_z_deg", e.tilt_z_deg,
+          {"°", "platform level error in the swing plane: the arm rests at −tilt_z_deg", tilt});
+}
+
+template <class V, class S, core::if_is<S, RigSpec> = 0>
+void visit_fields(V& v, S& r) {
+  using namespace fields;
+  v.child("arm", r.arm, {"", "the bar from the pivot axis to the bob"});
+  v.child("bob", r.bob, {"", "the mass at the arm's end"},
+          [](auto& bv, auto& bob) { visit_part_fields(bv, bob, false); });
+  v.list("dead_weights", r.dead_weights, {"–", "extra masses, each its own body welded to the arm"},
+         [](std::size_t i) {
+           PartSpec p;
+           p.name = "dead_weight_" + std::to_string(i);
+           return p;
+         });
+  v.child("imu", r.imu, {"", "the IMU breakout board and its bracket"});
+  v.child("pivot", r.pivot, {"", "the bearing's losses"});
+  // The potentiometer is drawn with the frame, so its key lives there.
+  v.child("frame", r.frame, {"", "everything not on the arm: drawn only, no dynamics"},
+          [&r](auto& fv, auto& f) {
+            visit_fields(fv, f);
+            fv.field("potentiometer_radius_m", r.potentiometer_radius_m,
+                     {"m", "potentiometer housing behind the back post (drawn)", kLength});
+          });
+  v.child("environment", r.environment, {"", "gravity and the platform's level"});
+}
+
+template <class V, class S, core::if_is<S, TrialSpec> = 0>
+void visit_fields(V& v, S& t) {
+  using namespace fields;
+  const Range rest = Range::between(0.0, 600.0);
+  v.field("release_deg", t.release_deg,
+          {"°", "the stopper: release angle, zero speed", Range::between(-170.0, 170.0)});
+  v.field("rest_s", t.rest_s, {"s", "held at the stopper before the release (recorded)", rest});
+  v.field("max_duration_s", t.max_duration_s,
+          {"s", "longest swing after the release", Range::above(0.0, 600.0)});
+  v.field("stop_amplitude_deg", t.stop_amplitude_deg,
+          {"°", "the swing ends at the first turning point closer than this to rest",
+           Range::between(0.0, 90.0)});
+  v.field("post_stop_s", t.post_stop_s, {"s", "recording goes on this long after the stop", rest});
+  // At least the paper logger's 200 Hz; at most 10 kHz keeps the longest trial's trace
+  // (600 s + rests, 80 bytes a sample) under about 0.6 GB.
+  v.field("internal_rate_Hz", t.internal_rate_Hz,
+          {"Hz", "rate of the truth trace the sensors sample", Range::between(200.0, 10000.0)});
+  v.field("integrator_accuracy", t.integrator_accuracy,
+          {"–", "RungeKuttaMerson accuracy (speed against error: docs/performance.md)",
+           Range::between(1e-10, 1e-3)});
+}
 
 }  // namespace gyrorig::sim
