@@ -1,6 +1,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "field_reader.hpp"
+#include "scene_fields.hpp"
 #include "sections.hpp"
 
 namespace gyrorig::scene {
@@ -24,12 +26,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   Scene s;
   s.file = path;
   {
-    YamlReader meta = r.child("scene");
-    s.name = meta.required_text("name");
-    s.description = meta.text("description", "");
-    meta.finish();
+    SceneHeader header;
+    FieldReader fields(r);
+    visit_fields(fields, header);
+    s.name = header.name;
+    s.description = header.description;
+    s.seed = header.seed;
   }
-  s.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, INT64_MAX));
   {
     YamlReader rig = r.child("rig");
     s.rig = read_rig(rig);

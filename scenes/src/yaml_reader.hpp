@@ -12,18 +12,13 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/core/fields.hpp"
 #include "gyrorig/scene/scene_error.hpp"
 
 namespace gyrorig::scene {
 
-struct Range {
-  double min = -std::numeric_limits<double>::infinity();
-  double max = std::numeric_limits<double>::infinity();
-  bool min_exclusive = false;  // true: value must be > min (e.g. masses, lengths)
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
-  static Range between(double lo, double hi) { return {lo, hi, false}; }
-};
+// The fields' ranges (core/fields.hpp), checked here with the key's line in the message.
+using core::Range;
 
 class YamlReader {
  public:
