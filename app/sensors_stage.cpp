@@ -14,6 +14,7 @@
 #include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sensors/spec_error.hpp"
 #include "gyrorig/sensors/suite.hpp"
+#include "gyrorig/sensors/suite_fields.hpp"
 
 namespace gyrorig::app {
 
@@ -34,12 +35,49 @@ void append_number(std::string& out, double v) {
   out.append(buf.data(), r.ptr);
 }
 
-json filter_json(const sensors::FilterSpec& f) {
-  return {{"order", f.order}, {"corner_Hz", f.corner_Hz}};
-}
-
 json vec3(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
 json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
+
+// Writes a struct's fields (sensors/suite_fields.hpp) under their keys, nested structs as
+// objects; a part's axes are left to the caller, which writes one object per channel.
+class TruthWriter {
+ public:
+  explicit TruthWriter(json& out) : out_(out) {}
+  template <class T>
+  void field(const char* key, const T& v, const core::FieldInfo& info) {
+    if (!info.has(core::kNotInTruth)) out_[key] = v;
+  }
+  void field(const char* key, const std::array<double, 3>& v, const core::FieldInfo& info) {
+    if (!info.has(core::kNotInTruth)) out_[key] = vec3(v);
+  }
+  template <class S>
+  void child(const char* key, const S& sub, const core::FieldInfo& info) {
+    child(key, sub, info, [](auto& v, auto& s) { visit_fields(v, s); });
+  }
+  template <class S, class Fn>
+  void child(const char* key, const S& sub, const core::FieldInfo& info, Fn fn) {
+    if (info.has(core::kNotInTruth)) return;
+    json inner = json::object();
+    TruthWriter writer(inner);
+    fn(writer, sub);
+    out_[key] = std::move(inner);
+  }
+  template <class S>
+  void keyed(const char*, const std::vector<S>&, const core::FieldInfo&, std::string S::*) {}
+  template <class S, class Reload>
+  void preset(const char*, const S&, const std::string&, const core::FieldInfo&, Reload) {}
+
+ private:
+  json& out_;
+};
+
+template <class S>
+json truth_fields(const S& spec) {
+  json out = json::object();
+  TruthWriter writer(out);
+  visit_fields(writer, spec);
+  return out;
+}
 
 // The datasheet bandwidth of an output, from the part's preset (never the as-built corner).
 double nominal_bandwidth_Hz(const sensors::BoardSpec& b, const std::string& output) {
@@ -142,7 +180,7 @@ json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r)
         {"input_max_V", l.input_max_V},
         {"lsb_V", r.lsb_V}}},
       {"channel_skew_s", l.channel_skew_s},
-      {"anti_alias", filter_json(l.anti_alias)},
+      {"anti_alias", truth_fields(l.anti_alias)},
       {"release_t_s", r.release_t_s},
       {"rest_periods", rest},
       {"channels", channels},
@@ -170,32 +208,18 @@ json pot_truth(const scene::Scene& scene, double rate_Hz) {
   const double den = n * sxx - sx * sx;
   const double fit_slope = den > 0.0 ? (n * sxy - sx * sy) / den : 0.0;
   const double h = 1e-3;  // deg: central difference of a smooth polynomial
-  const auto& p = s.potentiometer;
-  const auto& o = s.opamp;
-  return {
+  json out = truth_fields(s.potentiometer);
+  out["opamp"] = truth_fields(s.opamp);
+  out.update({
       {"kind", "potentiometer"},
-      {"supply_V", p.supply_V},
-      {"electrical_travel_deg", p.electrical_travel_deg},
-      {"mounting_offset_deg", p.mounting_offset_deg},
-      {"linearity_pct", p.linearity_pct},
       {"linearity_shape", "P3(x), x = (theta + offset) / (travel / 2), clamped to the track"},
-      {"wiper_noise_V_per_rtHz", p.wiper_noise_V_per_rtHz},
-      {"opamp",
-       {{"nominal_gain", o.nominal_gain},
-        {"gain", o.gain},
-        {"reference_V", o.reference_V},
-        {"output_offset_V", o.output_offset_V},
-        {"input_offset_V", o.input_offset_V},
-        {"input_noise_V_per_rtHz", o.input_noise_V_per_rtHz},
-        {"rail_low_V", o.rail_low_V},
-        {"rail_high_V", o.rail_high_V},
-        {"lpf", filter_json(o.lpf)}}},
       {"V_at_zero_deg", pot.static_V(0.0)},
       {"slope_V_per_deg_at_zero", (pot.static_V(h * d) - pot.static_V(-h * d)) / (2 * h)},
       {"static_fit_slope_V_per_deg", fit_slope},
       {"static_fit_intercept_V", n > 0 ? (sy - fit_slope * sx) / n : 0.0},
       {"static_table", table},
-  };
+  });
+  return out;
 }
 
 json gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m, int index,
@@ -211,32 +235,13 @@ json gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m, int in
   const double sensed_rest = g.sensed_rate_dps(m).head(rest_n).mean();
   const double dT = b.temperature_C + b.temperature_ramp_C_per_s * 0.5 * m.t_s[rest_n - 1] -
                     b.reference_temperature_C;
-  return {
+  json out = truth_fields(a);
+  out.update({
       {"kind", "gyro"},
       {"board", b.name},
       {"part", b.gyro.part},
-      {"output", a.output},
       {"axis", kAxis[a.sense_axis]},
-      {"scale_V_per_dps", a.scale_V_per_dps},
-      {"nominal_scale_V_per_dps", a.nominal_scale_V_per_dps},
-      {"zero_rate_V", a.zero_rate_V},
-      {"nominal_zero_rate_V", a.nominal_zero_rate_V},
-      {"full_scale_dps", a.full_scale_dps},
-      {"saturation_dps", a.saturation_dps},
-      {"rail_low_V", a.rail_low_V},
-      {"rail_high_V", a.rail_high_V},
-      {"noise_density_dps_per_rtHz", a.noise_density_dps_per_rtHz},
-      {"bias_instability_dps", a.bias_instability_dps},
-      {"bias_instability_tau_min_s", a.bias_instability_tau_min_s},
-      {"bias_instability_tau_max_s", a.bias_instability_tau_max_s},
-      {"rate_random_walk_dps_per_rts", a.rate_random_walk_dps_per_rts},
-      {"bias_tc_dps_per_C", a.bias_tc_dps_per_C},
-      {"scale_tc_pct_per_C", a.scale_tc_pct_per_C},
-      {"nonlinearity_pct_fs", a.nonlinearity_pct_fs},
-      {"cross_axis_pct", vec3(a.cross_axis_pct)},
-      {"g_sensitivity_dps_per_g", vec3(a.g_sensitivity_dps_per_g)},
       {"misalignment_deg", vec3(b.gyro.misalignment_deg)},
-      {"lpf", filter_json(a.lpf)},
       {"sensing_vector_I", vec3(g.sensing_vector())},
       // The sensitivity to the pendulum's rate: the sensing vector's component along the pivot.
       {"pivot_scale_V_per_dps", a.scale_V_per_dps * g.sensing_vector().dot(pivot)},
@@ -244,31 +249,24 @@ json gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m, int in
       {"drift_mean_dps", drift_dps},
       {"rest_zero_rate_V", a.zero_rate_V + a.scale_V_per_dps * (sensed_rest + rest_drift_dps +
                                                                 a.bias_tc_dps_per_C * dT)},
-  };
+  });
+  return out;
 }
 
 json accel_truth(const scene::Scene& scene, int index, double rate_Hz) {
   const auto& b = scene.sensors.board;
   const sensors::Accelerometer acc(b, index, rate_Hz);
   const auto& a = acc.axis();
-  return {
+  json out = truth_fields(a);
+  out.update({
       {"kind", "accelerometer"},
       {"board", b.name},
       {"part", b.accel.part},
       {"axis", kAxis[a.sense_axis]},
-      {"scale_V_per_g", a.scale_V_per_g},
-      {"nominal_scale_V_per_g", a.nominal_scale_V_per_g},
-      {"zero_g_V", a.zero_g_V},
-      {"nominal_zero_g_V", a.nominal_zero_g_V},
-      {"noise_density_g_per_rtHz", a.noise_density_g_per_rtHz},
-      {"range_g", a.range_g},
-      {"rail_low_V", a.rail_low_V},
-      {"rail_high_V", a.rail_high_V},
-      {"cross_axis_pct", vec3(a.cross_axis_pct)},
       {"misalignment_deg", vec3(b.accel.misalignment_deg)},
-      {"lpf", filter_json(a.lpf)},
       {"sensing_vector_I", vec3(acc.sensing_vector())},
-  };
+  });
+  return out;
 }
 
 }  // namespace
@@ -302,34 +300,18 @@ nlohmann::json record_sensors(const scene::Scene& scene, const sensors::MotionTr
     }
     truth[c.name]["mux_slot"] = c.slot;
   }
-  const auto& l = s.logger;
-  truth["logger"] = {{"kind", "logger"},
-                     {"sample_rate_Hz", l.sample_rate_Hz},
-                     {"adc_bits", l.adc_bits},
-                     {"vref_V", l.vref_V},
-                     {"input_min_V", l.input_min_V},
-                     {"input_max_V", l.input_max_V},
-                     {"lsb_V", rec.lsb_V},
-                     {"channel_skew_s", l.channel_skew_s},
-                     {"clock_offset_s", l.clock_offset_s},
-                     {"clock_drift_ppm", l.clock_drift_ppm},
-                     {"anti_alias", filter_json(l.anti_alias)}};
-  truth["board"] = {{"kind", "board"},
-                    {"name", s.board.name},
-                    {"supply_V", s.board.supply_V},
-                    {"temperature_C", s.board.temperature_C},
-                    {"temperature_ramp_C_per_s", s.board.temperature_ramp_C_per_s},
-                    {"reference_temperature_C", s.board.reference_temperature_C}};
+  truth["logger"] = truth_fields(s.logger);
+  truth["logger"].update({{"kind", "logger"}, {"lsb_V", rec.lsb_V}});
+  truth["board"] = truth_fields(s.board);
+  truth["board"]["kind"] = "board";
   json holds = json::array();
   for (const auto& row : rows) {
     holds.push_back({{"trial", row.trial},
                      {"angle_deg", row.angle_deg},
                      {"true_angle_deg", row.true_angle_deg}});
   }
-  truth["pot_static"] = {{"kind", "pot_static"},
-                         {"angle_setting_std_deg", s.pot_static.angle_setting_std_deg},
-                         {"hold_s", s.pot_static.hold_s},
-                         {"holds", holds}};
+  truth["pot_static"] = truth_fields(s.pot_static);
+  truth["pot_static"].update({{"kind", "pot_static"}, {"holds", holds}});
   return truth;
 }
 
