@@ -9,3 +9,13 @@ target_link_libraries(gyrorig_scene PUBLIC gyrorig::core gyrorig::sim gyrorig::s
 target_compile_definitions(gyrorig_scene PUBLIC
                            GYRORIG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gyrorig_target_options(gyrorig_scene)
+
+# scenes/README.md's key tables from the field lists: `cmake --build --preset release --target
+# scene-readme` rewrites them (tests/scene_key_tables_test.cpp fails while they are stale).
+add_executable(gyrorig-keys tools/gyrorig_keys.cpp)
+target_include_directories(gyrorig-keys PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(gyrorig-keys PRIVATE gyrorig::scene)
+gyrorig_target_options(gyrorig-keys)
+add_custom_target(scene-readme
+                  COMMAND gyrorig-keys --update ${CMAKE_CURRENT_SOURCE_DIR}/README.md
+                  COMMENT "Regenerating the key tables of scenes/README.md")

@@ -1,7 +1,8 @@
 #pragma once
-// One reader per top-level section of a scene file. Each reads every key of its section
-// (with default, unit and range, as documented in scenes/README.md) and calls finish() on
-// each mapping it opens, so typos are caught.
+// One reader per top-level section of a scene file. Each walks its structs' field lists
+// (field_reader.hpp: every key with its default, unit and range, the lists scenes/README.md's
+// tables are made from), adds the checks across mappings, and finishes the section's mapping,
+// so typos are caught.
 #include "gyrorig/scene/scene.hpp"
 #include "yaml_reader.hpp"
 
