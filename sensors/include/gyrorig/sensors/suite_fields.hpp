@@ -72,15 +72,22 @@ void visit_fields(V& v, S& o) {
   v.child("lpf", o.lpf, {"", "output low-pass (an RC at the output)"});
 }
 
+// What a part's preset fixes for each of its outputs: no scene keys.
+template <class V, class S>
+void visit_output_fields(V& v, S& a, const char* doc, unsigned output_flags) {
+  using core::FieldInfo;
+  v.field("output", a.output, FieldInfo("–", doc).set(core::kFixed | output_flags));
+  v.field("sense_axis", a.sense_axis,
+          FieldInfo("–", "the chip axis it senses (0, 1, 2: x, y, z)", core::Range::between(0, 2))
+              .set(core::kFixed | core::kNotInTruth | core::kHardRange));
+}
+
 template <class V, class S, core::if_is<S, GyroAxisSpec> = 0>
 void visit_fields(V& v, S& a) {
   using namespace fields;
   using core::kFixed, core::kNonZero, core::kNotInTruth, core::kOffAtInfinity;
   const Range scale = Range::between(-1.0, 1.0);
-  v.field("output", a.output, FieldInfo("–", "channel suffix: <board>_gyro_<output>").set(kFixed));
-  v.field("sense_axis", a.sense_axis,
-          FieldInfo("–", "the chip axis it senses (0, 1, 2: x, y, z)", Range::between(0, 2))
-              .set(kFixed | kNotInTruth | core::kHardRange));
+  visit_output_fields(v, a, "channel suffix: <board>_gyro_<output>", 0);
   v.field("logged", a.logged,
           FieldInfo("–", "wired to the logger")
               .set(kNotInTruth)
@@ -145,11 +152,7 @@ void visit_fields(V& v, S& a) {
   using namespace fields;
   using core::kFixed, core::kNonZero, core::kNotInTruth, core::kOffAtInfinity;
   const Range scale = Range::between(-10.0, 10.0);
-  v.field("output", a.output,
-          FieldInfo("–", "channel suffix: <board>_accel_<output>").set(kFixed | kNotInTruth));
-  v.field("sense_axis", a.sense_axis,
-          FieldInfo("–", "the chip axis it senses (0, 1, 2: x, y, z)", Range::between(0, 2))
-              .set(kFixed | kNotInTruth | core::kHardRange));
+  visit_output_fields(v, a, "channel suffix: <board>_accel_<output>", kNotInTruth);
   v.field("logged", a.logged, FieldInfo("–", "wired to the logger").set(kNotInTruth));
   v.field("nominal_scale_V_per_g", a.nominal_scale_V_per_g,
           FieldInfo("V/g", "datasheet (ratiometric)", scale)
