@@ -14,10 +14,6 @@ void append_number(std::string& out, double v) {
   out.append(buf.data(), r.ptr);
 }
 
-json filter_json(const sensors::FilterSpec& f) {
-  return {{"order", f.order}, {"corner_Hz", f.corner_Hz}};
-}
-
 json vec3(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
 json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
 

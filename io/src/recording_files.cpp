@@ -124,7 +124,7 @@ json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r)
         {"input_max_V", l.input_max_V},
         {"lsb_V", r.lsb_V}}},
       {"channel_skew_s", l.channel_skew_s},
-      {"anti_alias", filter_json(l.anti_alias)},
+      {"anti_alias", truth_fields(l.anti_alias)},
       {"release_t_s", r.release_t_s},
       {"rest_periods", rest},
       {"channels", channels},
