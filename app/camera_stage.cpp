@@ -1,7 +1,7 @@
 #include "camera_stage.hpp"
 
 #include "commands.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "render_stage.hpp"
 
 namespace gyrorig::app {
@@ -48,7 +48,7 @@ std::vector<CameraCalibration> calibrate_against_camera(const fs::path& dir,
     in.delay_s = g.delay_s;
     try {
       out.push_back({g.name, calib::camera_scale(in)});
-    } catch (const calib::CalibError& e) {
+    } catch (const core::InputError& e) {
       throw InputError((dir / "frames.csv").string() + ": " + e.what());
     }
   }

@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -117,7 +117,7 @@ void expect_error(const CalibrationInput& in, const std::string& fragment) {
   try {
     calibrate(in, CalibrationOptions{});
     ADD_FAILURE() << "no error; expected one with '" << fragment << "'";
-  } catch (const CalibError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
   }
 }

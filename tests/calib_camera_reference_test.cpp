@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -71,7 +71,7 @@ TEST(CameraReference, IntegrateLinearIsExactForAPiecewiseLinearSignal) {
   const double a = 0.05, b = 0.7;
   EXPECT_NEAR(integrate_linear(t, y, a, b), (b * b + b) - (a * a + a), 1e-14);
   EXPECT_NEAR(integrate_linear(t, y, 0.2, 0.2), 0.0, 1e-15);
-  EXPECT_THROW(integrate_linear(t, y, -0.1, 0.5), CalibError);
+  EXPECT_THROW(integrate_linear(t, y, -0.1, 0.5), core::InputError);
 }
 
 TEST(CameraReference, RecoversKcExactlyFromANoiseFreeSwingWithGaps) {
@@ -183,15 +183,15 @@ TEST(CameraReference, RefusesTooFewFixesAndNoSwing) {
   const Swing sw;
   CameraReferenceInput in = make_input(c, sw, nullptr);
   for (Eigen::Index k = 9; k < in.theta_deg.size(); ++k) in.theta_deg(k) = kNaN;
-  EXPECT_THROW(camera_scale(in), CalibError);
+  EXPECT_THROW(camera_scale(in), core::InputError);
 
   Swing still = sw;
   still.A = 0.0;
-  EXPECT_THROW(camera_scale(make_input(c, still, nullptr)), CalibError);
+  EXPECT_THROW(camera_scale(make_input(c, still, nullptr)), core::InputError);
 
   CameraReferenceInput bad = make_input(c, sw, nullptr);
   bad.theta_deg.conservativeResize(bad.theta_deg.size() - 1);
-  EXPECT_THROW(camera_scale(bad), CalibError);
+  EXPECT_THROW(camera_scale(bad), core::InputError);
 }
 
 }  // namespace

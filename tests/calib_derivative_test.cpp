@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -46,8 +46,8 @@ TEST(Derivative, SineGainIsTheFivePointStencilsResponse) {
 }
 
 TEST(Derivative, RejectsTooShort) {
-  EXPECT_THROW(differentiate(Eigen::VectorXd::Zero(2), 200.0), CalibError);
-  EXPECT_THROW(differentiate(Eigen::VectorXd::Zero(5), 0.0), CalibError);
+  EXPECT_THROW(differentiate(Eigen::VectorXd::Zero(2), 200.0), core::InputError);
+  EXPECT_THROW(differentiate(Eigen::VectorXd::Zero(5), 0.0), core::InputError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -68,7 +68,7 @@ TEST(HistogramMode, RecountKeepsTheBins) {
 }
 
 TEST(HistogramMode, DegenerateInputs) {
-  EXPECT_THROW(make_histogram(Eigen::VectorXd::Zero(5)), CalibError);
+  EXPECT_THROW(make_histogram(Eigen::VectorXd::Zero(5)), core::InputError);
   const Histogram h = make_histogram(Eigen::VectorXd::Constant(50, 0.002));
   EXPECT_NEAR(histogram_mode(h), 0.002, 1e-6 * 0.002);
 }

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const CalibError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -73,7 +73,7 @@ TEST(Integrated, TooFewHalfSwings) {
   h.integral_Vs = Eigen::VectorXd::Ones(1);
   h.delta_theta_deg = Eigen::VectorXd::Ones(1);
   h.duration_s = Eigen::VectorXd::Ones(1);
-  EXPECT_THROW(fit_integrated(h, 0, 1), CalibError);
+  EXPECT_THROW(fit_integrated(h, 0, 1), core::InputError);
 }
 
 }  // namespace

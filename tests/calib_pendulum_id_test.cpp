@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -68,7 +68,7 @@ TEST(PendulumId, NoiseDoesNotSplitTurningPoints) {
 
 TEST(PendulumId, TooFewTurningPoints) {
   std::vector<TurningPoint> tps(3);
-  EXPECT_THROW(identify_pendulum(tps), CalibError);
+  EXPECT_THROW(identify_pendulum(tps), core::InputError);
 }
 
 }  // namespace

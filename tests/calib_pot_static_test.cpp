@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -135,17 +135,17 @@ TEST(PotStatic, InverseOfTheLine) {
 TEST(PotStatic, RejectsBadTables) {
   PotStaticTable t = small_table();
   t.pot_V = {1.5, 1.5, 1.5, 1.5, 1.5, 1.5};
-  EXPECT_THROW(fit_pot_static(t), CalibError);  // flat
+  EXPECT_THROW(fit_pot_static(t), core::InputError);  // flat
   PotStaticTable two;
   two.trial = {1, 1};
   two.angle_deg = {0, 10};
   two.pot_V = {1, 2};
-  EXPECT_THROW(fit_pot_static(two), CalibError);  // too few points
+  EXPECT_THROW(fit_pot_static(two), core::InputError);  // too few points
   PotStaticTable nan_t = small_table();
   nan_t.pot_V[2] = std::nan("");
-  EXPECT_THROW(fit_pot_static(nan_t), CalibError);
-  EXPECT_THROW(fit_pot_static(small_table(), 3), CalibError);  // 3 angles, order 3
-  EXPECT_THROW(pot_fit_from_line(0.0, 1.0), CalibError);
+  EXPECT_THROW(fit_pot_static(nan_t), core::InputError);
+  EXPECT_THROW(fit_pot_static(small_table(), 3), core::InputError);  // 3 angles, order 3
+  EXPECT_THROW(pot_fit_from_line(0.0, 1.0), core::InputError);
 }
 
 }  // namespace

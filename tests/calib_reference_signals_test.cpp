@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calib_steps.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -39,11 +39,11 @@ TEST(ReferenceSignals, PotCalibrationNeedsATableOrALineAndAMovingPot) {
   EXPECT_TRUE(fit.from_table);
   EXPECT_NEAR(fit.slope_V_per_deg, 0.011, 1e-4);
   syn.input.pot_static.reset();
-  EXPECT_THROW(pot_calibration(syn.input, {}), CalibError);
+  EXPECT_THROW(pot_calibration(syn.input, {}), core::InputError);
   syn.input.pot_given = pot_fit_from_line(0.01, 1.6);
   EXPECT_EQ(pot_calibration(syn.input, {}).slope_V_per_deg, 0.01);
   syn.input.pot_V.setConstant(1.6);
-  EXPECT_THROW(pot_calibration(syn.input, {}), CalibError);
+  EXPECT_THROW(pot_calibration(syn.input, {}), core::InputError);
 }
 
 }  // namespace

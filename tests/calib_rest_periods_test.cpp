@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -42,15 +42,15 @@ TEST(RestPeriods, RefusesMotionShortAndMissingWindows) {
   CalibrationInput in = syn.input;
   Eigen::VectorXd omega = Eigen::VectorXd::Zero(in.t_s.size());
   omega(500) = 10.1;  // half the threshold, inside the inner part
-  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), CalibError);
+  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), core::InputError);
   omega(500) = 9.9;
   EXPECT_NO_THROW(rest_samples(in, omega, 50, 20.0));
   omega(10) = 100.0;  // within the kernel's reach of the window's edge: not at rest anyway
   EXPECT_NO_THROW(rest_samples(in, omega, 50, 20.0));
   in.rest_periods = {TimeWindow{1.0, 1.04, "blink"}};  // 9 samples
-  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), CalibError);
+  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), core::InputError);
   in.rest_periods.clear();
-  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), CalibError);
+  EXPECT_THROW(rest_samples(in, omega, 50, 20.0), core::InputError);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calib_steps.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -71,11 +71,11 @@ TEST(ScaleMethods, TheSwingsOwnBiasGoesToTheOffsetsNotTheScale) {
 TEST(ScaleMethods, TooFewSamplesOrHalfSwingsAboveTheThresholdAreRefused) {
   const auto s = test::run_steps(test::noiseless_spec(), 1);
   EXPECT_THROW(paper_scale(s.gyro.filtered_aligned, s.zero_bias_V, s.ref.omega_dps, 179.9, s.swing),
-               CalibError);
+               core::InputError);
   EXPECT_THROW(fit_half_swings(
                    {s.gyro.filtered_aligned, s.gyro.raw_aligned, s.ref.angle_deg, s.ref.omega_dps},
                    s.pendulum, s.zero_bias_V, s.zero_bias_V, s.fs_Hz, 500.0),
-               CalibError);
+               core::InputError);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "calib_synthetic.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -43,7 +43,7 @@ TEST(SwingDetection, TheRecordingsEndsAndTheRestWindowsAreNotTheSwing) {
   EXPECT_EQ(sw.end, 1950);         // past the rest window: the threshold alone decides
   EXPECT_EQ(sw.motion_end, 1950);  // no rest window after the last sample above it
   omega.tail(n - 449).setZero();   // 2 s above the threshold is the least
-  EXPECT_THROW(detect_swing(omega, at_rest, 50, fs, 20.0), CalibError);
+  EXPECT_THROW(detect_swing(omega, at_rest, 50, fs, 20.0), core::InputError);
 }
 
 // The synthetic swing is the paper's model in closed form, so the turning points are where

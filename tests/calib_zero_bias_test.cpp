@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -70,7 +70,7 @@ TEST(ZeroBias, QuantizedFlatRestKeepsAnHonestFloor) {
 
 TEST(ZeroBias, RejectsTooFewSamples) {
   const Eigen::VectorXd V = Eigen::VectorXd::Constant(50, 1.5);
-  EXPECT_THROW(estimate_zero_bias(V, {range(0, 5)}, 0.0), CalibError);
+  EXPECT_THROW(estimate_zero_bias(V, {range(0, 5)}, 0.0), core::InputError);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -103,11 +103,11 @@ TEST(Zplp, OddReflectionKeepsStraightLinesExactToTheEnds) {
 }
 
 TEST(Zplp, RejectsBadDesignsAndShortSignals) {
-  EXPECT_THROW(design_zplp(200.0, 8.0, 4.0, 60.0), CalibError);
-  EXPECT_THROW(design_zplp(200.0, 4.0, 120.0, 60.0), CalibError);
-  EXPECT_THROW(design_zplp(200.0, 4.0, 8.0, 0.0), CalibError);
+  EXPECT_THROW(design_zplp(200.0, 8.0, 4.0, 60.0), core::InputError);
+  EXPECT_THROW(design_zplp(200.0, 4.0, 120.0, 60.0), core::InputError);
+  EXPECT_THROW(design_zplp(200.0, 4.0, 8.0, 0.0), core::InputError);
   const ZplpDesign d = design_zplp(200.0, 4.0, 8.0, 60.0);
-  EXPECT_THROW(zero_phase_filter(d, Eigen::VectorXd::Zero(500)), CalibError);
+  EXPECT_THROW(zero_phase_filter(d, Eigen::VectorXd::Zero(500)), core::InputError);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "gyrorig/renders/camera_spec.hpp"
-#include "gyrorig/scene/scene_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 #include "scene_fields.hpp"
@@ -102,7 +102,7 @@ TEST(KeyTables, TablesHaveOneRowPerKeyAndNameTheirRegions) {
   EXPECT_NE(sensors.find("| `sensors.logger.adc_bits` | – | 12 | 1 … 24 |"), std::string::npos);
   // Preset-only fields are no keys.
   EXPECT_EQ(sensors.find("sense_axis"), std::string::npos);
-  EXPECT_THROW(with_key_tables("no regions here"), SceneError);
+  EXPECT_THROW(with_key_tables("no regions here"), core::InputError);
 }
 
 }  // namespace

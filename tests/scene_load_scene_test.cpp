@@ -62,14 +62,14 @@ TEST(LoadScene, MissingFileAndSyntaxErrorsNameTheFileAndLine) {
   try {
     load_scene("/nonexistent/scene.yaml");
     FAIL();
-  } catch (const SceneError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/scene.yaml:0: cannot open the scene file");
   }
   const std::string bad = temp_file("gyrorig_syntax.yaml", "scene:\n  name: x\n  bad: [1, 2\n");
   try {
     load_scene(bad);
     FAIL();
-  } catch (const SceneError& e) {
+  } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.rfind(bad + ":", 0), 0u) << msg;
     EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
@@ -81,7 +81,7 @@ TEST(LoadScene, UnknownTopLevelSectionIsRejected) {
   try {
     load_scene(f);
     FAIL();
-  } catch (const SceneError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_EQ(std::string(e.what()),
               f + ":2: sensor: unknown key (check the spelling; scenes/README.md lists every key)");
   }

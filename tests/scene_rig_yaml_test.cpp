@@ -305,7 +305,7 @@ TEST(RigYaml, OverridesReachThePhysics) {
                              {"rig.pivot.viscous_Nms_per_rad=0", "trial.release_deg=-30"});
   EXPECT_EQ(s.rig.pivot.viscous_Nms_per_rad, 0.0);
   EXPECT_EQ(s.trial.release_deg, -30.0);
-  EXPECT_THROW(load_scene(default_scene_path(), {"trial.release_deg=-175"}), SceneError);
+  EXPECT_THROW(load_scene(default_scene_path(), {"trial.release_deg=-175"}), core::InputError);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ Scene load_text(const std::string& text, const std::vector<std::string>& overrid
 std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
   try {
     load_text(text, overrides);
-  } catch (const SceneError& e) {
+  } catch (const core::InputError& e) {
     const std::string w = e.what();
     return w.substr(w.find(".yaml:") + 6);
   }

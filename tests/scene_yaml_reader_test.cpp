@@ -104,11 +104,11 @@ TEST(ApplyOverride, SetsNestedAndIndexedKeysAsYamlValues) {
 
 TEST(ApplyOverride, RejectsMalformedAssignments) {
   YAML::Node root = YAML::Load("a: {b: [1]}\n");
-  EXPECT_THROW(apply_override(root, "novalue"), SceneError);
-  EXPECT_THROW(apply_override(root, "=3"), SceneError);
-  EXPECT_THROW(apply_override(root, "a..b=3"), SceneError);
-  EXPECT_THROW(apply_override(root, "a.b[5]=3"), SceneError);
-  EXPECT_THROW(apply_override(root, "a.c=[1, 2"), SceneError);
+  EXPECT_THROW(apply_override(root, "novalue"), core::InputError);
+  EXPECT_THROW(apply_override(root, "=3"), core::InputError);
+  EXPECT_THROW(apply_override(root, "a..b=3"), core::InputError);
+  EXPECT_THROW(apply_override(root, "a.b[5]=3"), core::InputError);
+  EXPECT_THROW(apply_override(root, "a.c=[1, 2"), core::InputError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "support/sensors_fixtures.hpp"
 
 namespace gyrorig::sensors {
@@ -74,13 +74,13 @@ TEST(Accelerometer, WhiteNoiseLevel) {
 TEST(Accelerometer, RejectsBadParameters) {
   BoardSpec b = ideal_board();
   b.accel.axes[2].noise_density_g_per_rtHz = -1.0;
-  EXPECT_THROW(Accelerometer(b, 2, 1000.0), SpecError);
+  EXPECT_THROW(Accelerometer(b, 2, 1000.0), core::InputError);
   b = ideal_board();
   b.accel.axes[2].range_g = 0.0;
-  EXPECT_THROW(Accelerometer(b, 2, 1000.0), SpecError);
+  EXPECT_THROW(Accelerometer(b, 2, 1000.0), core::InputError);
   b = ideal_board();
   b.accel.axes[0].lpf = {1, 600.0};
-  EXPECT_THROW(Accelerometer(b, 0, 1000.0), SpecError);
+  EXPECT_THROW(Accelerometer(b, 0, 1000.0), core::InputError);
 }
 
 }  // namespace

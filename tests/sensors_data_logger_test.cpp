@@ -7,7 +7,7 @@
 
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 namespace {
@@ -117,27 +117,27 @@ TEST(DataLogger, AntiAliasFilterAttenuatesAboveItsCorner) {
 TEST(DataLogger, RejectsBadParameters) {
   LoggerSpec l;
   l.sample_rate_Hz = 0.0;
-  EXPECT_THROW(DataLogger(l, 2000.0), SpecError);
+  EXPECT_THROW(DataLogger(l, 2000.0), core::InputError);
   l = LoggerSpec{};
   l.sample_rate_Hz = 4000.0;  // above the internal rate
-  EXPECT_THROW(DataLogger(l, 2000.0), SpecError);
+  EXPECT_THROW(DataLogger(l, 2000.0), core::InputError);
   for (int bits : {0, 25}) {
     l = LoggerSpec{};
     l.adc_bits = bits;
     try {
       DataLogger(l, 2000.0);
       FAIL() << bits << " bits accepted";
-    } catch (const SpecError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_EQ(std::string(e.what()),
                 "logger.adc_bits: must be between 1 and 24, got " + std::to_string(bits));
     }
   }
   l = LoggerSpec{};
   l.input_max_V = l.input_min_V;
-  EXPECT_THROW(DataLogger(l, 2000.0), SpecError);
+  EXPECT_THROW(DataLogger(l, 2000.0), core::InputError);
   l = LoggerSpec{};
   l.anti_alias = {2, 1000.0};
-  EXPECT_THROW(DataLogger(l, 2000.0), SpecError);
+  EXPECT_THROW(DataLogger(l, 2000.0), core::InputError);
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/lowpass_filter.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 namespace {
@@ -101,13 +101,13 @@ TEST(LowPassFilter, OrderZeroIsIdentity) {
 }
 
 TEST(LowPassFilter, RejectsBadParameters) {
-  EXPECT_THROW(LowPassFilter({5, 10.0}, 1000.0), SpecError);
-  EXPECT_THROW(LowPassFilter({-1, 10.0}, 1000.0), SpecError);
-  EXPECT_THROW(LowPassFilter({1, 0.0}, 1000.0), SpecError);
+  EXPECT_THROW(LowPassFilter({5, 10.0}, 1000.0), core::InputError);
+  EXPECT_THROW(LowPassFilter({-1, 10.0}, 1000.0), core::InputError);
+  EXPECT_THROW(LowPassFilter({1, 0.0}, 1000.0), core::InputError);
   try {
     LowPassFilter({2, 1500.0}, 2000.0, "board.gyro.axes.y.lpf");
     FAIL() << "a corner above the internal Nyquist frequency was accepted";
-  } catch (const SpecError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "board.gyro.axes.y.lpf.corner_Hz: 1500 Hz is at or above the Nyquist frequency "
                  "1000 Hz of the internal rate 2000 Hz");

@@ -7,7 +7,7 @@
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 namespace {
@@ -89,13 +89,13 @@ TEST(Potentiometer, NoiseLevelAtTheOutput) {
 TEST(Potentiometer, RejectsBadParameters) {
   PotentiometerSpec pot;
   pot.wiper_noise_V_per_rtHz = -1e-6;
-  EXPECT_THROW(Potentiometer(pot, OpAmpSpec{}, 2000.0), SpecError);
+  EXPECT_THROW(Potentiometer(pot, OpAmpSpec{}, 2000.0), core::InputError);
   pot = PotentiometerSpec{};
   pot.linearity_pct = 5.0;  // the track would not be monotonic
-  EXPECT_THROW(Potentiometer(pot, OpAmpSpec{}, 2000.0), SpecError);
+  EXPECT_THROW(Potentiometer(pot, OpAmpSpec{}, 2000.0), core::InputError);
   OpAmpSpec amp;
   amp.lpf = {1, 1200.0};
-  EXPECT_THROW(Potentiometer(PotentiometerSpec{}, amp, 2000.0), SpecError);
+  EXPECT_THROW(Potentiometer(PotentiometerSpec{}, amp, 2000.0), core::InputError);
 }
 
 }  // namespace

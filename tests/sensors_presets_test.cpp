@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "gyrorig/sensors/presets.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 namespace {
@@ -56,11 +56,11 @@ TEST(Presets, UnknownPresetIsNamed) {
   try {
     gyro_preset("IDG-650", 3.0);
     FAIL();
-  } catch (const SpecError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "board.gyro.preset: unknown gyro preset 'IDG-650' (known: IDG-300, IDG-500)");
   }
-  EXPECT_THROW(accel_preset("ADXL345", 3.0), SpecError);
+  EXPECT_THROW(accel_preset("ADXL345", 3.0), core::InputError);
 }
 
 TEST(Presets, BoardNamesImplyTheirParts) {

@@ -11,7 +11,7 @@
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "support/sensors_fixtures.hpp"
 
 namespace gyrorig::sensors {
@@ -154,20 +154,20 @@ TEST(RateGyro, RejectsBadParameters) {
   try {
     RateGyro(b, 1, 2000.0);
     FAIL() << "negative noise accepted";
-  } catch (const SpecError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(),
                  "board.gyro.axes.y.noise_density_dps_per_rtHz: must be at least 0, got -0.01");
   }
   b = ideal_board();
   b.gyro.axes[1].lpf = {1, 1000.0};  // at the Nyquist frequency of 2 kHz
-  EXPECT_THROW(RateGyro(b, 1, 2000.0), SpecError);
+  EXPECT_THROW(RateGyro(b, 1, 2000.0), core::InputError);
   b = ideal_board();
   b.gyro.axes[1].cross_axis_pct = {0.0, 1.0, 0.0};  // its own axis
-  EXPECT_THROW(RateGyro(b, 1, 2000.0), SpecError);
+  EXPECT_THROW(RateGyro(b, 1, 2000.0), core::InputError);
   b = ideal_board();
   b.gyro.axes[1].scale_V_per_dps = 0.0;
-  EXPECT_THROW(RateGyro(b, 1, 2000.0), SpecError);
-  EXPECT_THROW(RateGyro(b, 5, 2000.0), SpecError);
+  EXPECT_THROW(RateGyro(b, 1, 2000.0), core::InputError);
+  EXPECT_THROW(RateGyro(b, 5, 2000.0), core::InputError);
 }
 
 // ---- long static records through the logger -----------------------------------------------

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "gyrorig/sensors/presets.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 namespace {
@@ -15,7 +15,7 @@ namespace {
 std::string error_of(const SuiteSpec& s) {
   try {
     validate_bounds(s);
-  } catch (const SpecError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "gyrorig/sensors/presets.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/sensors/suite_spec.hpp"
 
 namespace gyrorig::sensors {
@@ -12,7 +12,7 @@ namespace {
 std::string error_of(const SuiteSpec& s, double rate = 2000.0) {
   try {
     validate(s, rate);
-  } catch (const SpecError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -10,7 +10,7 @@
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/sensors/suite.hpp"
 #include "support/sensors_fixtures.hpp"
 
@@ -159,10 +159,10 @@ TEST(Suite, RejectsBadMotionAndParameters) {
   SuiteSpec s = paper_suite();
   MotionTruth m = testing::swing_motion({});
   m.theta_rad.resize(10);
-  EXPECT_THROW(record_suite(s, m, 1), SpecError);
+  EXPECT_THROW(record_suite(s, m, 1), core::InputError);
   m = testing::swing_motion({});
   s.logger.adc_bits = 0;
-  EXPECT_THROW(record_suite(s, m, 1), SpecError);
+  EXPECT_THROW(record_suite(s, m, 1), core::InputError);
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
 
 namespace gyrorig::calib {
@@ -52,10 +52,10 @@ double wrapped_delta_deg(double a, double b) {
 double integrate_linear(const Eigen::Ref<const Eigen::VectorXd>& t,
                         const Eigen::Ref<const Eigen::VectorXd>& y, double a, double b) {
   if (t.size() < 2 || t.size() != y.size()) {
-    throw CalibError("integrate_linear: need two or more samples, as many times as values");
+    throw core::InputError("integrate_linear: need two or more samples, as many times as values");
   }
   if (!(a >= t(0) && b <= t(t.size() - 1) && a <= b)) {
-    throw CalibError("integrate_linear: interval outside the samples");
+    throw core::InputError("integrate_linear: interval outside the samples");
   }
   const Antiderivative F(t, y);
   return F.at(b) - F.at(a);
@@ -67,18 +67,18 @@ void check_camera_input(const CameraReferenceInput& in) {
   const Eigen::Index nf = in.frame_t_s.size();
   const Eigen::Index ng = in.gyro_t_s.size();
   if (in.theta_deg.size() != nf) {
-    throw CalibError("camera reference: " + std::to_string(nf) + " frame times but " +
+    throw core::InputError("camera reference: " + std::to_string(nf) + " frame times but " +
                      std::to_string(in.theta_deg.size()) + " angles");
   }
   if (in.gyro_V.size() != ng || ng < 2) {
-    throw CalibError("camera reference: need two or more gyro samples, as many times as values");
+    throw core::InputError("camera reference: need two or more gyro samples, as many times as values");
   }
   if (!std::isfinite(in.zero_bias_V) || !std::isfinite(in.delay_s)) {
-    throw CalibError("camera reference: zero bias and delay must be finite");
+    throw core::InputError("camera reference: zero bias and delay must be finite");
   }
   for (Eigen::Index i = 1; i < nf; ++i) {
     if (!(in.frame_t_s(i) > in.frame_t_s(i - 1))) {
-      throw CalibError("camera reference: frame times must increase (frame " + std::to_string(i) +
+      throw core::InputError("camera reference: frame times must increase (frame " + std::to_string(i) +
                        ")");
     }
   }
@@ -117,7 +117,7 @@ Intervals frame_intervals(const CameraReferenceInput& in, const Eigen::VectorXd&
   }
   const auto n = static_cast<Eigen::Index>(iv.I.size());
   if (n < 10) {
-    throw CalibError("camera reference: only " + std::to_string(n) +
+    throw core::InputError("camera reference: only " + std::to_string(n) +
                      " intervals between tracked frames inside the recording (need 10 or "
                      "more); check the frames cover the swing and the markers are visible");
   }
@@ -143,7 +143,7 @@ NormalEquations normal_equations(const Intervals& iv) {
   const Eigen::Matrix2d& N = ne.N;
   const double corr2 = N(0, 1) * N(0, 1) / (N(0, 0) * N(1, 1));
   if (!(N(0, 0) > 0.0) || !(corr2 < 1.0 - 1e-6)) {
-    throw CalibError(
+    throw core::InputError(
         "camera reference: the tracked frames show no swing (angle changes "
         "are all zero or of one constant rate)");
   }
@@ -185,7 +185,7 @@ CorrectedFit corrected_fit(const Intervals& iv, const NormalEquations& ne) {
     Eigen::Matrix2d Nc = ne.N;
     Nc(0, 0) -= 2.0 * nd * f.a_opt / (f.b(0) * f.b(0));
     if (!(Nc(0, 0) * Nc(1, 1) - Nc(0, 1) * Nc(0, 1) > 0.0)) {
-      throw CalibError(
+      throw core::InputError(
           "camera reference: the optical angle noise is as large as the angle "
           "changes between frames; a larger swing or fewer frames per second");
     }

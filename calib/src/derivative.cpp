@@ -1,13 +1,13 @@
 #include "gyrorig/calib/derivative.hpp"
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 
 Eigen::VectorXd differentiate(const Eigen::Ref<const Eigen::VectorXd>& x, double sample_rate_Hz) {
   const Eigen::Index n = x.size();
-  if (n < 3) throw CalibError("cannot differentiate fewer than 3 samples");
-  if (!(sample_rate_Hz > 0.0)) throw CalibError("sample rate must be positive");
+  if (n < 3) throw core::InputError("cannot differentiate fewer than 3 samples");
+  if (!(sample_rate_Hz > 0.0)) throw core::InputError("sample rate must be positive");
   Eigen::VectorXd d(n);
   const double half_fs = 0.5 * sample_rate_Hz;
   d.segment(1, n - 2) = (x.tail(n - 2) - x.head(n - 2)) * half_fs;

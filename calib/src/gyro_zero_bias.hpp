@@ -15,7 +15,7 @@ struct ZeroBiasStep {
   Estimate zero_bias_V;  // the same with its 95 % interval
 };
 
-// Step 5 over the rest windows; throws CalibError as estimate_zero_bias does.
+// Step 5 over the rest windows; throws core::InputError as estimate_zero_bias does.
 ZeroBiasStep zero_bias_at_rest(const Eigen::VectorXd& V, const RestSamples& rest, double lsb_V);
 
 // The paper's method takes ZB from the rest period, but what matters to Kc(t) = (V - ZB)

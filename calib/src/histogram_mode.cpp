@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
 
 namespace gyrorig::calib {
@@ -12,7 +12,7 @@ namespace gyrorig::calib {
 Histogram make_histogram(const Eigen::Ref<const Eigen::VectorXd>& values, long max_bins) {
   const Eigen::Index n = values.size();
   if (n < 10) {
-    throw CalibError("only " + std::to_string(n) +
+    throw core::InputError("only " + std::to_string(n) +
                      " pointwise scale factors: too few for a frequency distribution");
   }
   std::vector<double> v(values.data(), values.data() + n);

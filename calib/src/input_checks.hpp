@@ -8,13 +8,13 @@
 
 namespace gyrorig::calib {
 
-// Throws CalibError naming the first sample of x that is not finite.
+// Throws core::InputError naming the first sample of x that is not finite.
 void require_finite(const Eigen::VectorXd& x, const std::string& what);
 
-// Lengths, options and finiteness of the whole input; throws CalibError.
+// Lengths, options and finiteness of the whole input; throws core::InputError.
 void check_input(const CalibrationInput& input, const CalibrationOptions& options);
 
-// A constant gyro is unplugged or the wrong column, not a gyro at rest: throws CalibError.
+// A constant gyro is unplugged or the wrong column, not a gyro at rest: throws core::InputError.
 void check_gyro_varies(const GyroSignal& gyro);
 
 }  // namespace gyrorig::calib

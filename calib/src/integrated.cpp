@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 
@@ -109,7 +109,7 @@ IntegratedSums integrated_sums(const HalfSwings& h, Eigen::Index begin, Eigen::I
 IntegratedFit solve_integrated(const IntegratedSums& s) {
   const double det = s.dd * s.TT - s.dT * s.dT;
   if (!(std::abs(det) > 0.0)) {
-    throw CalibError("the half swings do not determine the integrated fit");
+    throw core::InputError("the half swings do not determine the integrated fit");
   }
   IntegratedFit f;
   f.kc_V_per_dps = (s.Id * s.TT - s.IT * s.dT) / det;
@@ -118,7 +118,7 @@ IntegratedFit solve_integrated(const IntegratedSums& s) {
 }
 
 IntegratedFit fit_integrated(const HalfSwings& h, Eigen::Index begin, Eigen::Index end) {
-  if (end - begin < 2) throw CalibError("fewer than 2 half swings for the integrated fit");
+  if (end - begin < 2) throw core::InputError("fewer than 2 half swings for the integrated fit");
   return solve_integrated(integrated_sums(h, begin, end));
 }
 

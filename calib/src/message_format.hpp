@@ -1,5 +1,5 @@
 #pragma once
-// Numbers and time windows as the CalibError messages print them.
+// Numbers and time windows as the core::InputError messages print them.
 #include <cstdio>
 #include <string>
 

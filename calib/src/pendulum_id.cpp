@@ -5,7 +5,7 @@
 #include <numbers>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/second_order.hpp"
 #include "gyrorig/core/units.hpp"
 
@@ -67,7 +67,7 @@ std::vector<TurningPoint> find_turning_points(const Eigen::Ref<const Eigen::Vect
 PendulumId identify_pendulum(const std::vector<TurningPoint>& tps) {
   const auto n = static_cast<Eigen::Index>(tps.size());
   if (n < 4) {
-    throw CalibError("only " + std::to_string(n) +
+    throw core::InputError("only " + std::to_string(n) +
                      " turning points in the swing: at least 4 (two periods) are needed to "
                      "identify the pendulum; release it from a larger angle or record longer");
   }
@@ -77,7 +77,7 @@ PendulumId identify_pendulum(const std::vector<TurningPoint>& tps) {
     k(i) = static_cast<double>(i);
     const double P = std::abs(tps[static_cast<std::size_t>(i + 1)].angle_deg -
                               tps[static_cast<std::size_t>(i)].angle_deg);
-    if (!(P > 0.0)) throw CalibError("two successive turning points at the same angle");
+    if (!(P > 0.0)) throw core::InputError("two successive turning points at the same angle");
     lnP(i) = std::log(P);
   }
   for (Eigen::Index i = 0; i < n; ++i) {
@@ -114,7 +114,7 @@ Eigen::VectorXd second_order_response(const Eigen::Ref<const Eigen::VectorXd>& t
                                       double t_release_s, double theta0_deg, double theta_eq_deg,
                                       double zeta, double omega_n_rad_s) {
   if (!(zeta >= 0.0 && zeta < 1.0) || !(omega_n_rad_s > 0.0)) {
-    throw CalibError("the second-order model needs 0 <= zeta < 1 and wn > 0");
+    throw core::InputError("the second-order model needs 0 <= zeta < 1 and wn > 0");
   }
   // The model is linear, so core's closed form runs in degrees as well as in radians.
   const core::SecondOrderModel model(omega_n_rad_s, zeta, theta0_deg, theta_eq_deg);

@@ -7,7 +7,7 @@
 #include <set>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -70,7 +70,7 @@ TablePoints table_points(const PotStaticTable& table) {
   const auto n = static_cast<Eigen::Index>(table.angle_deg.size());
   if (table.pot_V.size() != table.angle_deg.size() ||
       table.trial.size() != table.angle_deg.size()) {
-    throw CalibError("pot static table: columns of different lengths");
+    throw core::InputError("pot static table: columns of different lengths");
   }
   TablePoints p;
   p.x.resize(n);
@@ -79,7 +79,7 @@ TablePoints table_points(const PotStaticTable& table) {
     p.x(i) = table.angle_deg[static_cast<std::size_t>(i)];
     p.y(i) = table.pot_V[static_cast<std::size_t>(i)];
     if (!std::isfinite(p.x(i)) || !std::isfinite(p.y(i))) {
-      throw CalibError("pot static table row " + std::to_string(i + 1) + " is not a number");
+      throw core::InputError("pot static table row " + std::to_string(i + 1) + " is not a number");
     }
     p.angles.insert(angle_key(p.x(i)));
     p.trials.insert(table.trial[static_cast<std::size_t>(i)]);
@@ -98,7 +98,7 @@ double fit_line(const TablePoints& p, PotFit& fit) {
   fit.slope_V_per_deg = sxy / sxx;
   fit.offset_V = my - fit.slope_V_per_deg * mx;
   if (!(std::abs(fit.slope_V_per_deg) > 0.0) || syy <= 0.0) {
-    throw CalibError(
+    throw core::InputError(
         "pot static table: the voltage does not change with the angle; check the "
         "potentiometer wiring");
   }
@@ -155,7 +155,7 @@ void per_angle_spread(const TablePoints& p, const PotStaticTable& table, PotFit&
 
 PotFit fit_pot_static(const PotStaticTable& table, int order) {
   if (order < 0 || order > 5) {
-    throw CalibError("pot fit order " + std::to_string(order) + " is not in 0 (auto)..5");
+    throw core::InputError("pot fit order " + std::to_string(order) + " is not in 0 (auto)..5");
   }
   const TablePoints p = table_points(table);
   const Eigen::Index n = p.x.size();
@@ -165,7 +165,7 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
     rule = order == 3 ? "auto: cubic (6 or more angles)" : "auto: line (fewer than 6 angles)";
   }
   if (n < order + 2 || static_cast<int>(p.angles.size()) < order + 1) {
-    throw CalibError("pot static table: " + std::to_string(n) + " points at " +
+    throw core::InputError("pot static table: " + std::to_string(n) + " points at " +
                      std::to_string(p.angles.size()) + " angles are too few for an order-" +
                      std::to_string(order) + " fit; hold the pendulum at more angles");
   }
@@ -187,7 +187,7 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
 
 PotFit pot_fit_from_line(double slope_V_per_deg, double offset_V) {
   if (!std::isfinite(slope_V_per_deg) || !std::isfinite(offset_V) || slope_V_per_deg == 0.0) {
-    throw CalibError("the pot slope must be a non-zero number and the offset a number");
+    throw core::InputError("the pot slope must be a non-zero number and the offset a number");
   }
   PotFit fit;
   fit.order = 1;

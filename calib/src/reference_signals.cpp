@@ -1,6 +1,6 @@
 #include "reference_signals.hpp"
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/derivative.hpp"
 
 namespace gyrorig::calib {
@@ -12,10 +12,10 @@ PotFit pot_calibration(const CalibrationInput& in, const CalibrationOptions& opt
   } else if (in.pot_given) {
     pot = *in.pot_given;
   } else {
-    throw CalibError("no potentiometer calibration: give a static table or slope and offset");
+    throw core::InputError("no potentiometer calibration: give a static table or slope and offset");
   }
   if (in.pot_V.maxCoeff() - in.pot_V.minCoeff() <= 0.0) {
-    throw CalibError(
+    throw core::InputError(
         "the pot signal is constant over the whole recording: the pendulum never "
         "moved, or the pot column is not the potentiometer");
   }

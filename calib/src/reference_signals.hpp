@@ -18,7 +18,7 @@ struct ReferenceSignals {
   Eigen::Index kernel_half = 0;
 };
 
-// Steps 1-2. Throws CalibError without a pot calibration or when the pot never moved.
+// Steps 1-2. Throws core::InputError without a pot calibration or when the pot never moved.
 PotFit pot_calibration(const CalibrationInput& input, const CalibrationOptions& options);
 
 // Steps 1-4 at the sample rate fs_Hz.

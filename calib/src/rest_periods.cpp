@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "message_format.hpp"
 
 namespace gyrorig::calib {
@@ -25,7 +25,7 @@ namespace {
 
 std::vector<std::vector<Index>> window_samples(const CalibrationInput& in) {
   if (in.rest_periods.empty()) {
-    throw CalibError(
+    throw core::InputError(
         "no rest period: say when the pendulum was still (before the release, "
         "after the stop), e.g. --rest 0:4.9");
   }
@@ -34,7 +34,7 @@ std::vector<std::vector<Index>> window_samples(const CalibrationInput& in) {
   for (const auto& w : in.rest_periods) {
     std::vector<Index> idx = samples_in_windows(in.t_s, {w});
     if (idx.size() < 10) {
-      throw CalibError("rest period " + window_text(w) + " holds " + std::to_string(idx.size()) +
+      throw core::InputError("rest period " + window_text(w) + " holds " + std::to_string(idx.size()) +
                        " samples; at least 10 are needed (the recording spans " +
                        num(in.t_s(0), "%.3f") + "-" + num(in.t_s(n - 1), "%.3f") + " s)");
     }
@@ -49,7 +49,7 @@ void require_still(const CalibrationInput& in, const Eigen::VectorXd& omega_dps,
   for (const auto& w : inner) {
     for (Index i : w) {
       if (std::abs(omega_dps(i)) > 0.5 * min_rate_dps) {
-        throw CalibError("the pendulum moves during the rest period (its speed reaches " +
+        throw core::InputError("the pendulum moves during the rest period (its speed reaches " +
                          num(std::abs(omega_dps(i)), "%.1f") + " deg/s at t = " +
                          num(in.t_s(i), "%.3f") + " s): give a rest period when it was still");
       }

@@ -21,7 +21,7 @@ struct RestSamples {
 std::vector<std::vector<Eigen::Index>> shrink(const std::vector<std::vector<Eigen::Index>>& windows,
                                               Eigen::Index margin);
 
-// Throws CalibError without a rest period, for one of fewer than 10 samples, or when the
+// Throws core::InputError without a rest period, for one of fewer than 10 samples, or when the
 // filtered rate inside one exceeds half the swing threshold.
 RestSamples rest_samples(const CalibrationInput& input, const Eigen::VectorXd& omega_dps,
                          Eigen::Index kernel_half, double min_rate_dps);

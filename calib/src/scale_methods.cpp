@@ -6,7 +6,7 @@
 #include <string>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
 #include "message_format.hpp"
 
@@ -20,7 +20,7 @@ PaperScale paper_scale(const VectorXd& v_comp, double zb, const VectorXd& omega_
   PaperScale out;
   out.pointwise = pointwise_scale(v_comp, zb, omega_dps, min_rate_dps, sw.begin, sw.end);
   if (out.pointwise.kc_V_per_dps.size() < 50) {
-    throw CalibError("swing too small: only " + std::to_string(out.pointwise.index.size()) +
+    throw core::InputError("swing too small: only " + std::to_string(out.pointwise.index.size()) +
                      " samples above " + num(min_rate_dps, "%.1f") +
                      " deg/s for the pointwise scale factor");
   }
@@ -70,7 +70,7 @@ void reaching_half_swings(const HalfSwingSignals& s, std::size_t turning_points,
     }
   }
   if (k0 < 0 || k1 - k0 < 4) {
-    throw CalibError("swing too small: fewer than 4 half swings reach " +
+    throw core::InputError("swing too small: fewer than 4 half swings reach " +
                      num(min_rate_dps, "%.1f") + " deg/s for the integrated form");
   }
   out.begin = k0;

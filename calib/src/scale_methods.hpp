@@ -19,7 +19,7 @@ struct PaperScale {
   double kc_V_per_dps = 0.0;  // the histogram's mode
 };
 
-// Steps 6-7 over the swing; throws CalibError for fewer than 50 samples above the threshold.
+// Steps 6-7 over the swing; throws core::InputError for fewer than 50 samples above the threshold.
 PaperScale paper_scale(const Eigen::VectorXd& V_aligned, double zero_bias_V,
                        const Eigen::VectorXd& omega_dps, double min_rate_dps, const Swing& swing);
 
@@ -55,7 +55,7 @@ struct HalfSwingFit {
 };
 
 // The integrated form between turning points, with the gyro's zero taken at the least-
-// squares intercept when locating its sign changes. Throws CalibError for fewer than 4 half
+// squares intercept when locating its sign changes. Throws core::InputError for fewer than 4 half
 // swings reaching min_rate_dps.
 HalfSwingFit fit_half_swings(const HalfSwingSignals& signals, const PendulumFit& pendulum,
                              double zero_bias_V, double zero_intercept_V, double fs_Hz,

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "message_format.hpp"
 
 namespace gyrorig::calib {
@@ -28,7 +28,7 @@ Swing detect_swing(const VectorXd& omega_dps, const std::vector<char>& at_rest, 
     }
   }
   if (sw.begin < 0 || sw.end - sw.begin < static_cast<Index>(std::lround(2.0 * fs))) {
-    throw CalibError("swing too small: the pendulum's speed peaks at " +
+    throw core::InputError("swing too small: the pendulum's speed peaks at " +
                      num(sw.peak_rate_dps, "%.1f") + " deg/s and stays above the " +
                      num(min_rate_dps, "%.1f") +
                      " deg/s threshold for less than 2 s; release it from a larger angle or "

@@ -18,7 +18,7 @@ struct Swing {
 
 // The swing: from the first to the last sample where |omega| exceeds min_rate_dps, outside
 // the rest windows and the kernel_half samples at each end of the recording. Throws
-// CalibError when that spans less than 2 s.
+// core::InputError when that spans less than 2 s.
 Swing detect_swing(const Eigen::VectorXd& omega_dps, const std::vector<char>& at_rest,
                    Eigen::Index kernel_half, double fs_Hz, double min_rate_dps);
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
 #include "gyrorig/core/units.hpp"
 
@@ -31,7 +31,7 @@ ZeroBias estimate_zero_bias(const Eigen::Ref<const Eigen::VectorXd>& V,
   Eigen::Index total = 0;
   for (const auto& w : rest_windows) total += static_cast<Eigen::Index>(w.size());
   if (total < 10) {
-    throw CalibError("the rest period holds " + std::to_string(total) +
+    throw core::InputError("the rest period holds " + std::to_string(total) +
                      " samples; at least 10 are needed for the zero bias");
   }
   double sum = 0.0;
@@ -39,7 +39,7 @@ ZeroBias estimate_zero_bias(const Eigen::Ref<const Eigen::VectorXd>& V,
   Eigen::Index k = 0;
   for (const auto& w : rest_windows) {
     for (Eigen::Index i : w) {
-      if (!std::isfinite(V(i))) throw CalibError("a gyro sample at rest is not a number");
+      if (!std::isfinite(V(i))) throw core::InputError("a gyro sample at rest is not a number");
       all(k++) = V(i);
       sum += V(i);
     }

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <string>
 
-#include "gyrorig/calib/calib_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -22,7 +22,7 @@ double kaiser_beta_for(double A) {
 ZplpDesign design_zplp(double fs, double cutoff_Hz, double stop_Hz, double attenuation_dB) {
   if (!(fs > 0.0) || !(cutoff_Hz > 0.0) || !(stop_Hz > cutoff_Hz) || !(stop_Hz < 0.5 * fs) ||
       !(attenuation_dB > 0.0)) {
-    throw CalibError("ZPLP design needs 0 < cut-off (" + std::to_string(cutoff_Hz) +
+    throw core::InputError("ZPLP design needs 0 < cut-off (" + std::to_string(cutoff_Hz) +
                      " Hz) < stop (" + std::to_string(stop_Hz) + " Hz) < half the sample rate (" +
                      std::to_string(0.5 * fs) + " Hz) and a positive attenuation");
   }
@@ -70,7 +70,7 @@ Eigen::VectorXd zero_phase_filter(const ZplpDesign& design,
                                   const Eigen::Ref<const Eigen::VectorXd>& x) {
   const Eigen::Index n = x.size(), pad = design.pad_length;
   if (n <= pad) {
-    throw CalibError("the signal (" + std::to_string(n) + " samples) is too short for the ZPLP (" +
+    throw core::InputError("the signal (" + std::to_string(n) + " samples) is too short for the ZPLP (" +
                      std::to_string(design.taps) + " taps, " + std::to_string(pad) +
                      " samples of padding); record longer or raise the cut-off and stop band");
   }

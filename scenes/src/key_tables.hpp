@@ -15,7 +15,7 @@ struct KeyTable {
 
 std::vector<KeyTable> key_tables();
 
-// `readme` with every table region replaced by the current table. Throws SceneError naming a
+// `readme` with every table region replaced by the current table. Throws core::InputError naming a
 // table whose region is missing or unterminated.
 std::string with_key_tables(const std::string& readme);
 

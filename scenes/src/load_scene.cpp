@@ -11,12 +11,12 @@ std::string default_scene_path() { return std::string(GYRORIG_SCENES_DIR) + "/pa
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
-  if (!in) throw SceneError(path + ":0: cannot open the scene file");
+  if (!in) throw core::InputError(path + ":0: cannot open the scene file");
   YAML::Node root;
   try {
     root = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
-    throw SceneError(path + ":" + std::to_string(e.mark.line + 1) +
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
                      ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);

@@ -4,7 +4,7 @@
 // as-built equal to nominal until an axis says otherwise.
 #include "field_reader.hpp"
 #include "gyrorig/sensors/presets.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "scene_fields.hpp"
 #include "sections.hpp"
 
@@ -32,7 +32,7 @@ sensors::SuiteSpec read_sensors(YamlReader& r, const sim::RigSpec& rig) {
   // (filters below Nyquist) run when the trial is simulated.
   try {
     sensors::validate_bounds(s);
-  } catch (const sensors::SpecError& e) {
+  } catch (const core::InputError& e) {
     const std::string what = e.what();
     const auto colon = what.find(": ");
     r.fail(what.substr(0, colon), what.substr(colon + 2));

@@ -42,7 +42,7 @@ YamlReader::YamlReader(YAML::Node node, std::string file, std::string path,
     std::ostringstream os;
     os << where(file_, node_.Mark().line + 1) << ": " << (path_.empty() ? "<root>" : path_)
        << ": expected a mapping of keys";
-    throw SceneError(os.str());
+    throw core::InputError(os.str());
   }
 }
 
@@ -63,7 +63,7 @@ int YamlReader::line_of(const std::string& key) const {
 void YamlReader::fail(const std::string& key, const std::string& message) const {
   std::ostringstream os;
   os << where(file_, line_of(key)) << ": " << key_path(key) << ": " << message;
-  throw SceneError(os.str());
+  throw core::InputError(os.str());
 }
 
 bool YamlReader::has(const std::string& key) const {
@@ -248,7 +248,7 @@ void YamlReader::finish() {
       std::ostringstream os;
       os << where(file_, it->first.Mark().line + 1) << ": " << key_path(k)
          << ": unknown key (check the spelling; scenes/README.md lists every key)";
-      throw SceneError(os.str());
+      throw core::InputError(os.str());
     }
   }
 }
@@ -256,14 +256,14 @@ void YamlReader::finish() {
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw SceneError("--set " + assignment + ": expected KEY=VALUE, e.g. trial.release_deg=-30");
+    throw core::InputError("--set " + assignment + ": expected KEY=VALUE, e.g. trial.release_deg=-30");
   }
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw SceneError("--set " + assignment + ": value is not valid YAML: " + e.msg);
+    throw core::InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
   }
   // Walk by index-aware path: "a.b[2].c".
   std::vector<YAML::Node> chain{root};
@@ -272,12 +272,12 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     const auto dot = path.find('.', start);
     std::string part =
         path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw SceneError("--set " + assignment + ": empty key in path");
+    if (part.empty()) throw core::InputError("--set " + assignment + ": empty key in path");
     YAML::Node cur = chain.back();
     std::optional<std::size_t> index;
     const auto br = part.find('[');
     if (br != std::string::npos) {
-      if (part.back() != ']') throw SceneError("--set " + assignment + ": bad index in path");
+      if (part.back() != ']') throw core::InputError("--set " + assignment + ": bad index in path");
       index = std::stoul(part.substr(br + 1, part.size() - br - 2));
       part = part.substr(0, br);
     }
@@ -285,7 +285,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     if (index) {
       YAML::Node seq = cur[part];
       if (!seq.IsSequence() || *index >= seq.size()) {
-        throw SceneError("--set " + assignment + ": " + part + " has no element " +
+        throw core::InputError("--set " + assignment + ": " + part + " has no element " +
                          std::to_string(*index));
       }
       if (last) {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "gyrorig/core/fields.hpp"
-#include "gyrorig/scene/scene_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::scene {
 

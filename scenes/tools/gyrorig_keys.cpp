@@ -5,7 +5,7 @@
 #include <sstream>
 #include <string>
 
-#include "gyrorig/scene/scene_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "key_tables.hpp"
 
 int main(int argc, char** argv) {
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   try {
     const std::string updated = with_key_tables(text.str());
     if (updated != text.str()) std::ofstream(argv[2]) << updated;
-  } catch (const SceneError& e) {
+  } catch (const core::InputError& e) {
     std::cerr << "gyrorig-keys: " << e.what() << "\n";
     return 1;
   }

@@ -1,7 +1,7 @@
 #include <algorithm>
 
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "validation.hpp"
 
 namespace gyrorig::sensors {

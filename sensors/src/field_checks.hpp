@@ -2,7 +2,7 @@
 // Bounds checks from the field lists (suite_fields.hpp): every number finite (or infinite where
 // the list says infinity switches it off), non-zero where it must be, and inside its range:
 // all of it where the range is the model's own (kHardRange), else only its sign.
-// Throws SpecError "PATH.key: must be ..., got V". Filters are left to their own checks, which
+// Throws core::InputError "PATH.key: must be ..., got V". Filters are left to their own checks, which
 // LowPassFilter's constructor shares; a part's axes are checked one by one by their callers.
 #include <array>
 #include <string>

@@ -6,7 +6,7 @@
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "gyrorig/core/units.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 
@@ -15,7 +15,7 @@ namespace {
 using core::kPi;
 
 [[noreturn]] void fail(const std::string& path, const std::string& key, const std::string& what) {
-  throw SpecError(path + "." + key + ": " + what);
+  throw core::InputError(path + "." + key + ": " + what);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 
@@ -100,7 +100,7 @@ std::vector<std::string> accel_preset_names() { return {"ADXL330", "ADXL335"}; }
 GyroSpec gyro_preset(const std::string& part, double supply_V) {
   if (part == "IDG-300") return idg300(supply_V);
   if (part == "IDG-500") return idg500(supply_V);
-  throw SpecError("board.gyro.preset: unknown gyro preset '" + part +
+  throw core::InputError("board.gyro.preset: unknown gyro preset '" + part +
                   "' (known: IDG-300, IDG-500)");
 }
 
@@ -108,7 +108,7 @@ AccelSpec accel_preset(const std::string& part, double supply_V) {
   if (part == "ADXL330") return adxl(part, supply_V, 280e-6, 350e-6);
   // ADXL335: X/Y about 150 ug/rtHz at 3 V; Z assumed 1.25x X/Y, the ADXL330's Z/XY ratio.
   if (part == "ADXL335") return adxl(part, supply_V, 150e-6, 187.5e-6);
-  throw SpecError("board.accel.preset: unknown accelerometer preset '" + part +
+  throw core::InputError("board.accel.preset: unknown accelerometer preset '" + part +
                   "' (known: ADXL330, ADXL335)");
 }
 

@@ -2,7 +2,7 @@
 #include <cmath>
 
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "validation.hpp"
 
 namespace gyrorig::sensors {

@@ -6,7 +6,7 @@
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::sensors {
 
@@ -19,10 +19,10 @@ constexpr double kRestMin_s = 1.0;
 void check_motion(const MotionTruth& m) {
   const Eigen::Index n = m.t_s.size();
   if (!(m.rate_Hz > 0.0) || !std::isfinite(m.rate_Hz)) {
-    throw SpecError("motion: rate_Hz must be above 0");
+    throw core::InputError("motion: rate_Hz must be above 0");
   }
   if (n < 2 || m.theta_rad.size() != n || m.w_I_rad_s.rows() != n || m.f_I_m_s2.rows() != n) {
-    throw SpecError(
+    throw core::InputError(
         "motion: t_s, theta_rad, w_I_rad_s and f_I_m_s2 need the same number (>= 2) "
         "of samples");
   }

@@ -6,7 +6,7 @@
 
 #include "field_checks.hpp"
 #include "gyrorig/sensors/lowpass_filter.hpp"
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "validation.hpp"
 
 namespace gyrorig::sensors {
@@ -21,7 +21,7 @@ std::string show(double v) {
 }
 
 void fail(const std::string& path, const std::string& key, const std::string& what) {
-  throw SpecError(path + "." + key + ": " + what);
+  throw core::InputError(path + "." + key + ": " + what);
 }
 
 namespace {
@@ -201,10 +201,10 @@ void validate_bounds(const SuiteSpec& spec) {
   detail::validate_pot_static(spec.pot_static);
   auto filter = [](const FilterSpec& f, const std::string& path) {
     if (f.order < 0 || f.order > 4) {
-      throw SpecError(path + ".order: must be 0 (no filter) to 4, got " + std::to_string(f.order));
+      throw core::InputError(path + ".order: must be 0 (no filter) to 4, got " + std::to_string(f.order));
     }
     if (f.order > 0 && !(f.corner_Hz > 0.0 && std::isfinite(f.corner_Hz))) {
-      throw SpecError(path + ".corner_Hz: must be above 0 Hz when the order is above 0");
+      throw core::InputError(path + ".corner_Hz: must be above 0 Hz when the order is above 0");
     }
   };
   filter(spec.opamp.lpf, "opamp.lpf");
@@ -215,7 +215,7 @@ void validate_bounds(const SuiteSpec& spec) {
 
 void validate(const SuiteSpec& spec, double internal_rate_Hz) {
   if (!(internal_rate_Hz > 0.0) || !std::isfinite(internal_rate_Hz)) {
-    throw SpecError("internal rate: must be above 0 Hz, got " + detail::show(internal_rate_Hz));
+    throw core::InputError("internal rate: must be above 0 Hz, got " + detail::show(internal_rate_Hz));
   }
   validate_bounds(spec);
   detail::validate_logger(spec.logger, internal_rate_Hz);

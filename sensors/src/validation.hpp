@@ -1,10 +1,10 @@
 #pragma once
-// Bounds checks shared by validate() and the sensors' constructors. Each throws SpecError
+// Bounds checks shared by validate() and the sensors' constructors. Each throws core::InputError
 // "PATH.key: message", PATH being the parameter's place in the `sensors:` section.
 #include <string>
 #include <vector>
 
-#include "gyrorig/sensors/spec_error.hpp"
+#include "gyrorig/core/error.hpp"
 
 #include "gyrorig/sensors/suite_spec.hpp"
 
@@ -17,11 +17,11 @@ void validate_board(const BoardSpec& board);
 void validate_logger(const LoggerSpec& logger, double internal_rate_Hz);
 void validate_pot_static(const PotStaticSpec& spec);
 
-// axes[i], or SpecError naming `what` (a sensor built from a board by index).
+// axes[i], or core::InputError naming `what` (a sensor built from a board by index).
 template <typename Axis>
 const Axis& axis_at(const std::vector<Axis>& axes, int i, const char* what) {
   if (i < 0 || i >= static_cast<int>(axes.size())) {
-    throw SpecError(std::string(what) + ": no output number " + std::to_string(i));
+    throw core::InputError(std::string(what) + ": no output number " + std::to_string(i));
   }
   return axes[static_cast<std::size_t>(i)];
 }

@@ -104,10 +104,10 @@ struct CalibrationResult {
   std::vector<GyroCalibration> gyros;
 };
 
-// Throws CalibError (a one-line message saying what to do) for input it cannot calibrate.
+// Throws core::InputError (a one-line message saying what to do) for input it cannot calibrate.
 CalibrationResult calibrate(const CalibrationInput& input, const CalibrationOptions& options);
 
-// The sample rate of uniform time stamps; throws CalibError (naming the sample) when the time
+// The sample rate of uniform time stamps; throws core::InputError (naming the sample) when the time
 // does not increase or a step differs from the median step by more than 5 %.
 double uniform_sample_rate_Hz(const Eigen::Ref<const Eigen::VectorXd>& t_s);
 

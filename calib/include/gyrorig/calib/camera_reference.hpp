@@ -60,7 +60,7 @@ double integrate_linear(const Eigen::Ref<const Eigen::VectorXd>& t,
 // variance by the residuals' integrated autocorrelation time tau (Geyer, >= 1), the
 // effective-sample-size correction, valid as dtheta changes slowly against that correlation.
 // A gyro nonlinearity is a property of the gyro, not an error of the fit: Kc is then the best
-// line over the swing's rates, as for the potentiometer methods. Throws CalibError
+// line over the swing's rates, as for the potentiometer methods. Throws core::InputError
 // for fewer than 10 intervals, mismatched sizes or no swing (dtheta all ~0).
 CameraScale camera_scale(const CameraReferenceInput& input);
 

@@ -18,7 +18,7 @@ struct Histogram {
 
 // Freedman-Diaconis bins of width 2 IQR n^(-1/3) over median +- 5 IQR (clipped to the data),
 // so the few wild values near the turning points do not stretch the range; at most
-// max_bins bins. Throws CalibError for fewer than 10 values.
+// max_bins bins. Throws core::InputError for fewer than 10 values.
 Histogram make_histogram(const Eigen::Ref<const Eigen::VectorXd>& values, long max_bins = 400);
 
 // Recounts values into the bins of `shape` (same edges); returns the modal bin.

@@ -39,7 +39,7 @@ struct PendulumId {
 // Uses the peak-to-peak amplitudes P_k = |a_k+1 - a_k| of successive turning points, which
 // do not depend on the equilibrium: P_k = P_0 r^k with r = exp(-delta / 2). ln P_k and t_k are
 // fitted against k by least squares; zeta = delta / sqrt(4 pi^2 + delta^2),
-// wn = 2 pi / (Td sqrt(1 - zeta^2)). Throws CalibError with fewer than 4 turning points.
+// wn = 2 pi / (Td sqrt(1 - zeta^2)). Throws core::InputError with fewer than 4 turning points.
 PendulumId identify_pendulum(const std::vector<TurningPoint>& turning_points);
 
 // The paper's model released at t_release_s from theta0 (omega = 0), settling to theta_eq.

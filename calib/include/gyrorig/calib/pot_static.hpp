@@ -40,7 +40,7 @@ struct PotFit {
 // fit), else the line. A potentiometer within its linearity spec still bends enough that the
 // line's slope, a secant over the calibrated range, differs from the slope near the middle
 // where the pendulum is fastest (for a 1 % linear pot over +-40 deg, by about 0.3 %: every
-// Kc inherits it); the cubic follows that bend. Throws CalibError for fewer than order + 2
+// Kc inherits it); the cubic follows that bend. Throws core::InputError for fewer than order + 2
 // points, fewer than order + 1 distinct angles, non-finite values or a flat response.
 PotFit fit_pot_static(const PotStaticTable& table, int order = 1);
 

@@ -28,7 +28,7 @@ std::vector<Eigen::Index> samples_in_windows(const Eigen::Ref<const Eigen::Vecto
 // s * sqrt(tau / n) per window (windows pooled by their share of samples). When the noise is
 // small against the ADC step `lsb_V` (0: unknown) the samples stop dithering and the mean can
 // be off by up to lsb / pi * exp(-2 pi^2 s^2 / lsb^2) (the Gaussian-input quantization bias);
-// that bound, taken as uniform, is added in quadrature. Throws CalibError for fewer than 10
+// that bound, taken as uniform, is added in quadrature. Throws core::InputError for fewer than 10
 // samples or non-finite values.
 ZeroBias estimate_zero_bias(const Eigen::Ref<const Eigen::VectorXd>& V,
                             const std::vector<std::vector<Eigen::Index>>& rest_windows,

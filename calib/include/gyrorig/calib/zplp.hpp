@@ -19,7 +19,7 @@ struct ZplpDesign {
   Eigen::VectorXd h;            // the taps, symmetric, sum exactly 1 (unit DC gain)
 };
 
-// Throws CalibError unless 0 < cutoff < stop < fs / 2 and attenuation > 0.
+// Throws core::InputError unless 0 < cutoff < stop < fs / 2 and attenuation > 0.
 ZplpDesign design_zplp(double sample_rate_Hz, double cutoff_Hz, double stop_Hz,
                        double attenuation_dB = 60.0);
 
@@ -28,7 +28,7 @@ ZplpDesign design_zplp(double sample_rate_Hz, double cutoff_Hz, double stop_Hz,
 Eigen::VectorXd fir_filter(const Eigen::Ref<const Eigen::VectorXd>& h,
                            const Eigen::Ref<const Eigen::VectorXd>& x, double initial_value);
 
-// Forward-backward filtering: magnitude |H|^2, zero phase. Throws CalibError when x is not
+// Forward-backward filtering: magnitude |H|^2, zero phase. Throws core::InputError when x is not
 // longer than the padding.
 Eigen::VectorXd zero_phase_filter(const ZplpDesign& design,
                                   const Eigen::Ref<const Eigen::VectorXd>& x);

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "gyrorig/renders/camera_spec.hpp"
-#include "gyrorig/scene/scene_error.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/sensors/suite_spec.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 
@@ -25,7 +25,7 @@ struct Scene {
 };
 
 // Loads and validates a scene file, applying "a.b.c=value" overrides first. Throws
-// SceneError with a one-line "FILE:LINE: KEY.PATH: message" on any bad input.
+// core::InputError with a one-line "FILE:LINE: KEY.PATH: message" on any bad input.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
 
 // The paper's rig with the IDG-300 board.

@@ -12,7 +12,7 @@ namespace gyrorig::sensors {
 
 class DataLogger {
  public:
-  // Validates the spec (SpecError) against the rate of the analog signals it samples.
+  // Validates the spec (core::InputError) against the rate of the analog signals it samples.
   DataLogger(const LoggerSpec& spec, double internal_rate_Hz);
 
   const LoggerSpec& spec() const { return spec_; }

@@ -13,7 +13,7 @@ namespace gyrorig::sensors {
 
 class LowPassFilter {
  public:
-  // Throws SpecError (prefixed by `path`) on an order outside 0..4, a corner <= 0, or a corner
+  // Throws core::InputError (prefixed by `path`) on an order outside 0..4, a corner <= 0, or a corner
   // at or above rate_Hz / 2.
   LowPassFilter(const FilterSpec& spec, double rate_Hz, const std::string& path = "lpf");
 

@@ -14,7 +14,7 @@ std::vector<std::string> gyro_preset_names();   // IDG-300, IDG-500
 std::vector<std::string> accel_preset_names();  // ADXL330, ADXL335
 
 // IDG-300: outputs x, y. IDG-500: x, y (logged by default) and x45, y45 (the 4.5x outputs,
-// not logged by default). Throws SpecError naming the part if it is unknown.
+// not logged by default). Throws core::InputError naming the part if it is unknown.
 GyroSpec gyro_preset(const std::string& part, double supply_V);
 // Ratiometric: sensitivity and zero-g scale with the board's supply.
 AccelSpec accel_preset(const std::string& part, double supply_V);

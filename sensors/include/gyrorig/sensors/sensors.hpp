@@ -1,5 +1,5 @@
 #pragma once
-// One class per sensor. Each takes its parameter struct (validated on construction: SpecError)
+// One class per sensor. Each takes its parameter struct (validated on construction: core::InputError)
 // and has three separate steps, as Drake keeps a continuous sensor apart from its sampler:
 //   ideal_V():   the ideal transfer of the truth, every error off (what the tests compare to);
 //   measure():   the analog output with the full error model, at the internal rate, noise

@@ -44,7 +44,7 @@ struct SuiteRecording {
   std::vector<double> rest_drift_mean, drift_mean;
 };
 
-// Validates spec against the motion's rate (SpecError), runs every logged sensor and the logger.
+// Validates spec against the motion's rate (core::InputError), runs every logged sensor and the logger.
 // Rest periods: the hold at the stopper, from the first sample to the release less a margin
 // for the filters; and, if the board's rate stays below 0.05 deg/s for the last second or
 // more, that final stretch (docs/formats.md).

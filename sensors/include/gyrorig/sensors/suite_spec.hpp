@@ -158,7 +158,7 @@ struct SuiteSpec {
 // protractor error. Kept: as-built sensitivities and zero outputs, the ADC and its range.
 SuiteSpec make_ideal(SuiteSpec spec);
 
-// Throws SpecError ("board.gyro.axes.y.lpf.corner_Hz: ...") on any parameter out of its bounds
+// Throws core::InputError ("board.gyro.axes.y.lpf.corner_Hz: ...") on any parameter out of its bounds
 // or a filter at or above the Nyquist frequency of internal_rate_Hz.
 void validate(const SuiteSpec& spec, double internal_rate_Hz);
 // The same without the checks that need the internal rate (what a scene file alone decides).
