@@ -6,7 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"

@@ -10,7 +10,7 @@
 #include "atomic_file.hpp"
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"
 

@@ -18,12 +18,12 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#include "gyrorig/renders/gif.hpp"
 #include "gyrorig/renders/image.hpp"
 #include "gyrorig/renders/overlay.hpp"
 #include "gyrorig/renders/pinhole.hpp"
-#include "gyrorig/renders/png.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/gif.hpp"
+#include "gyrorig/renders_gl/png.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
 
 namespace gyrorig::app {

@@ -4,6 +4,6 @@ file(GLOB GYRORIG_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/be
 foreach(src ${GYRORIG_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE gyrorig::app benchmark::benchmark)
+  target_link_libraries(${name} PRIVATE gyrorig::app gyrorig::renders_gl benchmark::benchmark)
   gyrorig_target_options(${name})
 endforeach()

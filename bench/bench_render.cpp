@@ -10,9 +10,9 @@
 #include <memory>
 
 #include "gyrorig/renders/overlay.hpp"
-#include "gyrorig/renders/png.hpp"
-#include "gyrorig/renders/renderer.hpp"
 #include "gyrorig/renders/rig_scene.hpp"
+#include "gyrorig/renders_gl/png.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "render_stage.hpp"
 
 namespace {

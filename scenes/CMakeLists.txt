@@ -1,4 +1,6 @@
 # The scene library: YAML in, the plain parameter structs of sim/, sensors/ and renders/ out.
+# gyrorig::renders is the GL-free half (CameraSpec is in scene.hpp): a scene needs no OSMesa,
+# libpng or giflib.
 file(GLOB GYRORIG_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gyrorig_scene ${GYRORIG_SCENE_SOURCES})
 add_library(gyrorig::scene ALIAS gyrorig_scene)

@@ -2,8 +2,16 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per library: tests/<lib>_*_test.cpp, one file per source under test.
+# renders_gl_x_test.cpp also matches renders_*_test.cpp: a file goes to the longest library
+# name it starts with, so each executable links only what its tests need.
+set(GYRORIG_TEST_LIBS sim sensors calib renders renders_gl scene app)
 function(gyrorig_add_tests lib)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}_*_test.cpp)
+  foreach(longer ${GYRORIG_TEST_LIBS})
+    if(longer MATCHES "^${lib}_")
+      list(FILTER sources EXCLUDE REGEX "/${longer}_[^/]*_test\\.cpp$")
+    endif()
+  endforeach()
   if(NOT sources)
     return()
   endif()
@@ -23,16 +31,19 @@ if(TARGET sim_tests)
 endif()
 gyrorig_add_tests(sensors gyrorig::sensors)
 gyrorig_add_tests(calib gyrorig::calib)
-gyrorig_add_tests(renders gyrorig::renders gyrorig::scene SimTKsimbody)
+gyrorig_add_tests(renders gyrorig::renders SimTKsimbody)
 if(TARGET renders_tests)
   gyrorig_simbody_cxx17(renders_tests)
 endif()
+# The golden frame loads the paper scene; the GIF test decodes with giflib itself.
+gyrorig_add_tests(renders_gl gyrorig::renders_gl gyrorig::scene GIF::GIF)
 gyrorig_add_tests(scene gyrorig::scene yaml-cpp)
 if(TARGET scene_tests)
   # The section readers and the YAML reader are internal to the library: tested directly.
   target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenes/src)
 endif()
-gyrorig_add_tests(app gyrorig::app)
+# The app tests read the frames back (PNG) and check GlUnavailable.
+gyrorig_add_tests(app gyrorig::app gyrorig::renders_gl)
 if(TARGET app_tests)
   add_dependencies(app_tests gyrorig)
 endif()

@@ -15,8 +15,8 @@
 #include "commands.hpp"
 #include "gyrorig/renders/overlay.hpp"
 #include "gyrorig/renders/pinhole.hpp"
-#include "gyrorig/renders/png.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/png.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "simulate_stage.hpp"
 #include "support/run_gyrorig.hpp"
 

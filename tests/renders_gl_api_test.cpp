@@ -1,11 +1,11 @@
-// Loading OSMesa at run time (renders/src/gl_api.cpp). The missing-library path is tested
+// Loading OSMesa at run time (renders/gl/src/gl_api.cpp). The missing-library path is tested
 // through the command (tests/app_cmd_render_test.cpp): the library is loaded once per process.
 #include <gtest/gtest.h>
 
 #include <thread>
 #include <vector>
 
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 namespace gyrorig::renders {
 namespace {

@@ -1,9 +1,9 @@
-// The GL context (renders/src/gl_context.cpp), seen through the Renderer that owns it.
+// The GL context (renders/gl/src/gl_context.cpp), seen through the Renderer that owns it.
 #include <gtest/gtest.h>
 
 #include <cstring>
 
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 namespace gyrorig::renders {
 namespace {

@@ -1,7 +1,7 @@
 // The GL drawing of plain frame scenes against closed forms: where a shape lands (the
 // pinhole projection), how big it is, how bright a lit face is (Lambert), occlusion,
 // translucency, and byte-identical frames across renderers and threads.
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 #include <gtest/gtest.h>
 

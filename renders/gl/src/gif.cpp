@@ -1,4 +1,4 @@
-#include "gyrorig/renders/gif.hpp"
+#include "gyrorig/renders_gl/gif.hpp"
 
 #include <gif_lib.h>
 

@@ -1,4 +1,4 @@
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "gyrorig/renders/png.hpp"
+#include "gyrorig/renders_gl/png.hpp"
 
 #include <png.h>
 

@@ -2,7 +2,7 @@
 
 #include "gl_api.hpp"
 
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 namespace gyrorig::renders {
 

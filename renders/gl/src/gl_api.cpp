@@ -6,7 +6,7 @@
 #include <mutex>
 #include <string>
 
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 namespace gyrorig::renders {
 

@@ -16,11 +16,11 @@ class GlUnavailable : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Loads OSMesa if it is not yet loaded (it is loaded at run time, not linked: gl_api.hpp);
+// Loads OSMesa if it is not yet loaded (it is loaded at run time, not linked: src/gl_api.hpp);
 // throws GlUnavailable with the reason when it cannot be. Cheap after the first call.
 void require_gl();
 
-// The renderer owns one GL context (see gl_context.hpp) and the drawing state kept apart from
+// The renderer owns one GL context (see src/gl_context.hpp) and the drawing state kept apart from
 // it: unit shapes compiled once, the camera's matrices and the light. One Renderer per
 // thread; frames drawn from the same scene are byte-identical in any thread.
 class Renderer {
