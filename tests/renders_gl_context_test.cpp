@@ -2,6 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <future>
+#include <memory>
+#include <thread>
 
 #include "gyrorig/renders_gl/renderer.hpp"
 
@@ -33,6 +36,28 @@ TEST(GlContext, SeveralContextsLiveSideBySide) {
   cam.height_px = 24;
   Renderer a(cam), b(cam);
   EXPECT_EQ(a.render({}).rgb, b.render({}).rgb);
+}
+
+// A thread pool's threads outlive the renderers they drew with, which another thread may
+// destroy: the drawing thread must not be left bound to a freed context.
+TEST(GlContext, ADrawingThreadOutlivesARendererDestroyedElsewhere) {
+  CameraSpec cam;
+  cam.width_px = 32;
+  cam.height_px = 24;
+  auto first = std::make_unique<Renderer>(cam);
+  std::promise<void> drew, destroyed;
+  RgbImage a, b;
+  std::thread worker([&] {
+    a = first->render({});
+    drew.set_value();
+    destroyed.get_future().wait();
+    b = Renderer(cam).render({});
+  });
+  drew.get_future().wait();
+  first.reset();
+  destroyed.set_value();
+  worker.join();
+  EXPECT_EQ(a.rgb, b.rgb);
 }
 
 }  // namespace

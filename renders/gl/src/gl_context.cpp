@@ -34,6 +34,7 @@ GlContext::GlContext(int width_px, int height_px) : width_(width_px), height_(he
                                   ")");
   }
   version_ = version;
+  release_current();
 }
 
 GlContext::~GlContext() {
@@ -45,5 +46,11 @@ void GlContext::make_current() {
     throw GlUnavailable("OSMesa could not make its context current");
   }
 }
+
+void GlContext::release_current() { gl().MakeCurrent(nullptr, nullptr, 0, 0, 0); }
+
+GlContext::Binding::Binding(GlContext& context) { context.make_current(); }
+
+GlContext::Binding::~Binding() { release_current(); }
 
 }  // namespace gyrorig::renders

@@ -1,6 +1,6 @@
 #pragma once
 // One OSMesa context with its own colour buffer: the only place that knows about OSMesa.
-// A context is current in one thread at a time; use one per thread.
+// A context is current in one thread at a time, and only while a Binding holds it.
 #include <GL/osmesa.h>
 
 #include <cstdint>
@@ -18,8 +18,19 @@ class GlContext {
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;
 
-  // Binds the context and its buffer to the calling thread.
-  void make_current();
+  // The context and its buffer bound to the calling thread while the binding lives, and
+  // never longer: Mesa keeps each thread's current context in thread-local storage and
+  // touches it on that thread's next bind, so a context left current and then destroyed
+  // from another thread (a pool's threads outlive the renderers they drew with) would leave
+  // that pointer dangling.
+  class Binding {
+   public:
+    explicit Binding(GlContext& context);
+    ~Binding();
+    Binding(const Binding&) = delete;
+    Binding& operator=(const Binding&) = delete;
+  };
+
   int width() const { return width_; }
   int height() const { return height_; }
   // RGBA bytes, bottom row first (OpenGL's order), valid after glFinish.
@@ -27,6 +38,9 @@ class GlContext {
   std::string version() const { return version_; }
 
  private:
+  void make_current();
+  static void release_current();
+
   OSMesaContext context_ = nullptr;
   int width_ = 0;
   int height_ = 0;

@@ -228,7 +228,7 @@ struct Renderer::Impl {
     view[15] = 1.0;
     view_dir = {R[2], R[5], R[8]};
 
-    context.make_current();
+    const GlContext::Binding bound(context);
     cube = compile_cube();
     cylinder = compile_cylinder();
     sphere = compile_sphere();
@@ -378,7 +378,7 @@ struct Renderer::Impl {
   }
 
   RgbImage render(const FrameScene& scene) {
-    context.make_current();
+    const GlContext::Binding bound(context);
     const auto& bg = camera.background_rgb;
     gl().ClearColor(static_cast<float>(bg[0]), static_cast<float>(bg[1]), static_cast<float>(bg[2]),
                     1.0f);
