@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <random>
+#include <thread>
 
 namespace gyrorig::renders {
 namespace {
@@ -73,6 +75,34 @@ TEST(Gif, RejectsBadInput) {
   EXPECT_THROW(encode_gif(q, 0), std::invalid_argument);
   q.push_back(quantize_gif_frame(RgbImage(8, 8)));
   EXPECT_THROW(encode_gif(q, 5), std::invalid_argument);
+}
+
+// giflib's median cut keeps its sort axis in a static variable: quantising in several threads
+// at once must still give each frame the palette and indices it gets alone.
+TEST(Gif, QuantisingInParallelGivesTheSerialResult) {
+  std::mt19937 rng(7);
+  std::vector<RgbImage> frames;
+  for (int f = 0; f < 4; ++f) {
+    RgbImage img(160, 120);
+    for (auto& v : img.rgb) v = static_cast<std::uint8_t>(rng());
+    frames.push_back(std::move(img));
+  }
+  std::vector<GifFrame> serial;
+  for (const auto& f : frames) serial.push_back(quantize_gif_frame(f));
+  std::vector<std::vector<GifFrame>> parallel(frames.size());
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < 8; ++i) parallel[t].push_back(quantize_gif_frame(frames[t]));
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (std::size_t t = 0; t < frames.size(); ++t) {
+    for (const GifFrame& q : parallel[t]) {
+      EXPECT_TRUE(q.palette_rgb == serial[t].palette_rgb) << "frame " << t;
+      EXPECT_TRUE(q.indices == serial[t].indices) << "frame " << t;
+    }
+  }
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gif_lib.h>
 
+#include <mutex>
 #include <stdexcept>
 
 namespace gyrorig::renders {
@@ -45,10 +46,16 @@ GifFrame quantize_gif_frame(const RgbImage& image) {
   out.indices.resize(n);
   std::vector<GifColorType> map(256);
   int size = 256;
-  if (GifQuantizeBuffer(static_cast<unsigned>(image.width), static_cast<unsigned>(image.height),
-                        &size, r.data(), g.data(), b.data(), out.indices.data(),
-                        map.data()) != GIF_OK) {
-    throw std::runtime_error("renders: giflib could not quantise a frame");
+  {
+    // giflib's median cut keeps the axis its qsort compares on in a static variable: two
+    // frames quantised at once would sort by each other's axis.
+    static std::mutex giflib_quantizer;
+    const std::lock_guard<std::mutex> lock(giflib_quantizer);
+    if (GifQuantizeBuffer(static_cast<unsigned>(image.width), static_cast<unsigned>(image.height),
+                          &size, r.data(), g.data(), b.data(), out.indices.data(),
+                          map.data()) != GIF_OK) {
+      throw std::runtime_error("renders: giflib could not quantise a frame");
+    }
   }
   // giflib's median cut works on 5 bits a channel and reports its boxes' colours at that
   // precision (255 comes back as 248); each palette entry becomes the rounded mean of the

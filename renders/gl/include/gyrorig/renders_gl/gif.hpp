@@ -16,7 +16,8 @@ struct GifFrame {
   std::vector<std::uint8_t> indices;      // one per pixel, top row first
 };
 
-// Thread-safe: frames may be quantised in parallel, then encoded in order.
+// Thread-safe (giflib's own quantiser is not, so that step runs one frame at a time): frames
+// may be quantised in parallel, then encoded in order.
 GifFrame quantize_gif_frame(const RgbImage& image);
 
 // The GIF file's bytes; `delay_cs` hundredths of a second between frames (GIF's unit).
