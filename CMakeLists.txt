@@ -31,6 +31,8 @@ find_package(GIF 5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
+# The one thread pool (app/parallel.hpp): Debian's libtbb-dev.
+find_package(TBB REQUIRED)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 add_subdirectory(sim)

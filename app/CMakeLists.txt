@@ -4,12 +4,12 @@ list(FILTER GYRORIG_APP_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
 add_library(gyrorig_app ${GYRORIG_APP_SOURCES})
 add_library(gyrorig::app ALIAS gyrorig_app)
 target_include_directories(gyrorig_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The Renderer, PNG and GIF are used inside the commands only: no app header names them.
+# The Renderer, PNG, GIF and TBB are used inside the commands only: no header a user of
+# gyrorig::app includes names them (parallel.hpp is for app's own sources).
 target_link_libraries(gyrorig_app PUBLIC gyrorig::scene gyrorig::sim gyrorig::sensors
                                   gyrorig::calib gyrorig::renders CLI11::CLI11 fmt::fmt
                                   nlohmann_json::nlohmann_json PkgConfig::PLPLOT
-                                  Threads::Threads
-                                  PRIVATE gyrorig::renders_gl)
+                                  PRIVATE gyrorig::renders_gl TBB::tbb)
 gyrorig_target_options(gyrorig_app)
 add_executable(gyrorig main.cpp)
 target_link_libraries(gyrorig PRIVATE gyrorig::app)

@@ -2,18 +2,18 @@
 
 #include <fmt/format.h>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <algorithm>
+#include <array>
 #include <atomic>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <exception>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 #include "atomic_file.hpp"
@@ -24,6 +24,7 @@
 #include "gyrorig/renders_gl/gif.hpp"
 #include "gyrorig/renders_gl/png.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
+#include "parallel.hpp"
 #include "progress.hpp"
 
 namespace gyrorig::app {
@@ -233,55 +234,29 @@ OpticalTrack track_frames(const std::filesystem::path& dir, int threads) {
   const std::size_t n = out.frame.size();
   out.theta_deg.assign(n, std::numeric_limits<double>::quiet_NaN());
   out.problem.assign(n, "");
-  int pool_size =
-      threads > 0 ? threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  pool_size = std::max(1, std::min<int>(pool_size, static_cast<int>(n)));
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr error;
-  std::mutex mutex;
-  auto worker = [&] {
+  parallel_indexed(n, threads, [&](std::size_t k) {
     try {
-      for (std::size_t k = next++; k < n; k = next++) {
-        const renders::RgbImage img =
-            renders::read_png(dir / "frames" / frame_name(static_cast<std::size_t>(out.frame[k])));
-        const calib::OpticalFix fix =
-            calib::track_pendulum({img.width, img.height, img.rgb.data()}, params);
-        if (fix.found) {
-          out.theta_deg[k] = fix.theta_rad * kRadToDeg;
-        } else {
-          out.problem[k] = fix.problem;
-        }
+      const renders::RgbImage img =
+          renders::read_png(dir / "frames" / frame_name(static_cast<std::size_t>(out.frame[k])));
+      const calib::OpticalFix fix =
+          calib::track_pendulum({img.width, img.height, img.rgb.data()}, params);
+      if (fix.found) {
+        out.theta_deg[k] = fix.theta_rad * kRadToDeg;
+      } else {
+        out.problem[k] = fix.problem;
       }
     } catch (const std::exception& e) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::make_exception_ptr(InputError(e.what()));
-      next = n;
+      throw InputError(e.what());  // an unreadable frame is a bad input folder
     }
-  };
-  std::vector<std::thread> pool;
-  for (int i = 0; i < pool_size; ++i) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  });
   return out;
 }
 
-RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model,
-                           const sim::TruthTrace& trace, const std::filesystem::path& dir,
-                           const RenderOptions& options) {
-  check_options(options);
-  renders::require_gl();  // before anything is written
-  if (trace.size() < 2 || !(trace.rate_Hz > 0.0)) {
-    throw InputError("the truth trace has fewer than two samples: nothing to render");
-  }
-  const renders::CameraSpec camera = camera_for(scene, options);
-  std::optional<renders::RigDrawing> drawing;
-  try {
-    drawing.emplace(model, camera);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(scene.file + ": camera: " + e.what());
-  }
-  const renders::PinholeCamera pin = renders::pinhole_camera(camera);
+namespace {
 
+// Frame times: from --start (default 0.5 s before release) for --duration at --fps, clipped
+// to the end of the trace.
+std::vector<double> frame_times(const sim::TruthTrace& trace, const RenderOptions& options) {
   const double t_end = trace.t_s.back();
   const double start = options.start_s.value_or(std::max(0.0, trace.release_t_s - 0.5));
   if (start > t_end) {
@@ -301,130 +276,166 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
     throw InputError(
         fmt::format("--duration {} s at --fps {} gives no frame", duration, options.fps));
   }
-  const std::size_t n = times.size();
+  return times;
+}
 
-  // The walk runs here, serially: Simbody's System is shared (simbody_access.hpp) and the
-  // walk costs tens of microseconds a frame; the threads only draw and encode.
-  std::vector<renders::FrameScene> scenes(n);
-  std::vector<Motion> motion(n);
+// What each frame shows, and the two CSV files that describe the frames.
+struct Shots {
+  std::vector<renders::FrameScene> scenes;
+  std::vector<Motion> motion;
+  std::string index;  // frames.csv
+  std::string truth;  // frames_truth.csv
+};
+
+// The walk runs here, serially: Simbody's System is shared (simbody_access.hpp) and the walk
+// costs tens of microseconds a frame; the threads only draw and encode.
+Shots plan_shots(const std::vector<double>& times, const sim::TruthTrace& trace,
+                 const renders::RigDrawing& drawing, const renders::PinholeCamera& pin) {
+  const std::size_t n = times.size();
+  Shots s;
+  s.scenes.resize(n);
+  s.motion.resize(n);
   // frames.csv is what the camera logs (a frame number and its time); the truth goes apart,
   // into frames_truth.csv, so a tracker reading the frames never sees it.
-  std::string index = "frame,t_s\n";
-  std::string truth =
+  s.index = "frame,t_s\n";
+  s.truth =
       "frame,t_s,theta_deg,omega_dps,arm_marker_x_px,arm_marker_y_px,pivot_marker_x_px,"
       "pivot_marker_y_px\n";
   for (std::size_t k = 0; k < n; ++k) {
-    motion[k] = motion_at(trace, times[k]);
-    scenes[k] = drawing->scene_at(motion[k].theta_rad);
-    const renders::MarkerPositions mk = drawing->markers_at(motion[k].theta_rad);
+    const Motion m = s.motion[k] = motion_at(trace, times[k]);
+    s.scenes[k] = drawing.scene_at(m.theta_rad);
+    const renders::MarkerPositions mk = drawing.markers_at(m.theta_rad);
     const auto a = pin.project(mk.arm_G), p = pin.project(mk.pivot_G);
-    index += fmt::format("{},{:.6f}\n", k, times[k]);
-    truth += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
-                         motion[k].theta_rad * kRadToDeg + 0.0,
-                         motion[k].omega_rad_s * kRadToDeg + 0.0, a[0], a[1], p[0], p[1]);
+    s.index += fmt::format("{},{:.6f}\n", k, times[k]);
+    s.truth += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
+                           m.theta_rad * kRadToDeg + 0.0, m.omega_rad_s * kRadToDeg + 0.0, a[0],
+                           a[1], p[0], p[1]);
   }
+  return s;
+}
+
+// The contact sheet and the animation: which frames feed them, at what size, and the
+// thumbnails themselves, each kept in its own slot so any thread may fill any frame's.
+class Extras {
+ public:
+  Extras(std::size_t n, const renders::CameraSpec& camera, const RenderOptions& options)
+      : options_(options), background_(renders::to_bytes(camera.background_rgb)) {
+    sheet_slot_.assign(n, -1);
+    const std::size_t tiles = std::min<std::size_t>(kSheetTiles, n);
+    for (std::size_t i = 0; i < tiles; ++i) {
+      const std::size_t k = tiles == 1 ? 0 : (i * (n - 1) + (tiles - 1) / 2) / (tiles - 1);
+      sheet_slot_[k] = static_cast<int>(i);
+    }
+    gif_step_ = static_cast<std::size_t>(std::ceil(options.fps / kGifMaxFps - 1e-9));
+    gif_frames_ = std::min(kGifMaxFrames, (n + gif_step_ - 1) / gif_step_);
+    thumb_ = camera.width_px >= 320 ? 2 : 1;
+    thumb_w_ = camera.width_px / thumb_ * thumb_;
+    thumb_h_ = camera.height_px / thumb_ * thumb_;
+    sheet_.resize(tiles);
+    gif_.resize(options.animation ? gif_frames_ : 0);
+  }
+
+  void keep(std::size_t k, const renders::RgbImage& img) {
+    const bool to_sheet = options_.contact_sheet && sheet_slot_[k] >= 0;
+    const bool to_gif = options_.animation && k % gif_step_ == 0 && k / gif_step_ < gif_frames_;
+    if (!to_sheet && !to_gif) return;
+    renders::RgbImage small = img;
+    if (thumb_ > 1) {
+      if (thumb_w_ != img.width || thumb_h_ != img.height) {  // odd sizes: crop a pixel
+        renders::RgbImage even(thumb_w_, thumb_h_);
+        for (int y = 0; y < thumb_h_; ++y) std::copy_n(img.at(0, y), 3 * thumb_w_, even.at(0, y));
+        small = std::move(even);
+      }
+      small = renders::downsample(small, thumb_);
+    }
+    if (to_gif) gif_[k / gif_step_] = renders::quantize_gif_frame(small);
+    if (to_sheet) sheet_[static_cast<std::size_t>(sheet_slot_[k])] = std::move(small);
+  }
+
+  void write(const std::filesystem::path& dir) const {
+    if (options_.contact_sheet) {
+      const renders::RgbImage s = renders::contact_sheet(sheet_, kSheetColumns, 4, background_);
+      write_file_atomic(dir / "contact_sheet.png",
+                        renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
+    }
+    if (options_.animation) {
+      const int delay_cs =
+          std::max(1, static_cast<int>(std::lround(100.0 * double(gif_step_) / options_.fps)));
+      write_file_atomic(dir / "animation.gif", renders::encode_gif(gif_, delay_cs));
+    }
+  }
+
+ private:
+  const RenderOptions& options_;
+  std::array<std::uint8_t, 3> background_;
+  std::vector<int> sheet_slot_;  // per frame: its tile on the sheet, or -1
+  std::size_t gif_step_ = 1;
+  std::size_t gif_frames_ = 0;
+  int thumb_ = 1, thumb_w_ = 0, thumb_h_ = 0;
+  std::vector<renders::RgbImage> sheet_;
+  std::vector<renders::GifFrame> gif_;
+};
+
+// Draws, captions and writes every frame, frame k to frame_NNNNN.png whichever thread drew it.
+void draw_frames(const renders::CameraSpec& camera, const Shots& shots,
+                 const std::vector<double>& times, const std::filesystem::path& frames_dir,
+                 const RenderOptions& options, int threads, Extras& extras) {
+  const std::size_t n = times.size();
+  const renders::PngOptions png{options.png_level, renders::PngFilter::kNone};
+  // A GL context is the costly part of a Renderer: one per thread, made on its first frame.
+  tbb::enumerable_thread_specific<renders::Renderer> renderers(camera);
+  std::atomic<std::size_t> done{0};
+  std::mutex progress_mutex;
+  Progress progress("render");
+  parallel_indexed(n, threads, [&](std::size_t k) {
+    renders::RgbImage img = renderers.local().render(shots.scenes[k]);
+    if (camera.overlay) {
+      renders::draw_time_angle(img, times[k], shots.motion[k].theta_rad * kRadToDeg);
+    }
+    write_file_atomic(frames_dir / frame_name(k), renders::encode_png(img, png));
+    extras.keep(k, img);
+    const double fraction = static_cast<double>(++done) / static_cast<double>(n);
+    // The bar is for one writer; a thread that finds it busy skips this update.
+    if (std::unique_lock<std::mutex> lock(progress_mutex, std::try_to_lock); lock) {
+      progress.update(fraction);
+    }
+  });
+  progress.done();
+}
+
+}  // namespace
+
+RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model,
+                           const sim::TruthTrace& trace, const std::filesystem::path& dir,
+                           const RenderOptions& options) {
+  check_options(options);
+  renders::require_gl();  // before anything is written
+  if (trace.size() < 2 || !(trace.rate_Hz > 0.0)) {
+    throw InputError("the truth trace has fewer than two samples: nothing to render");
+  }
+  const renders::CameraSpec camera = camera_for(scene, options);
+  std::optional<renders::RigDrawing> drawing;
+  try {
+    drawing.emplace(model, camera);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(scene.file + ": camera: " + e.what());
+  }
+  const std::vector<double> times = frame_times(trace, options);
+  const Shots shots = plan_shots(times, trace, *drawing, renders::pinhole_camera(camera));
 
   const std::filesystem::path frames_dir = dir / "frames";
   ensure_directory(frames_dir);
+  const int threads = resolve_threads(options.threads, times.size());
+  Extras extras(times.size(), camera, options);
+  draw_frames(camera, shots, times, frames_dir, options, threads, extras);
 
-  // Which frames feed the contact sheet and the animation.
-  std::vector<int> sheet_slot(n, -1);
-  const std::size_t tiles = std::min<std::size_t>(kSheetTiles, n);
-  for (std::size_t i = 0; i < tiles; ++i) {
-    const std::size_t k = tiles == 1 ? 0 : (i * (n - 1) + (tiles - 1) / 2) / (tiles - 1);
-    sheet_slot[k] = static_cast<int>(i);
-  }
-  const auto gif_step = static_cast<std::size_t>(std::ceil(options.fps / kGifMaxFps - 1e-9));
-  const std::size_t gif_frames = std::min(kGifMaxFrames, (n + gif_step - 1) / gif_step);
-  const int thumb = camera.width_px >= 320 ? 2 : 1;
-  const int thumb_w = camera.width_px / thumb * thumb, thumb_h = camera.height_px / thumb * thumb;
-  std::vector<renders::RgbImage> sheet(tiles);
-  std::vector<renders::GifFrame> gif(options.animation ? gif_frames : 0);
-
-  int threads = options.threads > 0
-                    ? options.threads
-                    : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  threads = std::min<int>(threads, static_cast<int>(n));
-
-  std::atomic<std::size_t> next{0};
-  std::atomic<std::size_t> done{0};
-  std::atomic<bool> failed{false};
-  std::exception_ptr error;
-  std::mutex mutex;
-  std::condition_variable progressed;
-  const renders::PngOptions png{options.png_level, renders::PngFilter::kNone};
-
-  auto worker = [&] {
-    try {
-      renders::Renderer renderer(camera);
-      for (std::size_t k = next++; k < n && !failed; k = next++) {
-        renders::RgbImage img = renderer.render(scenes[k]);
-        if (camera.overlay) {
-          renders::draw_time_angle(img, times[k], motion[k].theta_rad * kRadToDeg);
-        }
-        write_file_atomic(frames_dir / frame_name(k), renders::encode_png(img, png));
-        const bool to_sheet = options.contact_sheet && sheet_slot[k] >= 0;
-        const bool to_gif = options.animation && k % gif_step == 0 && k / gif_step < gif_frames;
-        if (to_sheet || to_gif) {
-          renders::RgbImage small = img;
-          if (thumb > 1) {
-            if (thumb_w != img.width || thumb_h != img.height) {  // odd sizes: crop a pixel
-              renders::RgbImage even(thumb_w, thumb_h);
-              for (int y = 0; y < thumb_h; ++y) {
-                std::copy_n(img.at(0, y), 3 * thumb_w, even.at(0, y));
-              }
-              small = std::move(even);
-            }
-            small = renders::downsample(small, thumb);
-          }
-          if (to_gif) gif[k / gif_step] = renders::quantize_gif_frame(small);
-          if (to_sheet) sheet[static_cast<std::size_t>(sheet_slot[k])] = std::move(small);
-        }
-        ++done;
-        progressed.notify_one();
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!error) error = std::current_exception();
-      failed = true;
-      progressed.notify_one();
-    }
-  };
-
-  {
-    Progress progress("render");
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<std::size_t>(threads));
-    for (int i = 0; i < threads; ++i) pool.emplace_back(worker);
-    {
-      std::unique_lock<std::mutex> lock(mutex);
-      while (done < n && !failed) {
-        progressed.wait_for(lock, std::chrono::milliseconds(200));
-        progress.update(static_cast<double>(done) / static_cast<double>(n));
-      }
-    }
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
-    progress.done();
-  }
-
-  write_file_atomic(dir / "frames.csv", index);
-  write_file_atomic(dir / "frames_truth.csv", truth);
+  write_file_atomic(dir / "frames.csv", shots.index);
+  write_file_atomic(dir / "frames_truth.csv", shots.truth);
   write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
-  if (options.contact_sheet) {
-    const renders::RgbImage s =
-        renders::contact_sheet(sheet, kSheetColumns, 4, renders::to_bytes(camera.background_rgb));
-    write_file_atomic(dir / "contact_sheet.png",
-                      renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
-  }
-  if (options.animation) {
-    const int delay_cs =
-        std::max(1, static_cast<int>(std::lround(100.0 * double(gif_step) / options.fps)));
-    write_file_atomic(dir / "animation.gif", renders::encode_gif(gif, delay_cs));
-  }
+  extras.write(dir);
 
   RenderSummary out;
-  out.frames = static_cast<int>(n);
+  out.frames = static_cast<int>(times.size());
   out.first_t_s = times.front();
   out.last_t_s = times.back();
   out.threads = threads;
