@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "gyrorig/io/atomic_file.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"

@@ -13,7 +13,7 @@
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/pipeline/trial.hpp"
-#include "gyrorig/renders/renderer.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"
