@@ -19,6 +19,7 @@ option(GYRORIG_BUILD_EXAMPLES "Build the example programs" ${PROJECT_IS_TOP_LEVE
 option(GYRORIG_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 include(cmake/gyrorig_options.cmake)
+include(cmake/gyrorig_install.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Simbody REQUIRED)
@@ -45,6 +46,7 @@ add_subdirectory(scenes)
 add_subdirectory(io)
 add_subdirectory(pipeline)
 add_subdirectory(app)
+gyrorig_install_package()
 if(GYRORIG_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

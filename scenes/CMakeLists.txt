@@ -4,13 +4,17 @@
 file(GLOB GYRORIG_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(gyrorig_scene ${GYRORIG_SCENE_SOURCES})
 add_library(gyrorig::scene ALIAS gyrorig_scene)
-target_include_directories(gyrorig_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+target_include_directories(gyrorig_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gyrorig_scene PUBLIC gyrorig::core gyrorig::sim gyrorig::sensors gyrorig::renders
                                     PRIVATE yaml-cpp)
-target_compile_definitions(gyrorig_scene PUBLIC
-                           GYRORIG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The source tree's scenes for builds and tests; an installed gyrorig reads its own copy
+# (default_scene_path(): $GYRORIG_SCENES_DIR, then the source tree if present, then this).
+target_compile_definitions(gyrorig_scene
+    PUBLIC $<BUILD_INTERFACE:GYRORIG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}">
+    PRIVATE GYRORIG_INSTALLED_SCENES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gyrorig/scenes")
 gyrorig_target_options(gyrorig_scene)
+gyrorig_install_library(gyrorig_scene scene)
 
 # scenes/README.md's key tables from the field lists: `cmake --build --preset release --target
 # scene-readme` rewrites them (tests/scene_key_tables_test.cpp fails while they are stale).
@@ -21,3 +25,6 @@ gyrorig_target_options(gyrorig-keys)
 add_custom_target(scene-readme
                   COMMAND gyrorig-keys --update ${CMAKE_CURRENT_SOURCE_DIR}/README.md
                   COMMENT "Regenerating the key tables of scenes/README.md")
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/gyrorig/scenes
+        FILES_MATCHING PATTERN "*.yaml" PATTERN "src" EXCLUDE PATTERN "include" EXCLUDE
+        PATTERN "tools" EXCLUDE)

@@ -67,3 +67,10 @@ if(TARGET calibrate_in_memory)
   set_tests_properties(examples.monte_carlo_seeds PROPERTIES
                        PASS_REGULAR_EXPRESSION "20 seeds: least-squares Kc error")
 endif()
+
+# Installed and packaged: another project builds against find_package(gyrorig), and the
+# Debian package holds the command and the CMake package and declares its dependencies.
+add_test(NAME install.find_package_and_deb
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(install.find_package_and_deb PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)

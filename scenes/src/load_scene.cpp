@@ -1,3 +1,5 @@
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -7,7 +9,17 @@
 
 namespace gyrorig::scene {
 
-std::string default_scene_path() { return std::string(GYRORIG_SCENES_DIR) + "/paper_idg300.yaml"; }
+std::string default_scene_path() {
+  // A build finds the source tree's scenes; an installed copy (or a moved source tree) its
+  // own, unless the user points elsewhere.
+  std::string dir = GYRORIG_INSTALLED_SCENES_DIR;
+  if (const char* env = std::getenv("GYRORIG_SCENES_DIR"); env && *env) {
+    dir = env;
+  } else if (std::filesystem::is_directory(GYRORIG_SCENES_DIR)) {
+    dir = GYRORIG_SCENES_DIR;
+  }
+  return dir + "/paper_idg300.yaml";
+}
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream in(path);
@@ -17,7 +29,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     root = YAML::Load(in);
   } catch (const YAML::ParserException& e) {
     throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                     ": YAML syntax error: " + e.msg);
+                           ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) apply_override(root, o);

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
   try {
     const std::string updated = with_key_tables(text.str());
     if (updated != text.str()) std::ofstream(argv[2]) << updated;
-  } catch (const core::InputError& e) {
+  } catch (const gyrorig::core::InputError& e) {
     std::cerr << "gyrorig-keys: " << e.what() << "\n";
     return 1;
   }

@@ -1,0 +1,46 @@
+# Installing gyrorig: the `gyrorig` command, the libraries, their public headers, the scenes
+# and a CMake package, so another project says find_package(gyrorig) and links
+# gyrorig::pipeline (tests/install_test.sh builds an example that way). CPack makes a
+# Debian package of the same files (`cpack -G DEB` in the build folder).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# One library into the export set, as gyrorig::<name>, with its include/ folder.
+function(gyrorig_install_library target name)
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS ${target} EXPORT gyrorigTargets
+          ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
+# After every library is defined: the export, the package config and the Debian package.
+function(gyrorig_install_package)
+  set(dir ${CMAKE_INSTALL_LIBDIR}/cmake/gyrorig)
+  install(EXPORT gyrorigTargets NAMESPACE gyrorig:: DESTINATION ${dir})
+  configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/gyrorigConfig.cmake.in
+                                ${PROJECT_BINARY_DIR}/gyrorigConfig.cmake INSTALL_DESTINATION ${dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/gyrorigConfigVersion.cmake
+                                   COMPATIBILITY SameMinorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/gyrorigConfig.cmake
+                ${PROJECT_BINARY_DIR}/gyrorigConfigVersion.cmake DESTINATION ${dir})
+endfunction()
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME gyrorig)
+set(CPACK_PACKAGE_VENDOR "gyrorig")
+set(CPACK_PACKAGE_CONTACT "gyrorig developers <gyrorig@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Virtual compound-pendulum rig for calibrating MEMS rate gyroscopes")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+# The command's shared libraries, from the binary (dpkg-shlibdeps); the -dev packages that
+# find_package(gyrorig) needs for the static libraries' own dependencies; OSMesa is loaded at
+# run time for rendering only.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libfmt-dev, libpng-dev, libgif-dev")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+include(CPack)
