@@ -14,6 +14,13 @@ void append_number(std::string& out, double v) {
   out.append(buf.data(), r.ptr);
 }
 
+void append_number(std::string& out, double v, int digits) {
+  std::array<char, 40> buf{};
+  const auto r =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general, digits);
+  out.append(buf.data(), r.ptr);
+}
+
 json vec3(const std::array<double, 3>& v) { return json::array({v[0], v[1], v[2]}); }
 json vec3(const Eigen::Vector3d& v) { return json::array({v[0], v[1], v[2]}); }
 

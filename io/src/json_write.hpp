@@ -18,6 +18,8 @@ inline const char* const kAxis[] = {"x", "y", "z"};
 // Shortest text that reads back as the same double, independent of the locale: values on the
 // ADC grid come back exactly.
 void append_number(std::string& out, double v);
+// The same with `digits` significant digits, as printf's %.<digits>g writes it.
+void append_number(std::string& out, double v, int digits);
 nlohmann::json vec3(const std::array<double, 3>& v);
 nlohmann::json vec3(const Eigen::Vector3d& v);
 // Writes a struct's fields (sensors/suite_fields.hpp) under their keys, nested structs as

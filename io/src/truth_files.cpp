@@ -1,7 +1,5 @@
 #include "gyrorig/io/truth_files.hpp"
 
-#include <fmt/format.h>
-
 #include <stdexcept>
 
 #include "gyrorig/core/units.hpp"
@@ -99,23 +97,34 @@ const GyroTruth& gyro_truth_of(const std::vector<GyroTruth>& gyros, const std::s
 }  // namespace
 
 std::string truth_csv(const sim::TruthTrace& t) {
-  fmt::memory_buffer out;
-  fmt::format_to(std::back_inserter(out),
-                 "t_s,theta_deg,omega_dps,alpha_dps2,imu_wx_dps,imu_wy_dps,imu_wz_dps,"
-                 "imu_fx_m_s2,imu_fy_m_s2,imu_fz_m_s2\n");
+  std::string out =
+      "t_s,theta_deg,omega_dps,alpha_dps2,imu_wx_dps,imu_wy_dps,imu_wz_dps,"
+      "imu_fx_m_s2,imu_fy_m_s2,imu_fz_m_s2\n";
+  out.reserve(out.size() + t.size() * 10 * 18);
   // Adding 0.0 turns -0 into 0, so a value at rest reads the same whatever its sign history.
   const auto deg = [](double rad) { return rad * kDegPerRad + 0.0; };
   for (std::size_t k = 0; k < t.size(); ++k) {
     const auto& w = t.imu_w_I_rad_s[k];
     const auto& f = t.imu_f_I_m_s2[k];
-    // 10 significant digits: far below any sensor's resolution, and stable text.
-    fmt::format_to(std::back_inserter(out),
-                   "{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},{:.10g},"
-                   "{:.10g}\n",
-                   t.t_s[k], deg(t.theta_rad[k]), deg(t.omega_rad_s[k]), deg(t.alpha_rad_s2[k]),
-                   deg(w[0]), deg(w[1]), deg(w[2]), f[0] + 0.0, f[1] + 0.0, f[2] + 0.0);
+    const double row[] = {t.t_s[k],
+                          deg(t.theta_rad[k]),
+                          deg(t.omega_rad_s[k]),
+                          deg(t.alpha_rad_s2[k]),
+                          deg(w[0]),
+                          deg(w[1]),
+                          deg(w[2]),
+                          f[0] + 0.0,
+                          f[1] + 0.0,
+                          f[2] + 0.0};
+    for (std::size_t i = 0; i < std::size(row); ++i) {
+      if (i > 0) out += ',';
+      // 10 significant digits (printf's %.10g): far below any sensor's resolution, and
+      // stable text; to_chars writes it without fmt's per-call parsing of the format.
+      append_number(out, row[i], 10);
+    }
+    out += '\n';
   }
-  return fmt::to_string(out);
+  return out;
 }
 
 json sensors_truth_json(const scene::Scene& scene, const sensors::SuiteRecording& rec,
