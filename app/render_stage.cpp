@@ -16,9 +16,11 @@
 #include <sstream>
 #include <vector>
 
+#include "commands.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/io/atomic_file.hpp"
-#include "commands.hpp"
+#include "gyrorig/io/camera_files.hpp"
+#include "gyrorig/io/formats.hpp"
 #include "gyrorig/renders/image.hpp"
 #include "gyrorig/renders/overlay.hpp"
 #include "gyrorig/renders/pinhole.hpp"
@@ -92,32 +94,6 @@ void check_options(const RenderOptions& o) {
   }
 }
 
-nlohmann::json camera_json(const renders::RigDrawing& drawing) {
-  const renders::PinholeCamera pin = renders::pinhole_camera(drawing.camera());
-  const renders::MarkerSpec& m = drawing.camera().markers;
-  const renders::MarkerPlacement& p = drawing.markers();
-  nlohmann::json j;
-  j["pixel_convention"] =
-      "pixel (i, j), column i from the left and row j from the top, has its centre at (i, j)";
-  j["camera_frame"] = "x right, y down, z along the view; R_GC columns are its axes in G";
-  j["ground_frame"] = "rig frame G: +y up, pivot axis along +z towards the camera";
-  j["width_px"] = pin.width_px;
-  j["height_px"] = pin.height_px;
-  j["fx_px"] = pin.fx_px;
-  j["fy_px"] = pin.fy_px;
-  j["cx_px"] = pin.cx_px;
-  j["cy_px"] = pin.cy_px;
-  j["R_GC"] = pin.X_GC.R;  // row-major
-  j["p_GC_m"] = pin.X_GC.p;
-  j["plane_normal"] = {0.0, 0.0, 1.0};
-  j["zero_direction"] = {0.0, -1.0, 0.0};
-  j["markers"]["radius_m"] = p.radius_m;
-  j["markers"]["arm"] = {
-      {"color_rgb", m.arm_color_rgb}, {"distance_m", -p.arm_B[1]}, {"plane_offset_m", p.arm_B[2]}};
-  j["markers"]["pivot"] = {{"color_rgb", m.pivot_color_rgb}, {"plane_offset_m", p.pivot_B[2]}};
-  return j;
-}
-
 std::string frame_name(std::size_t k) { return fmt::format("frame_{:05d}.png", k); }
 
 }  // namespace
@@ -162,75 +138,21 @@ calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& dr
 }
 
 calib::OpticalTrackerParams tracker_params_from_json(const nlohmann::json& j) {
-  try {
-    calib::OpticalTrackerParams t;
-    t.camera.fx_px = j.at("fx_px").get<double>();
-    t.camera.fy_px = j.at("fy_px").get<double>();
-    t.camera.cx_px = j.at("cx_px").get<double>();
-    t.camera.cy_px = j.at("cy_px").get<double>();
-    const auto R = j.at("R_GC").get<std::vector<double>>();
-    const auto p = j.at("p_GC_m").get<std::vector<double>>();
-    const auto n = j.at("plane_normal").get<std::vector<double>>();
-    const auto z = j.at("zero_direction").get<std::vector<double>>();
-    if (R.size() != 9 || p.size() != 3 || n.size() != 3 || z.size() != 3) {
-      throw InputError(
-          "camera.json: R_GC needs 9 numbers, p_GC_m, plane_normal and "
-          "zero_direction 3 each");
-    }
-    for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < 3; ++k) t.camera.R_GC(i, k) = R[static_cast<std::size_t>(3 * i + k)];
-      t.camera.p_GC[i] = p[static_cast<std::size_t>(i)];
-      t.plane_normal[i] = n[static_cast<std::size_t>(i)];
-      t.zero_direction[i] = z[static_cast<std::size_t>(i)];
-    }
-    const auto& m = j.at("markers");
-    const double r = m.at("radius_m").get<double>();
-    for (auto [name, marker] : {std::pair{"arm", &t.arm}, std::pair{"pivot", &t.pivot}}) {
-      const auto c = m.at(name).at("color_rgb").get<std::vector<double>>();
-      if (c.size() != 3)
-        throw InputError(std::string("camera.json: markers.") + name +
-                         ".color_rgb needs 3 numbers");
-      marker->color_rgb = {c[0], c[1], c[2]};
-      marker->plane_offset_m = m.at(name).at("plane_offset_m").get<double>();
-      marker->radius_m = r;
-    }
-    return t;
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(std::string("camera.json: ") + e.what());
-  }
+  return io::tracker_params(j, "camera.json");
 }
 
 OpticalTrack track_frames(const std::filesystem::path& dir, int threads) {
-  const auto read = [](const std::filesystem::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    if (!in) throw InputError("cannot open " + p.string());
-    std::stringstream ss;
-    ss << in.rdbuf();
-    return ss.str();
-  };
-  calib::OpticalTrackerParams params;
-  try {
-    params = tracker_params_from_json(nlohmann::json::parse(read(dir / "camera.json")));
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError((dir / "camera.json").string() + ": not JSON: " + e.what());
+  if (!std::filesystem::exists(dir / io::kCameraJson)) {
+    throw InputError("cannot open " + (dir / io::kCameraJson).string());
   }
+  if (!std::filesystem::exists(dir / io::kFramesCsv)) {
+    throw InputError("cannot open " + (dir / io::kFramesCsv).string());
+  }
+  const calib::OpticalTrackerParams params = io::read_camera_json(dir / io::kCameraJson);
   OpticalTrack out;
-  std::istringstream rows(read(dir / "frames.csv"));
-  std::string line;
-  if (!std::getline(rows, line) || line != "frame,t_s") {
-    throw InputError((dir / "frames.csv").string() + ":1: expected the header frame,t_s");
-  }
-  for (int row = 2; std::getline(rows, line); ++row) {
-    if (line.empty()) continue;
-    const auto comma = line.find(',');
-    try {
-      if (comma == std::string::npos) throw std::invalid_argument("no comma");
-      out.frame.push_back(std::stoi(line.substr(0, comma)));
-      out.t_s.push_back(std::stod(line.substr(comma + 1)));
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("{}:{}: expected frame,t_s, got '{}'",
-                                   (dir / "frames.csv").string(), row, line));
-    }
+  for (const io::FrameRow& r : io::read_frames_csv(dir / io::kFramesCsv)) {
+    out.frame.push_back(r.frame);
+    out.t_s.push_back(r.t_s);
   }
   const std::size_t n = out.frame.size();
   out.theta_deg.assign(n, std::numeric_limits<double>::quiet_NaN());
@@ -298,20 +220,21 @@ Shots plan_shots(const std::vector<double>& times, const sim::TruthTrace& trace,
   s.motion.resize(n);
   // frames.csv is what the camera logs (a frame number and its time); the truth goes apart,
   // into frames_truth.csv, so a tracker reading the frames never sees it.
-  s.index = "frame,t_s\n";
-  s.truth =
-      "frame,t_s,theta_deg,omega_dps,arm_marker_x_px,arm_marker_y_px,pivot_marker_x_px,"
-      "pivot_marker_y_px\n";
+  std::vector<io::FrameRow> rows(n);
   for (std::size_t k = 0; k < n; ++k) {
     const Motion m = s.motion[k] = motion_at(trace, times[k]);
     s.scenes[k] = drawing.scene_at(m.theta_rad);
     const renders::MarkerPositions mk = drawing.markers_at(m.theta_rad);
     const auto a = pin.project(mk.arm_G), p = pin.project(mk.pivot_G);
-    s.index += fmt::format("{},{:.6f}\n", k, times[k]);
-    s.truth += fmt::format("{},{:.6f},{:.9g},{:.9g},{:.4f},{:.4f},{:.4f},{:.4f}\n", k, times[k],
-                           m.theta_rad * kRadToDeg + 0.0, m.omega_rad_s * kRadToDeg + 0.0, a[0],
-                           a[1], p[0], p[1]);
+    rows[k] = {static_cast<int>(k),
+               times[k],
+               m.theta_rad * kRadToDeg + 0.0,
+               m.omega_rad_s * kRadToDeg + 0.0,
+               {a[0], a[1]},
+               {p[0], p[1]}};
   }
+  s.index = io::frames_csv(rows);
+  s.truth = io::frames_truth_csv(rows);
   return s;
 }
 
@@ -357,7 +280,7 @@ class Extras {
     if (options_.contact_sheet) {
       const renders::RgbImage s = renders::contact_sheet(sheet_, kSheetColumns, 4, background_);
       io::write_file_atomic(dir / "contact_sheet.png",
-                        renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
+                            renders::encode_png(s, {6, renders::PngFilter::kAdaptive}));
     }
     if (options_.animation) {
       const int delay_cs =
@@ -430,9 +353,9 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
   Extras extras(times.size(), camera, options);
   draw_frames(camera, shots, times, frames_dir, options, threads, extras);
 
-  io::write_file_atomic(dir / "frames.csv", shots.index);
-  io::write_file_atomic(dir / "frames_truth.csv", shots.truth);
-  io::write_file_atomic(dir / "camera.json", camera_json(*drawing).dump(2) + "\n");
+  io::write_file_atomic(dir / io::kFramesCsv, shots.index);
+  io::write_file_atomic(dir / io::kFramesTruthCsv, shots.truth);
+  io::write_file_atomic(dir / io::kCameraJson, io::camera_json(*drawing).dump(2) + "\n");
   extras.write(dir);
 
   RenderSummary out;

@@ -6,6 +6,7 @@ add_library(gyrorig::io ALIAS gyrorig_io)
 target_include_directories(gyrorig_io PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                       PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gyrorig_io PUBLIC gyrorig::core gyrorig::sim gyrorig::sensors gyrorig::calib
-                                        gyrorig::scene nlohmann_json::nlohmann_json)
+                                        gyrorig::scene gyrorig::renders
+                                        nlohmann_json::nlohmann_json)
 gyrorig_target_options(gyrorig_io)
 gyrorig_install_library(gyrorig_io io)

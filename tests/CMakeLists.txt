@@ -47,6 +47,7 @@ if(TARGET scene_tests)
   # The section readers and the YAML reader are internal to the library: tested directly.
   target_include_directories(scene_tests PRIVATE ${PROJECT_SOURCE_DIR}/scenes/src)
 endif()
+gyrorig_add_tests(io gyrorig::io)
 gyrorig_add_tests(pipeline gyrorig::pipeline)
 # The app tests read the frames back (PNG) and check GlUnavailable.
 gyrorig_add_tests(app gyrorig::app gyrorig::renders_gl)

@@ -11,7 +11,7 @@ declare -A allowed=(
   [calib]="core calib"
   [renders]="core sim renders renders_gl"
   [scenes]="core sim sensors renders scene"
-  [io]="core sim sensors calib scene io"
+  [io]="core sim sensors calib renders scene io"
   [pipeline]="core sim sensors calib scene io pipeline"
 )
 status=0
