@@ -21,6 +21,7 @@
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/camera_files.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/pipeline/frames.hpp"
 #include "gyrorig/renders/image.hpp"
 #include "gyrorig/renders/overlay.hpp"
 #include "gyrorig/renders/pinhole.hpp"
@@ -40,32 +41,7 @@ constexpr int kSheetColumns = 4;
 constexpr double kGifMaxFps = 15.0;  // the animation: every k-th frame, at most 15 per second
 constexpr std::size_t kGifMaxFrames = 300;
 
-struct Motion {
-  double theta_rad;
-  double omega_rad_s;
-};
-
-// Cubic Hermite in theta with the trace's own rates as slopes: exact for a cubic, and at
-// the 2 kHz internal rate its error (h^4 / 384 times theta'''') is far below 1e-9 rad.
-Motion motion_at(const sim::TruthTrace& tr, double t_s) {
-  const double h = 1.0 / tr.rate_Hz;
-  const std::size_t last = tr.size() - 1;
-  const double x = (t_s - tr.t_s.front()) / h;
-  std::size_t j = static_cast<std::size_t>(std::clamp(std::floor(x), 0.0, double(last)));
-  if (j == last) {
-    if (last == 0) return {tr.theta_rad[0], tr.omega_rad_s[0]};
-    j = last - 1;
-  }
-  const double s = std::clamp(x - double(j), 0.0, 1.0);
-  const double p0 = tr.theta_rad[j], p1 = tr.theta_rad[j + 1];
-  const double m0 = tr.omega_rad_s[j] * h, m1 = tr.omega_rad_s[j + 1] * h;
-  const double s2 = s * s, s3 = s2 * s;
-  const double theta = (2 * s3 - 3 * s2 + 1) * p0 + (s3 - 2 * s2 + s) * m0 +
-                       (-2 * s3 + 3 * s2) * p1 + (s3 - s2) * m1;
-  const double dtheta = (6 * s2 - 6 * s) * p0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * p1 +
-                        (3 * s2 - 2 * s) * m1;
-  return {theta, dtheta / h};
-}
+using Motion = pipeline::PendulumAt;
 
 void check_options(const RenderOptions& o) {
   if (!(o.fps > 0.0 && o.fps <= 1000.0)) {
@@ -222,7 +198,7 @@ Shots plan_shots(const std::vector<double>& times, const sim::TruthTrace& trace,
   // into frames_truth.csv, so a tracker reading the frames never sees it.
   std::vector<io::FrameRow> rows(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const Motion m = s.motion[k] = motion_at(trace, times[k]);
+    const Motion m = s.motion[k] = pipeline::pendulum_at(trace, times[k]);
     s.scenes[k] = drawing.scene_at(m.theta_rad);
     const renders::MarkerPositions mk = drawing.markers_at(m.theta_rad);
     const auto a = pin.project(mk.arm_G), p = pin.project(mk.pivot_G);

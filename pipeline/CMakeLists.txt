@@ -6,6 +6,7 @@ add_library(gyrorig::pipeline ALIAS gyrorig_pipeline)
 target_include_directories(gyrorig_pipeline PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(gyrorig_pipeline PUBLIC gyrorig::io gyrorig::scene gyrorig::sim
-                                              gyrorig::sensors gyrorig::calib gyrorig::core)
+                                              gyrorig::sensors gyrorig::calib gyrorig::renders
+                                              gyrorig::core)
 gyrorig_target_options(gyrorig_pipeline)
 gyrorig_install_library(gyrorig_pipeline pipeline)

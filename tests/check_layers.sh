@@ -12,7 +12,7 @@ declare -A allowed=(
   [renders]="core sim renders renders_gl"
   [scenes]="core sim sensors renders scene"
   [io]="core sim sensors calib renders scene io"
-  [pipeline]="core sim sensors calib scene io pipeline"
+  [pipeline]="core sim sensors calib renders scene io pipeline"
 )
 status=0
 for lib in "${!allowed[@]}"; do

@@ -73,6 +73,9 @@ TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options) {
     r.physics = simulate_physics(scene, options.progress);
   }
   r.sensors = record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed));
+  if (!options.frame_times_s.empty()) {
+    r.frames = frames_at(scene, *r.physics, options.frame_times_s);
+  }
   if (!options.calibrate) return r;
   r.inputs = calibration_inputs(lab_recording(scene, r.sensors), options.mapping);
   r.calibration = calib::calibrate(r.inputs->input, options.calibration);

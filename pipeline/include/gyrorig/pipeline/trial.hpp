@@ -13,6 +13,7 @@
 #include "gyrorig/io/mapping_file.hpp"
 #include "gyrorig/io/truth_files.hpp"
 #include "gyrorig/pipeline/calibration_inputs.hpp"
+#include "gyrorig/pipeline/frames.hpp"
 #include "gyrorig/pipeline/physics.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sensors/suite.hpp"
@@ -75,6 +76,7 @@ struct TrialOptions {
   std::shared_ptr<const Physics> physics;    // given: used as is (trials sharing a rig)
   PhysicsCache* cache = nullptr;             // else from here, when set
   ProgressFn progress;                       // the physics' progress, 0..1
+  std::vector<double> frame_times_s;         // the camera's frames to describe (no GL)
 };
 
 struct TrialResult {
@@ -84,6 +86,7 @@ struct TrialResult {
   std::optional<LoadedInputs> inputs;  // with calibrate
   std::optional<calib::CalibrationResult> calibration;
   std::optional<TruthComparison> comparison;
+  std::vector<TrialFrame> frames;  // at options.frame_times_s
 };
 
 TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options = {});
