@@ -11,6 +11,7 @@
 #include "commands.hpp"
 #include "gyrorig/core/outcomes.hpp"
 #include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/calibration_json.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
@@ -31,7 +32,7 @@ std::optional<double> paper_table1_V_per_dps(const std::string& part) {
   return std::nullopt;
 }
 
-json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+using io::number_or_null;
 
 std::string mV(const json& v) {
   return v.is_number() ? fmt::format("{:+.4f}", v.get<double>() * 1e3) : std::string("-");

@@ -44,3 +44,17 @@ set(CPACK_DEBIAN_PACKAGE_DEPENDS
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)
+
+# One library of the tree: gyrorig_<name> from src/*.cpp (globbed, so adding a file needs no
+# edit), alias gyrorig::<name>, include/ public and src/ private, the project's warnings, and
+# installed as gyrorig::<name>. Its dependencies are the caller's target_link_libraries.
+function(gyrorig_library name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+  add_library(gyrorig_${name} ${sources})
+  add_library(gyrorig::${name} ALIAS gyrorig_${name})
+  target_include_directories(gyrorig_${name}
+                             PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                             PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  gyrorig_target_options(gyrorig_${name})
+  gyrorig_install_library(gyrorig_${name} ${name})
+endfunction()

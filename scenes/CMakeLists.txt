@@ -1,11 +1,7 @@
 # The scene library: YAML in, the plain parameter structs of sim/, sensors/ and renders/ out.
 # gyrorig::renders is the GL-free half (CameraSpec is in scene.hpp): a scene needs no OSMesa,
 # libpng or giflib.
-file(GLOB GYRORIG_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(gyrorig_scene ${GYRORIG_SCENE_SOURCES})
-add_library(gyrorig::scene ALIAS gyrorig_scene)
-target_include_directories(gyrorig_scene PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                         PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+gyrorig_library(scene)
 target_link_libraries(gyrorig_scene PUBLIC gyrorig::core gyrorig::sim gyrorig::sensors gyrorig::renders
                                     PRIVATE yaml-cpp)
 # The source tree's scenes for builds and tests; an installed gyrorig reads its own copy
@@ -13,8 +9,6 @@ target_link_libraries(gyrorig_scene PUBLIC gyrorig::core gyrorig::sim gyrorig::s
 target_compile_definitions(gyrorig_scene
     PUBLIC $<BUILD_INTERFACE:GYRORIG_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}">
     PRIVATE GYRORIG_INSTALLED_SCENES_DIR="${CMAKE_INSTALL_FULL_DATADIR}/gyrorig/scenes")
-gyrorig_target_options(gyrorig_scene)
-gyrorig_install_library(gyrorig_scene scene)
 
 # scenes/README.md's key tables from the field lists: `cmake --build --preset release --target
 # scene-readme` rewrites them (tests/scene_key_tables_test.cpp fails while they are stale).

@@ -8,11 +8,7 @@ namespace gyrorig::io {
 
 using nlohmann::json;
 
-namespace {
-
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-}  // namespace
 
 json estimate_json(const calib::Estimate& e) {
   json j;

@@ -1,11 +1,7 @@
 # gyrorig::renders_gl: the Renderer (OSMesa), PNG and GIF. Its headers expose only the plain
 # types of gyrorig::renders (CameraSpec, FrameScene, RgbImage), hence that one PUBLIC; the
 # libraries behind them stay PRIVATE. No Simbody here, so it builds as C++20.
-file(GLOB GYRORIG_RENDERS_GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(gyrorig_renders_gl ${GYRORIG_RENDERS_GL_SOURCES})
-add_library(gyrorig::renders_gl ALIAS gyrorig_renders_gl)
-target_include_directories(gyrorig_renders_gl PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-                                              PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+gyrorig_library(renders_gl)
 # OSMesa is loaded at run time (src/gl_api.cpp: dlopen, entry points from the library
 # itself), never linked, and libGL never at all: GLVND's libGL would take the gl* calls to
 # a dispatcher with no current context (shared/pitfalls.md). Only OSMesa's headers are used
@@ -13,5 +9,3 @@ target_include_directories(gyrorig_renders_gl PUBLIC $<BUILD_INTERFACE:${CMAKE_C
 target_include_directories(gyrorig_renders_gl PRIVATE ${OSMESA_INCLUDE_DIRS})
 target_link_libraries(gyrorig_renders_gl PUBLIC gyrorig::renders PRIVATE PNG::PNG GIF::GIF
                                          Threads::Threads ${CMAKE_DL_LIBS})
-gyrorig_target_options(gyrorig_renders_gl)
-gyrorig_install_library(gyrorig_renders_gl renders_gl)

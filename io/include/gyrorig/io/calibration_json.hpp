@@ -26,6 +26,9 @@ nlohmann::json calibration_json(const CalibrationSources& sources,
                                 const calib::CalibrationResult& result,
                                 const calib::CalibrationOptions& options);
 
+// A number, or null where it is not finite (JSON has no NaN or infinity).
+nlohmann::json number_or_null(double v);
+
 // One estimate: value, std_error, ci95, uncertainty, dof (null where not finite).
 nlohmann::json estimate_json(const calib::Estimate& e);
 
