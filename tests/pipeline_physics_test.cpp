@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <thread>
 #include <vector>
 
@@ -29,6 +30,14 @@ TEST(PhysicsCache, SensorsAndSeedsShareOneSimulationTheRigDoesNot) {
   EXPECT_EQ(cache.simulations(), 2u);
   // A heavier bob swings slower: the cache did not hand back the other design's trace.
   EXPECT_NE(a->constants.omega_n_rad_s, c->constants.omega_n_rad_s);
+}
+
+TEST(PhysicsCache, RefusesASceneWithoutAKey) {
+  PhysicsCache cache;
+  scene::Scene s = short_scene();
+  s.physics_key.clear();
+  EXPECT_THROW(cache.get(s), std::invalid_argument);
+  EXPECT_EQ(cache.size(), 0u);
 }
 
 TEST(PhysicsCache, ConcurrentRequestsSimulateOnce) {

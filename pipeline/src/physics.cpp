@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sim/second_order_model.hpp"
@@ -70,6 +71,12 @@ std::shared_ptr<const Physics> simulate_physics(const scene::Scene& scene,
 
 std::shared_ptr<const Physics> PhysicsCache::get(const scene::Scene& scene,
                                                  const ProgressFn& progress) {
+  // A scene built in code has no key; sharing one entry among such scenes would hand one
+  // design's physics to another.
+  if (scene.physics_key.empty()) {
+    throw std::invalid_argument("PhysicsCache: scene '" + scene.name +
+                                "' has no physics_key; load it with scene::load_scene");
+  }
   std::shared_ptr<Entry> e;
   {
     const std::lock_guard lock(mutex_);

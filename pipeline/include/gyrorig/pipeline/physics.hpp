@@ -39,7 +39,8 @@ io::SecondOrderComparison compare_second_order(const sim::RigConstants& c,
 sensors::MotionTruth to_motion_truth(const sim::TruthTrace& trace);
 
 // Thread-safe: concurrent requests for one design wait for a single simulation. Entries are
-// kept until the cache goes (a sweep's designs are few next to its seeds).
+// kept until the cache goes (a sweep's designs are few next to its seeds). A scene must come
+// from scene::load_scene (its physics_key); get() throws std::invalid_argument otherwise.
 class PhysicsCache {
  public:
   std::shared_ptr<const Physics> get(const scene::Scene& scene, const ProgressFn& progress = {});
