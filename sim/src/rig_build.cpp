@@ -1,8 +1,10 @@
 // Builds the rig's Simbody system from a RigSpec: bodies, welds, gravity, losses, decorations,
 // and reads back the combined mass properties (docs/physics.md).
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "gyrorig/core/units.hpp"
 #include "pivot_losses.hpp"
@@ -169,92 +171,109 @@ void decorate_ground(SimTK::MobilizedBody& ground, const RigSpec& s, double stop
           .setColor(stop_rgb));
 }
 
-}  // namespace
+// Gravity: the rig frame G is rotated from true level by tilt_x about x, then tilt_z about
+// its own z (R_WG = Rx * Rz), so in G gravity is R_WG^T (0, -g, 0). This makes the rest
+// angle exactly -tilt_z and the in-plane gravity g cos(tilt_x) (docs/physics.md).
+SimTK::Vec3 gravity_in_rig_frame(const EnvironmentSpec& e) {
+  const SimTK::Rotation R_WG(SimTK::BodyRotationSequence, e.tilt_x_deg * kDeg, SimTK::XAxis,
+                             e.tilt_z_deg * kDeg, SimTK::ZAxis);
+  return ~R_WG * SimTK::Vec3(0, -e.gravity_m_s2, 0);
+}
 
-RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(stopper) {
-  validate(s);
-  require_finite(stopper_deg, "stopper angle");
-  matter.setShowDefaultGeometry(false);
-
-  // Gravity: the rig frame G is rotated from true level by tilt_x about x, then tilt_z about
-  // its own z (R_WG = Rx * Rz), so in G gravity is R_WG^T (0, -g, 0). This makes the rest
-  // angle exactly -tilt_z and the in-plane gravity g cos(tilt_x) (docs/physics.md).
-  const SimTK::Rotation R_WG(SimTK::BodyRotationSequence, s.environment.tilt_x_deg * kDeg,
-                             SimTK::XAxis, s.environment.tilt_z_deg * kDeg, SimTK::ZAxis);
-  gravity_G = ~R_WG * SimTK::Vec3(0, -s.environment.gravity_m_s2, 0);
-  SimTK::Force::Gravity(forces, matter, gravity_G);
-
-  // The arm: a bar from overhang_m above the pivot to length_m below it, body frame B on the
-  // pivot axis (the pin's frames coincide at theta = 0).
-  const ArmSpec& a = s.arm;
+// The arm: a bar from overhang_m above the pivot to length_m below it, body frame B on the
+// pivot axis, so that the parts and the IMU can be placed from the spec's distances.
+SimTK::Body::Rigid arm_body(const ArmSpec& a) {
   const double span = a.length_m + a.overhang_m;
   const double arm_mass =
       a.mass_kg ? *a.mass_kg : a.density_kg_m3 * span * a.width_m * a.thickness_m;
   const SimTK::Vec3 arm_half(a.width_m / 2, span / 2, a.thickness_m / 2);
   const SimTK::Vec3 arm_centre(0, (a.overhang_m - a.length_m) / 2, 0);
   // MassProperties wants the inertia about the body origin: shift the bar's central inertia.
-  SimTK::Body::Rigid arm_body(SimTK::MassProperties(
+  SimTK::Body::Rigid body(SimTK::MassProperties(
       arm_mass, arm_centre, SimTK::UnitInertia::brick(arm_half).shiftFromCentroid(arm_centre)));
-  arm_body.addDecoration(SimTK::Transform(arm_centre),
-                         SimTK::DecorativeBrick(arm_half).setColor(rgb(a.color_rgb)));
-  SimTK::MobilizedBody::Pin arm(matter.Ground(), SimTK::Transform(), arm_body, SimTK::Transform());
-  arm_index = arm.getMobilizedBodyIndex();
-  bodies.push_back({"arm", arm_index});
+  body.addDecoration(SimTK::Transform(arm_centre),
+                     SimTK::DecorativeBrick(arm_half).setColor(rgb(a.color_rgb)));
+  return body;
+}
 
-  // Each part: its own body, origin at its centre, welded to the arm.
-  auto weld = [&](const std::string& name, double mass, const SimTK::UnitInertia& unit,
-                  const SimTK::DecorativeGeometry& geometry, const SimTK::Transform& X_BP) {
+// Each part is its own body, origin at its centre, welded to the arm: Simbody then combines
+// the masses, and the renderer and the body list see every part by name.
+class Welder {
+ public:
+  Welder(SimTK::MobilizedBody& arm, std::vector<SimbodyBody>& bodies)
+      : arm_(arm), bodies_(bodies) {}
+
+  void weld(const std::string& name, double mass, const SimTK::UnitInertia& unit,
+            const SimTK::DecorativeGeometry& geometry, const SimTK::Transform& X_BP) {
     SimTK::Body::Rigid body(SimTK::MassProperties(mass, SimTK::Vec3(0), unit));
     body.addDecoration(SimTK::Transform(), geometry);
-    SimTK::MobilizedBody::Weld part(arm, X_BP, body, SimTK::Transform());
-    bodies.push_back({name, part.getMobilizedBodyIndex()});
-  };
-  auto weld_part = [&](const PartSpec& p, const std::string& name) {
+    SimTK::MobilizedBody::Weld part(arm_, X_BP, body, SimTK::Transform());
+    bodies_.push_back({name, part.getMobilizedBodyIndex()});
+  }
+
+  void weld_part(const PartSpec& p, const std::string& name) {
     Solid solid = solid_of(p);
     solid.geometry.setColor(rgb(p.color_rgb));
     weld(name, p.mass_kg, solid.unit_inertia, solid.geometry,
          SimTK::Transform(SimTK::Vec3(0, -p.distance_m, p.offset_z_m)));
-  };
-  weld_part(s.bob, "bob");
-  for (std::size_t i = 0; i < s.dead_weights.size(); ++i) {
-    const PartSpec& p = s.dead_weights[i];
-    weld_part(p, p.name.empty() ? "dead_weight_" + std::to_string(i) : p.name);
   }
 
-  const ImuSpec& m = s.imu;
+ private:
+  SimTK::MobilizedBody& arm_;
+  std::vector<SimbodyBody>& bodies_;
+};
+
+// The bob first, then the dead weights in the spec's order: the body list (and so the
+// decorations' order) follows it.
+void weld_parts(Welder& welder, const RigSpec& s) {
+  welder.weld_part(s.bob, "bob");
+  for (std::size_t i = 0; i < s.dead_weights.size(); ++i) {
+    const PartSpec& p = s.dead_weights[i];
+    welder.weld_part(p, p.name.empty() ? "dead_weight_" + std::to_string(i) : p.name);
+  }
+}
+
+// The board and, behind it, its bracket. Returns the board's placement X_BI on the arm,
+// which the exact kinematic relation needs (imu_kinematics.hpp).
+SimTK::Transform weld_imu(Welder& welder, const ImuSpec& m) {
   const SimTK::Rotation R_BI(SimTK::BodyRotationSequence, m.mounting_rpy_deg[0] * kDeg,
                              SimTK::XAxis, m.mounting_rpy_deg[1] * kDeg, SimTK::YAxis,
                              m.mounting_rpy_deg[2] * kDeg, SimTK::ZAxis);
   const SimTK::Vec3 p_BI(0, -m.distance_m, m.offset_z_m);
   const SimTK::Vec3 board_half(m.size_x_m / 2, m.size_y_m / 2, m.size_z_m / 2);
-  weld("imu_board", m.mass_kg, SimTK::UnitInertia::brick(board_half),
-       SimTK::DecorativeBrick(board_half).setColor(SimTK::Vec3(0.05, 0.45, 0.15)),
-       SimTK::Transform(R_BI, p_BI));
+  welder.weld("imu_board", m.mass_kg, SimTK::UnitInertia::brick(board_half),
+              SimTK::DecorativeBrick(board_half).setColor(SimTK::Vec3(0.05, 0.45, 0.15)),
+              SimTK::Transform(R_BI, p_BI));
   const SimTK::Vec3 bracket_half(m.bracket_size_x_m / 2, m.bracket_size_y_m / 2,
                                  m.bracket_size_z_m / 2);
   const SimTK::Vec3 p_IK(0, 0, -(m.size_z_m / 2 + m.bracket_size_z_m / 2));
-  weld("imu_bracket", m.bracket_mass_kg, SimTK::UnitInertia::brick(bracket_half),
-       SimTK::DecorativeBrick(bracket_half).setColor(SimTK::Vec3(0.55, 0.56, 0.58)),
-       SimTK::Transform(R_BI, p_BI + R_BI * p_IK));
+  welder.weld("imu_bracket", m.bracket_mass_kg, SimTK::UnitInertia::brick(bracket_half),
+              SimTK::DecorativeBrick(bracket_half).setColor(SimTK::Vec3(0.55, 0.56, 0.58)),
+              SimTK::Transform(R_BI, p_BI + R_BI * p_IK));
+  return SimTK::Transform(R_BI, p_BI);
+}
 
-  add_pivot_losses(forces, arm, s.pivot);
-  decorate_ground(matter.updGround(), s, stopper_deg * kDeg);
-
-  system.realizeTopology();
-
-  // IMU placement for the exact kinematic relation (imu_kinematics.hpp).
+ImuGeometry imu_geometry_of(const SimTK::Transform& X_BI, const SimTK::Vec3& gravity_G) {
+  ImuGeometry imu;
   for (int i = 0; i < 3; ++i) {
-    imu.p_BI_m[i] = p_BI[i];
+    imu.p_BI_m[i] = X_BI.p()[i];
     imu.gravity_G_m_s2[i] = gravity_G[i];
-    for (int j = 0; j < 3; ++j) imu.R_BI[3 * i + j] = R_BI[i][j];
+    for (int j = 0; j < 3; ++j) imu.R_BI[3 * i + j] = X_BI.R()[i][j];
   }
+  return imu;
+}
 
-  // Simbody combines the bodies: read the totals back at theta = 0, where B = G.
+// Simbody combines the bodies: the totals are read back rather than summed here, so they
+// are exactly what the integrator swings. Needs the topology realized.
+RigConstants combined_constants(const SimTK::MultibodySystem& system,
+                                const SimTK::SimbodyMatterSubsystem& matter,
+                                const SimTK::Vec3& gravity_G, const PivotSpec& pivot) {
+  // At theta = 0, where B = G.
   SimTK::State state = system.getDefaultState();
   system.realize(state, SimTK::Stage::Position);
   const SimTK::MassProperties mp = matter.calcSystemMassPropertiesInGround(state);
   const SimTK::Vec3 com = mp.getMassCenter();
-  RigConstants& c = constants;
+  RigConstants c;
   c.mass_kg = mp.getMass();
   c.com_distance_m = std::hypot(com[0], com[1]);
   c.inertia_pivot_kg_m2 = mp.getInertia().getMoments()[2];
@@ -264,7 +283,7 @@ RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(st
   }
   c.omega_n_rad_s =
       std::sqrt(c.mass_kg * c.gravity_effective_m_s2 * c.com_distance_m / c.inertia_pivot_kg_m2);
-  c.zeta = s.pivot.viscous_Nms_per_rad / (2.0 * c.omega_n_rad_s * c.inertia_pivot_kg_m2);
+  c.zeta = pivot.viscous_Nms_per_rad / (2.0 * c.omega_n_rad_s * c.inertia_pivot_kg_m2);
   c.damped_period_s = c.zeta < 1.0
                           ? 2.0 * kPi / (c.omega_n_rad_s * std::sqrt(1.0 - c.zeta * c.zeta))
                           : std::numeric_limits<double>::infinity();
@@ -273,6 +292,36 @@ RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(st
   const double phi_g = std::atan2(gravity_G[0], -gravity_G[1]);
   const double phi_com = std::atan2(com[0], -com[1]);
   c.rest_angle_deg = (phi_g - phi_com) / kDeg;
+  return c;
+}
+
+}  // namespace
+
+// The steps' order fixes the mobilized body and force indices, and so every number the
+// rig produces: keep it.
+RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(stopper) {
+  validate(s);
+  require_finite(stopper_deg, "stopper angle");
+  matter.setShowDefaultGeometry(false);
+
+  gravity_G = gravity_in_rig_frame(s.environment);
+  SimTK::Force::Gravity(forces, matter, gravity_G);
+
+  // The pin's frames coincide at theta = 0.
+  SimTK::MobilizedBody::Pin arm(matter.Ground(), SimTK::Transform(), arm_body(s.arm),
+                                SimTK::Transform());
+  arm_index = arm.getMobilizedBodyIndex();
+  bodies.push_back({"arm", arm_index});
+  Welder welder(arm, bodies);
+  weld_parts(welder, s);
+  const SimTK::Transform X_BI = weld_imu(welder, s.imu);
+
+  add_pivot_losses(forces, arm, s.pivot);
+  decorate_ground(matter.updGround(), s, stopper_deg * kDeg);
+
+  system.realizeTopology();
+  imu = imu_geometry_of(X_BI, gravity_G);
+  constants = combined_constants(system, matter, gravity_G, s.pivot);
 }
 
 }  // namespace gyrorig::sim
