@@ -31,13 +31,7 @@ void split(const std::uint8_t* px, const HueSplit& h, double& coverage, double& 
   residual = (cp - coverage * h.chroma).norm() / h.chroma.norm();
 }
 
-}  // namespace
-
-MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_rgb,
-                       const OpticalTrackerParams& params) {
-  if (image.width_px <= 0 || image.height_px <= 0 || image.rgb == nullptr) {
-    throw std::invalid_argument("optical tracker: empty image");
-  }
+HueSplit hue_split(const Eigen::Vector3d& color_rgb) {
   HueSplit h;
   h.chroma = chroma(color_rgb);
   // A grey marker has no hue to find it by; 0.05 of full scale is far below any usable one.
@@ -45,96 +39,129 @@ MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_r
     throw std::invalid_argument("optical tracker: a marker colour must have a hue, not be grey");
   }
   h.unit_chroma = h.chroma / h.chroma.squaredNorm();
+  return h;
+}
 
-  const int W = image.width_px, H = image.height_px;
-  const auto idx = [W](int x, int y) { return static_cast<std::size_t>(y) * W + x; };
-  std::vector<double> coverage(static_cast<std::size_t>(W) * H);
-  std::vector<std::uint8_t> core(coverage.size(), 0);
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
+// Every pixel's coverage, and whether it is core: so clearly the marker that the blob search
+// may start from it and pass through it.
+struct CoverageMap {
+  int W = 0, H = 0;
+  std::vector<double> coverage;
+  std::vector<std::uint8_t> core;
+
+  std::size_t idx(int x, int y) const { return static_cast<std::size_t>(y) * W + x; }
+};
+
+CoverageMap coverage_map(const OpticalImage& image, const HueSplit& h,
+                         const OpticalTrackerParams& params) {
+  CoverageMap m;
+  m.W = image.width_px;
+  m.H = image.height_px;
+  m.coverage.resize(static_cast<std::size_t>(m.W) * m.H);
+  m.core.assign(m.coverage.size(), 0);
+  for (int y = 0; y < m.H; ++y) {
+    for (int x = 0; x < m.W; ++x) {
       double a = 0.0, r = 0.0;
-      split(image.rgb + 3 * idx(x, y), h, a, r);
-      coverage[idx(x, y)] = a;
-      core[idx(x, y)] = a >= params.min_core_coverage && r <= params.max_core_residual;
+      split(image.rgb + 3 * m.idx(x, y), h, a, r);
+      m.coverage[m.idx(x, y)] = a;
+      m.core[m.idx(x, y)] = a >= params.min_core_coverage && r <= params.max_core_residual;
     }
   }
+  return m;
+}
 
-  // Largest 4-connected blob of core pixels; ties go to the first in scan order.
-  std::vector<int> label(coverage.size(), 0);
+struct Blobs {
+  std::vector<int> label;  // per pixel: its blob, 1 up, or 0 if not core
+  int best_label = 0;
+  int best_size = 0;
+};
+
+// Largest 4-connected blob of core pixels; ties go to the first in scan order, so the same
+// image always gives the same blob.
+Blobs largest_blob(const CoverageMap& m) {
+  Blobs b;
+  b.label.assign(m.coverage.size(), 0);
   std::vector<std::size_t> stack;
-  int best_label = 0, best_size = 0, next = 0;
-  for (std::size_t start = 0; start < core.size(); ++start) {
-    if (!core[start] || label[start] != 0) continue;
+  int next = 0;
+  for (std::size_t start = 0; start < m.core.size(); ++start) {
+    if (!m.core[start] || b.label[start] != 0) continue;
     ++next;
     int size = 0;
     stack.assign(1, start);
-    label[start] = next;
+    b.label[start] = next;
     while (!stack.empty()) {
       const std::size_t i = stack.back();
       stack.pop_back();
       ++size;
-      const int x = static_cast<int>(i % W), y = static_cast<int>(i / W);
+      const int x = static_cast<int>(i % m.W), y = static_cast<int>(i / m.W);
       const int nx[4] = {x - 1, x + 1, x, x}, ny[4] = {y, y, y - 1, y + 1};
       for (int k = 0; k < 4; ++k) {
-        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= W || ny[k] >= H) continue;
-        const std::size_t j = idx(nx[k], ny[k]);
-        if (core[j] && label[j] == 0) {
-          label[j] = next;
+        if (nx[k] < 0 || ny[k] < 0 || nx[k] >= m.W || ny[k] >= m.H) continue;
+        const std::size_t j = m.idx(nx[k], ny[k]);
+        if (m.core[j] && b.label[j] == 0) {
+          b.label[j] = next;
           stack.push_back(j);
         }
       }
     }
-    if (size > best_size) {
-      best_size = size;
-      best_label = next;
+    if (size > b.best_size) {
+      b.best_size = size;
+      b.best_label = next;
     }
   }
-  MarkerBlob blob;
-  blob.core_pixels = best_size;
-  if (best_size < params.min_core_pixels) return blob;
+  return b;
+}
 
-  // The blob grown by edge_px (square neighbourhood) holds its anti-aliased rim; each pixel
-  // there weighs by its coverage, so the centroid is that of the marker's area, not of a
-  // thresholded pixel set.
-  int x0 = W, y0 = H, x1 = -1, y1 = -1;
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      if (label[idx(x, y)] != best_label) continue;
+// Chebyshev distance to the best blob, capped at g + 1, over the blob's bounding box grown by
+// g: only that window can hold the marker's rim and surroundings, so the rest of the image is
+// never visited.
+struct DistanceWindow {
+  int g = 0;
+  int bx0 = 0, bx1 = -1, by0 = 0, by1 = -1, bw = 0;
+  std::vector<int> dist;
+
+  int at(int x, int y) const { return dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)]; }
+};
+
+DistanceWindow distance_window(const CoverageMap& m, const Blobs& b, int g) {
+  int x0 = m.W, y0 = m.H, x1 = -1, y1 = -1;
+  for (int y = 0; y < m.H; ++y) {
+    for (int x = 0; x < m.W; ++x) {
+      if (b.label[m.idx(x, y)] != b.best_label) continue;
       x0 = std::min(x0, x);
       x1 = std::max(x1, x);
       y0 = std::min(y0, y);
       y1 = std::max(y1, y);
     }
   }
-  const int e = std::max(0, params.edge_px);
-  // Chebyshev distance to the blob, up to e + 2: the blob grown by e holds the marker and its
-  // rim; the two pixels beyond are its surroundings.
-  const int g = e + 2;
-  const int bx0 = std::max(0, x0 - g), bx1 = std::min(W - 1, x1 + g);
-  const int by0 = std::max(0, y0 - g), by1 = std::min(H - 1, y1 + g);
-  const int bw = bx1 - bx0 + 1;
-  std::vector<int> dist(static_cast<std::size_t>(bw) * (by1 - by0 + 1), g + 1);
-  for (int y = by0; y <= by1; ++y) {
-    for (int x = bx0; x <= bx1; ++x) {
-      if (label[idx(x, y)] != best_label) continue;
-      for (int v = std::max(by0, y - g); v <= std::min(by1, y + g); ++v) {
-        for (int u = std::max(bx0, x - g); u <= std::min(bx1, x + g); ++u) {
-          int& d = dist[static_cast<std::size_t>(v - by0) * bw + (u - bx0)];
-          d = std::min(d, std::max(std::abs(u - x), std::abs(v - y)));
+  DistanceWindow d;
+  d.g = g;
+  d.bx0 = std::max(0, x0 - g), d.bx1 = std::min(m.W - 1, x1 + g);
+  d.by0 = std::max(0, y0 - g), d.by1 = std::min(m.H - 1, y1 + g);
+  d.bw = d.bx1 - d.bx0 + 1;
+  d.dist.assign(static_cast<std::size_t>(d.bw) * (d.by1 - d.by0 + 1), g + 1);
+  for (int y = d.by0; y <= d.by1; ++y) {
+    for (int x = d.bx0; x <= d.bx1; ++x) {
+      if (b.label[m.idx(x, y)] != b.best_label) continue;
+      for (int v = std::max(d.by0, y - g); v <= std::min(d.by1, y + g); ++v) {
+        for (int u = std::max(d.bx0, x - g); u <= std::min(d.bx1, x + g); ++u) {
+          int& dd = d.dist[static_cast<std::size_t>(v - d.by0) * d.bw + (u - d.bx0)];
+          dd = std::min(dd, std::max(std::abs(u - x), std::abs(v - y)));
         }
       }
     }
   }
-  // A tinted background gives every pixel a small coverage of its own (a bluish grey reads
-  // as about 1 % cyan); its median over the surroundings is taken off every weight, so the
-  // rim adds the marker's area and nothing of the background's.
+  return d;
+}
+
+// A tinted background gives every pixel a small coverage of its own (a bluish grey reads
+// as about 1 % cyan); its median over the surroundings (distance e + 1 to g) is taken off
+// every weight, so the rim adds the marker's area and nothing of the background's.
+double background_coverage(const CoverageMap& m, const DistanceWindow& d, int e) {
   std::vector<double> around;
-  for (int y = by0; y <= by1; ++y) {
-    for (int x = bx0; x <= bx1; ++x) {
-      if (dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] > e &&
-          dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] <= g) {
-        around.push_back(coverage[idx(x, y)]);
-      }
+  for (int y = d.by0; y <= d.by1; ++y) {
+    for (int x = d.bx0; x <= d.bx1; ++x) {
+      if (d.at(x, y) > e && d.at(x, y) <= d.g) around.push_back(m.coverage[m.idx(x, y)]);
     }
   }
   double floor_cov = 0.0;
@@ -142,11 +169,19 @@ MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_r
     std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
     floor_cov = std::clamp(around[around.size() / 2], 0.0, 0.5);
   }
+  return floor_cov;
+}
+
+// Each pixel within e of the blob weighs by its coverage above the background, so the
+// centroid is that of the marker's area, not of a thresholded pixel set.
+void add_weighted_centroid(const CoverageMap& m, const DistanceWindow& d, int e, double floor_cov,
+                           MarkerBlob& blob) {
   double sw = 0.0, sx = 0.0, sy = 0.0;
-  for (int y = by0; y <= by1; ++y) {
-    for (int x = bx0; x <= bx1; ++x) {
-      if (dist[static_cast<std::size_t>(y - by0) * bw + (x - bx0)] > e) continue;
-      const double w = std::clamp((coverage[idx(x, y)] - floor_cov) / (1.0 - floor_cov), 0.0, 1.0);
+  for (int y = d.by0; y <= d.by1; ++y) {
+    for (int x = d.bx0; x <= d.bx1; ++x) {
+      if (d.at(x, y) > e) continue;
+      const double w =
+          std::clamp((m.coverage[m.idx(x, y)] - floor_cov) / (1.0 - floor_cov), 0.0, 1.0);
       sw += w;
       sx += w * x;
       sy += w * y;
@@ -155,6 +190,27 @@ MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_r
   blob.found = sw > 0.0;
   blob.coverage_sum = sw;
   if (blob.found) blob.centroid_px = {sx / sw, sy / sw};
+}
+
+}  // namespace
+
+MarkerBlob find_marker(const OpticalImage& image, const Eigen::Vector3d& color_rgb,
+                       const OpticalTrackerParams& params) {
+  if (image.width_px <= 0 || image.height_px <= 0 || image.rgb == nullptr) {
+    throw std::invalid_argument("optical tracker: empty image");
+  }
+  const HueSplit h = hue_split(color_rgb);
+  const CoverageMap m = coverage_map(image, h, params);
+  const Blobs b = largest_blob(m);
+  MarkerBlob blob;
+  blob.core_pixels = b.best_size;
+  if (b.best_size < params.min_core_pixels) return blob;
+
+  // The blob grown by edge_px (square neighbourhood) holds its anti-aliased rim; the two
+  // pixels beyond are its surroundings, which give the background's own coverage.
+  const int e = std::max(0, params.edge_px);
+  const DistanceWindow d = distance_window(m, b, e + 2);
+  add_weighted_centroid(m, d, e, background_coverage(m, d, e), blob);
   return blob;
 }
 
