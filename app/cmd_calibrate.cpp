@@ -1,23 +1,72 @@
 #include <fmt/core.h>
 
 #include <memory>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
 
 namespace gyrorig::app {
 
+namespace {
+
+// What CLI11 parsed. Options with a field of their own in CalibrateOptions are parsed straight
+// into `options`; the others need a step CLI11 cannot take (splitting NAME=COLUMN, or telling
+// an option left out from an empty one), done by options_from_args.
+struct CalibrateArgs {
+  std::string dir;
+  CalibrateOptions options;
+  std::string recording, metadata, pot_static, mapping, out;
+  std::optional<std::string> time_column;
+  std::vector<std::string> gyros, rests;
+  bool no_metadata = false, no_figures = false, no_delay = false, quiet = false;
+  std::optional<double> release;
+};
+
+// --gyro NAME=COLUMN. The gyro's datasheet values stay unset, for recording.json or the
+// mapping file to give.
+io::GyroColumn gyro_from_arg(const std::string& g) {
+  const auto eq = g.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
+    throw InputError("--gyro '" + g + "': give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
+  }
+  return {g.substr(0, eq), g.substr(eq + 1), {}, {}, {}, {}, {}};
+}
+
+// Only the options given are set: the mapping file and recording.json supply the rest
+// (merge_mappings), so an option left out must stay unset here.
+io::InputMapping mapping_from_args(const CalibrateArgs& a) {
+  io::InputMapping mm = a.options.mapping;
+  if (!a.recording.empty()) mm.recording_csv = a.recording;
+  if (!a.metadata.empty()) mm.recording_json = a.metadata;
+  mm.no_recording_json = a.no_metadata;
+  if (!a.pot_static.empty()) mm.pot_static_csv = a.pot_static;
+  if (a.time_column) mm.time_column = *a.time_column;
+  for (const auto& g : a.gyros) mm.gyros.push_back(gyro_from_arg(g));
+  if (!a.rests.empty()) {
+    std::vector<calib::TimeWindow> w;
+    for (const auto& r : a.rests) w.push_back(io::parse_time_window(r));
+    mm.rest_periods = w;
+  }
+  if (a.release) mm.release_t_s = a.release;
+  return mm;
+}
+
+CalibrateOptions options_from_args(const CalibrateArgs& a) {
+  CalibrateOptions options = a.options;
+  options.mapping = mapping_from_args(a);
+  if (!a.mapping.empty()) options.mapping_file = a.mapping;
+  options.method.compensate_delay = !a.no_delay;
+  if (!a.out.empty()) options.out = a.out;
+  return options;
+}
+
+}  // namespace
+
 void add_calibrate_command(CLI::App& app) {
-  struct Args {
-    std::string dir;
-    CalibrateOptions options;
-    std::string recording, metadata, pot_static, mapping, out;
-    std::optional<std::string> time_column;
-    std::vector<std::string> gyros, rests;
-    bool no_metadata = false, no_figures = false, no_delay = false, quiet = false;
-    std::optional<double> release;
-  };
-  auto a = std::make_shared<Args>();
+  auto a = std::make_shared<CalibrateArgs>();
   auto& m = a->options.mapping;
   auto& o = a->options.method;
   auto* cmd = app.add_subcommand(
@@ -116,29 +165,7 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
   cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
   cmd->callback([a] {
-    auto& mm = a->options.mapping;
-    if (!a->recording.empty()) mm.recording_csv = a->recording;
-    if (!a->metadata.empty()) mm.recording_json = a->metadata;
-    mm.no_recording_json = a->no_metadata;
-    if (!a->pot_static.empty()) mm.pot_static_csv = a->pot_static;
-    if (!a->mapping.empty()) a->options.mapping_file = a->mapping;
-    if (a->time_column) mm.time_column = *a->time_column;
-    for (const auto& g : a->gyros) {
-      const auto eq = g.find('=');
-      if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
-        throw InputError("--gyro '" + g + "': give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
-      }
-      mm.gyros.push_back({g.substr(0, eq), g.substr(eq + 1), {}, {}, {}, {}, {}});
-    }
-    if (!a->rests.empty()) {
-      std::vector<calib::TimeWindow> w;
-      for (const auto& r : a->rests) w.push_back(io::parse_time_window(r));
-      mm.rest_periods = w;
-    }
-    if (a->release) mm.release_t_s = a->release;
-    a->options.method.compensate_delay = !a->no_delay;
-    if (!a->out.empty()) a->options.out = a->out;
-    const auto cal = calibrate_directory(a->dir, a->options, !a->no_figures);
+    const auto cal = calibrate_directory(a->dir, options_from_args(*a), !a->no_figures);
     if (!a->quiet) fmt::print("{}", format_table1(cal));
   });
 }
