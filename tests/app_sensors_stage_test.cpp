@@ -68,18 +68,22 @@ sensors::MotionTruth motion() {
   return gyrorig::testing::swing_motion(w);
 }
 
-TEST(SensorsStage, WritesTheRecordingAsDocumented) {
-  TempDir dir("stage");
-  const scene::Scene s = scene_of("paper_idg300.yaml");
-  const json truth = record_sensors(s, motion(), 1, dir.path());
+// One recording of the IDG-300 scene, with recording.json parsed back: each test below
+// checks one of the files, so a failure names the file.
+struct Idg300Recording {
+  TempDir dir{"stage"};
+  json truth = record_sensors(scene_of("paper_idg300.yaml"), motion(), 1, dir.path());
+  json rec = json::parse(read_text(dir.path() / "recording.json"));
+};
 
-  const Csv csv = parse_csv(read_text(dir.path() / "recording.csv"));
+TEST(SensorsStage, WritesRecordingCsvOnTheAdcGrid) {
+  const Idg300Recording r;
+  const Csv csv = parse_csv(read_text(r.dir.path() / "recording.csv"));
   EXPECT_EQ(csv.header,
             (std::vector<std::string>{"t_s", "pot_V", "idg300_gyro_x_V", "idg300_gyro_y_V",
                                       "idg300_accel_x_V", "idg300_accel_y_V", "idg300_accel_z_V"}));
   ASSERT_EQ(csv.rows.size(), 2001u);  // 10 s at 200 Hz
-  const json rec = json::parse(read_text(dir.path() / "recording.json"));
-  const double lsb = rec["adc"]["lsb_V"].get<double>();
+  const double lsb = r.rec["adc"]["lsb_V"].get<double>();
   EXPECT_DOUBLE_EQ(lsb, 3.3 / 4096);
   for (std::size_t n = 0; n < csv.rows.size(); ++n) {
     ASSERT_EQ(csv.rows[n].size(), 7u);
@@ -92,7 +96,11 @@ TEST(SensorsStage, WritesTheRecordingAsDocumented) {
       ASSERT_LE(code, 4095.0);
     }
   }
+}
 
+TEST(SensorsStage, WritesRecordingJsonAsDocumented) {
+  const Idg300Recording r;
+  const json& rec = r.rec;
   EXPECT_EQ(rec["format"], "gyrorig-recording/1");
   EXPECT_EQ(rec["sample_rate_Hz"], 200.0);
   EXPECT_EQ(rec["samples"], 2001);
@@ -122,8 +130,11 @@ TEST(SensorsStage, WritesTheRecordingAsDocumented) {
   EXPECT_FALSE(ch[1].contains("pivot_axis_sign"));
   EXPECT_EQ(ch[3]["kind"], "accelerometer");
   EXPECT_EQ(ch[3]["part"], "ADXL330");
+}
 
-  const Csv pot = parse_csv(read_text(dir.path() / "pot_static.csv"));
+TEST(SensorsStage, WritesPotStaticAsDocumented) {
+  const Idg300Recording r;
+  const Csv pot = parse_csv(read_text(r.dir.path() / "pot_static.csv"));
   EXPECT_EQ(pot.header, (std::vector<std::string>{"trial", "angle_deg", "pot_V", "pot_std_V"}));
   ASSERT_EQ(pot.rows.size(), 45u);
   EXPECT_EQ(pot.rows[0][0], 1.0);
@@ -134,8 +145,12 @@ TEST(SensorsStage, WritesTheRecordingAsDocumented) {
   // and 1.2 mV input offset; one hold's setting error (0.25 deg, 7.4 mV) within 5 sigma.
   const double x = 41.2 / 150.0, u = 0.5 + 0.5 * x + 0.01 * 0.5 * x * (5 * x * x - 3);
   EXPECT_NEAR(pot.rows[44][2], 1.65 + 2.97 * (3.3 * u - 1.65) + 3.97 * 0.0012, 0.04);
+}
 
-  // The truth: as-built values keyed by channel name.
+// The truth: as-built values keyed by channel name.
+TEST(SensorsStage, WritesTheTruthSection) {
+  const Idg300Recording r;
+  const json& truth = r.truth;
   EXPECT_EQ(truth["idg300_gyro_y"]["scale_V_per_dps"], 0.0019);
   EXPECT_EQ(truth["idg300_gyro_y"]["zero_rate_V"], 1.487);
   EXPECT_NEAR(truth["idg300_gyro_y"]["pivot_scale_V_per_dps"].get<double>(), 0.0019, 1e-6);

@@ -6,7 +6,9 @@
 #include <Simbody.h>
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
+#include <vector>
 
 namespace {
 
@@ -83,16 +85,34 @@ struct Throwaway {
   }
 };
 
-TEST(DecorationWalk, EveryVisibleDecorationOnceWithItsPoseAndLook) {
+// The throwaway system walked with the arm swung to 0.7 rad, so that a pose that forgot the
+// body's own transform cannot pass.
+struct Walked {
   Throwaway sys;
   State s = sys.system.getDefaultState();
-  sys.matter.getMobilizedBody(sys.arm).setOneQ(s, 0, 0.7);
-  sys.system.realize(s, Stage::Position);
-  const FrameScene scene = walk_decorations(sys.system, s);
+  FrameScene scene;
 
-  EXPECT_EQ(scene.skipped_text, 1);
+  Walked() {
+    sys.matter.getMobilizedBody(sys.arm).setOneQ(s, 0, 0.7);
+    sys.system.realize(s, Stage::Position);
+    scene = walk_decorations(sys.system, s);
+  }
+  const Transform& X_GA() const { return sys.matter.getMobilizedBody(sys.arm).getBodyTransform(s); }
+  const Transform& X_GT() const { return sys.matter.getMobilizedBody(sys.tip).getBodyTransform(s); }
+  std::vector<FrameItem> items(ShapeKind kind) const {
+    std::vector<FrameItem> out;
+    for (const FrameItem& it : scene.items) {
+      if (it.kind == kind) out.push_back(it);
+    }
+    return out;
+  }
+};
+
+TEST(DecorationWalk, EveryVisibleDecorationOnce) {
+  const Walked w;
+  EXPECT_EQ(w.scene.skipped_text, 1);
   std::map<ShapeKind, int> count;
-  for (const FrameItem& it : scene.items) ++count[it.kind];
+  for (const FrameItem& it : w.scene.items) ++count[it.kind];
   EXPECT_EQ(count[ShapeKind::kBrick], 3);      // ground + two composite members
   EXPECT_EQ(count[ShapeKind::kEllipsoid], 1);  // the hidden sphere is left out
   for (ShapeKind k : {ShapeKind::kCylinder, ShapeKind::kLine, ShapeKind::kFrame, ShapeKind::kCircle,
@@ -100,74 +120,84 @@ TEST(DecorationWalk, EveryVisibleDecorationOnceWithItsPoseAndLook) {
                       ShapeKind::kMesh}) {
     EXPECT_EQ(count[k], 1) << static_cast<int>(k);
   }
+}
 
-  const Transform& X_GA = sys.matter.getMobilizedBody(sys.arm).getBodyTransform(s);
-  const Transform& X_GT = sys.matter.getMobilizedBody(sys.tip).getBodyTransform(s);
+TEST(DecorationWalk, BricksOnGroundAndCompositeMembersEachPlaced) {
+  const Walked w;
   int composite = 0;
-  for (const FrameItem& it : scene.items) {
-    switch (it.kind) {
-      case ShapeKind::kBrick:
-        if (it.body == 0) {
-          expect_pose(it.X_GD, Transform(Vec3(0, -0.7, 0)), "ground brick");
-          EXPECT_TRUE(it.color_given);
-          EXPECT_DOUBLE_EQ(it.color_rgb[0], 0.5);
-          EXPECT_DOUBLE_EQ(it.dims[0], 0.2);
-        } else {
-          EXPECT_EQ(it.body, static_cast<int>(sys.tip));
-          const double x = it.dims[0] == 0.001 ? 0.05 : -0.05;
-          expect_pose(it.X_GD, X_GT * Transform(Vec3(x, 0, 0.1)), "composite member");
-          ++composite;
-        }
-        break;
-      case ShapeKind::kCylinder:
-        EXPECT_EQ(it.body, static_cast<int>(sys.arm));
-        expect_pose(it.X_GD, X_GA * sys.X_AD_cyl, "cylinder");
-        EXPECT_EQ(it.scale, (V3{2, 1, 0.5}));  // a factor <= 0 means the default, 1
-        EXPECT_DOUBLE_EQ(it.opacity, 0.5);
-        EXPECT_EQ(it.look, Look::kWireframe);
-        EXPECT_FALSE(it.color_given);
-        EXPECT_DOUBLE_EQ(it.dims[0], 0.02);
-        EXPECT_DOUBLE_EQ(it.dims[1], 0.1);
-        break;
-      case ShapeKind::kEllipsoid:
-        expect_pose(it.X_GD, X_GA * Transform(Vec3(0, -0.1, 0)), "ellipsoid");
-        EXPECT_EQ(it.dims, (V3{0.01, 0.02, 0.03}));
-        break;
-      case ShapeKind::kLine:
-        EXPECT_DOUBLE_EQ(it.line_width_px, 3.0);
-        EXPECT_EQ(it.p2, (V3{0, -0.5, 0}));
-        break;
-      case ShapeKind::kPoint:
-        expect_pose(it.X_GD, X_GT, "point");
-        EXPECT_EQ(it.p1, (V3{0.001, 0.002, 0.003}));
-        break;
-      case ShapeKind::kCone: {
-        // Folded into the frame: origin (0, 0, 0.01) of the tip body, +y along its +x.
-        const Transform want =
-            X_GT * Transform(Rotation(UnitVec3(1, 0, 0), YAxis), Vec3(0, 0, 0.01));
-        for (int i = 0; i < 3; ++i) {
-          EXPECT_NEAR(it.X_GD.p[static_cast<std::size_t>(i)], want.p()[i], 1e-12);
-          EXPECT_NEAR(it.X_GD.R[3 * i + 1], want.R()[i][1], 1e-12);  // the cone's axis
-        }
-        EXPECT_DOUBLE_EQ(it.dims[0], 0.01);
-        EXPECT_DOUBLE_EQ(it.dims[1], 0.05);
-        break;
-      }
-      case ShapeKind::kMesh:
-        expect_pose(it.X_GD, X_GT * sys.X_TD_mesh, "mesh");
-        ASSERT_TRUE(it.mesh);
-        ASSERT_EQ(it.mesh->vertices.size(), 5u);
-        EXPECT_EQ(it.mesh->vertices[4], (V3{0, 0.01, 0}));
-        ASSERT_EQ(it.mesh->triangles.size(), 6u);
-        EXPECT_EQ(it.mesh->triangles[0], (std::array<int, 3>{0, 1, 2}));
-        EXPECT_EQ(it.mesh->triangles[1], (std::array<int, 3>{0, 2, 3}));
-        EXPECT_EQ(it.mesh->triangles[5], (std::array<int, 3>{3, 0, 4}));
-        break;
-      default:
-        break;
+  for (const FrameItem& it : w.items(ShapeKind::kBrick)) {
+    if (it.body == 0) {
+      expect_pose(it.X_GD, Transform(Vec3(0, -0.7, 0)), "ground brick");
+      EXPECT_TRUE(it.color_given);
+      EXPECT_DOUBLE_EQ(it.color_rgb[0], 0.5);
+      EXPECT_DOUBLE_EQ(it.dims[0], 0.2);
+    } else {
+      EXPECT_EQ(it.body, static_cast<int>(w.sys.tip));
+      const double x = it.dims[0] == 0.001 ? 0.05 : -0.05;
+      expect_pose(it.X_GD, w.X_GT() * Transform(Vec3(x, 0, 0.1)), "composite member");
+      ++composite;
     }
   }
   EXPECT_EQ(composite, 2);
+}
+
+TEST(DecorationWalk, CylinderWithItsPoseAndLook) {
+  const Walked w;
+  for (const FrameItem& it : w.items(ShapeKind::kCylinder)) {
+    EXPECT_EQ(it.body, static_cast<int>(w.sys.arm));
+    expect_pose(it.X_GD, w.X_GA() * w.sys.X_AD_cyl, "cylinder");
+    EXPECT_EQ(it.scale, (V3{2, 1, 0.5}));  // a factor <= 0 means the default, 1
+    EXPECT_DOUBLE_EQ(it.opacity, 0.5);
+    EXPECT_EQ(it.look, Look::kWireframe);
+    EXPECT_FALSE(it.color_given);
+    EXPECT_DOUBLE_EQ(it.dims[0], 0.02);
+    EXPECT_DOUBLE_EQ(it.dims[1], 0.1);
+  }
+}
+
+TEST(DecorationWalk, EllipsoidLineAndPointWithTheirGeometry) {
+  const Walked w;
+  for (const FrameItem& it : w.items(ShapeKind::kEllipsoid)) {
+    expect_pose(it.X_GD, w.X_GA() * Transform(Vec3(0, -0.1, 0)), "ellipsoid");
+    EXPECT_EQ(it.dims, (V3{0.01, 0.02, 0.03}));
+  }
+  for (const FrameItem& it : w.items(ShapeKind::kLine)) {
+    EXPECT_DOUBLE_EQ(it.line_width_px, 3.0);
+    EXPECT_EQ(it.p2, (V3{0, -0.5, 0}));
+  }
+  for (const FrameItem& it : w.items(ShapeKind::kPoint)) {
+    expect_pose(it.X_GD, w.X_GT(), "point");
+    EXPECT_EQ(it.p1, (V3{0.001, 0.002, 0.003}));
+  }
+}
+
+TEST(DecorationWalk, ConeFoldedIntoItsFrame) {
+  const Walked w;
+  for (const FrameItem& it : w.items(ShapeKind::kCone)) {
+    // Folded into the frame: origin (0, 0, 0.01) of the tip body, +y along its +x.
+    const Transform want =
+        w.X_GT() * Transform(Rotation(UnitVec3(1, 0, 0), YAxis), Vec3(0, 0, 0.01));
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_NEAR(it.X_GD.p[static_cast<std::size_t>(i)], want.p()[i], 1e-12);
+      EXPECT_NEAR(it.X_GD.R[3 * i + 1], want.R()[i][1], 1e-12);  // the cone's axis
+    }
+    EXPECT_DOUBLE_EQ(it.dims[0], 0.01);
+    EXPECT_DOUBLE_EQ(it.dims[1], 0.05);
+  }
+}
+
+TEST(DecorationWalk, MeshPlacedAndFannedIntoTriangles) {
+  const Walked w;
+  for (const FrameItem& it : w.items(ShapeKind::kMesh)) {
+    expect_pose(it.X_GD, w.X_GT() * w.sys.X_TD_mesh, "mesh");
+    ASSERT_TRUE(it.mesh);
+    ASSERT_EQ(it.mesh->vertices.size(), 5u);
+    EXPECT_EQ(it.mesh->vertices[4], (V3{0, 0.01, 0}));
+    ASSERT_EQ(it.mesh->triangles.size(), 6u);
+    EXPECT_EQ(it.mesh->triangles[0], (std::array<int, 3>{0, 1, 2}));
+    EXPECT_EQ(it.mesh->triangles[1], (std::array<int, 3>{0, 2, 3}));
+    EXPECT_EQ(it.mesh->triangles[5], (std::array<int, 3>{3, 0, 4}));
+  }
 }
 
 TEST(DecorationWalk, PosesFollowTheState) {

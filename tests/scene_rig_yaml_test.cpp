@@ -65,8 +65,9 @@ TEST(RigYaml, EmptySectionsGiveTheStructDefaults) {
   EXPECT_EQ(r.trial.integrator_accuracy, t.integrator_accuracy);
 }
 
-TEST(RigYaml, ReadsEveryKey) {
-  const Read r = read_text(R"(
+// A document giving every rig: and trial: key. Each test below reads all of it (so an unknown
+// or misplaced key anywhere fails them all) and checks one part of what it read.
+constexpr const char* kEveryKey = R"(
 rig:
   arm: {length_m: 0.61, overhang_m: 0.02, width_m: 0.03, thickness_m: 0.008,
         density_kg_m3: 7850, mass_kg: 0.4, color_rgb: [0.1, 0.2, 0.3]}
@@ -87,8 +88,10 @@ rig:
   environment: {gravity_m_s2: 9.80665, tilt_x_deg: 0.5, tilt_z_deg: -0.25}
 trial: {release_deg: 30, rest_s: 2, max_duration_s: 90, stop_amplitude_deg: 1,
         post_stop_s: 3, internal_rate_Hz: 4000, integrator_accuracy: 1e-8}
-)");
-  const sim::RigSpec& s = r.rig;
+)";
+
+TEST(RigYaml, ReadsEveryArmAndBobKey) {
+  const sim::RigSpec s = read_text(kEveryKey).rig;
   EXPECT_EQ(s.arm.length_m, 0.61);
   EXPECT_EQ(s.arm.overhang_m, 0.02);
   EXPECT_EQ(s.arm.width_m, 0.03);
@@ -103,6 +106,10 @@ trial: {release_deg: 30, rest_s: 2, max_duration_s: 90, stop_amplitude_deg: 1,
   EXPECT_EQ(s.bob.distance_m, 0.5);
   EXPECT_EQ(s.bob.offset_z_m, 0.001);
   EXPECT_EQ(s.bob.color_rgb, (std::array<double, 3>{1, 0, 0}));
+}
+
+TEST(RigYaml, ReadsEveryDeadWeightKey) {
+  const sim::RigSpec s = read_text(kEveryKey).rig;
   ASSERT_EQ(s.dead_weights.size(), 2u);
   const sim::PartSpec& w1 = s.dead_weights[0];
   EXPECT_EQ(w1.name, "w1");
@@ -120,6 +127,10 @@ trial: {release_deg: 30, rest_s: 2, max_duration_s: 90, stop_amplitude_deg: 1,
   EXPECT_EQ(w2.length_m, 0.05);
   EXPECT_TRUE(w2.axis_along_arm);
   EXPECT_EQ(w2.distance_m, -0.01);
+}
+
+TEST(RigYaml, ReadsEveryImuKey) {
+  const sim::RigSpec s = read_text(kEveryKey).rig;
   EXPECT_EQ(s.imu.board, "idg500");
   EXPECT_EQ(s.imu.distance_m, 0.25);
   EXPECT_EQ(s.imu.offset_z_m, 0.03);
@@ -132,6 +143,10 @@ trial: {release_deg: 30, rest_s: 2, max_duration_s: 90, stop_amplitude_deg: 1,
   EXPECT_EQ(s.imu.bracket_size_x_m, 0.04);
   EXPECT_EQ(s.imu.bracket_size_y_m, 0.03);
   EXPECT_EQ(s.imu.bracket_size_z_m, 0.004);
+}
+
+TEST(RigYaml, ReadsEveryPivotFrameAndEnvironmentKey) {
+  const sim::RigSpec s = read_text(kEveryKey).rig;
   EXPECT_EQ(s.pivot.viscous_Nms_per_rad, 0.02);
   EXPECT_EQ(s.pivot.coulomb_Nm, 0.002);
   EXPECT_EQ(s.pivot.coulomb_smoothing_rad_s, 0.05);
@@ -147,6 +162,10 @@ trial: {release_deg: 30, rest_s: 2, max_duration_s: 90, stop_amplitude_deg: 1,
   EXPECT_EQ(s.environment.gravity_m_s2, 9.80665);
   EXPECT_EQ(s.environment.tilt_x_deg, 0.5);
   EXPECT_EQ(s.environment.tilt_z_deg, -0.25);
+}
+
+TEST(RigYaml, ReadsEveryTrialKey) {
+  const Read r = read_text(kEveryKey);
   EXPECT_EQ(r.trial.release_deg, 30);
   EXPECT_EQ(r.trial.rest_s, 2);
   EXPECT_EQ(r.trial.max_duration_s, 90);
