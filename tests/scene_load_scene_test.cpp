@@ -87,5 +87,19 @@ TEST(LoadScene, UnknownTopLevelSectionIsRejected) {
   }
 }
 
+// The name is `gyrorig run`'s output folder: a path there would write outside --out.
+TEST(LoadScene, ANameThatIsAPathIsRejectedWithItsLine) {
+  const std::string f =
+      temp_file("gyrorig_escape.yaml", "seed: 3\nscene:\n  name: \"../../escape\"\n");
+  try {
+    load_scene(f);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(f + ":3: scene.name: '../../escape' must be a plain", 0),
+              0u)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gyrorig::scene

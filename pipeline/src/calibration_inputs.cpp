@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/file_name.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "time_checks.hpp"
@@ -111,6 +112,10 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
   check_not_constant(lab.csv_where, in.pot_V, plan.pot_column,
                      "the pendulum never moved, or this is not the potentiometer's column");
   for (const auto& g : plan.gyros) {
+    // A gyro's name names its figure files (fig4_<name>.png) and its calibration.json key.
+    if (const std::string why = core::plain_file_name_problem(g.name); !why.empty()) {
+      throw InputError("gyro name '" + g.name + "' " + why);
+    }
     calib::GyroSignal s;
     s.name = g.name;
     s.V = column(lab, g.column) * adc.to_V;

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "field_reader.hpp"
+#include "gyrorig/core/file_name.hpp"
 #include "scene_fields.hpp"
 #include "sections.hpp"
 
@@ -42,6 +43,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     FieldReader fields(r);
     visit_fields(fields, header);
     s.name = header.name;
+    // The name is the scene's output folder under `gyrorig run --out DIR`.
+    if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
+      r.child("scene").fail("name", "'" + s.name + "' " + why);
+    }
     s.description = header.description;
     s.seed = header.seed;
   }
