@@ -157,6 +157,21 @@ TEST_F(CalibIo, BadRecordingsNameTheFileLineAndColumn) {
                      {"line 4000", "gap", "uniform sample clock"});  // the edited file's line
 }
 
+// Ambiguous names are refused, never resolved by position (issue 9): a header that names a
+// column twice, and two gyros under one name.
+TEST_F(CalibIo, DuplicateColumnsAndGyroNamesAreRefused) {
+  const auto load = [](const fs::path& d) { return [d] { load_calibration_inputs(d, {}); }; };
+  expect_input_error(load(edited([](long n, std::string& l) {
+                       if (n == 1) l.replace(l.find("idg500_gyro_y_V"), 15, "idg300_gyro_y_V");
+                     })),
+                     {"recording.csv:1", "column 'idg300_gyro_y_V' appears twice"});
+  InputMapping m;
+  m.gyros.push_back({"y", "idg300_gyro_y_V", {}, {}, {}, {}, {}});
+  m.gyros.push_back({"y", "idg500_gyro_y_V", {}, {}, {}, {}, {}});
+  expect_input_error([&] { load_calibration_inputs(native_, m); },
+                     {"gyro name 'y' is given twice", "idg300_gyro_y_V", "idg500_gyro_y_V"});
+}
+
 TEST_F(CalibIo, ConstantSignalsAndMissingCalibrationInputs) {
   // A gyro stuck at one value.
   const fs::path stuck = root_ / "stuck";

@@ -33,6 +33,26 @@ TEST(Verdict, ThePapersTwoBoards) {
   EXPECT_NE(v500.reason.find("inverted"), std::string::npos);
 }
 
+// Above the band as well as below it (issue 9: dropping the band's upper limit survived
+// every test): 20 % over the datasheet is out of spec, its edge inconclusive, whatever the sign.
+TEST(Verdict, AboveTheBandIsOutOfSpec) {
+  Estimate zb;
+  zb.value = 1.5;
+  EXPECT_EQ(judge(kc(0.0024, 0.00002), zb, kSheet).verdict, core::Verdict::kOutOfSpec);
+  EXPECT_EQ(judge(kc(-0.0024, 0.00002), zb, kSheet).verdict, core::Verdict::kOutOfSpec);
+  EXPECT_EQ(judge(kc(0.00219, 0.00002), zb, kSheet).verdict, core::Verdict::kInconclusive);
+  EXPECT_EQ(judge(kc(0.00217, 0.00002), zb, kSheet).verdict, core::Verdict::kInSpec);
+}
+
+// An interval that straddles zero says nothing about |Kc|'s lower end: never in spec.
+TEST(Verdict, AnIntervalAcrossZeroIsNotInSpec) {
+  Estimate zb;
+  zb.value = 1.5;
+  const Verdict v = judge(kc(0.0019, 0.0025), zb, kSheet);  // -0.0006 .. 0.0044
+  EXPECT_NE(v.verdict, core::Verdict::kInSpec);
+  EXPECT_EQ(v.verdict, core::Verdict::kInconclusive);
+}
+
 TEST(Verdict, IntervalAcrossTheToleranceEdgeIsInconclusive) {
   Estimate zb;
   zb.value = 1.5;

@@ -42,6 +42,16 @@ TEST(YamlReader, RejectsUnknownKeysWithTheirLine) {
             "key)");
 }
 
+// yaml-cpp would keep the first of two equal keys and drop the second without a word.
+TEST(YamlReader, RejectsAKeyGivenTwiceWithTheSecondLine) {
+  EXPECT_EQ(error_of([] { reader_of("mass_kg: 1\nother: 0\nmass_kg: 2\n"); }),
+            "s.yaml:3: mass_kg: given twice in one mapping; keep one");
+  auto r = reader_of("rig:\n  arm:\n    length_m: 1\n    length_m: 2\n");
+  auto rig = r.child("rig");
+  EXPECT_EQ(error_of([&] { rig.child("arm"); }),
+            "s.yaml:4: rig.arm.length_m: given twice in one mapping; keep one");
+}
+
 TEST(YamlReader, RejectsWrongTypesNanInfinityAndMissing) {
   auto r = reader_of("a: abc\nb: .nan\nc: .inf\nd: [1]\ne: maybe\n");
   EXPECT_NE(error_of([&] { r.number("a", 0); }).find("a: expected a number, got 'abc'"),

@@ -79,6 +79,12 @@ CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& want
           throw InputError(file.string() + ": no column '" + w.name +
                            "' (the header has: " + names + "); " + w.hint);
         }
+        // Two columns of one name: which one is meant cannot be known (a logger that
+        // labels two axes alike would otherwise calibrate the wrong one without a word).
+        if (std::find(it + 1, csv.header.end(), w.name) != csv.header.end()) {
+          throw InputError(file.string() + ":" + std::to_string(line_no) + ": column '" + w.name +
+                           "' appears twice in the header; rename one");
+        }
         index.push_back(static_cast<int>(it - csv.header.begin()));
       }
       continue;

@@ -189,6 +189,15 @@ ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta
         plan.gyros.push_back({c.name, c.column, {}, {}, {}, {}, {}});
     }
   }
+  for (std::size_t i = 0; i < plan.gyros.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (plan.gyros[i].name == plan.gyros[j].name) {
+        throw InputError("gyro name '" + plan.gyros[i].name + "' is given twice (columns '" +
+                         plan.gyros[j].column + "' and '" + plan.gyros[i].column +
+                         "'); give each gyro its own name");
+      }
+    }
+  }
   if (plan.gyros.empty()) {
     throw InputError(meta_name ? *meta_name +
                                      " marks no gyro channel with \"calibrate\": true; name the "

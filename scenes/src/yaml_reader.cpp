@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <set>
 #include <sstream>
 
 namespace gyrorig::scene {
@@ -43,6 +44,18 @@ YamlReader::YamlReader(YAML::Node node, std::string file, std::string path,
     os << where(file_, node_.Mark().line + 1) << ": " << (path_.empty() ? "<root>" : path_)
        << ": expected a mapping of keys";
     throw core::InputError(os.str());
+  }
+  // yaml-cpp keeps the first of two equal keys and drops the second without a word: a
+  // repeated key would silently lose the value the user wrote last.
+  if (node_ && node_.IsMap()) {
+    std::set<std::string> seen;
+    for (auto it = node_.begin(); it != node_.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (!seen.insert(key).second) {
+        throw core::InputError(where(file_, it->first.Mark().line + 1) + ": " + key_path(key) +
+                               ": given twice in one mapping; keep one");
+      }
+    }
   }
 }
 
@@ -256,7 +269,8 @@ void YamlReader::finish() {
 void apply_override(YAML::Node& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw core::InputError("--set " + assignment + ": expected KEY=VALUE, e.g. trial.release_deg=-30");
+    throw core::InputError("--set " + assignment +
+                           ": expected KEY=VALUE, e.g. trial.release_deg=-30");
   }
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
@@ -286,7 +300,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       YAML::Node seq = cur[part];
       if (!seq.IsSequence() || *index >= seq.size()) {
         throw core::InputError("--set " + assignment + ": " + part + " has no element " +
-                         std::to_string(*index));
+                               std::to_string(*index));
       }
       if (last) {
         seq[*index] = value;
