@@ -1,10 +1,25 @@
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "commands.hpp"
 
 namespace gyrorig::app {
+
+CLI::Validator seed_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        const bool digits =
+            !s.empty() && s.size() <= 19 &&
+            std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+        if (!digits || (s.size() == 19 && s > "9223372036854775807")) {
+          return "the seed must be a whole number from 0 to 9223372036854775807, got '" + s + "'";
+        }
+        return {};
+      },
+      "SEED");
+}
 
 int run_cli(int argc, const char* const* argv) {
   CLI::App app{

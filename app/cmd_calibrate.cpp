@@ -152,7 +152,10 @@ void add_calibrate_command(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(20, 100000))
       ->group(g_m);
-  cmd->add_option("--seed", o.seed, "Seed of the bootstrap")->capture_default_str()->group(g_m);
+  cmd->add_option("--seed", o.seed, "Seed of the bootstrap")
+      ->capture_default_str()
+      ->check(seed_validator())
+      ->group(g_m);
   cmd->add_flag("--no-delay", a->no_delay, "Do not estimate and compensate the gyro delay")
       ->group(g_m);
   cmd->add_option("--max-delay-s", o.max_delay_s, "Largest gyro delay searched")

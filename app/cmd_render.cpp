@@ -43,7 +43,8 @@ void add_render_command(CLI::App& app) {
                   "Frame height in pixels (default: the scene's)");
   cmd->add_option("--threads", args->render.threads,
                   "Rendering threads, one OpenGL context each (default 0: one per core)");
-  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)");
+  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)")
+      ->check(seed_validator());
   cmd->add_option("--set", args->sets,
                   "Override a scene key, e.g. --set camera.fov_y_deg=40 (repeatable)");
   cmd->callback([args] {

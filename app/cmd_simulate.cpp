@@ -27,7 +27,8 @@ void add_simulate_command(CLI::App& app) {
                   "Scene file (YAML); default: the paper's rig with the IDG-300 board")
       ->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
-  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)");
+  cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)")
+      ->check(seed_validator());
   cmd->add_option("--set", args->sets,
                   "Override a scene key, e.g. --set rig.pivot.viscous_Nms_per_rad=0 "
                   "(repeatable)");

@@ -11,6 +11,10 @@ namespace gyrorig::app {
 // Bad input from the user, a file or a library below: exit status 2, one-line message.
 using core::InputError;
 
+// --seed: a whole number 0 ... 2^63 - 1, written out; an empty or negative value is refused
+// (CLI11 would read '' as not given and -1 as 2^64 - 1).
+CLI::Validator seed_validator();
+
 void add_simulate_command(CLI::App& app);   // cmd_simulate.cpp
 void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp
 void add_render_command(CLI::App& app);     // cmd_render.cpp

@@ -52,6 +52,20 @@ TEST(YamlReader, RejectsAKeyGivenTwiceWithTheSecondLine) {
             "s.yaml:4: rig.arm.length_m: given twice in one mapping; keep one");
 }
 
+// An empty value is refused by its key, never read as the default; an empty section is
+// all defaults.
+TEST(YamlReader, RejectsAnEmptyValueButNotAnEmptySection) {
+  for (const char* text : {"mass_kg: ~\n", "mass_kg:\n", "mass_kg: null\n"}) {
+    auto r = reader_of(text);
+    EXPECT_EQ(error_of([&] { r.number("mass_kg", 1.0); }),
+              "s.yaml:1: mass_kg: is empty: give a value, or leave the key out for its default")
+        << text;
+  }
+  auto r = reader_of("rig:\n");
+  auto rig = r.child("rig");
+  EXPECT_EQ(rig.number("length_m", 0.5), 0.5);
+}
+
 TEST(YamlReader, RejectsWrongTypesNanInfinityAndMissing) {
   auto r = reader_of("a: abc\nb: .nan\nc: .inf\nd: [1]\ne: maybe\n");
   EXPECT_NE(error_of([&] { r.number("a", 0); }).find("a: expected a number, got 'abc'"),

@@ -80,6 +80,15 @@ void YamlReader::fail(const std::string& key, const std::string& message) const 
 }
 
 bool YamlReader::has(const std::string& key) const {
+  if (!node_ || !node_.IsMap() || !node_[key]) return false;
+  // `mass_kg: ~`, `mass_kg:` or `--set mass_kg=` must not quietly mean the default.
+  if (node_[key].IsNull())
+    fail(key, "is empty: give a value, or leave the key out for its default");
+  return true;
+}
+
+bool YamlReader::has_section(const std::string& key) const {
+  // An empty section (`rig:` with nothing under it) reads as all defaults, like an absent one.
   return node_ && node_.IsMap() && node_[key] && !node_[key].IsNull();
 }
 
@@ -231,7 +240,7 @@ std::vector<double> YamlReader::numbers(const std::string& key, const std::vecto
 
 YamlReader YamlReader::child(const std::string& key) {
   read_.insert(key);
-  YAML::Node sub = has(key) ? node_[key] : YAML::Node();
+  YAML::Node sub = has_section(key) ? node_[key] : YAML::Node();
   (*resolved_)[key] = YAML::Node(YAML::NodeType::Map);
   return YamlReader(sub, file_, key_path(key), std::make_shared<YAML::Node>((*resolved_)[key]));
 }
@@ -241,7 +250,7 @@ std::vector<YamlReader> YamlReader::children(const std::string& key) {
   std::vector<YamlReader> out;
   YAML::Node list(YAML::NodeType::Sequence);
   (*resolved_)[key] = list;
-  if (!has(key)) return out;
+  if (!has_section(key)) return out;
   const YAML::Node n = node_[key];
   if (!n.IsSequence()) fail(key, "expected a list");
   for (std::size_t i = 0; i < n.size(); ++i) {

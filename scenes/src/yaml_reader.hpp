@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "gyrorig/core/fields.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/fields.hpp"
 
 namespace gyrorig::scene {
 
@@ -42,7 +42,10 @@ class YamlReader {
   std::vector<double> numbers(const std::string& key, const std::vector<double>& def,
                               Range range = {});
 
+  // Whether a scalar key is given; throws when it is given empty (null).
   bool has(const std::string& key) const;
+  // Whether a section (mapping or list) is given; an empty one reads as absent.
+  bool has_section(const std::string& key) const;
   // A nested mapping; absent reads as empty (all defaults).
   YamlReader child(const std::string& key);
   // A list of mappings; absent reads as an empty list.
