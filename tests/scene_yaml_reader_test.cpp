@@ -66,6 +66,18 @@ TEST(YamlReader, RejectsAnEmptyValueButNotAnEmptySection) {
   EXPECT_EQ(rig.number("length_m", 0.5), 0.5);
 }
 
+// A bad --set path is the user's mistake, said in gyrorig's words (issue 9: these escaped as
+// "stoul" and a yaml-cpp message with exit status 1).
+TEST(ApplyOverride, BadIndicesAndTooDeepPathsAreInputErrors) {
+  for (const char* set :
+       {"rig.dead_weights[99999999999999999999].mass_kg=1", "rig.dead_weights[-1].mass_kg=1",
+        "rig.dead_weights[x].mass_kg=1", "rig.bob.mass_kg.x.y=1"}) {
+    YAML::Node root = YAML::Load("rig:\n  bob:\n    mass_kg: 1\n  dead_weights: []\n");
+    const std::string e = error_of([&] { apply_override(root, set); });
+    EXPECT_EQ(e.rfind(std::string("--set ") + set + ": ", 0), 0u) << e;
+  }
+}
+
 TEST(YamlReader, RejectsWrongTypesNanInfinityAndMissing) {
   auto r = reader_of("a: abc\nb: .nan\nc: .inf\nd: [1]\ne: maybe\n");
   EXPECT_NE(error_of([&] { r.number("a", 0); }).find("a: expected a number, got 'abc'"),

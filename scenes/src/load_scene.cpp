@@ -33,7 +33,14 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
                            ": YAML syntax error: " + e.msg);
   }
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  for (const auto& o : overrides) apply_override(root, o);
+  for (const auto& o : overrides) {
+    try {
+      apply_override(root, o);
+    } catch (const YAML::Exception& e) {
+      // A path yaml-cpp cannot walk (into a list or a value): the user's words, not its own.
+      throw core::InputError("--set " + o + ": no such key in " + path + " (" + e.msg + ")");
+    }
+  }
 
   YamlReader r(root, path, "");
   Scene s;

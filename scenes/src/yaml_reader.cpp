@@ -301,7 +301,15 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     const auto br = part.find('[');
     if (br != std::string::npos) {
       if (part.back() != ']') throw core::InputError("--set " + assignment + ": bad index in path");
-      index = std::stoul(part.substr(br + 1, part.size() - br - 2));
+      // Digits only, at most 9 of them: std::stoul would take "-1", "1x" or a 20-digit index
+      // and throw its own words.
+      const std::string digits = part.substr(br + 1, part.size() - br - 2);
+      if (digits.empty() || digits.size() > 9 ||
+          digits.find_first_not_of("0123456789") != std::string::npos) {
+        throw core::InputError("--set " + assignment + ": index [" + digits +
+                               "] must be a whole number below 10^9");
+      }
+      index = std::stoul(digits);
       part = part.substr(0, br);
     }
     const bool last = dot == std::string::npos;
@@ -322,6 +330,10 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
         return;
       }
       if (!cur[part] || cur[part].IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
+      if (!cur[part].IsMap()) {
+        throw core::InputError("--set " + assignment + ": " + part +
+                               " holds a value, not keys: the path goes too deep");
+      }
       chain.push_back(cur[part]);
     }
     start = dot + 1;
