@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 #include "scene_fields.hpp"
@@ -95,9 +95,10 @@ TEST(KeyTables, TablesHaveOneRowPerKeyAndNameTheirRegions) {
   const auto tables = key_tables();
   ASSERT_EQ(tables.size(), 4u);
   const std::string& rig = tables[1].markdown;
-  EXPECT_NE(rig.find("| `rig.arm.length_m` | m | 0.5 | > 0 | "), std::string::npos) << rig;
+  EXPECT_NE(rig.find("| `rig.arm.length_m` | m | 0.5 | > 1e-6 … 100 | "), std::string::npos) << rig;
   EXPECT_NE(rig.find("| `trial.release_deg` | ° | −40 | ±170 | "), std::string::npos);
-  EXPECT_NE(rig.find("| `rig.dead_weights[i].mass_kg` | kg | required | > 0 |"), std::string::npos);
+  EXPECT_NE(rig.find("| `rig.dead_weights[i].mass_kg` | kg | required | > 1e-9 … 10000 |"),
+            std::string::npos);
   const std::string& sensors = tables[2].markdown;
   EXPECT_NE(sensors.find("| `sensors.logger.adc_bits` | – | 12 | 1 … 24 |"), std::string::npos);
   // Preset-only fields are no keys.

@@ -210,15 +210,20 @@ TEST(RigYaml, RejectsBadInputNamingFileLineAndKeyPath) {
       {"rig:\n  arm:\n    color_rgb: [1, 2]\n",
        "t.yaml:3: rig.arm.color_rgb: expected a list of 3 numbers"},
       {"rig:\n  bob:\n    mass_kg: 0\n",
-       "t.yaml:3: rig.bob.mass_kg: value 0 is out of range: must be greater than 0"},
+       "t.yaml:3: rig.bob.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
+       "10000"},
       {"rig:\n  bob:\n    mass_kg: -0.25\n",
-       "t.yaml:3: rig.bob.mass_kg: value -0.25 is out of range: must be greater than 0"},
+       "t.yaml:3: rig.bob.mass_kg: value -0.25 is out of range: must be greater than 1e-09 and at "
+       "most 10000"},
       {"rig:\n  arm:\n    length_m: 0\n",
-       "t.yaml:3: rig.arm.length_m: value 0 is out of range: must be greater than 0"},
+       "t.yaml:3: rig.arm.length_m: value 0 is out of range: must be greater than 1e-06 and at "
+       "most 100"},
       {"rig:\n  arm:\n    width_m: -0.01\n",
-       "t.yaml:3: rig.arm.width_m: value -0.01 is out of range: must be greater than 0"},
+       "t.yaml:3: rig.arm.width_m: value -0.01 is out of range: must be greater than 1e-06 and at "
+       "most 100"},
       {"rig:\n  imu:\n    mass_kg: 0\n",
-       "t.yaml:3: rig.imu.mass_kg: value 0 is out of range: must be greater than 0"},
+       "t.yaml:3: rig.imu.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
+       "10000"},
       {"rig:\n  arm:\n    mass_kg: .nan\n",
        "t.yaml:3: rig.arm.mass_kg: must be a finite number, got NaN"},
       {"rig:\n  environment:\n    gravity_m_s2: .inf\n",
@@ -229,7 +234,7 @@ TEST(RigYaml, RejectsBadInputNamingFileLineAndKeyPath) {
        "t.yaml:2: trial.release_deg: value 170.5 is out of range: must be between -170 and "
        "170"},
       {"trial:\n  integrator_accuracy: 0.1\n",
-       "t.yaml:2: trial.integrator_accuracy: value 0.10000000000000001 is out of range: must "
+       "t.yaml:2: trial.integrator_accuracy: value 0.1 is out of range: must "
        "be between 1e-10 and 0.001"},
       {"rig:\n  dead_weights:\n    - name: w\n      radius_m: 0.01\n      length_m: 0.01\n"
        "      distance_m: 0.4\n",
@@ -260,7 +265,7 @@ TEST(RigYaml, RejectsBadInputNamingFileLineAndKeyPath) {
        "between 0 and 100"},
       {"rig:\n  pivot:\n    coulomb_smoothing_rad_s: 0\n",
        "t.yaml:3: rig.pivot.coulomb_smoothing_rad_s: value 0 is out of range: must be "
-       "between 0.0001 and 1"},
+       "between 1e-04 and 1"},
       {"rig:\n  environment:\n    tilt_z_deg: 45\n",
        "t.yaml:3: rig.environment.tilt_z_deg: value 45 is out of range: must be between -30 "
        "and 30"},
@@ -325,6 +330,18 @@ TEST(RigYaml, OverridesReachThePhysics) {
   EXPECT_EQ(s.rig.pivot.viscous_Nms_per_rad, 0.0);
   EXPECT_EQ(s.trial.release_deg, -30.0);
   EXPECT_THROW(load_scene(default_scene_path(), {"trial.release_deg=-175"}), core::InputError);
+}
+
+// Sizes that Simbody cannot hold as inertias (issue 9: a subnormal mass and a 1e200 m bar
+// crashed with a SimTK exception about a NaN inertia) are refused by the scene, with the key.
+TEST(RigYaml, SizesTheInertiaCannotHoldAreRefused) {
+  for (const char* set : {"rig.bob.mass_kg=1e-320", "rig.imu.mass_kg=1e-320",
+                          "rig.arm.width_m=1e200", "rig.arm.density_kg_m3=1e300"}) {
+    const std::string e = testing::scene_error_of([&] { load_scene(default_scene_path(), {set}); });
+    const std::string key = std::string(set).substr(0, std::string(set).find('='));
+    EXPECT_NE(e.find(key + ": value"), std::string::npos) << e;
+    EXPECT_NE(e.find("is out of range"), std::string::npos) << e;
+  }
 }
 
 }  // namespace

@@ -21,11 +21,11 @@ YAML::Node number_node(double v) {
   return YAML::Node(std::string(buf, res.ptr));
 }
 
+// Shortest text that reads back as the same double: 1e-09, not 1.0000000000000001e-09.
 std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 }  // namespace
 
@@ -123,6 +123,8 @@ void YamlReader::check_range(double v, const std::string& key, const Range& r) c
       os << "at least " << format_number(r.min);
     } else if (std::isinf(r.min)) {
       os << "at most " << format_number(r.max);
+    } else if (r.min_exclusive) {
+      os << "greater than " << format_number(r.min) << " and at most " << format_number(r.max);
     } else {
       os << "between " << format_number(r.min) << " and " << format_number(r.max);
     }

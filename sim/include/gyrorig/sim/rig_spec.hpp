@@ -140,8 +140,10 @@ struct TrialSpec {
 namespace fields {
 using core::FieldInfo;
 using core::Range;
-inline const Range kLength = Range::positive();           // m
-inline const Range kMass = Range::positive();             // kg
+// Bounded as well as positive: a subnormal mass or a 1e200 m bar gives Simbody a NaN inertia.
+// A micrometre to 100 m and a microgram to 10 t hold every bench rig with a wide margin.
+inline const Range kLength = Range::above(1e-6, 100.0);   // m
+inline const Range kMass = Range::above(1e-9, 1e4);       // kg
 inline const Range kPlace = Range::between(-10.0, 10.0);  // m: positions may be negative
 inline const Range kColour = Range::between(0.0, 1.0);
 
@@ -209,7 +211,7 @@ void visit_fields(V& v, S& a) {
   v.field("width_m", a.width_m, {"m", "bar width, in the swing plane", kLength});
   v.field("thickness_m", a.thickness_m, {"m", "bar thickness, along the pivot axis", kLength});
   v.field("density_kg_m3", a.density_kg_m3,
-          {"kg/m³", "bar material (aluminium), used without `mass_kg`", Range::positive()});
+          {"kg/m³", "bar material (aluminium), used without `mass_kg`", Range::above(1e-3, 1e5)});
   v.field(
       "mass_kg", a.mass_kg,
       FieldInfo("kg", "bar mass; overrides the density", kMass).shown_default("(from density)"));
