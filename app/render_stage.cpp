@@ -113,10 +113,6 @@ calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& dr
   return t;
 }
 
-calib::OpticalTrackerParams tracker_params_from_json(const nlohmann::json& j) {
-  return io::tracker_params(j, "camera.json");
-}
-
 OpticalTrack track_frames(const std::filesystem::path& dir, int threads) {
   if (!std::filesystem::exists(dir / io::kCameraJson)) {
     throw InputError("cannot open " + (dir / io::kCameraJson).string());

@@ -50,9 +50,6 @@ RenderSummary write_frames(const scene::Scene& scene, const sim::RigModel& model
 // camera pose in the rig frame G, the plane normal along the pivot axis, angle zero hanging.
 calib::OpticalTrackerParams optical_tracker_params(const renders::RigDrawing& drawing);
 
-// camera.json's content back as tracker parameters. Throws InputError on a missing key.
-calib::OpticalTrackerParams tracker_params_from_json(const nlohmann::json& camera);
-
 // The optical angle reference from a frame folder alone: camera.json, frames.csv and the
 // PNGs, as a lab would have them (no truth). theta_deg is NaN where the tracker found no
 // fix, with the reason in problem. Frames are tracked in parallel; the result does not
