@@ -35,6 +35,8 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 # The one thread pool (app/parallel.hpp): Debian's libtbb-dev.
 find_package(TBB REQUIRED)
+# sha256 of every published file (io/sha256.hpp): Debian's libssl-dev.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 add_subdirectory(core)

@@ -11,7 +11,9 @@
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/calibration_json.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/output_folder.hpp"
 #include "progress.hpp"
+#include "publish.hpp"
 
 namespace gyrorig::app {
 
@@ -27,7 +29,7 @@ calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& li,
   }
 }
 
-json write_calibration(const fs::path& dir, const pipeline::LoadedInputs& li,
+json write_calibration(const fs::path& dir, const fs::path& out, const pipeline::LoadedInputs& li,
                        const calib::CalibrationResult& result, const CalibrateOptions& options,
                        bool write_figures) {
   json j = io::calibration_json(li.sources, result, options.method);
@@ -38,7 +40,6 @@ json write_calibration(const fs::path& dir, const pipeline::LoadedInputs& li,
       j["gyros"][c.gyro]["scale_V_per_dps"]["camera"] = cam;
     }
   }
-  const fs::path out = options.out.value_or(dir / io::kCalibrationJson);
   j["figures"] = json::array();
   if (write_figures) {
     Progress progress("figures");
@@ -53,13 +54,34 @@ json write_calibration(const fs::path& dir, const pipeline::LoadedInputs& li,
 }
 
 json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, bool write_figures) {
+  const fs::path target = options.out.value_or(dir / io::kCalibrationJson);
+  if (!target.has_filename() || target.filename() == io::kManifestJson) {
+    throw InputError("--out " + target.string() +
+                     ": give a file name for the calibration, e.g. DIR/calibration.json");
+  }
+  // The lock comes first: when the calibration goes into DIR, no other run may change the
+  // recording while it is read.
+  io::OutputFolder out(target.has_parent_path() ? target.parent_path() : fs::path("."), "calibrate",
+                       {options.out ? "--out" : "DIR", {}});
+  io::require_complete_folder(dir, "DIR");
   io::InputMapping mapping = options.mapping;
   if (options.mapping_file)
     mapping = io::merge_mappings(io::read_mapping_file(*options.mapping_file), mapping);
   const pipeline::LoadedInputs li = pipeline::load_calibration_inputs(dir, mapping);
-  if (options.camera) require_camera_files(dir);
+  std::string note;
+  if (options.camera) {
+    require_camera_files(dir);
+    note = check_frames_match_recording(dir);
+  }
   const calib::CalibrationResult result = calibrate_inputs(li, options.method);
-  return write_calibration(dir, li, result, options, write_figures);
+  add_file_inputs(out, li.files_read);
+  if (options.mapping_file) add_file_inputs(out, {*options.mapping_file});
+  if (options.camera) add_file_inputs(out, {dir / io::kCameraJson, dir / io::kFramesCsv});
+  json j =
+      write_calibration(dir, out.staging() / target.filename(), li, result, options, write_figures);
+  out.publish();
+  if (!note.empty()) fmt::print(stderr, "gyrorig: {}\n", note);
+  return j;
 }
 
 namespace {

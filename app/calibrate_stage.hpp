@@ -16,7 +16,9 @@ struct CalibrateOptions {
   io::InputMapping mapping;                           // what to read (docs/calibrate.md)
   std::optional<std::filesystem::path> mapping_file;  // read first; `mapping` overrides it
   calib::CalibrationOptions method;                   // filter, threshold, bootstrap, seed
-  std::optional<std::filesystem::path> out;           // default DIR/calibration.json
+  // Default DIR/calibration.json; the figures go beside it, and its folder is published as a
+  // whole (io/output_folder.hpp).
+  std::optional<std::filesystem::path> out;
   bool camera = false;  // also fit Kc against DIR's frames (app/camera_stage.hpp)
 };
 
@@ -30,9 +32,10 @@ nlohmann::json calibrate_directory(const std::filesystem::path& dir,
 calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& inputs,
                                           const calib::CalibrationOptions& method);
 
-// Writes DIR/calibration.json (options.out) for a calibration already made, with the camera
-// fit (options.camera) and, with write_figures, the PNG figures beside it; returns the JSON.
-nlohmann::json write_calibration(const std::filesystem::path& dir,
+// Writes the calibration JSON `out` for a calibration already made, with the camera fit
+// against DIR's frames (options.camera) and, with write_figures, the PNG figures beside it;
+// returns the JSON.
+nlohmann::json write_calibration(const std::filesystem::path& dir, const std::filesystem::path& out,
                                  const pipeline::LoadedInputs& inputs,
                                  const calib::CalibrationResult& result,
                                  const CalibrateOptions& options, bool write_figures);

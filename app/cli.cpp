@@ -4,6 +4,8 @@
 #include <cstdio>
 
 #include "commands.hpp"
+#include "gyrorig/core/interrupt.hpp"
+#include "gyrorig/core/version.hpp"
 
 namespace gyrorig::app {
 
@@ -27,11 +29,13 @@ int run_cli(int argc, const char* const* argv) {
       "compound pendulum (Tee et al.). Simulate the rig, record it with virtual sensors, "
       "calibrate the gyros from the recording alone, and render the rig."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "gyrorig 0.1.0");
+  app.set_version_flag("--version", std::string("gyrorig ") + core::kVersion);
   add_simulate_command(app);
   add_calibrate_command(app);
   add_render_command(app);
   add_run_command(app);
+  core::clear_interrupt();
+  core::install_interrupt_handlers();
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -41,6 +45,11 @@ int run_cli(int argc, const char* const* argv) {
   } catch (const core::InputError& e) {
     fmt::print(stderr, "gyrorig: error: {}\n", e.what());
     return 2;
+  } catch (const core::Interrupted&) {
+    // The output folders unwound unpublished: say so, and exit as a shell expects (128 + N).
+    const int sig = core::interrupt_signal();
+    fmt::print(stderr, "gyrorig: interrupted; nothing was published\n");
+    return 128 + (sig > 0 ? sig : 2);
   } catch (const std::exception& e) {
     fmt::print(stderr, "gyrorig: failed: {}\n", e.what());
     return 1;

@@ -6,8 +6,11 @@
 
 #include "commands.hpp"
 #include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
+#include "publish.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"
 
@@ -62,21 +65,23 @@ void add_render_command(CLI::App& app) {
     } catch (const renders::GlUnavailable& e) {
       throw no_gl(e);
     }
+    io::OutputFolder out(args->out, "render");
+    out.supersede(render_supersedes(out.previous(), s));
+    add_scene_inputs(out, s);
     const sim::RigModel model(s.rig, s.trial.release_deg);
     sim::TruthTrace trace;
     {
       Progress progress("simulating " + s.name);
       trace = model.simulate(s.trial, [&](double f) { progress.update(f); });
     }
-    const std::filesystem::path out(args->out);
-    io::ensure_directory(out);
     RenderSummary r;
     try {
-      r = write_frames(s, model, trace, out, opt);
+      r = write_frames(s, model, trace, out.staging(), opt);
     } catch (const renders::GlUnavailable& e) {
       throw no_gl(e);
     }
-    io::write_file_atomic(out / "scene.yaml", s.resolved_yaml);
+    io::write_file_atomic(out.staging() / io::kSceneYaml, s.resolved_yaml);
+    out.publish();
     fmt::print(
         "rendered {} frames of {} ({:.3f} to {:.3f} s) at {}x{} with {} thread{}\nwrote {}\n",
         r.frames, s.name, r.first_t_s, r.last_t_s, r.width_px, r.height_px, r.threads,

@@ -13,9 +13,11 @@
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/calibration_json.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
 #include "progress.hpp"
+#include "publish.hpp"
 #include "render_stage.hpp"
 #include "simulate_stage.hpp"
 
@@ -189,23 +191,24 @@ void add_run_command(CLI::App& app) {
         }
       }
     }
-    const std::filesystem::path out = args->out;
-    io::ensure_directory(out);
-
+    io::OutputFolder out(args->out, "run", {"--out", {"*"}});
     std::vector<Row> rows;
     for (const auto& s : scenes) {
-      const auto dir = out / s.name;
-      fmt::print("== {} -> {}\n", s.name, dir.string());
+      const auto dir = out.staging() / s.name;
+      add_scene_inputs(out, s, s.name + "/");
+      fmt::print("== {} -> {}\n", s.name, (out.dir() / s.name).string());
       const pipeline::TrialResult trial = run_scene(s, dir, !args->no_frames, !args->no_figures);
-      const json calibration = write_calibration(dir, *trial.inputs, *trial.calibration,
-                                                 CalibrateOptions{}, !args->no_figures);
+      const json calibration =
+          write_calibration(dir, dir / io::kCalibrationJson, *trial.inputs, *trial.calibration,
+                            CalibrateOptions{}, !args->no_figures);
       fmt::print("{}\n", format_table1(calibration));
       auto r = rows_of(trial);
       rows.insert(rows.end(), r.begin(), r.end());
     }
     json summary = {{"format", io::kRunSummaryFormat}, {"rows", json::array()}};
     for (const auto& r : rows) summary["rows"].push_back(row_json(r));
-    io::write_file_atomic(out / io::kRunSummaryJson, summary.dump(2) + "\n");
+    io::write_file_atomic(out.staging() / io::kRunSummaryJson, summary.dump(2) + "\n");
+    out.publish();
     fmt::print("\n{}", comparison_table(rows));
   });
 }

@@ -1,6 +1,8 @@
 #include <fmt/core.h>
 
 #include "commands.hpp"
+#include "gyrorig/io/output_folder.hpp"
+#include "publish.hpp"
 #include "simulate_stage.hpp"
 
 namespace gyrorig::app {
@@ -26,7 +28,10 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("scene", args->scene,
                   "Scene file (YAML); default: the paper's rig with the IDG-300 board")
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
+  cmd->add_option(
+         "--out,-o", args->out,
+         "Output folder (created if missing; published whole or not at all, docs/reliability.md)")
+      ->required();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)")
       ->check(seed_validator());
   cmd->add_option("--set", args->sets,
@@ -44,7 +49,13 @@ void add_simulate_command(CLI::App& app) {
     opt.truth_rate_Hz = args->truth_rate_Hz;
     if (args->frames) opt.frames = RenderOptions{};
     opt.figures = !args->no_figures;
-    const pipeline::TrialResult trial = simulate_scene(s, args->out, opt);
+    truth_rate_for(s, opt.truth_rate_Hz);  // every check before the folder is touched
+    if (opt.frames) camera_for(s, *opt.frames);
+    // A new trial: nothing made from the folder's previous one may stay beside it.
+    io::OutputFolder out(args->out, "simulate", {"--out", {"*"}});
+    add_scene_inputs(out, s);
+    const pipeline::TrialResult trial = simulate_scene(s, out.staging(), opt);
+    out.publish();
     const auto& tr = trial.physics->trace;
     const auto& c = trial.physics->constants;
     fmt::print(

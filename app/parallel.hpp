@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cstddef>
 
+#include "gyrorig/core/interrupt.hpp"
+
 namespace gyrorig::app {
 
 // What a `threads` option means: 0 is one per core (the cores this process may run on), and
@@ -22,7 +24,7 @@ inline int resolve_threads(int threads, std::size_t items) {
 
 // body(k) for every k in [0, n) on resolve_threads(threads, n) threads, the calling one
 // among them. The first exception a body throws cancels the items not yet started and is
-// rethrown here.
+// rethrown here; so does a Ctrl-C (core::Interrupted).
 template <class Body>
 void parallel_indexed(std::size_t n, int threads, const Body& body) {
   if (n == 0) return;
@@ -38,7 +40,10 @@ void parallel_indexed(std::size_t n, int threads, const Body& body) {
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n, 1),
         [&](const tbb::blocked_range<std::size_t>& r) {
-          for (std::size_t k = r.begin(); k != r.end(); ++k) body(k);
+          for (std::size_t k = r.begin(); k != r.end(); ++k) {
+            core::throw_if_interrupted();  // Ctrl-C stops the items not yet started
+            body(k);
+          }
         },
         tbb::simple_partitioner());
   });

@@ -1,8 +1,12 @@
 #include "plot.hpp"
 
+#include "gyrorig/renders_gl/png.hpp"
+
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 namespace gyrorig::app::plot {
@@ -85,15 +89,31 @@ std::string fmt(const char* f, double v) {
 
 FigureFile::FigureFile(fs::path path) : path_(std::move(path)) {
   tmp_ = path_.string() + ".tmp." + std::to_string(static_cast<long>(::getpid())) + ".png";
+  // PLplot ends the process when it cannot open its file: find out first, and throw.
+  std::FILE* f = std::fopen(tmp_.c_str(), "wb");
+  if (!f) throw std::runtime_error("cannot write " + tmp_.string() + ": " + std::strerror(errno));
+  std::fclose(f);
+}
+
+FigureFile::~FigureFile() {
+  std::error_code ec;
+  fs::remove(tmp_, ec);  // still there only if the figure failed
 }
 
 fs::path FigureFile::commit() {
+  // PLplot reports no write errors (a full disk leaves a truncated PNG): read the figure back
+  // whole before it gets its name.
+  try {
+    renders::read_png(tmp_);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("cannot write " + path_.string() +
+                             ": the figure came out unreadable (disk full or file size "
+                             "limit?): " +
+                             e.what());
+  }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);
-  if (ec) {
-    fs::remove(tmp_, ec);
-    throw std::runtime_error("cannot write " + path_.string());
-  }
+  if (ec) throw std::runtime_error("cannot write " + path_.string() + ": " + ec.message());
   return path_;
 }
 

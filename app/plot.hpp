@@ -48,10 +48,15 @@ Range padded(double lo, double hi, double headroom = 0.0);
 // printf-style formatting of one number.
 std::string fmt(const char* f, double v);
 
-// A figure drawn under a temporary name and renamed into place when complete.
+// A figure drawn under a temporary name and renamed into place when complete and readable.
+// The constructor throws if the file cannot be created; the destructor removes a figure
+// that was never committed.
 class FigureFile {
  public:
   explicit FigureFile(std::filesystem::path path);
+  ~FigureFile();
+  FigureFile(const FigureFile&) = delete;
+  FigureFile& operator=(const FigureFile&) = delete;
   const std::filesystem::path& tmp() const { return tmp_; }
   std::filesystem::path commit();
 

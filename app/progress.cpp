@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "gyrorig/core/interrupt.hpp"
+
 namespace gyrorig::app {
 
 Progress::Progress(std::string label)
@@ -15,6 +17,8 @@ Progress::Progress(std::string label)
 Progress::~Progress() { done(); }
 
 void Progress::update(double fraction) {
+  // Every long stage reports progress: its reports are where a Ctrl-C stops it.
+  core::throw_if_interrupted();
   if (!tty_) return;
   const auto elapsed = std::chrono::steady_clock::now() - start_;
   if (!shown_ && elapsed < std::chrono::seconds(1)) return;

@@ -13,7 +13,9 @@ class Progress {
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
 
-  void update(double fraction);  // thread-safe enough for one writer; fraction in [0, 1]
+  // Thread-safe enough for one writer; fraction in [0, 1]. Throws core::Interrupted after a
+  // Ctrl-C or SIGTERM.
+  void update(double fraction);
   void done();
 
  private:

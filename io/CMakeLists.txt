@@ -3,4 +3,5 @@
 gyrorig_library(io)
 target_link_libraries(gyrorig_io PUBLIC gyrorig::core gyrorig::sim gyrorig::sensors gyrorig::calib
                                         gyrorig::scene gyrorig::renders
-                                        nlohmann_json::nlohmann_json)
+                                        nlohmann_json::nlohmann_json
+                                 PRIVATE OpenSSL::Crypto)

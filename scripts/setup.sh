@@ -9,7 +9,7 @@ packages=(
   libosmesa6-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libpng-dev libgif-dev libplplot-dev plplot-driver-cairo
-  libtbb-dev
+  libtbb-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

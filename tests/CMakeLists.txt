@@ -19,6 +19,7 @@ function(gyrorig_add_tests lib)
   target_link_libraries(${lib}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${lib}_tests PRIVATE
       GYRORIG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      GYRORIG_PROJECT_VERSION="${PROJECT_VERSION}"
       GYRORIG_BINARY="$<TARGET_FILE:gyrorig>")
   gyrorig_target_options(${lib}_tests)
   gtest_discover_tests(${lib}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -11,6 +11,8 @@
 #include <string>
 
 #include "commands.hpp"
+#include "gyrorig/io/manifest.hpp"
+#include "gyrorig/io/sha256.hpp"
 
 namespace gyrorig::app {
 namespace {
@@ -50,12 +52,12 @@ TEST(RunBytes, PaperScenesWriteTheRecordedBytes) {
   const char* argv[] = {"gyrorig", "run", "--out", out.c_str()};
   ASSERT_EQ(run_cli(4, argv), 0);
   // truth.json names the scene file by its absolute path: hashed without that line.
-  std::istringstream now(
-      command_output("cd '" + out +
-                     "' && find . -type f ! -name truth.json | sort | xargs sha256sum && "
-                     "for f in $(find . -name truth.json | sort); do "
-                     "printf '%s  %s\\n' \"$(grep -v '\"scene_file\"' $f | sha256sum | cut -d' ' "
-                     "-f1)\" $f; done"));
+  std::istringstream now(command_output(
+      "cd '" + out +
+      "' && find . -type f ! -name truth.json ! -name manifest.json | sort | xargs sha256sum && "
+      "for f in $(find . -name truth.json | sort); do "
+      "printf '%s  %s\\n' \"$(grep -v '\"scene_file\"' $f | sha256sum | cut -d' ' "
+      "-f1)\" $f; done"));
   std::ifstream before(fs::path(GYRORIG_TEST_DATA_DIR) / "run_paper_sha256_5a5247c.txt");
   const auto expected = hashes(before), got = hashes(now);
   ASSERT_EQ(expected.size(), 71u);
@@ -64,6 +66,16 @@ TEST(RunBytes, PaperScenesWriteTheRecordedBytes) {
     EXPECT_EQ(got.at(path), hash) << path;
   }
   for (const auto& [path, hash] : got) EXPECT_TRUE(expected.count(path)) << path << " is new";
+  // manifest.json came later (issue 9): it lists exactly those files with their real hashes
+  // (its truth.json hashes carry the checkout's path, so it is not in the recorded list).
+  const auto manifest = io::read_manifest(dir);
+  ASSERT_TRUE(manifest.has_value());
+  ASSERT_EQ(manifest->runs.size(), 1u);
+  ASSERT_EQ(manifest->runs[0].files.size(), expected.size());
+  for (const auto& f : manifest->runs[0].files) {
+    ASSERT_TRUE(expected.count("./" + f.path)) << f.path;
+    EXPECT_EQ(f.sha256, io::sha256_file(dir / f.path)) << f.path;
+  }
   fs::remove_all(dir);
 }
 

@@ -21,11 +21,15 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   if (!f) {
     throw std::runtime_error("cannot write " + tmp.string() + ": " + std::strerror(errno));
   }
+  // A full disk or a file size limit shows as a short write or a failed close (EFBIG,
+  // ENOSPC, EDQUOT): keep the first errno for the message.
   const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  const int write_errno = ok ? 0 : errno;
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
+    const int err = write_errno != 0 ? write_errno : errno;
     std::remove(tmp.c_str());
-    throw std::runtime_error("failed writing " + tmp.string());
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(err));
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);

@@ -268,15 +268,20 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   lab.line = std::move(table.line);
   for (std::size_t k = 0; k < req.size(); ++k)
     lab.columns[req[k].name] = std::move(table.columns[k]);
+  std::vector<fs::path> files{csv};
+  if (meta_file) files.push_back(*meta_file);
   if (!m.pot_slope_V_per_deg && !m.pot_offset_V) {
     const fs::path p = m.pot_static_csv.value_or(dir / io::kPotStaticCsv);
     lab.pot_static_where = p.string();
     if (fs::exists(p, ec)) {
       lab.pot_static = io::read_pot_static_csv(p, adc.units == "counts", adc.volts_per_count);
       lab.pot_static_name = p.filename().string();
+      files.push_back(p);
     }
   }
-  return calibration_inputs(lab, m);
+  LoadedInputs out = calibration_inputs(lab, m);
+  out.files_read = std::move(files);
+  return out;
 }
 
 }  // namespace gyrorig::pipeline

@@ -24,14 +24,22 @@ inline std::string read_text(const std::filesystem::path& p) {
   return ss.str();
 }
 
+// Writes `text` to `p`, making its folder first.
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::filesystem::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
 // `args` is appended to the binary's path as shell words (quote them yourself if needed).
-inline CommandResult run_gyrorig(const std::string& args) {
+// `shell_prefix` runs before it in the same shell (e.g. "ulimit -f 100;"); the binary is
+// exec'd, so the exit status is its own.
+inline CommandResult run_gyrorig(const std::string& args, const std::string& shell_prefix = "") {
   static int counter = 0;
   const auto err_file =
       std::filesystem::temp_directory_path() /
       ("gyrorig_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-  const std::string cmd =
-      std::string(GYRORIG_BINARY) + " " + args + " 2>" + err_file.string() + " </dev/null";
+  const std::string cmd = "{ " + shell_prefix + " exec " + std::string(GYRORIG_BINARY) + " " +
+                          args + "; } 2>" + err_file.string() + " </dev/null";
   CommandResult r;
   FILE* pipe = ::popen(cmd.c_str(), "r");
   if (!pipe) return r;

@@ -7,6 +7,7 @@ inline constexpr const char* kRecordingFormat = "gyrorig-recording/1";
 inline constexpr const char* kTruthFormat = "gyrorig-truth/1";
 inline constexpr const char* kCalibrationFormat = "gyrorig-calibration/1";
 inline constexpr const char* kRunSummaryFormat = "gyrorig-run-summary/1";
+inline constexpr const char* kManifestFormat = "gyrorig-manifest/1";
 
 // The files of a trial's folder (docs/formats.md).
 inline constexpr const char* kRecordingCsv = "recording.csv";
@@ -20,5 +21,10 @@ inline constexpr const char* kCameraJson = "camera.json";
 inline constexpr const char* kFramesCsv = "frames.csv";
 inline constexpr const char* kFramesTruthCsv = "frames_truth.csv";
 inline constexpr const char* kRunSummaryJson = "summary.json";
+
+// Every output folder (io/output_folder.hpp): the files its runs published, and the marker of
+// a publish under way (present only if one was interrupted).
+inline constexpr const char* kManifestJson = "manifest.json";
+inline constexpr const char* kPublishingMarker = ".gyrorig-publishing";
 
 }  // namespace gyrorig::io

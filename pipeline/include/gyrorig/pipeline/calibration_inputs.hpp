@@ -47,6 +47,8 @@ struct LoadedInputs {
   calib::CalibrationInput input;
   io::CalibrationSources sources;  // for calibration.json's "inputs"
   std::string recording_where;     // the recording's path, for messages
+  // The files load_calibration_inputs read (recording, metadata, pot table); empty in memory.
+  std::vector<std::filesystem::path> files_read;
 };
 
 // The whole mapping on a recording in memory. `lab.pot_static` is used unless the mapping
