@@ -10,6 +10,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libpng-dev libgif-dev libplplot-dev plplot-driver-cairo
   libtbb-dev libssl-dev
+  chromium
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 
