@@ -1,9 +1,30 @@
 #include <fmt/core.h>
 
+#include <cmath>
+
 #include "commands.hpp"
+#include "gyrorig/core/units.hpp"
 #include "simulate_stage.hpp"
 
 namespace gyrorig::app {
+
+namespace {
+
+// Static friction at or above gravity's torque at the release keeps the arm at the stopper:
+// a valid trial with no swing (docs/physics.md), which the summary should not leave a puzzle.
+void print_if_held_at_the_stopper(const scene::Scene& s, const sim::RigConstants& c) {
+  const double gravity_Nm =
+      c.mass_kg * c.gravity_effective_m_s2 * c.com_distance_m *
+      std::abs(std::sin(core::deg_to_rad(s.trial.release_deg - c.rest_angle_deg)));
+  if (s.rig.pivot.coulomb_Nm > 0.0 && s.rig.pivot.coulomb_Nm >= gravity_Nm) {
+    fmt::print(
+        "note: the arm never left the stopper: Coulomb friction {} N·m holds it against "
+        "gravity's {:.3g} N·m at the release, so the recording has no swing\n",
+        s.rig.pivot.coulomb_Nm, gravity_Nm);
+  }
+}
+
+}  // namespace
 
 void add_simulate_command(CLI::App& app) {
   struct Args {
@@ -52,6 +73,7 @@ void add_simulate_command(CLI::App& app) {
         "omega_n {:.4f} rad/s, zeta {:.5f}, damped period {:.4f} s\nwrote {}\n",
         s.name, tr.t_s.empty() ? 0.0 : tr.t_s.back(), tr.release_t_s, s.trial.release_deg,
         c.omega_n_rad_s, c.zeta, c.damped_period_s, args->out);
+    print_if_held_at_the_stopper(s, c);
   });
 }
 

@@ -51,7 +51,6 @@ rig:
     # a conductive-plastic potentiometer), and the air drag on the bob and the bar.
     viscous_Nms_per_rad: 0.011
     coulomb_Nm: 0.001
-    coulomb_smoothing_rad_s: 0.01
     air_drag_Nms2_per_rad2: 0.0002
     axle_radius_m: 0.004
   frame:

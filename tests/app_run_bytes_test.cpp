@@ -1,5 +1,6 @@
-// `gyrorig run` on the paper scenes writes the very bytes it wrote before the trial moved into
-// memory (tests/data/run_paper_sha256_5a5247c.txt): every file, the same name, the same hash.
+// `gyrorig run` on the paper scenes writes the recorded bytes (tests/data/
+// run_paper_sha256_5a5247c.txt): every file, the same name, the same hash. A change that
+// moves them on purpose regenerates the file with the command below and says why in its header.
 #include <gtest/gtest.h>
 #include <unistd.h>
 

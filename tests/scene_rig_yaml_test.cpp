@@ -54,7 +54,6 @@ TEST(RigYaml, EmptySectionsGiveTheStructDefaults) {
   EXPECT_EQ(r.rig.imu.offset_z_m, d.imu.offset_z_m);
   EXPECT_EQ(r.rig.pivot.viscous_Nms_per_rad, d.pivot.viscous_Nms_per_rad);
   EXPECT_EQ(r.rig.pivot.coulomb_Nm, d.pivot.coulomb_Nm);
-  EXPECT_EQ(r.rig.pivot.coulomb_smoothing_rad_s, d.pivot.coulomb_smoothing_rad_s);
   EXPECT_EQ(r.rig.pivot.air_drag_Nms2_per_rad2, d.pivot.air_drag_Nms2_per_rad2);
   EXPECT_EQ(r.rig.frame.pivot_height_m, d.frame.pivot_height_m);
   EXPECT_EQ(r.rig.potentiometer_radius_m, d.potentiometer_radius_m);
@@ -81,8 +80,8 @@ rig:
   imu: {board: idg500, distance_m: 0.25, offset_z_m: 0.03, mass_kg: 0.01, size_x_m: 0.02,
         size_y_m: 0.025, size_z_m: 0.002, mounting_rpy_deg: [90, 0, 0], bracket_mass_kg: 0.02,
         bracket_size_x_m: 0.04, bracket_size_y_m: 0.03, bracket_size_z_m: 0.004}
-  pivot: {viscous_Nms_per_rad: 0.02, coulomb_Nm: 0.002, coulomb_smoothing_rad_s: 0.05,
-          air_drag_Nms2_per_rad2: 0.001, axle_radius_m: 0.005}
+  pivot: {viscous_Nms_per_rad: 0.02, coulomb_Nm: 0.002, air_drag_Nms2_per_rad2: 0.001,
+          axle_radius_m: 0.005}
   frame: {pivot_height_m: 0.8, base_size_x_m: 0.5, base_size_y_m: 0.03, base_size_z_m: 0.3,
           post_size_m: 0.04, post_gap_m: 0.1, potentiometer_radius_m: 0.02}
   environment: {gravity_m_s2: 9.80665, tilt_x_deg: 0.5, tilt_z_deg: -0.25}
@@ -149,7 +148,6 @@ TEST(RigYaml, ReadsEveryPivotFrameAndEnvironmentKey) {
   const sim::RigSpec s = read_text(kEveryKey).rig;
   EXPECT_EQ(s.pivot.viscous_Nms_per_rad, 0.02);
   EXPECT_EQ(s.pivot.coulomb_Nm, 0.002);
-  EXPECT_EQ(s.pivot.coulomb_smoothing_rad_s, 0.05);
   EXPECT_EQ(s.pivot.air_drag_Nms2_per_rad2, 0.001);
   EXPECT_EQ(s.pivot.axle_radius_m, 0.005);
   EXPECT_EQ(s.frame.pivot_height_m, 0.8);
@@ -263,9 +261,9 @@ TEST(RigYaml, RejectsBadInputNamingFileLineAndKeyPath) {
       {"rig:\n  pivot:\n    viscous_Nms_per_rad: -0.01\n",
        "t.yaml:3: rig.pivot.viscous_Nms_per_rad: value -0.01 is out of range: must be "
        "between 0 and 100"},
-      {"rig:\n  pivot:\n    coulomb_smoothing_rad_s: 0\n",
-       "t.yaml:3: rig.pivot.coulomb_smoothing_rad_s: value 0 is out of range: must be "
-       "between 1e-04 and 1"},
+      {"rig:\n  pivot:\n    coulomb_smoothing_rad_s: 0.01\n",
+       "t.yaml:3: rig.pivot.coulomb_smoothing_rad_s: no longer a key: Coulomb friction is exact "
+       "stick/slip now, with no smoothing (docs/physics.md); remove it"},
       {"rig:\n  environment:\n    tilt_z_deg: 45\n",
        "t.yaml:3: rig.environment.tilt_z_deg: value 45 is out of range: must be between -30 "
        "and 30"},

@@ -46,22 +46,38 @@ TEST(Resample, DividingRatesPickEveryNthSampleExactly) {
 // apart the quintic's truncation error is ~1e-20; what is left is where a 0.5 ms interval
 // straddles an integrator step, at which the piecewise quintic's higher derivatives jump by
 // the steps' scatter (sim_rig_model_test: ~1e-6 rad/s^2 in alpha at accuracy 1e-10, so
-// ~1e-5 here at 1e-9).
+// ~1e-5 here at 1e-9). At a turning point alpha itself jumps, by 2 Tc / I (Coulomb friction
+// reverses): a quintic through the two samples around it smears that jump over h = 0.5 ms,
+// so there the bounds are the jump's, at most da in alpha, da h / 4 in omega, da h^2 / 8 in
+// theta (measured 2.6e-3 rad/s^2, 2.1e-7 rad/s and 1.7e-11 rad, against 1.5e-2, 1.9e-6, 4.8e-10).
 TEST(Resample, OtherRatesMatchADirectSimulation) {
   const RigModel model{RigSpec{}};
-  const TruthTrace coarse = resample(model.simulate(trial_at(2000.0)), 300.0);
+  const TruthTrace fine = model.simulate(trial_at(2000.0));
+  const TruthTrace coarse = resample(fine, 300.0);
   const TruthTrace direct = model.simulate(trial_at(300.0));
+  const double jump = 2.0 * model.spec().pivot.coulomb_Nm / model.constants().inertia_pivot_kg_m2;
+  const double h = 1.0 / fine.rate_Hz, r = model.spec().imu.distance_m;
   ASSERT_EQ(coarse.size(), direct.size());
+  std::size_t at_turning_points = 0;
   for (std::size_t j = 0; j < coarse.size(); ++j) {
     ASSERT_EQ(coarse.t_s[j], direct.t_s[j]);
-    ASSERT_NEAR(coarse.theta_rad[j], direct.theta_rad[j], 1e-12) << j;
-    ASSERT_NEAR(coarse.omega_rad_s[j], direct.omega_rad_s[j], 2e-9) << j;
-    ASSERT_NEAR(coarse.alpha_rad_s2[j], direct.alpha_rad_s2[j], 5e-5) << j;
+    const auto k = static_cast<std::size_t>(coarse.t_s[j] * fine.rate_Hz);
+    const bool turns =
+        k + 1 < fine.size() && !(fine.omega_rad_s[k] * fine.omega_rad_s[k + 1] > 0.0);
+    at_turning_points += turns;
+    const double da = turns ? jump : 5e-5;
+    ASSERT_NEAR(coarse.theta_rad[j], direct.theta_rad[j], turns ? da * h * h / 8 : 1e-12) << j;
+    ASSERT_NEAR(coarse.omega_rad_s[j], direct.omega_rad_s[j], turns ? da * h / 4 : 2e-9) << j;
+    ASSERT_NEAR(coarse.alpha_rad_s2[j], direct.alpha_rad_s2[j], da) << j;
     for (int i = 0; i < 3; ++i) {
-      ASSERT_NEAR(coarse.imu_w_I_rad_s[j][i], direct.imu_w_I_rad_s[j][i], 2e-9);
-      ASSERT_NEAR(coarse.imu_f_I_m_s2[j][i], direct.imu_f_I_m_s2[j][i], 2e-5);
+      ASSERT_NEAR(coarse.imu_w_I_rad_s[j][i], direct.imu_w_I_rad_s[j][i],
+                  turns ? da * h / 4 : 2e-9);
+      ASSERT_NEAR(coarse.imu_f_I_m_s2[j][i], direct.imu_f_I_m_s2[j][i], turns ? da * r : 2e-5);
     }
   }
+  // 10 s of swing at omega_n 4.78 rad/s turns 15 times; a few of those fall between samples
+  // that 300 Hz does not share with 2 kHz.
+  EXPECT_GE(at_turning_points, 1u);
 }
 
 // A release between two output samples: rest values before it, the swing after it, never

@@ -196,7 +196,7 @@ TEST(RigBuild, RejectsWhatThePhysicsCannotBuild) {
   s.arm.width_m = -0.01;
   EXPECT_THROW(RigModel{s}, std::invalid_argument);
   s = RigSpec{};
-  s.pivot.coulomb_smoothing_rad_s = 0.0;
+  s.pivot.coulomb_Nm = -1e-3;
   EXPECT_THROW(RigModel{s}, std::invalid_argument);
   s = RigSpec{};
   s.imu.mounting_rpy_deg[1] = std::nan("");

@@ -13,6 +13,15 @@ std::string where(const std::string& file, int line) {
   return line > 0 ? file + ":" + std::to_string(line) : file + " (--set)";
 }
 
+// A key the scenes once had says why it went, not "check the spelling".
+std::string unknown_key_text(const std::string& path) {
+  if (path == "rig.pivot.coulomb_smoothing_rad_s") {
+    return "no longer a key: Coulomb friction is exact stick/slip now, with no smoothing "
+           "(docs/physics.md); remove it";
+  }
+  return "unknown key (check the spelling; scenes/README.md lists every key)";
+}
+
 // Shortest text that reads back as the same double: scene.yaml shows 0.03, not
 // 0.029999999999999999, and still repeats the run exactly.
 YAML::Node number_node(double v) {
@@ -270,8 +279,8 @@ void YamlReader::finish() {
     const std::string k = it->first.Scalar();
     if (!read_.count(k)) {
       std::ostringstream os;
-      os << where(file_, it->first.Mark().line + 1) << ": " << key_path(k)
-         << ": unknown key (check the spelling; scenes/README.md lists every key)";
+      os << where(file_, it->first.Mark().line + 1) << ": " << key_path(k) << ": "
+         << unknown_key_text(key_path(k));
       throw core::InputError(os.str());
     }
   }

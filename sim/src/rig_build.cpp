@@ -86,7 +86,6 @@ void validate(const RigSpec& s) {
   for (double a : s.imu.mounting_rpy_deg) require_finite(a, "imu.mounting_rpy_deg");
   require_non_negative(s.pivot.viscous_Nms_per_rad, "pivot.viscous_Nms_per_rad");
   require_non_negative(s.pivot.coulomb_Nm, "pivot.coulomb_Nm");
-  require_positive(s.pivot.coulomb_smoothing_rad_s, "pivot.coulomb_smoothing_rad_s");
   require_non_negative(s.pivot.air_drag_Nms2_per_rad2, "pivot.air_drag_Nms2_per_rad2");
   require_positive(s.environment.gravity_m_s2, "environment.gravity_m_s2");
   if (!(std::abs(s.environment.tilt_x_deg) < 90.0) ||
@@ -316,7 +315,7 @@ RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(st
   weld_parts(welder, s);
   const SimTK::Transform X_BI = weld_imu(welder, s.imu);
 
-  add_pivot_losses(forces, arm, s.pivot);
+  coulomb = add_pivot_losses(forces, arm, s.pivot);
   decorate_ground(matter.updGround(), s, stopper_deg * kDeg);
 
   system.realizeTopology();

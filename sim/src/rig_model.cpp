@@ -73,16 +73,33 @@ Swing swing_of(const TrialSpec& trial, const RigConstants& c) {
   return w;
 }
 
-// A sign change of u between two knots is a turning point: the stop rule looks at its
-// amplitude, and only the first one below stop_amp counts.
+// The stop rule at a turning point at time tp, angle q: only the first one closer than stop_amp
+// to rest counts.
+void stop_at_turning_point(double tp, double q, Swing& w, TruthTrace& trace) {
+  if (trace.stopped_by_amplitude || !(std::abs(q - w.rest_angle) < w.stop_amp)) return;
+  trace.stopped_by_amplitude = true;
+  trace.stop_t_s = tp;
+  w.t_end = std::min(w.t_end, tp + w.post_stop_s);
+}
+
+// Without Coulomb friction a sign change of u between two knots is a turning point.
 void apply_stop_rule(const Knot& a, const Knot& b, Swing& w, TruthTrace& trace) {
   if (trace.stopped_by_amplitude || !(a.u * b.u < 0.0)) return;
   const double tp = peak_time(a, b);
-  if (std::abs(hermite5(a, b, tp).q - w.rest_angle) < w.stop_amp) {
-    trace.stopped_by_amplitude = true;
-    trace.stop_t_s = tp;
-    w.t_end = std::min(w.t_end, tp + w.post_stop_s);
+  stop_at_turning_point(tp, hermite5(a, b, tp).q, w, trace);
+}
+
+// Where the slip in direction `slip` ends inside (a.t, b.t]: u * slip > 0 at the start
+// (or u = 0 there, the phase's own start), <= 0 at b. Bisection on the quintic, not Newton:
+// a phase that reverses within its first step has u = 0 at a, where Newton stalls.
+double reversal_time(const Knot& a, const Knot& b, int slip) {
+  double lo = a.t, hi = b.t;
+  for (int i = 0; i < 64 && hi - lo > 0.0; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    if (mid <= lo || mid >= hi) break;
+    (hermite5(a, b, mid).u * slip > 0.0 ? lo : hi) = mid;
   }
+  return hi;
 }
 
 // Calls back once per whole percent, not once per step: a trial takes thousands of steps
@@ -105,33 +122,39 @@ class PercentProgress {
   int last_percent_ = -1;
 };
 
-// The free swing from the release, one knot per integrator step, until w.t_end (which the
-// stop rule may pull in on the way). The knots are what the grid interpolates.
-std::vector<Knot> integrate(const RigModel::Impl& m, const TrialSpec& trial, Swing& w,
-                            TruthTrace& trace, const ProgressFn& progress) {
-  const SimTK::MobilizedBody& arm = m.arm();
-  SimTK::State state = m.system.getDefaultState();
-  state.setTime(w.t0);
-  arm.setOneQ(state, 0, w.release);
-  arm.setOneU(state, 0, 0.0);
+// One trial's integration: the knots so far and what the stop rule has made of them.
+struct Run {
+  const RigModel::Impl& m;
+  double accuracy;
+  Swing& w;
+  TruthTrace& trace;
+  PercentProgress percent;
+  std::vector<Knot> knots;
+  double step_hint_s = 0.0;  // the last phase's last step, to start the next one with
 
-  SimTK::RungeKuttaMersonIntegrator integ(m.system);
-  integ.setAccuracy(trial.integrator_accuracy);
+  Knot knot_of(const SimTK::State& s) const {
+    if (s.getSystemStage() < SimTK::Stage::Acceleration) m.system.realize(s);
+    const SimTK::MobilizedBody& arm = m.arm();
+    return Knot{s.getTime(), arm.getOneQ(s, 0), arm.getOneU(s, 0), arm.getOneUDot(s, 0)};
+  }
+};
+
+// Integrates from `state`, one knot per integrator step, until w.t_end (which the stop rule
+// may pull in on the way). With the Coulomb direction held at `slip` (+1 or -1) it stops
+// early where the arm reverses against it: that turning point becomes the last knot (the
+// slip's own side of it: its acceleration), `state` is set to it with u = 0 exactly, and the
+// result is true. The knot past the reversal is dropped: it lies on the continuation of this
+// phase's torque, not on the motion.
+bool integrate_phase(Run& run, int slip, SimTK::State& state) {
+  SimTK::RungeKuttaMersonIntegrator integ(run.m.system);
+  integ.setAccuracy(run.accuracy);
   integ.setReturnEveryInternalStep(true);
   // Every knot a true step: otherwise the last one, at the final time, is Simbody's own
   // low-order interpolation back from a step past it.
   integ.setAllowInterpolation(false);
+  if (run.step_hint_s > 0.0) integ.setInitialStepSize(run.step_hint_s);
   integ.initialize(state);
-
-  auto knot_of = [&](const SimTK::State& s) {
-    if (s.getSystemStage() < SimTK::Stage::Acceleration) m.system.realize(s);
-    return Knot{s.getTime(), arm.getOneQ(s, 0), arm.getOneU(s, 0), arm.getOneUDot(s, 0)};
-  };
-  std::vector<Knot> knots;
-  knots.reserve(static_cast<std::size_t>(64.0 * (w.t_final - w.t0)) + 16);
-  knots.push_back(knot_of(integ.getState()));
-
-  PercentProgress percent(progress);
+  Swing& w = run.w;
   while (integ.getTime() < w.t_end) {
     const auto status = integ.stepTo(w.t_final);
     if (status == SimTK::Integrator::StartOfContinuousInterval) continue;
@@ -139,15 +162,86 @@ std::vector<Knot> integrate(const RigModel::Impl& m, const TrialSpec& trial, Swi
       throw std::runtime_error("simulate: the integrator stopped early: " +
                                integ.getTerminationReasonString(integ.getTerminationReason()));
     }
-    knots.push_back(knot_of(integ.getState()));
-    apply_stop_rule(knots[knots.size() - 2], knots.back(), w, trace);
-    percent.report(integ.getTime() - w.t0, w.t_end - w.t0);
+    const Knot b = run.knot_of(integ.getState());
+    if (slip != 0 && !(b.u * slip > 0.0)) {
+      const Knot a = run.knots.back();
+      const double tp = reversal_time(a, b, slip);
+      const Motion p = hermite5(a, b, tp);
+      run.knots.push_back({tp, p.q, 0.0, p.a});
+      stop_at_turning_point(tp, p.q, w, run.trace);
+      run.step_hint_s = integ.getPreviousStepSizeTaken();
+      state = integ.getState();
+      state.setTime(tp);
+      run.m.arm().setOneQ(state, 0, p.q);
+      run.m.arm().setOneU(state, 0, 0.0);
+      return true;
+    }
+    run.knots.push_back(b);
+    apply_stop_rule(run.knots[run.knots.size() - 2], b, w, run.trace);
+    run.percent.report(integ.getTime() - w.t0, w.t_end - w.t0);
   }
-  return knots;
+  return false;
+}
+
+// At rest (u = 0): the direction the arm breaks away in, or 0 if it sticks. Static friction
+// holds up to T_c, so it slips only if the rest of the torque (gravity: viscous and air drag
+// vanish at rest) exceeds T_c, i.e. if Simbody's acceleration with the friction already
+// opposing that direction still points along it.
+int breakaway_direction(const RigModel::Impl& m, SimTK::State& state) {
+  m.coulomb->set_slip_sign(state, 0);  // no friction at rest: the free acceleration
+  m.system.realize(state, SimTK::Stage::Acceleration);
+  const double free = m.arm().getOneUDot(state, 0);
+  if (free == 0.0) return 0;
+  const int slip = free > 0.0 ? 1 : -1;
+  m.coulomb->set_slip_sign(state, slip);
+  m.system.realize(state, SimTK::Stage::Acceleration);
+  return m.arm().getOneUDot(state, 0) * slip > 0.0 ? slip : 0;
+}
+
+// The arm has stuck at `state`: nothing changes any more (the system is autonomous), so the
+// swing is over. It holds there to the end, and the trial stops, post_stop_s later.
+void hold(Run& run, const SimTK::State& state) {
+  const double t = state.getTime(), q = run.m.arm().getOneQ(state, 0);
+  run.knots.push_back({t, q, 0.0, 0.0});
+  if (!run.trace.stopped_by_amplitude) {
+    run.trace.stopped_by_amplitude = true;
+    run.trace.stop_t_s = t;
+    run.w.t_end = std::min(run.w.t_end, t + run.w.post_stop_s);
+  }
+  if (run.w.t_end > t) run.knots.push_back({run.w.t_end, q, 0.0, 0.0});
+}
+
+// The free swing from the release until w.t_end. With Coulomb friction it runs as slip phases
+// from one turning point to the next (stick/slip, docs/physics.md), each with a fresh
+// integrator, until the arm sticks or the trial ends. The knots are what the grid
+// interpolates; at each turning point there are two, one for each side's acceleration.
+std::vector<Knot> integrate(const RigModel::Impl& m, const TrialSpec& trial, Swing& w,
+                            TruthTrace& trace, const ProgressFn& progress) {
+  SimTK::State state = m.system.getDefaultState();
+  state.setTime(w.t0);
+  m.arm().setOneQ(state, 0, w.release);
+  m.arm().setOneU(state, 0, 0.0);
+  Run run{m, trial.integrator_accuracy, w, trace, PercentProgress(progress), {}};
+  run.knots.reserve(static_cast<std::size_t>(64.0 * (w.t_final - w.t0)) + 16);
+  if (!m.coulomb) {
+    run.knots.push_back(run.knot_of(state));
+    integrate_phase(run, 0, state);
+    return std::move(run.knots);
+  }
+  for (bool turned = true; turned && state.getTime() < w.t_end;) {
+    const int slip = breakaway_direction(m, state);
+    if (slip == 0) {
+      hold(run, state);
+      break;
+    }
+    run.knots.push_back(run.knot_of(state));
+    turned = integrate_phase(run, slip, state);
+  }
+  return std::move(run.knots);
 }
 
 // The uniform grid: held at the stopper before the release, the quintic Hermite through
-// the integrator's steps after it.
+// the integrator's steps after it (at a turning point, the segment on the sample's side).
 void sample_grid(TruthTrace& trace, const std::vector<Knot>& knots, const Swing& w, double rate) {
   const auto n = static_cast<std::size_t>(std::floor(w.t_end * rate + 1e-9)) + 1;
   reserve_rows(trace, n);  // push_back touches each array once: first touches dominate
@@ -159,7 +253,9 @@ void sample_grid(TruthTrace& trace, const std::vector<Knot>& knots, const Swing&
       q = {knots[0].q, knots[0].u, knots[0].a};
     } else if (t >= w.t0) {
       while (seg + 2 < knots.size() && knots[seg + 1].t <= t) ++seg;
-      q = hermite5(knots[seg], knots[seg + 1], t);
+      const Knot &a = knots[seg], &b = knots[seg + 1];
+      // The two knots of a turning point share a time: at the trace's end, b is the last.
+      q = b.t > a.t ? hermite5(a, b, t) : Motion{b.q, b.u, b.a};
     }
     push_row(trace, t, q);
   }

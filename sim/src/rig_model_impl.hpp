@@ -2,11 +2,13 @@
 // The Simbody side of RigModel: private to sim/ (and its tests through simbody_access.hpp).
 #include <Simbody.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gyrorig/sim/rig_model.hpp"
 #include "gyrorig/sim/simbody_access.hpp"
+#include "pivot_losses.hpp"
 
 namespace gyrorig::sim {
 
@@ -21,8 +23,9 @@ struct RigModel::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::MobilizedBodyIndex arm_index;
-  std::vector<SimbodyBody> bodies;  // every body but ground, arm first
-  SimTK::Vec3 gravity_G;            // gravity in ground, level error applied
+  std::vector<SimbodyBody> bodies;    // every body but ground, arm first
+  SimTK::Vec3 gravity_G;              // gravity in ground, level error applied
+  std::optional<PinCoulomb> coulomb;  // none without Coulomb friction
   ImuGeometry imu;
   RigConstants constants;
 

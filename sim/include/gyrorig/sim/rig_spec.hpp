@@ -73,11 +73,10 @@ struct ImuSpec {
 // The defaults are the paper rig's (scenes/paper_idg300.yaml): assumed values, chosen so a
 // -40 deg release swings for about 70 s (docs/physics.md). Zero turns a loss off.
 struct PivotSpec {
-  double viscous_Nms_per_rad = 0.011;     // MobilityLinearDamper
-  double coulomb_Nm = 1e-3;               // bearing friction torque magnitude
-  double coulomb_smoothing_rad_s = 0.01;  // tanh regularisation speed (see docs/physics.md)
-  double air_drag_Nms2_per_rad2 = 2e-4;   // torque = -k * omega * |omega|
-  double axle_radius_m = 0.004;           // drawn only
+  double viscous_Nms_per_rad = 0.011;    // MobilityLinearDamper
+  double coulomb_Nm = 1e-3;              // bearing friction torque magnitude
+  double air_drag_Nms2_per_rad2 = 2e-4;  // torque = -k * omega * |omega|
+  double axle_radius_m = 0.004;          // drawn only
 };
 
 // Everything not on the arm: drawn from ground-body decorations, no dynamics.
@@ -254,11 +253,14 @@ void visit_fields(V& v, S& p) {
   const Range loss = Range::between(0.0, 100.0);
   v.field("viscous_Nms_per_rad", p.viscous_Nms_per_rad,
           {"N·m·s/rad", "viscous damping c (Simbody MobilityLinearDamper); 0 turns it off", loss});
-  v.field("coulomb_Nm", p.coulomb_Nm, {"N·m", "Coulomb friction torque T_c; 0 turns it off", loss});
-  // Far below 1e-4 rad/s the tanh is so steep the integrator crawls through every reversal.
-  v.field("coulomb_smoothing_rad_s", p.coulomb_smoothing_rad_s,
-          {"rad/s", "ω_s of the regularised friction −T_c tanh(ω/ω_s) (docs/physics.md)",
-           Range::between(1e-4, 1.0)});
+  // Any T_c in range is simulated exactly: at or above gravity's torque at the release
+  // (1.9 N·m for the paper rig at −40°) the arm never leaves the stopper and the trial records
+  // no swing, as a release at rest does; that is the physics, so it is not refused.
+  v.field("coulomb_Nm", p.coulomb_Nm,
+          {"N·m",
+           "Coulomb friction torque T_c, static = kinetic, exact stick/slip (docs/physics.md); "
+           "from m g d \\|sin(release)\\| up the arm stays at the stopper; 0 turns it off",
+           loss});
   v.field("air_drag_Nms2_per_rad2", p.air_drag_Nms2_per_rad2,
           {"N·m·s²/rad²", "quadratic drag k: torque −k ω\\|ω\\|; 0 turns it off", loss});
   v.field("axle_radius_m", p.axle_radius_m, {"m", "drawn only", kLength});
