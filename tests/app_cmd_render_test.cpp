@@ -3,6 +3,8 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
+#include <string>
 
 #include "support/run_gyrorig.hpp"
 
@@ -42,6 +44,62 @@ TEST(RenderCommand, WithoutOsmesaRenderSaysSoAndTheRestRuns) {
   EXPECT_FALSE(std::filesystem::exists(dir.path() / "r"));  // nothing written
   EXPECT_EQ(s.status, 0) << s.err;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "s" / "truth.csv"));
+}
+
+// Every file of a folder (frames included) by its path inside it.
+std::map<std::string, std::string> files_in(const std::filesystem::path& dir) {
+  std::map<std::string, std::string> out;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir)) {
+    if (e.is_regular_file()) {
+      out[std::filesystem::relative(e.path(), dir).string()] = testing::read_text(e.path());
+    }
+  }
+  return out;
+}
+
+// What render writes does not depend on the thread count, with more threads than this
+// machine's two cores and several runs of each: giflib's quantiser keeps static state, and
+// before its calls were serialised animation.gif differed from run to run. That race needs two
+// quantisations to overlap, so it shows in some runs only: with the lock in
+// renders/gl/src/gif.cpp removed, 30 frames at 320x240 (GIF frames 160x120) gave an animation
+// other than --threads 1's in 2 to 5 of 6 runs at --threads 8 on the loaded machine (larger
+// frames did no better, 10 frames at 160x120 never), so four such runs catch it almost always;
+// renders_gl_gif_test catches it directly. A render here takes about a second.
+TEST(RenderCommand, EveryFileIsTheSameWhateverTheThreadCount) {
+  testing::TempDir dir("render_threads");
+  const std::string quick = " --width 320 --height 240 --duration 2 --fps 15";
+  auto render = [&](int threads, int run) {
+    // Appended piecewise: g++ 12 warns (-Wrestrict, a false positive) on "t" + to_string().
+    std::string name = "t";
+    name += std::to_string(threads);
+    name += '_';
+    name += std::to_string(run);
+    const std::filesystem::path out = dir.path() / name;
+    std::string args = "render --out ";
+    args += out.string();
+    args += quick;
+    args += " --threads ";
+    args += std::to_string(threads);
+    const auto r = testing::run_gyrorig(args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return files_in(out);
+  };
+  const auto one = render(1, 0);
+  // 30 frames, frames.csv, frames_truth.csv, camera.json, contact_sheet.png, animation.gif,
+  // scene.yaml.
+  ASSERT_EQ(one.size(), 36u);
+  ASSERT_TRUE(one.count("animation.gif") && one.count("contact_sheet.png"));
+  const std::pair<int, int> runs[] = {{8, 1}, {8, 2}, {8, 3}, {8, 4}, {4, 1}};
+  for (const auto& [threads, run] : runs) {
+    const auto other = render(threads, run);
+    ASSERT_EQ(other.size(), one.size()) << threads << " threads, run " << run;
+    for (const auto& [name, bytes] : one) {
+      const auto it = other.find(name);
+      ASSERT_NE(it, other.end()) << name;
+      EXPECT_TRUE(it->second == bytes)
+          << name << " differs with " << threads << " threads, run " << run;
+    }
+  }
 }
 
 }  // namespace
