@@ -12,8 +12,9 @@ struct TruthTrace {
   double rate_Hz = 0.0;
   double release_t_s = 0.0;
   // When the swing stopped: the time of the first peak whose amplitude about the rest angle
-  // fell below the trial's stop_amplitude_deg, or release + max_duration_s if none did
-  // (stopped_by_amplitude false). The trace runs on post_stop_s beyond it.
+  // fell below the trial's stop_amplitude_deg, or where Coulomb friction made the arm stick
+  // (the release itself if it never left the stopper), or release + max_duration_s if neither
+  // happened (stopped_by_amplitude false). The trace runs on post_stop_s beyond it.
   double stop_t_s = 0.0;
   bool stopped_by_amplitude = false;
   std::vector<double> t_s;
