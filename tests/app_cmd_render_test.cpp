@@ -86,8 +86,8 @@ TEST(RenderCommand, EveryFileIsTheSameWhateverTheThreadCount) {
   };
   const auto one = render(1, 0);
   // 30 frames, frames.csv, frames_truth.csv, camera.json, contact_sheet.png, animation.gif,
-  // scene.yaml.
-  ASSERT_EQ(one.size(), 36u);
+  // scene.yaml, and manifest.json (its sha256 of every file the same too).
+  ASSERT_EQ(one.size(), 37u);
   ASSERT_TRUE(one.count("animation.gif") && one.count("contact_sheet.png"));
   const std::pair<int, int> runs[] = {{8, 1}, {8, 2}, {8, 3}, {8, 4}, {4, 1}};
   for (const auto& [threads, run] : runs) {
