@@ -1,0 +1,7 @@
+# Many trials: distributions, samplers, sensitivity indices, the sweep file, the engine that
+# runs cases on oneTBB threads with a shared physics cache, and the CSV text of the results.
+# validate/ and dataset/ reuse the distributions, the engine and the result writers.
+gyrorig_library(sweep)
+target_link_libraries(gyrorig_sweep PUBLIC gyrorig::pipeline gyrorig::io gyrorig::scene
+                                           gyrorig::core yaml-cpp
+                                    PRIVATE TBB::tbb)
