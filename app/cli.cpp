@@ -32,6 +32,7 @@ int run_cli(int argc, const char* const* argv) {
   add_calibrate_command(app);
   add_render_command(app);
   add_run_command(app);
+  add_sweep_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,0 +1,102 @@
+#pragma once
+// The sweep engine (after Drake's MonteCarloSimulation): cases enumerated deterministically,
+// case k = design point k / seeds, seed index k % seeds; each case's seeds derive from (the
+// sweep's seed, k) alone, one stream each for the physics, the sensors and the calibration;
+// every case runs through pipeline::run_trial with a shared pipeline::PhysicsCache, so cases
+// that share a rig design simulate the pendulum once. Cases run on oneTBB threads; results
+// are stored by case index, so they never depend on the thread count or the finishing order.
+// A case that fails (an input the pipeline refuses, a calibration that cannot converge) is a
+// result with its status and reason, never an aborted sweep.
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "gyrorig/pipeline/trial.hpp"
+#include "gyrorig/sweep/design.hpp"
+#include "gyrorig/sweep/sweep_file.hpp"
+
+namespace gyrorig::sweep {
+
+struct CaseSeeds {
+  std::uint64_t case_seed = 0;  // core::derive_seed(sweep seed, case index)
+  // core::stream_seed(case_seed, "sweep/case", name), the last three kept to 63 bits so they
+  // go into a scene file and --seed as they are. The physics draws no random number today
+  // (its stream is reserved for as-built tolerances drawn per case).
+  std::uint64_t physics = 0;
+  std::uint64_t sensors = 0;      // the case scene's seed (every sensor stream derives from it)
+  std::uint64_t calibration = 0;  // calib::CalibrationOptions::seed (the bootstrap)
+};
+CaseSeeds case_seeds(std::uint64_t sweep_seed, std::size_t case_index);
+
+struct CaseId {
+  std::size_t index = 0, point = 0, seed = 0;  // seed: 0 ... seeds - 1
+};
+
+// What a case runs: the base scene with these overrides, and these calibration options.
+struct CaseSetup {
+  CaseId id;
+  CaseSeeds seeds;
+  std::vector<std::string> scene_overrides;  // "key=value" of the point, then "seed=<sensors>"
+  calib::CalibrationOptions calibration;     // defaults, the point's calibrate.* and the seed
+};
+
+inline constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
+
+struct CaseResult {
+  CaseId id;
+  std::string status = "not_run";  // ok, failed (bad input or no calibration), error, not_run
+  std::string reason;              // why, when not ok
+  double omega_n_rad_s = kNoValue, zeta = kNoValue;   // the rig (the paper's linear model)
+  double swing_s = kNoValue;                          // release to the stop of the swing
+  double peak_rate_dps = kNoValue;                    // the largest |theta dot| of the truth
+  std::vector<pipeline::ChannelComparison> channels;  // compare_with_truth's
+};
+
+class SweepPlan {
+ public:
+  explicit SweepPlan(SweepSpec spec);
+  const SweepSpec& spec() const { return spec_; }
+  const Design& design() const { return design_; }
+  std::size_t cases() const { return design_.points.size() * spec_.seeds; }
+  CaseId case_id(std::size_t index) const;
+  // Throws std::out_of_range for an index >= cases(); core::InputError for a calibrate.*
+  // value out of range (a sampled one).
+  CaseSetup setup(std::size_t index) const;
+  // The base scene with the case's overrides (load_scene: throws core::InputError).
+  scene::Scene scene(const CaseSetup& setup) const;
+
+ private:
+  SweepSpec spec_;
+  Design design_;
+};
+
+// One case in memory, exactly as the sweep runs it; throws what the pipeline throws.
+pipeline::TrialResult run_case_trial(const SweepPlan& plan, std::size_t index,
+                                     pipeline::PhysicsCache* cache = nullptr);
+// A finished trial as a row.
+CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial);
+// One case as a row: a core::InputError is status "failed", any other exception "error".
+CaseResult run_case(const SweepPlan& plan, std::size_t index,
+                    pipeline::PhysicsCache* cache = nullptr);
+
+struct RunOptions {
+  int threads = 0;  // 0: one per core
+  // After each case, from the thread that ran it, one call at a time: the fraction of the
+  // cases done and their count.
+  std::function<void(double fraction, std::size_t done)> progress;
+  const std::atomic<bool>* cancel = nullptr;  // set: cases not yet started are not run
+};
+
+struct SweepRun {
+  std::vector<CaseResult> cases;  // by case index
+  std::size_t simulations = 0;    // physics runs (rig designs)
+  bool cancelled = false;
+};
+
+SweepRun run_sweep(const SweepPlan& plan, const RunOptions& options = {});
+
+}  // namespace gyrorig::sweep

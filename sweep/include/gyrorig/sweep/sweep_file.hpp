@@ -1,0 +1,94 @@
+#pragma once
+// The sweep file (docs in scenes/sweeps/README.md):
+//
+//   sweep: {name: dead_weight, description: ...}   # name required, a plain file name
+//   base: ../paper_idg300.yaml                      # the scene, relative to this file
+//   seeds: 5                                        # cases per design point (default 1)
+//   grid:                                           # a cross product, keys in written order
+//     rig.dead_weights[0].mass_kg: [0.1, 0.2, 0.4]
+//     trial.release_deg: {from: -20, to: -60, count: 5}
+//   sample:                                         # sampled points, crossed with the grid
+//     method: lhs                                   # lhs (default), sobol, morris
+//     count: 50                                     # lhs: points; sobol: base rows N (N (d + 2)
+//                                                   # points); morris: trajectories (d + 1 each)
+//     seed: 3                                       # lhs, morris and the bootstrap (default 1)
+//     levels: 4                                     # morris only: grid levels (even, default 4)
+//     params: {KEY: distribution, ...}
+//   objective: {minimize: least_squares.ci95_width_pct}   # or maximize: a results column
+//
+// Keys are the scene's own paths as --set takes them, or calibrate.<option>
+// (calibration_keys.hpp). Everything is checked before any case runs: each key is applied to
+// the base scene (every grid value; a sampled key at its median), and a bad file is a
+// core::InputError "FILE:LINE: key: message".
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gyrorig/sweep/distributions.hpp"
+
+namespace gyrorig::sweep {
+
+struct SweptKey {
+  std::string key;  // scene path (rig.pivot.viscous_Nms_per_rad) or calibrate.<option>
+  int line = 0;     // in the sweep file
+  Distribution values;
+  bool is_calibration() const;
+};
+
+enum class SampleMethod { kNone, kLhs, kSobol, kMorris };
+std::string to_string(SampleMethod m);
+
+struct SampleSpec {
+  SampleMethod method = SampleMethod::kNone;  // kNone: no sample section
+  std::size_t count = 0;
+  std::uint64_t seed = 1;
+  int levels = 4;  // Morris
+  std::vector<SweptKey> params;
+};
+
+struct Objective {
+  bool minimize = true;
+  std::string metric;  // as written
+  std::string column;  // the results column it names (a channel prefix added when left out)
+  int line = 0;
+};
+
+struct SweepSpec {
+  std::string file;  // the sweep file
+  std::string name, description;
+  std::string base;             // the base scene's path (resolved against the sweep file's folder)
+  std::uint64_t base_seed = 1;  // the base scene's seed: the sweep's seed
+  std::vector<std::string> channels;  // the base scene's calibrated gyro channels
+  std::size_t seeds = 1;
+  std::vector<SweptKey> grid;
+  SampleSpec sample;
+  Objective objective;  // default: minimize <first channel>.least_squares.scale_err_pct
+
+  std::size_t grid_points() const;    // 1 without a grid
+  std::size_t sample_points() const;  // 1 without a sample
+  std::size_t points() const { return grid_points() * sample_points(); }
+  std::size_t cases() const { return points() * seeds; }
+};
+
+inline constexpr std::size_t kDefaultMaxCases = 1'000'000;
+
+struct ReadOptions {
+  // More cases than this are refused; without it, more than kDefaultMaxCases.
+  std::optional<std::size_t> max_cases;
+};
+
+// Reads and checks a sweep file. Throws core::InputError naming the file, line and key.
+SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options = {});
+
+// The per-case metrics (results.csv's columns after the varied keys and before status):
+// omega_n_rad_s, zeta, swing_s, peak_rate_dps, then per channel and method
+// <channel>.<method>.{scale_V_per_dps, scale_err_pct, ci95_width_pct, covers}, then per channel
+// <channel>.truth_scale_V_per_dps and <channel>.zero_bias_err_mV.
+std::vector<std::string> metric_columns(const std::vector<std::string>& channels);
+
+// The calibration methods compared with the truth, in pipeline::compare_with_truth's order.
+const std::vector<std::string>& calibration_methods();
+
+}  // namespace gyrorig::sweep

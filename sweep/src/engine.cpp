@@ -1,0 +1,105 @@
+#include "gyrorig/sweep/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "gyrorig/core/random.hpp"
+#include "gyrorig/core/units.hpp"
+#include "gyrorig/sweep/calibration_keys.hpp"
+
+namespace gyrorig::sweep {
+
+namespace {
+
+constexpr std::uint64_t k63Bits = 0x7fff'ffff'ffff'ffffULL;
+
+CaseResult not_ok(const CaseId& id, const char* status, const std::string& reason) {
+  CaseResult r;
+  r.id = id;
+  r.status = status;
+  r.reason = reason;
+  return r;
+}
+
+}  // namespace
+
+CaseSeeds case_seeds(std::uint64_t sweep_seed, std::size_t case_index) {
+  CaseSeeds s;
+  s.case_seed = core::derive_seed(sweep_seed, case_index);
+  s.physics = core::stream_seed(s.case_seed, "sweep/case", "physics") & k63Bits;
+  s.sensors = core::stream_seed(s.case_seed, "sweep/case", "sensors") & k63Bits;
+  s.calibration = core::stream_seed(s.case_seed, "sweep/case", "calibration") & k63Bits;
+  return s;
+}
+
+SweepPlan::SweepPlan(SweepSpec spec) : spec_(std::move(spec)), design_(make_design(spec_)) {}
+
+CaseId SweepPlan::case_id(std::size_t index) const {
+  if (index >= cases()) {
+    throw std::out_of_range("case " + std::to_string(index) + " of a sweep of " +
+                            std::to_string(cases()) + " cases (0 ... " +
+                            std::to_string(cases() - 1) + ")");
+  }
+  return CaseId{index, index / spec_.seeds, index % spec_.seeds};
+}
+
+CaseSetup SweepPlan::setup(std::size_t index) const {
+  CaseSetup c;
+  c.id = case_id(index);
+  c.seeds = case_seeds(spec_.base_seed, index);
+  const auto& values = design_.points[c.id.point];
+  const std::string prefix = kCalibratePrefix;
+  for (std::size_t k = 0; k < design_.keys.size(); ++k) {
+    const std::string& key = design_.keys[k];
+    if (key.rfind(prefix, 0) == 0) {
+      set_calibration_option(c.calibration, key.substr(prefix.size()), values[k]);
+    } else {
+      c.scene_overrides.push_back(key + "=" + values[k]);
+    }
+  }
+  c.scene_overrides.push_back("seed=" + std::to_string(c.seeds.sensors));
+  c.calibration.seed = c.seeds.calibration;
+  return c;
+}
+
+scene::Scene SweepPlan::scene(const CaseSetup& setup) const {
+  return scene::load_scene(spec_.base, setup.scene_overrides);
+}
+
+pipeline::TrialResult run_case_trial(const SweepPlan& plan, std::size_t index,
+                                     pipeline::PhysicsCache* cache) {
+  const CaseSetup setup = plan.setup(index);
+  pipeline::TrialOptions o;
+  o.calibration = setup.calibration;
+  o.cache = cache;
+  return pipeline::run_trial(plan.scene(setup), o);
+}
+
+CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial) {
+  CaseResult r;
+  r.id = id;
+  r.status = "ok";
+  const auto& p = *trial.physics;
+  r.omega_n_rad_s = p.second_order.omega_n_rad_s;
+  r.zeta = p.second_order.zeta;
+  r.swing_s = p.trace.stop_t_s - p.trace.release_t_s;
+  double peak = 0.0;
+  for (double w : p.trace.omega_rad_s) peak = std::max(peak, std::abs(w));
+  r.peak_rate_dps = peak * core::kDegPerRad;
+  if (trial.comparison) r.channels = trial.comparison->channels;
+  return r;
+}
+
+CaseResult run_case(const SweepPlan& plan, std::size_t index, pipeline::PhysicsCache* cache) {
+  const CaseId id = plan.case_id(index);
+  try {
+    return case_result(id, run_case_trial(plan, index, cache));
+  } catch (const core::InputError& e) {
+    return not_ok(id, "failed", e.what());
+  } catch (const std::exception& e) {
+    return not_ok(id, "error", e.what());
+  }
+}
+
+}  // namespace gyrorig::sweep

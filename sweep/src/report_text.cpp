@@ -1,0 +1,154 @@
+// The ranked table, the best point and sensitivity.csv (results.hpp).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "gyrorig/sweep/number_text.hpp"
+#include "gyrorig/sweep/results.hpp"
+#include "gyrorig/sweep/sensitivity.hpp"
+
+namespace gyrorig::sweep {
+
+namespace {
+
+std::string short_number(double v) {
+  if (std::isnan(v)) return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+// The objective channel's least-squares stats: |err| mean, width mean, coverage.
+std::vector<std::size_t> headline_stats(const SweepSpec& spec) {
+  const auto cols = summary_stat_columns(spec.channels);
+  const std::string ch = spec.objective.column.substr(0, spec.objective.column.find('.'));
+  std::vector<std::size_t> idx;
+  for (const char* s : {"abs_scale_err_pct_mean", "ci95_width_pct_mean", "coverage"}) {
+    const auto it = std::find(cols.begin(), cols.end(), ch + ".least_squares." + s);
+    idx.push_back(static_cast<std::size_t>(it - cols.begin()));
+  }
+  return idx;
+}
+
+std::string padded(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> width;
+  for (const auto& r : rows) {
+    width.resize(std::max(width.size(), r.size()), 0);
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      if (i) line.append(2, ' ');
+      line.append(width[i] - r[i].size(), ' ');
+      line.append(r[i]);
+    }
+    out += line + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string ranked_table(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
+                         std::size_t max_rows) {
+  const auto& spec = plan.spec();
+  const auto idx = headline_stats(spec);
+  std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> h = {"rank", "point"};
+  for (const auto& k : plan.design().keys) h.push_back(k);
+  h.insert(h.end(),
+           {"ok",
+            std::string(spec.objective.minimize ? "min " : "max ") +
+                (ranks_by_magnitude(spec.objective.column) ? "|" : "") + spec.objective.column +
+                (ranks_by_magnitude(spec.objective.column) ? "|" : ""),
+            "LS |err| %", "LS ci95 %", "LS covers"});
+  rows.push_back(h);
+  for (std::size_t r = 0; r < ranked.size() && r < max_rows; ++r) {
+    const auto& p = ranked[r];
+    std::vector<std::string> row = {std::to_string(p.rank), std::to_string(p.point)};
+    for (const auto& v : plan.design().points[p.point]) row.push_back(v);
+    row.push_back(std::to_string(p.ok) + "/" + std::to_string(p.ok + p.failed));
+    row.push_back(short_number(p.objective));
+    for (auto i : idx) row.push_back(i < p.stats.size() ? short_number(p.stats[i]) : "-");
+    rows.push_back(row);
+  }
+  std::string out = padded(rows);
+  if (ranked.size() > max_rows) {
+    out.append("(").append(std::to_string(ranked.size() - max_rows));
+    out.append(" more points in summary.csv)\n");
+  }
+  return out;
+}
+
+std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& ranked) {
+  if (ranked.empty() || std::isnan(ranked.front().objective)) {
+    return "no design point has a value of the objective (every case failed)\n";
+  }
+  const auto& p = ranked.front();
+  std::string out = "best point " + std::to_string(p.point) + ":";
+  const auto& keys = plan.design().keys;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    out += " " + keys[k] + "=" + plan.design().points[p.point][k];
+  }
+  if (keys.empty()) out += " (the base scene)";
+  return out + "; " + plan.spec().objective.column + " " + short_number(p.objective) + " over " +
+         std::to_string(p.ok) + " seeds\n";
+}
+
+namespace {
+
+// Each sample row's objective for grid combination g, in sample order.
+std::vector<double> sample_outputs(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
+                                   std::size_t g) {
+  std::vector<double> by_point(plan.design().points.size(), kNoValue);
+  for (const auto& p : ranked) by_point[p.point] = p.objective;
+  std::vector<double> y;
+  for (std::size_t s = 0; s < plan.design().sample_points; ++s) {
+    y.push_back(by_point[plan.design().point(s, g)]);
+  }
+  return y;
+}
+
+}  // namespace
+
+std::string sensitivity_csv(const SweepPlan& plan, const std::vector<PointSummary>& ranked) {
+  const auto& spec = plan.spec();
+  const auto method = spec.sample.method;
+  if (method != SampleMethod::kSobol && method != SampleMethod::kMorris) return "";
+  const auto& design = plan.design();
+  const std::size_t d = spec.sample.params.size();
+  const auto cell = [](double v) { return std::isnan(v) ? std::string() : number_text(v); };
+  std::string out;
+  for (const auto& k : spec.grid) out += csv_field(k.key) + ",";
+  out += method == SampleMethod::kSobol ? "metric,parameter,S1,S1_lo,S1_hi,ST,ST_lo,ST_hi\n"
+                                        : "metric,parameter,mu,mu_star,sigma,effects\n";
+  for (std::size_t g = 0; g < design.grid_points; ++g) {
+    const auto y = sample_outputs(plan, ranked, g);
+    std::string prefix;
+    for (std::size_t k = 0; k < spec.grid.size(); ++k) {
+      prefix += csv_field(design.points[design.point(0, g)][k]) + ",";
+    }
+    prefix += csv_field(spec.objective.column) + ",";
+    if (method == SampleMethod::kSobol) {
+      const SobolIndices s = sobol_indices(y, spec.sample.count, d, 1000, spec.sample.seed);
+      for (std::size_t i = 0; i < d; ++i) {
+        const auto &f = s.first_order[i], &t = s.total[i];
+        out += prefix + csv_field(spec.sample.params[i].key) + "," + cell(f.value) + "," +
+               cell(f.ci95_lo) + "," + cell(f.ci95_hi) + "," + cell(t.value) + "," +
+               cell(t.ci95_lo) + "," + cell(t.ci95_hi) + "\n";
+      }
+    } else {
+      const auto m = morris_indices(*design.morris, y);
+      for (std::size_t i = 0; i < d; ++i) {
+        out += prefix + csv_field(spec.sample.params[i].key) + "," + cell(m[i].mu) + "," +
+               cell(m[i].mu_star) + "," + cell(m[i].sigma) + "," + std::to_string(m[i].effects) +
+               "\n";
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace gyrorig::sweep

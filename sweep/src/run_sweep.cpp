@@ -1,0 +1,36 @@
+// Every case of a sweep on the project's thread pool: one case per task, each written to its
+// own slot, so the order in which cases finish changes nothing.
+#include <mutex>
+
+#include "gyrorig/sweep/engine.hpp"
+#include "gyrorig/sweep/parallel.hpp"
+
+namespace gyrorig::sweep {
+
+SweepRun run_sweep(const SweepPlan& plan, const RunOptions& options) {
+  const std::size_t n = plan.cases();
+  SweepRun run;
+  run.cases.resize(n);
+  for (std::size_t k = 0; k < n; ++k) run.cases[k].id = plan.case_id(k);
+  pipeline::PhysicsCache cache;
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> skipped{false};
+  std::mutex progress_mutex;
+  parallel_indexed(n, options.threads, [&](std::size_t k) {
+    if (options.cancel && options.cancel->load()) {
+      skipped = true;
+      return;
+    }
+    run.cases[k] = run_case(plan, k, &cache);
+    const std::size_t d = ++done;
+    if (options.progress) {
+      const std::lock_guard lock(progress_mutex);
+      options.progress(static_cast<double>(d) / static_cast<double>(n), d);
+    }
+  });
+  run.simulations = cache.simulations();
+  run.cancelled = skipped;
+  return run;
+}
+
+}  // namespace gyrorig::sweep

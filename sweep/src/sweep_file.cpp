@@ -1,0 +1,225 @@
+#include "gyrorig/sweep/sweep_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "gyrorig/core/file_name.hpp"
+#include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sweep/calibration_keys.hpp"
+#include "sweep_checks.hpp"
+#include "yaml_checks.hpp"
+
+namespace gyrorig::sweep {
+
+using detail::fail_at;
+
+bool SweptKey::is_calibration() const { return key.rfind(kCalibratePrefix, 0) == 0; }
+
+std::string to_string(SampleMethod m) {
+  switch (m) {
+    case SampleMethod::kLhs:
+      return "lhs";
+    case SampleMethod::kSobol:
+      return "sobol";
+    case SampleMethod::kMorris:
+      return "morris";
+    default:
+      return "none";
+  }
+}
+
+std::size_t SweepSpec::grid_points() const {
+  std::size_t n = 1;
+  for (const auto& k : grid) n *= k.values.values.size();
+  return n;
+}
+
+std::size_t SweepSpec::sample_points() const {
+  const std::size_t d = sample.params.size();
+  switch (sample.method) {
+    case SampleMethod::kLhs:
+      return sample.count;
+    case SampleMethod::kSobol:
+      return sample.count * (d + 2);
+    case SampleMethod::kMorris:
+      return sample.count * (d + 1);
+    default:
+      return 1;
+  }
+}
+
+const std::vector<std::string>& calibration_methods() {
+  static const std::vector<std::string> m = {"histogram_mode", "least_squares",
+                                             "total_least_squares", "integrated"};
+  return m;
+}
+
+std::vector<std::string> metric_columns(const std::vector<std::string>& channels) {
+  std::vector<std::string> c = {"omega_n_rad_s", "zeta", "swing_s", "peak_rate_dps"};
+  for (const auto& ch : channels) {
+    for (const auto& m : calibration_methods()) {
+      for (const char* q : {"scale_V_per_dps", "scale_err_pct", "ci95_width_pct", "covers"}) {
+        c.push_back(ch + "." + m + "." + q);
+      }
+    }
+    c.push_back(ch + ".truth_scale_V_per_dps");
+    c.push_back(ch + ".zero_bias_err_mV");
+  }
+  return c;
+}
+
+namespace {
+
+constexpr std::int64_t kMaxSeeds = 1'000'000;
+constexpr std::int64_t kMaxSeed = 9'223'372'036'854'775'807;
+
+YAML::Node load_yaml(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError(path + ":0: cannot open the sweep file");
+  try {
+    YAML::Node root = YAML::Load(in);
+    if (!root || root.IsNull()) throw core::InputError(path + ": the sweep file is empty");
+    detail::check_mapping(root, path, "");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                           ": YAML syntax error: " + e.msg);
+  }
+}
+
+// Refuses keys of `node` outside `allowed`.
+void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
+               const std::set<std::string>& allowed) {
+  detail::check_mapping(node, file, path);
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!allowed.count(k)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail_at(it->first, file, path.empty() ? k : path + "." + k,
+              "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node.IsScalar() || node.Scalar().empty()) fail_at(node, file, key, "expected a text");
+  return node.Scalar();
+}
+
+void read_header(SweepSpec& s, const YAML::Node& root) {
+  const YAML::Node h = root["sweep"];
+  if (!h) fail_at(root, s.file, "sweep", "required key is missing (sweep: {name: ...})");
+  only_keys(h, s.file, "sweep", {"name", "description"});
+  if (!h["name"]) fail_at(h, s.file, "sweep.name", "required key is missing");
+  s.name = text_value(h["name"], s.file, "sweep.name");
+  if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
+    fail_at(h["name"], s.file, "sweep.name", "'" + s.name + "' " + why);
+  }
+  if (h["description"]) s.description = text_value(h["description"], s.file, "sweep.description");
+}
+
+std::vector<SweptKey> read_keys(const YAML::Node& node, const std::string& file,
+                                const std::string& section, bool discrete_only) {
+  detail::check_mapping(node, file, section);
+  if (node.size() == 0) fail_at(node, file, section, "is empty: give at least one key");
+  std::vector<SweptKey> keys;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    SweptKey k;
+    k.key = it->first.Scalar();
+    k.line = it->first.Mark().line + 1;
+    const std::string where = section + "." + k.key;
+    k.values = read_distribution(it->second, file, where);
+    if (discrete_only && !k.values.discrete()) {
+      fail_at(it->first, file, where,
+              "a grid takes a list or {from, to, count}; sample a distribution under "
+              "sample.params");
+    }
+    if (k.key == "seed" || k.key.rfind("seed=", 0) == 0) {
+      fail_at(it->first, file, where, "the seeds come from 'seeds' and the base scene's seed");
+    }
+    keys.push_back(std::move(k));
+  }
+  return keys;
+}
+
+SampleMethod method_of(const YAML::Node& n, const std::string& file) {
+  const std::string m = text_value(n, file, "sample.method");
+  if (m == "lhs") return SampleMethod::kLhs;
+  if (m == "sobol") return SampleMethod::kSobol;
+  if (m == "morris") return SampleMethod::kMorris;
+  fail_at(n, file, "sample.method", "'" + m + "' is not one of: lhs, sobol, morris");
+}
+
+void read_sample(SweepSpec& s, const YAML::Node& n) {
+  only_keys(n, s.file, "sample", {"method", "count", "seed", "levels", "params"});
+  s.sample.method = n["method"] ? method_of(n["method"], s.file) : SampleMethod::kLhs;
+  if (!n["count"]) fail_at(n, s.file, "sample.count", "required key is missing");
+  s.sample.count = static_cast<std::size_t>(
+      detail::whole_number(n["count"], s.file, "sample.count", 1, kMaxSeeds));
+  if (n["seed"]) {
+    s.sample.seed = static_cast<std::uint64_t>(
+        detail::whole_number(n["seed"], s.file, "sample.seed", 0, kMaxSeed));
+  }
+  if (n["levels"]) {
+    if (s.sample.method != SampleMethod::kMorris) {
+      fail_at(n["levels"], s.file, "sample.levels", "levels is for method: morris only");
+    }
+    const auto p = detail::whole_number(n["levels"], s.file, "sample.levels", 2, 1000);
+    if (p % 2 != 0) fail_at(n["levels"], s.file, "sample.levels", "must be an even number");
+    s.sample.levels = static_cast<int>(p);
+  }
+  if (!n["params"]) fail_at(n, s.file, "sample.params", "required key is missing");
+  s.sample.params = read_keys(n["params"], s.file, "sample.params", false);
+  if (s.sample.method == SampleMethod::kSobol && s.sample.params.size() > 16) {
+    fail_at(n["params"], s.file, "sample.params", "sobol takes at most 16 parameters");
+  }
+}
+
+}  // namespace
+
+SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
+  SweepSpec s;
+  s.file = path;
+  const YAML::Node root = load_yaml(path);
+  only_keys(root, path, "", {"sweep", "base", "seeds", "grid", "sample", "objective"});
+  read_header(s, root);
+  if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
+  const std::filesystem::path base = text_value(root["base"], path, "base");
+  s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();
+  if (!std::filesystem::is_regular_file(s.base)) {
+    fail_at(root["base"], path, "base", "no scene file " + s.base);
+  }
+  if (root["seeds"]) {
+    s.seeds =
+        static_cast<std::size_t>(detail::whole_number(root["seeds"], path, "seeds", 1, kMaxSeeds));
+  }
+  if (root["grid"]) s.grid = read_keys(root["grid"], path, "grid", true);
+  if (root["sample"]) read_sample(s, root["sample"]);
+  for (const auto& p : s.sample.params) {
+    for (const auto& g : s.grid) {
+      if (p.key == g.key) {
+        throw core::InputError(core::Where{path, p.line, "sample.params." + p.key},
+                               "also in grid (line " + std::to_string(g.line) + "): keep one");
+      }
+    }
+  }
+  const scene::Scene scene = scene::load_scene(s.base);
+  s.base_seed = scene.seed;
+  s.channels = detail::calibrated_channels(scene);
+  detail::read_objective(s, root["objective"]);
+  const std::size_t limit = options.max_cases.value_or(kDefaultMaxCases);
+  if (s.cases() > limit) {
+    throw core::InputError(
+        core::Where{path, 0, ""},
+        std::to_string(s.cases()) + " cases (" + std::to_string(s.points()) + " points x " +
+            std::to_string(s.seeds) + " seeds) exceed " +
+            (options.max_cases ? "--max-cases " + std::to_string(limit)
+                               : "a million; give --max-cases N to run that many"));
+  }
+  detail::check_keys_on_base(s);
+  return s;
+}
+
+}  // namespace gyrorig::sweep
