@@ -57,9 +57,9 @@ void set_calibration_option(calib::CalibrationOptions& o, const std::string& nam
   } else if (name == "min_rate_dps") {
     o.min_rate_dps = number(text, 0.0, Low::kClosed, 1e6);
   } else if (name == "pot_order") {
-    o.pot_order = whole(text, 0, 9);
+    o.pot_order = whole(text, 0, 5);  // as gyrorig calibrate --pot-order
   } else if (name == "bootstrap_replicates") {
-    o.bootstrap_replicates = whole(text, 0, 100000);
+    o.bootstrap_replicates = whole(text, 20, 100000);  // as --bootstrap
   } else if (name == "max_delay_s") {
     o.max_delay_s = number(text, 0.0, Low::kClosed, 10.0);
   } else if (name == "compensate_delay") {

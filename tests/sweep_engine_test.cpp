@@ -1,0 +1,155 @@
+// The engine (sweep/src/engine.cpp, run_sweep.cpp): a sweep's cases equal the same trials run
+// alone on the overridden scene, the thread count changes no byte, the physics of a
+// sensor-only sweep runs once, a case the pipeline refuses is a row, and cancel stops it.
+#include "gyrorig/sweep/engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "gyrorig/core/random.hpp"
+#include "gyrorig/sweep/results.hpp"
+#include "sweep_fixtures.hpp"
+
+namespace gyrorig::sweep {
+namespace {
+
+using testing::TempDir;
+using testing::write_sweep;
+
+SweepPlan small_plan(const TempDir& dir) {
+  return SweepPlan(read_sweep_file(write_sweep(dir, testing::kSmallSweep)));
+}
+
+TEST(CaseSeeds, DependOnTheSweepSeedAndTheCaseIndexAlone) {
+  std::set<std::uint64_t> seen;
+  for (std::size_t k = 0; k < 100; ++k) {
+    const CaseSeeds s = case_seeds(1, k);
+    const CaseSeeds again = case_seeds(1, k);
+    EXPECT_EQ(s.sensors, again.sensors);
+    EXPECT_EQ(s.calibration, again.calibration);
+    EXPECT_EQ(s.case_seed, core::derive_seed(1, k));
+    for (std::uint64_t v : {s.physics, s.sensors, s.calibration}) {
+      EXPECT_LT(v, std::uint64_t{1} << 63);  // fits a scene's seed and --seed
+      EXPECT_TRUE(seen.insert(v).second);    // every stream of every case its own
+    }
+    EXPECT_NE(case_seeds(2, k).sensors, s.sensors);
+  }
+}
+
+TEST(Engine, CasesAreTheTrialsRunAlone) {
+  TempDir dir("sweep_engine");
+  const SweepPlan plan = small_plan(dir);
+  ASSERT_EQ(plan.cases(), 4u);
+  RunOptions o;
+  o.threads = 2;
+  const SweepRun run = run_sweep(plan, o);
+  EXPECT_EQ(run.simulations, 1u);  // only the sensors differ: one physics
+  const char* const noise[] = {"0.01", "0.03"};
+  for (std::size_t k = 0; k < 4; ++k) {
+    const CaseResult& c = run.cases[k];
+    ASSERT_EQ(c.status, "ok") << c.reason;
+    EXPECT_EQ(c.id.point, k / 2);
+    EXPECT_EQ(c.id.seed, k % 2);
+    // The same trial by hand: the base scene with the point's keys and the case's seed.
+    const CaseSeeds seeds = case_seeds(1, k);
+    const scene::Scene s = scene::load_scene(
+        testing::paper_scene(),
+        {"trial.max_duration_s=20",
+         std::string("sensors.board.gyro.axes.y.noise_density_dps_per_rtHz=") + noise[k / 2],
+         "seed=" + std::to_string(seeds.sensors)});
+    pipeline::TrialOptions t;
+    t.calibration.bootstrap_replicates = 50;
+    t.calibration.seed = seeds.calibration;
+    const pipeline::TrialResult alone = pipeline::run_trial(s, t);
+    const auto& a = alone.comparison->channels.at(0);
+    ASSERT_EQ(c.channels.size(), 1u);
+    for (const auto& m : calibration_methods()) {
+      EXPECT_EQ(c.channels[0].method(m)->estimate_V_per_dps, a.method(m)->estimate_V_per_dps) << m;
+      EXPECT_EQ(c.channels[0].method(m)->ci95_hi_V_per_dps, a.method(m)->ci95_hi_V_per_dps) << m;
+    }
+    EXPECT_EQ(c.channels[0].zero_bias_error_V, a.zero_bias_error_V);
+    EXPECT_EQ(c.zeta, alone.physics->second_order.zeta);
+    // And the one-case API gives the same row.
+    EXPECT_EQ(case_metrics(run_case(plan, k), plan.spec().channels),
+              case_metrics(c, plan.spec().channels));
+  }
+  // Seeds redraw the noise: two seeds of one point differ.
+  EXPECT_NE(run.cases[0].channels[0].method("least_squares")->estimate_V_per_dps,
+            run.cases[1].channels[0].method("least_squares")->estimate_V_per_dps);
+}
+
+TEST(Engine, ThreadCountChangesNoByte) {
+  TempDir dir("sweep_engine");
+  const SweepPlan plan = small_plan(dir);
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const SweepRun a = run_sweep(plan, one), b = run_sweep(plan, two);
+  EXPECT_EQ(results_csv(plan, a.cases), results_csv(plan, b.cases));
+  EXPECT_EQ(summary_csv(plan, summarize(plan, a.cases)),
+            summary_csv(plan, summarize(plan, b.cases)));
+}
+
+TEST(Engine, ARefusedCaseIsARowWithItsReason) {
+  TempDir dir("sweep_engine");
+  // Stratum 0 of 6 of a normal(0.2, 0.4) lies below 0.2 - 0.967 * 0.4 < 0: at least one
+  // negative mass, which the scene refuses.
+  const SweepPlan plan(read_sweep_file(write_sweep(dir,
+                                                   "grid:\n"
+                                                   "  trial.max_duration_s: [20]\n"
+                                                   "  calibrate.bootstrap_replicates: [20]\n"
+                                                   "sample:\n"
+                                                   "  count: 6\n"
+                                                   "  params:\n"
+                                                   "    rig.bob.mass_kg: {normal: [0.2, 0.4]}\n")));
+  const SweepRun run = run_sweep(plan);
+  std::size_t failed = 0;
+  for (const auto& c : run.cases) {
+    const double mass = std::stod(plan.design().points[c.id.point].back());
+    if (mass <= 0.0) {
+      ++failed;
+      EXPECT_EQ(c.status, "failed");
+      EXPECT_NE(c.reason.find("rig.bob.mass_kg"), std::string::npos) << c.reason;
+      EXPECT_TRUE(std::isnan(c.zeta));
+    } else {
+      EXPECT_EQ(c.status, "ok") << mass << ": " << c.reason;
+    }
+  }
+  EXPECT_GE(failed, 1u);
+  EXPECT_LT(failed, run.cases.size());
+  const std::string csv = results_csv(plan, run.cases);
+  EXPECT_NE(csv.find(",failed,"), std::string::npos);
+}
+
+TEST(Engine, CancelLeavesTheRestNotRun) {
+  TempDir dir("sweep_engine");
+  const SweepPlan plan = small_plan(dir);
+  std::atomic<bool> cancel{false};
+  RunOptions o;
+  o.threads = 1;
+  o.cancel = &cancel;
+  std::vector<std::size_t> calls;
+  o.progress = [&](double fraction, std::size_t done) {
+    calls.push_back(done);
+    EXPECT_DOUBLE_EQ(fraction, static_cast<double>(done) / 4.0);
+    cancel = true;
+  };
+  const SweepRun run = run_sweep(plan, o);
+  EXPECT_TRUE(run.cancelled);
+  EXPECT_EQ(calls, std::vector<std::size_t>{1});
+  EXPECT_EQ(run.cases[0].status, "ok");
+  for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(run.cases[k].status, "not_run");
+}
+
+TEST(Engine, CaseIndexOutOfRangeIsRefused) {
+  TempDir dir("sweep_engine");
+  const SweepPlan plan = small_plan(dir);
+  EXPECT_THROW(plan.setup(4), std::out_of_range);
+  const CaseSetup s = plan.setup(3);
+  EXPECT_EQ(s.calibration.bootstrap_replicates, 50);
+  EXPECT_EQ(s.scene_overrides.back(), "seed=" + std::to_string(case_seeds(1, 3).sensors));
+}
+
+}  // namespace
+}  // namespace gyrorig::sweep

@@ -1,0 +1,161 @@
+// The text of results.csv, summary.csv and the table (sweep/src/results_csv.cpp, summary.cpp,
+// report_text.cpp) on hand-made cases whose statistics are worked out below.
+#include "gyrorig/sweep/results.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace gyrorig::sweep {
+namespace {
+
+SweepPlan plan_of(bool minimize = true) {
+  SweepSpec s;
+  Distribution d;
+  d.values = {"1", "2"};
+  s.grid = {{"rig.k", 1, d}};
+  s.seeds = 3;
+  s.channels = {"g"};
+  s.objective.column = "g.least_squares.scale_err_pct";
+  s.objective.minimize = minimize;
+  return SweepPlan(s);
+}
+
+// A case whose least-squares estimate errs by err_pct of the truth 0.002, interval half width
+// 1 % of it; the other methods twice the error.
+CaseResult ok_case(std::size_t index, double err_pct, bool covers) {
+  CaseResult c;
+  c.id = {index, index / 3, index % 3};
+  c.status = "ok";
+  c.omega_n_rad_s = 4.78;
+  c.zeta = 0.0088;
+  c.swing_s = 70.0;
+  c.peak_rate_dps = 150.0;
+  pipeline::ChannelComparison ch;
+  ch.channel = "g";
+  ch.truth_scale_V_per_dps = 0.002;
+  ch.zero_bias_error_V = 1e-4;
+  for (const auto& m : calibration_methods()) {
+    pipeline::MethodComparison mc;
+    mc.method = m;
+    const double e = m == "least_squares" ? err_pct : 2 * err_pct;
+    mc.relative_error_pct = e;
+    mc.estimate_V_per_dps = 0.002 * (1 + e / 100);
+    mc.ci95_lo_V_per_dps = mc.estimate_V_per_dps - 0.00002;
+    mc.ci95_hi_V_per_dps = mc.estimate_V_per_dps + 0.00002;
+    mc.covers = covers;
+    ch.methods.push_back(mc);
+  }
+  c.channels = {ch};
+  return c;
+}
+
+std::vector<CaseResult> cases() {
+  // Point 0: LS errors +1, -2, +3 % (|err| mean 2); point 1: 0.5, -0.5 and a failure.
+  std::vector<CaseResult> c = {ok_case(0, 1, true), ok_case(1, -2, true), ok_case(2, 3, false),
+                               ok_case(3, 0.5, true), ok_case(4, -0.5, true)};
+  CaseResult f;
+  f.id = {5, 1, 2};
+  f.status = "failed";
+  f.reason = "rig.k: out of range, \"badly\"";
+  c.push_back(f);
+  return c;
+}
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string f;
+  while (std::getline(ss, f, ',')) out.push_back(f);
+  if (!line.empty() && line.back() == ',') out.emplace_back();
+  return out;
+}
+
+TEST(Results, OneRowPerCaseWithItsMetrics) {
+  const SweepPlan plan = plan_of();
+  const std::string csv = results_csv(plan, cases());
+  std::stringstream ss(csv);
+  std::string header, row0;
+  std::getline(ss, header);
+  std::getline(ss, row0);
+  const auto h = split(header);
+  EXPECT_EQ(h[0], "case");
+  EXPECT_EQ(h[3], "rig.k");
+  EXPECT_EQ(h[4], "omega_n_rad_s");
+  EXPECT_EQ(h.back(), "reason");
+  EXPECT_EQ(h.size(), 3 + 1 + 4 + 4 * 4 + 2 + 2u);
+  const auto r = split(row0);
+  ASSERT_EQ(r.size(), h.size());
+  const auto col = [&](const std::string& name) {
+    return r[static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin())];
+  };
+  EXPECT_EQ(col("rig.k"), "1");
+  EXPECT_EQ(col("zeta"), "0.0088");
+  EXPECT_EQ(col("g.least_squares.scale_err_pct"), "1");
+  EXPECT_EQ(col("g.least_squares.covers"), "1");
+  EXPECT_EQ(col("g.integrated.scale_err_pct"), "2");
+  // Width: 2 x 0.00002 over 0.002 is 2 %, up to the rounding of the subtraction.
+  EXPECT_NEAR(std::stod(col("g.least_squares.ci95_width_pct")), 2.0, 1e-9);
+  EXPECT_NEAR(std::stod(col("g.zero_bias_err_mV")), 0.1, 1e-15);
+  EXPECT_EQ(col("status"), "ok");
+  // The failure: empty metrics, its reason quoted (it holds a comma and quotes).
+  EXPECT_NE(csv.find(",,failed,\"rig.k: out of range, \"\"badly\"\"\"\n"), std::string::npos);
+}
+
+TEST(Summary, StatisticsOverEachPointsSeeds) {
+  const SweepPlan plan = plan_of();
+  const auto ranked = summarize(plan, cases());
+  ASSERT_EQ(ranked.size(), 2u);
+  // Point 1's mean |err| 0.5 beats point 0's 2.
+  EXPECT_EQ(ranked[0].point, 1u);
+  EXPECT_EQ(ranked[0].rank, 1u);
+  EXPECT_EQ(ranked[0].ok, 2u);
+  EXPECT_EQ(ranked[0].failed, 1u);
+  EXPECT_DOUBLE_EQ(ranked[0].objective, 0.5);
+  const auto cols = summary_stat_columns({"g"});
+  const auto stat = [&](const PointSummary& p, const std::string& name) {
+    return p
+        .stats[static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin())];
+  };
+  const PointSummary& p0 = ranked[1];
+  EXPECT_DOUBLE_EQ(p0.objective, 2.0);
+  // |err| = 1, 2, 3: mean 2, sd 1, p95 between the 2nd and 3rd by 0.9: 2.9; signed mean 2/3.
+  EXPECT_DOUBLE_EQ(stat(p0, "g.least_squares.abs_scale_err_pct_mean"), 2.0);
+  EXPECT_DOUBLE_EQ(stat(p0, "g.least_squares.abs_scale_err_pct_sd"), 1.0);
+  EXPECT_DOUBLE_EQ(stat(p0, "g.least_squares.abs_scale_err_pct_p95"), 2.9);
+  EXPECT_DOUBLE_EQ(stat(p0, "g.least_squares.scale_err_pct_mean"), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(stat(p0, "g.least_squares.coverage"), 2.0 / 3.0);
+  EXPECT_DOUBLE_EQ(stat(p0, "g.histogram_mode.abs_scale_err_pct_mean"), 4.0);
+  EXPECT_NEAR(stat(p0, "g.least_squares.ci95_width_pct_mean"), 2.0, 1e-9);
+  // Maximizing turns the order round.
+  EXPECT_EQ(summarize(plan_of(false), cases())[0].point, 0u);
+}
+
+TEST(Summary, CsvAndTableNameTheObjective) {
+  const SweepPlan plan = plan_of();
+  const auto ranked = summarize(plan, cases());
+  const std::string csv = summary_csv(plan, ranked);
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n'))
+          .rfind("rank,point,rig.k,cases_ok,cases_failed,mean_abs(g.least_squares.scale_err_pct),",
+                 0),
+      0u);
+  EXPECT_EQ(split(csv.substr(csv.find('\n') + 1)).at(2), "2");  // the best point's rig.k
+  const std::string table = ranked_table(plan, ranked, 1);
+  EXPECT_NE(table.find("min |g.least_squares.scale_err_pct|"), std::string::npos) << table;
+  EXPECT_NE(table.find("(1 more points in summary.csv)"), std::string::npos);
+  EXPECT_EQ(best_point(plan, ranked),
+            "best point 1: rig.k=2; g.least_squares.scale_err_pct 0.5 over 2 seeds\n");
+  EXPECT_EQ(sensitivity_csv(plan, ranked), "");  // a grid has no indices
+}
+
+TEST(Summary, ErrorColumnsRankByMagnitude) {
+  EXPECT_TRUE(ranks_by_magnitude("g.least_squares.scale_err_pct"));
+  EXPECT_TRUE(ranks_by_magnitude("g.zero_bias_err_mV"));
+  EXPECT_FALSE(ranks_by_magnitude("g.least_squares.ci95_width_pct"));
+  EXPECT_FALSE(ranks_by_magnitude("zeta"));
+}
+
+}  // namespace
+}  // namespace gyrorig::sweep

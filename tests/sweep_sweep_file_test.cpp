@@ -1,0 +1,165 @@
+// The sweep file reader (sweep/src/sweep_file.cpp, sweep_checks.cpp): what a good file reads
+// to, and each bad one refused with its file, line, key and message before anything runs.
+#include "gyrorig/sweep/sweep_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include "support/scene_error_of.hpp"
+#include "sweep_fixtures.hpp"
+
+namespace gyrorig::sweep {
+namespace {
+
+using testing::scene_error_of;
+using testing::TempDir;
+using testing::write_sweep;
+
+std::string error_of(const std::string& body, const ReadOptions& o = {}) {
+  TempDir dir("sweep_file");
+  const std::string path = write_sweep(dir, body);
+  const std::string e = scene_error_of([&] { read_sweep_file(path, o); });
+  // The message names the file by its path; the tests read it without the folder.
+  const auto at = e.find(path);
+  return at == std::string::npos ? e : e.substr(0, at) + "s.yaml" + e.substr(at + path.size());
+}
+
+TEST(SweepFile, ReadsTheIssuesExample) {
+  TempDir dir("sweep_file");
+  const std::string path =
+      write_sweep(dir,
+                  "seeds: 5\n"
+                  "grid:\n"
+                  "  rig.bob.mass_kg: [0.4, 0.55]\n"
+                  "  trial.release_deg: {from: -20, to: -60, count: 5}\n"
+                  "sample:\n"
+                  "  count: 50\n"
+                  "  seed: 3\n"
+                  "  params:\n"
+                  "    rig.pivot.viscous_Nms_per_rad: {log_uniform: [0.001, 0.1]}\n"
+                  "    calibrate.cutoff_Hz: {uniform: [2, 6]}\n"
+                  "objective: {minimize: least_squares.ci95_width_pct}\n");
+  const SweepSpec s = read_sweep_file(path);
+  EXPECT_EQ(s.name, "t");
+  EXPECT_EQ(s.seeds, 5u);
+  ASSERT_EQ(s.grid.size(), 2u);
+  EXPECT_EQ(s.grid[1].key, "trial.release_deg");
+  EXPECT_EQ(s.grid[1].line, 6);
+  EXPECT_EQ(s.sample.method, SampleMethod::kLhs);  // the default
+  EXPECT_EQ(s.sample.seed, 3u);
+  EXPECT_TRUE(s.sample.params[1].is_calibration());
+  EXPECT_EQ(s.grid_points(), 10u);
+  EXPECT_EQ(s.sample_points(), 50u);
+  EXPECT_EQ(s.cases(), 2500u);
+  EXPECT_EQ(s.channels, std::vector<std::string>{"idg300_gyro_y"});
+  EXPECT_EQ(s.objective.column, "idg300_gyro_y.least_squares.ci95_width_pct");
+  EXPECT_TRUE(s.objective.minimize);
+  EXPECT_EQ(s.base_seed, 1u);  // paper_idg300.yaml's seed
+}
+
+TEST(SweepFile, SamplePointsFollowTheMethod) {
+  TempDir dir("sweep_file");
+  const std::string params =
+      "  params:\n    rig.pivot.coulomb_Nm: {uniform: [0, 0.002]}\n"
+      "    trial.release_deg: {uniform: [-50, -30]}\n";
+  const SweepSpec sobol =
+      read_sweep_file(write_sweep(dir, "sample:\n  method: sobol\n  count: 8\n" + params));
+  EXPECT_EQ(sobol.sample_points(), 8u * (2 + 2));
+  const SweepSpec morris = read_sweep_file(
+      write_sweep(dir, "sample:\n  method: morris\n  count: 5\n  levels: 6\n" + params));
+  EXPECT_EQ(morris.sample_points(), 5u * (2 + 1));
+  EXPECT_EQ(morris.sample.levels, 6);
+  // No grid and no sample: the base scene alone, over its seeds.
+  const SweepSpec none = read_sweep_file(write_sweep(dir, "seeds: 3\n"));
+  EXPECT_EQ(none.cases(), 3u);
+  EXPECT_EQ(none.objective.column, "idg300_gyro_y.least_squares.scale_err_pct");
+}
+
+TEST(SweepFile, BaseIsRelativeToTheSweepFile) {
+  TempDir dir("sweep_file");
+  std::filesystem::copy_file(testing::paper_scene(), dir.path() / "scene.yaml");
+  std::filesystem::create_directories(dir.path() / "sweeps");
+  std::ofstream(dir.path() / "sweeps" / "s.yaml") << "sweep: {name: rel}\nbase: ../scene.yaml\n";
+  const SweepSpec s = read_sweep_file((dir.path() / "sweeps" / "s.yaml").string());
+  EXPECT_TRUE(std::filesystem::equivalent(s.base, dir.path() / "scene.yaml"));
+}
+
+TEST(SweepFile, BadFilesAreRefusedWithLineAndKey) {
+  EXPECT_EQ(error_of("grid:\n  rig.bob.massx_kg: [1]\n")
+                .rfind("s.yaml:4: grid.rig.bob.massx_kg: at 1: ", 0),
+            0u);
+  EXPECT_NE(error_of("grid:\n  rig.bob.massx_kg: [1]\n").find("unknown key"), std::string::npos);
+  EXPECT_NE(
+      error_of("grid:\n  rig.bob.mass_kg: [1, -1]\n").find("s.yaml:4: grid.rig.bob.mass_kg: at -1"),
+      std::string::npos);
+  EXPECT_EQ(error_of("grid:\n  rig.bob.mass_kg: []\n"),
+            "s.yaml:4: grid.rig.bob.mass_kg: the list of values is empty: give at least one");
+  EXPECT_NE(error_of("grid:\n  trial.release_deg: {from: -20, to: -60, count: 0}\n")
+                .find("s.yaml:4: grid.trial.release_deg.count: must be between 1"),
+            std::string::npos);
+  EXPECT_NE(error_of("grid:\n  trial.release_deg: {from: -20, to: -20, count: 3}\n")
+                .find("from equals to"),
+            std::string::npos);
+  EXPECT_NE(error_of("sample:\n  count: 4\n  params:\n    rig.bob.mass_kg: {uniform: [1, 0.5]}\n")
+                .find("s.yaml:6: sample.params.rig.bob.mass_kg.uniform: expected a < b"),
+            std::string::npos);
+  EXPECT_EQ(error_of("seeds: 0\n"), "s.yaml:3: seeds: must be between 1 and 1000000, got 0");
+  EXPECT_NE(
+      error_of("objective: {minimize: least_squares.width}\n")
+          .find("s.yaml:3: objective.minimize: 'least_squares.width' names no results column"),
+      std::string::npos);
+  EXPECT_NE(error_of("objective: {lower: zeta}\n").find("expected {minimize: METRIC}"),
+            std::string::npos);
+  const std::string million =
+      "seeds: 1000\ngrid:\n  rig.bob.mass_kg: {from: 0.1, to: 1, count: 1001}\n";
+  EXPECT_NE(error_of(million).find("1001000 cases (1001 points x 1000 seeds) exceed a million; "
+                                   "give --max-cases N"),
+            std::string::npos);
+  EXPECT_NE(error_of("seeds: 3\ngrid:\n  rig.bob.mass_kg: [0.4, 0.5]\n", {std::size_t{5}})
+                .find("6 cases (2 points x 3 seeds) exceed --max-cases 5"),
+            std::string::npos);
+  EXPECT_NE(error_of("seedz: 3\n").find("s.yaml:3: seedz: unknown key"), std::string::npos);
+  EXPECT_NE(error_of("seeds: 3\nseeds: 4\n").find("s.yaml:4: seeds: given twice"),
+            std::string::npos);
+  EXPECT_NE(
+      error_of("grid:\n  rig.bob.mass_kg: [0.4]\n  rig.bob.mass_kg: [0.5]\n").find("given twice"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("grid:\n  rig.bob.mass_kg: {uniform: [0.4, 0.5]}\n").find("a grid takes a list"),
+      std::string::npos);
+  EXPECT_NE(error_of("grid:\n  seed: [1, 2]\n").find("the seeds come from 'seeds'"),
+            std::string::npos);
+  EXPECT_NE(error_of("grid:\n  calibrate.cutof_Hz: [2]\n").find("unknown calibration option"),
+            std::string::npos);
+  EXPECT_NE(error_of("grid:\n  calibrate.cutoff_Hz: [0]\n")
+                .find("s.yaml:4: grid.calibrate.cutoff_Hz: at 0"),
+            std::string::npos);
+  EXPECT_NE(error_of("grid:\n  rig.bob.mass_kg: [0.4]\nsample:\n  count: 2\n  params:\n"
+                     "    rig.bob.mass_kg: {uniform: [0.4, 0.5]}\n")
+                .find("also in grid (line 4)"),
+            std::string::npos);
+  EXPECT_NE(error_of("sample:\n  count: 2\n  levels: 4\n  params: {rig.bob.mass_kg: [0.4]}\n")
+                .find("levels is for method: morris only"),
+            std::string::npos);
+  EXPECT_NE(error_of("sample:\n  method: sobel\n  count: 2\n  params: {rig.bob.mass_kg: [0.4]}\n")
+                .find("'sobel' is not one of: lhs, sobol, morris"),
+            std::string::npos);
+  EXPECT_NE(error_of("grid: {}\n").find("s.yaml:3: grid: is empty"), std::string::npos);
+}
+
+TEST(SweepFile, HeaderAndBaseAreChecked) {
+  TempDir dir("sweep_file");
+  const auto write = [&](const std::string& text) {
+    std::ofstream(dir.path() / "h.yaml") << text;
+    return scene_error_of([&] { read_sweep_file((dir.path() / "h.yaml").string()); });
+  };
+  EXPECT_NE(write("base: x.yaml\n").find("sweep: required key is missing"), std::string::npos);
+  EXPECT_NE(write("sweep: {name: ../up}\nbase: x.yaml\n").find("sweep.name: '../up'"),
+            std::string::npos);
+  EXPECT_NE(write("sweep: {name: a}\nbase: nowhere.yaml\n").find(":2: base: no scene file"),
+            std::string::npos);
+  EXPECT_NE(write("sweep: {name: a}\n").find("base: required key is missing"), std::string::npos);
+  EXPECT_NE(write("sweep: {name: a\n").find("YAML syntax error"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace gyrorig::sweep
