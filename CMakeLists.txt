@@ -37,6 +37,10 @@ find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
 # sha256 of every published file (io/sha256.hpp): Debian's libssl-dev.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
+# Optional: `gyrorig sweep --mpi` (Debian's libopenmpi-dev, openmpi-bin; scripts/setup.sh).
+# The C API from C++ (the MPI C++ bindings are deprecated): MPI::MPI_CXX without them.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI COMPONENTS CXX)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 add_subdirectory(core)

@@ -11,6 +11,7 @@ packages=(
   libpng-dev libgif-dev libplplot-dev plplot-driver-cairo
   libtbb-dev libssl-dev
   chromium
+  libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

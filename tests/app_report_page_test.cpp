@@ -13,12 +13,7 @@
 namespace gyrorig {
 namespace {
 
-std::size_t pixels_of(const renders::RgbImage& im, int r, int g, int b) {
-  std::size_t n = 0;
-  for (std::size_t k = 0; k + 2 < im.rgb.size(); k += 3)
-    if (im.rgb[k] == r && im.rgb[k + 1] == g && im.rgb[k + 2] == b) ++n;
-  return n;
-}
+using testing::pixels_of;
 
 TEST(ReportPage, ChromiumShowsTheTableTheBestRowAndTheFigure) {
   const testing::TempDir tmp("report_page");

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "gyrorig/renders/image.hpp"
+
 namespace gyrorig::testing {
 
 // Returns the screenshot's path (beside the page), or "" if Chromium failed.
@@ -18,6 +20,14 @@ inline std::filesystem::path screenshot(const std::filesystem::path& html, int w
       " file://" + std::filesystem::absolute(html).string() + " >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0 || !std::filesystem::exists(png)) return {};
   return png;
+}
+
+// How many pixels of the image have exactly this colour.
+inline std::size_t pixels_of(const renders::RgbImage& im, int r, int g, int b) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k + 2 < im.rgb.size(); k += 3)
+    if (im.rgb[k] == r && im.rgb[k + 1] == g && im.rgb[k + 2] == b) ++n;
+  return n;
 }
 
 }  // namespace gyrorig::testing

@@ -89,6 +89,11 @@ struct RunOptions {
   // cases done and their count.
   std::function<void(double fraction, std::size_t done)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: cases not yet started are not run
+  // Only these case indices (a shard, the cases a resumed run still needs); empty: every case.
+  // The others stay "not_run".
+  std::vector<std::size_t> only;
+  // After each case, with the progress lock held: the finished case (a journal writes it).
+  std::function<void(const CaseResult&)> on_case;
 };
 
 struct SweepRun {

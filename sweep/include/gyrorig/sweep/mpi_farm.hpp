@@ -1,0 +1,41 @@
+#pragma once
+// Cases across machines with MPI (OpenMPI; built when CMake finds it): rank 0 hands case
+// indices out one at a time to the other ranks as each finishes the last, and gathers what
+// they send back; only rank 0 writes files. Results are text (case records), so the farm
+// knows nothing of sweeps and dataset/validate use it as they are.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace gyrorig::sweep {
+
+// Whether this gyrorig was built with MPI.
+bool mpi_available();
+
+// MPI_Init on construction, MPI_Finalize on destruction. Throws std::runtime_error when
+// built without MPI.
+class MpiSession {
+ public:
+  MpiSession();
+  ~MpiSession();
+  MpiSession(const MpiSession&) = delete;
+  MpiSession& operator=(const MpiSession&) = delete;
+  int rank() const { return rank_; }
+  int size() const { return size_; }
+  // Ends every rank at once (MPI_Abort), for an error a worker cannot report.
+  [[noreturn]] void abort(int status) const;
+
+ private:
+  int rank_ = 0, size_ = 1;
+};
+
+// On rank 0: every index of `todo` is worked exactly once, by another rank (or by rank 0
+// itself when it is alone), and on_result(index, text) is called on rank 0, one call at a
+// time, as results arrive. On the other ranks: work(index) for each index received, until
+// rank 0 says stop. `work` must not throw (a case that fails is a result).
+void mpi_farm(const MpiSession& session, const std::vector<std::size_t>& todo,
+              const std::function<std::string(std::size_t)>& work,
+              const std::function<void(std::size_t, const std::string&)>& on_result);
+
+}  // namespace gyrorig::sweep

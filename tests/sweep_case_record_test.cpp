@@ -1,0 +1,100 @@
+// A case record reads back as the very case: every field, NaN included, so results.csv from a
+// journal, a shard or an MPI rank is byte for byte the one the case gives here.
+#include "gyrorig/sweep/case_record.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gyrorig/core/error.hpp"
+
+namespace gyrorig::sweep {
+namespace {
+
+CaseResult sample_case() {
+  CaseResult c;
+  c.id = {7, 3, 1};
+  c.status = "ok";
+  c.reason = "a \"quoted\", multi\nline reason";
+  c.omega_n_rad_s = 4.783300000000001;  // needs all 17 digits
+  c.zeta = 0.1 + 0.2;
+  c.swing_s = kNoValue;
+  c.peak_rate_dps = -1e-300;
+  pipeline::ChannelComparison ch;
+  ch.channel = "idg300_gyro_y";
+  ch.truth_scale_V_per_dps = 0.0019;
+  ch.truth_zero_bias_V = 1.5;
+  ch.zero_bias_V = 1.4999999999999998;
+  ch.zero_bias_error_V = -2.220446049250313e-16;
+  ch.verdict = core::Verdict::kOutOfSpec;
+  ch.polarity = core::Polarity::kInverted;
+  ch.methods.push_back({"least_squares", 0.00188, -2e-5, -1.05, 0.00187, 0.00189, true});
+  ch.methods.push_back({"histogram_mode", kNoValue, kNoValue, kNoValue, kNoValue, kNoValue, false});
+  c.channels.push_back(ch);
+  return c;
+}
+
+bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
+
+TEST(CaseRecord, ReadsBackEveryFieldExactly) {
+  const CaseResult c = sample_case();
+  const std::string line = case_record(c);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const CaseResult r = parse_case_record(line, "t");
+  EXPECT_EQ(r.id.index, 7u);
+  EXPECT_EQ(r.id.point, 3u);
+  EXPECT_EQ(r.id.seed, 1u);
+  EXPECT_EQ(r.status, c.status);
+  EXPECT_EQ(r.reason, c.reason);
+  EXPECT_TRUE(same(r.omega_n_rad_s, c.omega_n_rad_s));
+  EXPECT_TRUE(same(r.zeta, c.zeta));
+  EXPECT_TRUE(std::isnan(r.swing_s));
+  EXPECT_TRUE(same(r.peak_rate_dps, c.peak_rate_dps));
+  ASSERT_EQ(r.channels.size(), 1u);
+  const auto& a = r.channels[0];
+  const auto& b = c.channels[0];
+  EXPECT_EQ(a.channel, b.channel);
+  EXPECT_TRUE(same(a.zero_bias_V, b.zero_bias_V));
+  EXPECT_TRUE(same(a.zero_bias_error_V, b.zero_bias_error_V));
+  EXPECT_EQ(a.verdict, b.verdict);
+  EXPECT_EQ(a.polarity, b.polarity);
+  ASSERT_EQ(a.methods.size(), 2u);
+  EXPECT_TRUE(same(a.methods[0].ci95_hi_V_per_dps, b.methods[0].ci95_hi_V_per_dps));
+  EXPECT_TRUE(a.methods[0].covers);
+  EXPECT_TRUE(std::isnan(a.methods[1].estimate_V_per_dps));
+  EXPECT_FALSE(a.methods[1].covers);
+  EXPECT_EQ(case_record(r), line);  // a fixed point: written again, the same bytes
+}
+
+TEST(CaseRecord, RefusesWhatIsNotARecord) {
+  const std::string good = case_record(sample_case());
+  for (const std::string& bad :
+       {std::string("{"), std::string("[]"), std::string("{\"case\": 1}"),
+        good.substr(0, good.size() / 2), std::string("{\"case\": -1, \"point\": 0}")}) {
+    EXPECT_THROW(parse_case_record(bad, "journal:3"), core::InputError) << bad;
+  }
+  try {
+    parse_case_record("{", "journal:3");
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("journal:3"), std::string::npos);
+  }
+}
+
+TEST(Shard, ParsesKOfNAndSplitsTheCasesDisjointly) {
+  const Shard s = parse_shard("2/3");
+  EXPECT_EQ(s.k, 2u);
+  EXPECT_EQ(s.n, 3u);
+  for (const char* bad : {"0/3", "4/3", "3", "a/b", "1/0", "1/3x", "/3", "1/", "-1/3", "1/100001"})
+    EXPECT_THROW(parse_shard(bad), core::InputError) << bad;
+  // Every case in exactly one of the N shards, for several N.
+  for (std::size_t n : {1, 2, 3, 7}) {
+    for (std::size_t c = 0; c < 50; ++c) {
+      int owners = 0;
+      for (std::size_t k = 1; k <= n; ++k) owners += Shard{k, n}.contains(c);
+      EXPECT_EQ(owners, 1) << c << " of " << n;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace gyrorig::sweep
