@@ -67,13 +67,22 @@ scene::Scene SweepPlan::scene(const CaseSetup& setup) const {
   return scene::load_scene(spec_.base, setup.scene_overrides);
 }
 
+scene::Scene SweepPlan::point_scene(std::size_t point) const {
+  const CaseSetup first = setup(point * spec_.seeds);
+  const std::vector<std::string> keys(first.scene_overrides.begin(),
+                                      first.scene_overrides.end() - 1);  // all but the seed
+  return scene::load_scene(spec_.base, keys);
+}
+
 pipeline::TrialResult run_case_trial(const SweepPlan& plan, std::size_t index,
-                                     pipeline::PhysicsCache* cache) {
+                                     pipeline::PhysicsCache* cache,
+                                     const scene::Scene* point_scene) {
   const CaseSetup setup = plan.setup(index);
   pipeline::TrialOptions o;
   o.calibration = setup.calibration;
   o.cache = cache;
-  return pipeline::run_trial(plan.scene(setup), o);
+  o.sensor_seed = setup.seeds.sensors;
+  return pipeline::run_trial(point_scene ? *point_scene : plan.scene(setup), o);
 }
 
 CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial) {
@@ -91,10 +100,11 @@ CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial) {
   return r;
 }
 
-CaseResult run_case(const SweepPlan& plan, std::size_t index, pipeline::PhysicsCache* cache) {
+CaseResult run_case(const SweepPlan& plan, std::size_t index, pipeline::PhysicsCache* cache,
+                    const scene::Scene* point_scene) {
   const CaseId id = plan.case_id(index);
   try {
-    return case_result(id, run_case_trial(plan, index, cache));
+    return case_result(id, run_case_trial(plan, index, cache, point_scene));
   } catch (const core::InputError& e) {
     return not_ok(id, "failed", e.what());
   } catch (const std::exception& e) {

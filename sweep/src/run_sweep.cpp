@@ -1,5 +1,9 @@
 // Every case of a sweep on the project's thread pool: one case per task, each written to its
-// own slot, so the order in which cases finish changes nothing.
+// own slot, so the order in which cases finish changes nothing. A point's cases are
+// consecutive and share its scene, loaded once while they run (a scene's YAML costs a tenth
+// of a sensor-only case).
+#include <map>
+#include <memory>
 #include <mutex>
 
 #include "gyrorig/sweep/engine.hpp"
@@ -7,21 +11,75 @@
 
 namespace gyrorig::sweep {
 
+namespace {
+
+// The scenes of the points whose cases are running; a point's goes when its last case ends.
+class PointScenes {
+ public:
+  explicit PointScenes(const SweepPlan& plan) : plan_(plan) {}
+
+  // Throws what loading the scene throws (to each of the point's cases in turn).
+  std::shared_ptr<const scene::Scene> get(std::size_t point) {
+    const auto e = entry(point);
+    std::call_once(e->once, [&] {
+      e->scene = std::make_shared<const scene::Scene>(plan_.point_scene(point));
+    });
+    return e->scene;
+  }
+
+  void case_done(std::size_t point) {
+    const std::lock_guard lock(mutex_);
+    const auto it = entries_.find(point);
+    if (it != entries_.end() && --it->second->remaining == 0) entries_.erase(it);
+  }
+
+ private:
+  struct Entry {
+    std::once_flag once;
+    std::shared_ptr<const scene::Scene> scene;
+    std::size_t remaining = 0;
+  };
+  std::shared_ptr<Entry> entry(std::size_t point) {
+    const std::lock_guard lock(mutex_);
+    auto& e = entries_[point];
+    if (!e) {
+      e = std::make_shared<Entry>();
+      e->remaining = plan_.spec().seeds;
+    }
+    return e;
+  }
+  const SweepPlan& plan_;
+  std::mutex mutex_;
+  std::map<std::size_t, std::shared_ptr<Entry>> entries_;
+};
+
+}  // namespace
+
 SweepRun run_sweep(const SweepPlan& plan, const RunOptions& options) {
   const std::size_t n = plan.cases();
   SweepRun run;
   run.cases.resize(n);
   for (std::size_t k = 0; k < n; ++k) run.cases[k].id = plan.case_id(k);
   pipeline::PhysicsCache cache;
+  PointScenes scenes(plan);
   std::atomic<std::size_t> done{0};
   std::atomic<bool> skipped{false};
   std::mutex progress_mutex;
   parallel_indexed(n, options.threads, [&](std::size_t k) {
+    const std::size_t point = run.cases[k].id.point;
     if (options.cancel && options.cancel->load()) {
       skipped = true;
+      scenes.case_done(point);
       return;
     }
-    run.cases[k] = run_case(plan, k, &cache);
+    std::shared_ptr<const scene::Scene> s;
+    try {
+      s = scenes.get(point);
+    } catch (const std::exception&) {
+      // run_case loads it again and makes the failure the case's row.
+    }
+    run.cases[k] = run_case(plan, k, &cache, s.get());
+    scenes.case_done(point);
     const std::size_t d = ++done;
     if (options.progress) {
       const std::lock_guard lock(progress_mutex);

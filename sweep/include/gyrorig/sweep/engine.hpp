@@ -68,20 +68,28 @@ class SweepPlan {
   CaseSetup setup(std::size_t index) const;
   // The base scene with the case's overrides (load_scene: throws core::InputError).
   scene::Scene scene(const CaseSetup& setup) const;
+  // The base scene with the point's scene keys, its seed the base's: what every case of the
+  // point shares (a case runs it with its own sensor seed).
+  scene::Scene point_scene(std::size_t point) const;
 
  private:
   SweepSpec spec_;
   Design design_;
 };
 
-// One case in memory, exactly as the sweep runs it; throws what the pipeline throws.
+// One case in memory, exactly as the sweep runs it; throws what the pipeline throws. Its scene
+// is loaded with every override, the seed too (so the result's scene.yaml repeats it), or
+// given: the point's scene (SweepPlan::point_scene), shared by the point's cases; the sensors
+// draw from the case's seed either way.
 pipeline::TrialResult run_case_trial(const SweepPlan& plan, std::size_t index,
-                                     pipeline::PhysicsCache* cache = nullptr);
+                                     pipeline::PhysicsCache* cache = nullptr,
+                                     const scene::Scene* point_scene = nullptr);
 // A finished trial as a row.
 CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial);
 // One case as a row: a core::InputError is status "failed", any other exception "error".
 CaseResult run_case(const SweepPlan& plan, std::size_t index,
-                    pipeline::PhysicsCache* cache = nullptr);
+                    pipeline::PhysicsCache* cache = nullptr,
+                    const scene::Scene* point_scene = nullptr);
 
 struct RunOptions {
   int threads = 0;  // 0: one per core
