@@ -69,23 +69,16 @@ void run(benchmark::State& state, const sweep::SweepPlan& plan) {
   state.counters["simulations"] = static_cast<double>(sims);
 }
 
+// A whole sweep per iteration, on 1 and 2 threads, wall time.
+void whole_sweeps(benchmark::internal::Benchmark* b) {
+  b->Arg(1)->Arg(2)->Iterations(1)->Repetitions(3)->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
 void BM_SensorOnlySweep(benchmark::State& state) { run(state, sensor_plan()); }
-BENCHMARK(BM_SensorOnlySweep)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SensorOnlySweep)->Apply(whole_sweeps);
 
 void BM_RigSweep(benchmark::State& state) { run(state, rig_plan()); }
-BENCHMARK(BM_RigSweep)
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RigSweep)->Apply(whole_sweeps);
 
 // The parts of one sensor-only case: loading its scene (the base file with the point's
 // overrides), and the trial on shared physics.
