@@ -53,6 +53,23 @@ TEST(PhysicsCache, ConcurrentRequestsSimulateOnce) {
   EXPECT_EQ(cache.simulations(), 1u);
 }
 
+TEST(PhysicsCache, ABoundedCacheDropsTheLeastRecentlyUsedDesign) {
+  PhysicsCache cache(2);
+  const scene::Scene a = short_scene(), b = short_scene({"rig.bob.mass_kg=0.6"}),
+                     c = short_scene({"rig.bob.mass_kg=0.7"});
+  const auto pa = cache.get(a);
+  cache.get(b);
+  cache.get(a);  // a is now more recent than b
+  cache.get(c);  // b goes
+  EXPECT_EQ(cache.size(), 2u);
+  EXPECT_EQ(cache.simulations(), 3u);
+  EXPECT_EQ(cache.get(a).get(), pa.get());  // kept
+  const auto pb = cache.get(b);             // simulated again, to the same trace
+  EXPECT_EQ(cache.simulations(), 4u);
+  EXPECT_EQ(pb->trace.theta_rad, simulate_physics(b)->trace.theta_rad);
+  EXPECT_EQ(cache.size(), 2u);
+}
+
 TEST(Physics, CachedIsTheFreshSimulation) {
   PhysicsCache cache;
   const scene::Scene s = short_scene();

@@ -142,6 +142,27 @@ TEST(Engine, CancelLeavesTheRestNotRun) {
   for (std::size_t k = 1; k < 4; ++k) EXPECT_EQ(run.cases[k].status, "not_run");
 }
 
+TEST(Engine, WorkOrderIsAPermutationStartingOnDifferentPoints) {
+  for (std::size_t points : {1, 5, 7}) {
+    for (std::size_t seeds : {1, 3}) {
+      for (std::size_t block : {1, 2, 4}) {
+        std::set<std::size_t> seen;
+        for (std::size_t i = 0; i < points * seeds; ++i) {
+          seen.insert(case_in_work_order(i, points, seeds, block));
+        }
+        EXPECT_EQ(seen.size(), points * seeds);
+        EXPECT_EQ(*seen.rbegin(), points * seeds - 1);
+      }
+    }
+  }
+  // Two threads, 5 points x 3 seeds: points 0 and 1 first, then their second seeds.
+  EXPECT_EQ(case_in_work_order(0, 5, 3, 2), 0u);
+  EXPECT_EQ(case_in_work_order(1, 5, 3, 2), 3u);
+  EXPECT_EQ(case_in_work_order(2, 5, 3, 2), 1u);
+  EXPECT_EQ(case_in_work_order(12, 5, 3, 2), 12u);  // the last block holds point 4 alone
+  EXPECT_EQ(case_in_work_order(14, 5, 3, 2), 14u);
+}
+
 TEST(Engine, CaseIndexOutOfRangeIsRefused) {
   TempDir dir("sweep_engine");
   const SweepPlan plan = small_plan(dir);

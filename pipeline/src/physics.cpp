@@ -83,6 +83,17 @@ std::shared_ptr<const Physics> PhysicsCache::get(const scene::Scene& scene,
     auto& slot = entries_[scene.physics_key];
     if (!slot) slot = std::make_shared<Entry>();
     e = slot;
+    e->last_use = ++uses_;
+    if (max_designs_ > 0 && entries_.size() > max_designs_) {
+      auto oldest = entries_.end();
+      for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+        if (it->second != e &&
+            (oldest == entries_.end() || it->second->last_use < oldest->second->last_use)) {
+          oldest = it;
+        }
+      }
+      entries_.erase(oldest);  // its waiters keep their Entry and get its physics
+    }
   }
   // One simulation per design; a throw leaves the flag unset, so the next caller retries.
   std::call_once(e->once, [&] {

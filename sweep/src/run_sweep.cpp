@@ -1,7 +1,8 @@
 // Every case of a sweep on the project's thread pool: one case per task, each written to its
-// own slot, so the order in which cases finish changes nothing. A point's cases are
-// consecutive and share its scene, loaded once while they run (a scene's YAML costs a tenth
-// of a sensor-only case).
+// own slot, so the order in which cases finish changes nothing. A point's cases share its
+// scene, loaded once while they run (a scene's YAML costs a tenth of a sensor-only case), and
+// its rig design's physics (a bounded PhysicsCache).
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -55,17 +56,28 @@ class PointScenes {
 
 }  // namespace
 
+std::size_t case_in_work_order(std::size_t i, std::size_t points, std::size_t seeds,
+                               std::size_t block) {
+  block = std::max<std::size_t>(block, 1);
+  const std::size_t b = i / (block * seeds), r = i % (block * seeds);
+  const std::size_t in_block = std::min(block, points - b * block);
+  return (b * block + r % in_block) * seeds + r / in_block;
+}
+
 SweepRun run_sweep(const SweepPlan& plan, const RunOptions& options) {
   const std::size_t n = plan.cases();
   SweepRun run;
   run.cases.resize(n);
   for (std::size_t k = 0; k < n; ++k) run.cases[k].id = plan.case_id(k);
-  pipeline::PhysicsCache cache;
+  const auto threads = static_cast<std::size_t>(resolve_threads(options.threads, n));
+  pipeline::PhysicsCache cache(options.designs_kept > 0 ? options.designs_kept : 4 * threads);
   PointScenes scenes(plan);
   std::atomic<std::size_t> done{0};
   std::atomic<bool> skipped{false};
   std::mutex progress_mutex;
-  parallel_indexed(n, options.threads, [&](std::size_t k) {
+  const std::size_t points = plan.design().points.size(), seeds = plan.spec().seeds;
+  parallel_indexed(n, options.threads, [&](std::size_t i) {
+    const std::size_t k = case_in_work_order(i, points, seeds, threads);
     const std::size_t point = run.cases[k].id.point;
     if (options.cancel && options.cancel->load()) {
       skipped = true;

@@ -3,6 +3,7 @@
 // trace at the internal rate, the rig's constants and how the paper's linear model compares.
 // Immutable once made, so any number of trials (other seeds, other sensors) read it from any
 // thread. The cache keys it by the resolved rig: and trial: of the scene.
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -39,10 +40,15 @@ io::SecondOrderComparison compare_second_order(const sim::RigConstants& c,
 sensors::MotionTruth to_motion_truth(const sim::TruthTrace& trace);
 
 // Thread-safe: concurrent requests for one design wait for a single simulation. Entries are
-// kept until the cache goes (a sweep's designs are few next to its seeds). A scene must come
-// from scene::load_scene (its physics_key); get() throws std::invalid_argument otherwise.
+// kept until the cache goes, or, with max_designs > 0, the least recently asked for goes when
+// a new design would make more (a design's physics is tens of MB: a sweep over thousands of
+// rig designs keeps the few it is running, and one asked for again after it went is simulated
+// again, to the same bytes). A trial holds its own reference: evicting never pulls physics
+// from under it. A scene must come from scene::load_scene (its physics_key); get() throws
+// std::invalid_argument otherwise.
 class PhysicsCache {
  public:
+  explicit PhysicsCache(std::size_t max_designs = 0) : max_designs_(max_designs) {}
   std::shared_ptr<const Physics> get(const scene::Scene& scene, const ProgressFn& progress = {});
   std::size_t size() const;
   std::size_t simulations() const;  // how many get() calls had to simulate
@@ -51,10 +57,13 @@ class PhysicsCache {
   struct Entry {
     std::once_flag once;
     std::shared_ptr<const Physics> physics;
+    std::uint64_t last_use = 0;
   };
   mutable std::mutex mutex_;
   std::map<std::string, std::shared_ptr<Entry>> entries_;
   std::size_t simulations_ = 0;
+  std::size_t max_designs_ = 0;
+  std::uint64_t uses_ = 0;
 };
 
 }  // namespace gyrorig::pipeline

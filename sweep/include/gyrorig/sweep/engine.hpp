@@ -97,7 +97,16 @@ struct RunOptions {
   // cases done and their count.
   std::function<void(double fraction, std::size_t done)> progress;
   const std::atomic<bool>* cancel = nullptr;  // set: cases not yet started are not run
+  // Rig designs whose physics stay cached (least recently used go first); 0: four per thread.
+  std::size_t designs_kept = 0;
 };
+
+// The order cases are handed to the threads: blocks of `block` points (one per thread), each
+// block's cases seed by seed, so that the threads start on different rig designs instead of
+// waiting for one physics, and a block's points finish together. Position i of 0 ... points x
+// seeds - 1 -> the case index (point x seeds + seed). The results do not depend on it.
+std::size_t case_in_work_order(std::size_t i, std::size_t points, std::size_t seeds,
+                               std::size_t block);
 
 struct SweepRun {
   std::vector<CaseResult> cases;  // by case index
