@@ -62,8 +62,8 @@ void run_all(const sweep::SweepPlan& plan, const SweepArgs& args) {
   ro.threads = args.threads;
   sweep::SweepRun run;
   {
-    Progress progress(fmt::format("sweep {}: {} cases", plan.spec().name, plan.cases()));
-    ro.progress = [&](double f, std::size_t) { progress.update(f); };
+    Progress progress(fmt::format("sweep {}", plan.spec().name), plan.cases());
+    ro.progress = [&](double, std::size_t done) { progress.items_done(done); };
     run = sweep::run_sweep(plan, ro);
   }
   const auto ranked = sweep::summarize(plan, run.cases);

@@ -12,7 +12,38 @@ Progress::Progress(std::string label)
       start_(std::chrono::steady_clock::now()),
       tty_(::isatty(STDERR_FILENO) == 1) {}
 
+Progress::Progress(std::string label, std::size_t total) : Progress(std::move(label)) {
+  total_ = total;
+}
+
 Progress::~Progress() { done(); }
+
+void Progress::items_done(std::size_t n) {
+  if (total_ == 0) return;
+  const double elapsed_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double rate = elapsed_s > 0.0 ? static_cast<double>(n) / elapsed_s : 0.0;
+  const double left_s = rate > 0.0 ? static_cast<double>(total_ - n) / rate : 0.0;
+  const double fraction = static_cast<double>(n) / static_cast<double>(total_);
+  if (tty_) {
+    if (!shown_ && elapsed_s < 1.0) return;
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (percent == last_percent_ && n != total_) return;
+    last_percent_ = percent;
+    shown_ = true;
+    constexpr int kWidth = 30;
+    const int filled = percent * kWidth / 100;
+    std::fprintf(stderr, "\r%s [%.*s%*s] %zu/%zu, %.1f/s, %.0f s left ", label_.c_str(), filled,
+                 "##############################", kWidth - filled, "", n, total_, rate, left_s);
+    std::fflush(stderr);
+    return;
+  }
+  const int tenth = static_cast<int>(fraction * 10.0);
+  if (tenth <= last_tenth_ || elapsed_s < 1.0) return;
+  last_tenth_ = tenth;
+  std::fprintf(stderr, "%s: %zu/%zu (%d %%), %.1f/s, %.0f s left\n", label_.c_str(), n, total_,
+               tenth * 10, rate, left_s);
+}
 
 void Progress::update(double fraction) {
   if (!tty_) return;
