@@ -150,6 +150,64 @@ TEST(Summary, CsvAndTableNameTheObjective) {
   EXPECT_EQ(sensitivity_csv(plan, ranked), "");  // a grid has no indices
 }
 
+// A sample's points with the objective y = 3 u0 + u1 of their unit coordinates (the
+// parameters uniform on [0, 1], so a value is its u): sensitivity.csv's indices are y's.
+std::vector<std::vector<std::string>> sensitivity_rows(SampleMethod method, std::size_t count) {
+  SweepSpec s;
+  s.channels = {"g"};
+  s.objective.column = "g.least_squares.ci95_width_pct";
+  s.sample.method = method;
+  s.sample.count = count;
+  Distribution u;
+  u.kind = DistributionKind::kUniform;
+  u.a = 0.0;
+  u.b = 1.0;
+  s.sample.params = {{"a", 1, u}, {"b", 2, u}};
+  const SweepPlan plan(s);
+  std::vector<PointSummary> ranked;
+  for (std::size_t p = 0; p < plan.design().points.size(); ++p) {
+    PointSummary ps;
+    ps.point = p;
+    const auto& x = plan.design().sample_rows[p];
+    ps.objective = 3.0 * x[0] + x[1];
+    ranked.push_back(ps);
+  }
+  std::stringstream csv(sensitivity_csv(plan, ranked));
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(csv, line);) rows.push_back(split(line));
+  return rows;
+}
+
+TEST(Sensitivity, MorrisCsvHasTheSlopes) {
+  const auto rows = sensitivity_rows(SampleMethod::kMorris, 10);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0],
+            (std::vector<std::string>{"metric", "parameter", "mu", "mu_star", "sigma", "effects"}));
+  // Effects: the slope times (levels - 1) / levels = 3/4 (samplers.hpp's level centres).
+  EXPECT_EQ(rows[1][1], "a");
+  EXPECT_NEAR(std::stod(rows[1][3]), 3.0 * 0.75, 1e-12);
+  EXPECT_NEAR(std::stod(rows[2][3]), 1.0 * 0.75, 1e-12);
+  EXPECT_EQ(rows[2][5], "10");
+}
+
+TEST(Sensitivity, SobolCsvHasTheVarianceShares) {
+  // y = 3 u0 + u1, additive: S1 = ST = 9/10 and 1/10. Saltelli's S1 estimator scatters by
+  // about 1/sqrt(N) times the output's spread over its variance: 0.05 at N = 1024 is over 3 of
+  // its standard errors (the Ishigami test in sweep_sensitivity_test.cpp measures it).
+  const auto rows = sensitivity_rows(SampleMethod::kSobol, 1024);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0][2], "S1");
+  for (std::size_t i : {1, 2}) {
+    const double share = i == 1 ? 0.9 : 0.1;
+    EXPECT_NEAR(std::stod(rows[i][2]), share, 0.05) << rows[i][2];
+    EXPECT_NEAR(std::stod(rows[i][5]), share, 0.05) << rows[i][5];
+    EXPECT_LE(std::stod(rows[i][3]), share);  // the intervals cover the shares
+    EXPECT_GE(std::stod(rows[i][4]), share);
+    EXPECT_LE(std::stod(rows[i][6]), share);
+    EXPECT_GE(std::stod(rows[i][7]), share);
+  }
+}
+
 TEST(Summary, ErrorColumnsRankByMagnitude) {
   EXPECT_TRUE(ranks_by_magnitude("g.least_squares.scale_err_pct"));
   EXPECT_TRUE(ranks_by_magnitude("g.zero_bias_err_mV"));
