@@ -25,7 +25,7 @@ std::vector<sweep::CaseResult> run_cases(const sweep::SweepPlan& plan,
   if (!done.empty())
     fmt::print("resuming: {} cases kept from the journal, {} to run\n", done.size(), todo.size());
   if (todo.empty()) return all;
-  Progress progress(fmt::format("sweep {}: {} cases", plan.spec().name, todo.size()));
+  Progress progress(fmt::format("sweep {}", plan.spec().name), todo.size());
   if (mpi) {
     std::size_t n = 0;
     pipeline::PhysicsCache cache;  // rank 0 works cases itself only when it is alone
@@ -36,7 +36,7 @@ std::vector<sweep::CaseResult> run_cases(const sweep::SweepPlan& plan,
           sweep::CaseResult c = sweep::parse_case_record(text, "MPI rank result");
           journal.append(c);
           all[k] = std::move(c);
-          progress.update(static_cast<double>(++n) / static_cast<double>(todo.size()));
+          progress.items_done(++n);
         });
     return all;
   }
@@ -44,7 +44,7 @@ std::vector<sweep::CaseResult> run_cases(const sweep::SweepPlan& plan,
   ro.threads = o.threads;
   ro.only = todo;
   ro.on_case = [&](const sweep::CaseResult& c) { journal.append(c); };
-  ro.progress = [&](double f, std::size_t) { progress.update(f); };
+  ro.progress = [&](double, std::size_t done) { progress.items_done(done); };
   sweep::SweepRun run = sweep::run_sweep(plan, ro);
   simulations = run.simulations;
   for (const std::size_t k : todo) all[k] = std::move(run.cases[k]);

@@ -68,20 +68,28 @@ class SweepPlan {
   CaseSetup setup(std::size_t index) const;
   // The base scene with the case's overrides (load_scene: throws core::InputError).
   scene::Scene scene(const CaseSetup& setup) const;
+  // The base scene with the point's scene keys, its seed the base's: what every case of the
+  // point shares (a case runs it with its own sensor seed).
+  scene::Scene point_scene(std::size_t point) const;
 
  private:
   SweepSpec spec_;
   Design design_;
 };
 
-// One case in memory, exactly as the sweep runs it; throws what the pipeline throws.
+// One case in memory, exactly as the sweep runs it; throws what the pipeline throws. Its scene
+// is loaded with every override, the seed too (so the result's scene.yaml repeats it), or
+// given: the point's scene (SweepPlan::point_scene), shared by the point's cases; the sensors
+// draw from the case's seed either way.
 pipeline::TrialResult run_case_trial(const SweepPlan& plan, std::size_t index,
-                                     pipeline::PhysicsCache* cache = nullptr);
+                                     pipeline::PhysicsCache* cache = nullptr,
+                                     const scene::Scene* point_scene = nullptr);
 // A finished trial as a row.
 CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial);
 // One case as a row: a core::InputError is status "failed", any other exception "error".
 CaseResult run_case(const SweepPlan& plan, std::size_t index,
-                    pipeline::PhysicsCache* cache = nullptr);
+                    pipeline::PhysicsCache* cache = nullptr,
+                    const scene::Scene* point_scene = nullptr);
 
 struct RunOptions {
   int threads = 0;  // 0: one per core
@@ -94,7 +102,16 @@ struct RunOptions {
   std::vector<std::size_t> only;
   // After each case, with the progress lock held: the finished case (a journal writes it).
   std::function<void(const CaseResult&)> on_case;
+  // Rig designs whose physics stay cached (least recently used go first); 0: four per thread.
+  std::size_t designs_kept = 0;
 };
+
+// The order cases are handed to the threads: blocks of `block` points (one per thread), each
+// block's cases seed by seed, so that the threads start on different rig designs instead of
+// waiting for one physics, and a block's points finish together. Position i of 0 ... points x
+// seeds - 1 -> the case index (point x seeds + seed). The results do not depend on it.
+std::size_t case_in_work_order(std::size_t i, std::size_t points, std::size_t seeds,
+                               std::size_t block);
 
 struct SweepRun {
   std::vector<CaseResult> cases;  // by case index
