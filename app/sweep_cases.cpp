@@ -44,7 +44,7 @@ std::vector<sweep::CaseResult> run_cases(const sweep::SweepPlan& plan,
   ro.threads = o.threads;
   ro.only = todo;
   ro.on_case = [&](const sweep::CaseResult& c) { journal.append(c); };
-  ro.progress = [&](double, std::size_t done) { progress.items_done(done); };
+  ro.progress = [&](double, std::size_t finished) { progress.items_done(finished); };
   sweep::SweepRun run = sweep::run_sweep(plan, ro);
   simulations = run.simulations;
   for (const std::size_t k : todo) all[k] = std::move(run.cases[k]);
