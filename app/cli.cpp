@@ -34,6 +34,7 @@ int run_cli(int argc, const char* const* argv) {
   add_calibrate_command(app);
   add_render_command(app);
   add_run_command(app);
+  add_sweep_command(app);
   core::clear_interrupt();
   core::install_interrupt_handlers();
   try {
