@@ -4,21 +4,19 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::io {
 
 using core::InputError;
+using core::Where;
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& file, const std::string& what_to_do) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(file.string() + ": cannot be read; " + what_to_do);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+std::string read_text(const fs::path& file, const std::string& what_to_do,
+                      std::uintmax_t max_bytes) {
+  return core::read_input_file(file, max_bytes, what_to_do);
 }
 
 namespace {
@@ -46,24 +44,97 @@ std::vector<std::string_view> split(std::string_view line) {
   return out;
 }
 
+// Reads a file line by line with every line bounded (core::kMaxLineBytes): a one-line file of
+// 200 MB is refused at its first 64 KiB instead of being read whole.
+class LineReader {
+ public:
+  explicit LineReader(const fs::path& file) : file_(file), in_(file, std::ios::binary) {
+    if (const std::string why = core::input_file_problem(file, core::kMaxCsvFileBytes);
+        !why.empty()) {
+      throw InputError(Where{file.string(), 0, ""}, why);
+    }
+    if (!in_) throw InputError(Where{file.string(), 0, ""}, "cannot be read; check the path");
+  }
+
+  // The next line without its '\n' (and, on line 1, without a UTF-8 byte order mark, which
+  // spreadsheet programs put before the header); false at the end of the file.
+  bool next(std::string& line) {
+    line.clear();
+    std::streambuf& buf = *in_.rdbuf();
+    int c = 0;
+    while ((c = buf.sbumpc()) != std::char_traits<char>::eof() && c != '\n') {
+      if (line.size() == core::kMaxLineBytes) {
+        throw InputError(Where{file_.string(), static_cast<int>(number_ + 1), ""},
+                         "line longer than " + core::format_bytes(core::kMaxLineBytes) +
+                             " (docs/formats.md, Limits): is this a CSV file?");
+      }
+      line.push_back(static_cast<char>(c));
+    }
+    if (c == std::char_traits<char>::eof() && line.empty()) return false;
+    if (++number_ == 1 && line.compare(0, 3, "\xEF\xBB\xBF") == 0) line.erase(0, 3);
+    return true;
+  }
+  long number() const { return number_; }
+
+ private:
+  fs::path file_;
+  std::ifstream in_;
+  long number_ = 0;
+};
+
+}  // namespace
+
+namespace {
+
+// The header's index of each wanted column; throws on a missing or doubled one.
+std::vector<int> column_indices(const fs::path& file, long line_no,
+                                const std::vector<std::string>& header,
+                                const std::vector<ColumnRequest>& wanted) {
+  std::vector<int> index;
+  for (const auto& w : wanted) {
+    const auto it = std::find(header.begin(), header.end(), w.name);
+    if (it == header.end()) {
+      std::string names;
+      for (const auto& h : header) names += (names.empty() ? "" : ", ") + h;
+      throw InputError(file.string() + ": no column " + core::excerpt(w.name) +
+                       " (the header has: " + core::excerpt(names) + "); " + w.hint);
+    }
+    // Two columns of one name: which one is meant cannot be known (a logger that
+    // labels two axes alike would otherwise calibrate the wrong one without a word).
+    if (std::find(it + 1, header.end(), w.name) != header.end()) {
+      throw InputError(file.string() + ":" + std::to_string(line_no) + ": column " +
+                       core::excerpt(w.name) + " appears twice in the header; rename one");
+    }
+    index.push_back(static_cast<int>(it - header.begin()));
+  }
+  return index;
+}
+
+double parse_field(std::string_view s, const fs::path& file, long line_no,
+                   const std::string& column) {
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
+    throw InputError(file.string() + " line " + std::to_string(line_no) + ", column '" + column +
+                     "': " + (s.empty() ? std::string("an empty field") : core::excerpt(s)) +
+                     " is not a finite number; repair or delete the line");
+  }
+  return v;
+}
+
 }  // namespace
 
 CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& wanted) {
   CsvColumns csv;
   csv.file = file;
-  const std::string text = read_text(file, "check the path");
+  LineReader reader(file);
   std::vector<int> index;
   std::vector<std::vector<double>> cols(wanted.size());
-  long line_no = 0;
-  std::size_t pos = 0;
   bool have_header = false;
   std::size_t fields = 0;
-  while (pos < text.size()) {
-    const std::size_t nl = text.find('\n', pos);
-    const std::string_view line(text.data() + pos,
-                                (nl == std::string::npos ? text.size() : nl) - pos);
-    pos = nl == std::string::npos ? text.size() : nl + 1;
-    ++line_no;
+  std::string line;
+  while (reader.next(line)) {
+    const long line_no = reader.number();
     const std::string_view t = trim(line);
     if (t.empty() || t.front() == '#') continue;
     const auto f = split(line);
@@ -71,22 +142,7 @@ CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& want
       have_header = true;
       fields = f.size();
       for (auto h : f) csv.header.emplace_back(h);
-      for (const auto& w : wanted) {
-        const auto it = std::find(csv.header.begin(), csv.header.end(), w.name);
-        if (it == csv.header.end()) {
-          std::string names;
-          for (const auto& h : csv.header) names += (names.empty() ? "" : ", ") + h;
-          throw InputError(file.string() + ": no column '" + w.name +
-                           "' (the header has: " + names + "); " + w.hint);
-        }
-        // Two columns of one name: which one is meant cannot be known (a logger that
-        // labels two axes alike would otherwise calibrate the wrong one without a word).
-        if (std::find(it + 1, csv.header.end(), w.name) != csv.header.end()) {
-          throw InputError(file.string() + ":" + std::to_string(line_no) + ": column '" + w.name +
-                           "' appears twice in the header; rename one");
-        }
-        index.push_back(static_cast<int>(it - csv.header.begin()));
-      }
+      index = column_indices(file, line_no, csv.header, wanted);
       continue;
     }
     if (f.size() != fields) {
@@ -95,15 +151,8 @@ CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& want
                        std::to_string(fields) + "; repair or delete the line");
     }
     for (std::size_t k = 0; k < wanted.size(); ++k) {
-      const std::string_view s = f[static_cast<std::size_t>(index[k])];
-      double v = 0.0;
-      const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-      if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
-        throw InputError(file.string() + " line " + std::to_string(line_no) + ", column '" +
-                         wanted[k].name + "': '" + std::string(s) +
-                         "' is not a finite number; repair or delete the line");
-      }
-      cols[k].push_back(v);
+      cols[k].push_back(
+          parse_field(f[static_cast<std::size_t>(index[k])], file, line_no, wanted[k].name));
     }
     csv.line.push_back(line_no);
   }

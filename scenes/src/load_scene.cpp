@@ -1,10 +1,10 @@
+#include <yaml-cpp/depthguard.h>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "field_reader.hpp"
 #include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "scene_fields.hpp"
 #include "sections.hpp"
 
@@ -22,16 +22,34 @@ std::string default_scene_path() {
   return dir + "/paper_idg300.yaml";
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(path + ":0: cannot open the scene file");
-  YAML::Node root;
+namespace {
+
+// The file's YAML document. A scene is a few kB: anything over core::kMaxSmallFileBytes (a
+// 58 MB file of unknown keys took 35 s and 2.8 GB to refuse) or not a regular file is refused
+// before it is read.
+YAML::Node parse_scene_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw core::InputError(path + ":0: cannot open the scene file");
+  const std::string text = core::read_input_file(path, core::kMaxSmallFileBytes, "give a scene");
   try {
-    root = YAML::Load(in);
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp stops at 500 levels with the message "bad file".
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) + ": nested more than " +
+                           std::to_string(e.depth() - 1) +
+                           " levels deep; a scene's deepest key, "
+                           "sensors.board.gyro.axes.<output>.lpf.order, is 7 levels deep");
   } catch (const YAML::ParserException& e) {
     throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
                            ": YAML syntax error: " + e.msg);
   }
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_scene_file(path);
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) {
     try {

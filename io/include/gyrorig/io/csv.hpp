@@ -1,12 +1,16 @@
 #pragma once
 // Comma-separated files as labs write them: one header line, then numbers; '#' lines and
 // blank lines are skipped, fields may be quoted or padded. Only the columns asked for are
-// parsed, so a logger's extra text columns do no harm. Every bad input throws
+// parsed, so a logger's extra text columns do no harm. A file must be a regular file of at
+// most core::kMaxCsvFileBytes with lines of at most core::kMaxLineBytes; a UTF-8 byte order
+// mark before the header is dropped. Every bad input throws
 // core::InputError naming the file, the line and the column, and what to do.
 #include <Eigen/Core>
 #include <filesystem>
 #include <string>
 #include <vector>
+
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::io {
 
@@ -25,7 +29,9 @@ struct ColumnRequest {
 
 CsvColumns read_csv(const std::filesystem::path& file, const std::vector<ColumnRequest>& wanted);
 
-// The whole file as text; throws InputError ("cannot be read; <what_to_do>").
-std::string read_text(const std::filesystem::path& file, const std::string& what_to_do);
+// The whole file as text, if it is a regular file of at most max_bytes (core/input_limits.hpp);
+// throws InputError ("cannot be read; <what_to_do>", "is not a regular file", ...).
+std::string read_text(const std::filesystem::path& file, const std::string& what_to_do,
+                      std::uintmax_t max_bytes = core::kMaxSmallFileBytes);
 
 }  // namespace gyrorig::io
