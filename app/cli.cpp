@@ -1,9 +1,11 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
 
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::app {
 
@@ -19,6 +21,19 @@ CLI::Validator seed_validator() {
         return {};
       },
       "SEED");
+}
+
+CLI::Validator domain_validator(const io::Domain& domain) {
+  return CLI::Validator(
+      [domain](std::string& s) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+          return core::excerpt(s) + " is not a number";
+        }
+        return io::domain_problem(v, domain);
+      },
+      "NUMBER");
 }
 
 int run_cli(int argc, const char* const* argv) {

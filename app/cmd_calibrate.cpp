@@ -56,6 +56,13 @@ io::InputMapping mapping_from_args(const CalibrateArgs& a) {
 
 CalibrateOptions options_from_args(const CalibrateArgs& a) {
   CalibrateOptions options = a.options;
+  // Each edge has its domain (domain_validator); their order is a fact of the two options,
+  // not of the recording that calib's own check would name.
+  if (!(options.method.cutoff_Hz < options.method.stop_Hz)) {
+    throw InputError("--cutoff-Hz " + core::format_number(options.method.cutoff_Hz) +
+                     " must be below --stop-Hz " + core::format_number(options.method.stop_Hz) +
+                     " (the ZPLP's pass band ends where its transition band starts)");
+  }
   options.mapping = mapping_from_args(a);
   if (!a.mapping.empty()) options.mapping_file = a.mapping;
   options.method.compensate_delay = !a.no_delay;
@@ -98,49 +105,69 @@ void add_calibrate_command(CLI::App& app) {
   auto* g_map = "Logger layout (override recording.json and the mapping file)";
   cmd->add_option("--time-column", a->time_column, "Time column (default t_s; '' for none)")
       ->group(g_map);
-  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")->group(g_map);
+  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")
+      ->check(CLI::IsMember(io::kTimeUnits))
+      ->group(g_map);
   cmd->add_option("--sample-rate-Hz", m.sample_rate_Hz,
                   "Logger rate, for a file without time column")
+      ->check(domain_validator(io::domain::kSampleRateHz))
       ->group(g_map);
   cmd->add_option("--pot-column", m.pot_column, "Potentiometer column (default pot_V)")
       ->group(g_map);
   cmd->add_option("--gyro", a->gyros, "Gyro axis to calibrate, NAME=COLUMN (repeatable)")
       ->group(g_map);
-  cmd->add_option("--units", m.units, "Values in the file: V (default) or counts")->group(g_map);
+  cmd->add_option("--units", m.units, "Values in the file: V (default) or counts")
+      ->check(CLI::IsMember(io::kValueUnits))
+      ->group(g_map);
   cmd->add_option("--adc-bits", m.adc_bits,
                   "ADC resolution, for counts: V = counts * vref / 2^bits")
+      ->check(domain_validator(io::domain::kAdcBits))
       ->group(g_map);
-  cmd->add_option("--adc-vref-V", m.adc_vref_V, "ADC reference voltage, for counts")->group(g_map);
+  cmd->add_option("--adc-vref-V", m.adc_vref_V, "ADC reference voltage, for counts")
+      ->check(domain_validator(io::domain::kVrefV))
+      ->group(g_map);
   cmd->add_option("--rest", a->rests, "Rest period START:END in s (repeatable)")->group(g_map);
   cmd->add_option("--release-s", a->release,
                   "Release time (default: recording.json, else estimated)")
+      ->check(domain_validator(io::domain::kTimeS))
       ->group(g_map);
   cmd->add_option("--pot-slope-V-per-deg", m.pot_slope_V_per_deg,
                   "Pot slope, instead of pot_static.csv")
+      ->check(domain_validator(io::domain::kPotSlopeVPerDeg))
       ->group(g_map);
   cmd->add_option("--pot-offset-V", m.pot_offset_V, "Pot offset, with --pot-slope-V-per-deg")
+      ->check(domain_validator(io::domain::kLoggerVoltageV))
       ->group(g_map);
   cmd->add_option("--part", m.part, "Datasheet part name, for gyros without metadata")
       ->group(g_map);
   cmd->add_option("--nominal-scale-V-per-dps", m.nominal_scale_V_per_dps,
                   "Datasheet scale factor, for gyros without metadata")
+      ->check(domain_validator(io::domain::kNominalScaleVPerDps))
       ->group(g_map);
   cmd->add_option("--scale-tolerance-pct", m.scale_tolerance_pct,
                   "Datasheet tolerance of the scale (%)")
+      ->check(domain_validator(io::domain::kScaleTolerancePct))
       ->group(g_map);
   cmd->add_option("--nominal-zero-rate-V", m.nominal_zero_rate_V, "Datasheet zero-rate output (V)")
+      ->check(domain_validator(io::domain::kNominalZeroRateV))
       ->group(g_map);
   auto* g_m = "Method";
   cmd->add_option("--cutoff-Hz", o.cutoff_Hz, "ZPLP pass-band edge")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kFilterEdgeHz))
       ->group(g_m);
-  cmd->add_option("--stop-Hz", o.stop_Hz, "ZPLP stop-band edge")->capture_default_str()->group(g_m);
+  cmd->add_option("--stop-Hz", o.stop_Hz, "ZPLP stop-band edge")
+      ->capture_default_str()
+      ->check(domain_validator(io::domain::kFilterEdgeHz))
+      ->group(g_m);
   cmd->add_option("--attenuation-dB", o.attenuation_dB, "ZPLP stop-band attenuation")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kAttenuationDb))
       ->group(g_m);
   cmd->add_option("--min-rate-dps", o.min_rate_dps,
                   "|omega| threshold for the pointwise Kc and the swing")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kMinRateDps))
       ->group(g_m);
   cmd->add_option("--pot-order", o.pot_order,
                   "Pot fit order for the angle: 0 auto (a cubic with 6 or more angles), 1 the "
@@ -160,6 +187,7 @@ void add_calibrate_command(CLI::App& app) {
       ->group(g_m);
   cmd->add_option("--max-delay-s", o.max_delay_s, "Largest gyro delay searched")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kMaxDelayS))
       ->group(g_m);
   cmd->add_flag("--camera", a->options.camera,
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/input_domains.hpp"
 
 namespace gyrorig::app {
 
@@ -14,6 +15,10 @@ using core::InputError;
 // --seed: a whole number 0 ... 2^63 - 1, written out; an empty or negative value is refused
 // (CLI11 would read '' as not given and -1 as 2^64 - 1).
 CLI::Validator seed_validator();
+
+// A number in `domain` (io/input_domains.hpp), the one check its mapping-file and
+// recording.json keys also pass: nan, inf and values outside are refused with the reason.
+CLI::Validator domain_validator(const io::Domain& domain);
 
 void add_simulate_command(CLI::App& app);   // cmd_simulate.cpp
 void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp

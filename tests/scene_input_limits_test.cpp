@@ -58,5 +58,16 @@ TEST(SceneLimits, DeepNestingSaysSo) {
   fs::remove(f);
 }
 
+TEST(SceneLimits, ALoggerFasterThanTheTruthTraceNamesItsKey) {
+  // It blamed --truth-rate, an option nobody gave.
+  const fs::path f =
+      scratch("rate.yaml", "scene: {name: x}\nsensors:\n  logger:\n    sample_rate_Hz: 1e9\n");
+  EXPECT_EQ(error_of(f), f.string() +
+                             ":4: sensors.logger.sample_rate_Hz: the logger's 1e+09 Hz must "
+                             "be at most the truth trace's trial.internal_rate_Hz = 2000 Hz, "
+                             "which it samples");
+  fs::remove(f);
+}
+
 }  // namespace
 }  // namespace gyrorig::scene

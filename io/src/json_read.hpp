@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "gyrorig/calib/calibrate.hpp"
+#include "gyrorig/io/input_domains.hpp"
 
 namespace gyrorig::io::detail {
 
@@ -16,9 +17,16 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& allowed,
                 const std::string& where);
 std::optional<double> opt_number(const nlohmann::json& j, const char* key,
                                  const std::string& where);
+// The same, refused unless it lies in `domain` (io/input_domains.hpp).
+std::optional<double> opt_number(const nlohmann::json& j, const char* key, const std::string& where,
+                                 const Domain& domain);
+// A whole number in `domain`, e.g. the ADC's bits (12.5 was read as 12).
+std::optional<int> opt_int(const nlohmann::json& j, const char* key, const std::string& where,
+                           const Domain& domain);
+std::optional<bool> opt_bool(const nlohmann::json& j, const char* key, const std::string& where);
 std::optional<std::string> opt_string(const nlohmann::json& j, const char* key,
                                       const std::string& where);
-// A list of {start_s, end_s, what}, each with start_s < end_s.
+// A list of {start_s, end_s, what}, each with start_s < end_s (times: domain::kTimeS).
 std::vector<calib::TimeWindow> read_windows(const nlohmann::json& j, const std::string& where);
 nlohmann::json parse_json_file(const std::filesystem::path& file);
 

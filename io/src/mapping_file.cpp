@@ -1,8 +1,10 @@
 #include "gyrorig/io/mapping_file.hpp"
 
+#include <algorithm>
 #include <charconv>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "json_read.hpp"
 
 namespace gyrorig::io {
@@ -24,12 +26,23 @@ calib::TimeWindow parse_time_window(const std::string& text) {
     ok = r1.ec == std::errc() && r1.ptr == s1.data() + s1.size() && r2.ec == std::errc() &&
          r2.ptr == s2.data() + s2.size() && b > a;
   }
+  if (ok)
+    ok = domain_problem(a, domain::kTimeS).empty() && domain_problem(b, domain::kTimeS).empty();
   if (!ok)
-    throw InputError("--rest '" + text + "': give START:END in seconds, START < END, e.g. 0:4.9");
+    throw InputError("--rest " + core::excerpt(text) +
+                     ": give START:END in seconds, START < END, e.g. 0:4.9");
   return {a, b, "given"};
 }
 
 namespace {
+
+void check_choice(const std::optional<std::string>& v, const std::vector<std::string>& allowed,
+                  const std::string& where) {
+  if (!v || std::find(allowed.begin(), allowed.end(), *v) != allowed.end()) return;
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw InputError(where + ": " + core::excerpt(*v) + " is not one of " + list);
+}
 
 std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w) {
   if (!list.is_array()) throw InputError(w + ": must be a list");
@@ -46,10 +59,11 @@ std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w
     if (c.column.empty()) throw InputError(gw + ": needs a column");
     c.name = opt_string(g, "name", gw).value_or(c.column);
     c.part = opt_string(g, "part", gw);
-    c.nominal_scale_V_per_dps = opt_number(g, "nominal_scale_V_per_dps", gw);
-    c.scale_tolerance_pct = opt_number(g, "scale_tolerance_pct", gw);
-    c.nominal_zero_rate_V = opt_number(g, "nominal_zero_rate_V", gw);
-    c.full_scale_dps = opt_number(g, "full_scale_dps", gw);
+    c.nominal_scale_V_per_dps =
+        opt_number(g, "nominal_scale_V_per_dps", gw, domain::kNominalScaleVPerDps);
+    c.scale_tolerance_pct = opt_number(g, "scale_tolerance_pct", gw, domain::kScaleTolerancePct);
+    c.nominal_zero_rate_V = opt_number(g, "nominal_zero_rate_V", gw, domain::kNominalZeroRateV);
+    c.full_scale_dps = opt_number(g, "full_scale_dps", gw, domain::kFullScaleDps);
     out.push_back(c);
   }
   return out;
@@ -87,28 +101,31 @@ InputMapping read_mapping_file(const fs::path& file) {
         m.time_column = opt_string(j["time"], "column", w + ".time");
       }
       m.time_unit = opt_string(j["time"], "unit", w + ".time");
-      m.sample_rate_Hz = opt_number(j["time"], "sample_rate_Hz", w + ".time");
+      check_choice(m.time_unit, kTimeUnits, w + ".time.unit");
+      m.sample_rate_Hz =
+          opt_number(j["time"], "sample_rate_Hz", w + ".time", domain::kSampleRateHz);
     }
     if (j.contains("pot")) {
       check_keys(j["pot"], {"column"}, w + ".pot");
       m.pot_column = opt_string(j["pot"], "column", w + ".pot");
     }
     m.units = opt_string(j, "units", w);
+    check_choice(m.units, kValueUnits, w + ".units");
     if (j.contains("adc")) {
       check_keys(j["adc"], {"bits", "vref_V"}, w + ".adc");
-      if (const auto b = opt_number(j["adc"], "bits", w + ".adc"))
-        m.adc_bits = static_cast<int>(*b);
-      m.adc_vref_V = opt_number(j["adc"], "vref_V", w + ".adc");
+      m.adc_bits = opt_int(j["adc"], "bits", w + ".adc", domain::kAdcBits);
+      m.adc_vref_V = opt_number(j["adc"], "vref_V", w + ".adc", domain::kVrefV);
     }
     if (j.contains("gyros")) m.gyros = read_gyro_columns(j["gyros"], w + ".gyros");
     if (j.contains("rest_periods"))
       m.rest_periods = read_windows(j["rest_periods"], w + ".rest_periods");
-    m.release_t_s = opt_number(j, "release_t_s", w);
+    m.release_t_s = opt_number(j, "release_t_s", w, domain::kTimeS);
     if (j.contains("pot_calibration")) {
       check_keys(j["pot_calibration"], {"slope_V_per_deg", "offset_V"}, w + ".pot_calibration");
+      const std::string pw = w + ".pot_calibration";
       m.pot_slope_V_per_deg =
-          opt_number(j["pot_calibration"], "slope_V_per_deg", w + ".pot_calibration");
-      m.pot_offset_V = opt_number(j["pot_calibration"], "offset_V", w + ".pot_calibration");
+          opt_number(j["pot_calibration"], "slope_V_per_deg", pw, domain::kPotSlopeVPerDeg);
+      m.pot_offset_V = opt_number(j["pot_calibration"], "offset_V", pw, domain::kLoggerVoltageV);
     }
     if (j.contains("datasheet")) {
       const std::string dw = w + ".datasheet";
@@ -116,9 +133,12 @@ InputMapping read_mapping_file(const fs::path& file) {
                  {"part", "nominal_scale_V_per_dps", "scale_tolerance_pct", "nominal_zero_rate_V"},
                  dw);
       m.part = opt_string(j["datasheet"], "part", dw);
-      m.nominal_scale_V_per_dps = opt_number(j["datasheet"], "nominal_scale_V_per_dps", dw);
-      m.scale_tolerance_pct = opt_number(j["datasheet"], "scale_tolerance_pct", dw);
-      m.nominal_zero_rate_V = opt_number(j["datasheet"], "nominal_zero_rate_V", dw);
+      m.nominal_scale_V_per_dps =
+          opt_number(j["datasheet"], "nominal_scale_V_per_dps", dw, domain::kNominalScaleVPerDps);
+      m.scale_tolerance_pct =
+          opt_number(j["datasheet"], "scale_tolerance_pct", dw, domain::kScaleTolerancePct);
+      m.nominal_zero_rate_V =
+          opt_number(j["datasheet"], "nominal_zero_rate_V", dw, domain::kNominalZeroRateV);
     }
   } catch (const json::exception& e) {
     throw InputError(w + ": " + e.what());

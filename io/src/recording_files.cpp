@@ -6,8 +6,10 @@
 #include <cmath>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/input_domains.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "json_read.hpp"
@@ -131,41 +133,109 @@ json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r)
   };
 }
 
+namespace {
+
+// One entry of recording.json's "channels". Every key a channel may have is known (a typo
+// must not be ignored); the datasheet numbers have the domains of io/input_domains.hpp.
+ChannelMeta channel_meta(const json& c, const std::string& list_where, std::size_t i) {
+  const std::string iw = list_where + "[" + std::to_string(i) + "]";
+  check_keys(c,
+             {"name",
+              "column",
+              "unit",
+              "kind",
+              "mux_slot",
+              "supply_V",
+              "electrical_travel_deg",
+              "opamp_nominal_gain",
+              "board",
+              "part",
+              "output",
+              "axis",
+              "calibrate",
+              "pivot_axis_sign",
+              "nominal_scale_V_per_dps",
+              "scale_tolerance_pct",
+              "nominal_zero_rate_V",
+              "full_scale_dps",
+              "nominal_bandwidth_Hz",
+              "nominal_scale_V_per_g",
+              "nominal_zero_g_V",
+              "range_g"},
+             iw);
+  ChannelMeta ch;
+  ch.name = opt_string(c, "name", iw).value_or("");
+  const std::string cw = list_where + "." + (ch.name.empty() ? std::to_string(i) : ch.name);
+  ch.column = opt_string(c, "column", cw).value_or(ch.name + "_V");
+  ch.unit = opt_string(c, "unit", cw).value_or("V");
+  ch.kind = opt_string(c, "kind", cw).value_or("");
+  ch.calibrate = opt_bool(c, "calibrate", cw).value_or(false);
+  ch.pivot_axis_sign = opt_int(c, "pivot_axis_sign", cw, domain::kPivotAxisSign);
+  ch.sheet.part = opt_string(c, "part", cw).value_or("");
+  const double unset = std::nan("");
+  ch.sheet.nominal_scale_V_per_dps =
+      opt_number(c, "nominal_scale_V_per_dps", cw, domain::kNominalScaleVPerDps).value_or(unset);
+  ch.sheet.scale_tolerance_pct =
+      opt_number(c, "scale_tolerance_pct", cw, domain::kScaleTolerancePct).value_or(unset);
+  ch.sheet.nominal_zero_rate_V =
+      opt_number(c, "nominal_zero_rate_V", cw, domain::kNominalZeroRateV).value_or(unset);
+  ch.sheet.full_scale_dps =
+      opt_number(c, "full_scale_dps", cw, domain::kFullScaleDps).value_or(unset);
+  // Not used by calibrate, but still a number where a number is written.
+  for (const char* k :
+       {"mux_slot", "supply_V", "electrical_travel_deg", "opamp_nominal_gain",
+        "nominal_bandwidth_Hz", "nominal_scale_V_per_g", "nominal_zero_g_V", "range_g"}) {
+    opt_number(c, k, cw);
+  }
+  for (const char* k : {"board", "output", "axis"}) opt_string(c, k, cw);
+  return ch;
+}
+
+void read_adc(const json& adc, const std::string& w, RecordingMeta& m) {
+  check_keys(adc, {"bits", "vref_V", "input_min_V", "input_max_V", "lsb_V"}, w);
+  m.lsb_V = opt_number(adc, "lsb_V", w, domain::kLsbV);
+  m.vref_V = opt_number(adc, "vref_V", w, domain::kVrefV);
+  m.bits = opt_int(adc, "bits", w, domain::kAdcBits);
+  m.input_min_V = opt_number(adc, "input_min_V", w, domain::kLoggerVoltageV);
+  m.input_max_V = opt_number(adc, "input_max_V", w, domain::kLoggerVoltageV);
+  if (m.input_min_V && m.input_max_V && !(*m.input_max_V > *m.input_min_V)) {
+    throw InputError(w + ": input_max_V (" + core::format_number(*m.input_max_V) +
+                     ") must be above input_min_V (" + core::format_number(*m.input_min_V) + ")");
+  }
+}
+
+}  // namespace
+
 RecordingMeta recording_meta(const json& j, const std::string& w) {
-  if (!j.is_object()) throw InputError(w + ": must be a JSON object");
+  check_keys(j,
+             {"format", "sample_rate_Hz", "samples", "duration_s", "adc", "channel_skew_s",
+              "anti_alias", "release_t_s", "rest_periods", "channels"},
+             w);
   RecordingMeta m;
   try {
-    if (j.contains("format") && j["format"] != kRecordingFormat) {
-      throw InputError(w + ": format '" + j["format"].dump() + "' is not " +
+    if (const auto f = opt_string(j, "format", w); f && *f != kRecordingFormat) {
+      throw InputError(w + ": format " + core::excerpt(*f) + " is not " +
                        std::string(kRecordingFormat));
     }
-    m.sample_rate_Hz = opt_number(j, "sample_rate_Hz", w);
-    m.release_t_s = opt_number(j, "release_t_s", w);
-    if (j.contains("adc")) {
-      m.lsb_V = opt_number(j["adc"], "lsb_V", w + ".adc");
-      m.vref_V = opt_number(j["adc"], "vref_V", w + ".adc");
-      if (const auto b = opt_number(j["adc"], "bits", w + ".adc")) m.bits = static_cast<int>(*b);
+    m.sample_rate_Hz = opt_number(j, "sample_rate_Hz", w, domain::kSampleRateHz);
+    m.release_t_s = opt_number(j, "release_t_s", w, domain::kTimeS);
+    if (const auto n = opt_number(j, "samples", w, domain::kSamples)) {
+      m.samples = static_cast<long>(*n);
     }
+    opt_number(j, "duration_s", w, domain::kDurationS);
+    opt_number(j, "channel_skew_s", w, domain::kDurationS);
+    if (j.contains("anti_alias")) {
+      check_keys(j["anti_alias"], {"corner_Hz", "order"}, w + ".anti_alias");
+      opt_number(j["anti_alias"], "corner_Hz", w + ".anti_alias", domain::kCornerHz);
+      opt_int(j["anti_alias"], "order", w + ".anti_alias", {core::Range::between(0, 4)});
+    }
+    if (j.contains("adc")) read_adc(j["adc"], w + ".adc", m);
     if (j.contains("rest_periods"))
       m.rest_periods = read_windows(j["rest_periods"], w + ".rest_periods");
     if (j.contains("channels")) {
-      for (const auto& c : j["channels"]) {
-        ChannelMeta ch;
-        ch.name = opt_string(c, "name", w + ".channels").value_or("");
-        ch.column = opt_string(c, "column", w + ".channels").value_or(ch.name + "_V");
-        ch.unit = opt_string(c, "unit", w + ".channels").value_or("V");
-        ch.kind = opt_string(c, "kind", w + ".channels").value_or("");
-        ch.calibrate = c.value("calibrate", false);
-        ch.sheet.part = opt_string(c, "part", w + ".channels").value_or("");
-        const std::string cw = w + ".channels." + ch.name;
-        ch.sheet.nominal_scale_V_per_dps =
-            opt_number(c, "nominal_scale_V_per_dps", cw).value_or(std::nan(""));
-        ch.sheet.scale_tolerance_pct =
-            opt_number(c, "scale_tolerance_pct", cw).value_or(std::nan(""));
-        ch.sheet.nominal_zero_rate_V =
-            opt_number(c, "nominal_zero_rate_V", cw).value_or(std::nan(""));
-        ch.sheet.full_scale_dps = opt_number(c, "full_scale_dps", cw).value_or(std::nan(""));
-        m.channels.push_back(ch);
+      if (!j["channels"].is_array()) throw InputError(w + ".channels: must be a list");
+      for (std::size_t i = 0; i < j["channels"].size(); ++i) {
+        m.channels.push_back(channel_meta(j["channels"][i], w + ".channels", i));
       }
     }
   } catch (const json::exception& e) {
@@ -195,17 +265,22 @@ calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
   if (with_std) req.push_back({scol, ""});
   const CsvColumns csv = read_csv(file, req);
   const double scale = in_counts ? volts_per_count : 1.0;
+  // Each value in its domain, named by its line and column (a pot voltage of 1e300 passed
+  // here and was reported as a swing too small).
+  const auto value = [&](std::size_t col, Eigen::Index i, const Domain& d, double times = 1.0) {
+    const double v = csv.columns[col](i) * times;
+    if (const std::string why = domain_problem(v, d); !why.empty()) {
+      throw InputError(file.string() + " line " + std::to_string(csv.line[i]) + ", column '" +
+                       req[col].name + "': " + why);
+    }
+    return v;
+  };
   calib::PotStaticTable t;
   for (Eigen::Index i = 0; i < csv.columns[0].size(); ++i) {
-    const double trial = csv.columns[0](i);
-    if (trial != std::round(trial)) {
-      throw InputError(file.string() + " line " + std::to_string(csv.line[i]) +
-                       ": trial must be a whole number");
-    }
-    t.trial.push_back(static_cast<int>(trial));
-    t.angle_deg.push_back(csv.columns[1](i));
-    t.pot_V.push_back(csv.columns[2](i) * scale);
-    if (with_std) t.pot_std_V.push_back(csv.columns[3](i) * scale);
+    t.trial.push_back(static_cast<int>(value(0, i, domain::kTrial)));
+    t.angle_deg.push_back(value(1, i, domain::kAngleDeg));
+    t.pot_V.push_back(value(2, i, domain::kLoggerVoltageV, scale));
+    if (with_std) t.pot_std_V.push_back(value(3, i, domain::kPotStdV, scale));
   }
   return t;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/file_name.hpp"
 #include "gyrorig/io/csv.hpp"
@@ -30,6 +31,8 @@ struct Adc {
   double volts_per_count = 0.0;
   double lsb_V = 0.0;  // the quantisation step of the signals, in volts (0: unknown)
   double to_V = 1.0;
+  // The ADC's bottom and top codes in volts (NaN: unknown); a sample on either was clipped.
+  double clip_low_V = std::nan(""), clip_high_V = std::nan("");
 };
 
 Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
@@ -52,6 +55,15 @@ Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   }
   a.lsb_V = counts ? a.volts_per_count : meta.lsb_V.value_or(a.volts_per_count);
   a.to_V = counts ? a.volts_per_count : 1.0;
+  // Half a step inside the end codes: code 0 and code 2^bits - 1 (the logger's V: input_min_V
+  // + code lsb_V).
+  if (counts) {
+    a.clip_low_V = 0.5 * a.volts_per_count;
+    a.clip_high_V = (std::ldexp(1.0, *bits) - 1.5) * a.volts_per_count;
+  } else if (meta.input_min_V && meta.input_max_V && a.lsb_V > 0.0) {
+    a.clip_low_V = *meta.input_min_V + 0.5 * a.lsb_V;
+    a.clip_high_V = *meta.input_max_V - 1.5 * a.lsb_V;
+  }
   return a;
 }
 
@@ -91,12 +103,25 @@ calib::GyroDatasheet datasheet_of(const io::GyroColumn& g, const io::RecordingMe
   return sheet;
 }
 
+// A column of volts as a logger reads them: finite, within ±100 V, not clipped by the ADC.
+void check_signal(const LabRecording& lab, const Eigen::VectorXd& v, const std::string& column,
+                  const Adc& adc) {
+  check_voltages(lab.csv_where, lab.line, v, column);
+  check_not_clipped(lab.csv_where, lab.line, v, column, adc.clip_low_V, adc.clip_high_V);
+}
+
 void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::InputMapping& m,
                   const Adc& adc, LoadedInputs& out) {
   auto& in = out.input;
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const auto rows = static_cast<Eigen::Index>(lab.line.size());
   out.sources.rows = static_cast<long>(rows);
+  if (meta.samples && *meta.samples != static_cast<long>(rows)) {
+    throw InputError(lab.meta_name.value_or("recording.json") +
+                     ": samples: " + std::to_string(*meta.samples) + ", but " + lab.csv_where +
+                     " has " + std::to_string(rows) +
+                     " rows of data; the two files are not of one recording (or one was cut)");
+  }
   if (!plan.time_column.empty()) {
     in.t_s = column(lab, plan.time_column) * time_scale(m.time_unit.value_or("s"), "--time-unit");
     check_time(lab.csv_where, lab.line, in.t_s, plan.time_column);
@@ -109,6 +134,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     if (rows < 3) throw InputError(lab.csv_where + ": fewer than 3 rows of data");
   }
   in.pot_V = column(lab, plan.pot_column) * adc.to_V;
+  check_signal(lab, in.pot_V, plan.pot_column, adc);
   check_not_constant(lab.csv_where, in.pot_V, plan.pot_column,
                      "the pendulum never moved, or this is not the potentiometer's column");
   for (const auto& g : plan.gyros) {
@@ -119,6 +145,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     calib::GyroSignal s;
     s.name = g.name;
     s.V = column(lab, g.column) * adc.to_V;
+    check_signal(lab, s.V, g.column, adc);
     check_not_constant(lab.csv_where, s.V, g.column,
                        "is the gyro connected, and is this its column?");
     s.datasheet = datasheet_of(g, meta, m);
@@ -145,6 +172,12 @@ void read_timing(const LabRecording& lab, const io::InputMapping& m, LoadedInput
   }
   for (const auto& w : in.rest_periods) check_rest_period(w, in.t_s, lab.csv_name);
   in.release_t_s = m.release_t_s ? m.release_t_s : meta.release_t_s;
+  if (in.release_t_s) {
+    check_release(*in.release_t_s, in.t_s,
+                  m.release_t_s ? "--release-s (or the mapping file's release_t_s)"
+                                : lab.meta_name.value_or("recording.json") + ": release_t_s",
+                  lab.csv_name);
+  }
 }
 
 void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, LoadedInputs& out) {
@@ -167,6 +200,13 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
   }
   out.sources.pot_static = lab.pot_static_name;
   in.pot_static = *lab.pot_static;
+  // The table's own faults (one angle, a flat voltage) named by its file here: calibrate's
+  // messages name the recording.
+  try {
+    calib::fit_pot_static(*in.pot_static, 1);
+  } catch (const InputError& e) {
+    throw InputError(lab.pot_static_where + ": " + e.what());
+  }
 }
 
 }  // namespace

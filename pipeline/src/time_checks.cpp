@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/input_domains.hpp"
 
 namespace gyrorig::pipeline {
 
@@ -70,6 +71,47 @@ void check_rest_period(const calib::TimeWindow& w, const Eigen::VectorXd& t_s,
                      num(t_s(0)) + " to " + num(t_s(t_s.size() - 1)) +
                      " s); give a rest period inside the recording");
   }
+}
+
+void check_voltages(const std::string& where, const std::vector<long>& line,
+                    const Eigen::VectorXd& v, const std::string& column) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (const std::string why = io::domain_problem(v(i), io::domain::kLoggerVoltageV);
+        !why.empty()) {
+      throw InputError(where + " line " + std::to_string(line[static_cast<std::size_t>(i)]) +
+                       ", column '" + column + "': " + why);
+    }
+  }
+}
+
+void check_not_clipped(const std::string& where, const std::vector<long>& line,
+                       const Eigen::VectorXd& v, const std::string& column, double low_V,
+                       double high_V) {
+  Eigen::Index at_low = 0, at_high = 0, first = -1;
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    const bool low = v(i) <= low_V, high = v(i) >= high_V;  // false for NaN bounds
+    at_low += low;
+    at_high += high;
+    if ((low || high) && first < 0) first = i;
+  }
+  if (first < 0) return;
+  const bool high = at_high > 0;
+  throw InputError(where + " line " + std::to_string(line[static_cast<std::size_t>(first)]) +
+                   ", column '" + column + "': " + std::to_string(at_low + at_high) +
+                   " samples sit on the ADC's " + (high ? "top" : "bottom") + " code (" +
+                   num(high ? high_V : low_V) +
+                   " V): the signal was clipped (saturated), and a clipped swing cannot be "
+                   "calibrated; record it again with the logger's input range (adc "
+                   "input_min_V/input_max_V) around the whole signal");
+}
+
+void check_release(double release_t_s, const Eigen::VectorXd& t_s, const std::string& source,
+                   const std::string& csv_name) {
+  const double t0 = t_s(0), t1 = t_s(t_s.size() - 1);
+  if (release_t_s >= t0 && release_t_s <= t1) return;
+  throw InputError(source + ": release time " + num(release_t_s) + " s is outside " + csv_name +
+                   ", which spans " + num(t0) + " to " + num(t1) +
+                   " s; give the release on the recording's clock");
 }
 
 }  // namespace gyrorig::pipeline

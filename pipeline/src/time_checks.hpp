@@ -18,4 +18,18 @@ void check_not_constant(const std::string& where, const Eigen::VectorXd& v,
 void check_rest_period(const calib::TimeWindow& w, const Eigen::VectorXd& t_s,
                        const std::string& csv_name);
 
+// Every value a voltage a logger can read (io::domain::kLoggerVoltageV): a pot voltage of
+// 1e300 was reported as a swing too small.
+void check_voltages(const std::string& where, const std::vector<long>& line,
+                    const Eigen::VectorXd& v, const std::string& column);
+// The ADC's end codes [low_V, high_V] (NaN: unknown): a sample on either end was clipped, and
+// a clipped swing is not the pendulum's motion (it was reported as "the second-order model
+// needs 0 <= zeta < 1").
+void check_not_clipped(const std::string& where, const std::vector<long>& line,
+                       const Eigen::VectorXd& v, const std::string& column, double low_V,
+                       double high_V);
+// The release (named by `source`) inside the recording's time span.
+void check_release(double release_t_s, const Eigen::VectorXd& t_s, const std::string& source,
+                   const std::string& csv_name);
+
 }  // namespace gyrorig::pipeline

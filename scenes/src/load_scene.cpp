@@ -46,6 +46,21 @@ YAML::Node parse_scene_file(const std::string& path) {
   }
 }
 
+// The logger samples the truth trace, so it cannot be faster than it. Checked here, by the
+// key, rather than when the trial runs (where sample_rate_Hz: 1e9 was blamed on --truth-rate,
+// an option nobody gave).
+void check_logger_rate(const YAML::Node& root, const std::string& path, const Scene& s) {
+  const double logger_Hz = s.sensors.logger.sample_rate_Hz;
+  if (logger_Hz <= s.trial.internal_rate_Hz) return;
+  YAML::Node logger;
+  if (root["sensors"] && root["sensors"].IsMap()) logger = root["sensors"]["logger"];
+  YamlReader(logger, path, "sensors.logger")
+      .fail("sample_rate_Hz",
+            "the logger's " + core::format_number(logger_Hz) +
+                " Hz must be at most the truth trace's trial.internal_rate_Hz = " +
+                core::format_number(s.trial.internal_rate_Hz) + " Hz, which it samples");
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -87,6 +102,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     YamlReader sensors = r.child("sensors");
     s.sensors = read_sensors(sensors, s.rig);
   }
+  check_logger_rate(root, path, s);
   {
     YamlReader camera = r.child("camera");
     s.camera = read_camera(camera);

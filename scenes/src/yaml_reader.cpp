@@ -21,12 +21,6 @@ YAML::Node number_node(double v) {
   return YAML::Node(std::string(buf, res.ptr));
 }
 
-// Shortest text that reads back as the same double: 1e-09, not 1.0000000000000001e-09.
-std::string format_number(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 }  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
@@ -113,23 +107,7 @@ double YamlReader::to_number(const YAML::Node& n, const std::string& key) const 
 }
 
 void YamlReader::check_range(double v, const std::string& key, const Range& r) const {
-  const bool below = r.min_exclusive ? !(v > r.min) : v < r.min;
-  if (below || v > r.max) {
-    std::ostringstream os;
-    os << "value " << format_number(v) << " is out of range: must be ";
-    if (r.min_exclusive && std::isinf(r.max)) {
-      os << "greater than " << format_number(r.min);
-    } else if (std::isinf(r.max)) {
-      os << "at least " << format_number(r.min);
-    } else if (std::isinf(r.min)) {
-      os << "at most " << format_number(r.max);
-    } else if (r.min_exclusive) {
-      os << "greater than " << format_number(r.min) << " and at most " << format_number(r.max);
-    } else {
-      os << "between " << format_number(r.min) << " and " << format_number(r.max);
-    }
-    fail(key, os.str());
-  }
+  if (const std::string why = core::range_problem(v, r); !why.empty()) fail(key, why);
 }
 
 double YamlReader::number(const std::string& key, double def, Range range) {

@@ -57,6 +57,13 @@ struct Range {
   bool unbounded() const { return !bounded_below() && !bounded_above(); }
 };
 
+// Shortest text that reads back as the same double: 1e-09, not 1.0000000000000001e-09.
+std::string format_number(double v);
+
+// Empty when v lies in r; otherwise "value V is out of range: must be greater than A and at
+// most B" (or "at least", "at most", "between"), or "must be a finite number" for NaN.
+std::string range_problem(double v, const Range& r);
+
 // Field flags: how the users treat a field beyond its unit, range and doc.
 enum Flag : unsigned {
   kRequired = 1u << 0,       // the scene must give it (no default serves)

@@ -44,8 +44,13 @@ struct InputMapping {
   std::optional<double> nominal_scale_V_per_dps, scale_tolerance_pct, nominal_zero_rate_V;
 };
 
+// What "units" and "time.unit" (--units, --time-unit) may be.
+inline const std::vector<std::string> kValueUnits{"V", "counts"};
+inline const std::vector<std::string> kTimeUnits{"s", "ms", "us"};
+
 // Reads a mapping file (JSON, layout in docs/calibrate.md). Relative paths in it are taken
-// relative to the mapping file's folder. Unknown keys are errors (a typo must not be ignored).
+// relative to the mapping file's folder. Unknown keys are errors (a typo must not be ignored),
+// and every number must lie in its domain (io/input_domains.hpp), as its option must.
 InputMapping read_mapping_file(const std::filesystem::path& file);
 
 // `over`'s set fields replace `base`'s (gyros and rest periods as whole lists).

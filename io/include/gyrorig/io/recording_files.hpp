@@ -19,12 +19,15 @@ namespace gyrorig::io {
 struct ChannelMeta {
   std::string name, column, unit, kind, part;
   bool calibrate = false;
+  std::optional<int> pivot_axis_sign;  // +1 or -1, on the channels to calibrate
   calib::GyroDatasheet sheet;
 };
 
 struct RecordingMeta {
   std::optional<double> sample_rate_Hz, release_t_s, lsb_V, vref_V;
+  std::optional<double> input_min_V, input_max_V;  // the ADC's range: a value at its ends clipped
   std::optional<int> bits;
+  std::optional<long> samples;  // rows of recording.csv
   std::optional<std::vector<calib::TimeWindow>> rest_periods;
   std::vector<ChannelMeta> channels;
 };
