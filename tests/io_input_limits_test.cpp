@@ -12,6 +12,7 @@
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/mapping_file.hpp"
 #include "gyrorig/io/recording_files.hpp"
+#include "support/scene_error_of.hpp"
 
 namespace gyrorig::io {
 namespace {
@@ -25,22 +26,14 @@ fs::path scratch(const std::string& name, const std::string& text) {
   return p;
 }
 
-template <class F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const core::InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using gyrorig::testing::scene_error_of;
 
 TEST(InputLimits, ALineOverTheLimitIsRefusedWithItsNumber) {
   const std::string longest = "0." + std::string(core::kMaxLineBytes - 2, '0');  // a number
   const fs::path ok = scratch("ok.csv", "a\n" + longest + "\n");
   EXPECT_EQ(read_csv(ok, {{"a", ""}}).columns[0].size(), 1);
   const fs::path bad = scratch("long.csv", "a\n1\n" + longest + "0\n");
-  EXPECT_EQ(error_of([&] {
+  EXPECT_EQ(scene_error_of([&] {
               read_csv(bad, {{"a", ""}});
             }),
             bad.string() +
@@ -55,11 +48,12 @@ TEST(InputLimits, DevicesAndOversizedFilesAreRefusedByEveryReader) {
            [] { read_csv("/dev/zero", {}); }, [] { read_recording_json("/dev/zero"); },
            [] { read_mapping_file("/dev/zero"); },
            [] { read_pot_static_csv("/dev/zero", false, 0.0); }}) {
-    EXPECT_EQ(error_of(read).rfind("/dev/zero: is not a regular file", 0), 0u) << error_of(read);
+    EXPECT_EQ(scene_error_of(read).rfind("/dev/zero: is not a regular file", 0), 0u)
+        << scene_error_of(read);
   }
   const fs::path big = scratch("big.json", "{}");
   fs::resize_file(big, core::kMaxSmallFileBytes + 1);
-  EXPECT_NE(error_of([&] { read_recording_json(big); }).find("more than the limit of 1 MiB"),
+  EXPECT_NE(scene_error_of([&] { read_recording_json(big); }).find("more than the limit of 1 MiB"),
             std::string::npos);
   fs::remove(big);
 }
@@ -75,7 +69,7 @@ TEST(InputLimits, AByteOrderMarkBeforeTheHeaderIsDropped) {
 TEST(InputLimits, ALongBadFieldIsEchoedCut) {
   const std::string field(10'000, 'x');
   const fs::path f = scratch("field.csv", "a\n" + field + "\n");
-  const std::string msg = error_of([&] { read_csv(f, {{"a", ""}}); });
+  const std::string msg = scene_error_of([&] { read_csv(f, {{"a", ""}}); });
   EXPECT_EQ(msg, f.string() + " line 2, column 'a': '" + std::string(core::kMaxEchoChars, 'x') +
                      "…' is not a finite number; repair or delete the line");
   fs::remove(f);

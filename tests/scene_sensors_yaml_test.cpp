@@ -135,6 +135,16 @@ TEST(SensorsYaml, RejectsBadValuesNamingTheKey) {
                              "          noise_density_dps_per_rtHz: -0.01\n"),
             "7: sensors.board.gyro.axes.x.noise_density_dps_per_rtHz: value -0.01 is out of range: "
             "must be at least 0");
+  // The slow terms are bounded where they stop meaning anything (1e308 wrote -nan into
+  // recording.csv, issue 9).
+  EXPECT_EQ(error_of(kHead + "sensors:\n  board:\n    gyro:\n      axes:\n        y:\n"
+                             "          rate_random_walk_dps_per_rts: 1e308\n"),
+            "7: sensors.board.gyro.axes.y.rate_random_walk_dps_per_rts: value 1e+308 is out of "
+            "range: must be between 0 and 1000");
+  EXPECT_EQ(error_of(kHead + "sensors:\n  board:\n    gyro:\n      axes:\n        y:\n"
+                             "          bias_instability_tau_max_s: 1e308\n"),
+            "7: sensors.board.gyro.axes.y.bias_instability_tau_max_s: value 1e+308 is out of "
+            "range: must be between 1e-06 and 1e+07");
   // An output the part does not have, and the own axis in cross_axis_pct.
   EXPECT_EQ(error_of(kHead + "sensors:\n  board:\n    gyro:\n      axes:\n        z: {}\n"),
             "6: sensors.board.gyro.axes.z: unknown key (check the spelling; scenes/README.md "

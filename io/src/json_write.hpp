@@ -20,6 +20,12 @@ inline const char* const kAxis[] = {"x", "y", "z"};
 void append_number(std::string& out, double v);
 // The same with `digits` significant digits, as printf's %.<digits>g writes it.
 void append_number(std::string& out, double v, int digits);
+// A CSV writer never writes nan or inf (rate_random_walk_dps_per_rts=1e308 wrote -nan into
+// recording.csv with exit 0): throws InputError naming the file, the column and the row, as
+// the input that drove the signal beyond double range is the cause.
+// `row` counts the data rows from 0 (line row + 2 of the file).
+[[noreturn]] void non_finite_sample(const char* file, const std::string& column, std::size_t row,
+                                    double v);
 nlohmann::json vec3(const std::array<double, 3>& v);
 nlohmann::json vec3(const Eigen::Vector3d& v);
 // Writes a struct's fields (sensors/suite_fields.hpp) under their keys, nested structs as

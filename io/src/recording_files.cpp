@@ -47,7 +47,12 @@ std::string recording_csv(const sensors::SuiteRecording& r) {
     append_number(out, r.t_s[n]);
     for (Eigen::Index c = 0; c < r.V.cols(); ++c) {
       out += ',';
-      append_number(out, r.V(n, c));
+      const double v = r.V(n, c);
+      if (!std::isfinite(v)) {
+        non_finite_sample(kRecordingCsv, r.channels[static_cast<std::size_t>(c)].name + "_V",
+                          static_cast<std::size_t>(n), v);
+      }
+      append_number(out, v);
     }
     out += '\n';
   }
@@ -56,7 +61,12 @@ std::string recording_csv(const sensors::SuiteRecording& r) {
 
 std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows) {
   std::string out = "trial,angle_deg,pot_V,pot_std_V\n";
-  for (const auto& row : rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& row = rows[i];
+    for (const auto& [name, v] :
+         {std::pair<const char*, double>{"pot_V", row.pot_V}, {"pot_std_V", row.pot_std_V}}) {
+      if (!std::isfinite(v)) non_finite_sample(kPotStaticCsv, name, i, v);
+    }
     out += std::to_string(row.trial);
     out += ',';
     append_number(out, row.angle_deg);

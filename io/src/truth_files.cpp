@@ -1,5 +1,6 @@
 #include "gyrorig/io/truth_files.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "gyrorig/core/units.hpp"
@@ -94,12 +95,16 @@ const GyroTruth& gyro_truth_of(const std::vector<GyroTruth>& gyros, const std::s
   throw std::logic_error("no gyro truth for channel " + name);
 }
 
+const char* const kTruthColumns[] = {"t_s",         "theta_deg",  "omega_dps",  "alpha_dps2",
+                                     "imu_wx_dps",  "imu_wy_dps", "imu_wz_dps", "imu_fx_m_s2",
+                                     "imu_fy_m_s2", "imu_fz_m_s2"};
+
 }  // namespace
 
 std::string truth_csv(const sim::TruthTrace& t) {
-  std::string out =
-      "t_s,theta_deg,omega_dps,alpha_dps2,imu_wx_dps,imu_wy_dps,imu_wz_dps,"
-      "imu_fx_m_s2,imu_fy_m_s2,imu_fz_m_s2\n";
+  std::string out;
+  for (const char* c : kTruthColumns) out.append(out.empty() ? "" : ",").append(c);
+  out += '\n';
   out.reserve(out.size() + t.size() * 10 * 18);
   // Adding 0.0 turns -0 into 0, so a value at rest reads the same whatever its sign history.
   const auto deg = [](double rad) { return rad * kDegPerRad + 0.0; };
@@ -120,6 +125,7 @@ std::string truth_csv(const sim::TruthTrace& t) {
       if (i > 0) out += ',';
       // 10 significant digits (printf's %.10g): far below any sensor's resolution, and
       // stable text; to_chars writes it without fmt's per-call parsing of the format.
+      if (!std::isfinite(row[i])) non_finite_sample(kTruthCsv, kTruthColumns[i], k, row[i]);
       append_number(out, row[i], 10);
     }
     out += '\n';

@@ -121,15 +121,22 @@ void visit_fields(V& v, S& a) {
           rail("output rail, high", "> `rail_low_V`").shown_default("supply − 0.05"));
   v.field("noise_density_dps_per_rtHz", a.noise_density_dps_per_rtHz,
           {"°/s/√Hz", "white rate noise N (Allan deviation at 1 s)", Range::non_negative()});
+  // The slow terms are bounded where they stop meaning anything, which also keeps their
+  // arithmetic finite: 1e308 overflowed the walk's sum and wrote -nan into recording.csv. A
+  // drift of 1000 °/s in a second (B or K) is twice the IDG parts' full scale, so the output
+  // would sit on its rails; a correlation time under a microsecond is white noise at any
+  // logger rate, and one over 10^7 s (four months) a constant bias in any recording.
+  const Range slow_dps = Range::between(0.0, 1000.0);
+  const Range tau_s = Range::between(1e-6, 1e7);
   v.field("bias_instability_dps", a.bias_instability_dps,
-          {"°/s", "flicker coefficient B (Allan floor 0.664 B)", Range::non_negative()});
+          {"°/s", "flicker coefficient B (Allan floor 0.664 B)", slow_dps});
   v.field("bias_instability_tau_min_s", a.bias_instability_tau_min_s,
-          {"s", "shortest correlation time of the flicker bank", Range::positive()});
+          {"s", "shortest correlation time of the flicker bank", tau_s});
   v.field("bias_instability_tau_max_s", a.bias_instability_tau_max_s,
-          FieldInfo("s", "longest correlation time of the flicker bank", Range::positive())
+          FieldInfo("s", "longest correlation time of the flicker bank", tau_s)
               .and_also("> `bias_instability_tau_min_s`"));
   v.field("rate_random_walk_dps_per_rts", a.rate_random_walk_dps_per_rts,
-          {"(°/s)/√s", "rate random walk K", Range::non_negative()});
+          {"(°/s)/√s", "rate random walk K", slow_dps});
   v.field("bias_tc_dps_per_C", a.bias_tc_dps_per_C, {"°/s/°C", "zero-rate drift with temperature"});
   v.field("scale_tc_pct_per_C", a.scale_tc_pct_per_C,
           {"%/°C", "sensitivity drift with temperature", Range::between(-10.0, 10.0)});
