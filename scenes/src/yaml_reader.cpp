@@ -14,11 +14,16 @@ std::string where(const std::string& file, int line) {
 }
 
 // Shortest text that reads back as the same double: scene.yaml shows 0.03, not
-// 0.029999999999999999, and still repeats the run exactly.
+// 0.029999999999999999, and still repeats the run exactly. An exponent form gets a decimal
+// point (2.0e-04, not 2e-04): YAML 1.1 (PyYAML) reads a float only with a '.', and to_chars
+// always writes the exponent's sign, which 1.1 also needs.
 YAML::Node number_node(double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return YAML::Node(std::string(buf, res.ptr));
+  std::string text(buf, res.ptr);
+  const auto e = text.find('e');
+  if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
+  return YAML::Node(text);
 }
 
 }  // namespace
