@@ -47,6 +47,20 @@ int run_cli(int argc, const char* const* argv) {
   add_calibrate_command(app);
   add_render_command(app);
   add_run_command(app);
+  // CLI11 says "A subcommand is required" for a mistyped one: name it and the choices.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      fmt::print(stderr, "gyrorig: error: unknown command {}; commands: {} (gyrorig --help)\n",
+                 core::excerpt(argv[1]), names);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -73,5 +73,15 @@ TEST(InputLimits, EchoedTextIsCutAtWholeCharacters) {
   EXPECT_EQ(format_bytes(1000), "1000 bytes");
 }
 
+TEST(InputLimits, Utf8IsCheckedByTheRfc3629Rules) {
+  EXPECT_EQ(utf8_problem("plain ascii"), "");
+  EXPECT_EQ(utf8_problem("caf\xC3\xA9 \xE2\x82\xAC \xF0\x9F\x98\x80"), "");       // é € 😀
+  EXPECT_EQ(utf8_problem("caf\xE9"), "byte 0xE9 at offset 3 is not UTF-8");       // Latin-1
+  EXPECT_EQ(utf8_problem("\xC0\xAF"), "byte 0xC0 at offset 0 is not UTF-8");      // overlong '/'
+  EXPECT_EQ(utf8_problem("\xED\xA0\x80"), "byte 0xED at offset 0 is not UTF-8");  // surrogate
+  EXPECT_EQ(utf8_problem("\xF4\x90\x80\x80"), "byte 0xF4 at offset 0 is not UTF-8");  // > U+10FFFF
+  EXPECT_EQ(utf8_problem("ab\xE2\x82"), "byte 0xE2 at offset 2 is not UTF-8");        // cut short
+}
+
 }  // namespace
 }  // namespace gyrorig::core

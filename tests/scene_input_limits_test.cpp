@@ -69,5 +69,32 @@ TEST(SceneLimits, ALoggerFasterThanTheTruthTraceNamesItsKey) {
   fs::remove(f);
 }
 
+TEST(SceneLimits, AStringThatIsNotUtf8IsRefusedByItsKey) {
+  // It crashed the JSON writer after four files were written.
+  const fs::path f = scratch("latin1.yaml", "scene:\n  name: caf\xE9\n");
+  EXPECT_EQ(error_of(f), f.string() +
+                             ":2: scene.name: byte 0xE9 at offset 3 is not UTF-8; save "
+                             "the scene as UTF-8");
+  const fs::path g = scratch("latin1_part.yaml",
+                             "scene: {name: x}\nrig:\n  dead_weights:\n"
+                             "    - {name: \"w\xFF\", mass_kg: 0.1}\n");
+  EXPECT_EQ(error_of(g), g.string() +
+                             ":4: rig.dead_weights[0].name: byte 0xFF at offset 1 is not "
+                             "UTF-8; save the scene as UTF-8");
+  fs::remove(f);
+  fs::remove(g);
+}
+
+TEST(SceneLimits, ABadSetValueIsTheSetsNotTheFileLine) {
+  // It named the file's line of the key it replaced.
+  try {
+    load_scene(default_scene_path(), {"rig.bob.mass_kg=abc"});
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              default_scene_path() + " (--set): rig.bob.mass_kg: expected a number, got 'abc'");
+  }
+}
+
 }  // namespace
 }  // namespace gyrorig::scene

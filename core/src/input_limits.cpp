@@ -1,5 +1,6 @@
 #include "gyrorig/core/input_limits.hpp"
 
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -51,6 +52,50 @@ std::string read_input_file(const fs::path& file, std::uintmax_t max_bytes,
                      "grew past the limit of " + format_bytes(max_bytes) + " while being read");
   }
   return text;
+}
+
+namespace {
+
+// The length of the UTF-8 sequence at text[i], or 0 if it is not a valid one (RFC 3629).
+std::size_t utf8_length(std::string_view text, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[i + k]); };
+  const unsigned char lead = b(0);
+  if (lead < 0x80) return 1;
+  std::size_t len = 0;
+  unsigned char lo = 0x80, hi = 0xBF;  // the allowed range of the second byte
+  if (lead >= 0xC2 && lead <= 0xDF) {
+    len = 2;
+  } else if (lead >= 0xE0 && lead <= 0xEF) {
+    len = 3;
+    if (lead == 0xE0) lo = 0xA0;  // overlong
+    if (lead == 0xED) hi = 0x9F;  // surrogates
+  } else if (lead >= 0xF0 && lead <= 0xF4) {
+    len = 4;
+    if (lead == 0xF0) lo = 0x90;  // overlong
+    if (lead == 0xF4) hi = 0x8F;  // past U+10FFFF
+  } else {
+    return 0;
+  }
+  if (i + len > text.size() || b(1) < lo || b(1) > hi) return 0;
+  for (std::size_t k = 2; k < len; ++k) {
+    if (b(k) < 0x80 || b(k) > 0xBF) return 0;
+  }
+  return len;
+}
+
+}  // namespace
+
+std::string utf8_problem(std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t len = utf8_length(text, i);
+    if (len == 0) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "0x%02X", static_cast<unsigned char>(text[i]));
+      return "byte " + std::string(hex) + " at offset " + std::to_string(i) + " is not UTF-8";
+    }
+    i += len;
+  }
+  return {};
 }
 
 std::string excerpt(std::string_view text) {

@@ -113,8 +113,10 @@ std::vector<int> column_indices(const fs::path& file, long line_no,
 double parse_field(std::string_view s, const fs::path& file, long line_no,
                    const std::string& column) {
   double v = 0.0;
-  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
+  // from_chars refuses the '+' that some loggers write before positive numbers.
+  const std::string_view digits = s.size() > 1 && s[0] == '+' && s[1] != '-' ? s.substr(1) : s;
+  const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
+  if (r.ec != std::errc() || r.ptr != digits.data() + digits.size() || !std::isfinite(v)) {
     throw InputError(file.string() + " line " + std::to_string(line_no) + ", column '" + column +
                      "': " + (s.empty() ? std::string("an empty field") : core::excerpt(s)) +
                      " is not a finite number; repair or delete the line");

@@ -7,6 +7,7 @@
 #include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "time_checks.hpp"
@@ -39,7 +40,7 @@ Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   Adc a;
   a.units = m.units.value_or("V");
   if (a.units != "V" && a.units != "counts") {
-    throw InputError("--units '" + a.units + "': give V or counts");
+    throw InputError("units " + core::excerpt(a.units) + ": give V or counts");
   }
   const std::optional<int> bits = m.adc_bits ? m.adc_bits : meta.bits;
   const std::optional<double> vref = m.adc_vref_V ? m.adc_vref_V : meta.vref_V;
@@ -51,7 +52,9 @@ Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   }
   const bool counts = a.units == "counts";
   if (counts && !(a.volts_per_count > 0.0)) {
-    throw InputError("--units counts needs the ADC: give --adc-bits N and --adc-vref-V V");
+    throw InputError(
+        "units counts needs the ADC: give --adc-bits N and --adc-vref-V V (or adc bits and "
+        "vref_V in the mapping file or recording.json)");
   }
   a.lsb_V = counts ? a.volts_per_count : meta.lsb_V.value_or(a.volts_per_count);
   a.to_V = counts ? a.volts_per_count : 1.0;
@@ -125,6 +128,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
   if (!plan.time_column.empty()) {
     in.t_s = column(lab, plan.time_column) * time_scale(m.time_unit.value_or("s"), "--time-unit");
     check_time(lab.csv_where, lab.line, in.t_s, plan.time_column);
+    check_time_unit(lab.csv_where, in.t_s, plan.time_column, m.time_unit.value_or("s"));
   } else {
     const std::optional<double> rate = m.sample_rate_Hz ? m.sample_rate_Hz : meta.sample_rate_Hz;
     if (!rate || !(*rate > 0.0)) {
@@ -184,7 +188,10 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
   auto& in = out.input;
   if (m.pot_slope_V_per_deg || m.pot_offset_V) {
     if (!m.pot_slope_V_per_deg || !m.pot_offset_V) {
-      throw InputError("give both --pot-slope-V-per-deg and --pot-offset-V, or a pot_static.csv");
+      throw InputError(
+          "give both the pot's slope and offset (--pot-slope-V-per-deg and --pot-offset-V, or "
+          "the mapping file's pot_calibration slope_V_per_deg and offset_V), or a "
+          "pot_static.csv");
     }
     try {
       in.pot_given = calib::pot_fit_from_line(*m.pot_slope_V_per_deg, *m.pot_offset_V);
@@ -206,6 +213,19 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
     calib::fit_pot_static(*in.pot_static, 1);
   } catch (const InputError& e) {
     throw InputError(lab.pot_static_where + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// calibration.json names the gyros, their columns and the input files: JSON is UTF-8, and a
+// stray byte crashed its writer (exit status 1) after the calibration had run.
+void check_utf8(const std::string& what, const std::string& text) {
+  if (const std::string why = core::utf8_problem(text); !why.empty()) {
+    throw InputError(what + " " + core::excerpt(text) + ": " + why +
+                     "; it is written into calibration.json, which must be UTF-8");
   }
 }
 
@@ -236,6 +256,17 @@ ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta
                          plan.gyros[j].column + "' and '" + plan.gyros[i].column +
                          "'); give each gyro its own name");
       }
+    }
+  }
+  // A gyro read from the time or the pot column would be calibrated without a word.
+  for (const auto& g : plan.gyros) {
+    // Both are written into calibration.json, which must be UTF-8.
+    check_utf8("gyro name", g.name);
+    check_utf8("gyro column", g.column);
+    if (g.column == plan.time_column || g.column == plan.pot_column) {
+      throw InputError("gyro '" + g.name + "': column '" + g.column + "' is the " +
+                       (g.column == plan.time_column ? "time" : "potentiometer") +
+                       " column; give the gyro's own column with --gyro NAME=COLUMN");
     }
   }
   if (plan.gyros.empty()) {
@@ -276,6 +307,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   LabRecording lab;
   lab.csv_where = csv.string();
   lab.csv_name = csv.filename().string();
+  check_utf8("file name", lab.csv_name);
   std::optional<fs::path> meta_file;
   if (!m.no_recording_json) {
     if (m.recording_json) {
@@ -290,6 +322,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   if (meta_file) {
     lab.meta = io::read_recording_json(*meta_file);
     lab.meta_name = meta_file->filename().string();
+    check_utf8("file name", *lab.meta_name);
   }
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
@@ -314,6 +347,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
     if (fs::exists(p, ec)) {
       lab.pot_static = io::read_pot_static_csv(p, adc.units == "counts", adc.volts_per_count);
       lab.pot_static_name = p.filename().string();
+      check_utf8("file name", *lab.pot_static_name);
     }
   }
   return calibration_inputs(lab, m);

@@ -52,6 +52,18 @@ void check_time(const std::string& where, const std::vector<long>& line, const E
   }
 }
 
+void check_time_unit(const std::string& where, const Eigen::VectorXd& t_s,
+                     const std::string& column, const std::string& unit) {
+  // check_time has made the steps uniform: the mean step is the step.
+  const double rate_Hz = static_cast<double>(t_s.size() - 1) / (t_s(t_s.size() - 1) - t_s(0));
+  if (const std::string why = io::domain_problem(rate_Hz, io::domain::kSampleRateHz);
+      !why.empty()) {
+    throw InputError(where + ", column '" + column + "': its time steps in " + unit + " give " +
+                     num(rate_Hz) + " samples per second, which " + why +
+                     "; is the time unit right (--time-unit s, ms or us)?");
+  }
+}
+
 void check_not_constant(const std::string& where, const Eigen::VectorXd& v, const std::string& col,
                         const std::string& what) {
   if (v.size() > 0 && v.maxCoeff() - v.minCoeff() <= 0.0) {

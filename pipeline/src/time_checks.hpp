@@ -12,6 +12,10 @@ namespace gyrorig::pipeline {
 // Increasing and uniform (each step within 5 % of the median step), at least 3 rows.
 void check_time(const std::string& where, const std::vector<long>& line, const Eigen::VectorXd& t,
                 const std::string& column);
+// The rate the time stamps give (in `unit`) is a logger's (io::domain::kSampleRateHz): a
+// wrong unit (ms for s) otherwise showed only as a filter too long for the signal.
+void check_time_unit(const std::string& where, const Eigen::VectorXd& t_s,
+                     const std::string& column, const std::string& unit);
 void check_not_constant(const std::string& where, const Eigen::VectorXd& v,
                         const std::string& column, const std::string& what);
 // At least 10 samples of the recording (named csv_name) inside the window.

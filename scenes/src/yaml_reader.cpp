@@ -1,5 +1,7 @@
 #include "yaml_reader.hpp"
 
+#include "gyrorig/core/input_limits.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -175,10 +177,20 @@ bool YamlReader::boolean(const std::string& key, bool def) {
   return v;
 }
 
+std::string YamlReader::text_value(const std::string& key) const {
+  std::string v = scalar_node(key).Scalar();
+  // Names and descriptions reach JSON files (truth.json, calibration.json), which must be
+  // UTF-8: a stray Latin-1 byte crashed the JSON writer after four files were written.
+  if (const std::string why = core::utf8_problem(v); !why.empty()) {
+    fail(key, why + "; save the scene as UTF-8");
+  }
+  return v;
+}
+
 std::string YamlReader::text(const std::string& key, const std::string& def) {
   read_.insert(key);
   std::string v = def;
-  if (has(key)) v = scalar_node(key).Scalar();
+  if (has(key)) v = text_value(key);
   (*resolved_)[key] = v;
   return v;
 }
@@ -186,7 +198,7 @@ std::string YamlReader::text(const std::string& key, const std::string& def) {
 std::string YamlReader::required_text(const std::string& key) {
   read_.insert(key);
   if (!has(key)) fail(key, "required key is missing");
-  std::string v = scalar_node(key).Scalar();
+  std::string v = text_value(key);
   (*resolved_)[key] = v;
   return v;
 }
@@ -199,7 +211,7 @@ std::string YamlReader::choice(const std::string& key, const std::string& def,
   }
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  fail(key, "'" + v + "' is not one of: " + list);
+  fail(key, core::excerpt(v) + " is not one of: " + list);
 }
 
 std::vector<double> YamlReader::numbers(const std::string& key, const std::vector<double>& def,
@@ -311,6 +323,9 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       chain.push_back(seq[*index]);
     } else {
       if (last) {
+        // A fresh key node, without the file's line: an error in the value is then reported
+        // as the --set's, not as the file line it replaced.
+        if (cur.IsMap() && cur[part]) cur.remove(part);
         cur[part] = value;
         return;
       }

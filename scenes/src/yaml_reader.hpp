@@ -68,6 +68,7 @@ class YamlReader {
   std::string key_path(const std::string& key) const;
   int line_of(const std::string& key) const;
   YAML::Node scalar_node(const std::string& key) const;
+  std::string text_value(const std::string& key) const;  // a scalar, checked to be UTF-8
   double to_number(const YAML::Node& n, const std::string& key) const;
   void check_range(double v, const std::string& key, const Range& r) const;
 

@@ -38,6 +38,10 @@ std::string read_input_file(const std::filesystem::path& file, std::uintmax_t ma
 // ended with "…" when it was longer.
 std::string excerpt(std::string_view text);
 
+// Empty when `text` is valid UTF-8 (no overlong forms, surrogates or code points past
+// U+10FFFF); otherwise where it is not ("byte 0xE9 at offset 4 is not UTF-8").
+std::string utf8_problem(std::string_view text);
+
 // A byte count as "1 MiB", "1 GiB", "64 KiB" when exact, else bytes.
 std::string format_bytes(std::uintmax_t bytes);
 
