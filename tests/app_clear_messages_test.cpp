@@ -7,30 +7,19 @@
 #include <fstream>
 
 #include "app_calib_fixtures.hpp"
-#include "commands.hpp"
+#include "app_run_cli.hpp"
 
 namespace gyrorig::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int status = -1;
-  std::string err;
-};
-
-Outcome gyrorig(const std::vector<std::string>& words) {
-  std::vector<const char*> argv{"gyrorig"};
-  for (const auto& w : words) argv.push_back(w.c_str());
-  ::testing::internal::CaptureStderr();
-  Outcome o;
-  o.status = run_cli(static_cast<int>(argv.size()), argv.data());
-  o.err = ::testing::internal::GetCapturedStderr();
-  return o;
+test::CliOutcome gyrorig(const std::vector<std::string>& words) {
+  return test::run_cli_captured(words);
 }
 
 void expect_says(const std::vector<std::string>& words, const std::string& says) {
-  const Outcome o = gyrorig(words);
+  const test::CliOutcome o = gyrorig(words);
   EXPECT_EQ(o.status, 2) << ::testing::PrintToString(words) << "\n" << o.err;
   EXPECT_NE(o.err.find(says), std::string::npos) << o.err << "\n  lacks: " << says;
 }
@@ -99,7 +88,7 @@ TEST_F(ClearCalibrateMessages, APlusSignedNumberIsANumber) {
   }
   in.close();
   std::ofstream(csv) << text;
-  const Outcome o = gyrorig(calibrate({}));
+  const test::CliOutcome o = gyrorig(calibrate({}));
   EXPECT_EQ(o.status, 0) << o.err;
 }
 

@@ -10,7 +10,7 @@
 #include <functional>
 
 #include "app_calib_fixtures.hpp"
-#include "commands.hpp"
+#include "app_run_cli.hpp"
 #include "support/run_gyrorig.hpp"
 
 namespace gyrorig::app {
@@ -19,28 +19,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Outcome {
-  int status = -1;
-  std::string err;
-};
-
 // gyrorig calibrate DIR ARGS... in process, stderr captured.
-Outcome calibrate(const fs::path& dir, const std::vector<std::string>& args) {
-  std::vector<std::string> words{"gyrorig",
-                                 "calibrate",
-                                 dir.string(),
-                                 "--no-figures",
-                                 "-q",
-                                 "--out",
-                                 (dir / "calibration.json").string()};
+test::CliOutcome calibrate(const fs::path& dir, const std::vector<std::string>& args) {
+  std::vector<std::string> words{"calibrate", dir.string(), "--no-figures",
+                                 "-q",        "--out",      (dir / "calibration.json").string()};
   words.insert(words.end(), args.begin(), args.end());
-  std::vector<const char*> argv;
-  for (const auto& w : words) argv.push_back(w.c_str());
-  ::testing::internal::CaptureStderr();
-  Outcome o;
-  o.status = run_cli(static_cast<int>(argv.size()), argv.data());
-  o.err = ::testing::internal::GetCapturedStderr();
-  return o;
+  return test::run_cli_captured(words);
 }
 
 class HostileInput : public ::testing::Test {
@@ -53,7 +37,7 @@ class HostileInput : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   void expect_refused(const std::vector<std::string>& args, const std::string& says) {
-    const Outcome o = calibrate(dir_, args);
+    const test::CliOutcome o = calibrate(dir_, args);
     EXPECT_EQ(o.status, 2) << ::testing::PrintToString(args) << "\n" << o.err;
     EXPECT_NE(o.err.find(says), std::string::npos) << o.err << "\n  lacks: " << says;
     EXPECT_FALSE(fs::exists(dir_ / "calibration.json"));
@@ -70,7 +54,7 @@ class HostileInput : public ::testing::Test {
 };
 
 TEST_F(HostileInput, TheUneditedFolderCalibrates) {
-  const Outcome o = calibrate(dir_, {});
+  const test::CliOutcome o = calibrate(dir_, {});
   EXPECT_EQ(o.status, 0) << o.err;
 }
 
