@@ -16,7 +16,8 @@ CLI::Validator seed_validator() {
             !s.empty() && s.size() <= 19 &&
             std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
         if (!digits || (s.size() == 19 && s > "9223372036854775807")) {
-          return "the seed must be a whole number from 0 to 9223372036854775807, got '" + s + "'";
+          return "the seed must be a whole number from 0 to 9223372036854775807, got " +
+                 core::excerpt(s);
         }
         return {};
       },

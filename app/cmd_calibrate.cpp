@@ -7,6 +7,7 @@
 
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::app {
 
@@ -30,7 +31,7 @@ struct CalibrateArgs {
 io::GyroColumn gyro_from_arg(const std::string& g) {
   const auto eq = g.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
-    throw InputError("--gyro '" + g + "': give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
+    throw InputError("--gyro " + core::excerpt(g) + ": give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
   }
   return {g.substr(0, eq), g.substr(eq + 1), {}, {}, {}, {}, {}};
 }

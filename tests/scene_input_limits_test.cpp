@@ -85,6 +85,15 @@ TEST(SceneLimits, AStringThatIsNotUtf8IsRefusedByItsKey) {
   fs::remove(g);
 }
 
+TEST(SceneLimits, ALongBadValueIsEchoedCut) {
+  const fs::path f =
+      scratch("long.yaml",
+              "scene: {name: x}\nrig:\n  bob:\n    mass_kg: " + std::string(100'000, 'x') + "\n");
+  EXPECT_EQ(error_of(f), f.string() + ":4: rig.bob.mass_kg: expected a number, got '" +
+                             std::string(core::kMaxEchoChars, 'x') + "…'");
+  fs::remove(f);
+}
+
 TEST(SceneLimits, ABadSetValueIsTheSetsNotTheFileLine) {
   // It named the file's line of the key it replaced.
   try {

@@ -98,8 +98,8 @@ std::string utf8_problem(std::string_view text) {
   return {};
 }
 
-std::string excerpt(std::string_view text) {
-  std::string out = "'";
+std::string cut(std::string_view text) {
+  std::string out;
   std::size_t chars = 0, i = 0;
   for (; i < text.size() && chars < kMaxEchoChars; ++chars) {
     // A UTF-8 sequence is copied whole: its lead byte says how long it is.
@@ -109,8 +109,12 @@ std::string excerpt(std::string_view text) {
     i += len;
   }
   if (i < text.size()) out += "…";
-  out += "'";
   return out;
+}
+
+std::string excerpt(std::string_view text) {
+  // Appended: GCC 12 warns falsely (-Wrestrict) on chained string operator+.
+  return std::string("'").append(cut(text)).append("'");
 }
 
 }  // namespace gyrorig::core

@@ -75,7 +75,8 @@ const Eigen::VectorXd& column(const LabRecording& lab, const std::string& name) 
   if (it == lab.columns.end()) {
     std::string names;
     for (const auto& h : lab.header) names += (names.empty() ? "" : ", ") + h;
-    throw InputError(lab.csv_where + ": no column '" + name + "' (the header has: " + names + ")");
+    throw InputError(lab.csv_where + ": no column " + core::excerpt(name) +
+                     " (the header has: " + core::excerpt(names) + ")");
   }
   return it->second;
 }

@@ -3,8 +3,8 @@
 #include <charconv>
 #include <type_traits>
 
-#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 #include "scene_fields.hpp"
@@ -169,7 +169,7 @@ std::string with_key_tables(const std::string& readme) {
     const auto e = b == std::string::npos ? b : text.find(kEnd, b);
     if (e == std::string::npos) {
       throw core::InputError("scenes/README.md: no region for the key table '" + t.name + "' (" +
-                       begin.substr(0, begin.size() - 1) + " ... " + kEnd + ")");
+                             begin.substr(0, begin.size() - 1) + " ... " + kEnd + ")");
     }
     text.replace(b + begin.size(), e - b - begin.size(), t.markdown);
   }

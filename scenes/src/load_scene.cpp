@@ -71,7 +71,8 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
       apply_override(root, o);
     } catch (const YAML::Exception& e) {
       // A path yaml-cpp cannot walk (into a list or a value): the user's words, not its own.
-      throw core::InputError("--set " + o + ": no such key in " + path + " (" + e.msg + ")");
+      throw core::InputError("--set " + core::cut(o) + ": no such key in " + path + " (" + e.msg +
+                             ")");
     }
   }
 
@@ -85,7 +86,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.name = header.name;
     // The name is the scene's output folder under `gyrorig run --out DIR`.
     if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
-      r.child("scene").fail("name", "'" + s.name + "' " + why);
+      r.child("scene").fail("name", core::excerpt(s.name) + " " + why);
     }
     s.description = header.description;
     s.seed = header.seed;

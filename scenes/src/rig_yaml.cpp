@@ -5,6 +5,7 @@
 #include <string>
 
 #include "field_reader.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "sections.hpp"
 
 namespace gyrorig::scene {
@@ -18,7 +19,7 @@ sim::RigSpec read_rig(YamlReader& r) {
     const std::string& name = s.dead_weights[i].name;
     if (!names.insert(name).second) {
       fields.at("dead_weights[" + std::to_string(i) + "]")
-          .fail("name", "'" + name + "' names another part");
+          .fail("name", core::excerpt(name) + " names another part");
     }
   }
   if (!(s.frame.pivot_height_m > s.arm.length_m)) {

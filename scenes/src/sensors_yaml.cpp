@@ -3,8 +3,8 @@
 // potentiometer, op-amp, logger and static calibration, and the board's datasheet parts,
 // as-built equal to nominal until an axis says otherwise.
 #include "field_reader.hpp"
-#include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/sensors/presets.hpp"
 #include "scene_fields.hpp"
 #include "sections.hpp"
 

@@ -107,9 +107,9 @@ double YamlReader::to_number(const YAML::Node& n, const std::string& key) const 
     fail(key, "must be a finite number, got NaN");
   }
   if (!YAML::convert<double>::decode(n, v)) {
-    fail(key, "expected a number, got '" + s + "'");
+    fail(key, "expected a number, got " + core::excerpt(s));
   }
-  if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + s + "'");
+  if (!std::isfinite(v)) fail(key, "must be a finite number, got " + core::excerpt(s));
   return v;
 }
 
@@ -153,7 +153,7 @@ std::int64_t YamlReader::integer(const std::string& key, std::int64_t def, std::
   if (has(key)) {
     const YAML::Node n = scalar_node(key);
     if (!YAML::convert<std::int64_t>::decode(n, v)) {
-      fail(key, "expected a whole number, got '" + n.Scalar() + "'");
+      fail(key, "expected a whole number, got " + core::excerpt(n.Scalar()));
     }
     if (v < min || v > max) {
       fail(key, "value " + std::to_string(v) + " is out of range: must be between " +
@@ -170,7 +170,7 @@ bool YamlReader::boolean(const std::string& key, bool def) {
   if (has(key)) {
     const YAML::Node n = scalar_node(key);
     if (!YAML::convert<bool>::decode(n, v)) {
-      fail(key, "expected true or false, got '" + n.Scalar() + "'");
+      fail(key, "expected true or false, got " + core::excerpt(n.Scalar()));
     }
   }
   (*resolved_)[key] = v;
@@ -273,17 +273,17 @@ void YamlReader::finish() {
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment) {
+  const std::string shown = core::cut(assignment);  // a 1 MB value is not echoed whole
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw core::InputError("--set " + assignment +
-                           ": expected KEY=VALUE, e.g. trial.release_deg=-30");
+    throw core::InputError("--set " + shown + ": expected KEY=VALUE, e.g. trial.release_deg=-30");
   }
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw core::InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
+    throw core::InputError("--set " + shown + ": value is not valid YAML: " + e.msg);
   }
   // Walk by index-aware path: "a.b[2].c".
   std::vector<YAML::Node> chain{root};
@@ -292,18 +292,18 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     const auto dot = path.find('.', start);
     std::string part =
         path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw core::InputError("--set " + assignment + ": empty key in path");
+    if (part.empty()) throw core::InputError("--set " + shown + ": empty key in path");
     YAML::Node cur = chain.back();
     std::optional<std::size_t> index;
     const auto br = part.find('[');
     if (br != std::string::npos) {
-      if (part.back() != ']') throw core::InputError("--set " + assignment + ": bad index in path");
+      if (part.back() != ']') throw core::InputError("--set " + shown + ": bad index in path");
       // Digits only, at most 9 of them: std::stoul would take "-1", "1x" or a 20-digit index
       // and throw its own words.
       const std::string digits = part.substr(br + 1, part.size() - br - 2);
       if (digits.empty() || digits.size() > 9 ||
           digits.find_first_not_of("0123456789") != std::string::npos) {
-        throw core::InputError("--set " + assignment + ": index [" + digits +
+        throw core::InputError("--set " + shown + ": index [" + digits +
                                "] must be a whole number below 10^9");
       }
       index = std::stoul(digits);
@@ -313,7 +313,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     if (index) {
       YAML::Node seq = cur[part];
       if (!seq.IsSequence() || *index >= seq.size()) {
-        throw core::InputError("--set " + assignment + ": " + part + " has no element " +
+        throw core::InputError("--set " + shown + ": " + part + " has no element " +
                                std::to_string(*index));
       }
       if (last) {
@@ -331,7 +331,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       }
       if (!cur[part] || cur[part].IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
       if (!cur[part].IsMap()) {
-        throw core::InputError("--set " + assignment + ": " + part +
+        throw core::InputError("--set " + shown + ": " + part +
                                " holds a value, not keys: the path goes too deep");
       }
       chain.push_back(cur[part]);

@@ -37,6 +37,8 @@ std::string read_input_file(const std::filesystem::path& file, std::uintmax_t ma
 // `text` in single quotes, cut to kMaxEchoChars characters (whole UTF-8 sequences) and
 // ended with "…" when it was longer.
 std::string excerpt(std::string_view text);
+// The same without the quotes, for text that a message shows bare ("--set KEY=VALUE: ...").
+std::string cut(std::string_view text);
 
 // Empty when `text` is valid UTF-8 (no overlong forms, surrogates or code points past
 // U+10FFFF); otherwise where it is not ("byte 0xE9 at offset 4 is not UTF-8").
