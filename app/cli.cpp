@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "gyrorig/core/input_limits.hpp"
@@ -35,6 +36,26 @@ CLI::Validator domain_validator(const io::Domain& domain) {
         return io::domain_problem(v, domain);
       },
       "NUMBER");
+}
+
+CLI::Validator output_file_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        const fs::path p(s);
+        if (s.empty()) return "give a file name";
+        if (fs::is_directory(p, ec)) {
+          return core::excerpt(s) + " is a folder; give a file name in it, e.g. " +
+                 (p / "calibration.json").string();
+        }
+        const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+        if (!fs::is_directory(parent, ec)) {
+          return "the folder " + core::excerpt(parent.string()) + " does not exist";
+        }
+        return {};
+      },
+      "FILE");
 }
 
 int run_cli(int argc, const char* const* argv) {

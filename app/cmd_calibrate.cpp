@@ -89,7 +89,8 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
       ->required()
       ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)");
+  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)")
+      ->check(output_file_validator());
   auto* g_in = "Inputs (defaults: the files gyrorig simulate writes)";
   cmd->add_option("--recording", a->recording, "Logger CSV (default DIR/recording.csv)")
       ->group(g_in);

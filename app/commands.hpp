@@ -20,6 +20,10 @@ CLI::Validator seed_validator();
 // recording.json keys also pass: nan, inf and values outside are refused with the reason.
 CLI::Validator domain_validator(const io::Domain& domain);
 
+// A file to write: not a folder, in a folder that exists (else the writer failed with exit
+// status 1, "cannot write ... .tmp.PID").
+CLI::Validator output_file_validator();
+
 void add_simulate_command(CLI::App& app);   // cmd_simulate.cpp
 void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp
 void add_render_command(CLI::App& app);     // cmd_render.cpp

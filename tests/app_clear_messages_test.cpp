@@ -77,6 +77,19 @@ TEST_F(ClearCalibrateMessages, MappingFileValuesAreNotBlamedOnOptions) {
               "vref_V in the mapping file or recording.json)");
 }
 
+TEST_F(ClearCalibrateMessages, OutMustBeAFileInAFolderThatExists) {
+  // Both failed in the writer with exit status 1 ("cannot write ....tmp.PID").
+  expect_says(calibrate({"--out", (dir_ / "missing" / "c.json").string()}),
+              "--out: the folder '" + (dir_ / "missing").string() + "' does not exist");
+  expect_says(calibrate({"--out", dir_.string()}), "is a folder; give a file name in it");
+}
+
+TEST_F(ClearCalibrateMessages, OverlappingRestPeriodsAreRefused) {
+  // Their common samples would count twice in ZB.
+  expect_says(calibrate({"--rest", "0:4", "--rest", "3:4.5"}),
+              "rest periods 0:4 and 3:4.5 s overlap");
+}
+
 TEST_F(ClearCalibrateMessages, APlusSignedNumberIsANumber) {
   // Some loggers write +1.5; from_chars alone refused it as "not a finite number".
   const fs::path csv = dir_ / "recording.csv";

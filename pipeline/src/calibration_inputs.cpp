@@ -6,6 +6,7 @@
 
 #include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/fields.hpp"
 #include "gyrorig/core/file_name.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
@@ -175,7 +176,20 @@ void read_timing(const LabRecording& lab, const io::InputMapping& m, LoadedInput
         "; say when the pendulum was still with --rest START:END (seconds), e.g. "
         "--rest 0:4.9");
   }
-  for (const auto& w : in.rest_periods) check_rest_period(w, in.t_s, lab.csv_name);
+  for (std::size_t i = 0; i < in.rest_periods.size(); ++i) {
+    const auto& w = in.rest_periods[i];
+    check_rest_period(w, in.t_s, lab.csv_name);
+    // Overlapping periods would count their common samples twice in ZB.
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& v = in.rest_periods[j];
+      if (w.start_s <= v.end_s && v.start_s <= w.end_s) {
+        throw InputError("rest periods " + core::format_number(v.start_s) + ":" +
+                         core::format_number(v.end_s) + " and " + core::format_number(w.start_s) +
+                         ":" + core::format_number(w.end_s) +
+                         " s overlap; give each still stretch once");
+      }
+    }
+  }
   in.release_t_s = m.release_t_s ? m.release_t_s : meta.release_t_s;
   if (in.release_t_s) {
     check_release(*in.release_t_s, in.t_s,
