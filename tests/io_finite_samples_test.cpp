@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/camera_files.hpp"
 #include "gyrorig/io/recording_files.hpp"
 #include "support/scene_error_of.hpp"
 
@@ -40,6 +41,16 @@ TEST(FiniteSamples, PotStaticCsvRefusesANan) {
   EXPECT_NE(
       scene_error_of([&] { pot_static_csv(rows); }).find("pot_static.csv:3: pot_std_V: the value"),
       std::string::npos);
+}
+
+TEST(FiniteSamples, FramesCsvRefusesANanTime) {
+  std::vector<FrameRow> rows(2);
+  rows[1].frame = 1;
+  rows[1].t_s = std::nan("");
+  EXPECT_NE(scene_error_of([&] { frames_csv(rows); }).find("frames.csv:3: t_s: the value is nan"),
+            std::string::npos);
+  EXPECT_NE(scene_error_of([&] { frames_truth_csv(rows); }).find("frames_truth.csv:3: t_s"),
+            std::string::npos);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/input_limits.hpp"
+#include "gyrorig/io/camera_files.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/mapping_file.hpp"
 #include "gyrorig/io/recording_files.hpp"
@@ -72,6 +73,14 @@ TEST(InputLimits, ALongBadFieldIsEchoedCut) {
   const std::string msg = scene_error_of([&] { read_csv(f, {{"a", ""}}); });
   EXPECT_EQ(msg, f.string() + " line 2, column 'a': '" + std::string(core::kMaxEchoChars, 'x') +
                      "…' is not a finite number; repair or delete the line");
+  fs::remove(f);
+}
+
+TEST(InputLimits, AHugeFrameNumberIsRefusedNotCast) {
+  // 1e300 was cast to int (undefined behaviour) before it was compared.
+  const fs::path f = scratch("frames.csv", "frame,t_s\n0,0\n1e300,0.033\n");
+  EXPECT_EQ(scene_error_of([&] { read_frames_csv(f); }),
+            f.string() + ":3: frame must be a whole number from 0 to 10^9");
   fs::remove(f);
 }
 

@@ -1,12 +1,15 @@
 #include "gyrorig/io/camera_files.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <string>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/io/csv.hpp"
+#include "gyrorig/io/formats.hpp"
 #include "gyrorig/renders/pinhole.hpp"
 #include "json_read.hpp"
+#include "json_write.hpp"
 
 namespace gyrorig::io {
 
@@ -92,7 +95,10 @@ calib::OpticalTrackerParams read_camera_json(const std::filesystem::path& file) 
 
 std::string frames_csv(const std::vector<FrameRow>& rows) {
   std::string out = "frame,t_s\n";
-  for (const auto& r : rows) out += printf_text("%d,%.6f\n", r.frame, r.t_s);
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    if (!std::isfinite(rows[i].t_s)) detail::non_finite_sample(kFramesCsv, "t_s", i, rows[i].t_s);
+    out += printf_text("%d,%.6f\n", rows[i].frame, rows[i].t_s);
+  }
   return out;
 }
 
@@ -100,7 +106,13 @@ std::string frames_truth_csv(const std::vector<FrameRow>& rows) {
   std::string out =
       "frame,t_s,theta_deg,omega_dps,arm_marker_x_px,arm_marker_y_px,pivot_marker_x_px,"
       "pivot_marker_y_px\n";
-  for (const auto& r : rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& r = rows[i];
+    for (const auto& [name, v] : {std::pair<const char*, double>{"t_s", r.t_s},
+                                  {"theta_deg", r.theta_deg},
+                                  {"omega_dps", r.omega_dps}}) {
+      if (!std::isfinite(v)) detail::non_finite_sample(kFramesTruthCsv, name, i, v);
+    }
     out += printf_text("%d,%.6f,%.9g,%.9g,%.4f,%.4f,%.4f,%.4f\n", r.frame, r.t_s, r.theta_deg,
                        r.omega_dps, r.arm_marker_px[0], r.arm_marker_px[1], r.pivot_marker_px[0],
                        r.pivot_marker_px[1]);
@@ -114,9 +126,10 @@ std::vector<FrameRow> read_frames_csv(const std::filesystem::path& file) {
   std::vector<FrameRow> rows(csv.line.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double f = csv.columns[0](static_cast<Eigen::Index>(i));
-    if (f != static_cast<double>(static_cast<int>(f)) || f < 0) {
+    // Range first: casting 1e300 to int is undefined behaviour.
+    if (!(f >= 0.0 && f <= 1e9) || f != std::floor(f)) {
       throw InputError(file.string() + ":" + std::to_string(csv.line[i]) +
-                       ": frame must be a whole number >= 0");
+                       ": frame must be a whole number from 0 to 10^9");
     }
     rows[i].frame = static_cast<int>(f);
     rows[i].t_s = csv.columns[1](static_cast<Eigen::Index>(i));
