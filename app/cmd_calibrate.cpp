@@ -71,26 +71,8 @@ CalibrateOptions options_from_args(const CalibrateArgs& a) {
   return options;
 }
 
-}  // namespace
-
-void add_calibrate_command(CLI::App& app) {
-  auto a = std::make_shared<CalibrateArgs>();
-  auto& m = a->options.mapping;
-  auto& o = a->options.method;
-  auto* cmd = app.add_subcommand(
-      "calibrate",
-      "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
-      "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
-      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
-      "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
-      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
-      "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
-      "fig5_<gyro>.png, and prints Table 1.");
-  cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)")
-      ->check(output_file_validator());
+// Where the recording is: the files, or a mapping file describing them.
+void add_input_options(CLI::App* cmd, CalibrateArgs* a) {
   auto* g_in = "Inputs (defaults: the files gyrorig simulate writes)";
   cmd->add_option("--recording", a->recording, "Logger CSV (default DIR/recording.csv)")
       ->group(g_in);
@@ -104,6 +86,12 @@ void add_calibrate_command(CLI::App& app) {
                   "JSON file describing a logger's file (docs/calibrate.md)")
       ->check(CLI::ExistingFile)
       ->group(g_in);
+}
+
+// How a logger's file is laid out, and its datasheet: each number checked for its
+// domain (io/input_domains.hpp), as its mapping-file key is.
+void add_layout_options(CLI::App* cmd, CalibrateArgs* a) {
+  auto& m = a->options.mapping;
   auto* g_map = "Logger layout (override recording.json and the mapping file)";
   cmd->add_option("--time-column", a->time_column, "Time column (default t_s; '' for none)")
       ->group(g_map);
@@ -153,6 +141,11 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_option("--nominal-zero-rate-V", m.nominal_zero_rate_V, "Datasheet zero-rate output (V)")
       ->check(domain_validator(io::domain::kNominalZeroRateV))
       ->group(g_map);
+}
+
+// The method (calib::CalibrationOptions), each number in its domain.
+void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
+  auto& o = a->options.method;
   auto* g_m = "Method";
   cmd->add_option("--cutoff-Hz", o.cutoff_Hz, "ZPLP pass-band edge")
       ->capture_default_str()
@@ -195,6 +188,29 @@ void add_calibrate_command(CLI::App& app) {
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "
                 "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`)")
       ->group(g_m);
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto a = std::make_shared<CalibrateArgs>();
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
+      "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
+      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
+      "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
+      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
+      "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
+      "fig5_<gyro>.png, and prints Table 1.");
+  cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)")
+      ->check(output_file_validator());
+  add_input_options(cmd, a.get());
+  add_layout_options(cmd, a.get());
+  add_method_options(cmd, a.get());
   cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
   cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
   cmd->callback([a] {
