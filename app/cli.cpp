@@ -1,11 +1,14 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.hpp"
 #include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/core/version.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::app {
 
@@ -16,11 +19,45 @@ CLI::Validator seed_validator() {
             !s.empty() && s.size() <= 19 &&
             std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
         if (!digits || (s.size() == 19 && s > "9223372036854775807")) {
-          return "the seed must be a whole number from 0 to 9223372036854775807, got '" + s + "'";
+          return "the seed must be a whole number from 0 to 9223372036854775807, got " +
+                 core::excerpt(s);
         }
         return {};
       },
       "SEED");
+}
+
+CLI::Validator domain_validator(const io::Domain& domain) {
+  return CLI::Validator(
+      [domain](std::string& s) -> std::string {
+        double v = 0.0;
+        const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+        if (s.empty() || r.ec != std::errc() || r.ptr != s.data() + s.size()) {
+          return core::excerpt(s) + " is not a number";
+        }
+        return io::domain_problem(v, domain);
+      },
+      "NUMBER");
+}
+
+CLI::Validator output_file_validator() {
+  return CLI::Validator(
+      [](std::string& s) -> std::string {
+        namespace fs = std::filesystem;
+        std::error_code ec;
+        const fs::path p(s);
+        if (s.empty()) return "give a file name";
+        if (fs::is_directory(p, ec)) {
+          return core::excerpt(s) + " is a folder; give a file name in it, e.g. " +
+                 (p / "calibration.json").string();
+        }
+        const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+        if (!fs::is_directory(parent, ec)) {
+          return "the folder " + core::excerpt(parent.string()) + " does not exist";
+        }
+        return {};
+      },
+      "FILE");
 }
 
 int run_cli(int argc, const char* const* argv) {
@@ -37,6 +74,20 @@ int run_cli(int argc, const char* const* argv) {
   add_sweep_command(app);
   core::clear_interrupt();
   core::install_interrupt_handlers();
+  // CLI11 says "A subcommand is required" for a mistyped one: name it and the choices.
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands({})) {
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+      known = known || sub->get_name() == argv[1];
+    }
+    if (!known) {
+      fmt::print(stderr, "gyrorig: error: unknown command {}; commands: {} (gyrorig --help)\n",
+                 core::excerpt(argv[1]), names);
+      return 2;
+    }
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

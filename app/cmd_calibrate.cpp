@@ -7,6 +7,7 @@
 
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::app {
 
@@ -30,7 +31,7 @@ struct CalibrateArgs {
 io::GyroColumn gyro_from_arg(const std::string& g) {
   const auto eq = g.find('=');
   if (eq == std::string::npos || eq == 0 || eq + 1 == g.size()) {
-    throw InputError("--gyro '" + g + "': give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
+    throw InputError("--gyro " + core::excerpt(g) + ": give NAME=COLUMN, e.g. idg300_gyro_y=ch2");
   }
   return {g.substr(0, eq), g.substr(eq + 1), {}, {}, {}, {}, {}};
 }
@@ -56,6 +57,13 @@ io::InputMapping mapping_from_args(const CalibrateArgs& a) {
 
 CalibrateOptions options_from_args(const CalibrateArgs& a) {
   CalibrateOptions options = a.options;
+  // Each edge has its domain (domain_validator); their order is a fact of the two options,
+  // not of the recording that calib's own check would name.
+  if (!(options.method.cutoff_Hz < options.method.stop_Hz)) {
+    throw InputError("--cutoff-Hz " + core::format_number(options.method.cutoff_Hz) +
+                     " must be below --stop-Hz " + core::format_number(options.method.stop_Hz) +
+                     " (the ZPLP's pass band ends where its transition band starts)");
+  }
   options.mapping = mapping_from_args(a);
   if (!a.mapping.empty()) options.mapping_file = a.mapping;
   options.method.compensate_delay = !a.no_delay;
@@ -63,25 +71,8 @@ CalibrateOptions options_from_args(const CalibrateArgs& a) {
   return options;
 }
 
-}  // namespace
-
-void add_calibrate_command(CLI::App& app) {
-  auto a = std::make_shared<CalibrateArgs>();
-  auto& m = a->options.mapping;
-  auto& o = a->options.method;
-  auto* cmd = app.add_subcommand(
-      "calibrate",
-      "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
-      "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
-      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
-      "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
-      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
-      "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
-      "fig5_<gyro>.png, and prints Table 1.");
-  cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
-      ->required()
-      ->check(CLI::ExistingDirectory);
-  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)");
+// Where the recording is: the files, or a mapping file describing them.
+void add_input_options(CLI::App* cmd, CalibrateArgs* a) {
   auto* g_in = "Inputs (defaults: the files gyrorig simulate writes)";
   cmd->add_option("--recording", a->recording, "Logger CSV (default DIR/recording.csv)")
       ->group(g_in);
@@ -95,52 +86,83 @@ void add_calibrate_command(CLI::App& app) {
                   "JSON file describing a logger's file (docs/calibrate.md)")
       ->check(CLI::ExistingFile)
       ->group(g_in);
+}
+
+// How a logger's file is laid out, and its datasheet: each number checked for its
+// domain (io/input_domains.hpp), as its mapping-file key is.
+void add_layout_options(CLI::App* cmd, CalibrateArgs* a) {
+  auto& m = a->options.mapping;
   auto* g_map = "Logger layout (override recording.json and the mapping file)";
   cmd->add_option("--time-column", a->time_column, "Time column (default t_s; '' for none)")
       ->group(g_map);
-  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")->group(g_map);
+  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")
+      ->check(CLI::IsMember(io::kTimeUnits))
+      ->group(g_map);
   cmd->add_option("--sample-rate-Hz", m.sample_rate_Hz,
                   "Logger rate, for a file without time column")
+      ->check(domain_validator(io::domain::kSampleRateHz))
       ->group(g_map);
   cmd->add_option("--pot-column", m.pot_column, "Potentiometer column (default pot_V)")
       ->group(g_map);
   cmd->add_option("--gyro", a->gyros, "Gyro axis to calibrate, NAME=COLUMN (repeatable)")
       ->group(g_map);
-  cmd->add_option("--units", m.units, "Values in the file: V (default) or counts")->group(g_map);
+  cmd->add_option("--units", m.units, "Values in the file: V (default) or counts")
+      ->check(CLI::IsMember(io::kValueUnits))
+      ->group(g_map);
   cmd->add_option("--adc-bits", m.adc_bits,
                   "ADC resolution, for counts: V = counts * vref / 2^bits")
+      ->check(domain_validator(io::domain::kAdcBits))
       ->group(g_map);
-  cmd->add_option("--adc-vref-V", m.adc_vref_V, "ADC reference voltage, for counts")->group(g_map);
+  cmd->add_option("--adc-vref-V", m.adc_vref_V, "ADC reference voltage, for counts")
+      ->check(domain_validator(io::domain::kVrefV))
+      ->group(g_map);
   cmd->add_option("--rest", a->rests, "Rest period START:END in s (repeatable)")->group(g_map);
   cmd->add_option("--release-s", a->release,
                   "Release time (default: recording.json, else estimated)")
+      ->check(domain_validator(io::domain::kTimeS))
       ->group(g_map);
   cmd->add_option("--pot-slope-V-per-deg", m.pot_slope_V_per_deg,
                   "Pot slope, instead of pot_static.csv")
+      ->check(domain_validator(io::domain::kPotSlopeVPerDeg))
       ->group(g_map);
   cmd->add_option("--pot-offset-V", m.pot_offset_V, "Pot offset, with --pot-slope-V-per-deg")
+      ->check(domain_validator(io::domain::kLoggerVoltageV))
       ->group(g_map);
   cmd->add_option("--part", m.part, "Datasheet part name, for gyros without metadata")
       ->group(g_map);
   cmd->add_option("--nominal-scale-V-per-dps", m.nominal_scale_V_per_dps,
                   "Datasheet scale factor, for gyros without metadata")
+      ->check(domain_validator(io::domain::kNominalScaleVPerDps))
       ->group(g_map);
   cmd->add_option("--scale-tolerance-pct", m.scale_tolerance_pct,
                   "Datasheet tolerance of the scale (%)")
+      ->check(domain_validator(io::domain::kScaleTolerancePct))
       ->group(g_map);
   cmd->add_option("--nominal-zero-rate-V", m.nominal_zero_rate_V, "Datasheet zero-rate output (V)")
+      ->check(domain_validator(io::domain::kNominalZeroRateV))
       ->group(g_map);
+}
+
+// The method (calib::CalibrationOptions), each number in its domain.
+void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
+  auto& o = a->options.method;
   auto* g_m = "Method";
   cmd->add_option("--cutoff-Hz", o.cutoff_Hz, "ZPLP pass-band edge")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kFilterEdgeHz))
       ->group(g_m);
-  cmd->add_option("--stop-Hz", o.stop_Hz, "ZPLP stop-band edge")->capture_default_str()->group(g_m);
+  cmd->add_option("--stop-Hz", o.stop_Hz, "ZPLP stop-band edge")
+      ->capture_default_str()
+      ->check(domain_validator(io::domain::kFilterEdgeHz))
+      ->group(g_m);
   cmd->add_option("--attenuation-dB", o.attenuation_dB, "ZPLP stop-band attenuation")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kAttenuationDb))
       ->group(g_m);
   cmd->add_option("--min-rate-dps", o.min_rate_dps,
                   "|omega| threshold for the pointwise Kc and the swing")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kMinRateDps))
       ->group(g_m);
   cmd->add_option("--pot-order", o.pot_order,
                   "Pot fit order for the angle: 0 auto (a cubic with 6 or more angles), 1 the "
@@ -160,11 +182,35 @@ void add_calibrate_command(CLI::App& app) {
       ->group(g_m);
   cmd->add_option("--max-delay-s", o.max_delay_s, "Largest gyro delay searched")
       ->capture_default_str()
+      ->check(domain_validator(io::domain::kMaxDelayS))
       ->group(g_m);
   cmd->add_flag("--camera", a->options.camera,
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "
                 "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`)")
       ->group(g_m);
+}
+
+}  // namespace
+
+void add_calibrate_command(CLI::App& app) {
+  auto a = std::make_shared<CalibrateArgs>();
+  auto* cmd = app.add_subcommand(
+      "calibrate",
+      "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
+      "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
+      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
+      "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
+      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
+      "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
+      "fig5_<gyro>.png, and prints Table 1.");
+  cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  cmd->add_option("--out,-o", a->out, "Calibration file (default DIR/calibration.json)")
+      ->check(output_file_validator());
+  add_input_options(cmd, a.get());
+  add_layout_options(cmd, a.get());
+  add_method_options(cmd, a.get());
   cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
   cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
   cmd->callback([a] {

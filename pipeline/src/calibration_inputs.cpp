@@ -4,8 +4,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/fields.hpp"
 #include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "time_checks.hpp"
@@ -30,13 +33,15 @@ struct Adc {
   double volts_per_count = 0.0;
   double lsb_V = 0.0;  // the quantisation step of the signals, in volts (0: unknown)
   double to_V = 1.0;
+  // The ADC's bottom and top codes in volts (NaN: unknown); a sample on either was clipped.
+  double clip_low_V = std::nan(""), clip_high_V = std::nan("");
 };
 
 Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   Adc a;
   a.units = m.units.value_or("V");
   if (a.units != "V" && a.units != "counts") {
-    throw InputError("--units '" + a.units + "': give V or counts");
+    throw InputError("units " + core::excerpt(a.units) + ": give V or counts");
   }
   const std::optional<int> bits = m.adc_bits ? m.adc_bits : meta.bits;
   const std::optional<double> vref = m.adc_vref_V ? m.adc_vref_V : meta.vref_V;
@@ -48,10 +53,21 @@ Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   }
   const bool counts = a.units == "counts";
   if (counts && !(a.volts_per_count > 0.0)) {
-    throw InputError("--units counts needs the ADC: give --adc-bits N and --adc-vref-V V");
+    throw InputError(
+        "units counts needs the ADC: give --adc-bits N and --adc-vref-V V (or adc bits and "
+        "vref_V in the mapping file or recording.json)");
   }
   a.lsb_V = counts ? a.volts_per_count : meta.lsb_V.value_or(a.volts_per_count);
   a.to_V = counts ? a.volts_per_count : 1.0;
+  // Half a step inside the end codes: code 0 and code 2^bits - 1 (the logger's V: input_min_V
+  // + code lsb_V).
+  if (counts) {
+    a.clip_low_V = 0.5 * a.volts_per_count;
+    a.clip_high_V = (std::ldexp(1.0, *bits) - 1.5) * a.volts_per_count;
+  } else if (meta.input_min_V && meta.input_max_V && a.lsb_V > 0.0) {
+    a.clip_low_V = *meta.input_min_V + 0.5 * a.lsb_V;
+    a.clip_high_V = *meta.input_max_V - 1.5 * a.lsb_V;
+  }
   return a;
 }
 
@@ -60,7 +76,8 @@ const Eigen::VectorXd& column(const LabRecording& lab, const std::string& name) 
   if (it == lab.columns.end()) {
     std::string names;
     for (const auto& h : lab.header) names += (names.empty() ? "" : ", ") + h;
-    throw InputError(lab.csv_where + ": no column '" + name + "' (the header has: " + names + ")");
+    throw InputError(lab.csv_where + ": no column " + core::excerpt(name) +
+                     " (the header has: " + core::excerpt(names) + ")");
   }
   return it->second;
 }
@@ -91,15 +108,29 @@ calib::GyroDatasheet datasheet_of(const io::GyroColumn& g, const io::RecordingMe
   return sheet;
 }
 
+// A column of volts as a logger reads them: finite, within ±100 V, not clipped by the ADC.
+void check_signal(const LabRecording& lab, const Eigen::VectorXd& v, const std::string& column,
+                  const Adc& adc) {
+  check_voltages(lab.csv_where, lab.line, v, column);
+  check_not_clipped(lab.csv_where, lab.line, v, column, adc.clip_low_V, adc.clip_high_V);
+}
+
 void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::InputMapping& m,
                   const Adc& adc, LoadedInputs& out) {
   auto& in = out.input;
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const auto rows = static_cast<Eigen::Index>(lab.line.size());
   out.sources.rows = static_cast<long>(rows);
+  if (meta.samples && *meta.samples != static_cast<long>(rows)) {
+    throw InputError(lab.meta_name.value_or("recording.json") +
+                     ": samples: " + std::to_string(*meta.samples) + ", but " + lab.csv_where +
+                     " has " + std::to_string(rows) +
+                     " rows of data; the two files are not of one recording (or one was cut)");
+  }
   if (!plan.time_column.empty()) {
     in.t_s = column(lab, plan.time_column) * time_scale(m.time_unit.value_or("s"), "--time-unit");
     check_time(lab.csv_where, lab.line, in.t_s, plan.time_column);
+    check_time_unit(lab.csv_where, in.t_s, plan.time_column, m.time_unit.value_or("s"));
   } else {
     const std::optional<double> rate = m.sample_rate_Hz ? m.sample_rate_Hz : meta.sample_rate_Hz;
     if (!rate || !(*rate > 0.0)) {
@@ -109,6 +140,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     if (rows < 3) throw InputError(lab.csv_where + ": fewer than 3 rows of data");
   }
   in.pot_V = column(lab, plan.pot_column) * adc.to_V;
+  check_signal(lab, in.pot_V, plan.pot_column, adc);
   check_not_constant(lab.csv_where, in.pot_V, plan.pot_column,
                      "the pendulum never moved, or this is not the potentiometer's column");
   for (const auto& g : plan.gyros) {
@@ -119,6 +151,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     calib::GyroSignal s;
     s.name = g.name;
     s.V = column(lab, g.column) * adc.to_V;
+    check_signal(lab, s.V, g.column, adc);
     check_not_constant(lab.csv_where, s.V, g.column,
                        "is the gyro connected, and is this its column?");
     s.datasheet = datasheet_of(g, meta, m);
@@ -143,15 +176,37 @@ void read_timing(const LabRecording& lab, const io::InputMapping& m, LoadedInput
         "; say when the pendulum was still with --rest START:END (seconds), e.g. "
         "--rest 0:4.9");
   }
-  for (const auto& w : in.rest_periods) check_rest_period(w, in.t_s, lab.csv_name);
+  for (std::size_t i = 0; i < in.rest_periods.size(); ++i) {
+    const auto& w = in.rest_periods[i];
+    check_rest_period(w, in.t_s, lab.csv_name);
+    // Overlapping periods would count their common samples twice in ZB.
+    for (std::size_t j = 0; j < i; ++j) {
+      const auto& v = in.rest_periods[j];
+      if (w.start_s <= v.end_s && v.start_s <= w.end_s) {
+        throw InputError("rest periods " + core::format_number(v.start_s) + ":" +
+                         core::format_number(v.end_s) + " and " + core::format_number(w.start_s) +
+                         ":" + core::format_number(w.end_s) +
+                         " s overlap; give each still stretch once");
+      }
+    }
+  }
   in.release_t_s = m.release_t_s ? m.release_t_s : meta.release_t_s;
+  if (in.release_t_s) {
+    check_release(*in.release_t_s, in.t_s,
+                  m.release_t_s ? "--release-s (or the mapping file's release_t_s)"
+                                : lab.meta_name.value_or("recording.json") + ": release_t_s",
+                  lab.csv_name);
+  }
 }
 
 void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, LoadedInputs& out) {
   auto& in = out.input;
   if (m.pot_slope_V_per_deg || m.pot_offset_V) {
     if (!m.pot_slope_V_per_deg || !m.pot_offset_V) {
-      throw InputError("give both --pot-slope-V-per-deg and --pot-offset-V, or a pot_static.csv");
+      throw InputError(
+          "give both the pot's slope and offset (--pot-slope-V-per-deg and --pot-offset-V, or "
+          "the mapping file's pot_calibration slope_V_per_deg and offset_V), or a "
+          "pot_static.csv");
     }
     try {
       in.pot_given = calib::pot_fit_from_line(*m.pot_slope_V_per_deg, *m.pot_offset_V);
@@ -167,6 +222,26 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
   }
   out.sources.pot_static = lab.pot_static_name;
   in.pot_static = *lab.pot_static;
+  // The table's own faults (one angle, a flat voltage) named by its file here: calibrate's
+  // messages name the recording.
+  try {
+    calib::fit_pot_static(*in.pot_static, 1);
+  } catch (const InputError& e) {
+    throw InputError(lab.pot_static_where + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// calibration.json names the gyros, their columns and the input files: JSON is UTF-8, and a
+// stray byte crashed its writer (exit status 1) after the calibration had run.
+void check_utf8(const std::string& what, const std::string& text) {
+  if (const std::string why = core::utf8_problem(text); !why.empty()) {
+    throw InputError(what + " " + core::excerpt(text) + ": " + why +
+                     "; it is written into calibration.json, which must be UTF-8");
+  }
 }
 
 }  // namespace
@@ -196,6 +271,17 @@ ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta
                          plan.gyros[j].column + "' and '" + plan.gyros[i].column +
                          "'); give each gyro its own name");
       }
+    }
+  }
+  // A gyro read from the time or the pot column would be calibrated without a word.
+  for (const auto& g : plan.gyros) {
+    // Both are written into calibration.json, which must be UTF-8.
+    check_utf8("gyro name", g.name);
+    check_utf8("gyro column", g.column);
+    if (g.column == plan.time_column || g.column == plan.pot_column) {
+      throw InputError("gyro '" + g.name + "': column '" + g.column + "' is the " +
+                       (g.column == plan.time_column ? "time" : "potentiometer") +
+                       " column; give the gyro's own column with --gyro NAME=COLUMN");
     }
   }
   if (plan.gyros.empty()) {
@@ -236,6 +322,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   LabRecording lab;
   lab.csv_where = csv.string();
   lab.csv_name = csv.filename().string();
+  check_utf8("file name", lab.csv_name);
   std::optional<fs::path> meta_file;
   if (!m.no_recording_json) {
     if (m.recording_json) {
@@ -250,6 +337,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   if (meta_file) {
     lab.meta = io::read_recording_json(*meta_file);
     lab.meta_name = meta_file->filename().string();
+    check_utf8("file name", *lab.meta_name);
   }
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
@@ -276,6 +364,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
     if (fs::exists(p, ec)) {
       lab.pot_static = io::read_pot_static_csv(p, adc.units == "counts", adc.volts_per_count);
       lab.pot_static_name = p.filename().string();
+      check_utf8("file name", *lab.pot_static_name);
       files.push_back(p);
     }
   }

@@ -1,10 +1,10 @@
+#include <yaml-cpp/depthguard.h>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "field_reader.hpp"
 #include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "scene_fields.hpp"
 #include "sections.hpp"
 
@@ -22,23 +22,57 @@ std::string default_scene_path() {
   return dir + "/paper_idg300.yaml";
 }
 
-Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(path + ":0: cannot open the scene file");
-  YAML::Node root;
+namespace {
+
+// The file's YAML document. A scene is a few kB: anything over core::kMaxSmallFileBytes (a
+// 58 MB file of unknown keys took 35 s and 2.8 GB to refuse) or not a regular file is refused
+// before it is read.
+YAML::Node parse_scene_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw core::InputError(path + ":0: cannot open the scene file");
+  const std::string text = core::read_input_file(path, core::kMaxSmallFileBytes, "give a scene");
   try {
-    root = YAML::Load(in);
+    return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp stops at 500 levels with the message "bad file".
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) + ": nested more than " +
+                           std::to_string(e.depth() - 1) +
+                           " levels deep; a scene's deepest key, "
+                           "sensors.board.gyro.axes.<output>.lpf.order, is 7 levels deep");
   } catch (const YAML::ParserException& e) {
     throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
                            ": YAML syntax error: " + e.msg);
   }
+}
+
+// The logger samples the truth trace, so it cannot be faster than it. Checked here, by the
+// key, rather than when the trial runs (where sample_rate_Hz: 1e9 was blamed on --truth-rate,
+// an option nobody gave).
+void check_logger_rate(const YAML::Node& root, const std::string& path, const Scene& s) {
+  const double logger_Hz = s.sensors.logger.sample_rate_Hz;
+  if (logger_Hz <= s.trial.internal_rate_Hz) return;
+  YAML::Node logger;
+  if (root["sensors"] && root["sensors"].IsMap()) logger = root["sensors"]["logger"];
+  YamlReader(logger, path, "sensors.logger")
+      .fail("sample_rate_Hz",
+            "the logger's " + core::format_number(logger_Hz) +
+                " Hz must be at most the truth trace's trial.internal_rate_Hz = " +
+                core::format_number(s.trial.internal_rate_Hz) + " Hz, which it samples");
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_scene_file(path);
   if (!root || root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& o : overrides) {
     try {
       apply_override(root, o);
     } catch (const YAML::Exception& e) {
       // A path yaml-cpp cannot walk (into a list or a value): the user's words, not its own.
-      throw core::InputError("--set " + o + ": no such key in " + path + " (" + e.msg + ")");
+      throw core::InputError("--set " + core::cut(o) + ": no such key in " + path + " (" + e.msg +
+                             ")");
     }
   }
 
@@ -52,7 +86,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.name = header.name;
     // The name is the scene's output folder under `gyrorig run --out DIR`.
     if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
-      r.child("scene").fail("name", "'" + s.name + "' " + why);
+      r.child("scene").fail("name", core::excerpt(s.name) + " " + why);
     }
     s.description = header.description;
     s.seed = header.seed;
@@ -69,6 +103,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     YamlReader sensors = r.child("sensors");
     s.sensors = read_sensors(sensors, s.rig);
   }
+  check_logger_rate(root, path, s);
   {
     YamlReader camera = r.child("camera");
     s.camera = read_camera(camera);

@@ -1,5 +1,7 @@
 #include "yaml_reader.hpp"
 
+#include "gyrorig/core/input_limits.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -23,19 +25,18 @@ std::string unknown_key_text(const std::string& path) {
 }
 
 // Shortest text that reads back as the same double: scene.yaml shows 0.03, not
-// 0.029999999999999999, and still repeats the run exactly.
+// 0.029999999999999999, and still repeats the run exactly. An exponent form gets a decimal
+// point (2.0e-04, not 2e-04): YAML 1.1 (PyYAML) reads a float only with a '.', and to_chars
+// always writes the exponent's sign, which 1.1 also needs.
 YAML::Node number_node(double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return YAML::Node(std::string(buf, res.ptr));
+  std::string text(buf, res.ptr);
+  const auto e = text.find('e');
+  if (e != std::string::npos && text.find('.') == std::string::npos) text.insert(e, ".0");
+  return YAML::Node(text);
 }
 
-// Shortest text that reads back as the same double: 1e-09, not 1.0000000000000001e-09.
-std::string format_number(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
-}
 }  // namespace
 
 YamlReader::YamlReader(YAML::Node node, std::string file, std::string path)
@@ -115,30 +116,14 @@ double YamlReader::to_number(const YAML::Node& n, const std::string& key) const 
     fail(key, "must be a finite number, got NaN");
   }
   if (!YAML::convert<double>::decode(n, v)) {
-    fail(key, "expected a number, got '" + s + "'");
+    fail(key, "expected a number, got " + core::excerpt(s));
   }
-  if (!std::isfinite(v)) fail(key, "must be a finite number, got '" + s + "'");
+  if (!std::isfinite(v)) fail(key, "must be a finite number, got " + core::excerpt(s));
   return v;
 }
 
 void YamlReader::check_range(double v, const std::string& key, const Range& r) const {
-  const bool below = r.min_exclusive ? !(v > r.min) : v < r.min;
-  if (below || v > r.max) {
-    std::ostringstream os;
-    os << "value " << format_number(v) << " is out of range: must be ";
-    if (r.min_exclusive && std::isinf(r.max)) {
-      os << "greater than " << format_number(r.min);
-    } else if (std::isinf(r.max)) {
-      os << "at least " << format_number(r.min);
-    } else if (std::isinf(r.min)) {
-      os << "at most " << format_number(r.max);
-    } else if (r.min_exclusive) {
-      os << "greater than " << format_number(r.min) << " and at most " << format_number(r.max);
-    } else {
-      os << "between " << format_number(r.min) << " and " << format_number(r.max);
-    }
-    fail(key, os.str());
-  }
+  if (const std::string why = core::range_problem(v, r); !why.empty()) fail(key, why);
 }
 
 double YamlReader::number(const std::string& key, double def, Range range) {
@@ -177,7 +162,7 @@ std::int64_t YamlReader::integer(const std::string& key, std::int64_t def, std::
   if (has(key)) {
     const YAML::Node n = scalar_node(key);
     if (!YAML::convert<std::int64_t>::decode(n, v)) {
-      fail(key, "expected a whole number, got '" + n.Scalar() + "'");
+      fail(key, "expected a whole number, got " + core::excerpt(n.Scalar()));
     }
     if (v < min || v > max) {
       fail(key, "value " + std::to_string(v) + " is out of range: must be between " +
@@ -194,17 +179,27 @@ bool YamlReader::boolean(const std::string& key, bool def) {
   if (has(key)) {
     const YAML::Node n = scalar_node(key);
     if (!YAML::convert<bool>::decode(n, v)) {
-      fail(key, "expected true or false, got '" + n.Scalar() + "'");
+      fail(key, "expected true or false, got " + core::excerpt(n.Scalar()));
     }
   }
   (*resolved_)[key] = v;
   return v;
 }
 
+std::string YamlReader::text_value(const std::string& key) const {
+  std::string v = scalar_node(key).Scalar();
+  // Names and descriptions reach JSON files (truth.json, calibration.json), which must be
+  // UTF-8: a stray Latin-1 byte crashed the JSON writer after four files were written.
+  if (const std::string why = core::utf8_problem(v); !why.empty()) {
+    fail(key, why + "; save the scene as UTF-8");
+  }
+  return v;
+}
+
 std::string YamlReader::text(const std::string& key, const std::string& def) {
   read_.insert(key);
   std::string v = def;
-  if (has(key)) v = scalar_node(key).Scalar();
+  if (has(key)) v = text_value(key);
   (*resolved_)[key] = v;
   return v;
 }
@@ -212,7 +207,7 @@ std::string YamlReader::text(const std::string& key, const std::string& def) {
 std::string YamlReader::required_text(const std::string& key) {
   read_.insert(key);
   if (!has(key)) fail(key, "required key is missing");
-  std::string v = scalar_node(key).Scalar();
+  std::string v = text_value(key);
   (*resolved_)[key] = v;
   return v;
 }
@@ -225,7 +220,7 @@ std::string YamlReader::choice(const std::string& key, const std::string& def,
   }
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  fail(key, "'" + v + "' is not one of: " + list);
+  fail(key, core::excerpt(v) + " is not one of: " + list);
 }
 
 std::vector<double> YamlReader::numbers(const std::string& key, const std::vector<double>& def,
@@ -287,17 +282,17 @@ void YamlReader::finish() {
 }
 
 void apply_override(YAML::Node& root, const std::string& assignment) {
+  const std::string shown = core::cut(assignment);  // a 1 MB value is not echoed whole
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) {
-    throw core::InputError("--set " + assignment +
-                           ": expected KEY=VALUE, e.g. trial.release_deg=-30");
+    throw core::InputError("--set " + shown + ": expected KEY=VALUE, e.g. trial.release_deg=-30");
   }
   const std::string path = assignment.substr(0, eq);
   YAML::Node value;
   try {
     value = YAML::Load(assignment.substr(eq + 1));
   } catch (const YAML::Exception& e) {
-    throw core::InputError("--set " + assignment + ": value is not valid YAML: " + e.msg);
+    throw core::InputError("--set " + shown + ": value is not valid YAML: " + e.msg);
   }
   // Walk by index-aware path: "a.b[2].c".
   std::vector<YAML::Node> chain{root};
@@ -306,18 +301,18 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     const auto dot = path.find('.', start);
     std::string part =
         path.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
-    if (part.empty()) throw core::InputError("--set " + assignment + ": empty key in path");
+    if (part.empty()) throw core::InputError("--set " + shown + ": empty key in path");
     YAML::Node cur = chain.back();
     std::optional<std::size_t> index;
     const auto br = part.find('[');
     if (br != std::string::npos) {
-      if (part.back() != ']') throw core::InputError("--set " + assignment + ": bad index in path");
+      if (part.back() != ']') throw core::InputError("--set " + shown + ": bad index in path");
       // Digits only, at most 9 of them: std::stoul would take "-1", "1x" or a 20-digit index
       // and throw its own words.
       const std::string digits = part.substr(br + 1, part.size() - br - 2);
       if (digits.empty() || digits.size() > 9 ||
           digits.find_first_not_of("0123456789") != std::string::npos) {
-        throw core::InputError("--set " + assignment + ": index [" + digits +
+        throw core::InputError("--set " + shown + ": index [" + digits +
                                "] must be a whole number below 10^9");
       }
       index = std::stoul(digits);
@@ -327,7 +322,7 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
     if (index) {
       YAML::Node seq = cur[part];
       if (!seq.IsSequence() || *index >= seq.size()) {
-        throw core::InputError("--set " + assignment + ": " + part + " has no element " +
+        throw core::InputError("--set " + shown + ": " + part + " has no element " +
                                std::to_string(*index));
       }
       if (last) {
@@ -337,12 +332,15 @@ void apply_override(YAML::Node& root, const std::string& assignment) {
       chain.push_back(seq[*index]);
     } else {
       if (last) {
+        // A fresh key node, without the file's line: an error in the value is then reported
+        // as the --set's, not as the file line it replaced.
+        if (cur.IsMap() && cur[part]) cur.remove(part);
         cur[part] = value;
         return;
       }
       if (!cur[part] || cur[part].IsNull()) cur[part] = YAML::Node(YAML::NodeType::Map);
       if (!cur[part].IsMap()) {
-        throw core::InputError("--set " + assignment + ": " + part +
+        throw core::InputError("--set " + shown + ": " + part +
                                " holds a value, not keys: the path goes too deep");
       }
       chain.push_back(cur[part]);
