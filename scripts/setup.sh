@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config clang-format
+  clang-14 libclang-rt-14-dev  # the fuzz build (scripts/fuzz.sh): clang, libFuzzer's runtime
   libsimbody-dev libeigen3-dev
   libosmesa6-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev

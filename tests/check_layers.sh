@@ -13,6 +13,7 @@ declare -A allowed=(
   [scenes]="core sim sensors renders scene"
   [io]="core sim sensors calib renders scene io"
   [pipeline]="core sim sensors calib renders scene io pipeline"
+  [fuzz]="core sim sensors calib renders scene io"
 )
 status=0
 for lib in "${!allowed[@]}"; do

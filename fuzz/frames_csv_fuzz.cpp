@@ -1,0 +1,12 @@
+// frames.csv (io/camera_files.hpp): the camera's frame numbers and times.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_input.hpp"
+#include "gyrorig/io/camera_files.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using namespace gyrorig;
+  const auto file = fuzz::write_input("frames.csv", fuzz::as_text(data, size));
+  return fuzz::run_one([&] { io::read_frames_csv(file); });
+}
