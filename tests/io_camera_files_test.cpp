@@ -77,5 +77,26 @@ TEST(CameraFiles, FramesCsvRoundTripAndBadLines) {
   fs::remove(f);
 }
 
+// A frame number past int (found fuzzing frames.csv): the cast to int was undefined
+// behaviour (UBSan: "1e+10 is outside the range of representable values of type 'int'");
+// now it is refused like any other frame number that is not a whole number >= 0.
+TEST(CameraFiles, FramesCsvFrameNumberPastIntIsRefused) {
+  const fs::path f = scratch("frames_big.csv");
+  for (const char* big : {"1e10", "2147483648", "1e300"}) {
+    std::ofstream(f) << "frame,t_s\n0,1.0\n" << big << ",1.1\n";
+    try {
+      read_frames_csv(f);
+      ADD_FAILURE() << big << ": no error";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(":3: frame must be a whole number"), std::string::npos)
+          << e.what();
+    }
+  }
+  // The largest int is still a frame number.
+  std::ofstream(f) << "frame,t_s\n2147483647,1.0\n";
+  EXPECT_EQ(read_frames_csv(f).at(0).frame, 2147483647);
+  fs::remove(f);
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -114,7 +114,7 @@ std::vector<FrameRow> read_frames_csv(const std::filesystem::path& file) {
   std::vector<FrameRow> rows(csv.line.size());
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const double f = csv.columns[0](static_cast<Eigen::Index>(i));
-    if (f != static_cast<double>(static_cast<int>(f)) || f < 0) {
+    if (!detail::is_int(f) || f < 0) {
       throw InputError(file.string() + ":" + std::to_string(csv.line[i]) +
                        ": frame must be a whole number >= 0");
     }

@@ -26,6 +26,13 @@ std::optional<double> opt_number(const json& j, const char* key, const std::stri
   return j.at(key).get<double>();
 }
 
+std::optional<int> opt_int(const json& j, const char* key, const std::string& where) {
+  const auto v = opt_number(j, key, where);
+  if (!v) return std::nullopt;
+  if (!is_int(*v)) throw InputError(where + "." + key + ": must be a whole number");
+  return static_cast<int>(*v);
+}
+
 std::optional<std::string> opt_string(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key) || j.at(key).is_null()) return std::nullopt;
   if (!j.at(key).is_string()) throw InputError(where + "." + key + ": must be a string");

@@ -1,6 +1,8 @@
 #pragma once
 // Reading JSON input with errors that name the file and key path (private to io/).
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -16,6 +18,14 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& allowed,
                 const std::string& where);
 std::optional<double> opt_number(const nlohmann::json& j, const char* key,
                                  const std::string& where);
+// Whether v is a whole number an int holds: casting one that is not (1e300, NaN) to int is
+// undefined behaviour, which the fuzzers found in four readers (docs/reliability.md).
+inline bool is_int(double v) {
+  return v >= static_cast<double>(std::numeric_limits<int>::min()) &&
+         v <= static_cast<double>(std::numeric_limits<int>::max()) && v == std::floor(v);
+}
+// An optional number that must be a whole number (is_int); InputError otherwise.
+std::optional<int> opt_int(const nlohmann::json& j, const char* key, const std::string& where);
 std::optional<std::string> opt_string(const nlohmann::json& j, const char* key,
                                       const std::string& where);
 // A list of {start_s, end_s, what}, each with start_s < end_s.

@@ -96,8 +96,7 @@ InputMapping read_mapping_file(const fs::path& file) {
     m.units = opt_string(j, "units", w);
     if (j.contains("adc")) {
       check_keys(j["adc"], {"bits", "vref_V"}, w + ".adc");
-      if (const auto b = opt_number(j["adc"], "bits", w + ".adc"))
-        m.adc_bits = static_cast<int>(*b);
+      m.adc_bits = opt_int(j["adc"], "bits", w + ".adc");
       m.adc_vref_V = opt_number(j["adc"], "vref_V", w + ".adc");
     }
     if (j.contains("gyros")) m.gyros = read_gyro_columns(j["gyros"], w + ".gyros");

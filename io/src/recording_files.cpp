@@ -144,7 +144,7 @@ RecordingMeta recording_meta(const json& j, const std::string& w) {
     if (j.contains("adc")) {
       m.lsb_V = opt_number(j["adc"], "lsb_V", w + ".adc");
       m.vref_V = opt_number(j["adc"], "vref_V", w + ".adc");
-      if (const auto b = opt_number(j["adc"], "bits", w + ".adc")) m.bits = static_cast<int>(*b);
+      m.bits = opt_int(j["adc"], "bits", w + ".adc");
     }
     if (j.contains("rest_periods"))
       m.rest_periods = read_windows(j["rest_periods"], w + ".rest_periods");
@@ -198,7 +198,7 @@ calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
   calib::PotStaticTable t;
   for (Eigen::Index i = 0; i < csv.columns[0].size(); ++i) {
     const double trial = csv.columns[0](i);
-    if (trial != std::round(trial)) {
+    if (!is_int(trial)) {
       throw InputError(file.string() + " line " + std::to_string(csv.line[i]) +
                        ": trial must be a whole number");
     }

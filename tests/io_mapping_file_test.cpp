@@ -1,0 +1,31 @@
+// The mapping file (io/src/mapping_file.cpp) on inputs the fuzzers of fuzz/ turned up: each is
+// refused with core::InputError naming the file and key, never undefined behaviour.
+#include "gyrorig/io/mapping_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gyrorig/core/error.hpp"
+#include "support/run_gyrorig.hpp"
+
+namespace gyrorig::io {
+namespace {
+
+// adc.bits of 1e300: its cast to int was undefined behaviour (UBSan in fuzz_mapping_file).
+TEST(MappingFile, AdcBitsThatAreNoIntAreRefused) {
+  const testing::TempDir dir("io_mapping_file");
+  const auto f = dir.path() / "mapping.json";
+  std::ofstream(f) << R"({"adc": {"bits": 1e300, "vref_V": 3.3}})";
+  try {
+    read_mapping_file(f);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), f.string() + ".adc.bits: must be a whole number");
+  }
+  std::ofstream(f) << R"({"adc": {"bits": 10, "vref_V": 3.3}})";
+  EXPECT_EQ(read_mapping_file(f).adc_bits, 10);
+}
+
+}  // namespace
+}  // namespace gyrorig::io

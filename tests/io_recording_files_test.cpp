@@ -1,0 +1,47 @@
+// The recording's readers (io/src/recording_files.cpp) on inputs the fuzzers of fuzz/ turned
+// up: each is refused with core::InputError naming the file and what is wrong, never undefined
+// behaviour or another exception.
+#include "gyrorig/io/recording_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gyrorig/core/error.hpp"
+#include "support/run_gyrorig.hpp"
+#include "support/scene_error_of.hpp"
+
+namespace gyrorig::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::scene_error_of;  // the InputError text of a call: any reader's, not only a scene's
+
+// adc.bits of 1e300: its cast to int was undefined behaviour (UBSan in fuzz_recording_json).
+TEST(RecordingFiles, AdcBitsThatAreNoIntAreRefused) {
+  for (const char* bits : {"1e300", "-1e300", "12.5", "4294967296"}) {
+    const nlohmann::json j =
+        nlohmann::json::parse(std::string("{\"adc\": {\"bits\": ") + bits + "}}");
+    EXPECT_EQ(scene_error_of([&] { recording_meta(j, "x/recording.json"); }),
+              "x/recording.json.adc.bits: must be a whole number")
+        << bits;
+  }
+  const nlohmann::json ok = nlohmann::json::parse(R"({"adc": {"bits": 12}})");
+  EXPECT_EQ(recording_meta(ok, "x/recording.json").bits, 12);
+}
+
+// A trial number of 1e300 is a whole number, but no int: the cast was undefined behaviour
+// (UBSan in fuzz_pot_static). Refused like a fractional trial number.
+TEST(RecordingFiles, PotStaticTrialPastIntIsRefused) {
+  const testing::TempDir dir("io_recording_files");
+  const fs::path f = dir.path() / "pot_static.csv";
+  std::ofstream(f) << "trial,angle_deg,pot_V\n1,-10,1.2\n1e300,10,2.0\n";
+  EXPECT_EQ(scene_error_of([&] { read_pot_static_csv(f, false, 0.0); }),
+            f.string() + " line 3: trial must be a whole number");
+  std::ofstream(f) << "trial,angle_deg,pot_V\n1,-10,1.2\n2,10,2.0\n";
+  EXPECT_EQ(read_pot_static_csv(f, false, 0.0).trial, (std::vector<int>{1, 2}));
+}
+
+}  // namespace
+}  // namespace gyrorig::io
