@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "gyrorig/calib/estimate.hpp"
 #include "gyrorig/calib/stats.hpp"
@@ -82,6 +83,31 @@ TEST(Estimate, NormalAndTIntervals) {
   const Estimate t = t_estimate(2.0, 0.5, 10, "x");
   EXPECT_NEAR(t.ci95_hi - 2.0, 2.228139 * 0.5, 1e-4);
   EXPECT_EQ(t.dof, 10);
+}
+
+// Every block start from 0 to n - L is drawn, the last one too: a block may end on the last
+// sample.
+TEST(Bootstrap, BlockStartsCoverEveryStartUpToTheLast) {
+  Rng r(3);
+  std::vector<Eigen::Index> s;
+  std::set<Eigen::Index> seen;
+  for (int k = 0; k < 200; ++k) {
+    draw_block_starts(r, 12, 4, s);
+    seen.insert(s.begin(), s.end());
+  }
+  // 600 draws of 9 starts: each is missed with probability (8/9)^600 ~ 1e-31.
+  EXPECT_EQ(seen, (std::set<Eigen::Index>{0, 1, 2, 3, 4, 5, 6, 7, 8}));
+}
+
+// The percentile interval of 0, 1, ..., 1000 is [25, 975] (type 7 quantiles), its standard
+// error the sample (n - 1) sd sqrt((N + 1) (N + 2) / 12) with N = 1000.
+TEST(Bootstrap, SummaryIsTheSdAndTheTwoAndAHalfPercentPoints) {
+  std::vector<double> r(1001);
+  for (std::size_t i = 0; i < r.size(); ++i) r[i] = static_cast<double>(i);
+  const BootstrapSpread s = summarize_replicates(r);
+  EXPECT_NEAR(s.p025, 25.0, 1e-9);
+  EXPECT_NEAR(s.p975, 975.0, 1e-9);
+  EXPECT_NEAR(s.std_error, std::sqrt(1001.0 * 1002.0 / 12.0), 1e-9);
 }
 
 }  // namespace

@@ -123,5 +123,17 @@ TEST(CalibrationBootstrap, TheStreamFollowsTheChannelsName) {
   EXPECT_NE(a.least_squares.std_error, other.least_squares.std_error);
 }
 
+// The t interval's degrees of freedom: about one per independent block of the swing, blocks
+// less one (a variance from B blocks has B - 1).
+TEST(CalibrationBootstrap, DegreesOfFreedomAreTheSwingsBlocksLessOne) {
+  Fixture f;
+  const BootstrapScales b = f.run(50);
+  const auto blocks = f.s.omega_swing.size() / f.lines.block_length;
+  ASSERT_GT(blocks, 2);
+  for (const ScaleEstimate* e : {&b.histogram_mode, &b.least_squares, &b.total_least_squares}) {
+    EXPECT_EQ(e->dof, static_cast<double>(blocks - 1)) << scale_method_name(e->method);
+  }
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

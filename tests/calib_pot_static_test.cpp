@@ -148,5 +148,16 @@ TEST(PotStatic, RejectsBadTables) {
   EXPECT_THROW(pot_fit_from_line(0.0, 1.0), core::InputError);
 }
 
+// Angles not centred on zero: the offset is the line's value at 0 deg, not at the mean angle.
+TEST(PotStatic, OffsetOfAnUncentredTable) {
+  PotStaticTable t;
+  t.trial = {1, 1, 1, 2, 2, 2};
+  t.angle_deg = {0, 10, 20, 0, 10, 20};
+  for (double a : t.angle_deg) t.pot_V.push_back(1.0 + 0.05 * a);
+  const PotFit f = fit_pot_static(t);
+  EXPECT_NEAR(f.slope_V_per_deg, 0.05, 1e-14);
+  EXPECT_NEAR(f.offset_V, 1.0, 1e-13);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

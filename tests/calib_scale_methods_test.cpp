@@ -78,5 +78,29 @@ TEST(ScaleMethods, TooFewSamplesOrHalfSwingsAboveTheThresholdAreRefused) {
                core::InputError);
 }
 
+// The integrated form needs 4 half swings reaching the threshold: with the threshold between
+// the peak rates of the 3rd and the 4th half swing (3 reach it) it is refused, between the 4th
+// and the 5th (4 reach it) it is fitted. Peaks fall by some 3 % a half swing here, so the
+// midpoints are over a deg/s from either peak.
+TEST(ScaleMethods, TheIntegratedFormNeedsFourHalfSwingsAboveTheThreshold) {
+  const auto s = test::run_steps(test::noiseless_spec(), 1);
+  const auto& tps = s.pendulum.turning_points;
+  ASSERT_GE(tps.size(), 6u);
+  std::vector<double> peak;
+  for (std::size_t k = 0; k + 1 < tps.size(); ++k) {
+    peak.push_back(s.ref.omega_dps.segment(tps[k].index, tps[k + 1].index - tps[k].index + 1)
+                       .cwiseAbs()
+                       .maxCoeff());
+  }
+  const auto fit = [&](double min_rate) {
+    return fit_half_swings(
+        {s.gyro.filtered_aligned, s.gyro.raw_aligned, s.ref.angle_deg, s.ref.omega_dps}, s.pendulum,
+        s.zero_bias_V, s.zero_bias_V, s.fs_Hz, min_rate);
+  };
+  EXPECT_THROW(fit(0.5 * (peak[2] + peak[3])), core::InputError);
+  const HalfSwingFit four = fit(0.5 * (peak[3] + peak[4]));
+  EXPECT_EQ(four.end - four.begin, 4);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

@@ -87,5 +87,34 @@ TEST(Verdict, NamesTheMethodWhoseScaleFactorItJudged) {
   }
 }
 
+// The band is closed: an interval reaching exactly its lower edge is in spec.
+TEST(Verdict, AnIntervalEndingOnTheBandsEdgeIsInSpec) {
+  Estimate zb;
+  zb.value = 1.5;
+  ScaleEstimate e = kc(0.0019, 0.00002);
+  e.ci95_lo = 0.002 * (1.0 - 10.0 / 100.0);  // the band's lower edge, computed as judge() does
+  EXPECT_EQ(judge(e, zb, kSheet).verdict, core::Verdict::kInSpec);
+}
+
+// A datasheet may give a negative nominal scale (an axis the lab mounts reversed): the
+// polarity compares the signs, so a negative Kc is then normal and a positive one inverted.
+TEST(Verdict, PolarityAgainstANegativeNominal) {
+  Estimate zb;
+  zb.value = 1.5;
+  GyroDatasheet reversed = kSheet;
+  reversed.nominal_scale_V_per_dps = -0.002;
+  EXPECT_EQ(judge(kc(-0.0019, 0.00002), zb, reversed).polarity, core::Polarity::kNormal);
+  EXPECT_EQ(judge(kc(0.0019, 0.00002), zb, reversed).polarity, core::Polarity::kInverted);
+  EXPECT_EQ(judge(kc(-0.0019, 0.00002), zb, reversed).verdict, core::Verdict::kInSpec);
+}
+
+// Across zero with both ends' magnitudes inside the band (-1.9 .. 2.1 mV/(deg/s)): |Kc| may
+// still be anything from 0 up, so the verdict is inconclusive, not in spec.
+TEST(Verdict, AcrossZeroWithBothEndsInTheBandIsInconclusive) {
+  Estimate zb;
+  zb.value = 1.5;
+  EXPECT_EQ(judge(kc(0.0001, 0.002), zb, kSheet).verdict, core::Verdict::kInconclusive);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

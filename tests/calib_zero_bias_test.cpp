@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "gyrorig/calib/bootstrap.hpp"
+#include "gyrorig/calib/stats.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
@@ -71,6 +72,22 @@ TEST(ZeroBias, QuantizedFlatRestKeepsAnHonestFloor) {
 TEST(ZeroBias, RejectsTooFewSamples) {
   const Eigen::VectorXd V = Eigen::VectorXd::Constant(50, 1.5);
   EXPECT_THROW(estimate_zero_bias(V, {range(0, 5)}, 0.0), core::InputError);
+}
+
+// Two rest periods of unequal length and noise: the pooled mean's variance weighs each
+// window's s_i^2 tau_i / n_i by its share (n_i / N) squared.
+TEST(ZeroBias, StandardErrorPoolsTheWindowsByTheirSharesSquared) {
+  Eigen::VectorXd V(100);
+  for (Eigen::Index i = 0; i < 100; ++i) V(i) = 1.5 + (i % 2 ? 1e-3 : -1e-3) * (i < 20 ? 1 : 4);
+  const auto a = range(0, 20), b = range(20, 100);
+  const ZeroBias zb = estimate_zero_bias(V, {a, b}, 0.0);
+  const auto part = [&](Eigen::Index from, Eigen::Index n) {
+    const Eigen::VectorXd v = V.segment(from, n);
+    const double share = static_cast<double>(n) / 100.0;
+    return share * share * variance_of(v) * integrated_autocorrelation_time(v, n / 4) /
+           static_cast<double>(n);
+  };
+  EXPECT_NEAR(zb.std_error_V, std::sqrt(part(0, 20) + part(20, 80)), 1e-15);
 }
 
 }  // namespace

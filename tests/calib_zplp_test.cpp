@@ -110,5 +110,13 @@ TEST(Zplp, RejectsBadDesignsAndShortSignals) {
   EXPECT_THROW(zero_phase_filter(d, Eigen::VectorXd::Zero(500)), core::InputError);
 }
 
+// An odd order from Kaiser's formula is raised to the next even one: (50 - 7.95) / (2.285 * 2 pi
+// 4 / 200) = 146.4 -> 147 -> 148, so 149 taps, an odd length with a whole-sample delay.
+TEST(Zplp, OddKaiserOrderIsRaisedToAnEvenOne) {
+  const ZplpDesign d = design_zplp(200.0, 4.0, 8.0, 50.0);
+  EXPECT_EQ(d.taps, 149);
+  for (Eigen::Index k = 0; k < d.taps; ++k) EXPECT_NEAR(d.h(k), d.h(d.taps - 1 - k), 1e-16);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib
