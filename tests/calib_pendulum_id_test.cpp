@@ -34,6 +34,9 @@ TEST(PendulumId, LogDecrementOnAClosedFormDampedSine) {
   EXPECT_NEAR(id.omega_n_rad_s, 4.1, 1e-6);
   EXPECT_NEAR(id.damped_period_s, 2 * core::kPi / wd, 1e-7);
   EXPECT_NEAR(id.equilibrium_deg, 1.2, 1e-4);
+  // One value per full period: of the n - 1 peak-to-peak amplitudes, i against i + 2 for
+  // i = 0, 2, ...; an empty list would pass the loop below.
+  ASSERT_EQ(id.zeta_per_cycle.size(), (tps.size() - 2) / 2);
   for (double z : id.zeta_per_cycle) EXPECT_NEAR(z, 0.013, 1e-5);
 }
 

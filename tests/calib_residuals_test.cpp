@@ -39,6 +39,7 @@ TEST(Residuals, RecoversPlantedGSensitivityAndNonlinearity) {
 
   const ResidualAnalysis pure = analyze_residuals(noise, th, om);
   EXPECT_LT(pure.explained_fraction, 0.01);
+  ASSERT_EQ(pure.terms.size(), 3u);  // the same three terms, or the loop checks nothing
   for (const auto& t : pure.terms) EXPECT_LT(std::abs(t.t_value), 4.5) << t.name;
   EXPECT_NEAR(pure.rms_V, 1e-4, 5e-6);
 }

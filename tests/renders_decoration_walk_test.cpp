@@ -143,6 +143,7 @@ TEST(DecorationWalk, BricksOnGroundAndCompositeMembersEachPlaced) {
 
 TEST(DecorationWalk, CylinderWithItsPoseAndLook) {
   const Walked w;
+  ASSERT_EQ(w.items(ShapeKind::kCylinder).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kCylinder)) {
     EXPECT_EQ(it.body, static_cast<int>(w.sys.arm));
     expect_pose(it.X_GD, w.X_GA() * w.sys.X_AD_cyl, "cylinder");
@@ -157,14 +158,17 @@ TEST(DecorationWalk, CylinderWithItsPoseAndLook) {
 
 TEST(DecorationWalk, EllipsoidLineAndPointWithTheirGeometry) {
   const Walked w;
+  ASSERT_EQ(w.items(ShapeKind::kEllipsoid).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kEllipsoid)) {
     expect_pose(it.X_GD, w.X_GA() * Transform(Vec3(0, -0.1, 0)), "ellipsoid");
     EXPECT_EQ(it.dims, (V3{0.01, 0.02, 0.03}));
   }
+  ASSERT_EQ(w.items(ShapeKind::kLine).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kLine)) {
     EXPECT_DOUBLE_EQ(it.line_width_px, 3.0);
     EXPECT_EQ(it.p2, (V3{0, -0.5, 0}));
   }
+  ASSERT_EQ(w.items(ShapeKind::kPoint).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kPoint)) {
     expect_pose(it.X_GD, w.X_GT(), "point");
     EXPECT_EQ(it.p1, (V3{0.001, 0.002, 0.003}));
@@ -173,6 +177,7 @@ TEST(DecorationWalk, EllipsoidLineAndPointWithTheirGeometry) {
 
 TEST(DecorationWalk, ConeFoldedIntoItsFrame) {
   const Walked w;
+  ASSERT_EQ(w.items(ShapeKind::kCone).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kCone)) {
     // Folded into the frame: origin (0, 0, 0.01) of the tip body, +y along its +x.
     const Transform want =
@@ -188,6 +193,7 @@ TEST(DecorationWalk, ConeFoldedIntoItsFrame) {
 
 TEST(DecorationWalk, MeshPlacedAndFannedIntoTriangles) {
   const Walked w;
+  ASSERT_EQ(w.items(ShapeKind::kMesh).size(), 1u);  // else the loop below checks nothing
   for (const FrameItem& it : w.items(ShapeKind::kMesh)) {
     expect_pose(it.X_GD, w.X_GT() * w.sys.X_TD_mesh, "mesh");
     ASSERT_TRUE(it.mesh);
@@ -207,12 +213,15 @@ TEST(DecorationWalk, PosesFollowTheState) {
     sys.matter.getMobilizedBody(sys.arm).setOneQ(s, 0, q);
     sys.system.realize(s, Stage::Velocity);
     const FrameScene scene = walk_decorations(sys.system, s);
+    int ellipsoids = 0;
     for (const FrameItem& it : scene.items) {
       if (it.kind != ShapeKind::kEllipsoid) continue;
+      ++ellipsoids;
       // The ellipsoid sits 0.1 m down the arm: closed form for a pin about z.
       EXPECT_NEAR(it.X_GD.p[0], 0.1 * std::sin(q), 1e-12);
       EXPECT_NEAR(it.X_GD.p[1], -0.1 * std::cos(q), 1e-12);
     }
+    EXPECT_EQ(ellipsoids, 1) << q;  // the one visible ellipsoid: the loop checked something
   }
 }
 

@@ -6,11 +6,11 @@
 
 #include <cmath>
 
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/sensors/suite.hpp"
 #include "support/sensors_fixtures.hpp"
 
@@ -150,7 +150,9 @@ TEST(Suite, PotStaticCalibration) {
   EXPECT_LT(spread, 5 * 0.25);  // the setting error, 0.25 deg rms, over 45 holds
   // Without a setting error every trial holds the same angle.
   s.pot_static.angle_setting_std_deg = 0.0;
-  for (const auto& row : record_pot_static(s, 2000.0, 9)) {
+  const auto exact = record_pot_static(s, 2000.0, 9);
+  ASSERT_EQ(exact.size(), rows.size());  // the same 45 holds, so the loop checks each
+  for (const auto& row : exact) {
     EXPECT_EQ(row.true_angle_deg, row.angle_deg);
   }
 }

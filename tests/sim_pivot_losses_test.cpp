@@ -79,6 +79,8 @@ TEST(PivotLosses, ViscousAmplitudeFallsExponentially) {
   const RigModel model(only(0.02, 0.0, 0.0));
   const TruthTrace tr = model.simulate(swing(3.0, 20.0));
   const auto a = testing::amplitudes(tr, 0.0, false);
+  // 20 s at a period of about 1.3 s: some 15 same-side peaks (an empty list would pass).
+  ASSERT_GE(a.size(), 12u);
   const RigConstants& c = model.constants();
   // Successive same-side peaks one damped period apart: ratio exp(-zeta wn Td).
   const double expected = std::exp(-c.zeta * c.omega_n_rad_s * c.damped_period_s);
