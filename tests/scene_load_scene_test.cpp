@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/run_gyrorig.hpp"
+
 namespace gyrorig::scene {
 namespace {
 
@@ -17,8 +19,11 @@ std::vector<std::string> scene_files() {
   return out;
 }
 
+// In a folder of this process's own (removed at exit), so parallel runs of the suite do not
+// share a file and nothing is left in /tmp.
 std::string temp_file(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / name;
+  static const testing::TempDir dir("load_scene");
+  const auto p = dir.path() / name;
   std::ofstream(p) << text;
   return p.string();
 }
@@ -41,7 +46,9 @@ TEST(LoadScene, DefaultIsThePapersRigWithTheIdg300) {
 // The resolved scene is a fixed point: loading it gives the same resolved text, so a run
 // repeated from scene.yaml uses every number the first run used.
 TEST(LoadScene, ResolvedSceneReloadsToItself) {
-  for (const auto& f : scene_files()) {
+  const auto files = scene_files();
+  ASSERT_GE(files.size(), 3u);  // the three shipped scenes, so the loop checks something
+  for (const auto& f : files) {
     const Scene first = load_scene(f, {"trial.rest_s=2.5"});
     const std::string path = temp_file("gyrorig_resolved.yaml", first.resolved_yaml);
     const Scene again = load_scene(path);
