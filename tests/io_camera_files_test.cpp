@@ -98,5 +98,19 @@ TEST(CameraFiles, FramesCsvFrameNumberPastIntIsRefused) {
   fs::remove(f);
 }
 
+// The input fuzz_camera_json found: an R_GC entry of -0.7386e1903, past double, made the
+// JSON parser throw out_of_range (not parse_error), which escaped as an internal error.
+TEST(CameraFiles, CameraJsonNumberPastDoubleIsInvalidJson) {
+  const fs::path f = scratch("camera_big.json");
+  std::ofstream(f) << R"({"R_GC": [0.8, 0.2, -0.7386362444091e1903], "fx_px": 785.0})";
+  try {
+    read_camera_json(f);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(f.string() + ": not valid JSON (", 0), 0u) << e.what();
+  }
+  fs::remove(f);
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -27,5 +27,14 @@ TEST(MappingFile, AdcBitsThatAreNoIntAreRefused) {
   EXPECT_EQ(read_mapping_file(f).adc_bits, 10);
 }
 
+// A number past double (1e400): out_of_range from the parser, now "not valid JSON" (the
+// class fuzz_camera_json found in every JSON reader).
+TEST(MappingFile, ANumberPastDoubleIsInvalidJson) {
+  const testing::TempDir dir("io_mapping_file");
+  const auto f = dir.path() / "mapping.json";
+  std::ofstream(f) << R"({"release_t_s": -1e400})";
+  EXPECT_THROW(read_mapping_file(f), core::InputError);
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -43,5 +43,16 @@ TEST(RecordingFiles, PotStaticTrialPastIntIsRefused) {
   EXPECT_EQ(read_pot_static_csv(f, false, 0.0).trial, (std::vector<int>{1, 2}));
 }
 
+// A number past double (1e400) made nlohmann's parser throw out_of_range, not parse_error,
+// so it escaped as an internal error (found by fuzz_camera_json): now "not valid JSON".
+TEST(RecordingFiles, ANumberPastDoubleIsInvalidJson) {
+  const testing::TempDir dir("io_recording_files");
+  const fs::path f = dir.path() / "recording.json";
+  std::ofstream(f) << R"({"sample_rate_Hz": 1e400})";
+  const std::string e = scene_error_of([&] { read_recording_json(f); });
+  EXPECT_EQ(e.rfind(f.string() + ": not valid JSON (", 0), 0u) << e;
+  EXPECT_NE(e.find("number overflow"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -56,7 +56,9 @@ json parse_json_file(const fs::path& file) {
   const std::string text = read_text(file, "check the path");
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Not only parse_error: a number past double (1e400) is out_of_range.406 (found by
+    // fuzz_camera_json; it escaped as an internal error from every JSON reader).
     throw InputError(file.string() + ": not valid JSON (" + e.what() + ")");
   }
 }
