@@ -71,6 +71,9 @@ TEST(CameraStage, CalibratesAgainstTheRenderedFramesAndNeedsThem) {
   // the pot methods' own intervals (~0.4 %) here.
   EXPECT_LE(lo, expected);
   EXPECT_GE(hi, expected);
+  // Covering it by being narrow, not wide: twice the 0.17 % half-width seen here, so an
+  // interval grown twofold fails while staying under the pot methods' ~0.4 %.
+  EXPECT_LT(0.5 * (hi - lo), 3.5e-3 * std::abs(expected));
   EXPECT_NEAR(kc / expected, 1.0, 3e-3);
   // Two independent references of one gyro agree: camera and pot least squares within the
   // pot's interval.

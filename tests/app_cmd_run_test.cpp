@@ -2,6 +2,7 @@
 // prints and writes is the calibration's, next to the truth the simulation knows.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "support/run_gyrorig.hpp"
@@ -35,6 +36,10 @@ TEST(Run, BothPaperBoardsGiveThePapersTable1) {
     // Issue 4's accuracy bound for least squares against the as-built truth.
     EXPECT_NEAR(ls, truth, 0.005 * std::abs(truth)) << part;
     EXPECT_TRUE(row["truth_inside_ci95"].get<bool>()) << part;
+    // Inside, and not by being wide: the half-width is 0.50 % (IDG-300) and 0.51 % (IDG-500)
+    // of |Kc| for this 30 s swing; 0.8 % is half again, so an SE grown by half fails.
+    const double lo = row["least_squares_ci95"][0], hi = row["least_squares_ci95"][1];
+    EXPECT_LT(0.5 * (hi - lo), 0.008 * std::abs(truth)) << part;
     if (part == "IDG-300") {
       EXPECT_EQ(row["polarity"], "normal");
       EXPECT_EQ(row["verdict"], "in_spec");

@@ -140,6 +140,9 @@ TEST(GroundTruth, DefaultScenesMatchTheAsBuiltSensorsAndThePaper) {
     EXPECT_NEAR(g.least_squares.value, k, 0.005 * std::abs(k));
     EXPECT_NEAR(g.least_squares.value, built, 0.005 * std::abs(k));
     EXPECT_TRUE(covers(g.least_squares, k));
+    // And not by being wide: the half-width is 0.47 % (IDG-300) and 0.53 % (IDG-500) of |Kc|
+    // at the scenes' seeds; 0.8 % is half again the larger, so an SE grown by half fails.
+    EXPECT_LT(0.5 * (g.least_squares.ci95_hi - g.least_squares.ci95_lo), 0.008 * std::abs(k));
     // ZB against the zero-rate output at rest (drift included).
     EXPECT_NEAR(g.zero_bias_V.value, t.rest_zero_rate_V, 1e-3);
     // The paper's Table 1: 1.9 mV/(deg/s) in spec; -0.83, inverted and out of spec (2 % is

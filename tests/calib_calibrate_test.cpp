@@ -174,6 +174,7 @@ struct MethodStats {
   double mean() const { return sum_err / n; }
   double sd() const { return std::sqrt(std::max(0.0, sum_err2 / n - mean() * mean())); }
   double coverage() const { return static_cast<double>(covered) / n; }
+  double se_over_sd() const { return sum_se / n / sd(); }
 };
 
 struct MonteCarlo {
@@ -209,9 +210,13 @@ MonteCarlo run_monte_carlo(const std::string& title, const test::SyntheticSpec& 
 // real fault, not by chance (for 50 seeds the binomial spread alone is +- 3 %).
 constexpr int kSeeds = 200;
 
+// Coverage alone passes an interval 20 % too wide (it then covers 98.5 %), so the mean SE
+// must also match the seeds' spread: the sd of 200 values is itself uncertain by
+// 1 / sqrt(2 * 199) = 5 %, and 15 % is three of that.
 void expect_covers(const MethodStats& m) {
   EXPECT_GE(m.coverage(), 0.90) << m.name;
   EXPECT_LE(m.coverage(), 0.99) << m.name;
+  EXPECT_NEAR(m.se_over_sd(), 1.0, 0.15) << m.name;
 }
 
 TEST(CalibrateMonteCarlo, EveryMethodIsUnbiasedAndCoversOnTheRealisticRig) {
@@ -260,7 +265,13 @@ TEST(CalibrateMonteCarlo, NoisyReferenceAttenuatesLeastSquaresNotDeming) {
   EXPECT_LT(mc.ls.coverage(), 0.9);
   EXPECT_LT(std::abs(mc.tls.mean()), 3.0 * mc.tls.sd() / std::sqrt(kSeeds));
   EXPECT_GE(mc.tls.coverage(), 0.90);
-  EXPECT_GE(mc.integ.coverage(), 0.90);
+  // Deming's interval is conservative here: its SE is 1.27 times the seeds' spread (measured
+  // over these 200 seeds; coverage 0.99). Bounded above too, so an interval grown by half
+  // again (coverage ~1.0) fails.
+  EXPECT_LE(mc.tls.coverage(), 0.995);
+  EXPECT_GT(mc.tls.se_over_sd(), 0.85);
+  EXPECT_LT(mc.tls.se_over_sd(), 1.5);
+  expect_covers(mc.integ);
 }
 
 }  // namespace
