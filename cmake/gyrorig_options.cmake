@@ -6,7 +6,9 @@ function(gyrorig_target_options target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(GYRORIG_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
+    # UBSan stops at its first report (by default it prints and goes on), so a test fails.
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                             -fno-sanitize-recover=all)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()
