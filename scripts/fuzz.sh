@@ -2,8 +2,8 @@
 # Builds the libFuzzer harnesses of fuzz/ with clang in build/fuzz and runs each one.
 #   scripts/fuzz.sh                       the CI run: 2000 inputs each from the committed seed
 #                                         corpus, fixed seed, a few seconds in all
-#   scripts/fuzz.sh SECONDS [HARNESS...]  fuzz each (default: all) for SECONDS, going on after
-#                                         a crash; new inputs go to build/fuzz/corpus/HARNESS,
+#   scripts/fuzz.sh SECONDS [HARNESS...]  fuzz each (default: all) for SECONDS or to its first
+#                                         bug; new inputs go to build/fuzz/corpus/HARNESS,
 #                                         this run's bug inputs to build/fuzz/artifacts/HARNESS
 # Logs: build/fuzz/logs/HARNESS.log. Exit status is non-zero if any harness found a crash, a
 # hang, a leak or an allocation over the limit (fuzz/README.md says what counts as a bug).
@@ -32,7 +32,8 @@ if [ ${#harnesses[@]} -eq 0 ]; then
 fi
 
 # A hang is an input taking over 5 s; a parse of a few KB needs no allocation of 512 MB.
-limits=(-timeout=5 -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len=16384)
+limits=(-timeout=5 -rss_limit_mb=2048 -malloc_limit_mb=512 -max_len=16384
+        -dict="$root/fuzz/numbers.dict")
 export ASAN_OPTIONS="abort_on_error=1:detect_leaks=1:allocator_may_return_null=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
@@ -53,9 +54,9 @@ for h in "${harnesses[@]}"; do
     args=(-runs=2000 -seed=1 "$build/ci_corpus/$h" "$seeds")
   else
     mkdir -p "$build/corpus/$h"
-    # Fork mode goes on after a crash, so one session collects every distinct bug.
-    args=(-max_total_time="$seconds" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1
-          "$build/corpus/$h" "$seeds")
+    # One process, stopping at the first bug (fix it and fuzz again): fork mode (-fork=1
+    # -ignore_crashes=1) goes on after a crash, but ran at a fraction of the speed here.
+    args=(-max_total_time="$seconds" "$build/corpus/$h" "$seeds")
   fi
   start=$(date +%s)
   rc=0
