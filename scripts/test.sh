@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Sets up (installs missing Debian packages), builds the release preset with warnings as
-# errors and runs the whole validation suite. Exit status is non-zero if any test fails.
+# errors and runs the whole validation suite, then the sanitizer subset (the debug preset:
+# ASan + UBSan) and a short fuzzing run of every parser (docs/reliability.md). Exit status is
+# non-zero if any test fails or any sanitizer or fuzzer reports.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)"
 ctest --preset release -j "$(nproc)"
+bash scripts/sanitize.sh
+bash scripts/fuzz.sh
