@@ -19,7 +19,7 @@ void check_keys(const nlohmann::json& j, const std::set<std::string>& allowed,
 std::optional<double> opt_number(const nlohmann::json& j, const char* key,
                                  const std::string& where);
 // Whether v is a whole number an int holds: casting one that is not (1e300, NaN) to int is
-// undefined behaviour, which the fuzzers found in four readers (docs/reliability.md).
+// undefined behaviour, found in four readers while fuzzing them (docs/reliability.md).
 inline bool is_int(double v) {
   return v >= static_cast<double>(std::numeric_limits<int>::min()) &&
          v <= static_cast<double>(std::numeric_limits<int>::max()) && v == std::floor(v);
