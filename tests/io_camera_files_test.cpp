@@ -77,5 +77,41 @@ TEST(CameraFiles, FramesCsvRoundTripAndBadLines) {
   fs::remove(f);
 }
 
+// A frame number past int (found fuzzing frames.csv): the cast to int was undefined
+// behaviour (UBSan: "1e+10 is outside the range of representable values of type 'int'");
+// now it is refused like any other frame number that is not a whole number >= 0.
+TEST(CameraFiles, FramesCsvFrameNumberPastIntIsRefused) {
+  const fs::path f = scratch("frames_big.csv");
+  for (const char* big : {"1e10", "2147483648", "1000000001", "1e300"}) {
+    std::ofstream(f) << "frame,t_s\n0,1.0\n" << big << ",1.1\n";
+    try {
+      read_frames_csv(f);
+      ADD_FAILURE() << big << ": no error";
+    } catch (const core::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(":3: frame must be a whole number from 0 to 10^9"),
+                std::string::npos)
+          << e.what();
+    }
+  }
+  // The largest frame number (10^9: over 100 days of frames at 100 Hz) is still one.
+  std::ofstream(f) << "frame,t_s\n1000000000,1.0\n";
+  EXPECT_EQ(read_frames_csv(f).at(0).frame, 1000000000);
+  fs::remove(f);
+}
+
+// The input fuzz_camera_json found: an R_GC entry of -0.7386e1903, past double, made the
+// JSON parser throw out_of_range (not parse_error), which escaped as an internal error.
+TEST(CameraFiles, CameraJsonNumberPastDoubleIsInvalidJson) {
+  const fs::path f = scratch("camera_big.json");
+  std::ofstream(f) << R"({"R_GC": [0.8, 0.2, -0.7386362444091e1903], "fx_px": 785.0})";
+  try {
+    read_camera_json(f);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(f.string() + ": not valid JSON (", 0), 0u) << e.what();
+  }
+  fs::remove(f);
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -1,6 +1,8 @@
 #pragma once
 // Reading JSON input with errors that name the file and key path (private to io/).
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -24,6 +26,12 @@ std::optional<double> opt_number(const nlohmann::json& j, const char* key, const
 std::optional<int> opt_int(const nlohmann::json& j, const char* key, const std::string& where,
                            const Domain& domain);
 std::optional<bool> opt_bool(const nlohmann::json& j, const char* key, const std::string& where);
+// Whether v is a whole number an int holds: casting one that is not (1e300, NaN) to int is
+// undefined behaviour, found in four readers while fuzzing them (docs/reliability.md).
+inline bool is_int(double v) {
+  return v >= static_cast<double>(std::numeric_limits<int>::min()) &&
+         v <= static_cast<double>(std::numeric_limits<int>::max()) && v == std::floor(v);
+}
 std::optional<std::string> opt_string(const nlohmann::json& j, const char* key,
                                       const std::string& where);
 // A list of {start_s, end_s, what}, each with start_s < end_s (times: domain::kTimeS).

@@ -1,0 +1,43 @@
+// The mapping file (io/src/mapping_file.cpp) on inputs the fuzzers of fuzz/ turned up: each is
+// refused with core::InputError naming the file and key, never undefined behaviour.
+#include "gyrorig/io/mapping_file.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gyrorig/core/error.hpp"
+#include "support/run_gyrorig.hpp"
+
+namespace gyrorig::io {
+namespace {
+
+// adc.bits of 1e300: its cast to int was undefined behaviour (UBSan in fuzz_mapping_file).
+TEST(MappingFile, AdcBitsThatAreNoIntAreRefused) {
+  const testing::TempDir dir("io_mapping_file");
+  const auto f = dir.path() / "mapping.json";
+  std::ofstream(f) << R"({"adc": {"bits": 1e300, "vref_V": 3.3}})";
+  try {
+    read_mapping_file(f);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              f.string() +
+                  ".adc.bits: value 1e+300 is out of range: must be between 1 and 32 "
+                  "(an ADC has 1 to 32 bits)");
+  }
+  std::ofstream(f) << R"({"adc": {"bits": 10, "vref_V": 3.3}})";
+  EXPECT_EQ(read_mapping_file(f).adc_bits, 10);
+}
+
+// A number past double (1e400): out_of_range from the parser, now "not valid JSON" (the
+// class fuzz_camera_json found in every JSON reader).
+TEST(MappingFile, ANumberPastDoubleIsInvalidJson) {
+  const testing::TempDir dir("io_mapping_file");
+  const auto f = dir.path() / "mapping.json";
+  std::ofstream(f) << R"({"release_t_s": -1e400})";
+  EXPECT_THROW(read_mapping_file(f), core::InputError);
+}
+
+}  // namespace
+}  // namespace gyrorig::io

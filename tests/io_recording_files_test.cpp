@@ -1,0 +1,63 @@
+// The recording's readers (io/src/recording_files.cpp) on inputs the fuzzers of fuzz/ turned
+// up: each is refused with core::InputError naming the file and what is wrong, never undefined
+// behaviour or another exception.
+#include "gyrorig/io/recording_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "gyrorig/core/error.hpp"
+#include "support/run_gyrorig.hpp"
+#include "support/scene_error_of.hpp"
+
+namespace gyrorig::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+using testing::scene_error_of;  // the InputError text of a call: any reader's, not only a scene's
+
+// adc.bits of 1e300: its cast to int was undefined behaviour (UBSan in fuzz_recording_json).
+TEST(RecordingFiles, AdcBitsThatAreNoIntAreRefused) {
+  for (const char* bits : {"1e300", "-1e300", "12.5", "4294967296"}) {
+    const nlohmann::json j =
+        nlohmann::json::parse(std::string("{\"adc\": {\"bits\": ") + bits + "}}");
+    // Refused naming the key, as out of the ADC's 1 ... 32 bits or as no whole number.
+    const std::string e = scene_error_of([&] { recording_meta(j, "x/recording.json"); });
+    EXPECT_EQ(e.rfind("x/recording.json.adc.bits: ", 0), 0u) << e;
+    EXPECT_TRUE(e.find("out of range") != std::string::npos ||
+                e.find("must be a whole number") != std::string::npos)
+        << bits << ": " << e;
+  }
+  const nlohmann::json ok = nlohmann::json::parse(R"({"adc": {"bits": 12}})");
+  EXPECT_EQ(recording_meta(ok, "x/recording.json").bits, 12);
+}
+
+// A trial number of 1e300 is a whole number, but no int: the cast was undefined behaviour
+// (UBSan in fuzz_pot_static). Refused like a fractional trial number.
+TEST(RecordingFiles, PotStaticTrialPastIntIsRefused) {
+  const testing::TempDir dir("io_recording_files");
+  const fs::path f = dir.path() / "pot_static.csv";
+  std::ofstream(f) << "trial,angle_deg,pot_V\n1,-10,1.2\n1e300,10,2.0\n";
+  EXPECT_EQ(scene_error_of([&] { read_pot_static_csv(f, false, 0.0); }),
+            f.string() +
+                " line 3, column 'trial': value 1e+300 is out of range: must be between 1 and "
+                "1e+06 (trials are numbered 1, 2, ...)");
+  std::ofstream(f) << "trial,angle_deg,pot_V\n1,-10,1.2\n2,10,2.0\n";
+  EXPECT_EQ(read_pot_static_csv(f, false, 0.0).trial, (std::vector<int>{1, 2}));
+}
+
+// A number past double (1e400) made nlohmann's parser throw out_of_range, not parse_error,
+// so it escaped as an internal error (found by fuzz_camera_json): now "not valid JSON".
+TEST(RecordingFiles, ANumberPastDoubleIsInvalidJson) {
+  const testing::TempDir dir("io_recording_files");
+  const fs::path f = dir.path() / "recording.json";
+  std::ofstream(f) << R"({"sample_rate_Hz": 1e400})";
+  const std::string e = scene_error_of([&] { read_recording_json(f); });
+  EXPECT_EQ(e.rfind(f.string() + ": not valid JSON (", 0), 0u) << e;
+  EXPECT_NE(e.find("number overflow"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace gyrorig::io
