@@ -10,7 +10,8 @@ cd "$(dirname "$0")/.."
 root="$PWD"
 jobs="$(nproc)"
 targets=(core_tests sensors_tests calib_tests scene_tests io_tests pipeline_tests)
-cmake --preset debug >/dev/null
+# -g1: line tables are enough for the sanitizers' stack traces, and build 10-20 % faster.
+cmake --preset debug -DCMAKE_CXX_FLAGS_DEBUG=-g1 >/dev/null
 cmake --build --preset debug -j "$jobs" --target "${targets[@]}"
 
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1"
