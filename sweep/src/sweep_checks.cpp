@@ -6,10 +6,10 @@
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sensors/suite.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 #include "sweep_checks.hpp"
-#include "yaml_checks.hpp"
 
-namespace gyrorig::sweep::detail {
+namespace gyrorig::sweep {
 
 std::vector<std::string> calibrated_channels(const scene::Scene& scene) {
   // recording.json's channel list says which gyros calibrate reads (the ones along the pivot).
@@ -24,6 +24,10 @@ std::vector<std::string> calibrated_channels(const scene::Scene& scene) {
   }
   return out;
 }
+
+}  // namespace gyrorig::sweep
+
+namespace gyrorig::sweep::detail {
 
 namespace {
 

@@ -10,9 +10,6 @@
 
 namespace gyrorig::sweep::detail {
 
-// The gyro channels calibrate reads from the scene's recording (those along the pivot).
-std::vector<std::string> calibrated_channels(const scene::Scene& scene);
-
 // The objective (absent: the default), resolved to a results column of s.channels.
 void read_objective(SweepSpec& s, const YAML::Node& n);
 

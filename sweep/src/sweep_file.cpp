@@ -4,15 +4,16 @@
 #include <fstream>
 #include <set>
 
-#include "gyrorig/core/file_name.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 #include "sweep_checks.hpp"
-#include "yaml_checks.hpp"
 
 namespace gyrorig::sweep {
 
 using detail::fail_at;
+using detail::only_keys;
+using detail::text_value;
 
 bool SweptKey::is_calibration() const { return key.rfind(kCalibratePrefix, 0) == 0; }
 
@@ -88,36 +89,8 @@ YAML::Node load_yaml(const std::string& path) {
   }
 }
 
-// Refuses keys of `node` outside `allowed`.
-void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
-               const std::set<std::string>& allowed) {
-  detail::check_mapping(node, file, path);
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string k = it->first.Scalar();
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail_at(it->first, file, path.empty() ? k : path + "." + k,
-              "unknown key (expected one of: " + list + ")");
-    }
-  }
-}
-
-std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node.IsScalar() || node.Scalar().empty()) fail_at(node, file, key, "expected a text");
-  return node.Scalar();
-}
-
 void read_header(SweepSpec& s, const YAML::Node& root) {
-  const YAML::Node h = root["sweep"];
-  if (!h) fail_at(root, s.file, "sweep", "required key is missing (sweep: {name: ...})");
-  only_keys(h, s.file, "sweep", {"name", "description"});
-  if (!h["name"]) fail_at(h, s.file, "sweep.name", "required key is missing");
-  s.name = text_value(h["name"], s.file, "sweep.name");
-  if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
-    fail_at(h["name"], s.file, "sweep.name", "'" + s.name + "' " + why);
-  }
-  if (h["description"]) s.description = text_value(h["description"], s.file, "sweep.description");
+  detail::read_name_section(root, s.file, "sweep", s.name, s.description);
 }
 
 std::vector<SweptKey> read_keys(const YAML::Node& node, const std::string& file,
@@ -207,7 +180,7 @@ SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
   }
   const scene::Scene scene = scene::load_scene(s.base);
   s.base_seed = scene.seed;
-  s.channels = detail::calibrated_channels(scene);
+  s.channels = calibrated_channels(scene);
   detail::read_objective(s, root["objective"]);
   const std::size_t limit = options.max_cases.value_or(kDefaultMaxCases);
   if (s.cases() > limit) {

@@ -26,9 +26,14 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sweep/distributions.hpp"
 
 namespace gyrorig::sweep {
+
+// The gyro channels calibrate reads from the scene's recording (those along the pivot): the
+// sweep's results columns and the dataset's index are made per channel.
+std::vector<std::string> calibrated_channels(const scene::Scene& scene);
 
 struct SweptKey {
   std::string key;  // scene path (rig.pivot.viscous_Nms_per_rad) or calibrate.<option>

@@ -1,10 +1,11 @@
 #pragma once
-// Small checks on yaml-cpp nodes shared by the sweep's readers: where a node is, finite
-// numbers, whole numbers, and mappings without repeated keys (yaml-cpp keeps the first of two
-// and drops the other without a word).
+// Small checks on yaml-cpp nodes shared by the sweep's and the dataset's readers: where a node is,
+// finite numbers, whole numbers, and mappings without repeated keys (yaml-cpp keeps the first of
+// two and drops the other without a word).
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <set>
 #include <string>
 
 #include "gyrorig/core/error.hpp"
@@ -26,5 +27,17 @@ std::int64_t whole_number(const YAML::Node& node, const std::string& file, const
 
 // Refuses a node that is not a mapping, or a mapping with a key given twice.
 void check_mapping(const YAML::Node& node, const std::string& file, const std::string& key);
+
+// Refuses (naming the key and the allowed ones) a key of the mapping `node` outside `allowed`.
+void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
+               const std::set<std::string>& allowed);
+
+// A non-empty scalar's text.
+std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key);
+
+// The file's header `section: {name: NAME, description: ...}`: the name required and a plain
+// file name (it names output files), the description optional.
+void read_name_section(const YAML::Node& root, const std::string& file, const std::string& section,
+                       std::string& name, std::string& description);
 
 }  // namespace gyrorig::sweep::detail
