@@ -12,6 +12,7 @@ packages=(
   libtbb-dev libssl-dev
   chromium
   libopenmpi-dev openmpi-bin
+  libhdf5-dev python3-h5py python3-pandas
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 

@@ -1,0 +1,52 @@
+#pragma once
+// The dataset spec (docs/datasets.md):
+//
+//   dataset: {name: paper_tolerances, description: ...}   # name required, a plain file name
+//   base: ../paper_idg300.yaml      # the scene, relative to this file
+//   trials: 1000                    # how many trials, ids 0 ... trials - 1
+//   seed: 7                         # every trial's draws and streams derive from (seed, id)
+//   params:                         # drawn per trial: the sweep's distributions
+//     sensors.board.gyro.axes.y.scale_V_per_dps: {normal: [0.002, 0.0001]}
+//   include: [recording, truth]     # any of recording, truth, frames (default: both first)
+//   truth_rate_Hz: 200              # the truth trace's rate (default: the logger's)
+//   split: {train: 0.8, val: 0.1, test: 0.1}   # fractions summing to 1
+//
+// Everything is checked before a trial runs: a bad spec is a core::InputError
+// "FILE:LINE: key: message" (exit status 2, nothing written).
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gyrorig/sweep/sweep_file.hpp"
+
+namespace gyrorig::dataset {
+
+struct Split {
+  double train = 0.8, val = 0.1, test = 0.1;
+};
+
+struct Include {
+  bool recording = true, truth = true, frames = false;
+};
+
+struct DatasetSpec {
+  std::string file;  // the spec file
+  std::string text;  // its bytes, kept in the dataset's root attributes
+  std::string name, description;
+  std::string base;  // the base scene's path (resolved against the spec's folder)
+  std::size_t trials = 0;
+  std::uint64_t seed = 1;
+  std::vector<sweep::SweptKey> params;  // in written order
+  Include include;
+  double truth_rate_Hz = 0.0;  // resolved: the spec's, or the base scene's logger rate
+  Split split;
+  std::vector<std::string> channels;  // the base scene's calibrated gyros (the index's columns)
+};
+
+inline constexpr std::size_t kMaxTrials = 10'000'000;
+
+// Reads and checks a spec. Throws core::InputError naming the file, line and key.
+DatasetSpec read_dataset_spec(const std::string& path);
+
+}  // namespace gyrorig::dataset

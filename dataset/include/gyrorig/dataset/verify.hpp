@@ -1,0 +1,21 @@
+#pragma once
+// `gyrorig dataset verify DIR`: every file manifest.json lists, its size and sha256
+// recomputed, so a single changed byte anywhere is found and named.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gyrorig::dataset {
+
+struct VerifyReport {
+  std::size_t files = 0, bytes = 0;   // checked
+  std::vector<std::string> problems;  // "dataset.h5: sha256 ... differs from manifest.json's ..."
+  bool ok() const { return problems.empty(); }
+};
+
+// Throws core::InputError when DIR has no manifest.json (or an unreadable one) or its last
+// publish was interrupted.
+VerifyReport verify_folder(const std::filesystem::path& dir);
+
+}  // namespace gyrorig::dataset

@@ -1,0 +1,88 @@
+#include "gyrorig/dataset/trials.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "gyrorig/core/random.hpp"
+#include "gyrorig/scene/scene.hpp"
+#include "labels.hpp"
+
+namespace gyrorig::dataset {
+
+std::string split_of(const Split& split, std::size_t id) {
+  // The seed is left out on purpose: a trial keeps its split when the seed or the count
+  // changes, and the fractions of a large dataset approach the spec's.
+  const std::uint64_t h = core::stream_seed(id, "dataset/split", "id");
+  const double u = static_cast<double>(h >> 11) * 0x1.0p-53;
+  if (u < split.train) return "train";
+  if (u < split.train + split.val) return "val";
+  return "test";
+}
+
+TrialDraw draw_trial(const DatasetSpec& spec, std::size_t id) {
+  TrialDraw d;
+  d.id = id;
+  d.seeds = sweep::case_seeds(spec.seed, id);
+  for (const auto& p : spec.params) {
+    core::RandomStream rng(d.seeds.case_seed, "dataset/param", p.key);
+    d.values.push_back(p.values.text_at(rng.uniform()));
+    d.overrides.push_back(p.key + "=" + d.values.back());
+  }
+  d.overrides.push_back("seed=" + std::to_string(d.seeds.sensors));
+  d.split = split_of(spec.split, id);
+  return d;
+}
+
+std::vector<std::string> key_label_names(const DatasetSpec& spec) {
+  std::vector<std::string> n = {"omega_n_rad_s", "zeta"};
+  for (const auto& ch : spec.channels) {
+    n.push_back(ch + ".truth_scale_V_per_dps");
+    n.push_back(ch + ".least_squares.scale_V_per_dps");
+    n.push_back(ch + ".least_squares.scale_err_pct");
+  }
+  return n;
+}
+
+TrialRecord run_dataset_trial(const DatasetSpec& spec, std::size_t id,
+                              pipeline::PhysicsCache* cache) {
+  const TrialDraw draw = draw_trial(spec, id);
+  try {
+    pipeline::TrialOptions o;
+    o.calibration.seed = draw.seeds.calibration;
+    o.cache = cache;
+    return make_record(spec, draw,
+                       pipeline::run_trial(scene::load_scene(spec.base, draw.overrides), o));
+  } catch (const core::InputError& e) {
+    TrialRecord r;
+    r.id = id;
+    r.split = draw.split;
+    r.drawn = draw.values;
+    r.status = "failed";
+    r.reason = e.what();
+    r.key_labels.assign(key_label_names(spec).size(), std::numeric_limits<double>::quiet_NaN());
+    return r;
+  }
+}
+
+TrialRecord make_record(const DatasetSpec& spec, const TrialDraw& draw,
+                        const pipeline::TrialResult& trial) {
+  TrialRecord r;
+  r.id = draw.id;
+  r.split = draw.split;
+  r.drawn = draw.values;
+  if (spec.include.recording) {
+    r.recording = detail::recording_columns(trial.sensors.recording);
+    r.recording_t_ns = nanoseconds(r.recording.front().values, "recording");
+  }
+  const sim::TruthTrace truth = sim::resample(trial.physics->trace, spec.truth_rate_Hz);
+  if (spec.include.truth) {
+    r.truth = detail::truth_columns(truth);
+    r.truth_t_ns = nanoseconds(r.truth.front().values, "truth");
+  }
+  r.truth_json = detail::truth_json_text(trial, spec.truth_rate_Hz);
+  detail::add_labels(r, spec, trial);
+  r.key_labels = detail::key_labels(spec, trial);
+  return r;
+}
+
+}  // namespace gyrorig::dataset
