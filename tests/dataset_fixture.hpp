@@ -1,0 +1,52 @@
+#pragma once
+// A small dataset made once per test binary through the gyrorig command (1 and 2 threads),
+// shared by the dataset tests: three trials of the paper scene with a drawn release angle and
+// a drawn gyro sensitivity, the swing stopped early to keep them short.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "support/run_gyrorig.hpp"
+
+namespace gyrorig::testing {
+
+inline std::string dataset_spec_text(std::size_t trials) {
+  return "dataset: {name: small, description: test}\n"
+         "base: " GYRORIG_TEST_DATA_DIR
+         "/../../scenes/paper_idg300.yaml\n"
+         "trials: " +
+         std::to_string(trials) +
+         "\n"
+         "seed: 5\n"
+         "params:\n"
+         "  trial.release_deg: {uniform: [-30, -20]}\n"
+         "  trial.stop_amplitude_deg: [4]\n"
+         "  sensors.board.gyro.axes.y.scale_V_per_dps: {normal: [0.002, 0.0001]}\n"
+         "include: [recording, truth]\n"
+         "split: {train: 0.5, val: 0.25, test: 0.25}\n";
+}
+
+struct SmallDataset {
+  TempDir dir{"dataset"};
+  std::filesystem::path spec, one, two;  // the spec; its dataset with 1 and with 2 threads
+  CommandResult run_one, run_two;
+};
+
+inline const SmallDataset& small_dataset() {
+  static SmallDataset* d = [] {
+    auto* s = new SmallDataset;
+    s->spec = s->dir.path() / "small.yaml";
+    write_text(s->spec, dataset_spec_text(3));
+    s->one = s->dir.path() / "one";
+    s->two = s->dir.path() / "two";
+    s->run_one = run_gyrorig("dataset " + s->spec.string() + " --out " + s->one.string() +
+                             " --threads 1 --format both");
+    s->run_two =
+        run_gyrorig("dataset " + s->spec.string() + " --out " + s->two.string() + " --threads 2");
+    return s;
+  }();
+  return *d;
+}
+
+}  // namespace gyrorig::testing

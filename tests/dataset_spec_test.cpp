@@ -1,0 +1,107 @@
+// The dataset spec: bad specs refused by the command with FILE:LINE: key, exit status 2 and
+// nothing written; the split a hash of the id alone.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+
+#include "dataset_fixture.hpp"
+#include "gyrorig/dataset/trials.hpp"
+
+namespace gyrorig::testing {
+namespace {
+
+// The small spec with line `from` replaced by `to`.
+std::string edited(const std::string& from, const std::string& to) {
+  std::string s = dataset_spec_text(3);
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+struct BadSpec {
+  std::string name, text, key;
+  int line;
+};
+
+TEST(DatasetSpec, BadSpecsExitTwoNamingFileLineAndKeyAndWriteNothing) {
+  const std::vector<BadSpec> bad = {
+      {"unknown key", edited("seed: 5\n", "seeds: 5\n"), "seeds", 4},
+      {"zero trials", edited("trials: 3\n", "trials: 0\n"), "trials", 3},
+      {"split sum", edited("test: 0.25}", "test: 0.3}"), "split", 10},
+      {"bad uniform", edited("{uniform: [-30, -20]}", "{uniform: [-20, -30]}"),
+       "params.trial.release_deg.uniform", 6},
+      {"bad normal", edited("{normal: [0.002, 0.0001]}", "{normal: [0.002, -1]}"),
+       "params.sensors.board.gyro.axes.y.scale_V_per_dps.normal", 8},
+  };
+  for (const auto& b : bad) {
+    TempDir dir("dataset_bad");
+    const auto spec = dir.path() / "bad.yaml";
+    write_text(spec, b.text);
+    const auto out = dir.path() / "out";
+    const auto r = run_gyrorig("dataset " + spec.string() + " --out " + out.string());
+    EXPECT_EQ(r.status, 2) << b.name << ": " << r.err;
+    const std::string where = spec.string() + ":" + std::to_string(b.line) + ": " + b.key + ":";
+    EXPECT_NE(r.err.find(where), std::string::npos) << b.name << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << b.name;
+  }
+}
+
+TEST(DatasetSpec, ReadsEveryKeyOfTheSmallSpec) {
+  const auto& d = small_dataset();
+  const dataset::DatasetSpec s = dataset::read_dataset_spec(d.spec.string());
+  EXPECT_EQ(s.name, "small");
+  EXPECT_EQ(s.trials, 3u);
+  EXPECT_EQ(s.seed, 5u);
+  ASSERT_EQ(s.params.size(), 3u);
+  EXPECT_EQ(s.params[0].key, "trial.release_deg");
+  EXPECT_EQ(s.split.val, 0.25);
+  EXPECT_TRUE(s.include.recording && s.include.truth && !s.include.frames);
+  EXPECT_EQ(s.truth_rate_Hz, 200.0);  // the logger's rate of paper_idg300.yaml
+  EXPECT_EQ(s.channels, std::vector<std::string>{"idg300_gyro_y"});
+}
+
+TEST(DatasetSpec, TheSplitDependsOnTheIdAloneAndFollowsTheFractions) {
+  const dataset::Split split{0.7, 0.2, 0.1};
+  std::map<std::string, double> counts;
+  const std::size_t n = 20000;
+  for (std::size_t id = 0; id < n; ++id) counts[dataset::split_of(split, id)] += 1;
+  // Binomial: within 5 standard deviations of n p.
+  for (const auto& [name, p] : {std::pair{"train", 0.7}, {"val", 0.2}, {"test", 0.1}}) {
+    EXPECT_NEAR(counts[name], n * p, 5 * std::sqrt(n * p * (1 - p))) << name;
+  }
+  // Growing the dataset or changing its seed moves no trial.
+  dataset::DatasetSpec small = dataset::read_dataset_spec(small_dataset().spec.string());
+  dataset::DatasetSpec grown = small;
+  grown.trials = 1000;
+  grown.seed = 99;
+  for (std::size_t id = 0; id < 3; ++id) {
+    EXPECT_EQ(dataset::draw_trial(small, id).split, dataset::draw_trial(grown, id).split);
+  }
+  // The draws do change with the seed: they are the trial's, not a fixed table.
+  EXPECT_NE(dataset::draw_trial(small, 0).values, dataset::draw_trial(grown, 0).values);
+}
+
+TEST(DatasetVerify, FindsASingleFlippedByteAndNamesTheFile) {
+  const auto& d = small_dataset();
+  ASSERT_EQ(d.run_one.status, 0) << d.run_one.err;
+  TempDir copy("dataset_verify");
+  std::filesystem::copy(d.one, copy.path() / "ds", std::filesystem::copy_options::recursive);
+  const auto ok = run_gyrorig("dataset verify " + (copy.path() / "ds").string());
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  for (const char* file : {"dataset.h5", "csv/trials/000002/truth.csv", "DATASHEET.md"}) {
+    const auto p = copy.path() / "ds" / file;
+    std::string bytes = read_text(p);
+    const std::size_t at = bytes.size() / 2;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x01);
+    write_text(p, bytes);
+    const auto r = run_gyrorig("dataset verify " + (copy.path() / "ds").string());
+    EXPECT_EQ(r.status, 1) << file;
+    EXPECT_NE(r.err.find(std::string(file) + ": sha256"), std::string::npos) << r.err;
+    bytes[at] = static_cast<char>(bytes[at] ^ 0x01);  // restored: the next file alone differs
+    write_text(p, bytes);
+  }
+}
+
+}  // namespace
+}  // namespace gyrorig::testing
