@@ -105,3 +105,22 @@ TEST(DatasetVerify, FindsASingleFlippedByteAndNamesTheFile) {
 
 }  // namespace
 }  // namespace gyrorig::testing
+
+namespace gyrorig::testing {
+namespace {
+
+TEST(DatasetSpec, TheShippedExamplesRead) {
+  const std::filesystem::path dir = GYRORIG_TEST_DATA_DIR "/../../scenes/datasets";
+  std::size_t read = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() != ".yaml") continue;
+    const dataset::DatasetSpec s = dataset::read_dataset_spec(e.path().string());
+    EXPECT_EQ(s.name, e.path().stem().string()) << "a spec's name is its file's";
+    EXPECT_FALSE(s.params.empty()) << e.path();
+    ++read;
+  }
+  EXPECT_EQ(read, 3u);
+}
+
+}  // namespace
+}  // namespace gyrorig::testing
