@@ -53,9 +53,11 @@ void run_dataset(const DatasetArgs& args) {
   out.publish();
   const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   fmt::print(
-      "{} trials ({} failed; train {}, val {}, test {}) in {:.1f} s ({:.2f} trials/s) -> {}\n",
+      "{} trials ({} failed; train {}, val {}, test {}) in {:.1f} s ({:.2f} trials/s; "
+      "trials {:.1f} s, writing {:.1f} s) -> {}\n",
       summary.trials, summary.failed, summary.per_split[0], summary.per_split[1],
-      summary.per_split[2], s, static_cast<double>(summary.trials) / s, args.out);
+      summary.per_split[2], s, static_cast<double>(summary.trials) / s, summary.compute_s,
+      summary.write_s, args.out);
 }
 
 void run_verify(const std::string& dir) {

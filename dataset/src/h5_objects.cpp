@@ -14,7 +14,7 @@ H5::DSetCreatPropList dataset_creation(hsize_t n, bool compress) {
     const hsize_t chunk = std::min<hsize_t>(n, 65536);
     p.setChunk(1, &chunk);
     p.setShuffle();
-    p.setDeflate(4);
+    p.setDeflate(1);  // level 1: most of level 9's ratio on shuffled doubles, several times faster
   }
   return p;
 }

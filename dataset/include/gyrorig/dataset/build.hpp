@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <string>
 
 #include "gyrorig/dataset/spec.hpp"
 
@@ -26,6 +27,9 @@ struct BuildSummary {
   std::size_t trials = 0, failed = 0;
   std::array<std::size_t, 3> per_split{0, 0, 0};  // train, val, test
   std::size_t simulations = 0;                    // physics runs (distinct rig designs)
+  // Wall time in the trials (on the threads) and in the writers (one thread, in id order),
+  // so the writer's share of the run is measured, not guessed.
+  double compute_s = 0.0, write_s = 0.0;
 };
 
 BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path& dir,
