@@ -1,0 +1,80 @@
+// What the dataset folder holds besides dataset.h5: DATASHEET.md's counts and its rebuild
+// command (run again, it makes the same bytes), and the CSV layout's manifest and index.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <sstream>
+
+#include "dataset_fixture.hpp"
+#include "gyrorig/dataset/trials.hpp"
+#include "gyrorig/io/sha256.hpp"
+
+namespace gyrorig::testing {
+namespace {
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+TEST(DatasetBuild, TheDatasheetsRebuildCommandMakesTheSameFile) {
+  const auto& d = small_dataset();
+  ASSERT_EQ(d.run_two.status, 0) << d.run_two.err;
+  const std::string sheet = read_text(d.two / "DATASHEET.md");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(sheet, m, std::regex("```sh\ngyrorig (dataset [^\n]*)\n```")))
+      << sheet;
+  std::string command = m[1];
+  const std::string out = "--out " + d.two.string();
+  const auto at = command.find(out);
+  ASSERT_NE(at, std::string::npos) << command;
+  TempDir again("dataset_again");
+  command.replace(at, out.size(), "--out " + again.str());
+  const auto r = run_gyrorig(command);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(read_text(again.path() / "dataset.h5") == read_text(d.two / "dataset.h5"));
+  // The counts per split it states are the splits of the trials' ids.
+  const auto spec = dataset::read_dataset_spec(d.spec.string());
+  std::map<std::string, int> counts;
+  for (std::size_t id = 0; id < spec.trials; ++id) ++counts[dataset::split_of(spec.split, id)];
+  for (const auto& [split, n] : counts) {
+    EXPECT_NE(sheet.find("| " + split + " | "), std::string::npos);
+    EXPECT_TRUE(std::regex_search(
+        sheet, std::regex("\\| " + split + " \\| [0-9.]+ \\| " + std::to_string(n) + " \\|")))
+        << split;
+  }
+}
+
+TEST(DatasetBuild, TheCsvLayoutListsEveryFileWithItsHashAndATrialsRecordingAsSimulateWritesIt) {
+  const auto& d = small_dataset();
+  ASSERT_EQ(d.run_one.status, 0) << d.run_one.err;
+  const auto csv = d.one / "csv";
+  const auto manifest = lines_of(read_text(csv / "manifest.csv"));
+  ASSERT_EQ(manifest.front(), "path,bytes,sha256");
+  std::size_t files = 0;
+  for (std::size_t i = 1; i < manifest.size(); ++i) {
+    const auto c1 = manifest[i].find(','), c2 = manifest[i].rfind(',');
+    const std::string path = manifest[i].substr(0, c1);
+    EXPECT_EQ(io::sha256_file(csv / path), manifest[i].substr(c2 + 1)) << path;
+    ++files;
+  }
+  EXPECT_EQ(files, 1u + 3u * 4u);  // index.csv; per trial recording, truth, labels, truth.json
+  EXPECT_EQ(lines_of(read_text(csv / "index.csv")).size(), 1u + 3u);
+  // Trial 2's recording.csv without its t_ns column is simulate's recording.csv.
+  const auto spec = dataset::read_dataset_spec(d.spec.string());
+  std::string sets;
+  for (const auto& o : dataset::draw_trial(spec, 2).overrides) sets += " --set " + o;
+  TempDir alone("dataset_csv_alone");
+  ASSERT_EQ(run_gyrorig("simulate " + spec.base + sets + " --out " + alone.str()).status, 0);
+  std::string without_ns;
+  for (const auto& line : lines_of(read_text(csv / "trials/000002/recording.csv"))) {
+    const auto a = line.find(','), b = line.find(',', a + 1);
+    without_ns += line.substr(0, a) + line.substr(b) + "\n";
+  }
+  EXPECT_TRUE(without_ns == read_text(alone.path() / "recording.csv"));
+}
+
+}  // namespace
+}  // namespace gyrorig::testing
