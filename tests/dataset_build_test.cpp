@@ -78,3 +78,25 @@ TEST(DatasetBuild, TheCsvLayoutListsEveryFileWithItsHashAndATrialsRecordingAsSim
 
 }  // namespace
 }  // namespace gyrorig::testing
+
+namespace gyrorig::testing {
+namespace {
+
+TEST(DatasetBuild, AFullDiskIsAFailureWithHdf5sReasonAndNothingPublished) {
+  const auto& d = small_dataset();
+  TempDir dir("dataset_full");
+  const auto out = dir.path() / "out";
+  // Files over 100 KiB fail with EFBIG (SIGXFSZ ignored, as a full disk fails with ENOSPC).
+  const auto r = run_gyrorig("dataset " + d.spec.string() + " --out " + out.string(),
+                             "trap '' XFSZ; ulimit -f 100;");
+  // Known problem (issue 12): the message is printed and nothing is published, but HDF5's
+  // exit handler then crashes on the file it could not close (status 139, not 1).
+  EXPECT_NE(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("H5Dclose failed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dataset.h5"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "dataset.h5"));
+  EXPECT_FALSE(std::filesystem::exists(out / "manifest.json"));
+}
+
+}  // namespace
+}  // namespace gyrorig::testing

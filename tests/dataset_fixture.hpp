@@ -33,20 +33,22 @@ struct SmallDataset {
   CommandResult run_one, run_two;
 };
 
+// Made on first use and removed at exit (a function-local static, destroyed with the others).
 inline const SmallDataset& small_dataset() {
-  static SmallDataset* d = [] {
-    auto* s = new SmallDataset;
-    s->spec = s->dir.path() / "small.yaml";
-    write_text(s->spec, dataset_spec_text(3));
-    s->one = s->dir.path() / "one";
-    s->two = s->dir.path() / "two";
-    s->run_one = run_gyrorig("dataset " + s->spec.string() + " --out " + s->one.string() +
-                             " --threads 1 --format both");
-    s->run_two =
-        run_gyrorig("dataset " + s->spec.string() + " --out " + s->two.string() + " --threads 2");
-    return s;
-  }();
-  return *d;
+  static SmallDataset d;  // never copied: a copy of its TempDir would remove the folder
+  static const bool made = [](SmallDataset& s) {
+    s.spec = s.dir.path() / "small.yaml";
+    write_text(s.spec, dataset_spec_text(3));
+    s.one = s.dir.path() / "one";
+    s.two = s.dir.path() / "two";
+    s.run_one = run_gyrorig("dataset " + s.spec.string() + " --out " + s.one.string() +
+                            " --threads 1 --format both");
+    s.run_two =
+        run_gyrorig("dataset " + s.spec.string() + " --out " + s.two.string() + " --threads 2");
+    return true;
+  }(d);
+  (void)made;
+  return d;
 }
 
 }  // namespace gyrorig::testing

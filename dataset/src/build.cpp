@@ -3,6 +3,9 @@
 #include <chrono>
 #include <future>
 #include <optional>
+#include <stdexcept>
+
+#include <H5Cpp.h>
 
 #include "csv_writer.hpp"
 #include "datasheet.hpp"
@@ -38,10 +41,8 @@ void write_batch(Writers& w, const std::vector<TrialRecord>& records, BuildSumma
   }
 }
 
-}  // namespace
-
-BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path& dir,
-                           const BuildOptions& options) {
+BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem::path& dir,
+                                 const BuildOptions& options) {
   io::ensure_directory(dir);
   const int threads = sweep::resolve_threads(options.threads, spec.trials);
   pipeline::PhysicsCache cache(4 * static_cast<std::size_t>(threads));
@@ -80,6 +81,22 @@ BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path&
   summary.simulations = cache.simulations();
   io::write_file_atomic(dir / "DATASHEET.md", datasheet_md(spec, summary, options));
   return summary;
+}
+
+}  // namespace
+
+BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path& dir,
+                           const BuildOptions& options) {
+  // HDF5's C++ exceptions are not std::exceptions: the command would end in std::terminate
+  // on a full disk. They become runtime_errors (exit status 1) with HDF5's own message, and
+  // HDF5's automatic error stack print is off.
+  H5::Exception::dontPrint();
+  try {
+    return build_dataset_files(spec, dir, options);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("writing " + (dir / kDatasetH5).string() + ": " + e.getFuncName() +
+                             ": " + e.getDetailMsg());
+  }
 }
 
 }  // namespace gyrorig::dataset

@@ -32,9 +32,18 @@ void write_1d(const H5::Group& group, const std::string& name, const std::string
   H5::DataSet d = group.createDataSet(name, file_type, space, dataset_creation(n, compress));
   if (n > 0) d.write(values.data(), mem_type);
   text_attribute(d, "unit", unit);
+  // Closed here, not by the destructor: closing flushes the chunk, and a destructor only
+  // prints a failed write (a full disk) where close() throws it.
+  d.close();
 }
 
 }  // namespace
+
+H5::FileAccPropList file_access() {
+  H5::FileAccPropList p;
+  p.setFcloseDegree(H5F_CLOSE_SEMI);
+  return p;
+}
 
 H5::FileCreatPropList file_creation() {
   H5::FileCreatPropList p;
@@ -59,12 +68,14 @@ void text_attribute(const H5::H5Object& object, const std::string& name, const s
   H5::Attribute a = object.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
   const std::string padded = text.empty() ? std::string(1, '\0') : text;
   a.write(type, padded.data());
+  a.close();
 }
 
 void u64_attribute(const H5::H5Object& object, const std::string& name, std::uint64_t value) {
   H5::Attribute a =
       object.createAttribute(name, H5::PredType::STD_U64LE, H5::DataSpace(H5S_SCALAR));
   a.write(H5::PredType::NATIVE_UINT64, &value);
+  a.close();
 }
 
 void write_doubles(const H5::Group& group, const std::string& name, const std::string& unit,
@@ -85,6 +96,7 @@ void write_scalar(const H5::Group& group, const std::string& name, const std::st
                                       dataset_creation(1, false));
   d.write(&value, H5::PredType::NATIVE_DOUBLE);
   text_attribute(d, "unit", unit);
+  d.close();
 }
 
 void write_text(const H5::Group& group, const std::string& name, const std::string& unit,
@@ -94,6 +106,7 @@ void write_text(const H5::Group& group, const std::string& name, const std::stri
       group.createDataSet(name, type, H5::DataSpace(H5S_SCALAR), dataset_creation(1, false));
   d.write(text.empty() ? std::string(1, '\0').data() : text.data(), type);
   text_attribute(d, "unit", unit);
+  d.close();
 }
 
 }  // namespace gyrorig::dataset::h5

@@ -13,6 +13,10 @@ namespace gyrorig::dataset::h5 {
 // The file creation property list with the root group's time tracking off.
 H5::FileCreatPropList file_creation();
 
+// The file access property list: closing the file fails while an object is open (so a write
+// still pending in an open object cannot be lost behind a close that says it succeeded).
+H5::FileAccPropList file_access();
+
 // A new group `name` in `parent` (no intermediate groups: each is made here, untimed).
 H5::Group make_group(const H5::Group& parent, const std::string& name);
 

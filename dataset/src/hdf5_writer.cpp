@@ -51,7 +51,7 @@ void write_columns(const H5::Group& g, const std::vector<Column>& columns,
 }
 
 void write_labels(const H5::Group& trial, const TrialRecord& r) {
-  const H5::Group labels = h5::make_group(trial, "labels");
+  H5::Group labels = h5::make_group(trial, "labels");
   std::map<std::string, H5::Group> made;
   for (const auto& l : r.labels) {
     const auto slash = l.path.rfind('/');
@@ -65,6 +65,8 @@ void write_labels(const H5::Group& trial, const TrialRecord& r) {
     }
   }
   h5::write_text(labels, "truth_json", "json", r.truth_json);
+  for (auto& [path, group] : made) group.close();
+  labels.close();
 }
 
 }  // namespace
@@ -74,7 +76,7 @@ Hdf5Writer::Hdf5Writer(const std::filesystem::path& file, const DatasetSpec& spe
     : impl_(std::make_unique<Impl>()) {
   impl_->spec = spec;
   impl_->options = options;
-  impl_->file = H5::H5File(file.string(), H5F_ACC_TRUNC, h5::file_creation());
+  impl_->file = H5::H5File(file.string(), H5F_ACC_TRUNC, h5::file_creation(), h5::file_access());
   const H5::Group root = impl_->file.openGroup("/");
   h5::text_attribute(root, "format", kDatasetFormat);
   h5::text_attribute(root, "gyrorig_version", core::kVersion);
@@ -88,25 +90,37 @@ Hdf5Writer::Hdf5Writer(const std::filesystem::path& file, const DatasetSpec& spe
 Hdf5Writer::~Hdf5Writer() = default;
 
 void Hdf5Writer::add(const TrialRecord& r) {
-  const H5::Group g = h5::make_group(impl_->trials, trial_group_name(r.id));
+  H5::Group g = h5::make_group(impl_->trials, trial_group_name(r.id));
   h5::u64_attribute(g, "id", r.id);
   h5::text_attribute(g, "split", r.split);
   h5::text_attribute(g, "status", r.status);
   h5::text_attribute(g, "reason", r.reason);
   if (!r.recording.empty()) {
-    write_columns(h5::make_group(g, "recording"), r.recording, r.recording_t_ns,
-                  impl_->options.compress);
+    H5::Group rec = h5::make_group(g, "recording");
+    write_columns(rec, r.recording, r.recording_t_ns, impl_->options.compress);
+    rec.close();
   }
   if (!r.truth.empty()) {
-    write_columns(h5::make_group(g, "truth"), r.truth, r.truth_t_ns, impl_->options.compress);
+    H5::Group truth = h5::make_group(g, "truth");
+    write_columns(truth, r.truth, r.truth_t_ns, impl_->options.compress);
+    truth.close();
   }
   if (r.status == "ok") write_labels(g, r);
+  g.close();
   impl_->rows.push_back(index_row(r));
 }
 
 void Hdf5Writer::finish() {
   if (impl_->finished) return;
-  write_index(impl_->file.openGroup("/"), impl_->spec, impl_->rows);
+  H5::Group root = impl_->file.openGroup("/");
+  write_index(root, impl_->spec, impl_->rows);
+  root.close();
+  impl_->trials.close();
+  // Every object closed: the flush writes what is left, and its failure (a full disk) is
+  // thrown here instead of lost in a destructor.
+  if (H5Fflush(impl_->file.getId(), H5F_SCOPE_GLOBAL) < 0) {
+    throw std::runtime_error("cannot write the rest of dataset.h5 (H5Fflush failed)");
+  }
   impl_->file.close();
   impl_->finished = true;
 }

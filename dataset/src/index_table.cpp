@@ -91,6 +91,7 @@ void write_index(const H5::Group& root, const DatasetSpec& spec,
   H5Pset_obj_track_times(p.getId(), false);
   H5::DataSet d = root.createDataSet("index", type, H5::DataSpace(1, &n), p);
   if (n > 0) d.write(buf.data(), type);
+  d.close();  // throws a failed write, which a destructor would only print
 }
 
 }  // namespace gyrorig::dataset

@@ -92,6 +92,12 @@ void read_truth_rate(DatasetSpec& s, const YAML::Node& root, const scene::Scene&
 
 YAML::Node load_yaml(DatasetSpec& s) {
   s.text = core::read_input_file(s.file, core::kMaxSmallFileBytes, "give a dataset spec (YAML)");
+  // dataset.h5 keeps the spec as a root attribute, and HDF5's compact attributes hold 64 KiB.
+  if (s.text.size() > kMaxSpecBytes) {
+    throw core::InputError(core::Where{s.file, 0, ""},
+                           "the spec is " + std::to_string(s.text.size()) + " bytes, more than " +
+                               std::to_string(kMaxSpecBytes) + " (dataset.h5 keeps it whole)");
+  }
   try {
     YAML::Node root = YAML::Load(s.text);
     if (!root || root.IsNull()) throw core::InputError(s.file + ": the dataset spec is empty");

@@ -45,6 +45,7 @@ struct DatasetSpec {
 };
 
 inline constexpr std::size_t kMaxTrials = 10'000'000;
+inline constexpr std::size_t kMaxSpecBytes = 60'000;  // a root attribute of dataset.h5
 
 // Reads and checks a spec. Throws core::InputError naming the file, line and key.
 DatasetSpec read_dataset_spec(const std::string& path);
