@@ -15,6 +15,7 @@ declare -A allowed=(
   [pipeline]="core sim sensors calib renders scene io pipeline"
   [sweep]="core sim sensors calib renders scene io pipeline sweep"
   [fuzz]="core sim sensors calib renders scene io"
+  [dataset]="core sim sensors calib renders scene io pipeline sweep dataset"
 )
 status=0
 for lib in "${!allowed[@]}"; do
