@@ -13,6 +13,8 @@ packages=(
   chromium
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
+  # The Python module (python/) and its tests: Debian's interpreter and packages.
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 
 missing=()

@@ -14,6 +14,8 @@ declare -A allowed=(
   [io]="core sim sensors calib renders scene io"
   [pipeline]="core sim sensors calib renders scene io pipeline"
   [sweep]="core sim sensors calib renders scene io pipeline sweep"
+  # The top layer beside app/: the Python module uses every library, never app/.
+  [python]="core sim sensors calib renders renders_gl scene io pipeline sweep"
 )
 status=0
 for lib in "${!allowed[@]}"; do

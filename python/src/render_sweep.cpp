@@ -1,0 +1,124 @@
+// gyrorig.render (frames as one uint8 array) and gyrorig.sweep (results.csv's rows).
+#include <pybind11/stl.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+#include "bindings.hpp"
+#include "gyrorig/pipeline/frames.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
+#include "gyrorig/sweep/engine.hpp"
+#include "gyrorig/sweep/results.hpp"
+#include "gyrorig/sweep/sweep_file.hpp"
+#include "released.hpp"
+
+namespace gyrorig::python {
+
+namespace {
+
+// OSMesa's largest frame (app/render_stage.cpp's camera_for says the same).
+constexpr int kMaxSidePx = 16384;
+
+py::array_t<std::uint8_t> render(const scene::Scene& scene, const std::vector<double>& times_s) {
+  const renders::CameraSpec& cam = scene.camera;
+  if (cam.width_px * cam.supersample > kMaxSidePx || cam.height_px * cam.supersample > kMaxSidePx) {
+    input_error("camera",
+                "the frame at camera.supersample exceeds OSMesa's largest (16384 a side)");
+  }
+  for (std::size_t i = 0; i < times_s.size(); ++i) {
+    if (!std::isfinite(times_s[i])) {
+      input_error("render(times_s[" + std::to_string(i) + "])", "every time must be finite");
+    }
+  }
+  const auto n = static_cast<py::ssize_t>(times_s.size());
+  py::array_t<std::uint8_t> out({n, static_cast<py::ssize_t>(cam.height_px),
+                                 static_cast<py::ssize_t>(cam.width_px), py::ssize_t{3}});
+  std::uint8_t* pixels = out.mutable_data();
+  run_released([&](const Cancel& cancel) {
+    const auto physics = pipeline::simulate_physics(scene, [&](double) { cancel.poll(); });
+    const std::vector<pipeline::TrialFrame> frames = pipeline::frames_at(scene, *physics, times_s);
+    renders::Renderer renderer(cam);
+    const std::size_t frame_bytes = static_cast<std::size_t>(cam.width_px) * cam.height_px * 3;
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+      cancel.poll();
+      const renders::RgbImage img = renderer.render(frames[i].scene);
+      std::memcpy(pixels + i * frame_bytes, img.rgb.data(), frame_bytes);
+    }
+    return 0;
+  });
+  return out;
+}
+
+// A cell of results.csv as Python has it: int for the case, point and seed numbers, float
+// for other numbers, None for an empty cell (a value a failed case does not have), else text.
+py::object cell(const std::string& column, const std::string& text) {
+  if (text.empty()) return py::none();
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size()) return py::str(text);
+  if (column == "case" || column == "point" || column == "seed") {
+    return py::int_(static_cast<long long>(v));
+  }
+  return py::float_(v);
+}
+
+py::object sweep(const std::string& path, int threads, py::handle as_frame) {
+  const auto [text, header] = run_released([&](const Cancel& cancel) {
+    const sweep::SweepPlan plan(sweep::read_sweep_file(path));
+    sweep::RunOptions o;
+    o.threads = threads;
+    // The engine checks `cancel` before each case; a case already running finishes.
+    o.cancel = &cancel.requested;
+    const sweep::SweepRun run = sweep::run_sweep(plan, o);
+    cancel.poll();
+    return std::pair(sweep::results_csv(plan, run.cases), sweep::results_header(plan));
+  });
+  const py::object reader =
+      py::module_::import("csv").attr("reader")(py::module_::import("io").attr("StringIO")(text));
+  py::list rows;
+  bool first = true;
+  for (py::handle line : reader) {
+    if (first) {  // the header, which results_header gave already
+      first = false;
+      continue;
+    }
+    py::dict row;
+    std::size_t i = 0;
+    for (py::handle field : line) {
+      const std::string& column = header.at(i++);
+      row[py::str(column)] = cell(column, field.cast<std::string>());
+    }
+    rows.append(row);
+  }
+  bool frame = false;
+  if (as_frame.is_none()) {
+    frame = !py::module_::import("importlib.util").attr("find_spec")("pandas").is_none();
+  } else {
+    frame = as_frame.cast<bool>();
+  }
+  if (!frame) return rows;
+  return py::module_::import("pandas").attr("DataFrame")(rows, py::arg("columns") = header);
+}
+
+}  // namespace
+
+void bind_render(py::module_& m) {
+  m.def("render", &render, py::arg("scene"), py::kw_only(), py::arg("times_s"),
+        R"(Renders the scene's camera at the given times (s, on the trial's clock).
+
+Returns a uint8 array (N, height, width, 3), RGB. Draws on the CPU through OSMesa; raises
+RuntimeError when OpenGL cannot be had. Releases the GIL.)");
+}
+
+void bind_sweep(py::module_& m) {
+  m.def("sweep", &sweep, py::arg("path"), py::kw_only(), py::arg("threads") = 0,
+        py::arg("as_frame") = py::none(),
+        R"(Runs a sweep file's cases (as `gyrorig sweep`, without writing files).
+
+Returns results.csv's rows: a pandas DataFrame when pandas is installed (as_frame=None), or
+with as_frame=False a list of dicts (None where a failed case has no value). threads: 0 for
+one per core. Releases the GIL; Ctrl-C stops before the next case and raises KeyboardInterrupt.)");
+}
+
+}  // namespace gyrorig::python
