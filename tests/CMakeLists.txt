@@ -77,3 +77,20 @@ add_test(NAME install.find_package_and_deb
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
 set_tests_properties(install.find_package_and_deb PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE)
+
+# The Python module's tests (pytest, python/tests/), one ctest test per file so they run in
+# parallel; PYTHONPATH is the one a user sets (python/README.md), GYRORIG_CLI the command
+# they are compared with.
+if(TARGET gyrorig_python)
+  file(GLOB python_tests CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(test_file ${python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    string(REGEX REPLACE "^test_" "" test_name ${test_name})
+    add_test(NAME python.${test_name}
+             COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+    set_tests_properties(python.${test_name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GYRORIG_CLI=$<TARGET_FILE:gyrorig>;MPLBACKEND=Agg;PYTHONDONTWRITEBYTECODE=1"
+      TIMEOUT 600)
+  endforeach()
+endif()

@@ -1,0 +1,32 @@
+"""Threads from Python (concurrent.futures) give the same results as serial calls: the GIL
+is released, and a trial owns everything it makes."""
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+import gyrorig
+
+SEEDS = [3, 4, 5, 6]
+
+
+def one(scene, seed):
+    trial = gyrorig.simulate(scene, sensor_seed=seed)
+    cal = gyrorig.calibrate(trial, bootstrap_replicates=100)
+    return trial.recording["idg300_gyro_y_V"].copy(), cal.to_dict()
+
+
+def test_threads_equal_serial(paper_scene):
+    serial = [one(paper_scene, s) for s in SEEDS]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        threaded = list(pool.map(lambda s: one(paper_scene, s), SEEDS))
+    for (v1, d1), (v2, d2) in zip(serial, threaded):
+        assert np.array_equal(v1, v2)
+        assert d1 == d2
+    # Different seeds give different recordings: the comparison above could fail.
+    assert not np.array_equal(serial[0][0], serial[1][0])
+
+
+def test_uncached_physics_in_threads_equal(paper_scene):
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        a, b = pool.map(lambda _: gyrorig.simulate(paper_scene, cache=False), range(2))
+    assert np.array_equal(a.truth["theta_deg"], b.truth["theta_deg"])
