@@ -30,3 +30,29 @@ def test_uncached_physics_in_threads_equal(paper_scene):
     with ThreadPoolExecutor(max_workers=2) as pool:
         a, b = pool.map(lambda _: gyrorig.simulate(paper_scene, cache=False), range(2))
     assert np.array_equal(a.truth["theta_deg"], b.truth["theta_deg"])
+
+
+def test_the_gil_is_released_during_a_call(paper_scene):
+    # While one thread is inside simulate, another runs Python: it could not if the call held
+    # the GIL (no tick of its clock would fall inside the call), whatever the cores.
+    import threading
+    import time
+    ticks = []
+    done = threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(time.perf_counter())
+            time.sleep(0.001)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    time.sleep(0.02)
+    start = time.perf_counter()
+    gyrorig.simulate(paper_scene, cache=False)  # about 0.2 s of physics
+    end = time.perf_counter()
+    done.set()
+    ticker.join()
+    assert end - start > 0.06
+    inside = [t for t in ticks if start + 0.02 < t < end - 0.02]
+    assert len(inside) >= 5, (len(inside), end - start)
