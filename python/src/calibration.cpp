@@ -154,7 +154,7 @@ void bind_calibration(py::module_& m) {
   bind_calibration_class(m);
   m.def(
       "calibrate",
-      [](py::handle recording, const py::kwargs& options) {
+      [](const py::object& recording, const py::kwargs& options) {
         const calib::CalibrationOptions o = calibration_options(options, "calibrate");
         if (py::isinstance<RecordingHandle>(recording)) {
           return calibrate_recording(recording.cast<const RecordingHandle&>(), o);

@@ -114,8 +114,9 @@ std::shared_ptr<RecordingHandle> make_recording(py::handle t_s, py::handle pot_V
     add_column(*r, "t_s", t_s, arg("t_s"));
   } else {
     m.time_column = "";
+    if (sample_rate_Hz.is_none()) input_error(arg("sample_rate_Hz"), "give it when t_s is None");
     m.sample_rate_Hz =
-        optional_number(sample_rate_Hz, arg("sample_rate_Hz"), io::domain::kSampleRateHz);
+        number_argument(sample_rate_Hz, arg("sample_rate_Hz"), io::domain::kSampleRateHz);
   }
   if (!py::isinstance<py::dict>(gyros) || py::len(gyros) == 0) {
     input_error(arg("gyros"), "expected a dict {name: volts}, at least one gyro");
@@ -129,7 +130,15 @@ std::shared_ptr<RecordingHandle> make_recording(py::handle t_s, py::handle pot_V
   const Eigen::Index rows = r->lab.columns.at("pot_V").size();
   // A "line" of an array is its sample number from 1, as a file's first data row is its 1st.
   for (Eigen::Index i = 0; i < rows; ++i) r->lab.line.push_back(static_cast<long>(i + 1));
-  if (!rest_periods.is_none()) m.rest_periods = rest_windows(rest_periods);
+  // What a logger's recording.json would say has no other source here: asked for now, in
+  // the keywords' own names, rather than as the command line's options at calibrate.
+  m.rest_periods =
+      rest_periods.is_none() ? std::vector<calib::TimeWindow>{} : rest_windows(rest_periods);
+  if (m.rest_periods->empty()) {
+    input_error(arg("rest_periods"),
+                "give at least one (start_s, end_s) where the pendulum is still, e.g. "
+                "[(0.0, 4.9)]");
+  }
   m.release_t_s = optional_number(release_t_s, arg("release_t_s"), io::domain::kTimeS);
   m.pot_slope_V_per_deg = optional_number(pot_slope_V_per_deg, arg("pot_slope_V_per_deg"),
                                           io::domain::kPotSlopeVPerDeg);
@@ -139,6 +148,10 @@ std::shared_ptr<RecordingHandle> make_recording(py::handle t_s, py::handle pot_V
     r->lab.pot_static_name = "pot_static";
   }
   r->lab.pot_static_where = arg("pot_static");
+  if (pot_static.is_none() && (!m.pot_slope_V_per_deg || !m.pot_offset_V)) {
+    input_error(arg("pot_static"),
+                "give the static table, or pot_slope_V_per_deg with pot_offset_V");
+  }
   if (!part.is_none()) m.part = py::str(part).cast<std::string>();
   m.nominal_scale_V_per_dps = optional_number(
       nominal_scale_V_per_dps, arg("nominal_scale_V_per_dps"), io::domain::kNominalScaleVPerDps);

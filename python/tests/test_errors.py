@@ -120,3 +120,16 @@ def test_empty_recording():
 def test_interpreter_survives_and_still_works(paper_trial):
     # After every error above, the module still computes.
     assert gyrorig.calibrate(paper_trial).gyros
+
+
+@pytest.mark.parametrize("drop, key", [
+    ("rest_periods", "Recording(rest_periods)"),
+    ("t_s", "Recording(sample_rate_Hz)"),
+    ("pot_offset_V", "Recording(pot_static)"),
+])
+def test_a_recording_says_what_it_lacks(paper_trial, drop, key):
+    a = lab_arrays(paper_trial)
+    del a[drop]
+    with pytest.raises(gyrorig.InputError) as e:
+        gyrorig.Recording(**a)
+    assert e.value.key == key
