@@ -16,6 +16,8 @@ declare -A allowed=(
   [sweep]="core sim sensors calib renders scene io pipeline sweep"
   [fuzz]="core sim sensors calib renders scene io"
   [dataset]="core sim sensors calib renders scene io pipeline sweep dataset"
+  # The top layer beside app/: the Python module uses every library, never app/.
+  [python]="core sim sensors calib renders renders_gl scene io pipeline sweep dataset"
 )
 status=0
 for lib in "${!allowed[@]}"; do
