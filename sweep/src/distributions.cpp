@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "gyrorig/sweep/number_text.hpp"
-#include "yaml_checks.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 
 namespace gyrorig::sweep {
 

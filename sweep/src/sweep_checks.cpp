@@ -6,8 +6,8 @@
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sensors/suite.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 #include "sweep_checks.hpp"
-#include "yaml_checks.hpp"
 
 namespace gyrorig::sweep::detail {
 
@@ -52,16 +52,19 @@ void check_keys_on_base(const SweepSpec& s) {
   for (const auto& k : s.sample.params) check_key(s, k, "sample.params", k.values.text_at(0.5));
 }
 
-void read_objective(SweepSpec& s, const YAML::Node& n) {
+void default_objective(SweepSpec& s) {
   if (s.channels.empty()) {
     throw core::InputError(core::Where{s.base, 0, ""},
                            "the base scene has no gyro along the pivot to calibrate");
   }
-  if (!n) {
-    s.objective.column = s.channels.front() + ".least_squares.scale_err_pct";
-    s.objective.metric = s.objective.column;
-    return;
-  }
+  s.objective.column = s.channels.front() + ".least_squares.scale_err_pct";
+  s.objective.metric = s.objective.column;
+}
+
+void read_objective(SweepSpec& s, const YAML::Node& n) {
+  default_objective(s);
+  if (!n) return;
+  s.objective = Objective{};
   check_mapping(n, s.file, "objective");
   if (n.size() != 1 || !(n["minimize"] || n["maximize"])) {
     fail_at(n, s.file, "objective", "expected {minimize: METRIC} or {maximize: METRIC}");

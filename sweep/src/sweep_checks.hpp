@@ -13,6 +13,10 @@ namespace gyrorig::sweep::detail {
 // The gyro channels calibrate reads from the scene's recording (those along the pivot).
 std::vector<std::string> calibrated_channels(const scene::Scene& scene);
 
+// The default objective (the first channel's least-squares error); InputError for a base
+// scene without a calibrated gyro.
+void default_objective(SweepSpec& s);
+
 // The objective (absent: the default), resolved to a results column of s.channels.
 void read_objective(SweepSpec& s, const YAML::Node& n);
 

@@ -1,18 +1,18 @@
 #include "gyrorig/sweep/sweep_file.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 
-#include "gyrorig/core/file_name.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 #include "sweep_checks.hpp"
-#include "yaml_checks.hpp"
 
 namespace gyrorig::sweep {
 
 using detail::fail_at;
+using detail::only_keys;
+using detail::text_value;
 
 bool SweptKey::is_calibration() const { return key.rfind(kCalibratePrefix, 0) == 0; }
 
@@ -74,52 +74,6 @@ namespace {
 constexpr std::int64_t kMaxSeeds = 1'000'000;
 constexpr std::int64_t kMaxSeed = 9'223'372'036'854'775'807;
 
-YAML::Node load_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(path + ":0: cannot open the sweep file");
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root || root.IsNull()) throw core::InputError(path + ": the sweep file is empty");
-    detail::check_mapping(root, path, "");
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                           ": YAML syntax error: " + e.msg);
-  }
-}
-
-// Refuses keys of `node` outside `allowed`.
-void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
-               const std::set<std::string>& allowed) {
-  detail::check_mapping(node, file, path);
-  for (auto it = node.begin(); it != node.end(); ++it) {
-    const std::string k = it->first.Scalar();
-    if (!allowed.count(k)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      fail_at(it->first, file, path.empty() ? k : path + "." + k,
-              "unknown key (expected one of: " + list + ")");
-    }
-  }
-}
-
-std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key) {
-  if (!node.IsScalar() || node.Scalar().empty()) fail_at(node, file, key, "expected a text");
-  return node.Scalar();
-}
-
-void read_header(SweepSpec& s, const YAML::Node& root) {
-  const YAML::Node h = root["sweep"];
-  if (!h) fail_at(root, s.file, "sweep", "required key is missing (sweep: {name: ...})");
-  only_keys(h, s.file, "sweep", {"name", "description"});
-  if (!h["name"]) fail_at(h, s.file, "sweep.name", "required key is missing");
-  s.name = text_value(h["name"], s.file, "sweep.name");
-  if (const std::string why = core::plain_file_name_problem(s.name); !why.empty()) {
-    fail_at(h["name"], s.file, "sweep.name", "'" + s.name + "' " + why);
-  }
-  if (h["description"]) s.description = text_value(h["description"], s.file, "sweep.description");
-}
-
 std::vector<SweptKey> read_keys(const YAML::Node& node, const std::string& file,
                                 const std::string& section, bool discrete_only) {
   detail::check_mapping(node, file, section);
@@ -177,14 +131,35 @@ void read_sample(SweepSpec& s, const YAML::Node& n) {
   }
 }
 
+// The base scene's seed and calibrated channels.
+void fill_from_base(SweepSpec& s) {
+  const scene::Scene scene = scene::load_scene(s.base);
+  s.base_seed = scene.seed;
+  s.channels = detail::calibrated_channels(scene);
+}
+
 }  // namespace
+
+SweepSpec point_sweep(const std::string& file, const std::string& name, const std::string& base,
+                      std::vector<SweptKey> keys, std::size_t seeds) {
+  SweepSpec s;
+  s.file = file;
+  s.name = name;
+  s.base = base;
+  s.seeds = seeds;
+  s.grid = std::move(keys);
+  fill_from_base(s);
+  detail::default_objective(s);
+  detail::check_keys_on_base(s);
+  return s;
+}
 
 SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
   SweepSpec s;
   s.file = path;
-  const YAML::Node root = load_yaml(path);
+  const YAML::Node root = detail::load_yaml_mapping(path, "the sweep file");
   only_keys(root, path, "", {"sweep", "base", "seeds", "grid", "sample", "objective"});
-  read_header(s, root);
+  detail::read_named_header(root, path, "sweep", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
   s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();
@@ -205,9 +180,7 @@ SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
       }
     }
   }
-  const scene::Scene scene = scene::load_scene(s.base);
-  s.base_seed = scene.seed;
-  s.channels = detail::calibrated_channels(scene);
+  fill_from_base(s);
   detail::read_objective(s, root["objective"]);
   const std::size_t limit = options.max_cases.value_or(kDefaultMaxCases);
   if (s.cases() > limit) {

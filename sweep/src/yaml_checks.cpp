@@ -1,7 +1,10 @@
-#include "yaml_checks.hpp"
+#include "gyrorig/sweep/yaml_checks.hpp"
 
 #include <cmath>
+#include <fstream>
 #include <set>
+
+#include "gyrorig/core/file_name.hpp"
 
 namespace gyrorig::sweep::detail {
 
@@ -48,6 +51,52 @@ void check_mapping(const YAML::Node& node, const std::string& file, const std::s
       fail_at(it->first, file, key.empty() ? k : key + "." + k,
               "given twice in one mapping; keep one");
     }
+  }
+}
+
+void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
+               const std::set<std::string>& allowed) {
+  check_mapping(node, file, path);
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string k = it->first.Scalar();
+    if (!allowed.count(k)) {
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      fail_at(it->first, file, path.empty() ? k : path + "." + k,
+              "unknown key (expected one of: " + list + ")");
+    }
+  }
+}
+
+std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key) {
+  if (!node.IsScalar() || node.Scalar().empty()) fail_at(node, file, key, "expected a text");
+  return node.Scalar();
+}
+
+void read_named_header(const YAML::Node& root, const std::string& file, const std::string& section,
+                       std::string& name, std::string& description) {
+  const YAML::Node h = root[section];
+  if (!h) fail_at(root, file, section, "required key is missing (" + section + ": {name: ...})");
+  only_keys(h, file, section, {"name", "description"});
+  if (!h["name"]) fail_at(h, file, section + ".name", "required key is missing");
+  name = text_value(h["name"], file, section + ".name");
+  if (const std::string why = core::plain_file_name_problem(name); !why.empty()) {
+    fail_at(h["name"], file, section + ".name", "'" + name + "' " + why);
+  }
+  if (h["description"]) description = text_value(h["description"], file, section + ".description");
+}
+
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw core::InputError(path + ":0: cannot open " + what);
+  try {
+    YAML::Node root = YAML::Load(in);
+    if (!root || root.IsNull()) throw core::InputError(path + ": " + what + " is empty");
+    check_mapping(root, path, "");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                           ": YAML syntax error: " + e.msg);
   }
 }
 

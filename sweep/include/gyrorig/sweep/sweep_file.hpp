@@ -82,6 +82,13 @@ struct ReadOptions {
 // Reads and checks a sweep file. Throws core::InputError naming the file, line and key.
 SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options = {});
 
+// A sweep of one design point built in code, not read from a file (validate/'s cases): the
+// base scene's seed and calibrated channels, the default objective, `keys` (each one value,
+// a one-item list) checked on the base scene as a file's grid is. `file` and each key's line
+// name where the keys were written, for messages.
+SweepSpec point_sweep(const std::string& file, const std::string& name, const std::string& base,
+                      std::vector<SweptKey> keys, std::size_t seeds);
+
 // The per-case metrics (results.csv's columns after the varied keys and before status):
 // omega_n_rad_s, zeta, swing_s, peak_rate_dps, then per channel and method
 // <channel>.<method>.{scale_V_per_dps, scale_err_pct, ci95_width_pct, covers}, then per channel
