@@ -6,9 +6,9 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/core/version.hpp"
-#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::app {
 
@@ -72,6 +72,7 @@ int run_cli(int argc, const char* const* argv) {
   add_render_command(app);
   add_run_command(app);
   add_sweep_command(app);
+  add_validate_command(app);
   core::clear_interrupt();
   core::install_interrupt_handlers();
   // CLI11 says "A subcommand is required" for a mistyped one: name it and the choices.

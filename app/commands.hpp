@@ -29,6 +29,7 @@ void add_calibrate_command(CLI::App& app);  // cmd_calibrate.cpp
 void add_render_command(CLI::App& app);     // cmd_render.cpp
 void add_run_command(CLI::App& app);        // cmd_run.cpp
 void add_sweep_command(CLI::App& app);      // cmd_sweep.cpp
+void add_validate_command(CLI::App& app);   // cmd_validate.cpp
 
 // Runs gyrorig with argv as the command line would; returns the exit status. Used by main()
 // and by in-process tests.

@@ -40,7 +40,7 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 # run time for rendering only.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev")
+    "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 include(CPack)

@@ -14,6 +14,7 @@ declare -A allowed=(
   [io]="core sim sensors calib renders scene io"
   [pipeline]="core sim sensors calib renders scene io pipeline"
   [sweep]="core sim sensors calib renders scene io pipeline sweep"
+  [validate]="core sim sensors calib renders scene io pipeline sweep validate"
 )
 status=0
 for lib in "${!allowed[@]}"; do

@@ -1,0 +1,59 @@
+// gyrorig validate: a suite file's cases (validate/suite_file.hpp), each a one-point sweep of
+// its scene over its seeds, judged criterion by criterion; the table on stdout, JUnit XML with
+// --junit, DIR/report.html with --out. Exit status 0 when every case passes (known failures
+// failing as expected), 1 when any fails, 2 for a bad suite file.
+#include <fmt/core.h>
+
+#include <optional>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "gyrorig/validate/suite_file.hpp"
+#include "validate_stage.hpp"
+
+namespace gyrorig::app {
+
+namespace {
+
+struct ValidateArgs {
+  std::string file;
+  std::string out, junit;
+  int threads = 0;
+};
+
+}  // namespace
+
+void add_validate_command(CLI::App& app) {
+  auto args = std::make_shared<ValidateArgs>();
+  auto* cmd = app.add_subcommand(
+      "validate",
+      "Validation suite: every case of a suite file (a scene, its overrides, seeds and\n"
+      "expectations) simulated, recorded, calibrated and judged against the truth; prints\n"
+      "case, criterion, measured, limit, pass/fail. Exit status 0: all pass, 1: a case failed,\n"
+      "2: a bad suite file. Keys and criteria: docs/validate.md.");
+  cmd->add_option("suite", args->file, "The suite file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out,
+                  "Output folder for report.html, junit.xml and criteria.csv");
+  cmd->add_option("--junit", args->junit, "Write the JUnit XML here")
+      ->check(output_file_validator());
+  cmd->add_option("--threads", args->threads, "Threads (0: one per core)")
+      ->check(CLI::Range(0, 1024));
+  cmd->callback([args] {
+    // Everything is checked before a case runs or a file is written.
+    const validate::SuiteSpec suite = validate::read_suite_file(args->file);
+    ValidateCommandOptions o;
+    o.threads = args->threads;
+    if (!args->out.empty()) o.out = args->out;
+    if (!args->junit.empty()) o.junit = args->junit;
+    const validate::SuiteOutcome outcome = run_validate_command(suite, o);
+    if (!outcome.passed()) {
+      // Any exception but InputError is exit status 1 (cli.cpp).
+      throw std::runtime_error(fmt::format("suite {}: {} of {} cases failed", outcome.name,
+                                           outcome.failed_cases(), outcome.cases.size()));
+    }
+  });
+}
+
+}  // namespace gyrorig::app

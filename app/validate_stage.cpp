@@ -1,0 +1,106 @@
+#include "validate_stage.hpp"
+
+#include <fmt/core.h>
+
+#include "gyrorig/core/version.hpp"
+#include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/html_report.hpp"
+#include "gyrorig/io/output_folder.hpp"
+#include "gyrorig/sweep/results.hpp"
+#include "gyrorig/validate/junit.hpp"
+
+namespace gyrorig::app {
+
+namespace fs = std::filesystem;
+
+std::string criteria_csv(const validate::SuiteOutcome& outcome) {
+  std::string out = "suite,case,criterion,measured,limit,pass,known_failure,detail\n";
+  for (const auto& c : outcome.cases) {
+    for (const auto& r : c.criteria) {
+      for (const std::string& f : {outcome.name, c.name, r.label, r.measured, r.limit}) {
+        out += sweep::csv_field(f) + ",";
+      }
+      out += std::string(r.pass ? "1," : "0,") + (c.known_failure ? "1," : "0,") +
+             sweep::csv_field(r.detail) + "\n";
+    }
+  }
+  return out;
+}
+
+namespace {
+
+io::ReportTable verdict_table(const validate::SuiteOutcome& o) {
+  io::ReportTable t;
+  t.caption = "Cases";
+  t.header = {"case", "seeds", "criteria", "failed", "verdict", "wall time (s)"};
+  t.numeric_columns = {1, 2, 3, 5};
+  for (std::size_t i = 0; i < o.cases.size(); ++i) {
+    const auto& c = o.cases[i];
+    std::size_t failed = 0;
+    for (const auto& r : c.criteria) failed += !r.pass;
+    t.rows.push_back({c.name, std::to_string(c.seeds.size()), std::to_string(c.criteria.size()),
+                      std::to_string(failed), to_string(c.verdict()),
+                      fmt::format("{:.2f}", c.wall_s)});
+    if (c.verdict() == validate::CaseVerdict::kFail) t.highlight_rows.push_back(i);
+  }
+  return t;
+}
+
+io::ReportSection case_section(const validate::CaseOutcome& c) {
+  io::ReportSection s;
+  s.title = c.name + ": " + to_string(c.verdict());
+  if (c.known_failure) s.paragraphs.push_back("A known failure: expected to fail.");
+  io::ReportTable t;
+  t.header = {"criterion", "measured", "limit", "result", "detail"};
+  t.numeric_columns = {1};
+  for (std::size_t i = 0; i < c.criteria.size(); ++i) {
+    const auto& r = c.criteria[i];
+    t.rows.push_back({r.label, r.measured, r.limit, r.pass ? "pass" : "fail", r.detail});
+    if (!r.pass) t.highlight_rows.push_back(i);
+  }
+  s.tables.push_back(std::move(t));
+  return s;
+}
+
+}  // namespace
+
+std::string suite_report_html(const validate::SuiteOutcome& o) {
+  io::Report r;
+  r.title = "Validation suite " + o.name;
+  r.facts = {{"suite file", o.file},
+             {"gyrorig", core::kVersion},
+             {"result", o.passed() ? "pass" : std::to_string(o.failed_cases()) + " cases failed"},
+             {"wall time", fmt::format("{:.1f} s", o.wall_s)}};
+  io::ReportSection summary;
+  summary.title = "Summary";
+  if (!o.description.empty()) summary.paragraphs.push_back(o.description);
+  summary.tables.push_back(verdict_table(o));
+  r.sections.push_back(std::move(summary));
+  for (const auto& c : o.cases) r.sections.push_back(case_section(c));
+  return io::report_html(r);
+}
+
+validate::SuiteOutcome run_validate_command(const validate::SuiteSpec& suite,
+                                            const ValidateCommandOptions& options) {
+  // Taken before any case runs, so a folder another run holds is refused at once.
+  std::optional<io::OutputFolder> out;
+  if (options.out) out.emplace(*options.out, "validate");
+  validate::SuiteRunOptions ro;
+  ro.threads = options.threads;
+  ro.progress = [&](std::size_t done, std::size_t cases) {
+    fmt::print(stderr, "validate: case {}/{} done\n", done, cases);
+  };
+  const validate::SuiteOutcome outcome = validate::run_suite(suite, ro);
+  fmt::print("{}", validate::suite_table(outcome));
+  const std::string junit = validate::junit_xml(outcome);
+  if (options.junit) io::write_file_atomic(*options.junit, junit);
+  if (out) {
+    io::write_file_atomic(out->staging() / "junit.xml", junit);
+    io::write_file_atomic(out->staging() / "criteria.csv", criteria_csv(outcome));
+    io::write_file_atomic(out->staging() / "report.html", suite_report_html(outcome));
+    out->publish();
+  }
+  return outcome;
+}
+
+}  // namespace gyrorig::app
