@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "support/run_gyrorig.hpp"
+#include "support/junit_parse.hpp"
 
 namespace gyrorig::validate {
 namespace {
@@ -37,29 +37,10 @@ SuiteOutcome outcome() {
   return o;
 }
 
-// Python's parse of the file: "tests failures skipped" of the root, then per testcase
-// "classname|name|failure message|skipped".
 std::string parsed(const std::string& xml) {
   testing::TempDir dir("junit");
   testing::write_text(dir.path() / "j.xml", xml);
-  const std::string script =
-      "import sys, xml.etree.ElementTree as E\n"
-      "r = E.parse(sys.argv[1]).getroot()\n"
-      "print(r.get('tests'), r.get('failures'), r.get('skipped'))\n"
-      "for c in r.iter('testcase'):\n"
-      "  f = c.find('failure'); s = c.find('skipped')\n"
-      "  print(c.get('classname') + '|' + c.get('name') + '|' + (f.get('message') if f is not "
-      "None else '') + '|' + ('skipped' if s is not None else ''))\n";
-  testing::write_text(dir.path() / "p.py", script);
-  const std::string cmd = "/usr/bin/python3 " + (dir.path() / "p.py").string() + " " +
-                          (dir.path() / "j.xml").string() + " 2>&1";
-  std::string out;
-  FILE* pipe = ::popen(cmd.c_str(), "r");
-  char buf[4096];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, pipe)) > 0) out.append(buf, n);
-  ::pclose(pipe);
-  return out;
+  return testing::junit_summary(dir.path() / "j.xml");
 }
 
 TEST(Junit, ParsesAndNamesTheFailingCriterion) {

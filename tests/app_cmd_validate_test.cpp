@@ -1,0 +1,102 @@
+// gyrorig validate as a user runs it: exit 0 on the shipped paper suite, 1 on a suite with a
+// case built to fail (its JUnit file parses and names the failing criterion), 0 when the
+// failing case is a known failure, and 2 on each bad suite file with FILE:LINE: key, before
+// anything is written.
+#include <gtest/gtest.h>
+
+#include "support/junit_parse.hpp"
+#include "support/run_gyrorig.hpp"
+#include "sweep_fixtures.hpp"
+
+namespace gyrorig {
+namespace {
+
+using testing::read_text;
+using testing::run_gyrorig;
+using testing::TempDir;
+
+std::string shipped_suite(const std::string& name) {
+  return (std::filesystem::path(testing::paper_scene()).parent_path() / "suites" / name).string();
+}
+
+// A suite of one short case (20 s of swing, 50 bootstrap replicates, 3 seeds) of the IDG-300.
+std::string write_suite(const TempDir& dir, const std::string& expect, bool known_failure) {
+  const auto path = dir.path() / "s.yaml";
+  testing::write_text(
+      path, "suite: {name: t}\ncases:\n  - name: built\n    scene: " + testing::paper_scene() +
+                "\n    set: {trial.max_duration_s: 20, "
+                "calibrate.bootstrap_replicates: 50}\n    seeds: 3\n"
+                "    known_failure: " +
+                (known_failure ? "true" : "false") + "\n    expect:\n" + expect);
+  return path.string();
+}
+
+TEST(ValidateCommand, ThePaperSuitePasses) {
+  TempDir dir("validate_cmd");
+  const auto out = dir.path() / "out", junit = dir.path() / "j.xml";
+  const auto r = run_gyrorig("validate " + shipped_suite("paper.yaml") + " --out " + out.string() +
+                             " --junit " + junit.string());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("suite paper: 2 cases, 0 failed"), std::string::npos) << r.out;
+  const std::string parsed = testing::junit_summary(junit);
+  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "16 0 0") << parsed;
+  EXPECT_NE(parsed.find("paper.idg500_inverted|polarity||\n"), std::string::npos) << parsed;
+  EXPECT_EQ(read_text(junit).substr(0, 200), read_text(out / "junit.xml").substr(0, 200));
+  for (const char* f : {"report.html", "criteria.csv", "manifest.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  EXPECT_NE(read_text(out / "report.html").find("idg500_inverted: pass"), std::string::npos);
+}
+
+TEST(ValidateCommand, ACaseBuiltToFailExits1AndJunitNamesTheCriterion) {
+  TempDir dir("validate_cmd");
+  // The IDG-300 is in spec with normal polarity: the verdict criterion must fail.
+  const std::string file = write_suite(dir, "      polarity: normal\n      verdict: out_of_spec\n",
+                                       /*known_failure=*/false);
+  const auto junit = dir.path() / "j.xml";
+  const auto r = run_gyrorig("validate " + file + " --junit " + junit.string());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("suite t: 1 of 1 cases failed"), std::string::npos) << r.err;
+  EXPECT_EQ(testing::junit_summary(junit),
+            "2 1 0\n"
+            "t.built|polarity||\n"
+            "t.built|verdict|measured 0/3 out_of_spec, limit every seed out_of_spec|\n");
+}
+
+TEST(ValidateCommand, AKnownFailureFailingIsNoFailureOfTheSuite) {
+  TempDir dir("validate_cmd");
+  const std::string file = write_suite(dir, "      verdict: out_of_spec\n", /*known_failure=*/true);
+  const auto junit = dir.path() / "j.xml";
+  const auto r = run_gyrorig("validate " + file + " --junit " + junit.string());
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("fail (expected)"), std::string::npos) << r.out;
+  EXPECT_EQ(testing::junit_summary(junit), "1 0 1\nt.built|verdict||skipped\n");
+}
+
+TEST(ValidateCommand, BadSuiteFilesExit2AndWriteNothing) {
+  const std::string head =
+      "suite: {name: t}\ncases:\n  - name: a\n    scene: " + testing::paper_scene() + "\n";
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {head + "    expect: {least_squares.nothing: {max: 1}}\n",
+       ":5: cases[0].expect.least_squares.nothing: unknown metric"},
+      {head + "    expext: {polarity: normal}\n", ":5: cases[0].expext: unknown key"},
+      {"suite: {name: t}\ncases: []\n", ":2: cases: expected a list of at least one case"},
+      {head + "    seeds: 0\n    expect: {polarity: normal}\n",
+       ":5: cases[0].seeds: must be between 1 and 10000, got 0"},
+  };
+  for (const auto& [body, message] : bad) {
+    TempDir dir("validate_cmd");
+    const auto file = dir.path() / "s.yaml";
+    testing::write_text(file, body);
+    const auto out = dir.path() / "out", junit = dir.path() / "j.xml";
+    const auto r = run_gyrorig("validate " + file.string() + " --out " + out.string() +
+                               " --junit " + junit.string());
+    EXPECT_EQ(r.status, 2) << body;
+    EXPECT_NE(r.err.find(file.string() + message), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << body;
+    EXPECT_FALSE(std::filesystem::exists(junit)) << body;
+  }
+}
+
+}  // namespace
+}  // namespace gyrorig
