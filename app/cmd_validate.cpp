@@ -19,6 +19,8 @@ struct ValidateArgs {
   std::string file;
   std::string out, junit;
   int threads = 0;
+  std::string calibrator;
+  double calibrator_timeout_s = 60.0;
 };
 
 }  // namespace
@@ -40,6 +42,13 @@ void add_validate_command(CLI::App& app) {
       ->check(output_file_validator());
   cmd->add_option("--threads", args->threads, "Threads (0: one per core)")
       ->check(CLI::Range(0, 1024));
+  cmd->add_option("--calibrator", args->calibrator,
+                  "An external calibrator: 'CMD {dir}' run per seed on its recording folder\n"
+                  "(recording.csv, recording.json, pot_static.csv); it writes\n"
+                  "{dir}/calibration.json (schema: docs/validate.md)");
+  cmd->add_option("--calibrator-timeout", args->calibrator_timeout_s,
+                  "Seconds per seed before the calibrator is killed (default 60)")
+      ->check(CLI::Range(0.1, 86400.0));
   cmd->callback([args] {
     // Everything is checked before a case runs or a file is written.
     const validate::SuiteSpec suite = validate::read_suite_file(args->file);
@@ -47,6 +56,8 @@ void add_validate_command(CLI::App& app) {
     o.threads = args->threads;
     if (!args->out.empty()) o.out = args->out;
     if (!args->junit.empty()) o.junit = args->junit;
+    if (!args->calibrator.empty()) o.calibrator = args->calibrator;
+    o.calibrator_timeout_s = args->calibrator_timeout_s;
     const validate::SuiteOutcome outcome = run_validate_command(suite, o);
     if (!outcome.passed()) {
       // Any exception but InputError is exit status 1 (cli.cpp).

@@ -1,6 +1,7 @@
 #include "validate_stage.hpp"
 
 #include <fmt/core.h>
+#include <unistd.h>
 
 #include "gyrorig/core/version.hpp"
 #include "gyrorig/io/atomic_file.hpp"
@@ -59,8 +60,30 @@ io::ReportSection case_section(const validate::CaseOutcome& c) {
     if (!r.pass) t.highlight_rows.push_back(i);
   }
   s.tables.push_back(std::move(t));
+  // What an external calibrator said, seed by seed (cut: a chatty one would fill the page).
+  for (std::size_t k = 0; k < c.calibrator_logs.size(); ++k) {
+    if (c.calibrator_logs[k].empty()) continue;
+    s.paragraphs.push_back("calibrator output, seed " + std::to_string(k) + ": " +
+                           c.calibrator_logs[k].substr(0, 2000));
+  }
   return s;
 }
+
+// A private folder for the calibrator's seeds, removed with the object.
+struct TempWork {
+  fs::path dir;
+  TempWork() {
+    dir = fs::temp_directory_path() / ("gyrorig-validate-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~TempWork() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  TempWork(const TempWork&) = delete;
+  TempWork& operator=(const TempWork&) = delete;
+};
 
 }  // namespace
 
@@ -87,6 +110,13 @@ validate::SuiteOutcome run_validate_command(const validate::SuiteSpec& suite,
   if (options.out) out.emplace(*options.out, "validate");
   validate::SuiteRunOptions ro;
   ro.threads = options.threads;
+  // The seeds' lab folders live only as long as the run: the report keeps what was said.
+  std::optional<TempWork> work;
+  if (options.calibrator) {
+    work.emplace();
+    ro.calibrator =
+        validate::ExternalCalibrator{*options.calibrator, options.calibrator_timeout_s, work->dir};
+  }
   ro.progress = [&](std::size_t done, std::size_t cases) {
     fmt::print(stderr, "validate: case {}/{} done\n", done, cases);
   };

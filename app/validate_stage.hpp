@@ -14,6 +14,8 @@ struct ValidateCommandOptions {
   std::optional<std::filesystem::path> out;    // DIR
   std::optional<std::filesystem::path> junit;  // --junit FILE
   int threads = 0;
+  std::optional<std::string> calibrator;  // --calibrator 'CMD {dir}'
+  double calibrator_timeout_s = 60.0;
 };
 
 // criteria.csv: suite,case,criterion,measured,limit,pass,known_failure,detail.

@@ -13,6 +13,8 @@ packages=(
   chromium
   libopenmpi-dev openmpi-bin
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the tests: an external calibrator in Python (gyrorig validate --calibrator), JUnit parsing
+  python3-numpy
 )
 
 missing=()

@@ -3,4 +3,5 @@
 gyrorig_library(validate)
 target_link_libraries(gyrorig_validate PUBLIC gyrorig::sweep gyrorig::pipeline gyrorig::io
                                               gyrorig::scene gyrorig::core yaml-cpp
+                                              nlohmann_json::nlohmann_json
                                        PRIVATE fmt::fmt)

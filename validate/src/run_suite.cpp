@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "gyrorig/sweep/parallel.hpp"
+
 namespace gyrorig::validate {
 
 std::string to_string(CaseVerdict v) {
@@ -46,6 +48,32 @@ CaseOutcome judge_case(const SuiteCase& c, std::vector<sweep::CaseResult> seeds)
   return o;
 }
 
+namespace {
+
+CaseOutcome run_builtin(const SuiteCase& c, int threads) {
+  const sweep::SweepPlan plan(c.sweep);
+  sweep::RunOptions ro;
+  ro.threads = threads;
+  return judge_case(c, sweep::run_sweep(plan, ro).cases);
+}
+
+// The seeds through the external command, on the same threads as the sweep's cases (each
+// seed's folder and log written by its index).
+CaseOutcome run_external(const SuiteCase& c, ExternalCalibrator calibrator, int threads) {
+  const sweep::SweepPlan plan(c.sweep);
+  calibrator.work /= c.name;
+  std::vector<sweep::CaseResult> seeds(plan.cases());
+  std::vector<std::string> logs(plan.cases());
+  sweep::parallel_indexed(plan.cases(), threads, [&](std::size_t k) {
+    seeds[k] = run_external_case(plan, k, calibrator, logs[k]);
+  });
+  CaseOutcome o = judge_case(c, std::move(seeds));
+  o.calibrator_logs = std::move(logs);
+  return o;
+}
+
+}  // namespace
+
 SuiteOutcome run_suite(const SuiteSpec& suite, const SuiteRunOptions& options) {
   using Clock = std::chrono::steady_clock;
   const auto start = Clock::now();
@@ -55,10 +83,9 @@ SuiteOutcome run_suite(const SuiteSpec& suite, const SuiteRunOptions& options) {
   out.file = suite.file;
   for (std::size_t i = 0; i < suite.cases.size(); ++i) {
     const auto case_start = Clock::now();
-    const sweep::SweepPlan plan(suite.cases[i].sweep);
-    sweep::RunOptions ro;
-    ro.threads = options.threads;
-    CaseOutcome o = judge_case(suite.cases[i], sweep::run_sweep(plan, ro).cases);
+    CaseOutcome o = options.calibrator
+                        ? run_external(suite.cases[i], *options.calibrator, options.threads)
+                        : run_builtin(suite.cases[i], options.threads);
     o.wall_s = std::chrono::duration<double>(Clock::now() - case_start).count();
     out.cases.push_back(std::move(o));
     if (options.progress) options.progress(i + 1, suite.cases.size());

@@ -5,11 +5,13 @@
 // expected to fail, and counts as a failure of the suite neither way.
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "gyrorig/sweep/engine.hpp"
 #include "gyrorig/validate/criteria.hpp"
+#include "gyrorig/validate/external.hpp"
 #include "gyrorig/validate/suite_file.hpp"
 
 namespace gyrorig::validate {
@@ -22,6 +24,7 @@ struct CaseOutcome {
   bool known_failure = false;
   std::vector<sweep::CaseResult> seeds;  // by seed index
   std::vector<CriterionResult> criteria;
+  std::vector<std::string> calibrator_logs;  // an external calibrator's output, by seed
   double wall_s = 0.0;
   bool all_pass() const;
   CaseVerdict verdict() const;
@@ -39,6 +42,9 @@ struct SuiteRunOptions {
   int threads = 0;  // 0: one per core
   // After each case: its index and the cases' count.
   std::function<void(std::size_t done, std::size_t cases)> progress;
+  // Set: every seed calibrated by this command instead of the built-in calibration, its
+  // folders under calibrator->work / <case name>.
+  std::optional<ExternalCalibrator> calibrator;
 };
 
 // Judges a case's finished seeds.

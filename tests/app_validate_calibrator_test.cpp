@@ -1,0 +1,99 @@
+// gyrorig validate --calibrator: a lab's calibrator in Python (least squares with numpy, from
+// Debian's python3-numpy) judged like the built-in calibration gives the same pass/fail table;
+// one that writes garbage, hangs or crashes gives failed cases with their reasons.
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <tuple>
+
+#include "support/run_gyrorig.hpp"
+#include "sweep_fixtures.hpp"
+
+namespace gyrorig {
+namespace {
+
+using testing::read_text;
+using testing::run_gyrorig;
+using testing::TempDir;
+
+std::string calibrator(const std::string& file) {
+  return std::string(GYRORIG_TEST_DATA_DIR) + "/calibrators/" + file;
+}
+
+// Both boards, 2 seeds of a 30 s swing; one criterion tight enough that both fail it.
+std::string write_suite(const TempDir& dir) {
+  std::string body = "suite: {name: ext}\ncases:\n";
+  for (const auto& [board, polarity, verdict] : {std::tuple{"idg300", "normal", "in_spec"},
+                                                 std::tuple{"idg500", "inverted", "out_of_spec"}}) {
+    body += std::string("  - name: ") + board +
+            "\n    scene: " + testing::paper_scene(std::string("paper_") + board + ".yaml") +
+            "\n    set: {trial.max_duration_s: 30, calibrate.bootstrap_replicates: 50}\n"
+            "    seeds: 2\n    expect:\n"
+            "      least_squares.scale_err_pct: {abs_max: 1.0}\n"
+            "      least_squares.scale_V_per_dps: {max: 0}\n"
+            "      zero_bias_err_mV: {abs_max: 0.5}\n"
+            "      polarity: " +
+            polarity + "\n      verdict: " + verdict + "\n";
+  }
+  testing::write_text(dir.path() / "s.yaml", body);
+  return (dir.path() / "s.yaml").string();
+}
+
+// criteria.csv without the measured values and details: case, criterion, pass.
+std::string pass_table(const std::filesystem::path& csv) {
+  std::istringstream in(read_text(csv));
+  std::string line, out;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (f.size() >= 6) out += f[1] + "," + f[2] + "," + f[5] + "\n";
+  }
+  return out;
+}
+
+TEST(ValidateCalibrator, PythonLeastSquaresGivesTheBuiltInTable) {
+  TempDir dir("validate_ext");
+  const std::string suite = write_suite(dir);
+  const auto builtin = run_gyrorig("validate " + suite + " --out " + (dir.path() / "a").string());
+  const auto ext =
+      run_gyrorig("validate " + suite + " --out " + (dir.path() / "b").string() +
+                  " --calibrator '/usr/bin/python3 " + calibrator("least_squares.py") + " {dir}'");
+  EXPECT_EQ(builtin.status, 1) << builtin.out << builtin.err;  // the {max: 0} of the IDG-300
+  EXPECT_EQ(ext.status, builtin.status) << ext.out << ext.err;
+  const std::string table = pass_table(dir.path() / "a" / "criteria.csv");
+  EXPECT_NE(table.find("idg300,least_squares.scale_V_per_dps max,0\n"), std::string::npos) << table;
+  EXPECT_NE(table.find("idg500,least_squares.scale_V_per_dps max,1\n"), std::string::npos) << table;
+  EXPECT_EQ(pass_table(dir.path() / "b" / "criteria.csv"), table);
+  // Its stderr is kept in the report.
+  EXPECT_NE(read_text(dir.path() / "b" / "report.html").find("least_squares.py: Kc = "),
+            std::string::npos);
+}
+
+TEST(ValidateCalibrator, GarbageHangsAndCrashesAreFailedCasesWithReasons) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"garbage.sh", "{dir}/calibration.json: not JSON: "},
+      {"hang.sh", "the calibrator ran over its 1 s limit: thinking forever"},
+      {"crash.sh", "the calibrator died of signal 11 (exit status 139)"},
+  };
+  for (const auto& [script, reason] : bad) {
+    TempDir dir("validate_ext");
+    testing::write_text(
+        dir.path() / "s.yaml",
+        "suite: {name: ext}\ncases:\n  - name: c\n    scene: " + testing::paper_scene() +
+            "\n    set: {trial.max_duration_s: 20}\n    expect:\n"
+            "      polarity: normal\n");
+    const auto out = dir.path() / "out";
+    const auto r =
+        run_gyrorig("validate " + (dir.path() / "s.yaml").string() + " --out " + out.string() +
+                    " --calibrator-timeout 1 --calibrator '" + calibrator(script) + " {dir}'");
+    EXPECT_EQ(r.status, 1) << script << r.err;
+    const std::string csv = read_text(out / "criteria.csv");
+    EXPECT_NE(csv.find("1 of 1 seeds did not finish (seed 0: failed: " + reason), std::string::npos)
+        << script << "\n"
+        << csv;
+  }
+}
+
+}  // namespace
+}  // namespace gyrorig

@@ -1,0 +1,100 @@
+// External calibrators' plumbing (validate/src/process.cpp, external.cpp): the command line
+// with its folder quoted, a command run with a time limit that kills its whole process group,
+// and calibration.json read strictly, naming the key that is wrong.
+#include "gyrorig/validate/external.hpp"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "support/run_gyrorig.hpp"
+#include "support/scene_error_of.hpp"
+
+namespace gyrorig::validate {
+namespace {
+
+using testing::TempDir;
+
+TEST(External, CommandQuotesTheFolder) {
+  EXPECT_EQ(command_for("calib {dir} --in {dir}", "/a b/it's"),
+            "calib '/a b/it'\\''s' --in '/a b/it'\\''s'");
+  EXPECT_EQ(command_for("calib", "/x"), "calib '/x'");
+}
+
+TEST(External, RunsTheCommandAndKeepsItsOutput) {
+  TempDir dir("external");
+  const auto r = run_with_timeout("echo said >&2; exit 3", 10, dir.path() / "log");
+  EXPECT_EQ(r.exit_status, 3);
+  EXPECT_FALSE(r.timed_out);
+  EXPECT_EQ(r.stderr_text, "said\n");
+}
+
+TEST(External, TimeLimitKillsTheWholeProcessGroup) {
+  TempDir dir("external");
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run_with_timeout("sleep 100 & echo $!; sleep 100", 0.3, dir.path() / "log");
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_TRUE(r.timed_out);
+  EXPECT_LT(took_s, 5.0);
+  const int child = std::stoi(r.stderr_text);
+  ASSERT_GT(child, 0);
+  // The background child was in the group: gone (reaped by init once killed).
+  bool gone = false;
+  for (int i = 0; i < 200 && !gone; ++i) {
+    gone = ::kill(child, 0) != 0 && errno == ESRCH;
+    if (!gone) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_TRUE(gone) << child;
+}
+
+std::string error_of(const std::string& json) {
+  TempDir dir("external");
+  testing::write_text(dir.path() / "calibration.json", json);
+  const std::string e =
+      testing::scene_error_of([&] { read_external_calibration(dir.path() / "calibration.json"); });
+  return e.substr(e.find("calibration.json") + 16);
+}
+
+TEST(External, ReadsTheGyrosAndRefusesWhatIsWrong) {
+  const std::string good =
+      R"({"format": "gyrorig-calibration/1", "gyros": {"g": {"scale_V_per_dps":
+         {"least_squares": {"value": 0.002, "ci95": [0.0019, 0.0021]}},
+         "zero_bias_V": {"value": 1.5}, "polarity": "inverted", "verdict": "in_spec"}}})";
+  TempDir dir("external");
+  testing::write_text(dir.path() / "calibration.json", good);
+  const auto c = read_external_calibration(dir.path() / "calibration.json");
+  ASSERT_EQ(c.gyros.size(), 1u);
+  EXPECT_EQ(c.gyros[0].name, "g");
+  EXPECT_EQ(c.gyros[0].least_squares.ci95_hi, 0.0021);
+  EXPECT_TRUE(std::isnan(c.gyros[0].histogram_mode.value));  // left out: no value
+  EXPECT_EQ(c.gyros[0].verdict.polarity, core::Polarity::kInverted);
+  EXPECT_NE(error_of("{\"format\": ").find(": not JSON: "), std::string::npos);
+  EXPECT_EQ(error_of(R"({"format": "x", "gyros": {}})"),
+            ": format: expected \"gyrorig-calibration/1\"");
+  std::string no_ci = good;
+  const std::string ci = R"("ci95": [0.0019, 0.0021])";
+  no_ci.replace(no_ci.find(ci), ci.size(), R"("ci95": 1)");
+  EXPECT_EQ(error_of(no_ci),
+            ": gyros.g.scale_V_per_dps.least_squares.ci95: expected [lo, hi], two numbers");
+  std::string outside = good;
+  outside.replace(outside.find("0.0021"), 6, "0.0019");
+  outside.replace(outside.find("0.0019"), 6, "0.0015");
+  EXPECT_EQ(error_of(outside),
+            ": gyros.g.scale_V_per_dps.least_squares.ci95: must hold the value: lo <= value <= hi");
+  std::string word = good;
+  word.replace(word.find("inverted"), 8, "upside");
+  EXPECT_EQ(error_of(word), ": gyros.g.polarity: expected normal, inverted or unknown");
+  TempDir empty("external");
+  EXPECT_NE(testing::scene_error_of([&] {
+              read_external_calibration(empty.path() / "calibration.json");
+            }).find("the calibrator wrote no calibration.json"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace gyrorig::validate
