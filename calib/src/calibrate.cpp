@@ -1,11 +1,13 @@
 #include "gyrorig/calib/calibrate.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
 #include "calibration_bootstrap.hpp"
 #include "gyro_alignment.hpp"
 #include "gyro_zero_bias.hpp"
+#include "gyrorig/core/error.hpp"
 #include "input_checks.hpp"
 #include "measurement_noise.hpp"
 #include "pot_slope_uncertainty.hpp"
@@ -49,12 +51,13 @@ void record_fits(const PaperScale& paper, const SwingLineFits& lines, const Half
   out.pot_slope_rel_std_half_swings = pot.half_swings;
 }
 
-GyroCalibration calibrate_gyro(const GyroSignal& g, const Reference& ref) {
+GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, const Clipping& clip) {
   const ReferenceSignals& sig = ref.signals;
   const CalibrationOptions& opt = ref.options;
   GyroCalibration out;
   out.name = g.name;
   out.datasheet = g.datasheet;
+  out.clipping = clip;
   check_gyro_varies(g);
   const ZeroBiasStep zb_step = zero_bias_at_rest(g.V, ref.rest, ref.input.gyro_lsb_V);
   out.zero_bias = zb_step.zero_bias;
@@ -70,7 +73,8 @@ GyroCalibration calibrate_gyro(const GyroSignal& g, const Reference& ref) {
   const SwingLineFits lines = fit_swing_lines(ref.omega_swing, gyro.filtered_aligned, ref.swing,
                                               sig.zplp.taps, ref.noise_variance, var_gyro);
   const HalfSwingFit half =
-      fit_half_swings({gyro.filtered_aligned, gyro.raw_aligned, sig.angle_deg, sig.omega_dps},
+      fit_half_swings({gyro.filtered_aligned, gyro.raw_aligned, sig.angle_deg, sig.omega_dps,
+                       clip.found() ? ref.swing.begin : 0},
                       ref.pendulum, zb, lines.least_squares.intercept, ref.fs_Hz, opt.min_rate_dps);
   const PotSlopeUncertainty pot =
       pot_slope_uncertainty(sig.pot, sig.angle_deg, sig.omega_dps, ref.swing, paper.pointwise.index,
@@ -98,6 +102,33 @@ GyroCalibration calibrate_gyro(const GyroSignal& g, const Reference& ref) {
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);
   out.V_filtered = std::move(gyro.filtered);
   return out;
+}
+
+// The swing after the last clipped sample and the reach of the filters and the delay
+// alignment that would smear it; InputError when less than 2 s of swing is left.
+Swing unclipped_swing(const Reference& ref, Clipping& clip) {
+  const auto margin = ref.signals.kernel_half +
+                      static_cast<Index>(std::ceil(ref.options.max_delay_s * ref.fs_Hz)) + 1;
+  Swing sw = ref.swing;
+  sw.begin = std::max(sw.begin, clip.last + margin);
+  clip.excluded = std::min(sw.begin, sw.end) - ref.swing.begin;
+  if (sw.end - sw.begin < static_cast<Index>(2.0 * ref.fs_Hz)) {
+    throw core::InputError("the gyro is clipped (" + clip.reason +
+                           ") and less than 2 s of unclipped swing is left to calibrate on");
+  }
+  return sw;
+}
+
+// Clipped samples are left out of every fit: the swing starts after the last of them (the
+// swing decays, so the later swings are clean).
+GyroCalibration calibrate_gyro(const GyroSignal& g, const Reference& ref) {
+  Clipping clip = detect_clipping(g.V, ref.input.gyro_lsb_V);
+  if (!clip.found()) return calibrate_gyro_on(g, ref, clip);
+  const Swing sw = unclipped_swing(ref, clip);
+  const VectorXd omega = ref.signals.omega_dps.segment(sw.begin, sw.end - sw.begin);
+  const Reference clean{ref.input, ref.options,  ref.fs_Hz,          ref.signals, ref.rest,
+                        sw,        ref.pendulum, ref.noise_variance, omega};
+  return calibrate_gyro_on(g, clean, clip);
 }
 
 CalibrationResult reference_result(const CalibrationInput& in, double fs,

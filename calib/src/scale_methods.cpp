@@ -6,8 +6,8 @@
 #include <string>
 
 #include "gyrorig/calib/bootstrap.hpp"
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
 #include "message_format.hpp"
 
 namespace gyrorig::calib {
@@ -21,8 +21,8 @@ PaperScale paper_scale(const VectorXd& v_comp, double zb, const VectorXd& omega_
   out.pointwise = pointwise_scale(v_comp, zb, omega_dps, min_rate_dps, sw.begin, sw.end);
   if (out.pointwise.kc_V_per_dps.size() < 50) {
     throw core::InputError("swing too small: only " + std::to_string(out.pointwise.index.size()) +
-                     " samples above " + num(min_rate_dps, "%.1f") +
-                     " deg/s for the pointwise scale factor");
+                           " samples above " + num(min_rate_dps, "%.1f") +
+                           " deg/s for the pointwise scale factor");
   }
   out.histogram = make_histogram(out.pointwise.kc_V_per_dps);
   out.kc_V_per_dps = histogram_mode(out.histogram);
@@ -64,14 +64,15 @@ void reaching_half_swings(const HalfSwingSignals& s, std::size_t turning_points,
   for (Index k = 0; k + 1 < static_cast<Index>(turning_points); ++k) {
     const Index a = out.ends[static_cast<std::size_t>(k)].index,
                 b = out.ends[static_cast<std::size_t>(k + 1)].index;
-    if (s.omega_dps.segment(a, b - a + 1).cwiseAbs().maxCoeff() > min_rate_dps) {
+    if (a >= s.first_sample &&
+        s.omega_dps.segment(a, b - a + 1).cwiseAbs().maxCoeff() > min_rate_dps) {
       if (k0 < 0) k0 = k;
       k1 = k + 1;
     }
   }
   if (k0 < 0 || k1 - k0 < 4) {
     throw core::InputError("swing too small: fewer than 4 half swings reach " +
-                     num(min_rate_dps, "%.1f") + " deg/s for the integrated form");
+                           num(min_rate_dps, "%.1f") + " deg/s for the integrated form");
   }
   out.begin = k0;
   out.end = k1;

@@ -45,6 +45,7 @@ struct HalfSwingSignals {
   const Eigen::VectorXd& V_raw;       // aligned: what is integrated
   const Eigen::VectorXd& angle_deg;   // unfiltered
   const Eigen::VectorXd& omega_dps;   // filtered: which half swings reach the threshold
+  Eigen::Index first_sample = 0;      // half swings starting earlier are left out (clipping)
 };
 
 struct HalfSwingFit {

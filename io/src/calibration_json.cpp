@@ -58,6 +58,15 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
   sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
   j["scale_V_per_dps"] = sc;
   j["delay_s"] = g.delay_s;
+  // Clipped samples (rails, rate saturation, ADC end codes), when any: how many, and how many
+  // swing samples the fits left out for them (the swing before the last one). Absent
+  // otherwise, so an unclipped recording's file is what it was.
+  if (g.clipping.found()) {
+    j["clipping"] = {{"clipped_samples", g.clipping.samples},
+                     {"flat_top_runs", g.clipping.runs},
+                     {"swing_samples_excluded", g.clipping.excluded},
+                     {"reason", g.clipping.reason}};
+  }
   j["bootstrap"] = {{"replicates", opt.bootstrap_replicates},
                     {"seed", opt.seed},
                     {"block_length_samples", g.block_length},

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/calib/clipping.hpp"
 #include "gyrorig/calib/estimate.hpp"
 #include "gyrorig/calib/histogram_mode.hpp"
 #include "gyrorig/calib/pendulum_id.hpp"
@@ -82,6 +83,7 @@ struct GyroCalibration {
   PointwiseScale pointwise;
   Histogram histogram;
   ResidualAnalysis residuals;
+  Clipping clipping;           // flat tops found, and the swing samples left out for them
   Verdict verdict;             // judged on least_squares
   Eigen::VectorXd V_filtered;  // the gyro through the ZPLP (for the figures)
 };
