@@ -73,6 +73,7 @@ int run_cli(int argc, const char* const* argv) {
   add_run_command(app);
   add_sweep_command(app);
   add_dataset_command(app);
+  add_validate_command(app);
   core::clear_interrupt();
   core::install_interrupt_handlers();
   // CLI11 says "A subcommand is required" for a mistyped one: name it and the choices.

@@ -15,7 +15,8 @@ packages=(
   libopenmpi-dev openmpi-bin
   libhdf5-dev python3-h5py python3-pandas
   libgtest-dev libgmock-dev libbenchmark-dev
-  # The Python module (python/) and its tests: Debian's interpreter and packages.
+  # The Python module (python/) and its tests, and validate's external calibrator test (numpy):
+  # Debian's interpreter and packages.
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
 )
 

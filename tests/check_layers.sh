@@ -18,6 +18,7 @@ declare -A allowed=(
   [dataset]="core sim sensors calib renders scene io pipeline sweep dataset"
   # The top layer beside app/: the Python module uses every library, never app/.
   [python]="core sim sensors calib renders renders_gl scene io pipeline sweep dataset"
+  [validate]="core sim sensors calib renders scene io pipeline sweep validate"
 )
 status=0
 for lib in "${!allowed[@]}"; do

@@ -116,7 +116,7 @@ DatasetSpec read_dataset_spec(const std::string& path) {
   const YAML::Node root = load_yaml(s);
   only_keys(root, path, "",
             {"dataset", "base", "trials", "seed", "params", "include", "truth_rate_Hz", "split"});
-  sweep::detail::read_name_section(root, path, "dataset", s.name, s.description);
+  sweep::detail::read_named_header(root, path, "dataset", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
   s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();

@@ -10,6 +10,10 @@
 
 namespace gyrorig::sweep::detail {
 
+// The default objective (the first channel's least-squares error); InputError for a base
+// scene without a calibrated gyro.
+void default_objective(SweepSpec& s);
+
 // The objective (absent: the default), resolved to a results column of s.channels.
 void read_objective(SweepSpec& s, const YAML::Node& n);
 

@@ -1,7 +1,6 @@
 #include "gyrorig/sweep/sweep_file.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <set>
 
 #include "gyrorig/scene/scene.hpp"
@@ -75,24 +74,6 @@ namespace {
 constexpr std::int64_t kMaxSeeds = 1'000'000;
 constexpr std::int64_t kMaxSeed = 9'223'372'036'854'775'807;
 
-YAML::Node load_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw core::InputError(path + ":0: cannot open the sweep file");
-  try {
-    YAML::Node root = YAML::Load(in);
-    if (!root || root.IsNull()) throw core::InputError(path + ": the sweep file is empty");
-    detail::check_mapping(root, path, "");
-    return root;
-  } catch (const YAML::ParserException& e) {
-    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
-                           ": YAML syntax error: " + e.msg);
-  }
-}
-
-void read_header(SweepSpec& s, const YAML::Node& root) {
-  detail::read_name_section(root, s.file, "sweep", s.name, s.description);
-}
-
 std::vector<SweptKey> read_keys(const YAML::Node& node, const std::string& file,
                                 const std::string& section, bool discrete_only) {
   detail::check_mapping(node, file, section);
@@ -150,14 +131,35 @@ void read_sample(SweepSpec& s, const YAML::Node& n) {
   }
 }
 
+// The base scene's seed and calibrated channels.
+void fill_from_base(SweepSpec& s) {
+  const scene::Scene scene = scene::load_scene(s.base);
+  s.base_seed = scene.seed;
+  s.channels = calibrated_channels(scene);
+}
+
 }  // namespace
+
+SweepSpec point_sweep(const std::string& file, const std::string& name, const std::string& base,
+                      std::vector<SweptKey> keys, std::size_t seeds) {
+  SweepSpec s;
+  s.file = file;
+  s.name = name;
+  s.base = base;
+  s.seeds = seeds;
+  s.grid = std::move(keys);
+  fill_from_base(s);
+  detail::default_objective(s);
+  detail::check_keys_on_base(s);
+  return s;
+}
 
 SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
   SweepSpec s;
   s.file = path;
-  const YAML::Node root = load_yaml(path);
+  const YAML::Node root = detail::load_yaml_mapping(path, "the sweep file");
   only_keys(root, path, "", {"sweep", "base", "seeds", "grid", "sample", "objective"});
-  read_header(s, root);
+  detail::read_named_header(root, path, "sweep", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
   s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();
@@ -178,9 +180,7 @@ SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
       }
     }
   }
-  const scene::Scene scene = scene::load_scene(s.base);
-  s.base_seed = scene.seed;
-  s.channels = calibrated_channels(scene);
+  fill_from_base(s);
   detail::read_objective(s, root["objective"]);
   const std::size_t limit = options.max_cases.value_or(kDefaultMaxCases);
   if (s.cases() > limit) {

@@ -4,6 +4,7 @@
 #include <set>
 
 #include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 
 namespace gyrorig::sweep::detail {
 
@@ -72,7 +73,7 @@ std::string text_value(const YAML::Node& node, const std::string& file, const st
   return node.Scalar();
 }
 
-void read_name_section(const YAML::Node& root, const std::string& file, const std::string& section,
+void read_named_header(const YAML::Node& root, const std::string& file, const std::string& section,
                        std::string& name, std::string& description) {
   const YAML::Node h = root[section];
   if (!h) fail_at(root, file, section, "required key is missing (" + section + ": {name: ...})");
@@ -83,6 +84,20 @@ void read_name_section(const YAML::Node& root, const std::string& file, const st
     fail_at(h["name"], file, section + ".name", "'" + name + "' " + why);
   }
   if (h["description"]) description = text_value(h["description"], file, section + ".description");
+}
+
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what) {
+  // Bounded before it is read: a sweep or suite file is a small text.
+  const std::string text = core::read_input_file(path, core::kMaxSmallFileBytes, "give " + what);
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (!root || root.IsNull()) throw core::InputError(path + ": " + what + " is empty");
+    check_mapping(root, path, "");
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
+                           ": YAML syntax error: " + e.msg);
+  }
 }
 
 }  // namespace gyrorig::sweep::detail

@@ -1,7 +1,7 @@
 #pragma once
-// Small checks on yaml-cpp nodes shared by the sweep's and the dataset's readers: where a node is,
-// finite numbers, whole numbers, and mappings without repeated keys (yaml-cpp keeps the first of
-// two and drops the other without a word).
+// Small checks on yaml-cpp nodes shared by the sweep's, dataset/'s and validate/'s readers: where a
+// node is, finite numbers, whole numbers, texts, mappings without repeated keys (yaml-cpp keeps the
+// first of two and drops the other without a word) or keys outside a list, and the file itself.
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
@@ -28,16 +28,18 @@ std::int64_t whole_number(const YAML::Node& node, const std::string& file, const
 // Refuses a node that is not a mapping, or a mapping with a key given twice.
 void check_mapping(const YAML::Node& node, const std::string& file, const std::string& key);
 
-// Refuses (naming the key and the allowed ones) a key of the mapping `node` outside `allowed`.
+// check_mapping, then refuses keys of `node` outside `allowed`, naming the ones allowed.
 void only_keys(const YAML::Node& node, const std::string& file, const std::string& path,
                const std::set<std::string>& allowed);
 
-// A non-empty scalar's text.
+// A non-empty scalar.
 std::string text_value(const YAML::Node& node, const std::string& file, const std::string& key);
 
-// The file's header `section: {name: NAME, description: ...}`: the name required and a plain
-// file name (it names output files), the description optional.
-void read_name_section(const YAML::Node& root, const std::string& file, const std::string& section,
+// The SECTION: {name, description} header of a sweep or suite file; the name a plain file name.
+void read_named_header(const YAML::Node& root, const std::string& file, const std::string& section,
                        std::string& name, std::string& description);
+
+// The file's root mapping; `what` names it in messages ("the sweep file").
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what);
 
 }  // namespace gyrorig::sweep::detail
