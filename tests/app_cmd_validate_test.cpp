@@ -37,15 +37,18 @@ TEST(ValidateCommand, ThePaperSuitePasses) {
   const auto r = run_gyrorig("validate " + shipped_suite("paper.yaml") + " --out " + out.string() +
                              " --junit " + junit.string());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("suite paper: 2 cases, 0 failed"), std::string::npos) << r.out;
+  // Both boards in both of the paper's planes (YR and XR): 4 cases, 7 + 9 + 7 + 7 criteria.
+  EXPECT_NE(r.out.find("suite paper: 4 cases, 0 failed"), std::string::npos) << r.out;
   const std::string parsed = testing::junit_summary(junit);
-  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "16 0 0") << parsed;
+  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "30 0 0") << parsed;
   EXPECT_NE(parsed.find("paper.idg500_inverted|polarity||\n"), std::string::npos) << parsed;
+  EXPECT_NE(parsed.find("paper.idg500_xr_in_spec|polarity||\n"), std::string::npos) << parsed;
   EXPECT_EQ(read_text(junit).substr(0, 200), read_text(out / "junit.xml").substr(0, 200));
   for (const char* f : {"report.html", "criteria.csv", "manifest.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   }
   EXPECT_NE(read_text(out / "report.html").find("idg500_inverted: pass"), std::string::npos);
+  EXPECT_NE(read_text(out / "report.html").find("idg300_xr_in_spec: pass"), std::string::npos);
 }
 
 TEST(ValidateCommand, ACaseBuiltToFailExits1AndJunitNamesTheCriterion) {

@@ -103,7 +103,8 @@ TEST(CameraYaml, RejectsWhatCannotBeDrawnOrTracked) {
 }
 
 TEST(CameraYaml, TheSceneFilesCarryACameraTheRendererAccepts) {
-  for (const char* name : {"paper_idg300", "paper_idg500", "paper_dead_weights"}) {
+  for (const char* name : {"paper_idg300", "paper_idg500", "paper_idg300_xr", "paper_idg500_xr",
+                           "paper_dead_weights"}) {
     const Scene s = load_scene(std::string(GYRORIG_SCENES_DIR) + "/" + name + ".yaml");
     EXPECT_EQ(s.camera.width_px, 640) << name;
     EXPECT_EQ(s.camera.height_px, 480) << name;

@@ -30,7 +30,7 @@ std::string temp_file(const std::string& name, const std::string& text) {
 
 TEST(LoadScene, EveryShippedSceneValidates) {
   const auto files = scene_files();
-  ASSERT_GE(files.size(), 3u);
+  ASSERT_GE(files.size(), 5u);  // the YR and XR scenes of both boards, and the dead weights
   for (const auto& f : files) {
     EXPECT_NO_THROW(load_scene(f)) << f;
   }
@@ -47,7 +47,7 @@ TEST(LoadScene, DefaultIsThePapersRigWithTheIdg300) {
 // repeated from scene.yaml uses every number the first run used.
 TEST(LoadScene, ResolvedSceneReloadsToItself) {
   const auto files = scene_files();
-  ASSERT_GE(files.size(), 3u);  // the three shipped scenes, so the loop checks something
+  ASSERT_GE(files.size(), 5u);  // the five shipped scenes, so the loop checks something
   for (const auto& f : files) {
     const Scene first = load_scene(f, {"trial.rest_s=2.5"});
     const std::string path = temp_file("gyrorig_resolved.yaml", first.resolved_yaml);

@@ -297,19 +297,26 @@ TEST(RigYaml, SceneFilesSwingForOneToTwoMinutes) {
   const SceneSwing idg300 = swing_of(dir + "/paper_idg300.yaml");
   const SceneSwing idg500 = swing_of(dir + "/paper_idg500.yaml");
   const SceneSwing dead = swing_of(dir + "/paper_dead_weights.yaml");
-  for (const SceneSwing* s : {&idg300, &idg500, &dead}) {
+  const SceneSwing idg300_xr = swing_of(dir + "/paper_idg300_xr.yaml");
+  const SceneSwing idg500_xr = swing_of(dir + "/paper_idg500_xr.yaml");
+  for (const SceneSwing* s : {&idg300, &idg500, &dead, &idg300_xr, &idg500_xr}) {
     EXPECT_GE(s->swing_s, 60.0);
     EXPECT_LE(s->swing_s, 120.0);
   }
   // Same rig, other board: the same swing to the integrator's accuracy.
   EXPECT_NEAR(idg500.swing_s, idg300.swing_s, 1e-9);
+  // Same rig, the square board turned 90 deg about its normal for the XR axis: the same
+  // mass properties, so the same swing.
+  EXPECT_NEAR(idg300_xr.swing_s, idg300.swing_s, 1e-9);
+  EXPECT_NEAR(idg500_xr.swing_s, idg300.swing_s, 1e-9);
   // The paper: dead weights at the end lower zeta and the pendulum swings longer.
   EXPECT_LT(dead.constants.zeta, idg300.constants.zeta);
   EXPECT_GT(dead.swing_s, idg300.swing_s + 10.0);
 }
 
 TEST(RigYaml, SceneFilesLoadWholeAndResolve) {
-  for (const char* name : {"paper_idg300", "paper_idg500", "paper_dead_weights"}) {
+  for (const char* name : {"paper_idg300", "paper_idg500", "paper_idg300_xr", "paper_idg500_xr",
+                           "paper_dead_weights"}) {
     const Scene s = load_scene(std::string(GYRORIG_SCENES_DIR) + "/" + name + ".yaml");
     EXPECT_EQ(s.name, name);
     EXPECT_NE(s.resolved_yaml.find("viscous_Nms_per_rad"), std::string::npos);
