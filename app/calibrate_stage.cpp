@@ -152,6 +152,15 @@ std::string format_table1(const json& cal) {
   });
   row("gyro delay, ms",
       [](const json& g) { return fmt::format("{:.2f}", get(g, {"delay_s"}) * 1e3); });
+  row("filter gain corr., %", [](const json& g) {
+    return fmt::format("{:+.3f}", (get(g, {"output_filter", "gain_correction"}) - 1.0) * 100.0);
+  });
+  // The cubic's bend of the line, so a reader sees it whether or not it was corrected.
+  row("bend (cubic), % of Kc", [](const json& g) {
+    const bool applied = g.contains("nonlinearity") && g["nonlinearity"].value("applied", false);
+    return fmt::format("{:+.3f} (t {:.1f}){}", get(g, {"nonlinearity", "line_slope_shift_pct"}),
+                       get(g, {"nonlinearity", "cubic_t_value"}), applied ? ", corrected" : "");
+  });
   row("polarity", [](const json& g) { return g.value("polarity", std::string()); });
   row("verdict", [](const json& g) {
     std::string v = g.value("verdict", std::string());

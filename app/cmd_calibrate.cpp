@@ -184,6 +184,10 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
       ->capture_default_str()
       ->check(domain_validator(io::domain::kMaxDelayS))
       ->group(g_m);
+  cmd->add_flag("--zero-rate-scale", o.zero_rate_scale,
+                "Correct every Kc to the slope at zero rate by a cubic fitted beside the line "
+                "(the gyro's nonlinearity; wider intervals)")
+      ->group(g_m);
   cmd->add_flag("--camera", a->options.camera,
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "
                 "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`)")

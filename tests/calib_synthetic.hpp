@@ -4,6 +4,7 @@
 // quantized by a 12-bit 3.3 V logger, and a five-trial static pot table. Every number here is
 // assumed (plausible for the paper's rig), since the tests only need known truth.
 #include <cmath>
+#include <complex>
 #include <cstdint>
 #include <numbers>
 #include <string>
@@ -18,9 +19,11 @@ struct SyntheticGyro {
   std::string name = "board_gyro_y";
   double kc_V_per_dps = 0.0019;
   double zb_V = 1.52;
-  double noise_V = 1.0e-3;    // white, per sample
-  double delay_s = 0.0;       // gyro lag behind the true rate
-  double swing_bias_V = 0.0;  // extra bias while swinging (a g-sensitive gyro)
+  double noise_V = 1.0e-3;        // white, per sample
+  double delay_s = 0.0;           // gyro lag behind the true rate
+  double lpf_tau_s = 0.0;         // a first-order output filter's time constant (0: none)
+  double cubic_V_per_dps3 = 0.0;  // scale nonlinearity: V += c omega^3
+  double swing_bias_V = 0.0;      // extra bias while swinging (a g-sensitive gyro)
   GyroDatasheet sheet{"IDG-300", 0.002, 10.0, 1.5, 500.0};
 };
 
@@ -78,6 +81,22 @@ inline PotStaticTable static_table(const SyntheticSpec& s, Rng& rng) {
   return t;
 }
 
+// The rate through a first-order filter 1 / (1 + tau s), in closed form: the damped sine is
+// Im(K e^(p t)) with p = -sigma + j wd, so the output is Im(K H(p) e^(p t)) plus the filter's
+// own decay that starts it from rest at the release.
+inline double filtered_omega(const SyntheticSpec& s, double t, double tau_s) {
+  double theta, omega;
+  damped_sine(s, t, theta, omega);
+  const double u = t - s.release_t_s;
+  if (tau_s == 0.0 || u <= 0.0) return omega;
+  const double sigma = s.zeta * s.omega_n_rad_s;
+  const double wd = s.omega_n_rad_s * std::sqrt(1.0 - s.zeta * s.zeta);
+  const std::complex<double> p(-sigma, wd);
+  const double K = -(s.theta0_deg - s.theta_eq_deg) * s.omega_n_rad_s * s.omega_n_rad_s / wd;
+  const std::complex<double> KH = K / (1.0 + tau_s * p);
+  return std::imag(KH * std::exp(p * u)) - std::imag(KH) * std::exp(-u / tau_s);
+}
+
 // Noise and the static table from `seed`; the motion is the same for every seed.
 inline Synthetic make_synthetic(const SyntheticSpec& s, std::uint64_t seed) {
   Rng rng(seed * 7919 + 17);
@@ -102,10 +121,11 @@ inline Synthetic make_synthetic(const SyntheticSpec& s, std::uint64_t seed) {
     sig.datasheet = g.sheet;
     sig.V.resize(n);
     for (Eigen::Index i = 0; i < n; ++i) {
-      double th, om;
-      damped_sine(s, in.t_s(i) - g.delay_s, th, om);
+      const double om = filtered_omega(s, in.t_s(i) - g.delay_s, g.lpf_tau_s);
       const double bias = in.t_s(i) >= s.release_t_s ? g.swing_bias_V : 0.0;
-      sig.V(i) = quantize(g.kc_V_per_dps * om + g.zb_V + bias + g.noise_V * rng.normal(), s.lsb_V);
+      sig.V(i) = quantize(g.kc_V_per_dps * om + g.cubic_V_per_dps3 * om * om * om + g.zb_V + bias +
+                              g.noise_V * rng.normal(),
+                          s.lsb_V);
     }
     in.gyros.push_back(std::move(sig));
   }

@@ -7,6 +7,7 @@
 #include "calibration_bootstrap.hpp"
 #include "gyro_alignment.hpp"
 #include "gyro_zero_bias.hpp"
+#include "gyrorig/calib/zero_rate_scale.hpp"
 #include "gyrorig/core/error.hpp"
 #include "input_checks.hpp"
 #include "measurement_noise.hpp"
@@ -87,18 +88,27 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
       {g.name, ref.swing, ref.omega_swing, sig.angle_deg, sig.pot, paper, lines, half, pot,
        std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V)},
       opt.seed, opt.bootstrap_replicates);
-  out.histogram_mode = boot.histogram_mode;
-  out.least_squares = boot.least_squares;
-  out.total_least_squares = boot.total_least_squares;
-  out.integrated = boot.integrated;
   out.integrated_block_length = boot.integrated_block_length;
-
   const Index n_sw = ref.swing.end - ref.swing.begin;
   out.residuals = analyze_residuals(lines.residual,
                                     (sig.angle_filtered_deg.segment(ref.swing.begin, n_sw).array() -
                                      ref.pendulum.pendulum.equilibrium_deg)
                                         .matrix(),
                                     ref.omega_swing);
+  // Every method sees the line through the swing at the output filter's gain, none the scale
+  // at DC and zero rate that the datasheet means.
+  out.nonlinearity =
+      zero_rate_scale(ref.omega_swing, lines.V, lines.least_squares.slope, lines.block_length);
+  out.output_filter = estimate_output_filter(out.delay_s, ref.pendulum.pendulum.damped_period_s);
+  const ScaleCorrection zero_rate =
+      opt.zero_rate_scale ? out.nonlinearity.correction : ScaleCorrection{};
+  const auto to_dc_zero_rate = [&](const ScaleEstimate& e) {
+    return apply_correction(apply_correction(e, zero_rate), dc_correction(out.output_filter));
+  };
+  out.histogram_mode = to_dc_zero_rate(boot.histogram_mode);
+  out.least_squares = to_dc_zero_rate(boot.least_squares);
+  out.total_least_squares = to_dc_zero_rate(boot.total_least_squares);
+  out.integrated = to_dc_zero_rate(boot.integrated);
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);
   out.V_filtered = std::move(gyro.filtered);
   return out;

@@ -58,6 +58,27 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
   sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
   j["scale_V_per_dps"] = sc;
   j["delay_s"] = g.delay_s;
+  const auto& of = g.output_filter;
+  // The gain correction every scale factor above carries (docs/calibrate.md, output filter).
+  json filter = {{"filtered_channel", of.filtered_channel},
+                 {"delay_s", of.delay_s},
+                 {"swing_frequency_Hz", of.swing_frequency_Hz},
+                 {"phase_deg", of.phase_deg},
+                 {"gain_correction", of.gain_correction},
+                 {"gain_correction_rel_std", of.gain_correction_rel_std},
+                 {"gain_correction_range", {of.gain_correction_min, of.gain_correction_max}}};
+  if (of.filtered_channel != "none") {
+    filter["corner_Hz_if_first_order"] = of.corner_Hz_first_order;
+    filter["corner_Hz_if_second_order_butterworth"] = of.corner_Hz_second_order;
+  }
+  j["output_filter"] = filter;
+  const auto& nl = g.nonlinearity;
+  j["nonlinearity"] = {{"cubic_V_per_dps3", nl.cubic_V_per_dps3},
+                       {"cubic_t_value", nl.cubic_t_value},
+                       {"line_slope_shift_pct", nl.slope_shift_pct},
+                       {"zero_rate_correction", nl.correction.factor},
+                       {"zero_rate_correction_rel_std", nl.correction.rel_std},
+                       {"applied", opt.zero_rate_scale}};
   // Clipped samples (rails, rate saturation, ADC end codes), when any: how many, and how many
   // swing samples the fits left out for them (the swing before the last one). Absent
   // otherwise, so an unclipped recording's file is what it was.
@@ -125,7 +146,8 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
                   {"bootstrap_replicates", opt.bootstrap_replicates},
                   {"seed", opt.seed},
                   {"compensate_delay", opt.compensate_delay},
-                  {"max_delay_s", opt.max_delay_s}};
+                  {"max_delay_s", opt.max_delay_s},
+                  {"zero_rate_scale", opt.zero_rate_scale}};
   const auto& p = r.pot;
   j["potentiometer"] = {
       {"slope_V_per_deg", p.slope_V_per_deg},

@@ -70,6 +70,25 @@ void bind_estimates(py::module_& m) {
       });
 }
 
+void bind_output_filter(py::module_& m) {
+  using F = calib::OutputFilter;
+  py::class_<F>(m, "OutputFilter",
+                "The gyro's output filter as the delay shows it, and the gain correction every "
+                "scale factor carries (docs/calibrate.md).")
+      .def_readonly("filtered_channel", &F::filtered_channel, "'gyro', 'reference' or 'none'.")
+      .def_readonly("delay_s", &F::delay_s)
+      .def_readonly("swing_frequency_Hz", &F::swing_frequency_Hz)
+      .def_readonly("phase_deg", &F::phase_deg)
+      .def_readonly("corner_Hz_first_order", &F::corner_Hz_first_order,
+                    "The corner if the filter is one pole (0: no filter seen).")
+      .def_readonly("corner_Hz_second_order", &F::corner_Hz_second_order,
+                    "The corner if it is a second-order Butterworth (0: no filter seen).")
+      .def_readonly("gain_correction", &F::gain_correction, "Kc at DC / Kc at the swing.")
+      .def_readonly("gain_correction_rel_std", &F::gain_correction_rel_std)
+      .def_readonly("gain_correction_min", &F::gain_correction_min)
+      .def_readonly("gain_correction_max", &F::gain_correction_max);
+}
+
 void bind_gyro(py::module_& m) {
   using G = calib::GyroCalibration;
   py::class_<G>(m, "GyroCalibration", "One gyro axis's calibration (units in the names).")
@@ -80,6 +99,8 @@ void bind_gyro(py::module_& m) {
       .def_readonly("integrated", &G::integrated, "Kc (V/(deg/s)), no differentiation.")
       .def_readonly("zero_bias_V", &G::zero_bias_V, "ZB (V) with its 95 % interval.")
       .def_readonly("delay_s", &G::delay_s, "The gyro's lag behind the reference.")
+      .def_readonly("output_filter", &G::output_filter,
+                    "The output filter's gain correction (each Kc is at DC).")
       .def_property_readonly("polarity",
                              [](const G& g) { return core::to_string(g.verdict.polarity); })
       .def_property_readonly("verdict",
@@ -150,6 +171,7 @@ void bind_calibration_class(py::module_& m) {
 
 void bind_calibration(py::module_& m) {
   bind_estimates(m);
+  bind_output_filter(m);
   bind_gyro(m);
   bind_calibration_class(m);
   m.def(
@@ -172,7 +194,7 @@ void bind_calibration(py::module_& m) {
 
 Options, as the command line's: cutoff_Hz=4.0, stop_Hz=8.0, attenuation_dB=60.0,
 min_rate_dps=20.0, pot_order=0 (0 auto, 1..5), bootstrap_replicates=400, seed=1,
-compensate_delay=True, max_delay_s=0.05, pot_slope_rel_std=0.0.
+compensate_delay=True, max_delay_s=0.05, pot_slope_rel_std=0.0, zero_rate_scale=False.
 Releases the GIL; raises InputError for options or a recording it cannot use.)");
 }
 

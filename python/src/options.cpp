@@ -78,6 +78,11 @@ calib::CalibrationOptions calibration_options(const py::kwargs& options,
          if (!py::isinstance<py::bool_>(v)) input_error(key, "expected True or False");
          o.compensate_delay = v.cast<bool>();
        }},
+      {"zero_rate_scale",
+       [](auto& o, py::handle v, const auto& key) {
+         if (!py::isinstance<py::bool_>(v)) input_error(key, "expected True or False");
+         o.zero_rate_scale = v.cast<bool>();
+       }},
   };
   calib::CalibrationOptions out;
   for (auto [k, v] : options) {

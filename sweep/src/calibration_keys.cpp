@@ -10,10 +10,10 @@
 namespace gyrorig::sweep {
 
 const std::vector<std::string>& calibration_option_names() {
-  static const std::vector<std::string> names = {"cutoff_Hz",      "stop_Hz",
-                                                 "attenuation_dB", "min_rate_dps",
-                                                 "pot_order",      "bootstrap_replicates",
-                                                 "max_delay_s",    "compensate_delay"};
+  static const std::vector<std::string> names = {
+      "cutoff_Hz",    "stop_Hz",          "attenuation_dB",
+      "min_rate_dps", "pot_order",        "bootstrap_replicates",
+      "max_delay_s",  "compensate_delay", "zero_rate_scale"};
   return names;
 }
 
@@ -44,6 +44,14 @@ int whole(const std::string& text, int min, int max) {
   return v;
 }
 
+bool boolean(const std::string& text) {
+  bool v = false;
+  if (!YAML::convert<bool>::decode(YAML::Node(text), v)) {
+    throw core::InputError("expected true or false, got '" + text + "'");
+  }
+  return v;
+}
+
 }  // namespace
 
 void set_calibration_option(calib::CalibrationOptions& o, const std::string& name,
@@ -63,11 +71,9 @@ void set_calibration_option(calib::CalibrationOptions& o, const std::string& nam
   } else if (name == "max_delay_s") {
     o.max_delay_s = number(text, 0.0, Low::kClosed, 10.0);
   } else if (name == "compensate_delay") {
-    bool v = false;
-    if (!YAML::convert<bool>::decode(YAML::Node(text), v)) {
-      throw core::InputError("expected true or false, got '" + text + "'");
-    }
-    o.compensate_delay = v;
+    o.compensate_delay = boolean(text);
+  } else if (name == "zero_rate_scale") {
+    o.zero_rate_scale = boolean(text);
   } else {
     std::string list;
     for (const auto& n : calibration_option_names()) list += (list.empty() ? "" : ", ") + n;

@@ -11,6 +11,7 @@
 #include "gyrorig/calib/clipping.hpp"
 #include "gyrorig/calib/estimate.hpp"
 #include "gyrorig/calib/histogram_mode.hpp"
+#include "gyrorig/calib/output_filter.hpp"
 #include "gyrorig/calib/pendulum_id.hpp"
 #include "gyrorig/calib/pointwise_scale.hpp"
 #include "gyrorig/calib/pot_static.hpp"
@@ -18,6 +19,7 @@
 #include "gyrorig/calib/scale_estimate.hpp"
 #include "gyrorig/calib/verdict.hpp"
 #include "gyrorig/calib/zero_bias.hpp"
+#include "gyrorig/calib/zero_rate_scale.hpp"
 #include "gyrorig/calib/zplp.hpp"
 
 namespace gyrorig::calib {
@@ -51,6 +53,12 @@ struct CalibrationOptions {
   std::uint64_t seed = 1;
   bool compensate_delay = true;
   double max_delay_s = 0.05;  // cross-correlation search range
+  // Correct every Kc to the slope at zero rate by a cubic fitted beside the line (the fit
+  // is always made and reported; off, the line's slope over the swing is what Kc means).
+  // Off by default: it doubles the swing noise's share of the uncertainty (omega and
+  // omega^3 are 0.9 correlated over a swing) to remove a bend of about 0.1 % at a
+  // datasheet's 1 % of full scale.
+  bool zero_rate_scale = false;
   // Relative standard uncertainty of the pot slope when pot_given has none (0: ignored).
   double pot_slope_rel_std = 0.0;
 };
@@ -59,11 +67,15 @@ struct GyroCalibration {
   std::string name;
   GyroDatasheet datasheet;
   ZeroBias zero_bias;
-  Estimate zero_bias_V;               // ZB with its 95 % interval
+  Estimate zero_bias_V;  // ZB with its 95 % interval
+  // Each Kc is at DC and zero rate: corrected for the output filter's gain at the swing
+  // (output_filter) and for the cubic nonlinearity's bend of the line (nonlinearity).
   ScaleEstimate histogram_mode;       // V/(deg/s), the paper's method
   ScaleEstimate least_squares;        // V/(deg/s), joint fit, delay compensated
   ScaleEstimate total_least_squares;  // V/(deg/s), Deming
   ScaleEstimate integrated;           // V/(deg/s), no differentiation
+  OutputFilter output_filter;         // from the delay: the gain correction and its spread
+  ZeroRateScale nonlinearity;         // the cubic beside the line: the zero-rate correction
   // Relative standard uncertainty of each method's effective pot slope (which every Kc
   // scales with), from the static fit's coefficient covariance: pointwise (histogram), swing
   // (LS, TLS), half swings (integrated).
