@@ -3,8 +3,10 @@
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include "figures_validate.hpp"
 #include "gyrorig/core/version.hpp"
 #include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/html_report.hpp"
 #include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/sweep/results.hpp"
@@ -47,7 +49,7 @@ io::ReportTable verdict_table(const validate::SuiteOutcome& o) {
   return t;
 }
 
-io::ReportSection case_section(const validate::CaseOutcome& c) {
+io::ReportSection case_section(const validate::CaseOutcome& c, const fs::path& figure) {
   io::ReportSection s;
   s.title = c.name + ": " + to_string(c.verdict());
   if (c.known_failure) s.paragraphs.push_back("A known failure: expected to fail.");
@@ -60,6 +62,12 @@ io::ReportSection case_section(const validate::CaseOutcome& c) {
     if (!r.pass) t.highlight_rows.push_back(i);
   }
   s.tables.push_back(std::move(t));
+  if (!figure.empty()) {
+    s.images.push_back({figure.filename().string() +
+                            ": each seed's error (dot) and 95 % interval (bar); an honest "
+                            "interval crosses the grey line in about 19 of 20 seeds",
+                        io::read_text(figure, "a figure just written"), 900});
+  }
   // What an external calibrator said, seed by seed (cut: a chatty one would fill the page).
   for (std::size_t k = 0; k < c.calibrator_logs.size(); ++k) {
     if (c.calibrator_logs[k].empty()) continue;
@@ -87,7 +95,8 @@ struct TempWork {
 
 }  // namespace
 
-std::string suite_report_html(const validate::SuiteOutcome& o) {
+std::string suite_report_html(const validate::SuiteOutcome& o,
+                              const std::vector<fs::path>& figures) {
   io::Report r;
   r.title = "Validation suite " + o.name;
   r.facts = {{"suite file", o.file},
@@ -99,7 +108,9 @@ std::string suite_report_html(const validate::SuiteOutcome& o) {
   if (!o.description.empty()) summary.paragraphs.push_back(o.description);
   summary.tables.push_back(verdict_table(o));
   r.sections.push_back(std::move(summary));
-  for (const auto& c : o.cases) r.sections.push_back(case_section(c));
+  for (std::size_t i = 0; i < o.cases.size(); ++i) {
+    r.sections.push_back(case_section(o.cases[i], i < figures.size() ? figures[i] : fs::path()));
+  }
   return io::report_html(r);
 }
 
@@ -127,7 +138,12 @@ validate::SuiteOutcome run_validate_command(const validate::SuiteSpec& suite,
   if (out) {
     io::write_file_atomic(out->staging() / "junit.xml", junit);
     io::write_file_atomic(out->staging() / "criteria.csv", criteria_csv(outcome));
-    io::write_file_atomic(out->staging() / "report.html", suite_report_html(outcome));
+    std::vector<fs::path> figures;
+    for (std::size_t i = 0; i < outcome.cases.size(); ++i) {
+      figures.push_back(
+          case_interval_figure(out->staging(), i, outcome.cases[i], suite.cases[i].channel));
+    }
+    io::write_file_atomic(out->staging() / "report.html", suite_report_html(outcome, figures));
     out->publish();
   }
   return outcome;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gyrorig/validate/run_suite.hpp"
 
@@ -21,8 +22,10 @@ struct ValidateCommandOptions {
 // criteria.csv: suite,case,criterion,measured,limit,pass,known_failure,detail.
 std::string criteria_csv(const validate::SuiteOutcome& outcome);
 
-// The suite's report page (io::report_html): the cases' verdicts, then each case's criteria.
-std::string suite_report_html(const validate::SuiteOutcome& outcome);
+// The suite's report page (io::report_html): the cases' verdicts, then each case's criteria
+// and its figure (figures[i] for case i, when given).
+std::string suite_report_html(const validate::SuiteOutcome& outcome,
+                              const std::vector<std::filesystem::path>& figures = {});
 
 // Runs, prints, writes; returns the outcome (the caller turns it into the exit status).
 validate::SuiteOutcome run_validate_command(const validate::SuiteSpec& suite,

@@ -4,6 +4,8 @@
 // anything is written.
 #include <gtest/gtest.h>
 
+#include "gyrorig/renders_gl/png.hpp"
+#include "support/chromium.hpp"
 #include "support/junit_parse.hpp"
 #include "support/run_gyrorig.hpp"
 #include "sweep_fixtures.hpp"
@@ -49,6 +51,17 @@ TEST(ValidateCommand, ThePaperSuitePasses) {
   }
   EXPECT_NE(read_text(out / "report.html").find("idg500_inverted: pass"), std::string::npos);
   EXPECT_NE(read_text(out / "report.html").find("idg300_xr_in_spec: pass"), std::string::npos);
+  // A figure per case, embedded in the page: the intervals drawn in least squares' blue and
+  // the histogram mode's red (20 bars each, a few hundred pixels at least).
+  const std::string page = read_text(out / "report.html");
+  for (int k = 1; k <= 4; ++k) {
+    const auto fig = out / ("fig_case_0" + std::to_string(k) + ".png");
+    ASSERT_TRUE(std::filesystem::exists(fig)) << fig;
+    const auto png = renders::read_png(fig);
+    EXPECT_GT(testing::pixels_of(png, 31, 119, 180), 300u) << fig;
+    EXPECT_GT(testing::pixels_of(png, 214, 39, 40), 300u) << fig;
+    EXPECT_NE(page.find(fig.filename().string() + ": each seed"), std::string::npos) << fig;
+  }
 }
 
 TEST(ValidateCommand, ACaseBuiltToFailExits1AndJunitNamesTheCriterion) {
