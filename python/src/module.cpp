@@ -17,4 +17,5 @@ PYBIND11_MODULE(gyrorig, m) {
   bind_trial(m);
   bind_render(m);
   bind_sweep(m);
+  bind_validate(m);
 }
