@@ -91,6 +91,32 @@ TEST(Calibrate, TheVerdictNamesTheMethodItJudged) {
   }
 }
 
+// A gyro mounted against the pivot's +z: every Kc and interval mirrored, so the chip's own
+// (normal) polarity is reported; a sign other than +-1 is refused.
+TEST(Calibrate, APivotAxisSignOfMinusOneMirrorsEveryScale) {
+  test::SyntheticSpec spec;
+  spec.gyros[0].kc_V_per_dps = -0.0019;  // what a reversed chip of +1.9 mV/(deg/s) shows
+  auto syn = test::make_synthetic(spec, 2);
+  const CalibrationResult as_is = calibrate(syn.input, CalibrationOptions{});
+  syn.input.gyros[0].pivot_axis_sign = -1;
+  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
+  const auto& g0 = as_is.gyros[0];
+  const auto& g = r.gyros[0];
+  for (const auto& [a, b] : {std::pair(&g0.least_squares, &g.least_squares),
+                             std::pair(&g0.histogram_mode, &g.histogram_mode),
+                             std::pair(&g0.integrated, &g.integrated)}) {
+    EXPECT_EQ(b->value, -a->value);
+    EXPECT_EQ(b->ci95_lo, -a->ci95_hi);
+    EXPECT_EQ(b->ci95_hi, -a->ci95_lo);
+    EXPECT_EQ(b->std_error, a->std_error);
+  }
+  EXPECT_EQ(core::to_string(g0.verdict.polarity), "inverted");
+  EXPECT_EQ(core::to_string(g.verdict.polarity), "normal");
+  EXPECT_EQ(g.zero_bias_V.value, g0.zero_bias_V.value);
+  syn.input.gyros[0].pivot_axis_sign = 0;
+  EXPECT_THROW(calibrate(syn.input, CalibrationOptions{}), core::InputError);
+}
+
 TEST(Calibrate, FindsTheReleaseWhenNotGiven) {
   auto syn = test::make_synthetic(test::SyntheticSpec{}, 2);
   syn.input.release_t_s.reset();

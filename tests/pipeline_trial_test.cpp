@@ -67,6 +67,31 @@ TEST(RunTrial, WithoutCalibrationStopsAtTheSensors) {
 }
 
 // compare_with_truth on a made-up calibration: errors, relative errors and coverage by hand.
+// The XR board turned to face the other way along the pivot (its +x against theta's): the
+// recording says pivot_axis_sign -1, so the chip's scale is reported positive with its own
+// (normal) polarity, and the truth it is compared with is the chip's too.
+TEST(RunTrial, AReversedMountingReportsTheChipsOwnScaleAndPolarity) {
+  const auto dir = std::filesystem::path(scene::default_scene_path()).parent_path();
+  const auto file = (dir / "paper_idg300_xr.yaml").string();
+  const scene::Scene fwd = scene::load_scene(file, {"trial.max_duration_s=30"});
+  const scene::Scene rev =
+      scene::load_scene(file, {"trial.max_duration_s=30", "rig.imu.mounting_rpy_deg=[-90, 0, 90]"});
+  const TrialResult a = run_trial(fwd, with_seed(3, nullptr));
+  const TrialResult b = run_trial(rev, with_seed(3, nullptr));
+  const auto& ga = a.calibration->gyros.at(0);
+  const auto& gb = b.calibration->gyros.at(0);
+  EXPECT_EQ(ga.pivot_axis_sign, 1);
+  EXPECT_EQ(gb.pivot_axis_sign, -1);
+  EXPECT_GT(gb.least_squares.value, 0.0);
+  EXPECT_LT(gb.least_squares.ci95_lo, gb.least_squares.ci95_hi);
+  EXPECT_EQ(core::to_string(gb.verdict.polarity), "normal");
+  // The same chip on the same swing: the same scale within the two seeds' noise (0.5 %).
+  EXPECT_NEAR(gb.least_squares.value, ga.least_squares.value, 0.005 * ga.least_squares.value);
+  const auto& cb = b.comparison->channels.at(0);
+  EXPECT_GT(cb.truth_scale_V_per_dps, 0.0);
+  EXPECT_LT(std::abs(cb.method("least_squares")->relative_error_pct), 1.0);
+}
+
 TEST(CompareWithTruth, IsTheArithmeticItNames) {
   io::GyroTruth t;
   t.name = "g";

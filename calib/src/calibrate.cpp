@@ -36,6 +36,16 @@ struct Reference {
   const VectorXd& omega_swing;
 };
 
+// About the chip's own axis: the value and its interval mirrored for a reversed mounting.
+ScaleEstimate signed_by(ScaleEstimate e, int sign) {
+  if (sign >= 0) return e;
+  e.value = -e.value;
+  const double lo = -e.ci95_hi;
+  e.ci95_hi = -e.ci95_lo;
+  e.ci95_lo = lo;
+  return e;
+}
+
 // The fits' by-products the calibration file and the figures report.
 void record_fits(const PaperScale& paper, const SwingLineFits& lines, const HalfSwingFit& half,
                  const PotSlopeUncertainty& pot, GyroCalibration& out) {
@@ -102,8 +112,11 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.output_filter = estimate_output_filter(out.delay_s, ref.pendulum.pendulum.damped_period_s);
   const ScaleCorrection zero_rate =
       opt.zero_rate_scale ? out.nonlinearity.correction : ScaleCorrection{};
+  out.pivot_axis_sign = g.pivot_axis_sign;
   const auto to_dc_zero_rate = [&](const ScaleEstimate& e) {
-    return apply_correction(apply_correction(e, zero_rate), dc_correction(out.output_filter));
+    return signed_by(
+        apply_correction(apply_correction(e, zero_rate), dc_correction(out.output_filter)),
+        g.pivot_axis_sign);
   };
   out.histogram_mode = to_dc_zero_rate(boot.histogram_mode);
   out.least_squares = to_dc_zero_rate(boot.least_squares);

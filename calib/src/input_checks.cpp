@@ -3,8 +3,8 @@
 #include <cmath>
 #include <vector>
 
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
 #include "message_format.hpp"
 
 namespace gyrorig::calib {
@@ -25,7 +25,11 @@ void check_input(const CalibrationInput& in, const CalibrationOptions& opt) {
   if (in.pot_V.size() != n) throw core::InputError("the pot signal and the time differ in length");
   if (in.gyros.empty()) throw core::InputError("no gyro channel to calibrate");
   for (const auto& g : in.gyros) {
-    if (g.V.size() != n) throw core::InputError("gyro '" + g.name + "' and the time differ in length");
+    if (g.V.size() != n)
+      throw core::InputError("gyro '" + g.name + "' and the time differ in length");
+    if (g.pivot_axis_sign != 1 && g.pivot_axis_sign != -1) {
+      throw core::InputError("gyro '" + g.name + "': pivot_axis_sign must be +1 or -1");
+    }
   }
   if (!(opt.min_rate_dps > 0.0)) throw core::InputError("the rate threshold must be positive");
   if (opt.bootstrap_replicates < 20) {
@@ -39,7 +43,8 @@ void check_input(const CalibrationInput& in, const CalibrationOptions& opt) {
 void check_gyro_varies(const GyroSignal& g) {
   if (g.V.maxCoeff() - g.V.minCoeff() <= 0.0) {
     throw core::InputError("gyro '" + g.name + "' is constant over the whole recording (" +
-                     num(g.V(0), "%.4f") + " V): is it connected, and is it the right column?");
+                           num(g.V(0), "%.4f") +
+                           " V): is it connected, and is it the right column?");
   }
 }
 
@@ -51,8 +56,8 @@ double uniform_sample_rate_Hz(const Eigen::Ref<const VectorXd>& t) {
     const double d = t(i) - t(i - 1);
     if (!(d > 0.0)) {
       throw core::InputError("time does not increase at sample " + std::to_string(i) + " (" +
-                       num(t(i - 1), "%.6f") + " s then " + num(t(i), "%.6f") +
-                       " s); the logger's time stamps must increase");
+                             num(t(i - 1), "%.6f") + " s then " + num(t(i), "%.6f") +
+                             " s); the logger's time stamps must increase");
     }
     dt[static_cast<std::size_t>(i - 1)] = d;
   }
@@ -61,9 +66,9 @@ double uniform_sample_rate_Hz(const Eigen::Ref<const VectorXd>& t) {
     const double d = dt[static_cast<std::size_t>(i - 1)];
     if (std::abs(d - med) > 0.05 * med) {
       throw core::InputError("time step before sample " + std::to_string(i) +
-                       " (t = " + num(t(i), "%.6f") + " s) is " + num(d, "%.6g") +
-                       " s against a median of " + num(med, "%.6g") +
-                       " s: a gap or jitter; the filters need a uniform sample clock");
+                             " (t = " + num(t(i), "%.6f") + " s) is " + num(d, "%.6g") +
+                             " s against a median of " + num(med, "%.6g") +
+                             " s: a gap or jitter; the filters need a uniform sample clock");
     }
   }
   return static_cast<double>(n - 1) / (t(n - 1) - t(0));

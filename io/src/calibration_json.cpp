@@ -30,6 +30,7 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
                const calib::CalibrationResult& r, const calib::CalibrationOptions& opt) {
   json j;
   j["column"] = column;
+  j["pivot_axis_sign"] = g.pivot_axis_sign;  // every Kc is about the chip's own axis
   const auto& s = g.datasheet;
   j["specification"] = {{"part", s.part},
                         {"nominal_scale_V_per_dps", number_or_null(s.nominal_scale_V_per_dps)},

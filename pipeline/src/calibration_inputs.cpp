@@ -155,6 +155,9 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     check_not_constant(lab.csv_where, s.V, g.column,
                        "is the gyro connected, and is this its column?");
     s.datasheet = datasheet_of(g, meta, m);
+    for (const auto& c : meta.channels) {
+      if (c.column == g.column && c.pivot_axis_sign) s.pivot_axis_sign = *c.pivot_axis_sign;
+    }
     in.gyros.push_back(std::move(s));
     out.sources.gyro_columns.push_back(g.column);
   }

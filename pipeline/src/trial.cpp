@@ -46,9 +46,10 @@ TruthComparison compare_with_truth(const std::vector<io::GyroTruth>& truth,
     if (!t) throw std::logic_error("no truth for the calibrated channel " + g.name);
     ChannelComparison c;
     c.channel = g.name;
-    c.truth_scale_V_per_dps = t->pivot_scale_V_per_dps;
+    // The scale the rig measures, about the chip's own axis as calibrate reports it.
+    const double k = t->pivot_scale_V_per_dps * g.pivot_axis_sign;
+    c.truth_scale_V_per_dps = k;
     c.truth_zero_bias_V = t->rest_zero_rate_V;
-    const double k = t->pivot_scale_V_per_dps;
     c.methods = {compare("histogram_mode", g.histogram_mode, k),
                  compare("least_squares", g.least_squares, k),
                  compare("total_least_squares", g.total_least_squares, k),

@@ -28,6 +28,10 @@ struct GyroSignal {
   std::string name;   // channel name, e.g. "idg300_gyro_y"
   Eigen::VectorXd V;  // volts, one per sample
   GyroDatasheet datasheet;
+  // +1 when the gyro's sensing axis points along the pivot's +z (positive theta), -1 when
+  // the lab mounted it the other way: every Kc is then the sensitivity about the chip's own
+  // axis, sign * dV / d(theta dot), and the polarity is the chip's, not the mounting's.
+  int pivot_axis_sign = 1;
 };
 
 struct CalibrationInput {
@@ -66,6 +70,7 @@ struct CalibrationOptions {
 struct GyroCalibration {
   std::string name;
   GyroDatasheet datasheet;
+  int pivot_axis_sign = 1;  // the input's: each Kc below is already multiplied by it
   ZeroBias zero_bias;
   Estimate zero_bias_V;  // ZB with its 95 % interval
   // Each Kc is at DC and zero rate: corrected for the output filter's gain at the swing
