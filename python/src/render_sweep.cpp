@@ -63,9 +63,27 @@ py::object cell(const std::string& column, const std::string& text) {
   return py::float_(v);
 }
 
-py::object sweep(const std::string& path, int threads, py::handle as_frame) {
+// A sweep file's path, or the file's content as a dict (written as JSON, which YAML reads):
+// its relative base scene is then under the working folder.
+sweep::SweepSpec sweep_spec(py::handle path_or_dict) {
+  if (py::isinstance<py::dict>(path_or_dict)) {
+    const std::string text =
+        py::module_::import("json").attr("dumps")(path_or_dict).cast<std::string>();
+    const std::string cwd = py::module_::import("os").attr("getcwd")().cast<std::string>();
+    return sweep::read_sweep_text(text, "<sweep dict>", cwd);
+  }
+  if (!py::isinstance<py::str>(path_or_dict) &&
+      !py::isinstance(path_or_dict, py::module_::import("os").attr("PathLike"))) {
+    throw py::type_error("sweep(path_or_dict): a path or a dict, not " +
+                         py::str(path_or_dict.get_type()).cast<std::string>());
+  }
+  return sweep::read_sweep_file(py::str(path_or_dict).cast<std::string>());
+}
+
+py::object sweep(py::handle path_or_dict, int threads, py::handle as_frame) {
+  const sweep::SweepSpec spec = sweep_spec(path_or_dict);
   const auto [text, header] = run_released([&](const Cancel& cancel) {
-    const sweep::SweepPlan plan(sweep::read_sweep_file(path));
+    const sweep::SweepPlan plan(spec);
     sweep::RunOptions o;
     o.threads = threads;
     // The engine checks `cancel` before each case; a case already running finishes.
@@ -112,9 +130,12 @@ RuntimeError when OpenGL cannot be had. Releases the GIL.)");
 }
 
 void bind_sweep(py::module_& m) {
-  m.def("sweep", &sweep, py::arg("path"), py::kw_only(), py::arg("threads") = 0,
+  m.def("sweep", &sweep, py::arg("path_or_dict"), py::kw_only(), py::arg("threads") = 0,
         py::arg("as_frame") = py::none(),
         R"(Runs a sweep file's cases (as `gyrorig sweep`, without writing files).
+
+path_or_dict: the sweep file's path, or its content as a dict (the same keys; a relative
+base scene is then taken under the working folder).
 
 Returns results.csv's rows: a pandas DataFrame when pandas is installed (as_frame=None), or
 with as_frame=False a list of dicts (None where a failed case has no value). threads: 0 for

@@ -1,5 +1,6 @@
 """The API's shape: views without copies, a user's own arrays calibrate like the trial's,
 run_trial's comparison, render and sweep."""
+import json
 import os
 
 import numpy as np
@@ -84,3 +85,21 @@ def test_sweep_rows(tmp_path):
     assert list(frame["case"]) == [0, 1, 2, 3]
     # The same numbers on one thread as on two.
     assert list(frame[ls[0]]) == [r[ls[0]] for r in rows]
+
+
+def test_sweep_from_a_dict_equals_the_file(tmp_path, monkeypatch):
+    spec = {"sweep": {"name": "cutoff", "description": "two ZPLP edges"},
+            "base": os.path.basename(gyrorig.default_scene_path()),
+            "seeds": 1, "grid": {"calibrate.cutoff_Hz": [3, 4]}}
+    # A relative base scene is under the working folder.
+    monkeypatch.chdir(os.path.dirname(gyrorig.default_scene_path()))
+    rows = gyrorig.sweep(spec, as_frame=False, threads=2)
+    path = tmp_path / "cutoff.yaml"
+    path.write_text(json.dumps(dict(spec, base=gyrorig.default_scene_path())))
+    assert rows == gyrorig.sweep(str(path), as_frame=False, threads=2)
+    with pytest.raises(gyrorig.InputError) as e:
+        gyrorig.sweep(dict(spec, seeds=0))
+    assert e.value.file == "<sweep dict>" and "seeds" in str(e.value)
+    with pytest.raises(TypeError):
+        gyrorig.sweep(42)
+

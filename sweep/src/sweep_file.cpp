@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
@@ -154,15 +155,18 @@ SweepSpec point_sweep(const std::string& file, const std::string& name, const st
   return s;
 }
 
-SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
+namespace {
+
+// A sweep's root mapping; `path` names it in messages, a relative base is under `folder`.
+SweepSpec read_sweep_node(const YAML::Node& root, const std::string& path,
+                          const std::filesystem::path& folder, const ReadOptions& options) {
   SweepSpec s;
   s.file = path;
-  const YAML::Node root = detail::load_yaml_mapping(path, "the sweep file");
   only_keys(root, path, "", {"sweep", "base", "seeds", "grid", "sample", "objective"});
   detail::read_named_header(root, path, "sweep", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
-  s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();
+  s.base = (base.is_absolute() ? base : folder / base).string();
   if (!std::filesystem::is_regular_file(s.base)) {
     fail_at(root["base"], path, "base", "no scene file " + s.base);
   }
@@ -193,6 +197,22 @@ SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
   }
   detail::check_keys_on_base(s);
   return s;
+}
+
+}  // namespace
+
+SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options) {
+  return read_sweep_node(detail::load_yaml_mapping(path, "the sweep file"), path,
+                         std::filesystem::path(path).parent_path(), options);
+}
+
+SweepSpec read_sweep_text(const std::string& text, const std::string& name,
+                          const std::filesystem::path& folder, const ReadOptions& options) {
+  if (text.size() > core::kMaxSmallFileBytes) {
+    throw core::InputError(core::Where{name, 0, ""}, "a sweep of over 1 MiB of text");
+  }
+  return read_sweep_node(detail::parse_yaml_mapping(text, name, "the sweep"), name, folder,
+                         options);
 }
 
 }  // namespace gyrorig::sweep

@@ -86,18 +86,23 @@ void read_named_header(const YAML::Node& root, const std::string& file, const st
   if (h["description"]) description = text_value(h["description"], file, section + ".description");
 }
 
-YAML::Node load_yaml_mapping(const std::string& path, const std::string& what) {
-  // Bounded before it is read: a sweep or suite file is a small text.
-  const std::string text = core::read_input_file(path, core::kMaxSmallFileBytes, "give " + what);
+YAML::Node parse_yaml_mapping(const std::string& text, const std::string& name,
+                              const std::string& what) {
   try {
     YAML::Node root = YAML::Load(text);
-    if (!root || root.IsNull()) throw core::InputError(path + ": " + what + " is empty");
-    check_mapping(root, path, "");
+    if (!root || root.IsNull()) throw core::InputError(name + ": " + what + " is empty");
+    check_mapping(root, name, "");
     return root;
   } catch (const YAML::ParserException& e) {
-    throw core::InputError(path + ":" + std::to_string(e.mark.line + 1) +
+    throw core::InputError(name + ":" + std::to_string(e.mark.line + 1) +
                            ": YAML syntax error: " + e.msg);
   }
+}
+
+YAML::Node load_yaml_mapping(const std::string& path, const std::string& what) {
+  // Bounded before it is read: a sweep or suite file is a small text.
+  return parse_yaml_mapping(core::read_input_file(path, core::kMaxSmallFileBytes, "give " + what),
+                            path, what);
 }
 
 }  // namespace gyrorig::sweep::detail

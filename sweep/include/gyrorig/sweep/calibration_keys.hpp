@@ -1,8 +1,8 @@
 #pragma once
 // The calibration options a sweep may vary, under `calibrate.` (calib::CalibrationOptions):
 // cutoff_Hz, stop_Hz, attenuation_dB, min_rate_dps, pot_order, bootstrap_replicates,
-// max_delay_s, compensate_delay, zero_rate_scale. The seed is not one of them: a case's calibration seed comes
-// from the case (engine.hpp).
+// max_delay_s, compensate_delay, zero_rate_scale. The seed is not one of them: a case's calibration
+// seed comes from the case (engine.hpp).
 #include <string>
 #include <vector>
 

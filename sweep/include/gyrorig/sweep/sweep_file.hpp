@@ -22,6 +22,7 @@
 // core::InputError "FILE:LINE: key: message".
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ struct ReadOptions {
 
 // Reads and checks a sweep file. Throws core::InputError naming the file, line and key.
 SweepSpec read_sweep_file(const std::string& path, const ReadOptions& options = {});
+// The same for a sweep held as text (Python's dict, as JSON): `name` stands for the file in
+// messages, and a relative base scene is taken under `folder`.
+SweepSpec read_sweep_text(const std::string& text, const std::string& name,
+                          const std::filesystem::path& folder, const ReadOptions& options = {});
 
 // A sweep of one design point built in code, not read from a file (validate/'s cases): the
 // base scene's seed and calibrated channels, the default objective, `keys` (each one value,

@@ -41,5 +41,8 @@ void read_named_header(const YAML::Node& root, const std::string& file, const st
 
 // The file's root mapping; `what` names it in messages ("the sweep file").
 YAML::Node load_yaml_mapping(const std::string& path, const std::string& what);
+// The same for a text held in memory, `name` standing for the file in messages.
+YAML::Node parse_yaml_mapping(const std::string& text, const std::string& name,
+                              const std::string& what);
 
 }  // namespace gyrorig::sweep::detail
