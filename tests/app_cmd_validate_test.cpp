@@ -1,8 +1,11 @@
-// gyrorig validate as a user runs it: exit 0 on the shipped paper suite, 1 on a suite with a
-// case built to fail (its JUnit file parses and names the failing criterion), 0 when the
-// failing case is a known failure, and 2 on each bad suite file with FILE:LINE: key, before
-// anything is written.
+// gyrorig validate as a user runs it: exit 0 on the shipped paper suite, 0 on the shipped
+// stress suite with each known failure reported as expected, 1 on a suite with a case built to
+// fail (its JUnit file parses and names the failing criterion), 0 when the failing case is a
+// known failure, and 2 on each bad suite file with FILE:LINE: key, before anything is written.
 #include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
 
 #include "gyrorig/renders_gl/png.hpp"
 #include "support/chromium.hpp"
@@ -61,6 +64,44 @@ TEST(ValidateCommand, ThePaperSuitePasses) {
     EXPECT_GT(testing::pixels_of(png, 31, 119, 180), 300u) << fig;
     EXPECT_GT(testing::pixels_of(png, 214, 39, 40), 300u) << fig;
     EXPECT_NE(page.find(fig.filename().string() + ": each seed"), std::string::npos) << fig;
+  }
+}
+
+// The stress suite's expected outcomes, failures included: every case passes but the known
+// failures, each of which (`<case>_known_failure`, holding only the criteria expected to fail)
+// fails every criterion it holds, and none passes unexpectedly. The counts follow the suite:
+// update them with it (scripts/measure_suite.py scenes/suites/stress.yaml).
+TEST(ValidateCommand, TheStressSuiteGivesItsExpectedOutcomes) {
+  TempDir dir("validate_cmd");
+  const auto junit = dir.path() / "j.xml";
+  const auto r =
+      run_gyrorig("validate " + shipped_suite("stress.yaml") + " --junit " + junit.string());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  // 14 cases and 11 known failures: the gyro's cubic nonlinearity (10 cases) and clock drift.
+  EXPECT_NE(r.out.find("suite stress: 25 cases, 0 failed, 11 expected failures, "
+                       "0 unexpected passes"),
+            std::string::npos)
+      << r.out;
+  const std::string parsed = testing::junit_summary(junit);
+  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "169 0 27") << parsed;
+  std::istringstream lines(parsed.substr(parsed.find('\n') + 1));
+  for (std::string line; std::getline(lines, line);) {
+    const bool known = line.find("_known_failure|") != std::string::npos;
+    EXPECT_TRUE(line.ends_with(known ? "||skipped" : "||")) << line;
+  }
+  // The clock drift: every seed's Kc low (checked), no interval covering the truth (expected).
+  EXPECT_NE(parsed.find("stress.clock_drift_1e4ppm|least_squares.scale_err_pct max||\n"),
+            std::string::npos)
+      << parsed;
+  EXPECT_NE(parsed.find("stress.clock_drift_1e4ppm_known_failure|least_squares.covers "
+                        "rate_min||skipped\n"),
+            std::string::npos)
+      << parsed;
+  // The filter and saturation cases' intervals cover the DC scale (issue 11).
+  for (const char* c : {"gyro_filter_10hz_first_order", "saturated_100dps"}) {
+    EXPECT_NE(parsed.find("stress." + std::string(c) + "|least_squares.covers rate_min||\n"),
+              std::string::npos)
+        << c << parsed;
   }
 }
 
