@@ -24,8 +24,8 @@
 # error minus the reference's.
 #
 # Limits are the measured worst case over the 20 seeds plus 30 %, rounded up to 0.1 % (ZB: plus
-# 50 %, at least 0.5 mV), the way paper.yaml's are. Measured 2026-12-16 12:32 UTC with the
-# binary built at 12:31 UTC; scripts/measure_suite.py scenes/suites/stress.yaml prints every
+# 50 %, at least 0.5 mV), the way paper.yaml's are. Measured 2026-12-16 12:35 UTC with the
+# binary built at 12:34 UTC; scripts/measure_suite.py scenes/suites/stress.yaml prints every
 # number and the suite's table.
 #
 # Expected failures: criteria that genuinely fail, 9 cases of them. Each sits in a case of its
@@ -55,7 +55,7 @@ cases:
   # The paper's rig unstressed: what every case below is compared with, seed by seed. Expected:
   # every method within its interval of the truth as often as an honest interval is, the paper's
   # conclusion (inverted, out of spec) on every seed.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.46 ... +0.35 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.46 ... +0.35 %, coverage 1.00,
   # NEES 0.94, interval 0.96 % wide; histogram -0.53 ... +0.83 %, coverage 1.00, NEES 0.56,
   # interval 1.72 % wide; integrated -0.39 ... +0.26 %, coverage 1.00, NEES 0.72, interval 0.90
   # % wide; |ZB error| <= 0.14 mV.
@@ -83,7 +83,7 @@ cases:
   # calibrate.zero_rate_scale): the gyro's 1 % FS cubic bend makes it steeper than the scale at
   # zero rate, the truth. Expected: every method high by about 0.13 %, least squares' interval
   # missing the truth too often (below); the conclusion unchanged.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.42 ... +0.64 %, coverage 0.85,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.42 ... +0.64 %, coverage 0.85,
   # NEES 2.01 (too tight), interval 0.95 % wide; histogram -0.47 ... +1.12 %, coverage 0.95,
   # NEES 0.92, interval 1.72 % wide; integrated -0.36 ... +0.47 %, coverage 0.95, NEES 1.57,
   # interval 0.89 % wide; |ZB error| <= 0.14 mV.
@@ -122,7 +122,7 @@ cases:
   # ten times the scene's. Expected: the estimates barely move (the static pot table's error is
   # the larger term), the intervals widen where the noise enters (the histogram's: the bias
   # drifts away from the rest's ZB during the swing) and stay honest.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.47 ... +0.42 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.47 ... +0.42 %, coverage 1.00,
   # NEES 0.89, interval 1.03 % wide, +0.01 % against the reference; histogram -0.32 ... +0.78 %,
   # coverage 1.00, NEES 0.25 (too wide), interval 2.51 % wide, +0.10 % against the reference;
   # integrated -0.39 ... +0.29 %, coverage 1.00, NEES 0.60, interval 0.99 % wide, +0.02 %
@@ -176,7 +176,7 @@ cases:
   # that range; a single pole's gain is the range's low end, so Kc stays low by about half the
   # range. Expected (issue 11): every interval covers the DC scale in at least 90 % of the
   # seeds, NEES in its band.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.50 ... +0.32 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.50 ... +0.32 %, coverage 1.00,
   # NEES 0.82, interval 1.01 % wide, -0.04 % against the reference; histogram -0.45 ... +0.65 %,
   # coverage 1.00, NEES 0.41 (too wide), interval 2.21 % wide, +0.08 % against the reference;
   # integrated -0.43 ... +0.23 %, coverage 1.00, NEES 0.66, interval 0.95 % wide, -0.03 %
@@ -224,7 +224,7 @@ cases:
   # A second-order Butterworth at 20 Hz: 3.1 deg of phase but a gain of 1 - 1e-6, the range's
   # high end, so the corrected Kc is high by about half the range. Expected as for the single
   # pole: coverage at least 0.9, NEES in its band.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.40 ... +0.41 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.40 ... +0.41 %, coverage 1.00,
   # NEES 0.86, interval 1.08 % wide, +0.06 % against the reference; histogram -0.33 ... +0.96 %,
   # coverage 1.00, NEES 0.42 (too wide), interval 2.22 % wide, +0.15 % against the reference;
   # integrated -0.33 ... +0.31 %, coverage 1.00, NEES 0.64, interval 1.02 % wide, +0.06 %
@@ -272,7 +272,7 @@ cases:
   # A single pole at 10 Hz: 4.3 deg of phase, gain 0.99713 (uncorrected, Kc 0.29 % low: the
   # defect issue 11 found from outside, 0.38 % low with an interval of +-0.015 %). Expected:
   # coverage at least 0.9, NEES in its band.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.61 ... +0.21 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.61 ... +0.21 %, coverage 1.00,
   # NEES 0.68, interval 1.21 % wide, -0.15 % against the reference; histogram -0.63 ... +0.77 %,
   # coverage 1.00, NEES 0.39 (too wide), interval 2.33 % wide, +0.00 % against the reference;
   # integrated -0.54 ... +0.12 %, coverage 1.00, NEES 0.66, interval 1.14 % wide, -0.14 %
@@ -320,7 +320,7 @@ cases:
   # A second-order Butterworth at 10 Hz: 6.2 deg of phase, gain 1 - 2e-5: the corrected Kc is
   # high by half the widest range of the four. Expected: coverage at least 0.9, NEES in its
   # band.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.20 ... +0.63 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.20 ... +0.63 %, coverage 1.00,
   # NEES 1.01, interval 1.50 % wide, +0.26 % against the reference; histogram -0.16 ... +0.95 %,
   # coverage 1.00, NEES 0.64, interval 2.63 % wide, +0.40 % against the reference; integrated
   # -0.14 ... +0.54 %, coverage 1.00, NEES 0.83, interval 1.43 % wide, +0.26 % against the
@@ -354,7 +354,7 @@ cases:
   # code, and the seeds share it, so ZB is off by only 0.7 mV in every seed. Least squares and
   # the integrated form fit their own bias; the swing dithers its own samples. Expected: the
   # estimates within their intervals, ZB within a code.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.45 ... +0.48 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.45 ... +0.48 %, coverage 1.00,
   # NEES 0.44 (too wide), interval 1.47 % wide, -0.02 % against the reference; histogram -0.76
   # ... +1.13 %, coverage 1.00, NEES 0.04 (too wide), interval 13.32 % wide, +0.46 % against the
   # reference; integrated -0.54 ... +0.21 %, coverage 1.00, NEES 0.52, interval 1.43 % wide,
@@ -402,7 +402,7 @@ cases:
   # one along the pivot (truth.json's pivot_scale_V_per_dps, -0.8261 against the chip's -0.83;
   # the truth the errors are taken against), and a one-axis swing cannot tell the chip's own
   # sensitivity apart. Expected: as the reference, against the pivot-axis scale.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.46 ... +0.38 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.46 ... +0.38 %, coverage 1.00,
   # NEES 0.96, interval 0.95 % wide, +0.01 % against the reference; histogram -0.51 ... +0.71 %,
   # coverage 1.00, NEES 0.59, interval 1.72 % wide, +0.06 % against the reference; integrated
   # -0.40 ... +0.29 %, coverage 1.00, NEES 0.73, interval 0.89 % wide, +0.01 % against the
@@ -431,7 +431,7 @@ cases:
   # The platform 2 deg off level about x: the pivot axis tilts, leaving g cos(2 deg) in the
   # swing plane (omega_n 0.03 % lower). The gyro still turns about the pivot, with the arm.
   # Expected: as the reference.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.47 ... +0.36 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.47 ... +0.36 %, coverage 1.00,
   # NEES 0.95, interval 0.95 % wide, +0.00 % against the reference; histogram -0.53 ... +0.54 %,
   # coverage 1.00, NEES 0.48 (too wide), interval 1.74 % wide, +0.00 % against the reference;
   # integrated -0.41 ... +0.27 %, coverage 1.00, NEES 0.74, interval 0.89 % wide, +0.00 %
@@ -473,7 +473,7 @@ cases:
   # -40 deg gives a 38 deg swing (peak 176 deg/s against 185), and the protractor's angles are
   # the platform's. The calibration finds the equilibrium and uses only rates: expected as the
   # reference.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.48 ... +0.41 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.48 ... +0.41 %, coverage 1.00,
   # NEES 1.07, interval 1.01 % wide, +0.01 % against the reference; histogram -0.60 ... +0.90 %,
   # coverage 1.00, NEES 0.77, interval 1.73 % wide, +0.05 % against the reference; integrated
   # -0.42 ... +0.32 %, coverage 1.00, NEES 0.86, interval 0.96 % wide, +0.01 % against the
@@ -504,7 +504,7 @@ cases:
   # times the viscous loss per cycle at 40 deg, more as the swing dies) and stops after 59 s
   # instead of 73 s. Kc does not depend on the damping (only the pendulum identification's zeta,
   # which assumes viscous damping, does; not judged). Expected: as the reference.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.28 ... +0.23 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.28 ... +0.23 %, coverage 1.00,
   # NEES 0.50, interval 0.88 % wide, -0.01 % against the reference; histogram -0.55 ... +0.67 %,
   # coverage 1.00, NEES 0.61, interval 1.61 % wide, +0.01 % against the reference; integrated
   # -0.22 ... +0.18 %, coverage 1.00, NEES 0.39 (too wide), interval 0.78 % wide, -0.01 %
@@ -553,7 +553,7 @@ cases:
   # every Kc comes out 1 % low. Nothing in the recording can show it (the logger's clock is its
   # only time base; the pendulum's period is measured, not known). Expected: every seed low by
   # about 1 % (checked), the conclusion unchanged, and the intervals missing the truth (below).
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -1.46 ... -0.63 %, coverage 0.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -1.46 ... -0.63 %, coverage 0.00,
   # NEES 16.39 (too tight), interval 0.96 % wide, -0.99 % against the reference; histogram -1.41
   # ... -0.10 %, coverage 0.40, NEES 5.07 (too tight), interval 1.71 % wide, -0.94 % against the
   # reference; integrated -1.40 ... -0.72 %, coverage 0.00, NEES 19.75 (too tight), interval
@@ -598,7 +598,7 @@ cases:
   # warning). The calibration finds the flat tops and fits only the swing after the last clipped
   # sample, below about 22 deg of amplitude. Expected (issue 11): coverage at least 0.9 on the
   # shorter swing, NEES in its band, the conclusion unchanged.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.77 ... +0.87 %, coverage 0.90,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.77 ... +0.87 %, coverage 0.90,
   # NEES 1.24, interval 1.41 % wide, +0.01 % against the reference; histogram -0.63 ... +0.65 %,
   # coverage 1.00, NEES 0.52, interval 2.07 % wide, +0.07 % against the reference; integrated
   # -0.77 ... +0.83 %, coverage 0.95, NEES 1.03, interval 1.48 % wide, +0.03 % against the
@@ -627,7 +627,7 @@ cases:
   # A logger at 50 Hz instead of 200: a quarter of the samples; the ZPLP (4 Hz / 8 Hz at 60 dB)
   # has 47 taps instead of 183 and the gyro's 140 Hz filter lies above the Nyquist frequency
   # (its noise aliases; the swing is at 0.76 Hz). Expected: as the reference.
-  # Measured (2026-12-16 12:32 UTC, 20 seeds): least squares -0.46 ... +0.37 %, coverage 1.00,
+  # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.46 ... +0.37 %, coverage 1.00,
   # NEES 0.92, interval 0.96 % wide, +0.00 % against the reference; histogram -0.54 ... +0.60 %,
   # coverage 1.00, NEES 0.69, interval 1.62 % wide, +0.03 % against the reference; integrated
   # -0.39 ... +0.27 %, coverage 1.00, NEES 0.69, interval 0.89 % wide, +0.00 % against the
