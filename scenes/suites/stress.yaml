@@ -81,7 +81,7 @@ cases:
   # --- reference_line_slope -------------------------------------------------------------------
   # The reference with the calibration's default, Kc the slope of the line through the swing (no
   # calibrate.zero_rate_scale): the gyro's 1 % FS cubic bend makes it steeper than the scale at
-  # zero rate, the truth. Expected: every method high by about 0.13 %, least squares' interval
+  # zero rate, the truth. Expected: every method high by about 0.14 %, least squares' interval
   # missing the truth too often (below); the conclusion unchanged.
   # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.42 ... +0.64 %, coverage 0.85,
   # NEES 2.01 (too tight), interval 0.95 % wide; histogram -0.47 ... +1.12 %, coverage 0.95,
