@@ -3,6 +3,7 @@ is released, and a trial owns everything it makes."""
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+import pytest
 
 import gyrorig
 
@@ -56,3 +57,26 @@ def test_the_gil_is_released_during_a_call(paper_scene):
     assert end - start > 0.06
     inside = [t for t in ticks if start + 0.02 < t < end - 0.02]
     assert len(inside) >= 5, (len(inside), end - start)
+
+
+def _child_samples(queue):
+    scene = gyrorig.load_scene(set={"trial.max_duration_s": 10})
+    queue.put(gyrorig.simulate(scene, cache=False).recording["t_s"].size)
+
+
+def test_a_forked_child_runs_calls_after_its_parent_did():
+    # Long calls run on kept worker threads (python/src/workers.hpp); a forked child has none
+    # of them and must start its own rather than wait for its parent's forever.
+    import multiprocessing
+    scene = gyrorig.load_scene(set={"trial.max_duration_s": 10})
+    samples = gyrorig.simulate(scene, cache=False).recording["t_s"].size
+    ctx = multiprocessing.get_context("fork")
+    queue = ctx.Queue()
+    child = ctx.Process(target=_child_samples, args=(queue,))
+    child.start()
+    child.join(60)
+    if child.is_alive():
+        child.kill()
+        pytest.fail("the forked child's call never finished")
+    assert child.exitcode == 0
+    assert queue.get(timeout=5) == samples
