@@ -133,3 +133,13 @@ def test_a_recording_says_what_it_lacks(paper_trial, drop, key):
     with pytest.raises(gyrorig.InputError) as e:
         gyrorig.Recording(**a)
     assert e.value.key == key
+
+
+@pytest.mark.parametrize("call", [lambda: gyrorig.load_scene(123),
+                                  lambda: gyrorig.simulate("scene.yaml"),
+                                  lambda: gyrorig.validate(["paper.yaml"])])
+def test_an_argument_of_the_wrong_python_type_is_a_type_error(call):
+    with pytest.raises(TypeError) as e:
+        call()
+    assert "The following argument types are supported" in str(e.value)
+
