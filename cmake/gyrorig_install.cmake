@@ -25,25 +25,31 @@ function(gyrorig_install_package)
                                    COMPATIBILITY SameMinorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/gyrorigConfig.cmake
                 ${PROJECT_BINARY_DIR}/gyrorigConfigVersion.cmake DESTINATION ${dir})
+  # The Debian package, here since its Depends follow what was found (MPI).
+  set(CPACK_GENERATOR DEB)
+  set(CPACK_PACKAGE_NAME gyrorig)
+  set(CPACK_PACKAGE_VENDOR "gyrorig")
+  set(CPACK_PACKAGE_CONTACT "gyrorig developers <gyrorig@localhost>")
+  set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+      "Virtual compound-pendulum rig for calibrating MEMS rate gyroscopes")
+  set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+  set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+  # The command's shared libraries, from the binary (dpkg-shlibdeps); the -dev packages that
+  # find_package(gyrorig) needs for the static libraries' own dependencies; OSMesa is loaded at
+  # run time for rendering only.
+  # io's sha256 (OpenSSL's Crypto) and dataset's HDF5 are among them: gyrorigConfig.cmake's
+  # find_dependency(OpenSSL) and gyrorig::dataset's HDF5 paths need their -dev packages, and
+  # find_dependency(MPI) OpenMPI's when the tree was built with it.
+  set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+  set(CPACK_DEBIAN_PACKAGE_DEPENDS
+      "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev, libssl-dev, libhdf5-dev")
+  if(MPI_CXX_FOUND)
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libopenmpi-dev")
+  endif()
+  set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
+  set(CPACK_DEBIAN_PACKAGE_SECTION science)
+  include(CPack)
 endfunction()
-
-set(CPACK_GENERATOR DEB)
-set(CPACK_PACKAGE_NAME gyrorig)
-set(CPACK_PACKAGE_VENDOR "gyrorig")
-set(CPACK_PACKAGE_CONTACT "gyrorig developers <gyrorig@localhost>")
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
-    "Virtual compound-pendulum rig for calibrating MEMS rate gyroscopes")
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
-set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
-# The command's shared libraries, from the binary (dpkg-shlibdeps); the -dev packages that
-# find_package(gyrorig) needs for the static libraries' own dependencies; OSMesa is loaded at
-# run time for rendering only.
-set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS
-    "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev")
-set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
-set(CPACK_DEBIAN_PACKAGE_SECTION science)
-include(CPack)
 
 # One library of the tree: gyrorig_<name> from src/*.cpp (globbed, so adding a file needs no
 # edit), alias gyrorig::<name>, include/ public and src/ private, the project's warnings, and
