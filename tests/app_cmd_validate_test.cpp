@@ -166,14 +166,14 @@ namespace {
 TEST(ValidateCommand, ASaturatedGyroIsCalibratedOnItsUnclippedSwing) {
   TempDir dir("validate_cmd");
   const auto path = dir.path() / "s.yaml";
-  testing::write_text(path, "suite: {name: t}\ncases:\n  - name: sat\n    scene: " +
-                                testing::paper_scene() +
-                                "\n    set: {sensors.board.gyro.axes.y.saturation_dps: 100}\n"
-                                "    seeds: 2\n    expect:\n"
-                                "      least_squares.scale_err_pct: {abs_max: 1.0}\n"
-                                "      integrated.scale_err_pct: {abs_max: 1.0}\n"
-                                "      least_squares.covers: {rate_min: 1}\n"
-                                "      verdict: in_spec\n");
+  testing::write_text(
+      path, "suite: {name: t}\ncases:\n  - name: sat\n    scene: " + testing::paper_scene() +
+                "\n    set: {sensors.board.gyro.axes.y.saturation_dps: 100}\n"
+                "    seeds: 2\n    expect:\n"
+                "      least_squares.scale_err_pct: {abs_max: 1.0}\n"
+                "      integrated.scale_err_pct: {abs_max: 1.0}\n"
+                "      least_squares.covers: {rate_min: 1}\n"
+                "      verdict: in_spec\n");
   const auto r = run_gyrorig("validate " + path.string());
   EXPECT_EQ(r.status, 0) << r.out << r.err;
 }
