@@ -1,18 +1,16 @@
 // gyrorig dataset: a synthetic dataset with exact labels (dataset/spec.hpp), every trial in
-// memory on all cores and written in trial order: DIR/dataset.h5 and/or DIR/csv/, and
-// DIR/DATASHEET.md, published through io::OutputFolder (manifest.json: every file's sha256).
-// `gyrorig dataset verify DIR` recomputes those hashes.
+// memory on all cores (or MPI ranks) and written in trial order: DIR/dataset.h5 and/or
+// DIR/csv/, and DIR/DATASHEET.md, published through io::OutputFolder (manifest.json: every
+// file's sha256). `--resume` continues a killed run, `--shard K/N` and `merge` split it across
+// machines, `gyrorig dataset verify DIR` recomputes the hashes.
 #include <fmt/core.h>
 
-#include <chrono>
 #include <filesystem>
 
 #include "commands.hpp"
-#include "gyrorig/dataset/build.hpp"
+#include "dataset_stage.hpp"
 #include "gyrorig/dataset/verify.hpp"
-#include "gyrorig/io/output_folder.hpp"
-#include "gyrorig/io/sha256.hpp"
-#include "progress.hpp"
+#include "gyrorig/renders_gl/renderer.hpp"
 
 namespace gyrorig::app {
 
@@ -20,8 +18,10 @@ namespace {
 
 struct DatasetArgs {
   std::string spec, out, format = "hdf5", verify_dir;
+  std::optional<std::string> shard, merge_spec;
+  std::vector<std::string> merge_dirs;
   int threads = 0;
-  bool no_compress = false;
+  bool no_compress = false, resume = false, mpi = false;
 };
 
 dataset::Format format_of(const std::string& f) {
@@ -30,34 +30,35 @@ dataset::Format format_of(const std::string& f) {
   return dataset::Format::kBoth;
 }
 
+DatasetCommandOptions command_options(const DatasetArgs& args) {
+  DatasetCommandOptions o;
+  o.format_name = args.format;
+  o.out = args.out;
+  o.mpi = args.mpi;
+  o.build.threads = args.threads;
+  o.build.format = format_of(args.format);
+  o.build.compress = !args.no_compress;
+  o.build.resume = args.resume;
+  if (args.shard) o.build.shard = sweep::parse_shard(*args.shard);
+  return o;
+}
+
 void run_dataset(const DatasetArgs& args) {
   if (args.spec.empty()) throw InputError("gyrorig dataset: give the dataset spec (SPEC.yaml)");
   if (args.out.empty()) throw InputError("gyrorig dataset: give the output folder with --out");
   // Everything is checked before a trial runs or the folder is touched.
+  const DatasetCommandOptions o = command_options(args);
   const dataset::DatasetSpec spec = dataset::read_dataset_spec(args.spec);
-  io::OutputFolder out(args.out, "dataset", {"--out", {"*"}});
-  out.add_input("spec_sha256", io::sha256_hex(spec.text));
-  dataset::BuildOptions o;
-  o.threads = args.threads;
-  o.format = format_of(args.format);
-  o.compress = !args.no_compress;
-  o.command = fmt::format("gyrorig dataset {} --out {} --format {}{}", args.spec, args.out,
-                          args.format, args.no_compress ? " --no-compress" : "");
-  const auto start = std::chrono::steady_clock::now();
-  dataset::BuildSummary summary;
-  {
-    Progress progress("dataset " + spec.name, spec.trials);
-    o.progress = [&](std::size_t done) { progress.items_done(done); };
-    summary = dataset::build_dataset(spec, out.staging(), o);
-  }
-  out.publish();
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print(
-      "{} trials ({} failed; train {}, val {}, test {}) in {:.1f} s ({:.2f} trials/s; "
-      "trials {:.1f} s, writing {:.1f} s) -> {}\n",
-      summary.trials, summary.failed, summary.per_split[0], summary.per_split[1],
-      summary.per_split[2], s, static_cast<double>(summary.trials) / s, summary.compute_s,
-      summary.write_s, args.out);
+  if (spec.include.frames) renders::require_gl();  // OSMesa, before the folder is touched
+  run_dataset_command(spec, o);
+}
+
+void run_merge(const DatasetArgs& args) {
+  std::vector<std::filesystem::path> dirs(args.merge_dirs.begin(), args.merge_dirs.end());
+  DatasetArgs a = args;
+  a.shard.reset();
+  a.resume = a.mpi = false;
+  merge_dataset_shards(dirs, args.merge_spec, command_options(a));
 }
 
 void run_verify(const std::string& dir) {
@@ -68,6 +69,13 @@ void run_verify(const std::string& dir) {
                                          r.problems.size(), r.files));
   }
   fmt::print("{}: {} files, {} bytes, every sha256 as manifest.json says\n", dir, r.files, r.bytes);
+}
+
+void add_output_options(CLI::App* cmd, DatasetArgs& args) {
+  cmd->add_option("--format", args.format, "hdf5 (default), csv or both")
+      ->check(CLI::IsMember({"hdf5", "csv", "both"}));
+  cmd->add_option("--threads", args.threads, "Threads (0: one per core)")
+      ->check(CLI::Range(0, 1024));
 }
 
 }  // namespace
@@ -81,12 +89,28 @@ void add_dataset_command(CLI::App& app) {
       "DIR/DATASHEET.md and manifest.json. Layout and Python: docs/datasets.md.");
   cmd->add_option("spec", args->spec, "The dataset spec (YAML)")->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "Output folder (created if missing)");
-  cmd->add_option("--threads", args->threads, "Threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
-  cmd->add_option("--format", args->format, "hdf5 (default), csv or both")
-      ->check(CLI::IsMember({"hdf5", "csv", "both"}));
+  add_output_options(cmd, *args);
   cmd->add_flag("--no-compress", args->no_compress,
                 "Store the recording and truth columns uncompressed (HDF5)");
+  cmd->add_flag("--resume", args->resume,
+                "Continue a killed or failed run in DIR: keep the trials its journal holds");
+  cmd->add_option("--shard", args->shard,
+                  "Make shard K of N (trials with id % N == K-1), for `gyrorig dataset merge`");
+  cmd->add_flag("--mpi", args->mpi,
+                "Under mpirun: rank 0 hands trials to the other ranks and writes DIR");
+  auto* merge = cmd->add_subcommand(
+      "merge",
+      "Join the folders of `gyrorig dataset --shard K/N` runs into the files one run of\n"
+      "the whole dataset writes.");
+  merge->add_option("dirs", args->merge_dirs, "The shard folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge->add_option("--out,-o", args->out, "Output folder")->required();
+  add_output_options(merge, *args);
+  merge
+      ->add_option("--spec", args->merge_spec,
+                   "The dataset spec (default: the path the shards recorded)")
+      ->check(CLI::ExistingFile);
   auto* verify = cmd->add_subcommand(
       "verify",
       "Recompute the sha256 of every file manifest.json lists; exit 1 naming any "
@@ -94,9 +118,11 @@ void add_dataset_command(CLI::App& app) {
   verify->add_option("dir", args->verify_dir, "The dataset folder")
       ->required()
       ->check(CLI::ExistingDirectory);
-  cmd->callback([args, verify] {
+  cmd->callback([args, verify, merge] {
     if (verify->parsed()) {
       run_verify(args->verify_dir);
+    } else if (merge->parsed()) {
+      run_merge(*args);
     } else {
       run_dataset(*args);
     }

@@ -1,3 +1,17 @@
-#include "commands.hpp"
+#include <cstdio>
+#include <cstdlib>
 
-int main(int argc, char** argv) { return gyrorig::app::run_cli(argc, argv); }
+#include "commands.hpp"
+#include "gyrorig/dataset/hdf5_writer.hpp"
+
+int main(int argc, char** argv) {
+  const int status = gyrorig::app::run_cli(argc, argv);
+  // A dataset.h5 whose close failed (a full disk): its error is reported and nothing was
+  // published, but HDF5's exit handler would crash on the file left in its tables. Every
+  // output is written and closed by now; only the exit handlers are skipped.
+  if (gyrorig::dataset::hdf5_file_left_open()) {
+    std::fflush(nullptr);
+    std::_Exit(status);
+  }
+  return status;
+}

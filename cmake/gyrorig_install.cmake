@@ -37,12 +37,12 @@ function(gyrorig_install_package)
   # The command's shared libraries, from the binary (dpkg-shlibdeps); the -dev packages that
   # find_package(gyrorig) needs for the static libraries' own dependencies; OSMesa is loaded at
   # run time for rendering only.
-  # io's sha256 (OpenSSL's Crypto) and dataset's HDF5 are among them: gyrorigConfig.cmake's
-  # find_dependency(OpenSSL) and gyrorig::dataset's HDF5 paths need their -dev packages, and
-  # find_dependency(MPI) OpenMPI's when the tree was built with it.
+  # io's sha256 (OpenSSL's Crypto) and dataset's HDF5 and libdeflate are among them:
+  # gyrorigConfig.cmake's find_dependency(OpenSSL) and gyrorig::dataset's HDF5 and libdeflate
+  # paths need their -dev packages, and find_dependency(MPI) OpenMPI's when built with it.
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev, libssl-dev, libhdf5-dev")
+      "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev, libssl-dev, libhdf5-dev, libdeflate-dev")
   if(MPI_CXX_FOUND)
     string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libopenmpi-dev")
   endif()

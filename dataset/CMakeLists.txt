@@ -3,6 +3,12 @@
 # layout and the datasheet.
 gyrorig_library(dataset)
 target_include_directories(gyrorig_dataset SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
-target_link_libraries(gyrorig_dataset PUBLIC gyrorig::sweep gyrorig::pipeline gyrorig::io
+target_link_libraries(gyrorig_dataset PUBLIC gyrorig::sweep gyrorig::pipeline gyrorig::renders_gl gyrorig::io
                                              gyrorig::scene gyrorig::core ${HDF5_CXX_LIBRARIES}
                                              ${HDF5_LIBRARIES})
+# The chunks are deflated on the worker threads with libdeflate (Debian's libdeflate-dev):
+# zlib streams HDF5's deflate filter reads, made several times faster than zlib makes them.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
+target_include_directories(gyrorig_dataset SYSTEM PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
+target_link_libraries(gyrorig_dataset PRIVATE ${LIBDEFLATE_LIBRARY})

@@ -13,7 +13,7 @@ packages=(
   libtbb-dev libssl-dev
   chromium
   libopenmpi-dev openmpi-bin
-  libhdf5-dev python3-h5py python3-pandas
+  libhdf5-dev libdeflate-dev python3-h5py python3-pandas
   libgtest-dev libgmock-dev libbenchmark-dev
   # The Python module (python/) and its tests, and validate's external calibrator test (numpy):
   # Debian's interpreter and packages.

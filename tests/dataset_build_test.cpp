@@ -89,13 +89,21 @@ TEST(DatasetBuild, AFullDiskIsAFailureWithHdf5sReasonAndNothingPublished) {
   // Files over 100 KiB fail with EFBIG (SIGXFSZ ignored, as a full disk fails with ENOSPC).
   const auto r = run_gyrorig("dataset " + d.spec.string() + " --out " + out.string(),
                              "trap '' XFSZ; ulimit -f 100;");
-  // Known problem (issue 12): the message is printed and nothing is published, but HDF5's
-  // exit handler then crashes on the file it could not close (status 139, not 1).
-  EXPECT_NE(r.status, 0) << r.err;
-  EXPECT_NE(r.err.find("H5Dclose failed"), std::string::npos) << r.err;
+  // Status 1 with HDF5's reason, not a crash: HDF5's exit handler would crash on the file
+  // whose close failed (SIGSEGV, status 139), so main() skips it (app/main.cpp).
+  EXPECT_EQ(r.status, 1) << r.err;
+  EXPECT_NE(r.err.find("H5Dwrite_chunk failed"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("dataset.h5"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out / "dataset.h5"));
   EXPECT_FALSE(std::filesystem::exists(out / "manifest.json"));
+  // A shard writes only its journal: the same limit fails there, naming it.
+  const auto shard = run_gyrorig(
+      "dataset " + d.spec.string() + " --shard 1/2 --out " + (dir.path() / "shard").string(),
+      "trap '' XFSZ; ulimit -f 100;");
+  EXPECT_EQ(shard.status, 1) << shard.err;
+  EXPECT_NE(shard.err.find(".gyrorig-dataset-journal.records: File too large"), std::string::npos)
+      << shard.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "shard" / "manifest.json"));
 }
 
 }  // namespace

@@ -33,20 +33,23 @@ struct SmallDataset {
   CommandResult run_one, run_two;
 };
 
+// Writes `spec_text` into the dataset's folder and makes its dataset twice: with one thread
+// in both formats, and with two threads in HDF5.
+inline void make_datasets(SmallDataset& s, const std::string& spec_text) {
+  s.spec = s.dir.path() / "spec.yaml";
+  write_text(s.spec, spec_text);
+  s.one = s.dir.path() / "one";
+  s.two = s.dir.path() / "two";
+  s.run_one = run_gyrorig("dataset " + s.spec.string() + " --out " + s.one.string() +
+                          " --threads 1 --format both");
+  s.run_two =
+      run_gyrorig("dataset " + s.spec.string() + " --out " + s.two.string() + " --threads 2");
+}
+
 // Made on first use and removed at exit (a function-local static, destroyed with the others).
 inline const SmallDataset& small_dataset() {
   static SmallDataset d;  // never copied: a copy of its TempDir would remove the folder
-  static const bool made = [](SmallDataset& s) {
-    s.spec = s.dir.path() / "small.yaml";
-    write_text(s.spec, dataset_spec_text(3));
-    s.one = s.dir.path() / "one";
-    s.two = s.dir.path() / "two";
-    s.run_one = run_gyrorig("dataset " + s.spec.string() + " --out " + s.one.string() +
-                            " --threads 1 --format both");
-    s.run_two =
-        run_gyrorig("dataset " + s.spec.string() + " --out " + s.two.string() + " --threads 2");
-    return true;
-  }(d);
+  static const bool made = (make_datasets(d, dataset_spec_text(3)), true);
   (void)made;
   return d;
 }

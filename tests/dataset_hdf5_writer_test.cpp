@@ -29,6 +29,30 @@ std::string read_text_of(const H5::DataSet& d) {
   return s;
 }
 
+// The trial's labels table {path, unit, value} as path -> (unit, value).
+std::map<std::string, std::pair<std::string, double>> read_labels(const H5::Group& trial) {
+  const H5::DataSet d = trial.openDataSet("labels");
+  const H5::CompType file_type = d.getCompType();
+  if (file_type.getNmembers() != 3) throw std::runtime_error("labels: not {path, unit, value}");
+  constexpr std::size_t kW = 256;
+  struct Row {
+    char path[kW], unit[kW];
+    double value;
+  };
+  H5::CompType mem(sizeof(Row));
+  mem.insertMember("path", HOFFSET(Row, path), H5::StrType(H5::PredType::C_S1, kW));
+  mem.insertMember("unit", HOFFSET(Row, unit), H5::StrType(H5::PredType::C_S1, kW));
+  mem.insertMember("value", HOFFSET(Row, value), H5::PredType::NATIVE_DOUBLE);
+  std::vector<Row> rows(static_cast<std::size_t>(d.getSpace().getSimpleExtentNpoints()));
+  d.read(rows.data(), mem);
+  std::map<std::string, std::pair<std::string, double>> out;
+  for (const auto& r : rows) {
+    if (!out.emplace(r.path, std::make_pair(std::string(r.unit), r.value)).second)
+      throw std::runtime_error(std::string("label twice: ") + r.path);
+  }
+  return out;
+}
+
 std::string unit_of(const H5::DataSet& d) {
   const H5::Attribute a = d.openAttribute("unit");
   std::string s(a.getStrType().getSize(), '\0');
@@ -65,7 +89,8 @@ TEST(DatasetHdf5, TheSameSpecGivesTheSameBytesOnOneAndTwoThreads) {
 TEST(DatasetHdf5, EveryDatasetCarriesAUnitAndTimesAreStrictlyIncreasingNanoseconds) {
   const auto& d = small_dataset();
   H5::H5File f((d.one / "dataset.h5").string(), H5F_ACC_RDONLY);
-  // Every dataset but the /index table (whose columns carry units in their names) has a unit.
+  // Every dataset but the /index table (whose columns carry units in their names) and the
+  // labels tables (a unit per row) has a unit.
   struct Counts {
     std::size_t datasets = 0;
     std::vector<std::string> without_unit;
@@ -74,7 +99,9 @@ TEST(DatasetHdf5, EveryDatasetCarriesAUnitAndTimesAreStrictlyIncreasingNanosecon
       f.getId(), H5_INDEX_NAME, H5_ITER_INC,
       [](hid_t root, const char* name, const H5O_info_t* info, void* data) -> herr_t {
         auto* c = static_cast<Counts*>(data);
-        if (info->type != H5O_TYPE_DATASET || std::string(name) == "index") return 0;
+        const std::string n = name;
+        if (info->type != H5O_TYPE_DATASET || n == "index") return 0;
+        if (n.size() > 7 && n.compare(n.size() - 7, 7, "/labels") == 0) return 0;
         ++c->datasets;
         const hid_t set = H5Dopen2(root, name, H5P_DEFAULT);
         if (H5Aexists(set, "unit") <= 0) c->without_unit.push_back(name);
@@ -84,7 +111,7 @@ TEST(DatasetHdf5, EveryDatasetCarriesAUnitAndTimesAreStrictlyIncreasingNanosecon
       &counts, H5O_INFO_BASIC);
   EXPECT_EQ(counts.without_unit, std::vector<std::string>{});
   const std::size_t datasets = counts.datasets;
-  EXPECT_GT(datasets, 300u);  // 3 trials x (16 columns + hundreds of labels)
+  EXPECT_EQ(datasets, 3u * (8u + 11u + 1u));  // recording, truth, truth_json per trial
   for (const char* id : {"000000", "000001", "000002"}) {
     const H5::Group t = f.openGroup(std::string("trials/") + id);
     for (const char* part : {"recording", "truth"}) {
@@ -105,10 +132,14 @@ TEST(DatasetHdf5, EveryDatasetCarriesAUnitAndTimesAreStrictlyIncreasingNanosecon
         EXPECT_FALSE(unit_of(g.openDataSet(g.getObjnameByIdx(i))).empty());
       }
     }
-    const H5::Group noise = t.openGroup("labels/noise/idg300_gyro_y");
-    const double n_dps = read_doubles(noise, "noise_density_dps_per_rtHz").at(0);
-    EXPECT_DOUBLE_EQ(read_doubles(noise, "gyroscope_noise_density").at(0), n_dps * M_PI / 180.0);
-    EXPECT_EQ(unit_of(noise.openDataSet("gyroscope_noise_density")), "rad/s/sqrt(Hz)");
+    const auto labels = read_labels(t);
+    EXPECT_GT(labels.size(), 300u);  // hundreds: as_built, drawn, calibration, noise
+    const std::string noise = "noise/idg300_gyro_y/";
+    const double n_dps = labels.at(noise + "noise_density_dps_per_rtHz").second;
+    EXPECT_EQ(labels.at(noise + "noise_density_dps_per_rtHz").first, "deg/s/sqrt(Hz)");
+    EXPECT_DOUBLE_EQ(labels.at(noise + "gyroscope_noise_density").second, n_dps * M_PI / 180.0);
+    EXPECT_EQ(labels.at(noise + "gyroscope_noise_density").first, "rad/s/sqrt(Hz)");
+    for (const auto& [path, label] : labels) EXPECT_FALSE(label.first.empty()) << path;
   }
 }
 
@@ -124,10 +155,11 @@ TEST(DatasetHdf5, ATrialEqualsTheSameCaseRunAloneWithSimulate) {
   ASSERT_EQ(r.status, 0) << r.err;
   H5::H5File f((d.one / "dataset.h5").string(), H5F_ACC_RDONLY);
   const H5::Group t = f.openGroup("trials/" + dataset::trial_group_name(id));
-  EXPECT_EQ(read_text_of(t.openDataSet("labels/truth_json")),
-            read_text(alone.path() / "truth.json"));
+  EXPECT_EQ(read_text_of(t.openDataSet("truth_json")), read_text(alone.path() / "truth.json"));
   const auto recording = read_csv(alone.path() / "recording.csv");
   ASSERT_EQ(recording.size(), 7u);
+  // Compressed on a worker (libdeflate) and read back through HDF5's own filters (zlib).
+  EXPECT_EQ(t.openDataSet("recording/pot_V").getCreatePlist().getNfilters(), 2);
   for (const auto& [name, values] : recording) {
     EXPECT_EQ(read_doubles(t.openGroup("recording"), name), values) << name;
   }
@@ -139,12 +171,13 @@ TEST(DatasetHdf5, ATrialEqualsTheSameCaseRunAloneWithSimulate) {
       ASSERT_NEAR(got[k], values[k], 1e-9 * std::abs(values[k]) + 1e-12) << name << " " << k;
     }
   }
-  // The drawn sensitivity is the as-built one truth.json states.
-  const double drawn =
-      read_doubles(t.openGroup("labels/drawn"), "sensors.board.gyro.axes.y.scale_V_per_dps").at(0);
-  EXPECT_EQ(
-      read_doubles(t.openGroup("labels/as_built/sensors/idg300_gyro_y"), "scale_V_per_dps").at(0),
-      drawn);
+  // The drawn sensitivity is the as-built one truth.json states; a vector is one label each.
+  const auto labels = read_labels(t);
+  const auto drawn = labels.at("drawn/sensors.board.gyro.axes.y.scale_V_per_dps");
+  EXPECT_EQ(drawn.first, "V/(deg/s)");
+  EXPECT_EQ(labels.at("as_built/sensors/idg300_gyro_y/scale_V_per_dps").second, drawn.second);
+  EXPECT_EQ(labels.at("as_built/sensors/idg300_gyro_y/misalignment_deg/2").first, "deg");
+  EXPECT_EQ(labels.count("as_built/sensors/idg300_gyro_y/misalignment_deg/3"), 0u);
 }
 
 }  // namespace

@@ -33,6 +33,18 @@ TEST(DatasetSpec, BadSpecsExitTwoNamingFileLineAndKeyAndWriteNothing) {
        "params.trial.release_deg.uniform", 6},
       {"bad normal", edited("{normal: [0.002, 0.0001]}", "{normal: [0.002, -1]}"),
        "params.sensors.board.gyro.axes.y.scale_V_per_dps.normal", 8},
+      {"frames not included",
+       edited("include: [recording, truth]\n", "include: [recording, truth]\nframes: {count: 3}\n"),
+       "frames", 10},
+      {"no frames",
+       edited("include: [recording, truth]\n", "include: [frames]\nframes: {count: 0}\n"),
+       "frames.count", 10},
+      {"frames fps",
+       edited("include: [recording, truth]\n", "include: [frames]\nframes: {fps: .nan}\n"),
+       "frames.fps", 10},
+      {"too many pixels",
+       edited("include: [recording, truth]\n", "include: [frames]\nframes: {count: 10000}\n"),
+       "frames", 10},
   };
   for (const auto& b : bad) {
     TempDir dir("dataset_bad");

@@ -29,7 +29,7 @@ GYRORIG_SCENES_DIR="$scratch/prefix/share/gyrorig/scenes" "$scratch/prefix/bin/g
 deb="$(ls "$scratch"/deb/gyrorig_*.deb)"
 depends="$(dpkg-deb -f "$deb" Depends)"
 echo "Depends: $depends"
-for d in libsimbody-dev libyaml-cpp-dev libeigen3-dev libssl-dev libhdf5-dev libc6; do
+for d in libsimbody-dev libyaml-cpp-dev libeigen3-dev libssl-dev libhdf5-dev libdeflate-dev libc6; do
   grep -q "$d" <<<"$depends" || { echo "install: the package does not depend on $d"; exit 1; }
 done
 # Listed into a variable first: grep -q closing the pipe early would fail under pipefail.

@@ -9,6 +9,7 @@
 
 #include "csv_writer.hpp"
 #include "datasheet.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/dataset/hdf5_writer.hpp"
 #include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/atomic_file.hpp"
@@ -27,76 +28,262 @@ double seconds_since(Clock::time_point t0) {
 struct Writers {
   std::optional<Hdf5Writer> h5;
   std::optional<CsvWriter> csv;
+  bool any() const { return h5 || csv; }
 };
 
-void write_batch(Writers& w, const std::vector<TrialRecord>& records, BuildSummary& summary,
-                 const BuildOptions& options) {
-  for (const auto& r : records) {
-    if (w.h5) w.h5->add(r);
-    if (w.csv) w.csv->add(r);
-    ++summary.trials;
-    if (r.status != "ok") ++summary.failed;
-    ++summary.per_split[r.split == "train" ? 0 : r.split == "val" ? 1 : 2];
-    if (options.progress) options.progress(summary.trials);
+// The records made before: in record files (a journal, or shards), each trial in one.
+struct Kept {
+  std::vector<const RecordFileIndex*> files;
+  const RecordFileIndex* file_of(std::size_t id) const {
+    for (const auto* f : files)
+      if (f->records.count(id)) return f;
+    return nullptr;
+  }
+};
+
+// What one pass over the trials needs: they are made here, or read back from `kept`.
+struct Pass {
+  const DatasetSpec& spec;
+  const BuildOptions& options;
+  const Kept& kept;
+  RecordFileWriter* journal;  // where a record made here goes; null when nothing is made
+  Writers& writers;
+  pipeline::PhysicsCache& cache;
+  BuildSummary& summary;
+};
+
+std::vector<std::size_t> trial_ids(const DatasetSpec& spec, const std::optional<sweep::Shard>& s) {
+  std::vector<std::size_t> ids;
+  for (std::size_t id = 0; id < spec.trials; ++id)
+    if (!s || s->contains(id)) ids.push_back(id);
+  return ids;
+}
+
+void count(BuildSummary& s, const DatasetSpec& spec, std::size_t id, bool failed) {
+  const std::string split = split_of(spec.split, id);
+  ++s.trials;
+  s.failed += failed ? 1 : 0;
+  ++s.per_split[split == "train" ? 0 : split == "val" ? 1 : 2];
+}
+
+bool wants_csv(const BuildOptions& o) { return o.format != Format::kHdf5 && !o.shard; }
+
+TrialRecord make_trial(const DatasetSpec& spec, std::size_t id, bool compress, bool csv,
+                       pipeline::PhysicsCache* cache) {
+  TrialRecord r = run_dataset_trial(spec, id, cache);
+  // Compressed here, on the thread that made it: the one writer only copies the chunks.
+  if (compress) compress_record(r);
+  // The frames' pixels are most of a record; only the PNGs of the CSV layout need them raw.
+  if (compress && !csv) std::vector<std::uint8_t>().swap(r.frames.rgb);
+  return r;
+}
+
+// What an MPI rank sends rank 0: '1' for a failed trial, '0' else, then its record.
+std::string flagged_record(const TrialRecord& r) {
+  std::string out = r.status == "ok" ? "0" : "1";
+  out += serialize_record(r);
+  return out;
+}
+
+// A batch of trials: the kept ones read back (only when something is written from them),
+// the others made, on the threads; `made[k]` says which.
+struct Batch {
+  std::vector<std::optional<TrialRecord>> records;
+  std::vector<bool> made;
+};
+
+Batch compute_batch(const Pass& p, const std::vector<std::size_t>& ids, std::size_t first,
+                    std::size_t n, int threads) {
+  const auto t0 = Clock::now();
+  Batch b{std::vector<std::optional<TrialRecord>>(n), std::vector<bool>(n, false)};
+  for (std::size_t k = 0; k < n; ++k) b.made[k] = p.kept.file_of(ids[first + k]) == nullptr;
+  sweep::parallel_indexed(n, threads, [&](std::size_t k) {
+    const std::size_t id = ids[first + k];
+    if (b.made[k]) {
+      b.records[k] = make_trial(p.spec, id, p.options.compress, wants_csv(p.options), &p.cache);
+    } else if (p.writers.any()) {
+      b.records[k] = read_record(*p.kept.file_of(id), id);
+    }
+  });
+  p.summary.compute_s += seconds_since(t0);
+  return b;
+}
+
+void write_batch(const Pass& p, const std::vector<std::size_t>& ids, std::size_t first, Batch& b) {
+  const auto t0 = Clock::now();
+  for (std::size_t k = 0; k < b.records.size(); ++k) {
+    const std::size_t id = ids[first + k];
+    const auto& r = b.records[k];
+    bool failed = false;
+    if (r) failed = r->status != "ok";
+    if (!r) failed = p.kept.file_of(id)->records.at(id).failed;
+    if (p.writers.h5) p.writers.h5->add(*r);
+    if (p.writers.csv) p.writers.csv->add(*r);
+    if (b.made[k]) {
+      if (!p.journal) throw std::logic_error("a trial made with nowhere to keep it");
+      p.journal->append(id, failed, serialize_record(*r));
+    } else {
+      ++p.summary.kept;
+    }
+    count(p.summary, p.spec, id, failed);
+    if (p.options.progress) p.options.progress(p.summary.trials);
+  }
+  p.summary.write_s += seconds_since(t0);
+}
+
+// Every trial of `ids` in order: a batch of a few per thread computed while the writer takes
+// the one before, so the file's one writer costs little wall time.
+void run_pass(const Pass& p, const std::vector<std::size_t>& ids) {
+  const int threads = sweep::resolve_threads(p.options.threads, ids.size());
+  const std::size_t batch = 4 * static_cast<std::size_t>(threads);
+  const auto compute = [&](std::size_t first) {
+    return compute_batch(p, ids, first, std::min(batch, ids.size() - first), threads);
+  };
+  if (ids.empty()) return;
+  Batch current = compute(0);
+  for (std::size_t first = 0; first < ids.size(); first += batch) {
+    std::future<Batch> next;
+    if (first + batch < ids.size()) next = std::async(std::launch::async, compute, first + batch);
+    write_batch(p, ids, first, current);
+    if (next.valid()) current = next.get();
   }
 }
 
-BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem::path& dir,
-                                 const BuildOptions& options) {
-  io::ensure_directory(dir);
-  const int threads = sweep::resolve_threads(options.threads, spec.trials);
-  pipeline::PhysicsCache cache(4 * static_cast<std::size_t>(threads));
-  Writers w;
-  if (options.format != Format::kCsv) {
-    w.h5.emplace(dir / kDatasetH5, spec, Hdf5Options{options.compress});
-  }
-  if (options.format != Format::kHdf5) w.csv.emplace(dir / "csv", spec);
-  BuildSummary summary;
-  // A batch: a few trials per thread, held in memory until the writer takes them in id order.
-  const std::size_t batch = 4 * static_cast<std::size_t>(threads);
-  const auto compute = [&](std::size_t first) {
-    const auto t0 = Clock::now();
-    std::vector<TrialRecord> records(std::min(batch, spec.trials - first));
-    sweep::parallel_indexed(records.size(), threads, [&](std::size_t k) {
-      records[k] = run_dataset_trial(spec, first + k, &cache);
-    });
-    summary.compute_s += seconds_since(t0);
-    return records;
-  };
-  // The writer works on one batch while the threads compute the next, so the file's single
-  // writer costs little wall time; the order of the trials in the file stays the ids'.
-  std::vector<TrialRecord> current = compute(0);
-  for (std::size_t first = 0; first < spec.trials; first += batch) {
-    std::future<std::vector<TrialRecord>> next;
-    if (first + batch < spec.trials) next = std::async(std::launch::async, compute, first + batch);
-    const auto t0 = Clock::now();
-    write_batch(w, current, summary, options);
-    summary.write_s += seconds_since(t0);
-    current = next.valid() ? next.get() : std::vector<TrialRecord>{};
-  }
+void open_writers(Writers& w, const DatasetSpec& spec, const std::filesystem::path& dir,
+                  const BuildOptions& o) {
+  if (o.shard) return;  // a shard's output is its records
+  if (o.format != Format::kCsv) w.h5.emplace(dir / kDatasetH5, spec, Hdf5Options{o.compress});
+  if (o.format != Format::kHdf5) w.csv.emplace(dir / "csv", spec);
+}
+
+void finish(Writers& w, const DatasetSpec& spec, const std::filesystem::path& dir,
+            const BuildOptions& o, BuildSummary& summary) {
   const auto t0 = Clock::now();
   if (w.h5) w.h5->finish();
   if (w.csv) w.csv->finish();
   summary.write_s += seconds_since(t0);
+  if (w.any()) io::write_file_atomic(dir / "DATASHEET.md", datasheet_md(spec, summary, o));
+}
+
+// The journal to continue (resume) or a new one; `index` is what it holds.
+std::optional<RecordFileWriter> open_journal(const DatasetSpec& spec, const BuildOptions& o,
+                                             RecordFileIndex& index) {
+  const RecordFileHeader header = record_header(spec, o);
+  if (o.resume) {
+    auto found = scan_record_file(o.journal);
+    if (!found) {
+      throw core::InputError("--resume: " + o.journal.parent_path().string() +
+                             " holds no journal of an earlier run of this dataset; run it "
+                             "without --resume");
+    }
+    if (!(found->header == header)) {
+      throw core::InputError("--resume: the journal in " + o.journal.parent_path().string() +
+                             " is of another dataset, shard or --no-compress setting (the spec, "
+                             "its base scene, --shard or --no-compress changed); run without "
+                             "--resume to start again");
+    }
+    index = std::move(*found);
+    return std::optional<RecordFileWriter>(std::in_place, index);
+  }
+  index = RecordFileIndex{o.journal, header, {}, 0};
+  return std::optional<RecordFileWriter>(std::in_place, o.journal, header);
+}
+
+// The trials the journal lacks, across the MPI ranks, into the journal in the order they come.
+void farm_trials(const DatasetSpec& spec, const std::vector<std::size_t>& ids,
+                 const BuildOptions& o, RecordFileWriter& journal, RecordFileIndex& index) {
+  std::vector<std::size_t> todo;
+  for (std::size_t id : ids)
+    if (!index.records.count(id)) todo.push_back(id);
+  pipeline::PhysicsCache cache;
+  std::size_t done = ids.size() - todo.size();
+  sweep::mpi_farm(
+      *o.mpi, todo,
+      [&](std::size_t id) {  // rank 0 alone works the trials itself
+        return flagged_record(make_trial(spec, id, o.compress, wants_csv(o), &cache));
+      },
+      [&](std::size_t id, const std::string& text) {
+        if (text.empty()) throw std::runtime_error("an empty result from an MPI rank");
+        index.records[id] = journal.append(id, text[0] == '1', text.substr(1));
+        if (o.progress) o.progress(++done);
+      });
+}
+
+BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem::path& dir,
+                                 const BuildOptions& o) {
+  io::ensure_directory(dir);
+  const auto ids = trial_ids(spec, o.shard);
+  RecordFileIndex journal_index;
+  auto journal = open_journal(spec, o, journal_index);
+  const int threads = sweep::resolve_threads(o.threads, ids.size());
+  pipeline::PhysicsCache cache(4 * static_cast<std::size_t>(threads));
+  if (o.mpi) farm_trials(spec, ids, o, *journal, journal_index);
+  Writers w;
+  open_writers(w, spec, dir, o);
+  BuildSummary summary;
+  const Kept kept{{&journal_index}};
+  run_pass(Pass{spec, o, kept, &*journal, w, cache, summary}, ids);
   summary.simulations = cache.simulations();
-  io::write_file_atomic(dir / "DATASHEET.md", datasheet_md(spec, summary, options));
+  finish(w, spec, dir, o, summary);
   return summary;
 }
 
-}  // namespace
-
-BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path& dir,
-                           const BuildOptions& options) {
+template <class Body>
+BuildSummary with_hdf5_errors(const std::filesystem::path& dir, const Body& body) {
   // HDF5's C++ exceptions are not std::exceptions: the command would end in std::terminate
   // on a full disk. They become runtime_errors (exit status 1) with HDF5's own message, and
   // HDF5's automatic error stack print is off.
   H5::Exception::dontPrint();
   try {
-    return build_dataset_files(spec, dir, options);
+    return body();
   } catch (const H5::Exception& e) {
     throw std::runtime_error("writing " + (dir / kDatasetH5).string() + ": " + e.getFuncName() +
                              ": " + e.getDetailMsg());
   }
+}
+
+}  // namespace
+
+RecordFileHeader record_header(const DatasetSpec& spec, const BuildOptions& o) {
+  RecordFileHeader h;
+  h.dataset_sha256 = dataset_identity(spec);
+  h.spec_file = std::filesystem::absolute(spec.file).lexically_normal().string();
+  h.trials = spec.trials;
+  if (o.shard) h.shard = std::to_string(o.shard->k) + "/" + std::to_string(o.shard->n);
+  h.compress = o.compress;
+  return h;
+}
+
+BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path& dir,
+                           const BuildOptions& options) {
+  return with_hdf5_errors(dir, [&] { return build_dataset_files(spec, dir, options); });
+}
+
+void serve_dataset_trials(const DatasetSpec& spec, const sweep::MpiSession& mpi, bool compress) {
+  pipeline::PhysicsCache cache;
+  sweep::mpi_farm(
+      mpi, {},
+      [&](std::size_t id) { return flagged_record(make_trial(spec, id, compress, false, &cache)); },
+      {});
+}
+
+BuildSummary merge_dataset(const DatasetSpec& spec, const std::vector<RecordFileIndex>& shards,
+                           const std::filesystem::path& dir, const BuildOptions& options) {
+  return with_hdf5_errors(dir, [&] {
+    io::ensure_directory(dir);
+    Kept kept;
+    for (const auto& s : shards) kept.files.push_back(&s);
+    BuildOptions o = options;
+    o.shard.reset();
+    Writers w;
+    open_writers(w, spec, dir, o);
+    BuildSummary summary;
+    pipeline::PhysicsCache cache(1);
+    run_pass(Pass{spec, o, kept, nullptr, w, cache, summary}, trial_ids(spec, std::nullopt));
+    summary.kept = 0;
+    finish(w, spec, dir, o, summary);
+    return summary;
+  });
 }
 
 }  // namespace gyrorig::dataset

@@ -6,6 +6,7 @@
 #include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/sha256.hpp"
+#include "gyrorig/renders_gl/png.hpp"
 #include "gyrorig/sweep/number_text.hpp"
 
 namespace gyrorig::dataset {
@@ -23,29 +24,24 @@ std::string field(const std::string& s) {
 std::string labels_csv(const TrialRecord& r) {
   std::string out = "path,unit,value\n";
   for (const auto& l : r.labels) {
-    std::string v;
-    for (double x : l.values) v.append(v.empty() ? "" : " ").append(sweep::number_text(x));
     out.append(field(l.path)).append(",").append(field(l.unit)).append(",");
-    out.append(l.scalar ? v : field(v)).append("\n");
+    out.append(sweep::number_text(l.value)).append("\n");
   }
   return out;
 }
 
 }  // namespace
 
-std::string columns_csv(const std::vector<Column>& columns, const std::vector<std::int64_t>& t_ns) {
+std::string columns_csv(const std::vector<Column>& columns) {
   std::string out;
-  for (const auto& c : columns) {
-    out.append(out.empty() ? "" : ",").append(c.name);
-    if (c.name == "t_s") out += ",t_ns";
-  }
+  for (const auto& c : columns) out.append(out.empty() ? "" : ",").append(c.name);
   out += '\n';
-  const std::size_t n = columns.empty() ? 0 : columns.front().values.size();
+  const std::size_t n = columns.empty() ? 0 : columns.front().size();
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (c > 0) out += ',';
-      out += sweep::number_text(columns[c].values[k]);
-      if (columns[c].name == "t_s") out.append(",").append(std::to_string(t_ns[k]));
+      out += columns[c].is_int() ? std::to_string(columns[c].ints[k])
+                                 : sweep::number_text(columns[c].values[k]);
     }
     out += '\n';
   }
@@ -67,11 +63,23 @@ void CsvWriter::write(const std::string& relative, const std::string& text) {
   files_.push_back(relative);
 }
 
+void CsvWriter::add_frames(const std::string& base, const FrameSet& f) {
+  write(base + "frames.csv", columns_csv(f.columns));
+  write(base + "camera.json", f.camera_json);
+  renders::RgbImage img(f.width_px, f.height_px);
+  for (std::size_t k = 0; k < f.count(); ++k) {
+    std::copy_n(f.rgb.data() + k * f.frame_bytes(), f.frame_bytes(), img.rgb.data());
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05zu.png", k);
+    write(base + name, renders::encode_png(img, {3, renders::PngFilter::kNone}));
+  }
+}
+
 void CsvWriter::add(const TrialRecord& r) {
   const std::string base = "trials/" + trial_group_name(r.id) + "/";
-  if (!r.recording.empty())
-    write(base + "recording.csv", columns_csv(r.recording, r.recording_t_ns));
-  if (!r.truth.empty()) write(base + "truth.csv", columns_csv(r.truth, r.truth_t_ns));
+  if (!r.recording.empty()) write(base + "recording.csv", columns_csv(r.recording));
+  if (!r.truth.empty()) write(base + "truth.csv", columns_csv(r.truth));
+  if (r.frames.count() > 0) add_frames(base + "frames/", r.frames);
   if (r.status == "ok") {
     write(base + "labels.csv", labels_csv(r));
     write(base + "truth.json", r.truth_json);

@@ -20,13 +20,15 @@ class CsvWriter {
 
  private:
   void write(const std::string& relative, const std::string& text);
+  // frames.csv, camera.json and frame_NNNNN.png under `base`.
+  void add_frames(const std::string& base, const FrameSet& frames);
   std::filesystem::path dir_;
   const DatasetSpec& spec_;
   std::string index_;
   std::vector<std::string> files_;  // relative paths written, in order
 };
 
-// Columns as CSV text: a header, then one row per sample, t_ns after t_s.
-std::string columns_csv(const std::vector<Column>& columns, const std::vector<std::int64_t>& t_ns);
+// Columns as CSV text: a header, then one row per sample (int64 columns as integers).
+std::string columns_csv(const std::vector<Column>& columns);
 
 }  // namespace gyrorig::dataset

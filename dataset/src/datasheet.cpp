@@ -16,31 +16,48 @@ using sweep::number_text;
 std::string fields_section(const DatasetSpec& spec) {
   const scene::Scene base = scene::load_scene(spec.base);
   std::string s =
-      "## Fields\n\nEvery dataset carries its unit in the attribute `unit`; per trial "
+      "## Fields\n\nEvery dataset carries its unit in the attribute `unit` (the tables: in "
+      "their column names, or a unit per row); per trial "
       "`/trials/<id>` (six digits) has the attributes `id`, `split`, `status`, `reason`.\n\n"
       "| field | unit | meaning |\n|---|---|---|\n";
-  s += "| `recording/t_s`, `truth/t_s` | s | the logger's and the truth's time from the start "
-       "of the recording |\n";
-  s += "| `recording/t_ns`, `truth/t_ns` | ns | the same as int64 nanoseconds, strictly "
-       "increasing |\n";
-  for (const auto& c : sensors::logged_channels(base.sensors)) {
-    s += "| `recording/" + c.name + "_V` | V | the logged sample of " + c.name + " (ADC grid) |\n";
+  if (spec.include.recording) {
+    s += "| `recording/t_s`, `recording/t_ns` | s, ns | the logger's time from the start of the "
+         "recording, and as int64 nanoseconds, strictly increasing |\n";
+    for (const auto& c : sensors::logged_channels(base.sensors)) {
+      s +=
+          "| `recording/" + c.name + "_V` | V | the logged sample of " + c.name + " (ADC grid) |\n";
+    }
   }
-  s += "| `truth/theta_deg`, `omega_dps`, `alpha_dps2` | deg, deg/s, deg/s^2 | the pin angle "
-       "and its derivatives |\n";
-  s += "| `truth/imu_w{x,y,z}_dps` | deg/s | the board's true angular rate in its frame |\n";
-  s += "| `truth/imu_f{x,y,z}_m_s2` | m/s^2 | the board's true specific force |\n";
-  s += "| `labels/as_built/...` | by name | every number of truth.json (the built rig, the "
-       "as-built sensors, the logger) at its JSON path |\n";
-  s += "| `labels/truth_json` | json | truth.json's text, as `gyrorig simulate` writes it |\n";
-  s += "| `labels/drawn/<key>` | by name | the value drawn for the trial |\n";
-  s += "| `labels/calibration/<channel>/<method>/...` | V/(deg/s), % | the calibration the "
+  if (spec.include.truth) {
+    s += "| `truth/t_s`, `truth/t_ns` | s, ns | the truth's time, and as int64 nanoseconds |\n";
+    s += "| `truth/theta_deg`, `omega_dps`, `alpha_dps2` | deg, deg/s, deg/s^2 | the pin angle "
+         "and its derivatives |\n";
+    s += "| `truth/imu_w{x,y,z}_dps` | deg/s | the board's true angular rate in its frame |\n";
+    s += "| `truth/imu_f{x,y,z}_m_s2` | m/s^2 | the board's true specific force |\n";
+  }
+  if (spec.include.frames) {
+    s += "| `frames/rgb` | sRGB, 8 bits | the camera's frames, frames x height x width x 3 (" +
+         std::to_string(spec.frames.count) + " at " + number_text(spec.frames.fps) +
+         " fps from 0.5 s before release) |\n";
+    s += "| `frames/t_s`, `t_ns`, `theta_deg`, `omega_dps` | s, ns, deg, deg/s | each frame's "
+         "time and the true pendulum state then |\n";
+    s += "| `frames/{arm,pivot}_marker_{x,y}_px` | px | the markers' true centres in the "
+         "image |\n";
+    s += "| `frames/camera_json` | json | the camera (intrinsics, pose, markers), as `gyrorig "
+         "render` writes camera.json |\n";
+  }
+  s += "| `labels` | per row | a table of `path`, `unit`, `value`, one row per label: |\n";
+  s += "| `as_built/...` | by name | every number of truth.json (the built rig, the as-built "
+       "sensors, the logger) at its JSON path, a vector's elements as `.../0`, `.../1`, ... |\n";
+  s += "| `drawn/<key>` | by name | the value drawn for the trial |\n";
+  s += "| `calibration/<channel>/<method>/...` | V/(deg/s), % | the calibration the "
        "pipeline found, its error and 95 % interval against the truth |\n";
-  s += "| `labels/noise/<channel>/noise_density_dps_per_rtHz`, `rate_random_walk_dps_per_rts`, "
+  s += "| `noise/<channel>/noise_density_dps_per_rtHz`, `rate_random_walk_dps_per_rts`, "
        "`bias_instability_dps` | deg/s/sqrt(Hz), (deg/s)/sqrt(s), deg/s | gyrorig's noise "
        "parameters |\n";
-  s += "| `labels/noise/<channel>/gyroscope_noise_density`, `gyroscope_random_walk` | "
+  s += "| `noise/<channel>/gyroscope_noise_density`, `gyroscope_random_walk` | "
        "rad/s/sqrt(Hz), rad/s^2/sqrt(Hz) | the same in Kalibr's imu.yaml units |\n";
+  s += "| `truth_json` | json | truth.json's text, as `gyrorig simulate` writes it |\n";
   s += "| `/index` | by column | one row per trial: id, split, status, every drawn parameter, ";
   std::string keys;
   for (const auto& k : key_label_names(spec)) keys += (keys.empty() ? "" : ", ") + k;
@@ -72,9 +89,9 @@ std::string made_section(const DatasetSpec& spec, const BuildSummary& summary,
   s += "| test | " + number_text(spec.split.test) + " | " + std::to_string(summary.per_split[2]) +
        " |\n\n";
   s += std::to_string(summary.trials) + " trials, " + std::to_string(summary.failed) +
-       " failed (status `failed`, the reason in the trial's `reason`), " +
-       std::to_string(summary.simulations) + " physics runs.\n\n";
-  s += "Rebuild it exactly (the same bytes, whatever the thread count):\n\n```sh\n" +
+       " failed (status `failed`, the reason in the trial's `reason`).\n\n";
+  s += "Rebuild it exactly (the same bytes, whatever the thread count, shards or MPI ranks, "
+       "and whether a run was resumed):\n\n```sh\n" +
        options.command + "\n```\n\n";
   return s;
 }

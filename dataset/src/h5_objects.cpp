@@ -1,21 +1,27 @@
 #include "h5_objects.hpp"
 
 #include <algorithm>
+#include <cstring>
+
+#include "chunk_codec.hpp"
 
 namespace gyrorig::dataset::h5 {
 
 namespace {
 
-H5::DSetCreatPropList dataset_creation(hsize_t n, bool compress) {
+H5::DSetCreatPropList untimed() {
   H5::DSetCreatPropList p;
   H5Pset_obj_track_times(p.getId(), false);
-  if (compress && n > 0) {
-    // Chunks of up to 64 Ki values: large enough for deflate, small enough to read a window.
-    const hsize_t chunk = std::min<hsize_t>(n, 65536);
-    p.setChunk(1, &chunk);
-    p.setShuffle();
-    p.setDeflate(1);  // level 1: most of level 9's ratio on shuffled doubles, several times faster
-  }
+  return p;
+}
+
+// Chunked with the filters of codec::encode (shuffle, then deflate), in that order.
+H5::DSetCreatPropList chunked(std::size_t n, bool shuffle) {
+  H5::DSetCreatPropList p = untimed();
+  const hsize_t chunk = codec::chunk_elements(n);
+  p.setChunk(1, &chunk);
+  if (shuffle) p.setShuffle();
+  p.setDeflate(codec::kDeflateLevel);
   return p;
 }
 
@@ -23,18 +29,14 @@ H5::StrType text_type(const std::string& text) {
   return H5::StrType(H5::PredType::C_S1, std::max<std::size_t>(text.size(), 1));
 }
 
-template <class T>
-void write_1d(const H5::Group& group, const std::string& name, const std::string& unit,
-              const std::vector<T>& values, const H5::PredType& file_type,
-              const H5::PredType& mem_type, bool compress) {
-  const hsize_t n = values.size();
-  const H5::DataSpace space(1, &n);
-  H5::DataSet d = group.createDataSet(name, file_type, space, dataset_creation(n, compress));
-  if (n > 0) d.write(values.data(), mem_type);
-  text_attribute(d, "unit", unit);
-  // Closed here, not by the destructor: closing flushes the chunk, and a destructor only
-  // prints a failed write (a full disk) where close() throws it.
-  d.close();
+// Each chunk at its offset, as codec::encode made it (no filter skipped).
+void write_chunks(const H5::DataSet& d, const std::vector<std::string>& chunks, std::size_t n) {
+  const std::size_t per = codec::chunk_elements(n);
+  for (std::size_t c = 0; c < chunks.size(); ++c) {
+    const hsize_t offset = c * per;
+    if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, &offset, chunks[c].size(), chunks[c].data()) < 0)
+      throw H5::DataSetIException("write_chunks", "H5Dwrite_chunk failed");
+  }
 }
 
 }  // namespace
@@ -42,6 +44,10 @@ void write_1d(const H5::Group& group, const std::string& name, const std::string
 H5::FileAccPropList file_access() {
   H5::FileAccPropList p;
   p.setFcloseDegree(H5F_CLOSE_SEMI);
+  // The 1.8 format: a group's links and a dataset's attributes in its object header, not a
+  // B-tree and heap each, so the many small objects of a trial cost a third less to make;
+  // every HDF5 since 1.8 (2008), h5py included, reads it.
+  H5Pset_libver_bounds(p.getId(), H5F_LIBVER_V18, H5F_LIBVER_V18);
   return p;
 }
 
@@ -78,32 +84,91 @@ void u64_attribute(const H5::H5Object& object, const std::string& name, std::uin
   a.close();
 }
 
-void write_doubles(const H5::Group& group, const std::string& name, const std::string& unit,
-                   const std::vector<double>& values, bool compress) {
-  write_1d(group, name, unit, values, H5::PredType::IEEE_F64LE, H5::PredType::NATIVE_DOUBLE,
-           compress);
-}
-
-void write_int64s(const H5::Group& group, const std::string& name, const std::string& unit,
-                  const std::vector<std::int64_t>& values, bool compress) {
-  write_1d(group, name, unit, values, H5::PredType::STD_I64LE, H5::PredType::NATIVE_INT64,
-           compress);
-}
-
-void write_scalar(const H5::Group& group, const std::string& name, const std::string& unit,
-                  double value) {
-  H5::DataSet d = group.createDataSet(name, H5::PredType::IEEE_F64LE, H5::DataSpace(H5S_SCALAR),
-                                      dataset_creation(1, false));
-  d.write(&value, H5::PredType::NATIVE_DOUBLE);
-  text_attribute(d, "unit", unit);
+void write_column(const H5::Group& group, const Column& c, bool compress) {
+  const hsize_t n = c.size();
+  const H5::DataSpace space(1, &n);
+  const bool ints = c.is_int();
+  const H5::PredType& file_type = ints ? H5::PredType::STD_I64LE : H5::PredType::IEEE_F64LE;
+  const void* data = ints ? static_cast<const void*>(c.ints.data()) : c.values.data();
+  H5::DataSet d = group.createDataSet(c.name, file_type, space,
+                                      compress && n > 0 ? chunked(n, true) : untimed());
+  if (n > 0 && compress) {
+    write_chunks(d, c.chunks.empty() ? codec::encode(data, n, 8, true) : c.chunks, n);
+  } else if (n > 0) {
+    d.write(data, ints ? H5::PredType::NATIVE_INT64 : H5::PredType::NATIVE_DOUBLE);
+  }
+  text_attribute(d, "unit", c.unit);
+  // Closed here, not by the destructor: closing flushes the dataset, and a destructor only
+  // prints a failed write (a full disk) where close() throws it.
   d.close();
+}
+
+void write_label_table(const H5::Group& group, const std::string& name,
+                       const std::vector<Label>& labels, bool compress) {
+  std::size_t path_w = 1, unit_w = 1;
+  for (const auto& l : labels) {
+    path_w = std::max(path_w, l.path.size());
+    unit_w = std::max(unit_w, l.unit.size());
+  }
+  const std::size_t row = path_w + unit_w + 8;
+  H5::CompType type(row);
+  type.insertMember("path", 0, H5::StrType(H5::PredType::C_S1, path_w));
+  type.insertMember("unit", path_w, H5::StrType(H5::PredType::C_S1, unit_w));
+  type.insertMember("value", path_w + unit_w, H5::PredType::IEEE_F64LE);
+  // Packed rows, zero-padded text (HDF5's null-terminated strings end at the first zero).
+  std::string rows(labels.size() * row, '\0');
+  for (std::size_t k = 0; k < labels.size(); ++k) {
+    char* r = rows.data() + k * row;
+    std::memcpy(r, labels[k].path.data(), labels[k].path.size());
+    std::memcpy(r + path_w, labels[k].unit.data(), labels[k].unit.size());
+    std::memcpy(r + path_w + unit_w, &labels[k].value, 8);
+  }
+  const hsize_t n = labels.size();
+  H5::DataSet d = group.createDataSet(name, type, H5::DataSpace(1, &n),
+                                      compress && n > 0 ? chunked(n, false) : untimed());
+  if (n > 0 && compress) {
+    write_chunks(d, codec::encode(rows.data(), n, row, false), n);
+  } else if (n > 0) {
+    d.write(rows.data(), type);
+  }
+  d.close();
+}
+
+void write_frames(const H5::Group& group, const FrameSet& f, bool compress) {
+  for (const auto& c : f.columns) write_column(group, c, compress);
+  const hsize_t dims[4] = {f.count(), static_cast<hsize_t>(f.height_px),
+                           static_cast<hsize_t>(f.width_px), 3};
+  H5::DSetCreatPropList p = untimed();
+  if (compress && f.count() > 0) {
+    const hsize_t chunk[4] = {1, dims[1], dims[2], 3};
+    p.setChunk(4, chunk);
+    p.setDeflate(codec::kDeflateLevel);
+  }
+  H5::DataSet d = group.createDataSet("rgb", H5::PredType::STD_U8LE, H5::DataSpace(4, dims), p);
+  if (compress && f.count() > 0) {
+    std::vector<std::string> made;
+    const auto& chunks = f.chunks.empty() ? made : f.chunks;
+    for (std::size_t k = 0; f.chunks.empty() && k < f.count(); ++k) {
+      made.push_back(
+          codec::encode(f.rgb.data() + k * f.frame_bytes(), 1, f.frame_bytes(), false).front());
+    }
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+      const hsize_t offset[4] = {k, 0, 0, 0};
+      if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, offset, chunks[k].size(), chunks[k].data()) < 0)
+        throw H5::DataSetIException("write_frames", "H5Dwrite_chunk failed");
+    }
+  } else if (f.count() > 0) {
+    d.write(f.rgb.data(), H5::PredType::NATIVE_UINT8);
+  }
+  text_attribute(d, "unit", "sRGB, 8 bits a channel");
+  d.close();
+  write_text(group, "camera_json", "json", f.camera_json);
 }
 
 void write_text(const H5::Group& group, const std::string& name, const std::string& unit,
                 const std::string& text) {
   const H5::StrType type = text_type(text);
-  H5::DataSet d =
-      group.createDataSet(name, type, H5::DataSpace(H5S_SCALAR), dataset_creation(1, false));
+  H5::DataSet d = group.createDataSet(name, type, H5::DataSpace(H5S_SCALAR), untimed());
   d.write(text.empty() ? std::string(1, '\0').data() : text.data(), type);
   text_attribute(d, "unit", unit);
   d.close();

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/dataset/trial_record.hpp"
+
 namespace gyrorig::dataset::h5 {
 
 // The file creation property list with the root group's time tracking off.
@@ -24,13 +26,20 @@ H5::Group make_group(const H5::Group& parent, const std::string& name);
 void text_attribute(const H5::H5Object& object, const std::string& name, const std::string& text);
 void u64_attribute(const H5::H5Object& object, const std::string& name, std::uint64_t value);
 
-// 1-D datasets with attribute "unit"; compressed (shuffle + deflate, chunked) when asked.
-void write_doubles(const H5::Group& group, const std::string& name, const std::string& unit,
-                   const std::vector<double>& values, bool compress);
-void write_int64s(const H5::Group& group, const std::string& name, const std::string& unit,
-                  const std::vector<std::int64_t>& values, bool compress);
-void write_scalar(const H5::Group& group, const std::string& name, const std::string& unit,
-                  double value);
+// A column as a 1-D float64 or int64 dataset with attribute "unit". Compressed: chunked, its
+// filters shuffle + deflate, its chunks the column's own (compress_record's) or made here, and
+// written as they are (H5Dwrite_chunk), so HDF5's filters never run on the writer.
+void write_column(const H5::Group& group, const Column& column, bool compress);
+
+// The labels as one compound table {path, unit, value}: a row per label, in order (a unit per
+// row, so the table has no "unit" attribute). Deflated when `compress`.
+void write_label_table(const H5::Group& group, const std::string& name,
+                       const std::vector<Label>& labels, bool compress);
+
+// The frames: their columns, `rgb` (uint8, frames x height x width x 3, a frame per chunk,
+// deflated when `compress`) and `camera_json`.
+void write_frames(const H5::Group& group, const FrameSet& frames, bool compress);
+
 void write_text(const H5::Group& group, const std::string& name, const std::string& unit,
                 const std::string& text);
 

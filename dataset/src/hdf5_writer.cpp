@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <cstdlib>
-#include <map>
 #include <stdexcept>
 
 #include "gyrorig/core/version.hpp"
@@ -11,6 +10,8 @@
 #include "index_table.hpp"
 
 namespace gyrorig::dataset {
+
+bool hdf5_file_left_open() { return H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_FILE) > 0; }
 
 std::string trial_group_name(std::size_t id) {
   char b[32];
@@ -29,44 +30,8 @@ struct Hdf5Writer::Impl {
 
 namespace {
 
-// The group at `path` ('/'-separated) below `root`, making each missing level untimed.
-H5::Group group_at(std::map<std::string, H5::Group>& made, const H5::Group& root,
-                   const std::string& path) {
-  if (path.empty()) return root;
-  if (auto it = made.find(path); it != made.end()) return it->second;
-  const auto slash = path.rfind('/');
-  const H5::Group parent =
-      slash == std::string::npos ? root : group_at(made, root, path.substr(0, slash));
-  H5::Group g = h5::make_group(parent, slash == std::string::npos ? path : path.substr(slash + 1));
-  made.emplace(path, g);
-  return g;
-}
-
-void write_columns(const H5::Group& g, const std::vector<Column>& columns,
-                   const std::vector<std::int64_t>& t_ns, bool compress) {
-  for (const auto& c : columns) {
-    h5::write_doubles(g, c.name, c.unit, c.values, compress);
-    if (c.name == "t_s") h5::write_int64s(g, "t_ns", "ns", t_ns, compress);
-  }
-}
-
-void write_labels(const H5::Group& trial, const TrialRecord& r) {
-  H5::Group labels = h5::make_group(trial, "labels");
-  std::map<std::string, H5::Group> made;
-  for (const auto& l : r.labels) {
-    const auto slash = l.path.rfind('/');
-    const H5::Group g =
-        group_at(made, labels, slash == std::string::npos ? "" : l.path.substr(0, slash));
-    const std::string name = l.path.substr(slash == std::string::npos ? 0 : slash + 1);
-    if (l.scalar) {
-      h5::write_scalar(g, name, l.unit, l.values.front());
-    } else {
-      h5::write_doubles(g, name, l.unit, l.values, false);
-    }
-  }
-  h5::write_text(labels, "truth_json", "json", r.truth_json);
-  for (auto& [path, group] : made) group.close();
-  labels.close();
+void write_columns(const H5::Group& g, const std::vector<Column>& columns, bool compress) {
+  for (const auto& c : columns) h5::write_column(g, c, compress);
 }
 
 }  // namespace
@@ -97,15 +62,23 @@ void Hdf5Writer::add(const TrialRecord& r) {
   h5::text_attribute(g, "reason", r.reason);
   if (!r.recording.empty()) {
     H5::Group rec = h5::make_group(g, "recording");
-    write_columns(rec, r.recording, r.recording_t_ns, impl_->options.compress);
+    write_columns(rec, r.recording, impl_->options.compress);
     rec.close();
   }
   if (!r.truth.empty()) {
     H5::Group truth = h5::make_group(g, "truth");
-    write_columns(truth, r.truth, r.truth_t_ns, impl_->options.compress);
+    write_columns(truth, r.truth, impl_->options.compress);
     truth.close();
   }
-  if (r.status == "ok") write_labels(g, r);
+  if (r.frames.count() > 0) {
+    H5::Group frames = h5::make_group(g, "frames");
+    h5::write_frames(frames, r.frames, impl_->options.compress);
+    frames.close();
+  }
+  if (r.status == "ok") {
+    h5::write_label_table(g, "labels", r.labels, impl_->options.compress);
+    h5::write_text(g, "truth_json", "json", r.truth_json);
+  }
   g.close();
   impl_->rows.push_back(index_row(r));
 }

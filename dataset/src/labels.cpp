@@ -16,26 +16,18 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void add(TrialRecord& r, std::string path, std::string unit, double v) {
-  r.labels.push_back(Label{std::move(path), std::move(unit), {v}, true});
+  r.labels.push_back(Label{std::move(path), std::move(unit), v});
 }
 
-// Every number (and bool, as 0/1) of truth.json under as_built/, by its JSON path; arrays of
-// numbers as one vector; text is in truth_json.
+// Every number (and bool, as 0/1) of truth.json under as_built/, by its JSON path, an array's
+// elements as path/0, path/1, ... with the array's unit; text is in truth_json.
 void flatten(TrialRecord& r, const nlohmann::json& j, const std::string& path,
              const std::string& key) {
   if (j.is_object()) {
     for (const auto& [k, v] : j.items()) flatten(r, v, path + "/" + k, k);
   } else if (j.is_array()) {
-    bool numbers = !j.empty();
-    for (const auto& v : j) numbers = numbers && v.is_number();
-    if (numbers) {
-      Label l{path, unit_of_key(key), {}, false};
-      for (const auto& v : j) l.values.push_back(v.get<double>());
-      r.labels.push_back(std::move(l));
-    } else {
-      for (std::size_t i = 0; i < j.size(); ++i)
-        flatten(r, j[i], path + "/" + std::to_string(i), key);
-    }
+    for (std::size_t i = 0; i < j.size(); ++i)
+      flatten(r, j[i], path + "/" + std::to_string(i), key);
   } else if (j.is_number()) {
     add(r, path, unit_of_key(key), j.get<double>());
   } else if (j.is_boolean()) {
@@ -83,9 +75,11 @@ void add_noise(TrialRecord& r, const scene::Scene& scene, const sensors::SuiteRe
 
 std::vector<Column> recording_columns(const sensors::SuiteRecording& r) {
   std::vector<Column> c;
-  c.push_back(Column{"t_s", "s", std::vector<double>(r.t_s.data(), r.t_s.data() + r.t_s.size())});
+  c.push_back(
+      Column{"t_s", "s", std::vector<double>(r.t_s.data(), r.t_s.data() + r.t_s.size()), {}, {}});
+  c.push_back(nanoseconds_column(c.front(), "recording"));
   for (Eigen::Index k = 0; k < r.V.cols(); ++k) {
-    Column col{r.channels[static_cast<std::size_t>(k)].name + "_V", "V", {}};
+    Column col{r.channels[static_cast<std::size_t>(k)].name + "_V", "V", {}, {}, {}};
     col.values.resize(static_cast<std::size_t>(r.V.rows()));
     for (Eigen::Index i = 0; i < r.V.rows(); ++i)
       col.values[static_cast<std::size_t>(i)] = r.V(i, k);
@@ -101,37 +95,38 @@ std::vector<Column> truth_columns(const sim::TruthTrace& t) {
     for (std::size_t k = 0; k < rad.size(); ++k) out[k] = rad[k] * core::kDegPerRad + 0.0;
     return out;
   };
-  std::vector<Column> c = {{"t_s", "s", t.t_s},
-                           {"theta_deg", "deg", deg(t.theta_rad)},
-                           {"omega_dps", "deg/s", deg(t.omega_rad_s)},
-                           {"alpha_dps2", "deg/s^2", deg(t.alpha_rad_s2)}};
+  std::vector<Column> c;
+  c.push_back(Column{"t_s", "s", t.t_s, {}, {}});
+  c.push_back(nanoseconds_column(c.front(), "truth"));
+  c.push_back(Column{"theta_deg", "deg", deg(t.theta_rad), {}, {}});
+  c.push_back(Column{"omega_dps", "deg/s", deg(t.omega_rad_s), {}, {}});
+  c.push_back(Column{"alpha_dps2", "deg/s^2", deg(t.alpha_rad_s2), {}, {}});
   const char* axes[] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
-    Column w{std::string("imu_w") + axes[a] + "_dps", "deg/s", {}};
+    Column w{std::string("imu_w") + axes[a] + "_dps", "deg/s", {}, {}, {}};
     for (const auto& v : t.imu_w_I_rad_s) w.values.push_back(v[a] * core::kDegPerRad + 0.0);
     c.push_back(std::move(w));
   }
   for (int a = 0; a < 3; ++a) {
-    Column f{std::string("imu_f") + axes[a] + "_m_s2", "m/s^2", {}};
+    Column f{std::string("imu_f") + axes[a] + "_m_s2", "m/s^2", {}, {}, {}};
     for (const auto& v : t.imu_f_I_m_s2) f.values.push_back(v[a] + 0.0);
     c.push_back(std::move(f));
   }
   return c;
 }
 
-std::string truth_json_text(const pipeline::TrialResult& trial, double truth_rate_Hz) {
+nlohmann::json truth_json(const pipeline::TrialResult& trial, double truth_rate_Hz) {
   const auto& p = *trial.physics;
   const auto& s = trial.sensors;
   nlohmann::json sensors = io::sensors_truth_json(trial.scene, s.recording, s.pot_static,
                                                   s.gyro_truth, p.motion.rate_Hz);
   return io::truth_json(trial.scene, p.trace, truth_rate_Hz, p.constants, p.second_order,
-                        std::move(sensors))
-             .dump(2) +
-         "\n";
+                        std::move(sensors));
 }
 
-void add_labels(TrialRecord& r, const DatasetSpec& spec, const pipeline::TrialResult& trial) {
-  flatten(r, nlohmann::json::parse(r.truth_json), "as_built", "");
+void add_labels(TrialRecord& r, const DatasetSpec& spec, const pipeline::TrialResult& trial,
+                const nlohmann::json& truth) {
+  flatten(r, truth, "as_built", "");
   for (std::size_t k = 0; k < spec.params.size(); ++k) {
     // A list may hold text (a part name): only numbers are labels; the text is in /index.
     char* end = nullptr;

@@ -55,9 +55,29 @@ void read_include(DatasetSpec& s, const YAML::Node& n) {
     if (*flag) fail_at(item, s.file, "include", "'" + v + "' given twice");
     *flag = true;
   }
-  // Frames need the GL renderer, which this library does not link; refused rather than
-  // silently left out.
-  if (s.include.frames) fail_at(n, s.file, "include", "frames are not written yet (issue 12)");
+}
+
+void read_frames(DatasetSpec& s, const YAML::Node& root, const scene::Scene& base) {
+  const YAML::Node n = root["frames"];
+  if (n && !s.include.frames) fail_at(n, s.file, "frames", "given, but include has no frames");
+  if (!s.include.frames || !n) return;
+  only_keys(n, s.file, "frames", {"count", "fps"});
+  if (n["count"]) {
+    s.frames.count = static_cast<std::size_t>(sweep::detail::whole_number(
+        n["count"], s.file, "frames.count", 1, static_cast<std::int64_t>(kMaxFramesPerTrial)));
+  }
+  if (n["fps"]) {
+    s.frames.fps = sweep::detail::finite_number(n["fps"], s.file, "frames.fps");
+    if (!(s.frames.fps > 0.0) || s.frames.fps > 1000.0)
+      fail_at(n["fps"], s.file, "frames.fps", "must be above 0 and at most 1000");
+  }
+  const std::size_t frame_bytes =
+      static_cast<std::size_t>(base.camera.width_px) * base.camera.height_px * 3;
+  if (frame_bytes * s.frames.count > kMaxFrameBytesPerTrial) {
+    fail_at(n, s.file, "frames",
+            std::to_string(s.frames.count) + " frames of " + std::to_string(base.camera.width_px) +
+                "x" + std::to_string(base.camera.height_px) + " are more than 1 GiB a trial");
+  }
 }
 
 void read_split(DatasetSpec& s, const YAML::Node& n) {
@@ -115,7 +135,8 @@ DatasetSpec read_dataset_spec(const std::string& path) {
   s.file = path;
   const YAML::Node root = load_yaml(s);
   only_keys(root, path, "",
-            {"dataset", "base", "trials", "seed", "params", "include", "truth_rate_Hz", "split"});
+            {"dataset", "base", "trials", "seed", "params", "include", "frames", "truth_rate_Hz",
+             "split"});
   sweep::detail::read_named_header(root, path, "dataset", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
@@ -134,6 +155,7 @@ DatasetSpec read_dataset_spec(const std::string& path) {
   s.channels = sweep::calibrated_channels(scene);
   if (root["params"]) read_params(s, root["params"]);
   if (root["include"]) read_include(s, root["include"]);
+  read_frames(s, root, scene);
   read_truth_rate(s, root, scene);
   if (root["split"]) read_split(s, root["split"]);
   return s;

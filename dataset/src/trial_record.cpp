@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "chunk_codec.hpp"
+
 namespace gyrorig::dataset {
 
 std::string unit_of_key(const std::string& name) {
@@ -70,6 +72,29 @@ std::vector<std::int64_t> nanoseconds(const std::vector<double>& t_s, const std:
     }
   }
   return ns;
+}
+
+Column nanoseconds_column(const Column& t_s, const std::string& what) {
+  Column c{"t_ns", "ns", {}, nanoseconds(t_s.values, what), {}};
+  return c;
+}
+
+void compress_record(TrialRecord& r) {
+  for (auto* columns : {&r.recording, &r.truth, &r.frames.columns}) {
+    for (auto& c : *columns) {
+      if (!c.chunks.empty() || c.size() == 0) continue;
+      c.chunks = c.is_int() ? codec::encode(c.ints.data(), c.ints.size(), 8, true)
+                            : codec::encode(c.values.data(), c.values.size(), 8, true);
+    }
+  }
+  // A frame per chunk: a reader takes one frame without inflating the others.
+  auto& f = r.frames;
+  if (f.chunks.empty()) {
+    for (std::size_t k = 0; k < f.count(); ++k) {
+      f.chunks.push_back(
+          codec::encode(f.rgb.data() + k * f.frame_bytes(), 1, f.frame_bytes(), false).front());
+    }
+  }
 }
 
 }  // namespace gyrorig::dataset

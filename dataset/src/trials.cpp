@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "frames.hpp"
 #include "gyrorig/core/random.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "labels.hpp"
@@ -70,17 +71,14 @@ TrialRecord make_record(const DatasetSpec& spec, const TrialDraw& draw,
   r.id = draw.id;
   r.split = draw.split;
   r.drawn = draw.values;
-  if (spec.include.recording) {
-    r.recording = detail::recording_columns(trial.sensors.recording);
-    r.recording_t_ns = nanoseconds(r.recording.front().values, "recording");
-  }
-  const sim::TruthTrace truth = sim::resample(trial.physics->trace, spec.truth_rate_Hz);
+  if (spec.include.recording) r.recording = detail::recording_columns(trial.sensors.recording);
   if (spec.include.truth) {
-    r.truth = detail::truth_columns(truth);
-    r.truth_t_ns = nanoseconds(r.truth.front().values, "truth");
+    r.truth = detail::truth_columns(sim::resample(trial.physics->trace, spec.truth_rate_Hz));
   }
-  r.truth_json = detail::truth_json_text(trial, spec.truth_rate_Hz);
-  detail::add_labels(r, spec, trial);
+  if (spec.include.frames) r.frames = detail::render_frames(trial, spec.frames);
+  const nlohmann::json truth = detail::truth_json(trial, spec.truth_rate_Hz);
+  r.truth_json = truth.dump(2) + "\n";
+  detail::add_labels(r, spec, trial, truth);
   r.key_labels = detail::key_labels(spec, trial);
   return r;
 }

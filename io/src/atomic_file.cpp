@@ -12,6 +12,17 @@
 
 namespace gyrorig::io {
 
+void write_all(int fd, std::string_view bytes, const std::filesystem::path& path) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+  }
+}
+
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   // The pid keeps concurrent writers (threads write distinct paths; processes may share a
   // folder) from sharing a temp name.

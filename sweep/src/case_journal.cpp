@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/sweep/case_record.hpp"
 
 namespace gyrorig::sweep {
@@ -62,17 +63,6 @@ std::string whole_lines(const fs::path& path) {
   return text;
 }
 
-void write_all(int fd, const std::string& bytes, const fs::path& path) {
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0)
-      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
-    done += static_cast<std::size_t>(n);
-  }
-}
-
 }  // namespace
 
 std::optional<JournalContents> read_case_journal(const fs::path& path) {
@@ -107,7 +97,7 @@ CaseJournal::CaseJournal(fs::path path, const JournalHeader& header, bool append
   fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC | (append ? O_APPEND : O_TRUNC), 0644);
   if (fd_ < 0)
     throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
-  if (!append) write_all(fd_, journal_header_line(header) + "\n", path_);
+  if (!append) io::write_all(fd_, journal_header_line(header) + "\n", path_);
 }
 
 CaseJournal::~CaseJournal() {
@@ -117,7 +107,7 @@ CaseJournal::~CaseJournal() {
 void CaseJournal::append(const CaseResult& result) {
   const std::string line = case_record(result) + "\n";
   const std::lock_guard<std::mutex> lock(mutex_);
-  write_all(fd_, line, path_);
+  io::write_all(fd_, line, path_);
 }
 
 }  // namespace gyrorig::sweep

@@ -35,6 +35,11 @@ class Hdf5Writer {
   std::unique_ptr<Impl> impl_;
 };
 
+// Whether an HDF5 file is still open in this process: one whose close failed (a full disk)
+// stays in HDF5's tables, and HDF5 1.10's exit handler crashes on it (SIGSEGV in
+// H5F__close_cb). The command then ends without running exit handlers (app/main.cpp).
+bool hdf5_file_left_open();
+
 // The name of trial `id`'s group under /trials: six digits at least, so names sort by id.
 std::string trial_group_name(std::size_t id);
 

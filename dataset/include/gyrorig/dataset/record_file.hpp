@@ -1,0 +1,87 @@
+#pragma once
+// Trial records as bytes and files of them: the resume journal of a dataset in progress, a
+// shard's published trials for `gyrorig dataset merge`, and what MPI ranks send rank 0. A
+// record is exact (doubles as their bytes, a compressed column as its chunks), so a dataset
+// written from records read back is byte-identical to one written from records just made.
+//
+// The file: one header line (JSON: format, dataset identity, spec file, trial count, shard,
+// compress), then frames "GRTR", id (u64), payload length (u64), CRC-32 of the payload (u32),
+// failed (u8), payload, little-endian. A frame is written with one write(2) call in a loop;
+// a run killed while writing leaves at most a torn last frame, which the reader drops.
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "gyrorig/dataset/spec.hpp"
+#include "gyrorig/dataset/trial_record.hpp"
+
+namespace gyrorig::dataset {
+
+inline constexpr const char* kRecordFileFormat = "gyrorig-dataset-records/1";
+// The largest record accepted (a frame's length is checked before it is read).
+inline constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{1} << 32;
+
+// The identity of a dataset's trials: the sha256 of its spec's text and of its base scene's
+// file, so journals, shards and ranks of different datasets are never joined.
+std::string dataset_identity(const DatasetSpec& spec);
+
+struct RecordFileHeader {
+  std::string dataset_sha256;  // dataset_identity()
+  std::string spec_file;       // the spec's absolute path, for merge
+  std::size_t trials = 0;      // the dataset's trial count
+  std::string shard;           // "K/N", or "" for every trial
+  bool compress = true;        // whether the columns hold their chunks
+  bool operator==(const RecordFileHeader& o) const;
+};
+
+std::string serialize_record(const TrialRecord& record);
+// Throws std::runtime_error naming `what` for bytes that are not one whole record.
+TrialRecord deserialize_record(std::string_view bytes, const std::string& what);
+
+struct RecordLocation {
+  std::uint64_t offset = 0, size = 0;  // of the payload
+  bool failed = false;
+};
+
+// What a record file holds: its header and where each trial's record is.
+struct RecordFileIndex {
+  std::filesystem::path path;
+  RecordFileHeader header;
+  std::map<std::size_t, RecordLocation> records;  // by id
+  std::uint64_t end = 0;                          // the end of the last whole frame
+};
+
+// nullopt when `path` does not exist. core::InputError naming the file for another format, a
+// malformed header, a frame that is not one (before the torn tail), an id out of range or
+// written twice.
+std::optional<RecordFileIndex> scan_record_file(const std::filesystem::path& path);
+
+// Trial `id`'s record, its CRC checked. std::runtime_error if it is not in the file or differs.
+TrialRecord read_record(const RecordFileIndex& index, std::size_t id);
+
+class RecordFileWriter {
+ public:
+  // A new file with `header`, or the file `index` scanned, continued after its last whole
+  // frame (a torn tail cut off).
+  RecordFileWriter(const std::filesystem::path& path, const RecordFileHeader& header);
+  explicit RecordFileWriter(const RecordFileIndex& index);
+  ~RecordFileWriter();
+  RecordFileWriter(const RecordFileWriter&) = delete;
+  RecordFileWriter& operator=(const RecordFileWriter&) = delete;
+
+  // Thread-safe; returns where the payload went. std::runtime_error if it cannot be written.
+  RecordLocation append(std::size_t id, bool failed, const std::string& payload);
+
+ private:
+  std::filesystem::path path_;
+  int fd_ = -1;
+  std::uint64_t end_ = 0;
+  std::mutex mutex_;
+};
+
+}  // namespace gyrorig::dataset

@@ -1,0 +1,167 @@
+#include "gyrorig/dataset/record_file.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+
+#include "chunk_codec.hpp"
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/sha256.hpp"
+
+namespace gyrorig::dataset {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char kMagic[4] = {'G', 'R', 'T', 'R'};
+constexpr std::size_t kFrameHead = 4 + 8 + 8 + 4 + 1;
+constexpr std::size_t kMaxHeaderBytes = 65536;
+
+std::string header_line(const RecordFileHeader& h) {
+  return nlohmann::json{{"format", kRecordFileFormat},
+                        {"dataset_sha256", h.dataset_sha256},
+                        {"spec_file", h.spec_file},
+                        {"trials", h.trials},
+                        {"shard", h.shard},
+                        {"compress", h.compress}}
+             .dump() +
+         "\n";
+}
+
+RecordFileHeader parse_header(const std::string& line, const std::string& where) {
+  try {
+    const auto j = nlohmann::json::parse(line);
+    if (j.at("format").get<std::string>() != kRecordFileFormat)
+      throw core::InputError(where + ": format " + j.at("format").dump() + ", not " +
+                             kRecordFileFormat);
+    RecordFileHeader h;
+    h.dataset_sha256 = j.at("dataset_sha256").get<std::string>();
+    h.spec_file = j.at("spec_file").get<std::string>();
+    h.trials = j.at("trials").get<std::size_t>();
+    h.shard = j.at("shard").get<std::string>();
+    h.compress = j.at("compress").get<bool>();
+    return h;
+  } catch (const nlohmann::json::exception& e) {
+    throw core::InputError(where + ": not a gyrorig dataset record file (" + e.what() + ")");
+  }
+}
+
+template <class T>
+T load(const char* p) {
+  T v{};
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+}  // namespace
+
+std::string dataset_identity(const DatasetSpec& spec) {
+  return io::sha256_hex(io::sha256_hex(spec.text) + io::sha256_file(spec.base));
+}
+
+bool RecordFileHeader::operator==(const RecordFileHeader& o) const {
+  return dataset_sha256 == o.dataset_sha256 && trials == o.trials && shard == o.shard &&
+         compress == o.compress;
+}
+
+std::optional<RecordFileIndex> scan_record_file(const fs::path& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path.string() + ": cannot be read");
+  RecordFileIndex index;
+  index.path = path;
+  std::string line;
+  char c = 0;
+  while (in.get(c) && c != '\n' && line.size() < kMaxHeaderBytes) line += c;
+  if (c != '\n') throw core::InputError(path.string() + ":1: no header line");
+  index.header = parse_header(line, path.string() + ":1");
+  const std::uint64_t size = fs::file_size(path);
+  std::uint64_t at = line.size() + 1;
+  char head[kFrameHead];
+  while (at + kFrameHead <= size) {
+    in.seekg(static_cast<std::streamoff>(at));
+    if (!in.read(head, kFrameHead)) break;
+    const std::string where = path.string() + ": the frame at byte " + std::to_string(at);
+    if (std::memcmp(head, kMagic, 4) != 0) throw core::InputError(where + " is not a frame");
+    const auto id = load<std::uint64_t>(head + 4), length = load<std::uint64_t>(head + 12);
+    if (length > kMaxRecordBytes)
+      throw core::InputError(where + ": a record of " + std::to_string(length) + " bytes");
+    if (at + kFrameHead + length > size) break;  // torn: the run was killed writing it
+    if (id >= index.header.trials)
+      throw core::InputError(where + ": trial " + std::to_string(id) + " is not in the dataset");
+    if (!index.records.emplace(id, RecordLocation{at + kFrameHead, length, head[24] != 0}).second)
+      throw core::InputError(where + ": trial " + std::to_string(id) + " written twice");
+    at += kFrameHead + length;
+  }
+  index.end = at;
+  return index;
+}
+
+TrialRecord read_record(const RecordFileIndex& index, std::size_t id) {
+  const auto it = index.records.find(id);
+  const std::string what = index.path.string() + ": trial " + std::to_string(id);
+  if (it == index.records.end()) throw std::runtime_error(what + " is not in the file");
+  std::ifstream in(index.path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(it->second.offset - 4 - 1));
+  char crc_failed[5];
+  std::string payload(static_cast<std::size_t>(it->second.size), '\0');
+  if (!in.read(crc_failed, 5) ||
+      !in.read(payload.data(), static_cast<std::streamsize>(payload.size())))
+    throw std::runtime_error(what + ": cannot be read");
+  if (load<std::uint32_t>(crc_failed) != codec::crc32(payload))
+    throw std::runtime_error(what + ": its CRC-32 differs (the file was changed)");
+  TrialRecord r = deserialize_record(payload, what);
+  if (r.id != id)
+    throw std::runtime_error(what + ": the record inside is trial " + std::to_string(r.id));
+  return r;
+}
+
+RecordFileWriter::RecordFileWriter(const fs::path& path, const RecordFileHeader& header)
+    : path_(path) {
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
+  const std::string line = header_line(header);
+  io::write_all(fd_, line, path_);
+  end_ = line.size();
+}
+
+RecordFileWriter::RecordFileWriter(const RecordFileIndex& index) : path_(index.path) {
+  std::error_code ec;
+  fs::resize_file(path_, index.end, ec);  // the torn tail of a killed run
+  if (ec) throw std::runtime_error("cannot continue " + path_.string() + ": " + ec.message());
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd_ < 0)
+    throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
+  end_ = index.end;
+}
+
+RecordFileWriter::~RecordFileWriter() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+RecordLocation RecordFileWriter::append(std::size_t id, bool failed, const std::string& payload) {
+  std::string frame(kMagic, 4);
+  const std::uint64_t id64 = id, length = payload.size();
+  const std::uint32_t crc = codec::crc32(payload);
+  frame.append(reinterpret_cast<const char*>(&id64), 8);
+  frame.append(reinterpret_cast<const char*>(&length), 8);
+  frame.append(reinterpret_cast<const char*>(&crc), 4);
+  frame.push_back(failed ? 1 : 0);
+  frame += payload;
+  const std::lock_guard<std::mutex> lock(mutex_);
+  io::write_all(fd_, frame, path_);
+  const RecordLocation at{end_ + kFrameHead, length, failed};
+  end_ += frame.size();
+  return at;
+}
+
+}  // namespace gyrorig::dataset
