@@ -21,7 +21,7 @@ struct DatasetArgs {
   std::optional<std::string> shard, merge_spec;
   std::vector<std::string> merge_dirs;
   int threads = 0;
-  bool no_compress = false, resume = false, mpi = false;
+  bool no_compress = false, resume = false, mpi = false, no_journal = false;
 };
 
 dataset::Format format_of(const std::string& f) {
@@ -39,7 +39,10 @@ DatasetCommandOptions command_options(const DatasetArgs& args) {
   o.build.format = format_of(args.format);
   o.build.compress = !args.no_compress;
   o.build.resume = args.resume;
+  o.build.keep_journal = !args.no_journal;
   if (args.shard) o.build.shard = sweep::parse_shard(*args.shard);
+  if (args.no_journal && (args.resume || args.shard || args.mpi))
+    throw InputError("--no-journal: --resume, --shard and --mpi need the trials' records");
   return o;
 }
 
@@ -94,6 +97,9 @@ void add_dataset_command(CLI::App& app) {
                 "Store the recording and truth columns uncompressed (HDF5)");
   cmd->add_flag("--resume", args->resume,
                 "Continue a killed or failed run in DIR: keep the trials its journal holds");
+  cmd->add_flag("--no-journal", args->no_journal,
+                "Keep no record of the trials for --resume: half the bytes written, but a "
+                "killed run starts again");
   cmd->add_option("--shard", args->shard,
                   "Make shard K of N (trials with id % N == K-1), for `gyrorig dataset merge`");
   cmd->add_flag("--mpi", args->mpi,

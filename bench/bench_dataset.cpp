@@ -1,7 +1,8 @@
 // A dataset trial split where its time goes (docs/performance.md "Datasets"): the pipeline's
 // own trial (a sensor-only trial: the physics cached, as in a dataset of gyro tolerances), the
-// record made from it (truth resampled, truth.json and its labels), and the writer adding the
-// record to dataset.h5 with and without compression. One thread each, so the ratios do not
+// record made from it (truth resampled, truth.json and its labels; with 30 frames), its
+// compression on the worker, and the writer thread's part: the journal frame and adding the
+// record to dataset.h5, with and without compression. One thread each, so the ratios do not
 // depend on the machine's load the way a whole `gyrorig dataset` run's wall time does.
 #include <benchmark/benchmark.h>
 #include <unistd.h>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gyrorig/dataset/build.hpp"
 #include "gyrorig/dataset/hdf5_writer.hpp"
 #include "gyrorig/dataset/spec.hpp"
 #include "gyrorig/dataset/trials.hpp"
@@ -25,15 +27,25 @@ std::filesystem::path scratch() {
   return d;
 }
 
+dataset::DatasetSpec read_spec(const std::string& name, const std::string& extra) {
+  const auto path = scratch() / (name + ".yaml");
+  std::ofstream(path) << "dataset: {name: " << name << "}\nbase: " << scene::default_scene_path()
+                      << "\ntrials: 1000\nseed: 3\nparams:\n"
+                         "  sensors.board.gyro.axes.y.scale_V_per_dps: {normal: [0.002, "
+                         "0.0001]}\n"
+                      << extra;
+  return dataset::read_dataset_spec(path.string());
+}
+
 const dataset::DatasetSpec& spec() {
-  static const dataset::DatasetSpec s = [] {
-    const auto path = scratch() / "spec.yaml";
-    std::ofstream(path) << "dataset: {name: bench}\nbase: " << scene::default_scene_path()
-                        << "\ntrials: 1000\nseed: 3\nparams:\n"
-                           "  sensors.board.gyro.axes.y.scale_V_per_dps: {normal: [0.002, "
-                           "0.0001]}\n";
-    return dataset::read_dataset_spec(path.string());
-  }();
+  static const dataset::DatasetSpec s = read_spec("bench", "");
+  return s;
+}
+
+// The same with the camera's 30 frames a trial (640 x 480, the paper scene's camera).
+const dataset::DatasetSpec& frames_spec() {
+  static const dataset::DatasetSpec s =
+      read_spec("frames", "include: [recording, truth, frames]\nframes: {count: 30, fps: 30}\n");
   return s;
 }
 
@@ -47,7 +59,7 @@ void BM_PipelineTrial(benchmark::State& state) {
   for (auto _ : state) {
     const auto draw = dataset::draw_trial(spec(), id++ % 1000);
     pipeline::TrialOptions o;
-    o.calibration.seed = draw.seeds.calibration;
+    o.calibration = draw.calibration;
     o.cache = &cache();
     benchmark::DoNotOptimize(
         pipeline::run_trial(scene::load_scene(spec().base, draw.overrides), o));
@@ -64,6 +76,14 @@ void BM_DatasetTrial(benchmark::State& state) {
 }
 BENCHMARK(BM_DatasetTrial)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
+void BM_DatasetTrialWithFrames(benchmark::State& state) {
+  std::size_t id = 0;
+  for (auto _ : state)
+    benchmark::DoNotOptimize(dataset::run_dataset_trial(frames_spec(), id++ % 1000, &cache()));
+  state.SetLabel("the same and 30 frames drawn (OSMesa, 640 x 480, one context a trial)");
+}
+BENCHMARK(BM_DatasetTrialWithFrames)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
 void BM_CompressRecord(benchmark::State& state) {
   const dataset::TrialRecord r = dataset::run_dataset_trial(spec(), 0, &cache());
   for (auto _ : state) {
@@ -74,6 +94,25 @@ void BM_CompressRecord(benchmark::State& state) {
   state.SetLabel("shuffle + deflate of every column (libdeflate), on the worker");
 }
 BENCHMARK(BM_CompressRecord)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// What the writer thread adds besides the file: the record as bytes and its journal frame.
+void BM_JournalAppend(benchmark::State& state) {
+  dataset::TrialRecord r = dataset::run_dataset_trial(spec(), 0, &cache());
+  dataset::compress_record(r);
+  const auto path = scratch() / "journal.records";
+  {
+    dataset::RecordFileWriter journal(path, dataset::record_header(spec(), {}));
+    std::size_t id = 0;
+    std::string buffer;
+    for (auto _ : state) {
+      dataset::serialize_record(r, buffer);
+      journal.append(id++, false, buffer);
+    }
+  }
+  std::filesystem::remove(path);
+  state.SetLabel("serialize_record into the kept buffer + one writev(2) of its frame");
+}
+BENCHMARK(BM_JournalAppend)->Unit(benchmark::kMillisecond)->Iterations(150);
 
 // 150 trials each (about 170 MB compressed, 360 MB not): a bounded file, so the page cache's
 // write-back does not become what is measured.

@@ -78,6 +78,24 @@ TEST(DatasetResume, KilledMidRunLeavesAWholeJournalAndTheOldDatasetThenResumesTo
   EXPECT_NE(again.err.find("no journal"), std::string::npos) << again.err;
 }
 
+TEST(DatasetResume, WithoutAJournalTheFileIsTheSameAndNothingIsLeftToResume) {
+  const auto& d = small_dataset();
+  ASSERT_EQ(d.run_two.status, 0) << d.run_two.err;
+  TempDir dir("dataset_no_journal");
+  const fs::path out = dir.path() / "out";
+  const auto r = run_gyrorig("dataset " + d.spec.string() + " --no-journal --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(read_text(out / "dataset.h5") == read_text(d.two / "dataset.h5"));
+  for (const char* with : {"--resume", "--shard 1/2", "--mpi"}) {
+    const fs::path bad = dir.path() / "bad";
+    const auto b = run_gyrorig("dataset " + d.spec.string() + " --no-journal " + with + " --out " +
+                               bad.string());
+    EXPECT_EQ(b.status, 2) << with;
+    EXPECT_NE(b.err.find("--no-journal"), std::string::npos) << b.err;
+    EXPECT_FALSE(fs::exists(bad)) << with;
+  }
+}
+
 TEST(DatasetResume, AJournalOfAnotherDatasetIsRefused) {
   TempDir dir("dataset_foreign");
   const fs::path out = dir.path() / "out";

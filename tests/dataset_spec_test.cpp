@@ -7,6 +7,7 @@
 
 #include "dataset_fixture.hpp"
 #include "gyrorig/dataset/trials.hpp"
+#include "gyrorig/scene/scene.hpp"
 
 namespace gyrorig::testing {
 namespace {
@@ -33,6 +34,10 @@ TEST(DatasetSpec, BadSpecsExitTwoNamingFileLineAndKeyAndWriteNothing) {
        "params.trial.release_deg.uniform", 6},
       {"bad normal", edited("{normal: [0.002, 0.0001]}", "{normal: [0.002, -1]}"),
        "params.sensors.board.gyro.axes.y.scale_V_per_dps.normal", 8},
+      {"calibration option out of range",
+       edited("include: [recording, truth]\n",
+              "  calibrate.min_rate_dps: [10, -5]\ninclude: [recording, truth]\n"),
+       "params.calibrate.min_rate_dps", 9},
       {"frames not included",
        edited("include: [recording, truth]\n", "include: [recording, truth]\nframes: {count: 3}\n"),
        "frames", 10},
@@ -56,6 +61,40 @@ TEST(DatasetSpec, BadSpecsExitTwoNamingFileLineAndKeyAndWriteNothing) {
     const std::string where = spec.string() + ":" + std::to_string(b.line) + ": " + b.key + ":";
     EXPECT_NE(r.err.find(where), std::string::npos) << b.name << ": " << r.err;
     EXPECT_FALSE(std::filesystem::exists(out)) << b.name;
+  }
+}
+
+TEST(DatasetSpec, CalibrationOptionsAreDrawnPerTrialAndApplied) {
+  TempDir dir("dataset_calibrate");
+  const auto file = dir.path() / "calibrate.yaml";
+  write_text(file, edited("include: [recording, truth]\n",
+                          "  calibrate.min_rate_dps: [10, 40]\ninclude: [recording, truth]\n"));
+  const auto spec = dataset::read_dataset_spec(file.string());
+  const std::string label = "calibration/idg300_gyro_y/least_squares/scale_V_per_dps";
+  for (std::size_t id : {0u, 1u}) {
+    const auto draw = dataset::draw_trial(spec, id);
+    const double min_rate = std::stod(draw.values.back());
+    EXPECT_EQ(draw.calibration.min_rate_dps, min_rate);
+    const auto record = dataset::run_dataset_trial(spec, id);
+    ASSERT_EQ(record.status, "ok") << record.reason;
+    double got = 0.0;
+    for (const auto& l : record.labels)
+      if (l.path == label) got = l.value;
+    // The same trial run through the pipeline with the option set, and with its default.
+    const auto scene = scene::load_scene(spec.base, draw.overrides);
+    pipeline::TrialOptions o;
+    o.calibration.seed = draw.seeds.calibration;
+    const double at_default = pipeline::run_trial(scene, o)
+                                  .comparison->channel("idg300_gyro_y")
+                                  ->method("least_squares")
+                                  ->estimate_V_per_dps;
+    o.calibration.min_rate_dps = min_rate;
+    const double with_option = pipeline::run_trial(scene, o)
+                                   .comparison->channel("idg300_gyro_y")
+                                   ->method("least_squares")
+                                   ->estimate_V_per_dps;
+    EXPECT_EQ(got, with_option) << id;
+    EXPECT_NE(got, at_default) << id << ": min_rate_dps " << min_rate << " changed nothing";
   }
 }
 

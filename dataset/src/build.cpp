@@ -46,10 +46,11 @@ struct Pass {
   const DatasetSpec& spec;
   const BuildOptions& options;
   const Kept& kept;
-  RecordFileWriter* journal;  // where a record made here goes; null when nothing is made
+  RecordFileWriter* journal;  // where a record made here goes; null: nowhere (--no-journal)
   Writers& writers;
   pipeline::PhysicsCache& cache;
   BuildSummary& summary;
+  std::string& buffer;  // the writer's one serialization buffer
 };
 
 std::vector<std::size_t> trial_ids(const DatasetSpec& spec, const std::optional<sweep::Shard>& s) {
@@ -120,8 +121,10 @@ void write_batch(const Pass& p, const std::vector<std::size_t>& ids, std::size_t
     if (p.writers.h5) p.writers.h5->add(*r);
     if (p.writers.csv) p.writers.csv->add(*r);
     if (b.made[k]) {
-      if (!p.journal) throw std::logic_error("a trial made with nowhere to keep it");
-      p.journal->append(id, failed, serialize_record(*r));
+      if (p.journal) {
+        serialize_record(*r, p.buffer);
+        p.journal->append(id, failed, p.buffer);
+      }
     } else {
       ++p.summary.kept;
     }
@@ -166,8 +169,8 @@ void finish(Writers& w, const DatasetSpec& spec, const std::filesystem::path& di
 }
 
 // The journal to continue (resume) or a new one; `index` is what it holds.
-std::optional<RecordFileWriter> open_journal(const DatasetSpec& spec, const BuildOptions& o,
-                                             RecordFileIndex& index) {
+void open_journal(const DatasetSpec& spec, const BuildOptions& o, RecordFileIndex& index,
+                  std::optional<RecordFileWriter>& journal) {
   const RecordFileHeader header = record_header(spec, o);
   if (o.resume) {
     auto found = scan_record_file(o.journal);
@@ -183,10 +186,11 @@ std::optional<RecordFileWriter> open_journal(const DatasetSpec& spec, const Buil
                              "--resume to start again");
     }
     index = std::move(*found);
-    return std::optional<RecordFileWriter>(std::in_place, index);
+    journal.emplace(index);
+    return;
   }
   index = RecordFileIndex{o.journal, header, {}, 0};
-  return std::optional<RecordFileWriter>(std::in_place, o.journal, header);
+  journal.emplace(o.journal, header);
 }
 
 // The trials the journal lacks, across the MPI ranks, into the journal in the order they come.
@@ -204,7 +208,7 @@ void farm_trials(const DatasetSpec& spec, const std::vector<std::size_t>& ids,
       },
       [&](std::size_t id, const std::string& text) {
         if (text.empty()) throw std::runtime_error("an empty result from an MPI rank");
-        index.records[id] = journal.append(id, text[0] == '1', text.substr(1));
+        index.records[id] = journal.append(id, text[0] == '1', std::string_view(text).substr(1));
         if (o.progress) o.progress(++done);
       });
 }
@@ -213,16 +217,26 @@ BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem:
                                  const BuildOptions& o) {
   io::ensure_directory(dir);
   const auto ids = trial_ids(spec, o.shard);
+  if (!o.keep_journal && (o.resume || o.shard || o.mpi)) {
+    throw core::InputError("--no-journal: --resume, --shard and --mpi need the trials' records");
+  }
   RecordFileIndex journal_index;
-  auto journal = open_journal(spec, o, journal_index);
+  std::optional<RecordFileWriter> journal;
+  if (o.keep_journal) open_journal(spec, o, journal_index, journal);
   const int threads = sweep::resolve_threads(o.threads, ids.size());
   pipeline::PhysicsCache cache(4 * static_cast<std::size_t>(threads));
-  if (o.mpi) farm_trials(spec, ids, o, *journal, journal_index);
+  BuildOptions pass_options = o;
+  if (o.mpi) {
+    farm_trials(spec, ids, o, *journal, journal_index);
+    pass_options.progress = nullptr;  // the farm counted the trials; the pass reads them back
+  }
   Writers w;
   open_writers(w, spec, dir, o);
   BuildSummary summary;
   const Kept kept{{&journal_index}};
-  run_pass(Pass{spec, o, kept, &*journal, w, cache, summary}, ids);
+  std::string buffer;
+  run_pass(Pass{spec, pass_options, kept, journal ? &*journal : nullptr, w, cache, summary, buffer},
+           ids);
   summary.simulations = cache.simulations();
   finish(w, spec, dir, o, summary);
   return summary;
@@ -279,7 +293,9 @@ BuildSummary merge_dataset(const DatasetSpec& spec, const std::vector<RecordFile
     open_writers(w, spec, dir, o);
     BuildSummary summary;
     pipeline::PhysicsCache cache(1);
-    run_pass(Pass{spec, o, kept, nullptr, w, cache, summary}, trial_ids(spec, std::nullopt));
+    std::string buffer;
+    run_pass(Pass{spec, o, kept, nullptr, w, cache, summary, buffer},
+             trial_ids(spec, std::nullopt));
     summary.kept = 0;
     finish(w, spec, dir, o, summary);
     return summary;

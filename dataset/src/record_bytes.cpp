@@ -16,6 +16,7 @@ constexpr std::uint64_t kMaxColumnElements = std::uint64_t{1} << 27;
 
 class Out {
  public:
+  explicit Out(std::string& s) : s_(s) { s_.clear(); }
   void u8(std::uint8_t v) { s_.push_back(static_cast<char>(v)); }
   void u64(std::uint64_t v) { raw(&v, 8); }
   void f64(double v) { raw(&v, 8); }
@@ -24,10 +25,9 @@ class Out {
     s_.append(v.data(), v.size());
   }
   void raw(const void* p, std::size_t n) { s_.append(static_cast<const char*>(p), n); }
-  std::string take() { return std::move(s_); }
 
  private:
-  std::string s_;
+  std::string& s_;
 };
 
 class In {
@@ -160,7 +160,13 @@ FrameSet get_frames(In& in, const std::string& what) {
 }  // namespace
 
 std::string serialize_record(const TrialRecord& r) {
-  Out o;
+  std::string out;
+  serialize_record(r, out);
+  return out;
+}
+
+void serialize_record(const TrialRecord& r, std::string& out) {
+  Out o(out);
   o.u64(r.id);
   o.str(r.split);
   o.str(r.status);
@@ -179,7 +185,6 @@ std::string serialize_record(const TrialRecord& r) {
   o.str(r.truth_json);
   o.u64(r.key_labels.size());
   for (double v : r.key_labels) o.f64(v);
-  return o.take();
 }
 
 TrialRecord deserialize_record(std::string_view bytes, const std::string& what) {

@@ -1,8 +1,10 @@
 #include "gyrorig/dataset/record_file.hpp"
 
 #include <fcntl.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -148,19 +150,37 @@ RecordFileWriter::~RecordFileWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-RecordLocation RecordFileWriter::append(std::size_t id, bool failed, const std::string& payload) {
-  std::string frame(kMagic, 4);
+RecordLocation RecordFileWriter::append(std::size_t id, bool failed, std::string_view payload) {
+  char head[kFrameHead];
   const std::uint64_t id64 = id, length = payload.size();
   const std::uint32_t crc = codec::crc32(payload);
-  frame.append(reinterpret_cast<const char*>(&id64), 8);
-  frame.append(reinterpret_cast<const char*>(&length), 8);
-  frame.append(reinterpret_cast<const char*>(&crc), 4);
-  frame.push_back(failed ? 1 : 0);
-  frame += payload;
+  std::memcpy(head, kMagic, 4);
+  std::memcpy(head + 4, &id64, 8);
+  std::memcpy(head + 12, &length, 8);
+  std::memcpy(head + 20, &crc, 4);
+  head[24] = failed ? 1 : 0;
   const std::lock_guard<std::mutex> lock(mutex_);
-  io::write_all(fd_, frame, path_);
+  // The head and the payload in one call, without copying the payload behind the head.
+  iovec parts[2] = {{head, kFrameHead}, {const_cast<char*>(payload.data()), payload.size()}};
+  std::size_t done = 0;
+  const std::size_t total = kFrameHead + payload.size();
+  while (done < total) {
+    const ssize_t n = ::writev(fd_, parts, 2);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0)
+      throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
+    done += static_cast<std::size_t>(n);
+    // A short write: what is left of the two parts.
+    std::size_t skip = static_cast<std::size_t>(n);
+    for (auto& p : parts) {
+      const std::size_t take = std::min(skip, p.iov_len);
+      p.iov_base = static_cast<char*>(p.iov_base) + take;
+      p.iov_len -= take;
+      skip -= take;
+    }
+  }
   const RecordLocation at{end_ + kFrameHead, length, failed};
-  end_ += frame.size();
+  end_ += total;
   return at;
 }
 

@@ -1,10 +1,12 @@
 #include "gyrorig/dataset/spec.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sweep/calibration_keys.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
 
 namespace gyrorig::dataset {
@@ -25,12 +27,17 @@ void read_params(DatasetSpec& s, const YAML::Node& n) {
     k.line = it->first.Mark().line + 1;
     const std::string where = "params." + k.key;
     k.values = sweep::read_distribution(it->second, s.file, where);
-    // A trial's seeds derive from (seed, id); calibration options are not drawn (yet).
-    if (k.key == "seed" || k.is_calibration()) {
-      fail_at(it->first, s.file, where, "takes scene keys only (the seed comes from 'seed')");
-    }
+    // A trial's seeds derive from (seed, id).
+    if (k.key == "seed") fail_at(it->first, s.file, where, "the seed comes from 'seed'");
     try {
-      scene::load_scene(s.base, {k.key + "=" + k.values.text_at(0.5)});
+      if (k.is_calibration()) {  // calibrate.<option>, checked on its range as calibrate's
+        calib::CalibrationOptions o;
+        for (double u : {0.0, 0.5, 0.999999})
+          sweep::set_calibration_option(o, k.key.substr(std::strlen(sweep::kCalibratePrefix)),
+                                        k.values.text_at(u));
+      } else {
+        scene::load_scene(s.base, {k.key + "=" + k.values.text_at(0.5)});
+      }
     } catch (const core::InputError& e) {
       throw core::InputError(core::Where{s.file, k.line, where},
                              "at " + k.values.text_at(0.5) + ": " + e.what());

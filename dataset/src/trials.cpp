@@ -1,11 +1,13 @@
 #include "gyrorig/dataset/trials.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "frames.hpp"
 #include "gyrorig/core/random.hpp"
 #include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sweep/calibration_keys.hpp"
 #include "labels.hpp"
 
 namespace gyrorig::dataset {
@@ -24,10 +26,20 @@ TrialDraw draw_trial(const DatasetSpec& spec, std::size_t id) {
   TrialDraw d;
   d.id = id;
   d.seeds = sweep::case_seeds(spec.seed, id);
+  d.calibration.seed = d.seeds.calibration;
   for (const auto& p : spec.params) {
     core::RandomStream rng(d.seeds.case_seed, "dataset/param", p.key);
     d.values.push_back(p.values.text_at(rng.uniform()));
-    d.overrides.push_back(p.key + "=" + d.values.back());
+    if (p.is_calibration()) {
+      try {  // a draw outside the option's range (a normal's tail) fails its trial only
+        sweep::set_calibration_option(
+            d.calibration, p.key.substr(std::strlen(sweep::kCalibratePrefix)), d.values.back());
+      } catch (const core::InputError& e) {
+        d.refused = p.key + ": " + e.what();
+      }
+    } else {
+      d.overrides.push_back(p.key + "=" + d.values.back());
+    }
   }
   d.overrides.push_back("seed=" + std::to_string(d.seeds.sensors));
   d.split = split_of(spec.split, id);
@@ -48,8 +60,9 @@ TrialRecord run_dataset_trial(const DatasetSpec& spec, std::size_t id,
                               pipeline::PhysicsCache* cache) {
   const TrialDraw draw = draw_trial(spec, id);
   try {
+    if (!draw.refused.empty()) throw core::InputError(draw.refused);
     pipeline::TrialOptions o;
-    o.calibration.seed = draw.seeds.calibration;
+    o.calibration = draw.calibration;
     o.cache = cache;
     return make_record(spec, draw,
                        pipeline::run_trial(scene::load_scene(spec.base, draw.overrides), o));

@@ -32,8 +32,11 @@ struct BuildOptions {
   Format format = Format::kHdf5;
   bool compress = true;
   std::function<void(std::size_t done)> progress;  // trials done, kept ones included
-  std::string command;                     // the command line that rebuilds it (for the datasheet)
-  std::filesystem::path journal;           // where every record goes as it is made (required)
+  std::string command;            // the command line that rebuilds it (for the datasheet)
+  std::filesystem::path journal;  // where every record goes as it is made
+  // Off (--no-journal): no record kept, so a killed run cannot resume, for half the bytes
+  // written; a shard or an MPI run needs its records and keeps them.
+  bool keep_journal = true;
   bool resume = false;                     // keep the journal's records, make only the others
   std::optional<sweep::Shard> shard;       // only its trials, and their records, not a dataset
   const sweep::MpiSession* mpi = nullptr;  // rank 0 of the ranks making the trials

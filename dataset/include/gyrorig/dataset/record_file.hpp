@@ -6,7 +6,7 @@
 //
 // The file: one header line (JSON: format, dataset identity, spec file, trial count, shard,
 // compress), then frames "GRTR", id (u64), payload length (u64), CRC-32 of the payload (u32),
-// failed (u8), payload, little-endian. A frame is written with one write(2) call in a loop;
+// failed (u8), payload, little-endian. A frame is written with writev(2) in a loop;
 // a run killed while writing leaves at most a torn last frame, which the reader drops.
 #include <cstddef>
 #include <cstdint>
@@ -40,6 +40,9 @@ struct RecordFileHeader {
 };
 
 std::string serialize_record(const TrialRecord& record);
+// The same into `out` (cleared first): a writer that keeps one buffer allocates it once, not a
+// megabyte per trial (each a fresh mmap, page faults and all).
+void serialize_record(const TrialRecord& record, std::string& out);
 // Throws std::runtime_error naming `what` for bytes that are not one whole record.
 TrialRecord deserialize_record(std::string_view bytes, const std::string& what);
 
@@ -75,7 +78,7 @@ class RecordFileWriter {
   RecordFileWriter& operator=(const RecordFileWriter&) = delete;
 
   // Thread-safe; returns where the payload went. std::runtime_error if it cannot be written.
-  RecordLocation append(std::size_t id, bool failed, const std::string& payload);
+  RecordLocation append(std::size_t id, bool failed, std::string_view payload);
 
  private:
   std::filesystem::path path_;

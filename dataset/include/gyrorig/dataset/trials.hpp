@@ -16,9 +16,11 @@ namespace gyrorig::dataset {
 
 struct TrialDraw {
   std::size_t id = 0;
-  sweep::CaseSeeds seeds;              // sweep::case_seeds(spec seed, id)
-  std::vector<std::string> values;     // per spec param, as --set text
-  std::vector<std::string> overrides;  // key=value per param, then seed=<sensors seed>
+  sweep::CaseSeeds seeds;                 // sweep::case_seeds(spec seed, id)
+  std::vector<std::string> values;        // per spec param, as --set text
+  std::vector<std::string> overrides;     // key=value per scene param, then seed=<sensors seed>
+  calib::CalibrationOptions calibration;  // the calibrate.* params set, the seed the trial's
+  std::string refused;                    // why a drawn calibrate.* value was refused
   std::string split;
 };
 
