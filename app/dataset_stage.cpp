@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "commands.hpp"
+#include "gyrorig/core/version.hpp"
 #include "gyrorig/io/manifest.hpp"
 #include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/io/sha256.hpp"
@@ -67,6 +68,10 @@ void build_and_publish(const dataset::DatasetSpec& spec, const DatasetCommandOpt
   // Published: the journal is the dataset's second copy, no longer needed to resume.
   std::error_code ec;
   fs::remove(b.journal, ec);
+  if (ec) {
+    fmt::print(stderr, "gyrorig: warning: cannot remove the journal {}: {}\n", b.journal.string(),
+               ec.message());
+  }
   print_summary(spec, summary, start, o.out,
                 b.shard ? fmt::format(" of shard {}/{}", b.shard->k, b.shard->n) : "");
 }
@@ -76,6 +81,18 @@ void build_and_publish(const dataset::DatasetSpec& spec, const DatasetCommandOpt
 void run_dataset_command(const dataset::DatasetSpec& spec, const DatasetCommandOptions& o) {
   std::optional<sweep::MpiSession> mpi;
   if (o.mpi) mpi.emplace();
+  if (mpi) {
+    // Every rank reads the spec and scene from its own disk: a stale copy on one node would
+    // make trials of another dataset. The ranks agree first, or all stop.
+    const std::string mine = dataset::dataset_identity(spec) + " " + core::kVersion;
+    if (sweep::mpi_broadcast(*mpi, mine) != mine) {
+      fmt::print(stderr,
+                 "gyrorig: rank {}: {} or its base scene differs from rank 0's (or the "
+                 "gyrorig version): every rank must read the same files\n",
+                 mpi->rank(), spec.file);
+      mpi->abort(2);
+    }
+  }
   if (mpi && mpi->rank() != 0) {  // a worker: trials in, records out; rank 0 writes
     dataset::serve_dataset_trials(spec, *mpi, o.build.compress);
     return;
@@ -105,17 +122,18 @@ std::vector<dataset::RecordFileIndex> read_shards(const std::vector<fs::path>& d
   for (const auto& d : dirs) {
     io::require_complete_folder(d, "shard folder");
     const fs::path file = d / dataset::kShardRecords;
-    auto s = dataset::scan_record_file(file);
+    auto s = dataset::scan_record_file(file, dataset::ScanMode::kPublished);
     if (!s) throw InputError(file.string() + ": not found (not a dataset shard folder)");
     if (s->header.shard.empty()) throw InputError(file.string() + ": not a shard's records");
     if (shards.empty()) {
       seen.assign(s->header.trials, false);
-    } else if (s->header.dataset_sha256 != shards.front().header.dataset_sha256 ||
+    } else if (s->header.gyrorig_version != shards.front().header.gyrorig_version ||
+               s->header.dataset_sha256 != shards.front().header.dataset_sha256 ||
                s->header.trials != shards.front().header.trials ||
                s->header.compress != shards.front().header.compress) {
       throw InputError(file.string() +
-                       ": a shard of another dataset (or --no-compress setting) "
-                       "than " +
+                       ": a shard of another dataset (or gyrorig version, or --no-compress "
+                       "setting) than " +
                        shards.front().path.string());
     }
     for (const auto& [id, at] : s->records) {
@@ -144,6 +162,11 @@ void merge_dataset_shards(const std::vector<fs::path>& shard_dirs,
   const auto start = Clock::now();
   const auto shards = read_shards(shard_dirs);
   const auto& header = shards.front().header;
+  if (header.gyrorig_version != core::kVersion) {
+    throw InputError(shards.front().path.string() + ": made by gyrorig " + header.gyrorig_version +
+                     ", not this " + core::kVersion +
+                     ": merge with the version that made the shards");
+  }
   const std::string file = spec_file.value_or(header.spec_file);
   const dataset::DatasetSpec spec = dataset::read_dataset_spec(file);
   if (dataset::dataset_identity(spec) != header.dataset_sha256 || spec.trials != header.trials) {

@@ -14,7 +14,7 @@ declare -A allowed=(
   [io]="core sim sensors calib renders scene io"
   [pipeline]="core sim sensors calib renders scene io pipeline"
   [sweep]="core sim sensors calib renders scene io pipeline sweep"
-  [fuzz]="core sim sensors calib renders scene io"
+  [fuzz]="core sim sensors calib renders scene io dataset"
   [dataset]="core sim sensors calib renders renders_gl scene io pipeline sweep dataset"
   # The top layer beside app/: the Python module uses every library, never app/.
   [python]="core sim sensors calib renders renders_gl scene io pipeline sweep dataset validate"

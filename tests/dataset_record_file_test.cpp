@@ -7,10 +7,12 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/dataset/hdf5_writer.hpp"
 #include "gyrorig/dataset/record_file.hpp"
+#include "gyrorig/dataset/trials.hpp"
 #include "support/run_gyrorig.hpp"
 
 namespace gyrorig::testing {
@@ -71,16 +73,16 @@ TEST(DatasetRecord, DamagedOrHostileBytesAreRefused) {
   const std::string bytes = dataset::serialize_record(synthetic_record(1, 100));
   for (std::size_t cut : {std::size_t{0}, std::size_t{5}, bytes.size() / 2, bytes.size() - 1}) {
     EXPECT_THROW(dataset::deserialize_record(std::string_view(bytes).substr(0, cut), "t"),
-                 std::runtime_error)
+                 core::InputError)
         << cut;
   }
-  EXPECT_THROW(dataset::deserialize_record(bytes + "x", "t"), std::runtime_error);
+  EXPECT_THROW(dataset::deserialize_record(bytes + "x", "t"), core::InputError);
   // The drawn count (after id and three strings) claiming 2^60 entries: refused, not allocated.
   std::string hostile = bytes;
   const std::size_t at = 8 + (8 + 3) + (8 + 2) + 8;
   const std::uint64_t huge = std::uint64_t{1} << 60;
   hostile.replace(at, 8, reinterpret_cast<const char*>(&huge), 8);
-  EXPECT_THROW(dataset::deserialize_record(hostile, "t"), std::runtime_error);
+  EXPECT_THROW(dataset::deserialize_record(hostile, "t"), core::InputError);
 }
 
 TEST(DatasetRecord, HdfFiveReadsTheWorkersChunksWithItsOwnFilters) {
@@ -144,20 +146,34 @@ TEST(DatasetRecordFile, ATornLastFrameIsDroppedAndTheFileContinuesAfterTheLastWh
   EXPECT_FALSE(dataset::scan_record_file(dir.path() / "none"));
 }
 
-TEST(DatasetRecordFile, AChangedByteDuplicateOrForeignTrialIsAnError) {
+TEST(DatasetRecordFile, AChangedByteEndsAJournalButIsAnErrorInAPublishedFile) {
   TempDir dir("dataset_journal_bad");
   const fs::path p = dir.path() / "j.records";
-  dataset::RecordLocation at;
+  dataset::RecordLocation second;
   {
-    dataset::RecordFileWriter w(p, header_of(2));
-    at = w.append(1, false, dataset::serialize_record(synthetic_record(1, 500)));
+    dataset::RecordFileWriter w(p, header_of(3));
+    w.append(0, false, dataset::serialize_record(synthetic_record(0, 500)));
+    second = w.append(1, false, dataset::serialize_record(synthetic_record(1, 500)));
+    w.append(2, false, dataset::serialize_record(synthetic_record(2, 500)));
   }
   {
     std::fstream f(p, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(static_cast<std::streamoff>(at.offset + at.size / 2));
+    f.seekp(static_cast<std::streamoff>(second.offset + second.size / 2));
     f.put('\x5a');
   }
-  EXPECT_THROW(dataset::read_record(*dataset::scan_record_file(p), 1), std::runtime_error);
+  // A journal: trial 0 kept, the rest made again (and the file continues after trial 0).
+  const auto journal = dataset::scan_record_file(p);
+  ASSERT_EQ(journal->records.size(), 1u);
+  EXPECT_EQ(journal->end, second.offset - 25);
+  // A shard's published records: the file is not what its run wrote.
+  EXPECT_THROW(dataset::scan_record_file(p, dataset::ScanMode::kPublished), core::InputError);
+  fs::resize_file(p, second.offset + 10);
+  EXPECT_THROW(dataset::scan_record_file(p, dataset::ScanMode::kPublished), core::InputError);
+}
+
+TEST(DatasetRecordFile, ADuplicateOrForeignTrialOrFormatIsAnError) {
+  TempDir dir("dataset_journal_foreign");
+  const fs::path p = dir.path() / "j.records";
   {
     dataset::RecordFileWriter w(p, header_of(2));
     w.append(1, false, "x");
@@ -171,6 +187,70 @@ TEST(DatasetRecordFile, AChangedByteDuplicateOrForeignTrialIsAnError) {
   EXPECT_THROW(dataset::scan_record_file(p), core::InputError);
   write_text(p, "{\"format\": \"something else\"}\n");
   EXPECT_THROW(dataset::scan_record_file(p), core::InputError);
+}
+
+TEST(DatasetRecordFile, ANewJournalNeverTruncatesAFileLinkedToIt) {
+  TempDir dir("dataset_journal_link");
+  const fs::path journal = dir.path() / "j.records", published = dir.path() / "trials.records";
+  {
+    dataset::RecordFileWriter w(journal, header_of(3));
+    w.append(0, false, dataset::serialize_record(synthetic_record(0, 50)));
+    w.close();
+  }
+  fs::create_hard_link(journal, published);  // as a shard stages it
+  const std::string before = read_text(published);
+  {
+    // Resumed: the journal is continued on a copy.
+    dataset::RecordFileWriter w(*dataset::scan_record_file(journal));
+    w.append(1, false, dataset::serialize_record(synthetic_record(1, 50)));
+  }
+  EXPECT_TRUE(read_text(published) == before);
+  EXPECT_EQ(dataset::scan_record_file(journal)->records.size(), 2u);
+  fs::remove(journal);
+  fs::create_hard_link(published, journal);
+  { dataset::RecordFileWriter w(journal, header_of(3)); }  // started again
+  EXPECT_TRUE(read_text(published) == before);
+}
+
+TEST(DatasetRecordFile, ARecordOfAnotherDatasetsShapeIsRefused) {
+  TempDir dir("dataset_check");
+  const fs::path spec_file = dir.path() / "s.yaml";
+  write_text(spec_file, "dataset: {name: c}\nbase: " GYRORIG_TEST_DATA_DIR
+                        "/../../scenes/paper_idg300.yaml\ntrials: 4\nparams:\n"
+                        "  trial.release_deg: [-30]\n");
+  const auto spec = dataset::read_dataset_spec(spec_file.string());
+  TrialRecord r = synthetic_record(1, 10);
+  r.split = dataset::split_of(spec.split, 1);
+  r.drawn = {"-30"};
+  r.key_labels.assign(dataset::key_label_names(spec).size(), 0.0);
+  EXPECT_NO_THROW(dataset::check_record(spec, r, 1, "t"));
+  EXPECT_THROW(dataset::check_record(spec, r, 2, "t"), core::InputError);
+  for (auto edit : std::vector<std::function<void(TrialRecord&)>>{
+           [](TrialRecord& x) { x.drawn.push_back("1"); },
+           [](TrialRecord& x) { x.key_labels.pop_back(); },
+           [](TrialRecord& x) { x.status = "maybe"; },
+           [](TrialRecord& x) { x.split = x.split == "train" ? "test" : "train"; }}) {
+    TrialRecord bad = r;
+    edit(bad);
+    EXPECT_THROW(dataset::check_record(spec, bad, 1, "t"), core::InputError);
+  }
+}
+
+TEST(DatasetRecordFile, TheFuzzSeedsAreRecordFilesTheReaderTakes) {
+  // fuzz/corpus/record_file/ (written by hand to the format): the fuzzer starts from files
+  // whose every record reads, so it explores the record's fields, not only the header.
+  const fs::path dir = GYRORIG_TEST_DATA_DIR "/../../fuzz/corpus/record_file";
+  const auto two = dataset::scan_record_file(dir / "two_records.records");
+  ASSERT_TRUE(two);
+  ASSERT_EQ(two->records.size(), 2u);
+  const TrialRecord r = dataset::read_record(*two, 0);
+  EXPECT_EQ(r.recording.at(2).values.at(7), 1.57);  // the chunked column, inflated
+  EXPECT_EQ(r.frames.count(), 1u);
+  EXPECT_EQ(dataset::read_record(*two, 2).frames.rgb.at(11), 11);
+  EXPECT_EQ(dataset::scan_record_file(dir / "torn_tail.records")->records.size(), 0u);
+  EXPECT_EQ(dataset::scan_record_file(dir / "header_only.records")->records.size(), 0u);
+  EXPECT_THROW(dataset::scan_record_file(dir / "regression_trials_past_size_t.records"),
+               core::InputError);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "gyrorig/dataset/build.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <future>
 #include <optional>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include "csv_writer.hpp"
 #include "datasheet.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/version.hpp"
 #include "gyrorig/dataset/hdf5_writer.hpp"
 #include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/atomic_file.hpp"
@@ -103,7 +105,9 @@ Batch compute_batch(const Pass& p, const std::vector<std::size_t>& ids, std::siz
     if (b.made[k]) {
       b.records[k] = make_trial(p.spec, id, p.options.compress, wants_csv(p.options), &p.cache);
     } else if (p.writers.any()) {
-      b.records[k] = read_record(*p.kept.file_of(id), id);
+      const RecordFileIndex& file = *p.kept.file_of(id);
+      b.records[k] = read_record(file, id);
+      check_record(p.spec, *b.records[k], id, file.path.string() + ": trial " + std::to_string(id));
     }
   });
   p.summary.compute_s += seconds_since(t0);
@@ -226,6 +230,7 @@ BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem:
   const int threads = sweep::resolve_threads(o.threads, ids.size());
   pipeline::PhysicsCache cache(4 * static_cast<std::size_t>(threads));
   BuildOptions pass_options = o;
+  const std::size_t kept_before = journal_index.records.size();
   if (o.mpi) {
     farm_trials(spec, ids, o, *journal, journal_index);
     pass_options.progress = nullptr;  // the farm counted the trials; the pass reads them back
@@ -237,8 +242,10 @@ BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem:
   std::string buffer;
   run_pass(Pass{spec, pass_options, kept, journal ? &*journal : nullptr, w, cache, summary, buffer},
            ids);
+  if (o.mpi) summary.kept = kept_before;  // the pass read the farmed trials back as well
   summary.simulations = cache.simulations();
   finish(w, spec, dir, o, summary);
+  if (journal) journal->close();
   return summary;
 }
 
@@ -260,6 +267,7 @@ BuildSummary with_hdf5_errors(const std::filesystem::path& dir, const Body& body
 
 RecordFileHeader record_header(const DatasetSpec& spec, const BuildOptions& o) {
   RecordFileHeader h;
+  h.gyrorig_version = core::kVersion;
   h.dataset_sha256 = dataset_identity(spec);
   h.spec_file = std::filesystem::absolute(spec.file).lexically_normal().string();
   h.trials = spec.trials;
@@ -275,10 +283,20 @@ BuildSummary build_dataset(const DatasetSpec& spec, const std::filesystem::path&
 
 void serve_dataset_trials(const DatasetSpec& spec, const sweep::MpiSession& mpi, bool compress) {
   pipeline::PhysicsCache cache;
-  sweep::mpi_farm(
-      mpi, {},
-      [&](std::size_t id) { return flagged_record(make_trial(spec, id, compress, false, &cache)); },
-      {});
+  sweep::mpi_farm(mpi, {},
+                  [&](std::size_t id) {
+                    // The farm's work must not throw (rank 0 would wait for the result): a trial
+                    // that cannot be made at all (no OSMesa, no memory) ends every rank, saying
+                    // why.
+                    try {
+                      return flagged_record(make_trial(spec, id, compress, false, &cache));
+                    } catch (const std::exception& e) {
+                      std::fprintf(stderr, "gyrorig: dataset failed on rank %d, trial %zu: %s\n",
+                                   mpi.rank(), id, e.what());
+                      mpi.abort(2);
+                    }
+                  },
+                  {});
 }
 
 BuildSummary merge_dataset(const DatasetSpec& spec, const std::vector<RecordFileIndex>& shards,

@@ -75,15 +75,23 @@ std::vector<std::string> encode(const void* data, std::size_t n, std::size_t ele
   return chunks;
 }
 
-std::string decode(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
-                   bool shuffle, const std::string& what) {
+void check_inflatable(std::size_t compressed, std::size_t bytes, const std::string& what) {
+  // Deflate packs at most about 1032 bytes into one.
+  if (bytes / kMaxInflateRatio > compressed + 1) {
+    throw std::runtime_error(what + ": a chunk of " + std::to_string(compressed) +
+                             " bytes cannot inflate to " + std::to_string(bytes));
+  }
+}
+
+void decode_into(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
+                 bool shuffle, const std::string& what, unsigned char* out) {
   const std::size_t per = chunk_elements(n), bytes = per * element_size;
   if (chunks.size() != (n + per - 1) / per) {
     throw std::runtime_error(what + ": " + std::to_string(chunks.size()) + " chunks for " +
                              std::to_string(n) + " elements");
   }
-  std::string out(n * element_size, '\0');
-  std::vector<unsigned char> inflated(bytes), plain(bytes);
+  for (const auto& c : chunks) check_inflatable(c.size(), bytes, what);
+  std::vector<unsigned char> inflated(bytes), plain(shuffle && element_size > 1 ? bytes : 0);
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     std::size_t got = 0;
     if (libdeflate_zlib_decompress(&decompressor(), chunks[c].data(), chunks[c].size(),
@@ -92,13 +100,25 @@ std::string decode(const std::vector<std::string>& chunks, std::size_t n, std::s
       throw std::runtime_error(what + ": chunk " + std::to_string(c) + " does not inflate");
     }
     const unsigned char* src = inflated.data();
-    if (shuffle && element_size > 1) {
+    if (!plain.empty()) {
       unshuffle_bytes(inflated.data(), per, element_size, plain.data());
       src = plain.data();
     }
     const std::size_t m = std::min(per, n - c * per);
-    std::memcpy(out.data() + c * per * element_size, src, m * element_size);
+    std::memcpy(out + c * per * element_size, src, m * element_size);
   }
+}
+
+std::string decode(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
+                   bool shuffle, const std::string& what) {
+  const std::size_t per = chunk_elements(n);
+  if (chunks.size() != (n + per - 1) / per) {
+    throw std::runtime_error(what + ": " + std::to_string(chunks.size()) + " chunks for " +
+                             std::to_string(n) + " elements");
+  }
+  for (const auto& c : chunks) check_inflatable(c.size(), per * element_size, what);
+  std::string out(n * element_size, '\0');
+  decode_into(chunks, n, element_size, shuffle, what, reinterpret_cast<unsigned char*>(out.data()));
   return out;
 }
 

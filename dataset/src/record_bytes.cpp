@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "chunk_codec.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/dataset/record_file.hpp"
 
 namespace gyrorig::dataset {
@@ -13,6 +14,7 @@ namespace {
 
 // 2^27 samples (1 GiB of doubles): an hour at 37 kHz. A longer column is not a dataset's.
 constexpr std::uint64_t kMaxColumnElements = std::uint64_t{1} << 27;
+constexpr std::size_t kMaxNameBytes = 4096;
 
 class Out {
  public:
@@ -45,6 +47,12 @@ class In {
     return v;
   }
   std::string str() { return std::string(take(u64())); }
+  // A name or unit: bounded, as the labels table's rows are as wide as its longest.
+  std::string text(std::size_t max_bytes) {
+    const std::uint64_t n = u64();
+    if (n > max_bytes) fail("a name of " + std::to_string(n) + " bytes");
+    return std::string(take(n));
+  }
   // A count of items of at least `min_bytes` each: bounded by what is left.
   std::size_t count(std::size_t min_bytes) {
     const std::uint64_t n = u64();
@@ -59,7 +67,7 @@ class In {
   }
   std::size_t left() const { return b_.size() - at_; }
   [[noreturn]] void fail(const std::string& why) const {
-    throw std::runtime_error(what_ + ": not a trial record: " + why);
+    throw core::InputError(what_ + ": not a trial record: " + why);
   }
 
  private:
@@ -87,11 +95,11 @@ void put_columns(Out& o, const std::vector<Column>& columns) {
   }
 }
 
-std::vector<Column> get_columns(In& in, const std::string& what) {
+std::vector<Column> get_columns(In& in) {
   std::vector<Column> columns(in.count(8 + 8 + 1 + 8 + 1));
   for (auto& c : columns) {
-    c.name = in.str();
-    c.unit = in.str();
+    c.name = in.text(kMaxNameBytes);
+    c.unit = in.text(kMaxNameBytes);
     const bool ints = in.u8() != 0;
     const std::uint64_t n = in.u64();
     std::string bytes;
@@ -101,7 +109,11 @@ std::vector<Column> get_columns(In& in, const std::string& what) {
       // Chunks inflate to n elements: n is bounded by the chunks' count before it is used.
       if (n > c.chunks.size() * codec::kChunkElements || n > kMaxColumnElements)
         in.fail("column " + c.name + "'s length");
-      bytes = codec::decode(c.chunks, static_cast<std::size_t>(n), 8, true, what + ": " + c.name);
+      try {
+        bytes = codec::decode(c.chunks, static_cast<std::size_t>(n), 8, true, c.name);
+      } catch (const std::runtime_error& e) {
+        in.fail(e.what());
+      }
     } else {
       if (n > in.left() / 8) in.fail("column " + c.name + "'s length");
       bytes = std::string(in.take(n * 8));
@@ -114,6 +126,9 @@ std::vector<Column> get_columns(In& in, const std::string& what) {
       std::memcpy(c.values.data(), bytes.data(), bytes.size());
     }
   }
+  // The writers index every column by the first one's length.
+  for (const auto& c : columns)
+    if (c.size() != columns.front().size()) in.fail("columns of unequal lengths");
   return columns;
 }
 
@@ -131,11 +146,13 @@ void put_frames(Out& o, const FrameSet& f) {
   o.str(f.camera_json);
 }
 
-FrameSet get_frames(In& in, const std::string& what) {
+FrameSet get_frames(In& in) {
   FrameSet f;
-  f.columns = get_columns(in, what);
+  f.columns = get_columns(in);
   const std::uint64_t w = in.u64(), h = in.u64();
-  if (w > 16384 || h > 16384) in.fail("frames of " + std::to_string(w) + "x" + std::to_string(h));
+  const bool sized = w >= 1 && w <= 16384 && h >= 1 && h <= 16384;
+  if ((f.count() > 0 && !sized) || w > 16384 || h > 16384)
+    in.fail("frames of " + std::to_string(w) + "x" + std::to_string(h));
   f.width_px = static_cast<int>(w);
   f.height_px = static_cast<int>(h);
   const std::size_t n = f.count(), bytes = f.frame_bytes();
@@ -144,10 +161,13 @@ FrameSet get_frames(In& in, const std::string& what) {
     f.chunks.resize(in.count(8));
     if (f.chunks.size() != n) in.fail("a frame count unlike its columns'");
     for (auto& k : f.chunks) k = in.str();
-    f.rgb.resize(n * bytes);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::string frame = codec::decode({f.chunks[k]}, 1, bytes, false, what + ": frames");
-      std::memcpy(f.rgb.data() + k * bytes, frame.data(), bytes);
+    try {
+      for (const auto& k : f.chunks) codec::check_inflatable(k.size(), bytes, "frames");
+      f.rgb.resize(n * bytes);
+      for (std::size_t k = 0; k < n; ++k)
+        codec::decode_into({f.chunks[k]}, 1, bytes, false, "frames", f.rgb.data() + k * bytes);
+    } catch (const std::runtime_error& e) {
+      in.fail(e.what());
     }
   } else {
     const std::string_view raw = in.take(n * bytes);
@@ -196,13 +216,13 @@ TrialRecord deserialize_record(std::string_view bytes, const std::string& what) 
   r.reason = in.str();
   r.drawn.resize(in.count(8));
   for (auto& d : r.drawn) d = in.str();
-  r.recording = get_columns(in, what);
-  r.truth = get_columns(in, what);
-  r.frames = get_frames(in, what);
+  r.recording = get_columns(in);
+  r.truth = get_columns(in);
+  r.frames = get_frames(in);
   r.labels.resize(in.count(8 + 8 + 8));
   for (auto& l : r.labels) {
-    l.path = in.str();
-    l.unit = in.str();
+    l.path = in.text(kMaxNameBytes);
+    l.unit = in.text(kMaxNameBytes);
     l.value = in.f64();
   }
   r.truth_json = in.str();

@@ -1,6 +1,7 @@
 #include "gyrorig/dataset/record_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <sys/uio.h>
 #include <unistd.h>
 
@@ -13,6 +14,8 @@
 
 #include "chunk_codec.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/version.hpp"
+#include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/sha256.hpp"
 
@@ -28,6 +31,7 @@ constexpr std::size_t kMaxHeaderBytes = 65536;
 
 std::string header_line(const RecordFileHeader& h) {
   return nlohmann::json{{"format", kRecordFileFormat},
+                        {"gyrorig_version", h.gyrorig_version},
                         {"dataset_sha256", h.dataset_sha256},
                         {"spec_file", h.spec_file},
                         {"trials", h.trials},
@@ -44,9 +48,16 @@ RecordFileHeader parse_header(const std::string& line, const std::string& where)
       throw core::InputError(where + ": format " + j.at("format").dump() + ", not " +
                              kRecordFileFormat);
     RecordFileHeader h;
+    h.gyrorig_version = j.at("gyrorig_version").get<std::string>();
     h.dataset_sha256 = j.at("dataset_sha256").get<std::string>();
     h.spec_file = j.at("spec_file").get<std::string>();
+    // A float or a negative number would not convert (UB past size_t's range).
+    if (!j.at("trials").is_number_unsigned())
+      throw core::InputError(where + ": trials must be a whole number of at least 0");
     h.trials = j.at("trials").get<std::size_t>();
+    if (h.trials > kMaxTrials)  // a count that sizes tables: bounded as a spec's is
+      throw core::InputError(where + ": " + std::to_string(h.trials) + " trials, more than " +
+                             std::to_string(kMaxTrials));
     h.shard = j.at("shard").get<std::string>();
     h.compress = j.at("compress").get<bool>();
     return h;
@@ -69,11 +80,11 @@ std::string dataset_identity(const DatasetSpec& spec) {
 }
 
 bool RecordFileHeader::operator==(const RecordFileHeader& o) const {
-  return dataset_sha256 == o.dataset_sha256 && trials == o.trials && shard == o.shard &&
-         compress == o.compress;
+  return gyrorig_version == o.gyrorig_version && dataset_sha256 == o.dataset_sha256 &&
+         trials == o.trials && shard == o.shard && compress == o.compress;
 }
 
-std::optional<RecordFileIndex> scan_record_file(const fs::path& path) {
+std::optional<RecordFileIndex> scan_record_file(const fs::path& path, ScanMode mode) {
   std::error_code ec;
   if (!fs::exists(path, ec)) return std::nullopt;
   std::ifstream in(path, std::ios::binary);
@@ -88,15 +99,27 @@ std::optional<RecordFileIndex> scan_record_file(const fs::path& path) {
   const std::uint64_t size = fs::file_size(path);
   std::uint64_t at = line.size() + 1;
   char head[kFrameHead];
-  while (at + kFrameHead <= size) {
+  std::string payload;
+  // A journal ends at its first frame that is not whole (torn by a kill, garbled by a crash):
+  // what follows is made again. A shard's published file must be whole.
+  const auto bad = [&](const std::string& why) {
+    if (mode == ScanMode::kJournal) return true;
+    throw core::InputError(path.string() + ": the frame at byte " + std::to_string(at) + " " + why);
+  };
+  while (at < size) {
     in.seekg(static_cast<std::streamoff>(at));
-    if (!in.read(head, kFrameHead)) break;
-    const std::string where = path.string() + ": the frame at byte " + std::to_string(at);
-    if (std::memcmp(head, kMagic, 4) != 0) throw core::InputError(where + " is not a frame");
+    if (at + kFrameHead > size || !in.read(head, kFrameHead)) {
+      if (bad("is cut short")) break;
+    }
+    if (std::memcmp(head, kMagic, 4) != 0 && bad("is not a frame")) break;
     const auto id = load<std::uint64_t>(head + 4), length = load<std::uint64_t>(head + 12);
-    if (length > kMaxRecordBytes)
-      throw core::InputError(where + ": a record of " + std::to_string(length) + " bytes");
-    if (at + kFrameHead + length > size) break;  // torn: the run was killed writing it
+    if ((length > kMaxRecordBytes || at + kFrameHead + length > size) && bad("is cut short")) break;
+    payload.resize(static_cast<std::size_t>(length));
+    if (!in.read(payload.data(), static_cast<std::streamsize>(length)) ||
+        load<std::uint32_t>(head + 20) != codec::crc32(payload)) {
+      if (bad("differs from its CRC-32")) break;
+    }
+    const std::string where = path.string() + ": the frame at byte " + std::to_string(at);
     if (id >= index.header.trials)
       throw core::InputError(where + ": trial " + std::to_string(id) + " is not in the dataset");
     if (!index.records.emplace(id, RecordLocation{at + kFrameHead, length, head[24] != 0}).second)
@@ -110,25 +133,42 @@ std::optional<RecordFileIndex> scan_record_file(const fs::path& path) {
 TrialRecord read_record(const RecordFileIndex& index, std::size_t id) {
   const auto it = index.records.find(id);
   const std::string what = index.path.string() + ": trial " + std::to_string(id);
-  if (it == index.records.end()) throw std::runtime_error(what + " is not in the file");
+  if (it == index.records.end()) throw std::logic_error(what + " is not in the file");
   std::ifstream in(index.path, std::ios::binary);
   in.seekg(static_cast<std::streamoff>(it->second.offset - 4 - 1));
   char crc_failed[5];
   std::string payload(static_cast<std::size_t>(it->second.size), '\0');
   if (!in.read(crc_failed, 5) ||
       !in.read(payload.data(), static_cast<std::streamsize>(payload.size())))
-    throw std::runtime_error(what + ": cannot be read");
+    throw core::InputError(what + ": cannot be read");
   if (load<std::uint32_t>(crc_failed) != codec::crc32(payload))
-    throw std::runtime_error(what + ": its CRC-32 differs (the file was changed)");
+    throw core::InputError(what + ": its CRC-32 differs (the file was changed)");
   TrialRecord r = deserialize_record(payload, what);
   if (r.id != id)
-    throw std::runtime_error(what + ": the record inside is trial " + std::to_string(r.id));
+    throw core::InputError(what + ": the record inside is trial " + std::to_string(r.id));
   return r;
+}
+
+void check_record(const DatasetSpec& spec, const TrialRecord& r, std::size_t id,
+                  const std::string& what) {
+  const auto fail = [&](const std::string& why) {
+    throw core::InputError(what + ": not a trial of this dataset: " + why);
+  };
+  if (r.id != id) fail("it is trial " + std::to_string(r.id));
+  if (r.status != "ok" && r.status != "failed") fail("status '" + r.status + "'");
+  if (r.split != split_of(spec.split, id)) fail("split '" + r.split + "'");
+  if (r.drawn.size() != spec.params.size()) fail(std::to_string(r.drawn.size()) + " drawn values");
+  if (r.key_labels.size() != key_label_names(spec).size())
+    fail(std::to_string(r.key_labels.size()) + " key labels");
 }
 
 RecordFileWriter::RecordFileWriter(const fs::path& path, const RecordFileHeader& header)
     : path_(path) {
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // A new inode, never the old one truncated: a shard's published trials.records may be a
+  // hard link to the journal of its run.
+  std::error_code ec;
+  fs::remove(path_, ec);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd_ < 0)
     throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
   const std::string line = header_line(header);
@@ -137,6 +177,16 @@ RecordFileWriter::RecordFileWriter(const fs::path& path, const RecordFileHeader&
 }
 
 RecordFileWriter::RecordFileWriter(const RecordFileIndex& index) : path_(index.path) {
+  struct stat st {};
+  if (::stat(path_.c_str(), &st) == 0 && st.st_nlink > 1) {
+    // Linked to a published shard's trials.records (its journal's removal failed): continue
+    // a copy, so the published file stays as its manifest says.
+    const fs::path copy = path_.string() + ".copy";
+    std::error_code ec;
+    fs::copy_file(path_, copy, fs::copy_options::overwrite_existing, ec);
+    if (!ec) fs::rename(copy, path_, ec);
+    if (ec) throw std::runtime_error("cannot continue " + path_.string() + ": " + ec.message());
+  }
   std::error_code ec;
   fs::resize_file(path_, index.end, ec);  // the torn tail of a killed run
   if (ec) throw std::runtime_error("cannot continue " + path_.string() + ": " + ec.message());
@@ -150,7 +200,23 @@ RecordFileWriter::~RecordFileWriter() {
   if (fd_ >= 0) ::close(fd_);
 }
 
+void RecordFileWriter::close() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ < 0) return;
+  const int fd = fd_;
+  fd_ = -1;
+  // On disk before a shard publishes it (a crash after publishing must not lose it), and the
+  // close's own error (NFS, quotas) reported.
+  if (::fdatasync(fd) != 0 || ::close(fd) != 0)
+    throw std::runtime_error("cannot write " + path_.string() + ": " + std::strerror(errno));
+}
+
 RecordLocation RecordFileWriter::append(std::size_t id, bool failed, std::string_view payload) {
+  if (payload.size() > kMaxRecordBytes) {
+    throw std::runtime_error(path_.string() + ": trial " + std::to_string(id) + "'s record of " +
+                             std::to_string(payload.size()) +
+                             " bytes is more than a record file holds");
+  }
   char head[kFrameHead];
   const std::uint64_t id64 = id, length = payload.size();
   const std::uint32_t crc = codec::crc32(payload);
@@ -160,6 +226,7 @@ RecordLocation RecordFileWriter::append(std::size_t id, bool failed, std::string
   std::memcpy(head + 20, &crc, 4);
   head[24] = failed ? 1 : 0;
   const std::lock_guard<std::mutex> lock(mutex_);
+  if (fd_ < 0) throw std::logic_error(path_.string() + ": appended to after close()");
   // The head and the payload in one call, without copying the payload behind the head.
   iovec parts[2] = {{head, kFrameHead}, {const_cast<char*>(payload.data()), payload.size()}};
   std::size_t done = 0;

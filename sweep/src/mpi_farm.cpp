@@ -1,6 +1,8 @@
 #include "gyrorig/sweep/mpi_farm.hpp"
 
 #include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 #ifdef GYRORIG_HAVE_MPI
@@ -28,6 +30,11 @@ void worker(const std::function<std::string(std::size_t)>& work) {
     MPI_Recv(&index, 1, MPI_UINT64_T, 0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
     if (st.MPI_TAG == kTagStop) return;
     const std::string text = work(static_cast<std::size_t>(index));
+    if (text.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
+      std::fprintf(stderr, "gyrorig: a result of %zu bytes is more than MPI sends at once\n",
+                   text.size());
+      MPI_Abort(MPI_COMM_WORLD, 2);
+    }
     send_index(index, 0, kTagResult);
     MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
   }
@@ -67,6 +74,17 @@ void MpiSession::abort(int status) const {
   throw std::runtime_error("MPI_Abort returned");
 }
 
+std::string mpi_broadcast(const MpiSession&, const std::string& text) {
+  std::uint64_t size = text.size();
+  MPI_Bcast(&size, 1, MPI_UINT64_T, 0, MPI_COMM_WORLD);
+  if (size > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+    throw std::runtime_error("mpi_broadcast: too long");
+  std::string out = text;
+  out.resize(static_cast<std::size_t>(size));
+  MPI_Bcast(out.data(), static_cast<int>(size), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return out;
+}
+
 void mpi_farm(const MpiSession& session, const std::vector<std::size_t>& todo,
               const std::function<std::string(std::size_t)>& work,
               const std::function<void(std::size_t, const std::string&)>& on_result) {
@@ -102,6 +120,9 @@ MpiSession::MpiSession() {
 }
 MpiSession::~MpiSession() = default;
 void MpiSession::abort(int) const { throw std::runtime_error("built without MPI"); }
+std::string mpi_broadcast(const MpiSession&, const std::string&) {
+  throw std::runtime_error("built without MPI");
+}
 void mpi_farm(const MpiSession&, const std::vector<std::size_t>&,
               const std::function<std::string(std::size_t)>&,
               const std::function<void(std::size_t, const std::string&)>&) {

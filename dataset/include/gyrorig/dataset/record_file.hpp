@@ -31,11 +31,12 @@ inline constexpr std::uint64_t kMaxRecordBytes = std::uint64_t{1} << 32;
 std::string dataset_identity(const DatasetSpec& spec);
 
 struct RecordFileHeader {
-  std::string dataset_sha256;  // dataset_identity()
-  std::string spec_file;       // the spec's absolute path, for merge
-  std::size_t trials = 0;      // the dataset's trial count
-  std::string shard;           // "K/N", or "" for every trial
-  bool compress = true;        // whether the columns hold their chunks
+  std::string gyrorig_version;  // of the binary that made the records (core::kVersion)
+  std::string dataset_sha256;   // dataset_identity()
+  std::string spec_file;        // the spec's absolute path, for merge
+  std::size_t trials = 0;       // the dataset's trial count
+  std::string shard;            // "K/N", or "" for every trial
+  bool compress = true;         // whether the columns hold their chunks
   bool operator==(const RecordFileHeader& o) const;
 };
 
@@ -43,7 +44,7 @@ std::string serialize_record(const TrialRecord& record);
 // The same into `out` (cleared first): a writer that keeps one buffer allocates it once, not a
 // megabyte per trial (each a fresh mmap, page faults and all).
 void serialize_record(const TrialRecord& record, std::string& out);
-// Throws std::runtime_error naming `what` for bytes that are not one whole record.
+// Throws core::InputError naming `what` for bytes that are not one whole record.
 TrialRecord deserialize_record(std::string_view bytes, const std::string& what);
 
 struct RecordLocation {
@@ -59,13 +60,26 @@ struct RecordFileIndex {
   std::uint64_t end = 0;                          // the end of the last whole frame
 };
 
-// nullopt when `path` does not exist. core::InputError naming the file for another format, a
-// malformed header, a frame that is not one (before the torn tail), an id out of range or
-// written twice.
-std::optional<RecordFileIndex> scan_record_file(const std::filesystem::path& path);
+// kJournal: the file ends at its first frame that is not whole and matching its CRC-32 (a
+// kill's torn tail, a crash's garbled one); what follows is made again. kPublished (a shard's
+// trials.records): such a frame is an error.
+enum class ScanMode { kJournal, kPublished };
 
-// Trial `id`'s record, its CRC checked. std::runtime_error if it is not in the file or differs.
+// nullopt when `path` does not exist. core::InputError naming the file for another format, a
+// malformed header, a bad frame (kPublished), an id out of range or written twice. Reads the
+// whole file (every CRC).
+std::optional<RecordFileIndex> scan_record_file(const std::filesystem::path& path,
+                                                ScanMode mode = ScanMode::kJournal);
+
+// Trial `id`'s record, its CRC checked: core::InputError if it cannot be read, differs from
+// its CRC or is not a record; std::logic_error if `id` is not in the index.
 TrialRecord read_record(const RecordFileIndex& index, std::size_t id);
+
+// A record read back fits the dataset it is joined to: trial `id` of `spec`, its split and
+// its drawn and key values as many as the spec's (the writers index them so). Throws
+// core::InputError naming `what`. A CRC is no signature: a crafted file passes it.
+void check_record(const DatasetSpec& spec, const TrialRecord& record, std::size_t id,
+                  const std::string& what);
 
 class RecordFileWriter {
  public:
@@ -77,8 +91,12 @@ class RecordFileWriter {
   RecordFileWriter(const RecordFileWriter&) = delete;
   RecordFileWriter& operator=(const RecordFileWriter&) = delete;
 
-  // Thread-safe; returns where the payload went. std::runtime_error if it cannot be written.
+  // Thread-safe; returns where the payload went. std::runtime_error if it cannot be written
+  // or is over kMaxRecordBytes.
   RecordLocation append(std::size_t id, bool failed, std::string_view payload);
+
+  // Flushes to disk and closes, reporting what fails (the destructor cannot).
+  void close();
 
  private:
   std::filesystem::path path_;

@@ -30,6 +30,10 @@ class MpiSession {
   int rank_ = 0, size_ = 1;
 };
 
+// Rank 0's `text` on every rank (MPI_Bcast; every rank must call it at the same point): what
+// the ranks check they agree on before any work, e.g. the identity of what they compute.
+std::string mpi_broadcast(const MpiSession& session, const std::string& text);
+
 // On rank 0: every index of `todo` is worked exactly once, by another rank (or by rank 0
 // itself when it is alone), and on_result(index, text) is called on rank 0, one call at a
 // time, as results arrive. On the other ranks: work(index) for each index received, until
