@@ -21,7 +21,7 @@ struct DatasetArgs {
   std::optional<std::string> shard, merge_spec;
   std::vector<std::string> merge_dirs;
   int threads = 0;
-  bool no_compress = false, resume = false, mpi = false, no_journal = false;
+  bool no_compress = false, resume = false, mpi = false, no_journal = false, no_figures = false;
 };
 
 dataset::Format format_of(const std::string& f) {
@@ -40,6 +40,7 @@ DatasetCommandOptions command_options(const DatasetArgs& args) {
   o.build.compress = !args.no_compress;
   o.build.resume = args.resume;
   o.build.keep_journal = !args.no_journal;
+  o.figures = !args.no_figures;
   if (args.shard) o.build.shard = sweep::parse_shard(*args.shard);
   if (args.no_journal && (args.resume || args.shard || args.mpi))
     throw InputError("--no-journal: --resume, --shard and --mpi need the trials' records");
@@ -79,6 +80,7 @@ void add_output_options(CLI::App* cmd, DatasetArgs& args) {
       ->check(CLI::IsMember({"hdf5", "csv", "both"}));
   cmd->add_option("--threads", args.threads, "Threads (0: one per core)")
       ->check(CLI::Range(0, 1024));
+  cmd->add_flag("--no-figures", args.no_figures, "No DIR/overview.png");
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <chrono>
 
 #include "commands.hpp"
+#include "figures_dataset.hpp"
 #include "gyrorig/core/version.hpp"
 #include "gyrorig/io/manifest.hpp"
 #include "gyrorig/io/output_folder.hpp"
@@ -64,6 +65,7 @@ void build_and_publish(const dataset::DatasetSpec& spec, const DatasetCommandOpt
     summary = dataset::build_dataset(spec, out.staging(), b);
   }
   if (b.shard) stage_shard_records(b.journal, out.staging());
+  if (!b.shard && o.figures) dataset_overview_figure(out.staging(), spec, summary.rows);
   out.publish();
   // Published: the journal is the dataset's second copy, no longer needed to resume.
   std::error_code ec;
@@ -185,6 +187,7 @@ void merge_dataset_shards(const std::vector<fs::path>& shard_dirs,
     b.progress = [&](std::size_t done) { progress.items_done(done); };
     summary = dataset::merge_dataset(spec, shards, out.staging(), b);
   }
+  if (options.figures) dataset_overview_figure(out.staging(), spec, summary.rows);
   out.publish();
   print_summary(spec, summary, start, options.out,
                 fmt::format(" from {} shards", shard_dirs.size()));

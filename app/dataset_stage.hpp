@@ -16,6 +16,7 @@ struct DatasetCommandOptions {
   dataset::BuildOptions build;  // threads, format, compress, resume, shard
   std::string format_name;      // as --format says it (for the datasheet's rebuild command)
   bool mpi = false;
+  bool figures = true;  // DIR/overview.png
 };
 
 void run_dataset_command(const dataset::DatasetSpec& spec, const DatasetCommandOptions& options);

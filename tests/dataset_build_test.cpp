@@ -8,6 +8,7 @@
 #include "dataset_fixture.hpp"
 #include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/sha256.hpp"
+#include "gyrorig/renders_gl/png.hpp"
 
 namespace gyrorig::testing {
 namespace {
@@ -45,6 +46,29 @@ TEST(DatasetBuild, TheDatasheetsRebuildCommandMakesTheSameFile) {
         sheet, std::regex("\\| " + split + " \\| [0-9.]+ \\| " + std::to_string(n) + " \\|")))
         << split;
   }
+}
+
+TEST(DatasetBuild, TheOverviewFigureHasAPanelPerDrawnParameterAndOneOfTheKcError) {
+  const auto& d = small_dataset();
+  ASSERT_EQ(d.run_two.status, 0) << d.run_two.err;
+  const renders::RgbImage img = renders::read_png(d.two / "overview.png");
+  // Three drawn parameters and the least-squares error: four panels stacked, each with its
+  // bars in the figures' blue (31, 119, 180).
+  std::vector<int> blue(4, 0);
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      const std::uint8_t* p = img.at(x, y);
+      if (p[0] == 31 && p[1] == 119 && p[2] == 180)
+        ++blue[static_cast<std::size_t>(4 * y / img.height)];
+    }
+  }
+  for (int panel = 0; panel < 4; ++panel)
+    EXPECT_GT(blue[static_cast<std::size_t>(panel)], 500) << panel;
+  TempDir dir("dataset_no_figures");
+  const auto r = run_gyrorig("dataset " + d.spec.string() + " --no-figures --out " + dir.str());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "overview.png"));
+  EXPECT_TRUE(read_text(dir.path() / "dataset.h5") == read_text(d.two / "dataset.h5"));
 }
 
 TEST(DatasetBuild, TheCsvLayoutListsEveryFileWithItsHashAndATrialsRecordingAsSimulateWritesIt) {

@@ -124,6 +124,7 @@ void write_batch(const Pass& p, const std::vector<std::size_t>& ids, std::size_t
     if (!r) failed = p.kept.file_of(id)->records.at(id).failed;
     if (p.writers.h5) p.writers.h5->add(*r);
     if (p.writers.csv) p.writers.csv->add(*r);
+    if (r) p.summary.rows.push_back({id, r->split, r->status, r->drawn, r->key_labels});
     if (b.made[k]) {
       if (p.journal) {
         serialize_record(*r, p.buffer);

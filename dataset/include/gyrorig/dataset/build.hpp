@@ -42,6 +42,14 @@ struct BuildOptions {
   const sweep::MpiSession* mpi = nullptr;  // rank 0 of the ranks making the trials
 };
 
+// What the index says of a trial (its /index row), for the command's overview figure.
+struct TrialRow {
+  std::size_t id = 0;
+  std::string split, status;
+  std::vector<std::string> drawn;  // per spec param
+  std::vector<double> key_labels;  // key_label_names()
+};
+
 struct BuildSummary {
   std::size_t trials = 0, failed = 0, kept = 0;   // kept: from the journal of an earlier run
   std::array<std::size_t, 3> per_split{0, 0, 0};  // train, val, test
@@ -49,6 +57,7 @@ struct BuildSummary {
   // Wall time in the trials (on the threads) and in the writers (one thread, in id order),
   // so the writer's share of the run is measured, not guessed.
   double compute_s = 0.0, write_s = 0.0;
+  std::vector<TrialRow> rows;  // every trial written, in id order (none for a shard)
 };
 
 // The record file header of a run of `spec` with these options.
