@@ -12,7 +12,9 @@
 
 namespace gyrorig::dataset {
 
-inline constexpr const char* kDatasetFormat = "gyrorig-dataset/1";
+// 2: the labels one table per trial, vectors one row per element, frames (was 1: a dataset
+// per label, under labels/ groups).
+inline constexpr const char* kDatasetFormat = "gyrorig-dataset/2";
 inline constexpr const char* kDatasetH5 = "dataset.h5";
 
 struct Hdf5Options {
