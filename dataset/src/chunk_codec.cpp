@@ -109,17 +109,12 @@ void decode_into(const std::vector<std::string>& chunks, std::size_t n, std::siz
   }
 }
 
-std::string decode(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
-                   bool shuffle, const std::string& what) {
-  const std::size_t per = chunk_elements(n);
-  if (chunks.size() != (n + per - 1) / per) {
-    throw std::runtime_error(what + ": " + std::to_string(chunks.size()) + " chunks for " +
-                             std::to_string(n) + " elements");
-  }
-  for (const auto& c : chunks) check_inflatable(c.size(), per * element_size, what);
-  std::string out(n * element_size, '\0');
-  decode_into(chunks, n, element_size, shuffle, what, reinterpret_cast<unsigned char*>(out.data()));
-  return out;
+std::vector<std::string> encode_frames(const std::uint8_t* rgb, std::size_t frames,
+                                       std::size_t frame_bytes) {
+  std::vector<std::string> chunks;
+  for (std::size_t k = 0; k < frames; ++k)
+    chunks.push_back(encode(rgb + k * frame_bytes, 1, frame_bytes, false).front());
+  return chunks;
 }
 
 std::uint32_t crc32(std::string_view bytes) {

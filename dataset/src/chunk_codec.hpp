@@ -29,17 +29,20 @@ std::vector<std::string> encode(const void* data, std::size_t n, std::size_t ele
 // Deflate's largest ratio (258-byte matches in about 2 bits each), with margin.
 inline constexpr std::size_t kMaxInflateRatio = 1100;
 
-// The inverse: `n` elements back from encode's chunks. Throws std::runtime_error naming
-// `what` for a chunk that does not inflate to a whole chunk, or one too small to (checked
-// before anything is allocated).
-std::string decode(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
-                   bool shuffle, const std::string& what);
-// The same into `out`, which holds n * element_size bytes.
+// The inverse: `n` elements back from encode's chunks into `out` (n * element_size bytes).
+// Throws std::runtime_error naming `what` for a chunk that does not inflate to a whole chunk,
+// or one too small to (checked before anything is inflated).
 void decode_into(const std::vector<std::string>& chunks, std::size_t n, std::size_t element_size,
                  bool shuffle, const std::string& what, unsigned char* out);
+
 // Throws std::runtime_error naming `what` if a chunk of `compressed` bytes cannot inflate to
 // `bytes` (deflate's ratio): checked before anything that size is allocated.
 void check_inflatable(std::size_t compressed, std::size_t bytes, const std::string& what);
+
+// Frames of `frame_bytes` each, one deflated chunk per frame (a reader takes one frame
+// without inflating the others).
+std::vector<std::string> encode_frames(const std::uint8_t* rgb, std::size_t frames,
+                                       std::size_t frame_bytes);
 
 // CRC-32 (zlib's), for frames of the record files.
 std::uint32_t crc32(std::string_view bytes);

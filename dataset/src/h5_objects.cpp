@@ -29,12 +29,13 @@ H5::StrType text_type(const std::string& text) {
   return H5::StrType(H5::PredType::C_S1, std::max<std::size_t>(text.size(), 1));
 }
 
-// Each chunk at its offset, as codec::encode made it (no filter skipped).
-void write_chunks(const H5::DataSet& d, const std::vector<std::string>& chunks, std::size_t n) {
-  const std::size_t per = codec::chunk_elements(n);
+// Each chunk at its offset, as codec::encode made it (no filter skipped): chunk c starts at
+// element c * per of the first dimension and at 0 in the others (up to the frames' four).
+void write_chunks(const H5::DataSet& d, const std::vector<std::string>& chunks, std::size_t per) {
+  hsize_t offset[4] = {0, 0, 0, 0};
   for (std::size_t c = 0; c < chunks.size(); ++c) {
-    const hsize_t offset = c * per;
-    if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, &offset, chunks[c].size(), chunks[c].data()) < 0)
+    offset[0] = c * per;
+    if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, offset, chunks[c].size(), chunks[c].data()) < 0)
       throw H5::DataSetIException("write_chunks", "H5Dwrite_chunk failed");
   }
 }
@@ -93,7 +94,8 @@ void write_column(const H5::Group& group, const Column& c, bool compress) {
   H5::DataSet d = group.createDataSet(c.name, file_type, space,
                                       compress && n > 0 ? chunked(n, true) : untimed());
   if (n > 0 && compress) {
-    write_chunks(d, c.chunks.empty() ? codec::encode(data, n, 8, true) : c.chunks, n);
+    write_chunks(d, c.chunks.empty() ? codec::encode(data, n, 8, true) : c.chunks,
+                 codec::chunk_elements(n));
   } else if (n > 0) {
     d.write(data, ints ? H5::PredType::NATIVE_INT64 : H5::PredType::NATIVE_DOUBLE);
   }
@@ -127,7 +129,7 @@ void write_label_table(const H5::Group& group, const std::string& name,
   H5::DataSet d = group.createDataSet(name, type, H5::DataSpace(1, &n),
                                       compress && n > 0 ? chunked(n, false) : untimed());
   if (n > 0 && compress) {
-    write_chunks(d, codec::encode(rows.data(), n, row, false), n);
+    write_chunks(d, codec::encode(rows.data(), n, row, false), codec::chunk_elements(n));
   } else if (n > 0) {
     d.write(rows.data(), type);
   }
@@ -146,17 +148,10 @@ void write_frames(const H5::Group& group, const FrameSet& f, bool compress) {
   }
   H5::DataSet d = group.createDataSet("rgb", H5::PredType::STD_U8LE, H5::DataSpace(4, dims), p);
   if (compress && f.count() > 0) {
-    std::vector<std::string> made;
-    const auto& chunks = f.chunks.empty() ? made : f.chunks;
-    for (std::size_t k = 0; f.chunks.empty() && k < f.count(); ++k) {
-      made.push_back(
-          codec::encode(f.rgb.data() + k * f.frame_bytes(), 1, f.frame_bytes(), false).front());
-    }
-    for (std::size_t k = 0; k < chunks.size(); ++k) {
-      const hsize_t offset[4] = {k, 0, 0, 0};
-      if (H5Dwrite_chunk(d.getId(), H5P_DEFAULT, 0, offset, chunks[k].size(), chunks[k].data()) < 0)
-        throw H5::DataSetIException("write_frames", "H5Dwrite_chunk failed");
-    }
+    write_chunks(d,
+                 f.chunks.empty() ? codec::encode_frames(f.rgb.data(), f.count(), f.frame_bytes())
+                                  : f.chunks,
+                 1);
   } else if (f.count() > 0) {
     d.write(f.rgb.data(), H5::PredType::NATIVE_UINT8);
   }

@@ -102,28 +102,39 @@ std::vector<Column> get_columns(In& in) {
     c.unit = in.text(kMaxNameBytes);
     const bool ints = in.u8() != 0;
     const std::uint64_t n = in.u64();
-    std::string bytes;
-    if (in.u8() != 0) {
+    const bool chunked = in.u8() != 0;
+    if (!chunked && n > in.left() / 8) in.fail("column " + c.name + "'s length");
+    if (chunked) {
       c.chunks.resize(in.count(8));
       for (auto& k : c.chunks) k = in.str();
-      // Chunks inflate to n elements: n is bounded by the chunks' count before it is used.
+      // Chunks inflate to n elements: n is bounded by the chunks' count and their sizes
+      // before the column is allocated.
       if (n > c.chunks.size() * codec::kChunkElements || n > kMaxColumnElements)
         in.fail("column " + c.name + "'s length");
       try {
-        bytes = codec::decode(c.chunks, static_cast<std::size_t>(n), 8, true, c.name);
+        for (const auto& k : c.chunks)
+          codec::check_inflatable(k.size(), codec::chunk_elements(n) * 8, c.name);
       } catch (const std::runtime_error& e) {
         in.fail(e.what());
       }
-    } else {
-      if (n > in.left() / 8) in.fail("column " + c.name + "'s length");
-      bytes = std::string(in.take(n * 8));
     }
+    // Inflated (or copied) straight into the column.
+    unsigned char* out = nullptr;
     if (ints) {
       c.ints.resize(static_cast<std::size_t>(n));
-      std::memcpy(c.ints.data(), bytes.data(), bytes.size());
+      out = reinterpret_cast<unsigned char*>(c.ints.data());
     } else {
       c.values.resize(static_cast<std::size_t>(n));
-      std::memcpy(c.values.data(), bytes.data(), bytes.size());
+      out = reinterpret_cast<unsigned char*>(c.values.data());
+    }
+    if (!chunked) {
+      if (n > 0) std::memcpy(out, in.take(n * 8).data(), n * 8);
+      continue;
+    }
+    try {
+      codec::decode_into(c.chunks, static_cast<std::size_t>(n), 8, true, c.name, out);
+    } catch (const std::runtime_error& e) {
+      in.fail(e.what());
     }
   }
   // The writers index every column by the first one's length.

@@ -87,14 +87,8 @@ void compress_record(TrialRecord& r) {
                             : codec::encode(c.values.data(), c.values.size(), 8, true);
     }
   }
-  // A frame per chunk: a reader takes one frame without inflating the others.
   auto& f = r.frames;
-  if (f.chunks.empty()) {
-    for (std::size_t k = 0; k < f.count(); ++k) {
-      f.chunks.push_back(
-          codec::encode(f.rgb.data() + k * f.frame_bytes(), 1, f.frame_bytes(), false).front());
-    }
-  }
+  if (f.chunks.empty()) f.chunks = codec::encode_frames(f.rgb.data(), f.count(), f.frame_bytes());
 }
 
 }  // namespace gyrorig::dataset
