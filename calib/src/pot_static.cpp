@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gyrorig/core/error.hpp"
+#include "normal_equations.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -48,7 +49,7 @@ Poly fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int orde
   const Eigen::VectorXd b = A.colPivHouseholderQr().solve(y);
   const double sse = (y - A * b).squaredNorm();
   const double dof = static_cast<double>(x.size() - order - 1);
-  const Eigen::MatrixXd AtA = A.transpose() * A;
+  const Eigen::MatrixXd AtA = gram(A);
   const Eigen::MatrixXd cov_b =
       AtA.ldlt().solve(Eigen::MatrixXd::Identity(order + 1, order + 1)) * (sse / dof);
   Eigen::VectorXd d(order + 1);
@@ -166,8 +167,8 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   }
   if (n < order + 2 || static_cast<int>(p.angles.size()) < order + 1) {
     throw core::InputError("pot static table: " + std::to_string(n) + " points at " +
-                     std::to_string(p.angles.size()) + " angles are too few for an order-" +
-                     std::to_string(order) + " fit; hold the pendulum at more angles");
+                           std::to_string(p.angles.size()) + " angles are too few for an order-" +
+                           std::to_string(order) + " fit; hold the pendulum at more angles");
   }
 
   PotFit fit;

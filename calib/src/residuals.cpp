@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gyrorig/calib/stats.hpp"
+#include "normal_equations.hpp"
 
 namespace gyrorig::calib {
 
@@ -28,9 +29,9 @@ ResidualAnalysis analyze_residuals(const Eigen::Ref<const Eigen::VectorXd>& e,
     scale(j) = std::max(1e-300, X.col(j).cwiseAbs().maxCoeff());
     X.col(j) /= scale(j);
   }
-  const Eigen::MatrixXd XtX = X.transpose() * X;
+  const Eigen::MatrixXd XtX = gram(X);
   const Eigen::LDLT<Eigen::MatrixXd> ldlt(XtX);
-  const Eigen::VectorXd b = ldlt.solve(X.transpose() * e);
+  const Eigen::VectorXd b = ldlt.solve(cross(X, e));
   const Eigen::VectorXd fitted = X * b;
   const double sse = (e - fitted).squaredNorm();
   const double sst = (e.array() - e.mean()).square().sum();

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gyrorig/core/error.hpp"
+#include "normal_equations.hpp"
 
 namespace gyrorig::calib {
 
@@ -20,9 +21,9 @@ ZeroRateScale zero_rate_scale(const Eigen::VectorXd& omega_dps, const Eigen::Vec
   X.col(0).setOnes();
   X.col(1) = omega_dps / peak;
   X.col(2) = X.col(1).array().cube().matrix();
-  const Eigen::Matrix3d XtX = X.transpose() * X;
+  const Eigen::Matrix3d XtX = gram(X);
   const Eigen::LDLT<Eigen::Matrix3d> ldlt(XtX);
-  const Eigen::Vector3d b = ldlt.solve(X.transpose() * V);
+  const Eigen::Vector3d b = ldlt.solve(cross(X, V));
   // c's variance by Newey-West (Bartlett weights over hac_lags): the residual is coloured
   // (the ZPLP, the differentiated pot), and what matters is its spectrum where u^3 has
   // power (the swing's frequency and its third harmonic), not at DC, so no single
