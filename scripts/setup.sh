@@ -15,6 +15,7 @@ packages=(
   libopenmpi-dev openmpi-bin
   libhdf5-dev libdeflate-dev python3-h5py python3-pandas
   libgtest-dev libgmock-dev libbenchmark-dev
+  qemu-user  # RunBytes.AnOlderCpuWritesThePromisedOutputsToo: the binary as a CPU without AVX or FMA
   # The Python module (python/) and its tests, and validate's external calibrator test (numpy):
   # Debian's interpreter and packages.
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
