@@ -5,6 +5,7 @@
 
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/sensors/expected_calibration.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "json_write.hpp"
 
@@ -20,33 +21,20 @@ namespace {
 json pot_truth(const scene::Scene& scene, double rate_Hz) {
   const auto& s = scene.sensors;
   const sensors::Potentiometer pot(s.potentiometer, s.opamp, rate_Hz);
-  constexpr double d = core::kRadPerDeg;
-  // The noise-free transfer at the static calibration's angles, and its least-squares line:
-  // what a perfect static calibration would find.
+  const sensors::PotStaticExpectation e = sensors::expected_pot_static(pot, s.pot_static);
   json table = json::array();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const auto angles = sensors::pot_static_angles_deg(s.pot_static);
-  for (const double a : angles) {
-    const double v = pot.static_V(a * d);
-    table.push_back({{"angle_deg", a}, {"V", v}});
-    sx += a;
-    sy += v;
-    sxx += a * a;
-    sxy += a * v;
+  for (std::size_t i = 0; i < e.angles_deg.size(); ++i) {
+    table.push_back({{"angle_deg", e.angles_deg[i]}, {"V", e.V[i]}});
   }
-  const double n = static_cast<double>(angles.size());
-  const double den = n * sxx - sx * sx;
-  const double fit_slope = den > 0.0 ? (n * sxy - sx * sy) / den : 0.0;
-  const double h = 1e-3;  // deg: central difference of a smooth polynomial
   json out = truth_fields(s.potentiometer);
   out["opamp"] = truth_fields(s.opamp);
   out.update({
       {"kind", "potentiometer"},
       {"linearity_shape", "P3(x), x = (theta + offset) / (travel / 2), clamped to the track"},
-      {"V_at_zero_deg", pot.static_V(0.0)},
-      {"slope_V_per_deg_at_zero", (pot.static_V(h * d) - pot.static_V(-h * d)) / (2 * h)},
-      {"static_fit_slope_V_per_deg", fit_slope},
-      {"static_fit_intercept_V", n > 0 ? (sy - fit_slope * sx) / n : 0.0},
+      {"V_at_zero_deg", e.V_at_zero},
+      {"slope_V_per_deg_at_zero", e.slope_V_per_deg_at_zero},
+      {"static_fit_slope_V_per_deg", e.fit_slope_V_per_deg},
+      {"static_fit_intercept_V", e.fit_intercept_V},
       {"static_table", table},
   });
   return out;

@@ -1,11 +1,10 @@
 // The sensors of a trial: the suite and the logger on the physics, and what each gyro's
-// calibration should find (truth.json's pivot_scale_V_per_dps and rest_zero_rate_V).
-#include <algorithm>
-#include <cmath>
-
+// calibration should find (truth.json's pivot_scale_V_per_dps and rest_zero_rate_V, from
+// sensors/expected_calibration.hpp).
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/pipeline/trial.hpp"
+#include "gyrorig/sensors/expected_calibration.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 
 namespace gyrorig::pipeline {
@@ -14,28 +13,18 @@ namespace {
 
 io::GyroTruth gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m,
                          const sensors::ChannelPlan& c, double rest_drift_dps, double drift_dps) {
-  const auto& b = scene.sensors.board;
-  const sensors::RateGyro g(b, c.index, m.rate_Hz);
-  const auto& a = g.axis();
   // Pivot axis (z of the arm frame B) in the board frame I: the third row of R_BI.
   const Eigen::Vector3d pivot =
       sensors::rotation_xyz_deg(scene.rig.imu.mounting_rpy_deg).row(2).transpose();
-  // What the output averages to over the hold at the stopper: zero-rate output plus the
-  // g-sensitivity, the slow bias and the temperature term, at the as-built sensitivity.
-  const auto rest_n = static_cast<Eigen::Index>(
-      std::clamp(std::floor(m.release_t_s * m.rate_Hz), 1.0, static_cast<double>(m.t_s.size())));
-  const double sensed_rest = g.sensed_rate_dps(m).head(rest_n).mean();
-  const double dT = b.temperature_C + b.temperature_ramp_C_per_s * 0.5 * m.t_s[rest_n - 1] -
-                    b.reference_temperature_C;
+  const sensors::GyroExpectation e =
+      sensors::expected_gyro_calibration(scene.sensors.board, c.index, m, pivot, rest_drift_dps);
   io::GyroTruth t;
   t.name = c.name;
   t.index = c.index;
-  // The sensitivity to the pendulum's rate: the sensing vector's component along the pivot.
-  t.pivot_scale_V_per_dps = a.scale_V_per_dps * g.sensing_vector().dot(pivot);
+  t.pivot_scale_V_per_dps = e.pivot_scale_V_per_dps;
   t.rest_drift_mean_dps = rest_drift_dps;
   t.drift_mean_dps = drift_dps;
-  t.rest_zero_rate_V =
-      a.zero_rate_V + a.scale_V_per_dps * (sensed_rest + rest_drift_dps + a.bias_tc_dps_per_C * dT);
+  t.rest_zero_rate_V = e.rest_zero_rate_V;
   return t;
 }
 
