@@ -1,8 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
 project(gyrorig VERSION 0.1.0 LANGUAGES CXX)
 
-# Eigen-only code is C++20. Anything that includes Simbody headers is built as C++17
-# (Debian's Simbody 3.7 headers do not compile as C++20: see shared/pitfalls.md), so
+# Eigen-only code is C++20. Anything that includes Simbody headers is built as C++17:
+# Debian's Simbody 3.7 headers do not compile as C++20 with g++ 12 (15 errors, "ambiguous
+# overload for operator==" on ContactGeometryTypeId, from C++20's rewritten comparisons), so
 # Simbody never appears in a public header of sim/ or renders/.
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -34,7 +35,7 @@ find_package(GIF 5 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
-# The one thread pool (app/parallel.hpp): Debian's libtbb-dev.
+# The one thread pool (sweep/parallel.hpp; app/parallel.hpp only names it): Debian's libtbb-dev.
 find_package(TBB REQUIRED)
 # sha256 of every published file (io/sha256.hpp): Debian's libssl-dev.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
@@ -43,10 +44,12 @@ find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 set(MPI_CXX_SKIP_MPICXX ON)
 find_package(MPI COMPONENTS CXX)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
-# dataset.h5 (gyrorig dataset): Debian's libhdf5-dev, headers in hdf5/serial (pitfalls.md).
+# dataset.h5 (gyrorig dataset): Debian's libhdf5-dev, headers in hdf5/serial/H5Cpp.h and
+# the libraries hdf5_cpp and hdf5, which find_package(HDF5 COMPONENTS CXX) finds.
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 # The Python module (python/): Debian's interpreter, which has python3-numpy (the python3 on
-# PATH may be another without it: shared/pitfalls.md), and Debian's pybind11-dev.
+# PATH may be another, a virtualenv's or a toolchain's, without numpy), and Debian's
+# pybind11-dev.
 if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 endif()

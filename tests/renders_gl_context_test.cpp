@@ -12,7 +12,8 @@ namespace gyrorig::renders {
 namespace {
 
 TEST(GlContext, ReportsAVersionSoCallsReachOsmesa) {
-  // GL_VERSION is NULL when gl* calls go to GLVND's libGL instead of OSMesa (pitfalls.md).
+  // GL_VERSION is NULL when gl* calls go to GLVND's libGL instead of OSMesa (libGL linked
+  // before OSMesa: its dispatcher has no current context).
   CameraSpec cam;
   cam.width_px = 64;
   cam.height_px = 48;

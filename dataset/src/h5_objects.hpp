@@ -1,6 +1,7 @@
 #pragma once
-// The HDF5 objects a dataset is made of, each created with time tracking off (an object
-// header otherwise carries its creation time, and two runs differ: shared/pitfalls.md) and
+// The HDF5 objects a dataset is made of, each created with time tracking off
+// (H5Pset_obj_track_times(plist, false): an object header otherwise carries its creation
+// time, and two runs differ) and
 // each dataset with its unit as an attribute.
 #include <H5Cpp.h>
 

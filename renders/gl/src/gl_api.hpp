@@ -2,8 +2,9 @@
 // OpenGL and OSMesa entry points, loaded at run time from libOSMesa (dlopen) instead of
 // linked: gyrorig then starts and runs everything but rendering on a machine without
 // OSMesa, and no gl* call can land in GLVND's libGL, whose dispatcher has no current context
-// (shared/pitfalls.md). Entry points come from OSMesaGetProcAddress, else from the library's
-// own symbol table.
+// (linked before OSMesa, libGL takes every call: glGetString(GL_VERSION) returns NULL and
+// nothing is drawn, silently; tests/renders_gl_context_test.cpp checks it). Entry points
+// come from OSMesaGetProcAddress, else from the library's own symbol table.
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 
