@@ -290,13 +290,10 @@ TEST(CalibrateMonteCarlo, NoisyReferenceAttenuatesLeastSquaresNotDeming) {
   EXPECT_LT(mc.ls.mean(), -3.0 * mc.ls.sd());
   EXPECT_LT(mc.ls.coverage(), 0.9);
   EXPECT_LT(std::abs(mc.tls.mean()), 3.0 * mc.tls.sd() / std::sqrt(kSeeds));
-  EXPECT_GE(mc.tls.coverage(), 0.90);
-  // Deming's interval is conservative here: its SE is 1.27 times the seeds' spread (measured
-  // over these 200 seeds; coverage 0.99). Bounded above too, so an interval grown by half
-  // again (coverage ~1.0) fails.
-  EXPECT_LE(mc.tls.coverage(), 0.995);
-  EXPECT_GT(mc.tls.se_over_sd(), 0.85);
-  EXPECT_LT(mc.tls.se_over_sd(), 1.5);
+  // Deming's SE matches the seeds' spread (within the 15 % that 200 seeds resolve): with the
+  // swing's blocks cut anywhere, the noisy pot's telescoping derivative noise made it 1.27
+  // times the spread (coverage 0.99); blocks of whole half swings give 1.00.
+  expect_covers(mc.tls);
   expect_covers(mc.integ);
 }
 

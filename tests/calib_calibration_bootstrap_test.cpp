@@ -123,15 +123,27 @@ TEST(CalibrationBootstrap, TheStreamFollowsTheChannelsName) {
   EXPECT_NE(a.least_squares.std_error, other.least_squares.std_error);
 }
 
-// The t interval's degrees of freedom: about one per independent block of the swing, blocks
-// less one (a variance from B blocks has B - 1).
+// The t interval's degrees of freedom: about one per independent block, blocks less one (a
+// variance from B blocks has B - 1). The histogram's blocks are block_length samples; the
+// lines' are runs of whole half swings (cut at the half swings' ends inside the swing) of
+// about as many samples.
 TEST(CalibrationBootstrap, DegreesOfFreedomAreTheSwingsBlocksLessOne) {
   Fixture f;
   const BootstrapScales b = f.run(50);
-  const auto blocks = f.s.omega_swing.size() / f.lines.block_length;
+  const auto n_sw = f.s.omega_swing.size();
+  const auto blocks = n_sw / f.lines.block_length;
   ASSERT_GT(blocks, 2);
-  for (const ScaleEstimate* e : {&b.histogram_mode, &b.least_squares, &b.total_least_squares}) {
-    EXPECT_EQ(e->dof, static_cast<double>(blocks - 1)) << scale_method_name(e->method);
+  EXPECT_EQ(b.histogram_mode.dof, static_cast<double>(blocks - 1));
+  Eigen::Index units = 1;
+  for (const TurningPoint& e : f.half.ends) {
+    units += e.index > f.s.swing.begin && e.index < f.s.swing.begin + n_sw;
+  }
+  const auto per_block = std::max<Eigen::Index>(
+      1,
+      std::lround(static_cast<double>(f.lines.block_length * units) / static_cast<double>(n_sw)));
+  ASSERT_GT(units / per_block, 2);
+  for (const ScaleEstimate* e : {&b.least_squares, &b.total_least_squares}) {
+    EXPECT_EQ(e->dof, static_cast<double>(units / per_block - 1)) << scale_method_name(e->method);
   }
 }
 

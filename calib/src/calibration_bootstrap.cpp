@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -97,10 +98,39 @@ PotErrorBasis pot_error_basis(const BootstrapInput& in) {
   return e;
 }
 
+// The least-squares and Deming replicates resample the swing in runs of whole half swings,
+// cut where the gyro crosses zero (the reference rate is zero there). The reference rate's
+// noise is the derivative of the pot's: over a contiguous stretch its sum against omega
+// telescopes (by parts, sum omega_i delta_i = -sum omega'_i eta_i + omega eta at the ends, eta
+// the filtered angle noise), but a block cut where omega is not zero keeps its end terms, and
+// a replicate's blocks, drawn apart, no longer cancel them: cutting anywhere, blocks of 2 taps
+// made Deming's standard error 1.27 times the spread of Kc over seeds with a noisy pot.
+struct SwingUnits {
+  std::vector<Index> cuts;  // swing samples: 0, the half swings' ends inside, n_sw
+  Index per_block = 1;      // half swings a block, about the samples' block length
+  Index count() const { return static_cast<Index>(cuts.size()) - 1; }
+};
+
+SwingUnits swing_units(const BootstrapInput& in) {
+  const Index n_sw = in.omega_swing.size();
+  SwingUnits u;
+  u.cuts.push_back(0);
+  for (const TurningPoint& e : in.half.ends) {
+    const Index c = e.index - in.swing.begin;
+    if (c > u.cuts.back() && c < n_sw) u.cuts.push_back(c);
+  }
+  u.cuts.push_back(n_sw);
+  const double per_block =
+      static_cast<double>(in.lines.block_length * u.count()) / static_cast<double>(n_sw);
+  u.per_block = std::clamp<Index>(std::lround(per_block), 1, u.count());
+  return u;
+}
+
 struct ReplicateSetup {
   SwingPointwise pointwise;
   HalfSwingBlocks half;
   PotErrorBasis pot;
+  SwingUnits units;
 };
 
 struct Replicates {
@@ -132,8 +162,9 @@ double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& d
   return histogram_mode(hb);
 }
 
-// The draws keep one order per replicate (slope, coefficients, ZB, swing blocks, half-swing
-// blocks): the intervals are reproducible only as long as that order is.
+// The draws keep one order per replicate (slope, coefficients, ZB, swing blocks, blocks of
+// half swings for the lines, for the integrated form): the intervals are reproducible only as
+// long as that order is.
 Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, Rng& rng, int B) {
   const Index n_sw = in.omega_swing.size(), L = in.lines.block_length;
   const Index m_hs = su.half.count, L_hs = su.half.block_length;
@@ -143,7 +174,8 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
   r.tls.reserve(B);
   r.integ.reserve(B);
   VectorXd dc = VectorXd::Zero(su.pot.m), zc(su.pot.m);
-  std::vector<Index> starts, hs_starts;
+  std::vector<Index> starts, line_starts, hs_starts;
+  const SwingUnits& units = su.units;
   Histogram hb = in.paper.histogram;
   for (int b = 0; b < B; ++b) {
     const double z = rng.normal();
@@ -156,12 +188,13 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
     const double f_hs = 1.0 + in.pot_slope.half_swings * z;
     const double dzb = in.zero_bias_std_V * rng.normal();
     draw_block_starts(rng, n_sw, L, starts);
-    LineSums s;
-    for (Index st : starts) {
-      s += in.lines.prefix[static_cast<std::size_t>(st + L)] -
-           in.lines.prefix[static_cast<std::size_t>(st)];
-    }
     r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L) * f_pw);
+    draw_block_starts(rng, units.count(), units.per_block, line_starts);
+    LineSums s;
+    for (Index st : line_starts) {
+      s += in.lines.prefix[static_cast<std::size_t>(units.cuts[st + units.per_block])] -
+           in.lines.prefix[static_cast<std::size_t>(units.cuts[st])];
+    }
     r.ls.push_back(ols_line(s, in.lines.x0, in.lines.y0).slope * f_sw);
     r.tls.push_back(deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope * f_sw);
     draw_block_starts(rng, m_hs, L_hs, hs_starts);
@@ -181,12 +214,15 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
   // The stream follows the channel's name, not its place in the list, so a channel's
   // intervals do not depend on which others are calibrated with it.
   Rng rng(derive_seed(seed, core::fnv1a64(in.channel)));
-  const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in)};
+  const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
+                          swing_units(in)};
   const Replicates r = draw_replicates(in, su, rng, B);
   // Degrees of freedom of a bootstrap variance: about one per independent block.
   const std::string how = "moving-block bootstrap";
   const Index n_sw = in.omega_swing.size();
   const auto dof_sw = static_cast<double>(std::max<Index>(1, n_sw / in.lines.block_length - 1));
+  const auto dof_lines =
+      static_cast<double>(std::max<Index>(1, su.units.count() / su.units.per_block - 1));
   const auto dof_hs =
       static_cast<double>(std::max<Index>(1, su.half.count / su.half.block_length - 1));
   const auto scale = [&](ScaleMethod m, double value, const std::vector<double>& reps, double dof) {
@@ -194,9 +230,10 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
   };
   BootstrapScales out;
   out.histogram_mode = scale(ScaleMethod::histogram_mode, in.paper.kc_V_per_dps, r.mode, dof_sw);
-  out.least_squares = scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_sw);
+  out.least_squares =
+      scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_lines);
   out.total_least_squares =
-      scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_sw);
+      scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_lines);
   out.integrated = scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ, dof_hs);
   out.integrated_block_length = su.half.block_length;
   return out;
