@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "gyrorig/calib/bootstrap.hpp"
 #include "gyrorig/calib/derivative.hpp"
 
 namespace gyrorig::calib {
@@ -18,23 +21,63 @@ TEST(MeasurementNoise, PooledVarianceAboutEachWindowsOwnMean) {
   EXPECT_EQ(pooled_variance(x, {{5}}), 0.0);
 }
 
-// The gain is the energy of the response to one interior impulse: computed here by filtering
-// an impulse and, for the rate, taking the three-point central difference of the result (the
-// two commute). differentiate() uses a five-point difference, whose noise gain is 0.6 %
-// higher; the gain stays within 1 % of that.
-TEST(MeasurementNoise, WhiteNoiseGainIsTheImpulseResponsesEnergy) {
+// The response of the real chain (differentiate(), then the ZPLP) to one interior impulse.
+Eigen::VectorXd chain_impulse_response(const ZplpDesign& z, Index n, bool differentiated) {
+  Eigen::VectorXd impulse = Eigen::VectorXd::Zero(n);
+  impulse(n / 2) = 1.0;
+  return zero_phase_filter(z, differentiated ? differentiate(impulse, z.sample_rate_Hz) : impulse);
+}
+
+// The gain is the energy of the chain's impulse response, and so the sum of the squared
+// coefficients of the derivative's stencil (read off differentiate() itself) convolved with
+// the zero-phase kernel. A three-point difference in the gain, where differentiate() takes
+// five points inside, is 0.6 % low on the paper's 4 / 8 Hz filter.
+TEST(MeasurementNoise, WhiteNoiseGainIsTheRealChainsImpulseResponseEnergy) {
   const double fs = 200.0;
   const ZplpDesign z = design_zplp(fs, 4.0, 8.0, 60.0);
   const Index n = 2001;
-  Eigen::VectorXd impulse = Eigen::VectorXd::Zero(n);
-  impulse(n / 2) = 1.0;
-  const Eigen::VectorXd level = zero_phase_filter(z, impulse);
-  const Eigen::VectorXd central = (level.tail(n - 2) - level.head(n - 2)) * (0.5 * fs);
-  EXPECT_NEAR(white_noise_gain(z, false), level.squaredNorm(), 1e-12);
-  EXPECT_NEAR(white_noise_gain(z, true), central.squaredNorm(), 1e-9 * central.squaredNorm());
-  const Eigen::VectorXd five_point = zero_phase_filter(z, differentiate(impulse, fs));
-  EXPECT_NEAR(white_noise_gain(z, true), five_point.squaredNorm(), 0.01 * five_point.squaredNorm());
+  const double level = chain_impulse_response(z, n, false).squaredNorm();
+  const double rate = chain_impulse_response(z, n, true).squaredNorm();
+  EXPECT_NEAR(white_noise_gain(z, false), level, 1e-12 * level);
+  EXPECT_NEAR(white_noise_gain(z, true), rate, 1e-12 * rate);
+  // The stencil: differentiate() of an impulse, away from the ends.
+  Eigen::VectorXd impulse = Eigen::VectorXd::Zero(21);
+  impulse(10) = 1.0;
+  const Eigen::VectorXd stencil = differentiate(impulse, fs).segment(6, 9);
+  const Eigen::VectorXd g = zero_phase_kernel(z);
+  Eigen::VectorXd coefficients = Eigen::VectorXd::Zero(g.size() + stencil.size() - 1);
+  for (Index k = 0; k < stencil.size(); ++k) {
+    coefficients.segment(k, g.size()) += stencil(k) * g;
+  }
+  EXPECT_NEAR(white_noise_gain(z, true), coefficients.squaredNorm(),
+              1e-12 * coefficients.squaredNorm());
   EXPECT_LT(white_noise_gain(z, false), 8.0 * 2.0 / fs);  // below 2 B / fs with B the stop edge
+}
+
+// Unit white noise through differentiate() and a wide low-pass (40 / 60 Hz at 200 Hz, where
+// a three-point difference's gain would be 20 % low): the output's variance is the gain. Its
+// sample variance over N samples is uncertain by sqrt(2 sum_k rho_k^2 / N), rho the output's
+// autocorrelation (the chain's impulse response correlated with itself); 4 of those.
+TEST(MeasurementNoise, DifferentiatedWhiteNoiseHasTheGainsVariance) {
+  const double fs = 200.0;
+  const ZplpDesign z = design_zplp(fs, 40.0, 60.0, 60.0);
+  const Index n = 400000, edge = 4 * z.pad_length;
+  Rng rng(20261223);
+  Eigen::VectorXd noise(n);
+  for (Index i = 0; i < n; ++i) noise(i) = rng.normal();
+  const Eigen::VectorXd out = zero_phase_filter(z, differentiate(noise, fs));
+  const Eigen::VectorXd inner = out.segment(edge, n - 2 * edge);
+  const double variance = inner.squaredNorm() / static_cast<double>(inner.size());
+  const Eigen::VectorXd h = chain_impulse_response(z, 4001, true);
+  double sum_rho2 = 0.0;
+  for (Index k = -(h.size() - 1); k < h.size(); ++k) {
+    const Index m = h.size() - std::abs(k);
+    const double rho = h.head(m).dot(h.tail(m)) / h.squaredNorm();
+    sum_rho2 += rho * rho;
+  }
+  const double gain = white_noise_gain(z, true);
+  const double rel_sd = std::sqrt(2.0 * sum_rho2 / static_cast<double>(inner.size()));
+  EXPECT_NEAR(variance, gain, 4.0 * rel_sd * gain) << "relative sd " << rel_sd;
 }
 
 TEST(MeasurementNoise, FilteredNoiseVarianceTakesTheLargestOfItsBounds) {

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrorig/calib/derivative.hpp"
+
 namespace gyrorig::calib {
 
 using Eigen::Index;
@@ -25,12 +27,13 @@ double pooled_variance(const VectorXd& x, const std::vector<std::vector<Index>>&
 double white_noise_gain(const ZplpDesign& z, bool differentiated) {
   VectorXd g = zero_phase_kernel(z);
   if (!differentiated) return g.squaredNorm();
-  // Central difference [1, 0, -1] * fs / 2 convolved with the kernel.
-  VectorXd d = VectorXd::Zero(g.size() + 2);
-  d.head(g.size()) += g;
-  d.tail(g.size()) -= g;
-  d *= 0.5 * z.sample_rate_Hz;
-  return d.squaredNorm();
+  // The kernel run through differentiate() itself, so the gain follows its interior stencil
+  // (the two commute inside the signal): zeros either side keep the kernel clear of the end
+  // stencils, which reach three samples in.
+  constexpr Index kPad = 4;
+  VectorXd padded = VectorXd::Zero(g.size() + 2 * kPad);
+  padded.segment(kPad, g.size()) = g;
+  return differentiate(padded, z.sample_rate_Hz).squaredNorm();
 }
 
 double filtered_noise_variance(const VectorXd& raw, const VectorXd& filtered,
