@@ -36,6 +36,10 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 find_package(Threads REQUIRED)
 # The one thread pool (app/parallel.hpp): Debian's libtbb-dev.
 find_package(TBB REQUIRED)
+# The normal, Student t and chi-square distributions (calib/src/distributions.cpp): Boost.Math,
+# header-only (Debian's libboost-math-dev), in no public header and used at build time only,
+# so an installed gyrorig needs no Boost.
+find_package(Boost 1.74 REQUIRED)
 # sha256 of every published file (io/sha256.hpp): Debian's libssl-dev.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 # Optional: `gyrorig sweep --mpi` (Debian's libopenmpi-dev, openmpi-bin; scripts/setup.sh).

@@ -11,6 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev
   libpng-dev libgif-dev libplplot-dev plplot-driver-cairo
   libtbb-dev libssl-dev
+  libboost-math-dev  # the normal, t and chi-square distributions (header-only at build time)
   chromium
   libopenmpi-dev openmpi-bin
   libhdf5-dev libdeflate-dev python3-h5py python3-pandas

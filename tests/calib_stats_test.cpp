@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "gyrorig/calib/bootstrap.hpp"
+#include "gyrorig/calib/distributions.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -48,15 +50,20 @@ TEST(Stats, AutocorrelationTimeNeverBelowOne) {
   EXPECT_DOUBLE_EQ(integrated_autocorrelation_time(x, 20), 1.0);
 }
 
+// The 95 % point against R's qt(0.975, df) to its 16 digits, and the normal's in the limit;
+// the Cornish-Fisher series this replaces was 11 % low at 1 dof, 0.12 % at 3 and 4e-6 at 10.
 TEST(Stats, StudentT95AgainstTables) {
-  // Exact 0.975 quantiles (R: qt(0.975, df)); the tolerances are the expansion's truncation
-  // error, which shrinks as dof^-5.
-  EXPECT_NEAR(student_t95(3), 3.182446, 0.004);
-  EXPECT_NEAR(student_t95(5), 2.570582, 3e-4);
-  EXPECT_NEAR(student_t95(10), 2.228139, 1e-5);
-  EXPECT_NEAR(student_t95(30), 2.042272, 1e-6);
-  EXPECT_NEAR(student_t95(1000), 1.962339, 1e-6);
-  EXPECT_DOUBLE_EQ(student_t95(std::numeric_limits<double>::infinity()), kZ95);
+  EXPECT_NEAR(student_t95(1), 12.70620473617471, 1e-12 * 12.7);
+  EXPECT_NEAR(student_t95(3), 3.182446305284263, 1e-12 * 3.18);
+  EXPECT_NEAR(student_t95(10), 2.228138851986274, 1e-12 * 2.23);
+  EXPECT_NEAR(student_t95(30), 2.042272456301238, 1e-12 * 2.04);
+  EXPECT_EQ(student_t95(std::numeric_limits<double>::infinity()), kZ95);
+  EXPECT_EQ(normal_quantile(0.975), kZ95);
+  // Large dof: z + (z^3 + z) / (4 dof), the next term (dof^-2) below 1e-17.
+  EXPECT_NEAR(student_t95(1e9), kZ95 + (kZ95 * kZ95 + 1.0) * kZ95 / 4e9, 1e-12 * kZ95);
+  // Welch-Satterthwaite gives fractional dof: between its neighbours.
+  EXPECT_LT(student_t95(3.5), student_t95(3));
+  EXPECT_GT(student_t95(3.5), student_t95(4));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "gyrorig/validate/chi_square.hpp"
+#include "gyrorig/calib/distributions.hpp"
 
 namespace gyrorig::validate {
 namespace {
@@ -98,7 +98,7 @@ TEST(Criteria, NeesIsTheMeanSquaredNormalisedErrorAgainstTheChiSquareBand) {
   EXPECT_EQ(r.measured, short_number(mean));
   EXPECT_FALSE(r.pass);
   const NeesBand band = nees_band(4, 0.95);
-  EXPECT_NEAR(band.lo, chi_square_quantile(0.025, 4) / 4.0, 1e-12);
+  EXPECT_NEAR(band.lo, calib::chi_square_quantile(0.025, 4) / 4.0, 1e-12);
   EXPECT_NEAR(band.hi * 4.0, 11.143287, 1e-5);  // the table's chi-square(4) 0.975 point
   EXPECT_EQ(r.limit, "in [" + short_number(band.lo) + ", " + short_number(band.hi) + "]");
   // The same errors with honest intervals (sigma = |error|, NEES 1 each) pass.

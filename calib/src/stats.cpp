@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrorig/calib/distributions.hpp"
+
 namespace gyrorig::calib {
 
 double mean_of(const Eigen::Ref<const Eigen::VectorXd>& x) {
@@ -48,16 +50,6 @@ double integrated_autocorrelation_time(const Eigen::Ref<const Eigen::VectorXd>& 
   return std::max(1.0, 2.0 * sum_pairs - 1.0);
 }
 
-double student_t95(double dof) {
-  if (!(dof < 1e12)) return kZ95;
-  const double z = kZ95, z2 = z * z;
-  const double g1 = (z2 + 1.0) * z / 4.0;
-  const double g2 = ((5.0 * z2 + 16.0) * z2 + 3.0) * z / 96.0;
-  const double g3 = (((3.0 * z2 + 19.0) * z2 + 17.0) * z2 - 15.0) * z / 384.0;
-  const double g4 =
-      ((((79.0 * z2 + 776.0) * z2 + 1482.0) * z2 - 1920.0) * z2 - 945.0) * z / 92160.0;
-  const double v = dof;
-  return z + g1 / v + g2 / (v * v) + g3 / (v * v * v) + g4 / (v * v * v * v);
-}
+double student_t95(double dof) { return student_t_quantile(0.975, dof); }
 
 }  // namespace gyrorig::calib

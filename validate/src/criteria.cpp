@@ -6,10 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#include "gyrorig/calib/distributions.hpp"
 #include "gyrorig/calib/stats.hpp"
 #include "gyrorig/core/outcomes.hpp"
 #include "gyrorig/sweep/results.hpp"
-#include "gyrorig/validate/chi_square.hpp"
 
 namespace gyrorig::validate {
 
@@ -42,7 +42,8 @@ std::string short_number(double v) { return fmt::format("{:.4g}", v); }
 
 NeesBand nees_band(std::size_t seeds, double p) {
   const double n = static_cast<double>(seeds);
-  return {chi_square_quantile(0.5 * (1.0 - p), n) / n, chi_square_quantile(0.5 * (1.0 + p), n) / n};
+  return {calib::chi_square_quantile(0.5 * (1.0 - p), n) / n,
+          calib::chi_square_quantile(0.5 * (1.0 + p), n) / n};
 }
 
 double nees_of(const pipeline::MethodComparison& m) {

@@ -1,6 +1,7 @@
 #pragma once
-// Small statistics used by every estimator: moments, quantiles, and the integrated
-// autocorrelation time that turns a correlated sample into an effective sample size.
+// Small statistics used by every estimator: moments, quantiles, the integrated
+// autocorrelation time that turns a correlated sample into an effective sample size, and the
+// 95 % points of the normal and Student's t (distributions.hpp has the rest).
 #include <Eigen/Core>
 #include <vector>
 
@@ -20,13 +21,11 @@ double quantile_of(std::vector<double> values, double p);
 double integrated_autocorrelation_time(const Eigen::Ref<const Eigen::VectorXd>& x,
                                        Eigen::Index max_lag);
 
-// The two-sided 95 % point of the standard normal.
+// The two-sided 95 % point of the standard normal (calib::normal_quantile(0.975) to the last bit).
 inline constexpr double kZ95 = 1.959963984540054;
 
-// The two-sided 95 % point of Student's t with `dof` degrees of freedom (the 0.975
-// quantile), by the Cornish-Fisher expansion in 1 / dof to the fourth term: low by 0.12 % at
-// 3 degrees of freedom, 1e-4 at 5, 4e-6 at 10 and less beyond (the block bootstraps here have
-// 10 or more); kZ95 for infinite dof.
+// The two-sided 95 % point of Student's t: student_t_quantile(0.975, dof), throwing
+// std::domain_error unless dof > 0.
 double student_t95(double dof);
 
 }  // namespace gyrorig::calib

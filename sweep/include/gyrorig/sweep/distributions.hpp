@@ -38,8 +38,8 @@ struct Distribution {
 Distribution read_distribution(const YAML::Node& node, const std::string& file,
                                const std::string& key);
 
-// The standard normal's inverse CDF for p in (0, 1): Acklam's rational approximation refined
-// by one Halley step on erfc, good to a few ulp; -inf at 0 and +inf at 1.
+// The standard normal's inverse CDF for p in (0, 1) (calib::normal_quantile, Boost.Math);
+// -inf at 0 and +inf at 1.
 double inverse_normal_cdf(double p);
 
 }  // namespace gyrorig::sweep
