@@ -66,6 +66,9 @@ endif()
 # The layers: no library includes a header of one above it (tests/check_layers.sh).
 add_test(NAME layering.includes_follow_the_layers
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh)
+# The size limits: files within 500 lines, functions within 80 (tests/check_sizes.sh).
+add_test(NAME sizes.files_and_functions_within_their_limits
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes.sh)
 
 # The examples run and say what they should.
 if(TARGET calibrate_in_memory)

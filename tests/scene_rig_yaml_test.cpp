@@ -190,86 +190,87 @@ struct Bad {
   const char* message;  // exact
 };
 
+const Bad kBadRigs[] = {
+    {"rig:\n  arm:\n    lenght_m: 0.5\n",
+     "t.yaml:3: rig.arm.lenght_m: unknown key (check the spelling; scenes/README.md lists "
+     "every key)"},
+    {"rig:\n  pivot:\n    coulomb_Nm: 0.1\n    friction: 2\n",
+     "t.yaml:4: rig.pivot.friction: unknown key (check the spelling; scenes/README.md lists "
+     "every key)"},
+    {"trial:\n  release_deg: -40\n  relase_deg: 3\n",
+     "t.yaml:3: trial.relase_deg: unknown key (check the spelling; scenes/README.md lists "
+     "every key)"},
+    {"rig:\n  bob:\n    mass_kg: heavy\n",
+     "t.yaml:3: rig.bob.mass_kg: expected a number, got 'heavy'"},
+    {"rig:\n  arm:\n    length_m: [1, 2]\n",
+     "t.yaml:3: rig.arm.length_m: expected a single value, not a list or mapping"},
+    {"rig:\n  arm:\n    color_rgb: [1, 2]\n",
+     "t.yaml:3: rig.arm.color_rgb: expected a list of 3 numbers"},
+    {"rig:\n  bob:\n    mass_kg: 0\n",
+     "t.yaml:3: rig.bob.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
+     "10000"},
+    {"rig:\n  bob:\n    mass_kg: -0.25\n",
+     "t.yaml:3: rig.bob.mass_kg: value -0.25 is out of range: must be greater than 1e-09 and at "
+     "most 10000"},
+    {"rig:\n  arm:\n    length_m: 0\n",
+     "t.yaml:3: rig.arm.length_m: value 0 is out of range: must be greater than 1e-06 and at "
+     "most 100"},
+    {"rig:\n  arm:\n    width_m: -0.01\n",
+     "t.yaml:3: rig.arm.width_m: value -0.01 is out of range: must be greater than 1e-06 and at "
+     "most 100"},
+    {"rig:\n  imu:\n    mass_kg: 0\n",
+     "t.yaml:3: rig.imu.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
+     "10000"},
+    {"rig:\n  arm:\n    mass_kg: .nan\n",
+     "t.yaml:3: rig.arm.mass_kg: must be a finite number, got NaN"},
+    {"rig:\n  environment:\n    gravity_m_s2: .inf\n",
+     "t.yaml:3: rig.environment.gravity_m_s2: must be a finite number, got '.inf'"},
+    {"trial:\n  release_deg: -171\n",
+     "t.yaml:2: trial.release_deg: value -171 is out of range: must be between -170 and 170"},
+    {"trial:\n  release_deg: 170.5\n",
+     "t.yaml:2: trial.release_deg: value 170.5 is out of range: must be between -170 and "
+     "170"},
+    {"trial:\n  integrator_accuracy: 0.1\n",
+     "t.yaml:2: trial.integrator_accuracy: value 0.1 is out of range: must "
+     "be between 1e-10 and 0.001"},
+    {"rig:\n  dead_weights:\n    - name: w\n      radius_m: 0.01\n      length_m: 0.01\n"
+     "      distance_m: 0.4\n",
+     "t.yaml:3: rig.dead_weights[0].mass_kg: required key is missing"},
+    {"rig:\n  dead_weights:\n    - shape: brick\n      size_x_m: 0.01\n      size_y_m: 0.01\n"
+     "      mass_kg: 0.1\n      distance_m: 0.4\n",
+     "t.yaml:3: rig.dead_weights[0].size_z_m: required key is missing"},
+    {"rig:\n  dead_weights:\n    - {radius_m: 0.01, length_m: 0.01, mass_kg: 0.1}\n",
+     "t.yaml:3: rig.dead_weights[0].distance_m: required key is missing"},
+    {"rig:\n  bob:\n    shape: brick\n    size_x_m: 0.01\n    size_y_m: 0.01\n"
+     "    size_z_m: 0.01\n    radius_m: 0.02\n",
+     "t.yaml:7: rig.bob.radius_m: not used by shape 'brick'"},
+    {"rig:\n  bob:\n    shape: sphere\n    axis_along_arm: true\n",
+     "t.yaml:4: rig.bob.axis_along_arm: not used by shape 'sphere'"},
+    {"rig:\n  bob:\n    shape: cone\n",
+     "t.yaml:3: rig.bob.shape: 'cone' is not one of: cylinder, brick, sphere"},
+    {"rig:\n  imu:\n    board: mpu6050\n",
+     "t.yaml:3: rig.imu.board: 'mpu6050' is not one of: idg300, idg500"},
+    {"rig:\n  dead_weights:\n    - {name: bob, radius_m: 0.01, length_m: 0.01, mass_kg: 0.1,"
+     " distance_m: 0.4}\n",
+     "t.yaml:3: rig.dead_weights[0].name: 'bob' names another part"},
+    {"rig:\n  dead_weights: {mass_kg: 1}\n", "t.yaml:2: rig.dead_weights: expected a list"},
+    {"rig:\n  frame:\n    pivot_height_m: 0.4\n",
+     "t.yaml:3: rig.frame.pivot_height_m: must exceed rig.arm.length_m (0.5 m) or the arm "
+     "hits the base"},
+    {"rig:\n  pivot:\n    viscous_Nms_per_rad: -0.01\n",
+     "t.yaml:3: rig.pivot.viscous_Nms_per_rad: value -0.01 is out of range: must be "
+     "between 0 and 100"},
+    {"rig:\n  pivot:\n    coulomb_smoothing_rad_s: 0.01\n",
+     "t.yaml:3: rig.pivot.coulomb_smoothing_rad_s: no longer a key: Coulomb friction is exact "
+     "stick/slip now, with no smoothing (docs/physics.md); remove it"},
+    {"rig:\n  environment:\n    tilt_z_deg: 45\n",
+     "t.yaml:3: rig.environment.tilt_z_deg: value 45 is out of range: must be between -30 "
+     "and 30"},
+    {"rig:\n  arm: 3\n", "t.yaml:2: rig.arm: expected a mapping of keys"},
+};
+
 TEST(RigYaml, RejectsBadInputNamingFileLineAndKeyPath) {
-  const Bad cases[] = {
-      {"rig:\n  arm:\n    lenght_m: 0.5\n",
-       "t.yaml:3: rig.arm.lenght_m: unknown key (check the spelling; scenes/README.md lists "
-       "every key)"},
-      {"rig:\n  pivot:\n    coulomb_Nm: 0.1\n    friction: 2\n",
-       "t.yaml:4: rig.pivot.friction: unknown key (check the spelling; scenes/README.md lists "
-       "every key)"},
-      {"trial:\n  release_deg: -40\n  relase_deg: 3\n",
-       "t.yaml:3: trial.relase_deg: unknown key (check the spelling; scenes/README.md lists "
-       "every key)"},
-      {"rig:\n  bob:\n    mass_kg: heavy\n",
-       "t.yaml:3: rig.bob.mass_kg: expected a number, got 'heavy'"},
-      {"rig:\n  arm:\n    length_m: [1, 2]\n",
-       "t.yaml:3: rig.arm.length_m: expected a single value, not a list or mapping"},
-      {"rig:\n  arm:\n    color_rgb: [1, 2]\n",
-       "t.yaml:3: rig.arm.color_rgb: expected a list of 3 numbers"},
-      {"rig:\n  bob:\n    mass_kg: 0\n",
-       "t.yaml:3: rig.bob.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
-       "10000"},
-      {"rig:\n  bob:\n    mass_kg: -0.25\n",
-       "t.yaml:3: rig.bob.mass_kg: value -0.25 is out of range: must be greater than 1e-09 and at "
-       "most 10000"},
-      {"rig:\n  arm:\n    length_m: 0\n",
-       "t.yaml:3: rig.arm.length_m: value 0 is out of range: must be greater than 1e-06 and at "
-       "most 100"},
-      {"rig:\n  arm:\n    width_m: -0.01\n",
-       "t.yaml:3: rig.arm.width_m: value -0.01 is out of range: must be greater than 1e-06 and at "
-       "most 100"},
-      {"rig:\n  imu:\n    mass_kg: 0\n",
-       "t.yaml:3: rig.imu.mass_kg: value 0 is out of range: must be greater than 1e-09 and at most "
-       "10000"},
-      {"rig:\n  arm:\n    mass_kg: .nan\n",
-       "t.yaml:3: rig.arm.mass_kg: must be a finite number, got NaN"},
-      {"rig:\n  environment:\n    gravity_m_s2: .inf\n",
-       "t.yaml:3: rig.environment.gravity_m_s2: must be a finite number, got '.inf'"},
-      {"trial:\n  release_deg: -171\n",
-       "t.yaml:2: trial.release_deg: value -171 is out of range: must be between -170 and 170"},
-      {"trial:\n  release_deg: 170.5\n",
-       "t.yaml:2: trial.release_deg: value 170.5 is out of range: must be between -170 and "
-       "170"},
-      {"trial:\n  integrator_accuracy: 0.1\n",
-       "t.yaml:2: trial.integrator_accuracy: value 0.1 is out of range: must "
-       "be between 1e-10 and 0.001"},
-      {"rig:\n  dead_weights:\n    - name: w\n      radius_m: 0.01\n      length_m: 0.01\n"
-       "      distance_m: 0.4\n",
-       "t.yaml:3: rig.dead_weights[0].mass_kg: required key is missing"},
-      {"rig:\n  dead_weights:\n    - shape: brick\n      size_x_m: 0.01\n      size_y_m: 0.01\n"
-       "      mass_kg: 0.1\n      distance_m: 0.4\n",
-       "t.yaml:3: rig.dead_weights[0].size_z_m: required key is missing"},
-      {"rig:\n  dead_weights:\n    - {radius_m: 0.01, length_m: 0.01, mass_kg: 0.1}\n",
-       "t.yaml:3: rig.dead_weights[0].distance_m: required key is missing"},
-      {"rig:\n  bob:\n    shape: brick\n    size_x_m: 0.01\n    size_y_m: 0.01\n"
-       "    size_z_m: 0.01\n    radius_m: 0.02\n",
-       "t.yaml:7: rig.bob.radius_m: not used by shape 'brick'"},
-      {"rig:\n  bob:\n    shape: sphere\n    axis_along_arm: true\n",
-       "t.yaml:4: rig.bob.axis_along_arm: not used by shape 'sphere'"},
-      {"rig:\n  bob:\n    shape: cone\n",
-       "t.yaml:3: rig.bob.shape: 'cone' is not one of: cylinder, brick, sphere"},
-      {"rig:\n  imu:\n    board: mpu6050\n",
-       "t.yaml:3: rig.imu.board: 'mpu6050' is not one of: idg300, idg500"},
-      {"rig:\n  dead_weights:\n    - {name: bob, radius_m: 0.01, length_m: 0.01, mass_kg: 0.1,"
-       " distance_m: 0.4}\n",
-       "t.yaml:3: rig.dead_weights[0].name: 'bob' names another part"},
-      {"rig:\n  dead_weights: {mass_kg: 1}\n", "t.yaml:2: rig.dead_weights: expected a list"},
-      {"rig:\n  frame:\n    pivot_height_m: 0.4\n",
-       "t.yaml:3: rig.frame.pivot_height_m: must exceed rig.arm.length_m (0.5 m) or the arm "
-       "hits the base"},
-      {"rig:\n  pivot:\n    viscous_Nms_per_rad: -0.01\n",
-       "t.yaml:3: rig.pivot.viscous_Nms_per_rad: value -0.01 is out of range: must be "
-       "between 0 and 100"},
-      {"rig:\n  pivot:\n    coulomb_smoothing_rad_s: 0.01\n",
-       "t.yaml:3: rig.pivot.coulomb_smoothing_rad_s: no longer a key: Coulomb friction is exact "
-       "stick/slip now, with no smoothing (docs/physics.md); remove it"},
-      {"rig:\n  environment:\n    tilt_z_deg: 45\n",
-       "t.yaml:3: rig.environment.tilt_z_deg: value 45 is out of range: must be between -30 "
-       "and 30"},
-      {"rig:\n  arm: 3\n", "t.yaml:2: rig.arm: expected a mapping of keys"},
-  };
-  for (const Bad& c : cases) EXPECT_EQ(error_of(c.yaml), c.message) << c.yaml;
+  for (const Bad& c : kBadRigs) EXPECT_EQ(error_of(c.yaml), c.message) << c.yaml;
 }
 
 // The three scene files: their rig and trial validate, build and swing for one to two

@@ -26,6 +26,64 @@ json window_json(const calib::TimeWindow& w) {
   return {{"start_s", w.start_s}, {"end_s", w.end_s}, {"what", w.what}};
 }
 
+// Every method's Kc with what each adds: the keys under scale_V_per_dps.
+json scales_json(const calib::GyroCalibration& g) {
+  json sc;
+  sc["histogram_mode"] = estimate_json(g.histogram_mode);
+  sc["histogram_mode"]["pot_slope_rel_std"] = g.pot_slope_rel_std_pointwise;
+  sc["histogram_mode"]["zero_bias_swing_shift_V"] = g.zero_bias_swing_shift_V;
+  sc["least_squares"] = estimate_json(g.least_squares);
+  sc["least_squares"]["zero_bias_V"] = g.least_squares_zero_bias_V;
+  sc["least_squares"]["naive_std_error"] = number_or_null(g.least_squares_naive_std_error);
+  sc["least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
+  sc["total_least_squares"] = estimate_json(g.total_least_squares);
+  sc["total_least_squares"]["noise_variance_ratio_V2_per_dps2"] = number_or_null(g.deming_lambda);
+  sc["total_least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
+  sc["integrated"] = estimate_json(g.integrated);
+  sc["integrated"]["half_swings"] = g.n_half_swings;
+  sc["integrated"]["zero_bias_offset_V"] = g.integrated_zero_bias_offset_V;
+  sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
+  return sc;
+}
+
+// The gain correction every scale factor carries (docs/calibrate.md, output filter).
+json output_filter_json(const calib::OutputFilter& of) {
+  json filter = {{"filtered_channel", of.filtered_channel},
+                 {"delay_s", of.delay_s},
+                 {"swing_frequency_Hz", of.swing_frequency_Hz},
+                 {"phase_deg", of.phase_deg},
+                 {"gain_correction", of.gain_correction},
+                 {"gain_correction_rel_std", of.gain_correction_rel_std},
+                 {"gain_correction_range", {of.gain_correction_min, of.gain_correction_max}}};
+  if (of.filtered_channel != "none") {
+    filter["corner_Hz_if_first_order"] = of.corner_Hz_first_order;
+    filter["corner_Hz_if_second_order_butterworth"] = of.corner_Hz_second_order;
+  }
+  return filter;
+}
+
+// What the fits leave behind: the least-squares residual's terms and the paper's histogram.
+void add_diagnostics_json(const calib::GyroCalibration& g, json& j) {
+  json terms = json::object();
+  for (const auto& t : g.residuals.terms) {
+    terms[t.name] = {{"coefficient", t.coefficient}, {"peak_V", t.peak_V}, {"t_value", t.t_value}};
+  }
+  j["residuals"] = {{"rms_V", g.residuals.rms_V},
+                    {"tau_samples", g.residuals.tau_samples},
+                    {"explained_fraction", g.residuals.explained_fraction},
+                    {"terms", terms}};
+  const auto& h = g.histogram;
+  j["histogram"] = {
+      {"bin_rule", h.bin_rule},
+      {"bin_width_V_per_dps", h.bin_width},
+      {"edges_V_per_dps", std::vector<double>(h.edges.data(), h.edges.data() + h.edges.size())},
+      {"counts", h.counts},
+      {"outside", h.outside},
+      {"samples", g.pointwise.kc_V_per_dps.size()},
+      {"threshold_dps", g.pointwise.threshold_dps},
+      {"mode_V_per_dps", g.histogram_mode.value}};
+}
+
 json gyro_json(const calib::GyroCalibration& g, const std::string& column,
                const calib::CalibrationResult& r, const calib::CalibrationOptions& opt) {
   json j;
@@ -42,37 +100,9 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
   zb["std_V"] = g.zero_bias.std_V;
   zb["tau_samples"] = g.zero_bias.tau_samples;
   j["zero_bias_V"] = zb;
-  json sc;
-  sc["histogram_mode"] = estimate_json(g.histogram_mode);
-  sc["histogram_mode"]["pot_slope_rel_std"] = g.pot_slope_rel_std_pointwise;
-  sc["histogram_mode"]["zero_bias_swing_shift_V"] = g.zero_bias_swing_shift_V;
-  sc["least_squares"] = estimate_json(g.least_squares);
-  sc["least_squares"]["zero_bias_V"] = g.least_squares_zero_bias_V;
-  sc["least_squares"]["naive_std_error"] = number_or_null(g.least_squares_naive_std_error);
-  sc["least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
-  sc["total_least_squares"] = estimate_json(g.total_least_squares);
-  sc["total_least_squares"]["noise_variance_ratio_V2_per_dps2"] = number_or_null(g.deming_lambda);
-  sc["total_least_squares"]["pot_slope_rel_std"] = g.pot_slope_rel_std_swing;
-  sc["integrated"] = estimate_json(g.integrated);
-  sc["integrated"]["half_swings"] = g.n_half_swings;
-  sc["integrated"]["zero_bias_offset_V"] = g.integrated_zero_bias_offset_V;
-  sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
-  j["scale_V_per_dps"] = sc;
+  j["scale_V_per_dps"] = scales_json(g);
   j["delay_s"] = g.delay_s;
-  const auto& of = g.output_filter;
-  // The gain correction every scale factor above carries (docs/calibrate.md, output filter).
-  json filter = {{"filtered_channel", of.filtered_channel},
-                 {"delay_s", of.delay_s},
-                 {"swing_frequency_Hz", of.swing_frequency_Hz},
-                 {"phase_deg", of.phase_deg},
-                 {"gain_correction", of.gain_correction},
-                 {"gain_correction_rel_std", of.gain_correction_rel_std},
-                 {"gain_correction_range", {of.gain_correction_min, of.gain_correction_max}}};
-  if (of.filtered_channel != "none") {
-    filter["corner_Hz_if_first_order"] = of.corner_Hz_first_order;
-    filter["corner_Hz_if_second_order_butterworth"] = of.corner_Hz_second_order;
-  }
-  j["output_filter"] = filter;
+  j["output_filter"] = output_filter_json(g.output_filter);
   const auto& nl = g.nonlinearity;
   j["nonlinearity"] = {{"cubic_V_per_dps3", nl.cubic_V_per_dps3},
                        {"cubic_t_value", nl.cubic_t_value},
@@ -101,24 +131,7 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
       {"scale_deviation_pct", number_or_null(g.verdict.scale_deviation_pct)},
       {"zero_bias_deviation_V", number_or_null(g.verdict.zero_bias_deviation_V)},
       {"zero_bias_deviation_dps", number_or_null(g.verdict.zero_bias_deviation_dps)}};
-  json terms = json::object();
-  for (const auto& t : g.residuals.terms) {
-    terms[t.name] = {{"coefficient", t.coefficient}, {"peak_V", t.peak_V}, {"t_value", t.t_value}};
-  }
-  j["residuals"] = {{"rms_V", g.residuals.rms_V},
-                    {"tau_samples", g.residuals.tau_samples},
-                    {"explained_fraction", g.residuals.explained_fraction},
-                    {"terms", terms}};
-  const auto& h = g.histogram;
-  j["histogram"] = {
-      {"bin_rule", h.bin_rule},
-      {"bin_width_V_per_dps", h.bin_width},
-      {"edges_V_per_dps", std::vector<double>(h.edges.data(), h.edges.data() + h.edges.size())},
-      {"counts", h.counts},
-      {"outside", h.outside},
-      {"samples", g.pointwise.kc_V_per_dps.size()},
-      {"threshold_dps", g.pointwise.threshold_dps},
-      {"mode_V_per_dps", g.histogram_mode.value}};
+  add_diagnostics_json(g, j);
   (void)r;
   return j;
 }
