@@ -162,10 +162,12 @@ double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& d
   return histogram_mode(hb);
 }
 
-// The draws keep one order per replicate (slope, coefficients, ZB, swing blocks, blocks of
-// half swings for the lines, for the integrated form): the intervals are reproducible only as
-// long as that order is.
-Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, Rng& rng, int B) {
+// The draws keep one order per replicate (slope, coefficients, ZB, swing blocks, half-swing
+// blocks): the intervals are reproducible only as long as that order is. The lines' runs of
+// half swings come from their own stream, line_rng, so the other methods' replicates stay
+// what they were before the lines had blocks of their own.
+Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, Rng& rng,
+                           Rng& line_rng, int B) {
   const Index n_sw = in.omega_swing.size(), L = in.lines.block_length;
   const Index m_hs = su.half.count, L_hs = su.half.block_length;
   Replicates r;
@@ -189,7 +191,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
     const double dzb = in.zero_bias_std_V * rng.normal();
     draw_block_starts(rng, n_sw, L, starts);
     r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L) * f_pw);
-    draw_block_starts(rng, units.count(), units.per_block, line_starts);
+    draw_block_starts(line_rng, units.count(), units.per_block, line_starts);
     LineSums s;
     for (Index st : line_starts) {
       s += in.lines.prefix[static_cast<std::size_t>(units.cuts[st + units.per_block])] -
@@ -213,10 +215,11 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
 BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, int B) {
   // The stream follows the channel's name, not its place in the list, so a channel's
   // intervals do not depend on which others are calibrated with it.
-  Rng rng(derive_seed(seed, core::fnv1a64(in.channel)));
+  const std::uint64_t channel_seed = derive_seed(seed, core::fnv1a64(in.channel));
+  Rng rng(channel_seed), line_rng(derive_seed(channel_seed, core::fnv1a64("line blocks")));
   const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
                           swing_units(in)};
-  const Replicates r = draw_replicates(in, su, rng, B);
+  const Replicates r = draw_replicates(in, su, rng, line_rng, B);
   // Degrees of freedom of a bootstrap variance: about one per independent block.
   const std::string how = "moving-block bootstrap";
   const Index n_sw = in.omega_swing.size();
