@@ -69,8 +69,9 @@ void run_verify(const std::string& dir) {
   const dataset::VerifyReport r = dataset::verify_folder(dir);
   for (const auto& p : r.problems) fmt::print(stderr, "gyrorig: verify: {}\n", p);
   if (!r.ok()) {
-    throw std::runtime_error(fmt::format("{}: {} of {} files differ from manifest.json", dir,
-                                         r.problems.size(), r.files));
+    throw std::runtime_error(fmt::format(
+        "{}: not as published: {} problem(s) against manifest.json, which lists {} files", dir,
+        r.problems.size(), r.files));
   }
   fmt::print("{}: {} files, {} bytes, every sha256 as manifest.json says\n", dir, r.files, r.bytes);
 }
@@ -121,8 +122,8 @@ void add_dataset_command(CLI::App& app) {
       ->check(CLI::ExistingFile);
   auto* verify = cmd->add_subcommand(
       "verify",
-      "Recompute the sha256 of every file manifest.json lists; exit 1 naming any "
-      "that differs");
+      "Recompute the sha256 of every file manifest.json lists; exit 1 naming each one "
+      "that differs or is missing, and each file in DIR it does not list");
   verify->add_option("dir", args->verify_dir, "The dataset folder")
       ->required()
       ->check(CLI::ExistingDirectory);

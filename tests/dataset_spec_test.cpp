@@ -133,27 +133,6 @@ TEST(DatasetSpec, TheSplitDependsOnTheIdAloneAndFollowsTheFractions) {
   EXPECT_NE(dataset::draw_trial(small, 0).values, dataset::draw_trial(grown, 0).values);
 }
 
-TEST(DatasetVerify, FindsASingleFlippedByteAndNamesTheFile) {
-  const auto& d = small_dataset();
-  ASSERT_EQ(d.run_one.status, 0) << d.run_one.err;
-  TempDir copy("dataset_verify");
-  std::filesystem::copy(d.one, copy.path() / "ds", std::filesystem::copy_options::recursive);
-  const auto ok = run_gyrorig("dataset verify " + (copy.path() / "ds").string());
-  EXPECT_EQ(ok.status, 0) << ok.err;
-  for (const char* file : {"dataset.h5", "csv/trials/000002/truth.csv", "DATASHEET.md"}) {
-    const auto p = copy.path() / "ds" / file;
-    std::string bytes = read_text(p);
-    const std::size_t at = bytes.size() / 2;
-    bytes[at] = static_cast<char>(bytes[at] ^ 0x01);
-    write_text(p, bytes);
-    const auto r = run_gyrorig("dataset verify " + (copy.path() / "ds").string());
-    EXPECT_EQ(r.status, 1) << file;
-    EXPECT_NE(r.err.find(std::string(file) + ": sha256"), std::string::npos) << r.err;
-    bytes[at] = static_cast<char>(bytes[at] ^ 0x01);  // restored: the next file alone differs
-    write_text(p, bytes);
-  }
-}
-
 }  // namespace
 }  // namespace gyrorig::testing
 

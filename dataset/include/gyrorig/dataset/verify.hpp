@@ -1,6 +1,7 @@
 #pragma once
 // `gyrorig dataset verify DIR`: every file manifest.json lists, its size and sha256
-// recomputed, so a single changed byte anywhere is found and named.
+// recomputed, so a single changed byte anywhere is found and named; and every file (or empty
+// folder) in DIR that it does not list, so nothing added passes either.
 #include <cstddef>
 #include <filesystem>
 #include <string>
@@ -9,8 +10,10 @@
 namespace gyrorig::dataset {
 
 struct VerifyReport {
-  std::size_t files = 0, bytes = 0;   // checked
-  std::vector<std::string> problems;  // "dataset.h5: sha256 ... differs from manifest.json's ..."
+  std::size_t files = 0, bytes = 0;  // checked
+  // "dataset.h5: sha256 ... differs from manifest.json's ...", "x.csv: not listed by ...",
+  // the listed ones in manifest order, then the unlisted ones sorted.
+  std::vector<std::string> problems;
   bool ok() const { return problems.empty(); }
 };
 
