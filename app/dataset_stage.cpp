@@ -2,7 +2,10 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <cstring>
 
 #include "commands.hpp"
 #include "figures_dataset.hpp"
@@ -31,11 +34,25 @@ void print_summary(const dataset::DatasetSpec& spec, const dataset::BuildSummary
       out.string());
 }
 
-// The one command that makes the same files, however this run was split or resumed.
+// A word the shell takes as it is: left bare when it is plain, else in single quotes.
+std::string shell_word(const std::string& w) {
+  const bool plain = !w.empty() && std::all_of(w.begin(), w.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || std::strchr("._+-", c) != nullptr;
+  });
+  if (plain) return w;
+  std::string q = "'";
+  for (char c : w) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// The one command that makes the same files, however this run was split or resumed, run in
+// the spec's folder: the spec by its file name and the output folder as DIR, so the
+// datasheet's bytes depend on neither the working folder nor how either path was typed.
 std::string rebuild_command(const std::string& spec_file, const DatasetCommandOptions& o,
                             bool compress) {
-  return fmt::format("gyrorig dataset {} --out {} --format {}{}", spec_file, o.out.string(),
-                     o.format_name, compress ? "" : " --no-compress");
+  return fmt::format("gyrorig dataset {} --out DIR --format {}{}",
+                     shell_word(fs::path(spec_file).filename().string()), o.format_name,
+                     compress ? "" : " --no-compress");
 }
 
 // The records of a shard are published as kShardRecords: a hard link to the journal, so the

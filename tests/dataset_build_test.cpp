@@ -1,5 +1,6 @@
 // What the dataset folder holds besides dataset.h5: DATASHEET.md's counts and its rebuild
-// command (run again, it makes the same bytes), and the CSV layout's manifest and index.
+// command (run again, it makes the same bytes), the CSV layout's manifest and index, and
+// files that do not depend on the working folder or how the paths were typed.
 #include <gtest/gtest.h>
 
 #include <regex>
@@ -28,12 +29,14 @@ TEST(DatasetBuild, TheDatasheetsRebuildCommandMakesTheSameFile) {
   ASSERT_TRUE(std::regex_search(sheet, m, std::regex("```sh\ngyrorig (dataset [^\n]*)\n```")))
       << sheet;
   std::string command = m[1];
-  const std::string out = "--out " + d.two.string();
+  // Run in the spec's folder, into a folder of your choice.
+  EXPECT_EQ(command.rfind("dataset spec.yaml --out DIR ", 0), 0u) << command;
+  const std::string out = "--out DIR";
   const auto at = command.find(out);
   ASSERT_NE(at, std::string::npos) << command;
   TempDir again("dataset_again");
   command.replace(at, out.size(), "--out " + again.str());
-  const auto r = run_gyrorig(command);
+  const auto r = run_gyrorig(command, "cd " + d.spec.parent_path().string() + ";");
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(read_text(again.path() / "dataset.h5") == read_text(d.two / "dataset.h5"));
   // The counts per split it states are the splits of the trials' ids.
@@ -98,6 +101,48 @@ TEST(DatasetBuild, TheCsvLayoutListsEveryFileWithItsHashAndATrialsRecordingAsSim
     without_ns += line.substr(0, a) + line.substr(b) + "\n";
   }
   EXPECT_TRUE(without_ns == read_text(alone.path() / "recording.csv"));
+}
+
+// Four short trials, the third failing (a drawn negative damping): its reason names the
+// scene too. The base scene sits in a subfolder of the spec's.
+std::string paths_spec(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir / "scenes");
+  std::filesystem::copy_file(GYRORIG_TEST_DATA_DIR "/../../scenes/paper_idg300.yaml",
+                             dir / "scenes/paper_idg300.yaml");
+  write_text(dir / "ds.yaml",
+             "dataset: {name: paths}\nbase: scenes/paper_idg300.yaml\ntrials: 4\nseed: 8\n"
+             "params:\n  trial.release_deg: {uniform: [-30, -20]}\n"
+             "  trial.stop_amplitude_deg: [4]\n"
+             "  rig.pivot.viscous_Nms_per_rad: {uniform: [-0.03, 0.05]}\n");
+  return "ds.yaml";
+}
+
+TEST(DatasetBuild, NoFileDependsOnTheWorkingFolderOrHowThePathsWereTyped) {
+  TempDir tmp("dataset_paths");
+  const auto root = tmp.path();
+  paths_spec(root / "spec");
+  std::filesystem::create_directories(root / "elsewhere");
+  const std::string in_spec = "cd " + (root / "spec").string() + ";";
+  const std::string in_elsewhere = "cd " + (root / "elsewhere").string() + ";";
+  auto r = run_gyrorig("dataset ds.yaml --no-figures --out ../a", in_spec);
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_NE(r.out.find("1 failed"), std::string::npos) << r.out;
+  r = run_gyrorig("dataset ../spec/./ds.yaml --no-figures --out ../b/", in_elsewhere);
+  ASSERT_EQ(r.status, 0) << r.err;
+  // Shards made from either folder, merged from a third.
+  r = run_gyrorig("dataset ../spec/ds.yaml --shard 1/2 --out ../s1", in_elsewhere);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_gyrorig("dataset ds.yaml --shard 2/2 --out " + (root / "s2").string(), in_spec);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = run_gyrorig("dataset merge s1 s2 --no-figures --out m", "cd " + root.string() + ";");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* file : {"dataset.h5", "DATASHEET.md"}) {
+    const std::string a = read_text(root / "a" / file);
+    ASSERT_FALSE(a.empty()) << file;
+    EXPECT_TRUE(a == read_text(root / "b" / file)) << file;
+    EXPECT_TRUE(a == read_text(root / "m" / file)) << file;
+  }
+  EXPECT_EQ(read_text(root / "a" / "DATASHEET.md").find(root.string()), std::string::npos);
 }
 
 }  // namespace

@@ -67,8 +67,9 @@ std::string fields_section(const DatasetSpec& spec) {
 std::string made_section(const DatasetSpec& spec, const BuildSummary& summary,
                          const BuildOptions& options) {
   std::string s = "## How it was made\n\nEach trial `id` (0 ... " +
-                  std::to_string(spec.trials - 1) + ") loads the base scene `" + spec.base +
-                  "`, sets the drawn parameters, simulates the pendulum (Simbody), records the "
+                  std::to_string(spec.trials - 1) + ") loads the base scene `" + spec.base_in_spec +
+                  "` (relative to the spec's folder), sets the drawn parameters, simulates the "
+                  "pendulum (Simbody), records the "
                   "sensors and the logger, and calibrates the recording, in memory (gyrorig " +
                   std::string(core::kVersion) +
                   "). Its draws and its sensor and calibration seeds derive from (seed " +
@@ -90,8 +91,9 @@ std::string made_section(const DatasetSpec& spec, const BuildSummary& summary,
        " |\n\n";
   s += std::to_string(summary.trials) + " trials, " + std::to_string(summary.failed) +
        " failed (status `failed`, the reason in the trial's `reason`).\n\n";
-  s += "Rebuild it exactly (the same bytes, whatever the thread count, shards or MPI ranks, "
-       "and whether a run was resumed):\n\n```sh\n" +
+  s += "Rebuild it exactly, in the spec's folder, into a new folder DIR (the same bytes, "
+       "whatever the thread count, shards or MPI ranks, the working folder, and whether a run "
+       "was resumed):\n\n```sh\n" +
        options.command + "\n```\n\n";
   return s;
 }

@@ -147,6 +147,7 @@ DatasetSpec read_dataset_spec(const std::string& path) {
   sweep::detail::read_named_header(root, path, "dataset", s.name, s.description);
   if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
   const std::filesystem::path base = text_value(root["base"], path, "base");
+  s.base_in_spec = base.generic_string();
   s.base = (base.is_absolute() ? base : std::filesystem::path(path).parent_path() / base).string();
   if (!std::filesystem::is_regular_file(s.base)) {
     fail_at(root["base"], path, "base", "no scene file " + s.base);

@@ -56,6 +56,21 @@ std::vector<std::string> key_label_names(const DatasetSpec& spec) {
   return n;
 }
 
+namespace {
+
+// The scene's refusal of a drawn value starts with the path it was opened by ("FILE:LINE: "
+// or "FILE (--set): "): the reason names it as the spec does, as truth_json does.
+std::string named_as_in_spec(const DatasetSpec& spec, std::string reason) {
+  const std::string& opened = spec.base;
+  const bool starts =
+      reason.size() > opened.size() && reason.compare(0, opened.size(), opened) == 0;
+  if (starts && (reason[opened.size()] == ':' || reason[opened.size()] == ' '))
+    reason.replace(0, opened.size(), spec.base_in_spec);
+  return reason;
+}
+
+}  // namespace
+
 TrialRecord run_dataset_trial(const DatasetSpec& spec, std::size_t id,
                               pipeline::PhysicsCache* cache) {
   const TrialDraw draw = draw_trial(spec, id);
@@ -72,7 +87,7 @@ TrialRecord run_dataset_trial(const DatasetSpec& spec, std::size_t id,
     r.split = draw.split;
     r.drawn = draw.values;
     r.status = "failed";
-    r.reason = e.what();
+    r.reason = named_as_in_spec(spec, e.what());
     r.key_labels.assign(key_label_names(spec).size(), std::numeric_limits<double>::quiet_NaN());
     return r;
   }
@@ -89,7 +104,10 @@ TrialRecord make_record(const DatasetSpec& spec, const TrialDraw& draw,
     r.truth = detail::truth_columns(sim::resample(trial.physics->trace, spec.truth_rate_Hz));
   }
   if (spec.include.frames) r.frames = detail::render_frames(trial, spec.frames);
-  const nlohmann::json truth = detail::truth_json(trial, spec.truth_rate_Hz);
+  nlohmann::json truth = detail::truth_json(trial, spec.truth_rate_Hz);
+  // The scene as the spec names it, not the path this run opened (which the working folder
+  // and the spelling of the spec's path change).
+  truth["scene_file"] = spec.base_in_spec;
   r.truth_json = truth.dump(2) + "\n";
   detail::add_labels(r, spec, trial, truth);
   r.key_labels = detail::key_labels(spec, trial);

@@ -41,6 +41,10 @@ struct DatasetSpec {
   std::string text;  // its bytes, kept in the dataset's root attributes
   std::string name, description;
   std::string base;  // the base scene's path (resolved against the spec's folder)
+  // `base:` as the spec writes it (relative to the spec's folder): how the dataset's files
+  // name the scene, so their bytes depend on neither the working folder nor how the spec's
+  // path was typed.
+  std::string base_in_spec;
   std::size_t trials = 0;
   std::uint64_t seed = 1;
   std::vector<sweep::SweptKey> params;  // in written order
