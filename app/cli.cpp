@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
@@ -76,6 +77,11 @@ int run_cli(int argc, const char* const* argv) {
   add_validate_command(app);
   core::clear_interrupt();
   core::install_interrupt_handlers();
+  // Over a file size limit (ulimit -f) the kernel sends SIGXFSZ, whose default action kills
+  // the process mid-write with no word of which file. Ignored, the write fails with EFBIG
+  // instead, and the writer reports it as a full disk's ENOSPC: "FILE: File too large",
+  // exit status 1, nothing published.
+  std::signal(SIGXFSZ, SIG_IGN);
   // CLI11 says "A subcommand is required" for a mistyped one: name it and the choices.
   if (argc > 1 && argv[1][0] != '-') {
     std::string names;

@@ -2,6 +2,7 @@
 
 #include "gyrorig/renders_gl/png.hpp"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -100,16 +101,33 @@ FigureFile::~FigureFile() {
   fs::remove(tmp_, ec);  // still there only if the figure failed
 }
 
+namespace {
+
+// Why PLplot's file came out short, as far as the system shows it: the file size limit
+// reached (EFBIG) or no space left (ENOSPC); "" when neither shows.
+std::string short_file_reason(const fs::path& file) {
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  struct rlimit limit {};
+  if (!ec && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY &&
+      size >= limit.rlim_cur)
+    return std::string(std::strerror(EFBIG)) + " (the file size limit, ulimit -f, is " +
+           std::to_string(limit.rlim_cur) + " bytes): ";
+  const auto space = fs::space(file.parent_path(), ec);
+  if (!ec && space.available == 0) return std::string(std::strerror(ENOSPC)) + ": ";
+  return "";
+}
+
+}  // namespace
+
 fs::path FigureFile::commit() {
   // PLplot reports no write errors (a full disk leaves a truncated PNG): read the figure back
   // whole before it gets its name.
   try {
     renders::read_png(tmp_);
   } catch (const std::exception& e) {
-    throw std::runtime_error("cannot write " + path_.string() +
-                             ": the figure came out unreadable (disk full or file size "
-                             "limit?): " +
-                             e.what());
+    throw std::runtime_error("cannot write " + path_.string() + ": " + short_file_reason(tmp_) +
+                             "the figure came out unreadable: " + e.what());
   }
   std::error_code ec;
   fs::rename(tmp_, path_, ec);

@@ -81,20 +81,47 @@ TEST(Publish, AFullDiskIsAFailureWithNothingPublished) {
   const std::string dir = tmp.str();
   ASSERT_EQ(run_gyrorig("simulate --out " + dir + kShort).status, 0);
   const std::string manifest = io::sha256_file(tmp.path() / io::kManifestJson);
-  // Files over 100 KiB fail with EFBIG (SIGXFSZ ignored, as a full disk fails with ENOSPC):
+  // Files over 100 KiB fail with EFBIG, as a full disk fails with ENOSPC: gyrorig ignores
+  // SIGXFSZ, which would otherwise kill it mid-write (status 153, no word of the file).
   // calibration.json fits, the PLplot figures do not; PLplot reports nothing itself.
-  const std::string limit = "trap '' XFSZ; ulimit -f 100;";
+  const std::string limit = "ulimit -f 100;";
   auto r = run_gyrorig("calibrate -q " + dir, limit);
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_TRUE(has(r.err, "the figure came out unreadable")) << r.err;
+  EXPECT_TRUE(has(r.err, ".png: File too large (the file size limit, ulimit -f, is ")) << r.err;
   EXPECT_FALSE(fs::exists(tmp.path() / io::kCalibrationJson));
   EXPECT_EQ(io::sha256_file(tmp.path() / io::kManifestJson), manifest);
   // The CSV writers check every write too: truth.csv is over the limit.
   const fs::path fresh = tmp.path() / "fresh";
   r = run_gyrorig("simulate --out " + fresh.string() + kShort, limit);
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_TRUE(has(r.err, "File too large")) << r.err;
+  EXPECT_TRUE(has(r.err, "truth.csv: File too large")) << r.err;
   EXPECT_FALSE(fs::exists(fresh));
+}
+
+TEST(Publish, EveryCommandUnderAFileSizeLimitNamesTheFileAndPublishesNothing) {
+  const TempDir tmp("pub_fsize");
+  // 20 blocks (of 512 bytes under /bin/sh): past a figure or a frame, under the CSVs.
+  const std::string limit = "ulimit -f 20;";
+  const fs::path sweep = tmp.path() / "tiny.yaml";
+  testing::write_text(sweep, "sweep: {name: tiny}\nbase: " GYRORIG_TEST_DATA_DIR
+                             "/../../scenes/paper_idg300.yaml\nseeds: 1\n"
+                             "grid:\n  trial.stop_amplitude_deg: [10, 20]\n");
+  struct Case {
+    std::string args, says;
+  };
+  const std::vector<Case> cases = {
+      {"sweep " + sweep.string(), ".png: File too large"},
+      {"render --duration 1 --fps 2", ".png: File too large"},
+  };
+  int n = 0;
+  for (const auto& c : cases) {
+    const fs::path out = tmp.path() / std::to_string(n++);
+    const auto r = run_gyrorig(c.args + " --out " + out.string(), limit);
+    EXPECT_EQ(r.status, 1) << c.args << "\n" << r.err;
+    EXPECT_TRUE(has(r.err, c.says)) << c.args << "\n" << r.err;
+    // Nothing published; a sweep keeps its journal to resume from.
+    EXPECT_FALSE(fs::exists(out / io::kManifestJson)) << c.args;
+  }
 }
 
 TEST(Publish, AnInterruptedRunPublishesNothingAndSaysSo) {

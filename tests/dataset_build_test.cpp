@@ -151,24 +151,30 @@ TEST(DatasetBuild, NoFileDependsOnTheWorkingFolderOrHowThePathsWereTyped) {
 namespace gyrorig::testing {
 namespace {
 
-TEST(DatasetBuild, AFullDiskIsAFailureWithHdf5sReasonAndNothingPublished) {
+TEST(DatasetBuild, AFileSizeLimitIsAFailureNamingTheFileAndWhyWithNothingPublished) {
   const auto& d = small_dataset();
   TempDir dir("dataset_full");
   const auto out = dir.path() / "out";
-  // Files over 100 KiB fail with EFBIG (SIGXFSZ ignored, as a full disk fails with ENOSPC).
-  const auto r = run_gyrorig("dataset " + d.spec.string() + " --out " + out.string(),
-                             "trap '' XFSZ; ulimit -f 100;");
-  // Status 1 with HDF5's reason, not a crash: HDF5's exit handler would crash on the file
-  // whose close failed (SIGSEGV, status 139), so main() skips it (app/main.cpp).
+  // Files over 100 KiB fail: gyrorig ignores SIGXFSZ, so the write fails with EFBIG (as a
+  // full disk fails with ENOSPC) instead of the signal killing the process mid-write.
+  const auto r =
+      run_gyrorig("dataset " + d.spec.string() + " --out " + out.string(), "ulimit -f 100;");
+  // Status 1 with the system's reason and HDF5's, not a crash: HDF5's exit handler would
+  // crash on the file whose close failed (SIGSEGV, status 139), so main() skips it
+  // (app/main.cpp). The close's failure that follows is not printed as a second error.
   EXPECT_EQ(r.status, 1) << r.err;
-  EXPECT_NE(r.err.find("H5Dwrite_chunk failed"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("dataset.h5"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("dataset.h5: File too large (write_chunks: H5Dwrite_chunk failed)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("H5File::~H5File"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out / "dataset.h5"));
   EXPECT_FALSE(std::filesystem::exists(out / "manifest.json"));
+  for (const auto& e : std::filesystem::directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".gyrorig-staging-"), std::string::npos);
   // A shard writes only its journal: the same limit fails there, naming it.
   const auto shard = run_gyrorig(
       "dataset " + d.spec.string() + " --shard 1/2 --out " + (dir.path() / "shard").string(),
-      "trap '' XFSZ; ulimit -f 100;");
+      "ulimit -f 100;");
   EXPECT_EQ(shard.status, 1) << shard.err;
   EXPECT_NE(shard.err.find(".gyrorig-dataset-journal.records: File too large"), std::string::npos)
       << shard.err;

@@ -16,6 +16,7 @@
 #include "gyrorig/dataset/trials.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/sweep/parallel.hpp"
+#include "h5_objects.hpp"
 
 namespace gyrorig::dataset {
 
@@ -253,14 +254,17 @@ BuildSummary build_dataset_files(const DatasetSpec& spec, const std::filesystem:
 template <class Body>
 BuildSummary with_hdf5_errors(const std::filesystem::path& dir, const Body& body) {
   // HDF5's C++ exceptions are not std::exceptions: the command would end in std::terminate
-  // on a full disk. They become runtime_errors (exit status 1) with HDF5's own message, and
-  // HDF5's automatic error stack print is off.
-  H5::Exception::dontPrint();
+  // on a full disk. They become runtime_errors (exit status 1) with the system's reason
+  // ("File too large") and HDF5's own message, and HDF5's automatic error print is off.
+  h5::keep_system_errors();
+  (void)h5::take_system_error();
   try {
     return body();
   } catch (const H5::Exception& e) {
-    throw std::runtime_error("writing " + (dir / kDatasetH5).string() + ": " + e.getFuncName() +
-                             ": " + e.getDetailMsg());
+    const std::string reason = h5::take_system_error();
+    throw std::runtime_error("cannot write " + (dir / kDatasetH5).string() + ": " +
+                             (reason.empty() ? "" : reason + " (") + e.getFuncName() + ": " +
+                             e.getDetailMsg() + (reason.empty() ? "" : ")"));
   }
 }
 

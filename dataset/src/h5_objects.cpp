@@ -1,7 +1,10 @@
 #include "h5_objects.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <utility>
 
 #include "chunk_codec.hpp"
 
@@ -40,7 +43,32 @@ void write_chunks(const H5::DataSet& d, const std::vector<std::string>& chunks, 
   }
 }
 
+std::mutex g_error_mutex;
+std::string g_system_error;
+
+// The file driver's message of a failed read(2) or write(2) carries "errno = N".
+herr_t keep_errno(unsigned, const H5E_error2_t* e, void*) {
+  const char* at = e->desc ? std::strstr(e->desc, "errno = ") : nullptr;
+  const int err = at ? std::atoi(at + std::strlen("errno = ")) : 0;
+  if (err > 0 && g_system_error.empty()) g_system_error = std::strerror(err);
+  return 0;
+}
+
+// Called by HDF5 as a failing API call returns, with its error stack.
+herr_t on_hdf5_error(hid_t stack, void*) {
+  const std::lock_guard<std::mutex> lock(g_error_mutex);
+  H5Ewalk2(stack, H5E_WALK_UPWARD, keep_errno, nullptr);
+  return 0;
+}
+
 }  // namespace
+
+void keep_system_errors() { H5Eset_auto2(H5E_DEFAULT, on_hdf5_error, nullptr); }
+
+std::string take_system_error() {
+  const std::lock_guard<std::mutex> lock(g_error_mutex);
+  return std::exchange(g_system_error, std::string());
+}
 
 H5::FileAccPropList file_access() {
   H5::FileAccPropList p;

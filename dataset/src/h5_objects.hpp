@@ -12,6 +12,13 @@
 
 namespace gyrorig::dataset::h5 {
 
+// HDF5's automatic error print off, and in its place the system's reason of the first
+// failed read or write kept (its file driver's "errno = 27"): HDF5's C++ exceptions say only
+// which call failed ("H5Dwrite_chunk failed"), not that the file was too large.
+void keep_system_errors();
+// The reason kept since the last call ("File too large"), "" if none; clears it.
+std::string take_system_error();
+
 // The file creation property list with the root group's time tracking off.
 H5::FileCreatPropList file_creation();
 

@@ -22,7 +22,7 @@ std::string trial_group_name(std::size_t id) {
 struct Hdf5Writer::Impl {
   DatasetSpec spec;
   Hdf5Options options;
-  H5::H5File file;
+  std::unique_ptr<H5::H5File> file;
   H5::Group trials;
   std::vector<IndexRow> rows;
   bool finished = false;
@@ -41,8 +41,9 @@ Hdf5Writer::Hdf5Writer(const std::filesystem::path& file, const DatasetSpec& spe
     : impl_(std::make_unique<Impl>()) {
   impl_->spec = spec;
   impl_->options = options;
-  impl_->file = H5::H5File(file.string(), H5F_ACC_TRUNC, h5::file_creation(), h5::file_access());
-  const H5::Group root = impl_->file.openGroup("/");
+  impl_->file = std::make_unique<H5::H5File>(file.string(), H5F_ACC_TRUNC, h5::file_creation(),
+                                             h5::file_access());
+  const H5::Group root = impl_->file->openGroup("/");
   h5::text_attribute(root, "format", kDatasetFormat);
   h5::text_attribute(root, "gyrorig_version", core::kVersion);
   h5::text_attribute(root, "name", spec.name);
@@ -52,7 +53,19 @@ Hdf5Writer::Hdf5Writer(const std::filesystem::path& file, const DatasetSpec& spe
   impl_->trials = h5::make_group(root, "trials");
 }
 
-Hdf5Writer::~Hdf5Writer() = default;
+Hdf5Writer::~Hdf5Writer() {
+  if (impl_->finished || !impl_->file) return;
+  // A write failed (a full disk): the file is closed here so that its close's failure, which
+  // follows from the first, is not printed by H5File's destructor as a second error. The
+  // failed file stays in HDF5's tables whatever is done (hdf5_file_left_open), so its
+  // wrapper is let go, not destroyed, after a failed close.
+  try {
+    impl_->trials.close();
+    impl_->file->close();
+  } catch (const H5::Exception&) {
+    (void)impl_->file.release();
+  }
+}
 
 void Hdf5Writer::add(const TrialRecord& r) {
   H5::Group g = h5::make_group(impl_->trials, trial_group_name(r.id));
@@ -85,16 +98,16 @@ void Hdf5Writer::add(const TrialRecord& r) {
 
 void Hdf5Writer::finish() {
   if (impl_->finished) return;
-  H5::Group root = impl_->file.openGroup("/");
+  H5::Group root = impl_->file->openGroup("/");
   write_index(root, impl_->spec, impl_->rows);
   root.close();
   impl_->trials.close();
   // Every object closed: the flush writes what is left, and its failure (a full disk) is
   // thrown here instead of lost in a destructor.
-  if (H5Fflush(impl_->file.getId(), H5F_SCOPE_GLOBAL) < 0) {
+  if (H5Fflush(impl_->file->getId(), H5F_SCOPE_GLOBAL) < 0) {
     throw std::runtime_error("cannot write the rest of dataset.h5 (H5Fflush failed)");
   }
-  impl_->file.close();
+  impl_->file->close();
   impl_->finished = true;
 }
 
