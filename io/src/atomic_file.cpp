@@ -9,8 +9,24 @@
 #include <string>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/durable.hpp"
 
 namespace gyrorig::io {
+
+namespace {
+
+// The data on disk before the rename gives it its name: after a power cut the name must not
+// stand for an empty or partial file. `err` gets the errno of a failure.
+bool flushed_to_disk(std::FILE* f, const std::filesystem::path& tmp, int& err) {
+  if (std::fflush(f) != 0) {
+    err = errno;
+    return false;
+  }
+  err = try_sync_fd(::fileno(f), tmp);
+  return err == 0;
+}
+
+}  // namespace
 
 void write_all(int fd, std::string_view bytes, const std::filesystem::path& path) {
   std::size_t done = 0;
@@ -34,8 +50,10 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   }
   // A full disk or a file size limit shows as a short write or a failed close (EFBIG,
   // ENOSPC, EDQUOT): keep the first errno for the message.
-  const bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
-  const int write_errno = ok ? 0 : errno;
+  bool ok = std::fwrite(content.data(), 1, content.size(), f) == content.size();
+  int write_errno = ok ? 0 : errno;
+  const bool durable = !in_staging_folder(path);  // a staged file is synced when published
+  if (ok && durable) ok = flushed_to_disk(f, tmp, write_errno);
   const bool closed = std::fclose(f) == 0;
   if (!ok || !closed) {
     const int err = write_errno != 0 ? write_errno : errno;
@@ -49,6 +67,7 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
     throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
                              ec.message());
   }
+  if (durable) sync_path(path.has_parent_path() ? path.parent_path() : ".");  // the new name
 }
 
 void ensure_directory(const std::filesystem::path& dir) {

@@ -6,6 +6,7 @@
 #include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/core/version.hpp"
 #include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/durable.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "output_folder_steps.hpp"
 
@@ -83,15 +84,22 @@ const Manifest& OutputFolder::publish() {
   Manifest next = detail::next_manifest(m.previous, run, superseded, removed);
   next.gyrorig_version = core::kVersion;
 
+  // Durable in order: the files' data, the marker, the files' names, then the manifest
+  // (write_file_atomic syncs it and its folder), so a power cut never leaves a manifest
+  // listing a file that is not on disk.
+  detail::sync_staged(m.staging, run.files);
   write_file_atomic(m.dir / kPublishingMarker, m.command + "\n");
   std::error_code ec;
   fs::remove(m.dir / kManifestJson, ec);
   if (ec) throw std::runtime_error("cannot remove " + (m.dir / kManifestJson).string());
   detail::move_into_place(m.staging, m.dir, run.files);
   for (const auto& p : removed) detail::remove_listed(m.dir, p);
+  detail::sync_folders(m.dir, run.files);
   write_file_atomic(m.dir / kManifestJson, manifest_json(next));
   fs::remove(m.dir / kPublishingMarker, ec);
   if (ec) throw std::runtime_error("cannot remove " + (m.dir / kPublishingMarker).string());
+  sync_path(m.dir);
+  detail::sync_created(m.created);
   m.published = std::move(next);
   m.done = true;
   return m.published;

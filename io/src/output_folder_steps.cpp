@@ -10,6 +10,7 @@
 #include <set>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/durable.hpp"
 #include "gyrorig/io/sha256.hpp"
 
 namespace gyrorig::io::detail {
@@ -154,6 +155,22 @@ void move_into_place(const fs::path& staging, const fs::path& dir,
     if (!ec) fs::rename(staging / f.path, to, ec);
     if (ec) throw std::runtime_error("cannot publish " + to.string() + ": " + ec.message());
   }
+}
+
+void sync_staged(const fs::path& staging, const std::vector<ManifestFile>& files) {
+  for (const auto& f : files) sync_path(staging / f.path);
+}
+
+void sync_folders(const fs::path& dir, const std::vector<ManifestFile>& files) {
+  std::set<fs::path> folders{dir};
+  for (const auto& f : files)
+    for (fs::path p = fs::path(f.path).parent_path(); !p.empty(); p = p.parent_path())
+      folders.insert(dir / p);
+  for (const auto& folder : folders) sync_path(folder);
+}
+
+void sync_created(const std::vector<fs::path>& created) {
+  for (const auto& p : created) sync_path(p.has_parent_path() ? p.parent_path() : ".");
 }
 
 void remove_listed(const fs::path& dir, const std::string& path) {

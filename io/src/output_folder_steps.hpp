@@ -44,6 +44,17 @@ Manifest next_manifest(const std::optional<Manifest>& previous, const ManifestRu
 void move_into_place(const std::filesystem::path& staging, const std::filesystem::path& dir,
                      const std::vector<ManifestFile>& files);
 
+// Every staged file's data to disk, before the renames publish them (write_file_atomic leaves
+// staged files to this one pass).
+void sync_staged(const std::filesystem::path& staging, const std::vector<ManifestFile>& files);
+
+// `dir` and every folder under it that a file was renamed into: their new names to disk,
+// before the manifest that lists them is written.
+void sync_folders(const std::filesystem::path& dir, const std::vector<ManifestFile>& files);
+
+// The parent of each folder the run created: the folder's own name to disk.
+void sync_created(const std::vector<std::filesystem::path>& created);
+
 // Removes dir/path if present, then its parent folders up to `dir` that are left empty.
 void remove_listed(const std::filesystem::path& dir, const std::string& path);
 
