@@ -67,6 +67,7 @@ void run_merge(const DatasetArgs& args) {
 
 void run_verify(const std::string& dir) {
   const dataset::VerifyReport r = dataset::verify_folder(dir);
+  for (const auto& n : r.notes) fmt::print(stderr, "gyrorig: verify: note: {}\n", n);
   for (const auto& p : r.problems) fmt::print(stderr, "gyrorig: verify: {}\n", p);
   if (!r.ok()) {
     throw std::runtime_error(fmt::format(

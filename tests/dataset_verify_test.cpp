@@ -1,5 +1,6 @@
 // `gyrorig dataset verify`: a changed byte in any listed file, a listed file missing or
-// replaced by a symlink, and any file the manifest does not list are each named, exit 1.
+// replaced by a symlink, and any file the manifest does not list are each named, exit 1; what
+// a killed run left (its journal, its staging folder) is named as a note.
 #include <gtest/gtest.h>
 
 #include "dataset_fixture.hpp"
@@ -40,7 +41,14 @@ TEST(DatasetVerify, NamesEveryFileAddedOrMissingAndAListedFileMadeASymlink) {
   TempDir copy("dataset_verify_added");
   const fs::path ds = copy.path() / "ds";
   fs::copy(d.one, ds, fs::copy_options::recursive);
-  ASSERT_EQ(run_gyrorig("dataset verify " + ds.string()).status, 0);
+  // What a killed run keeps beside the published dataset is named, but no problem.
+  write_text(ds / ".gyrorig-dataset-journal.records", "x\n");
+  write_text(ds / ".gyrorig-staging-999/csv/index.csv", "x\n");
+  const auto killed = run_gyrorig("dataset verify " + ds.string());
+  EXPECT_EQ(killed.status, 0) << killed.err;
+  EXPECT_TRUE(has(killed.err, "note: .gyrorig-dataset-journal.records: kept by a run"))
+      << killed.err;
+  EXPECT_TRUE(has(killed.err, "note: .gyrorig-staging-999: kept by a run")) << killed.err;
   // Added files, where a reader of the CSV layout or of the folder would take them as data.
   write_text(ds / "csv/trials/000000/evil.csv", "t_s\n0\n");
   write_text(ds / "notes.txt", "x\n");

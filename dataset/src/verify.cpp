@@ -4,8 +4,10 @@
 #include <set>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/dataset/build.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/manifest.hpp"
+#include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/io/sha256.hpp"
 
 namespace gyrorig::dataset {
@@ -59,7 +61,13 @@ void check_unlisted(const fs::path& dir, const std::set<std::string>& listed,
   for (fs::recursive_directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string rel = it->path().lexically_relative(dir).generic_string();
     const bool folder = it->is_directory(ec) && !it->is_symlink(ec);
-    if (folder) {
+    if (it.depth() == 0 &&
+        (rel == kDatasetJournal || (folder && io::is_staging_folder_name(rel)))) {
+      report.notes.push_back(rel +
+                             ": kept by a run in progress or a killed one (--resume, or "
+                             "the next run into the folder, removes it)");
+      if (folder) it.disable_recursion_pending();
+    } else if (folder) {
       if (fs::is_empty(it->path(), ec)) extra.push_back(rel + "/: an empty folder");
     } else if (!listed.count(rel) && rel != io::kManifestJson) {
       extra.push_back(rel + ": not listed by manifest.json");

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "output_folder_steps.hpp"
+#include "gyrorig/io/output_folder.hpp"
 
 namespace gyrorig::io {
 
@@ -54,9 +54,8 @@ void sync_path(const std::filesystem::path& path) {
 }
 
 bool in_staging_folder(const std::filesystem::path& path) {
-  const std::string prefix = detail::kStagingPrefix;
   for (const auto& part : path.parent_path()) {
-    if (part.string().rfind(prefix, 0) == 0) return true;
+    if (is_staging_folder_name(part.string())) return true;
   }
   return false;
 }

@@ -27,6 +27,10 @@ struct OutputFolder::Impl {
   bool done = false;
 };
 
+bool is_staging_folder_name(const std::string& name) {
+  return name.rfind(detail::kStagingPrefix, 0) == 0;
+}
+
 OutputFolder::OutputFolder(fs::path dir, std::string command, OutputFolderOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;

@@ -14,6 +14,9 @@ struct VerifyReport {
   // "dataset.h5: sha256 ... differs from manifest.json's ...", "x.csv: not listed by ...",
   // the listed ones in manifest order, then the unlisted ones sorted.
   std::vector<std::string> problems;
+  // What a run in progress or a killed one keeps in DIR (its journal, its staging folder):
+  // not the dataset's, named but no problem (the published dataset is whole beside them).
+  std::vector<std::string> notes;
   bool ok() const { return problems.empty(); }
 };
 

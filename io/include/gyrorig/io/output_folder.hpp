@@ -21,6 +21,10 @@ struct OutputFolderOptions {
   std::vector<std::string> supersedes;
 };
 
+// Whether `name` is that of a run's staging folder (a run in progress, or one that was
+// killed: the next run into the folder removes it).
+bool is_staging_folder_name(const std::string& name);
+
 class OutputFolder {
  public:
   // Creates `dir` if missing, takes its lock (core::InputError if another run holds it),
