@@ -5,3 +5,9 @@ target_link_libraries(gyrorig_io PUBLIC gyrorig::core gyrorig::sim gyrorig::sens
                                         gyrorig::scene gyrorig::renders
                                         nlohmann_json::nlohmann_json
                                  PRIVATE OpenSSL::Crypto)
+# The journals' record check (crc32.hpp) is libdeflate's CRC-32 (Debian's libdeflate-dev),
+# the one dataset/ also compresses with.
+find_path(LIBDEFLATE_INCLUDE_DIR libdeflate.h REQUIRED)
+find_library(LIBDEFLATE_LIBRARY deflate REQUIRED)
+target_include_directories(gyrorig_io SYSTEM PRIVATE ${LIBDEFLATE_INCLUDE_DIR})
+target_link_libraries(gyrorig_io PRIVATE ${LIBDEFLATE_LIBRARY})

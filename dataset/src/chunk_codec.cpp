@@ -7,6 +7,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "gyrorig/io/crc32.hpp"
+
 namespace gyrorig::dataset::codec {
 
 namespace {
@@ -117,8 +119,6 @@ std::vector<std::string> encode_frames(const std::uint8_t* rgb, std::size_t fram
   return chunks;
 }
 
-std::uint32_t crc32(std::string_view bytes) {
-  return libdeflate_crc32(0, bytes.data(), bytes.size());
-}
+std::uint32_t crc32(std::string_view bytes) { return io::crc32(bytes); }
 
 }  // namespace gyrorig::dataset::codec

@@ -44,7 +44,7 @@ void check_inflatable(std::size_t compressed, std::size_t bytes, const std::stri
 std::vector<std::string> encode_frames(const std::uint8_t* rgb, std::size_t frames,
                                        std::size_t frame_bytes);
 
-// CRC-32 (zlib's), for frames of the record files.
+// CRC-32 (zlib's), for frames of the record files: io::crc32, the one the sweep's journal uses.
 std::uint32_t crc32(std::string_view bytes);
 
 }  // namespace gyrorig::dataset::codec
