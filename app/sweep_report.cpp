@@ -3,6 +3,9 @@
 #include <fmt/core.h>
 
 #include <cmath>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "figures_sweep.hpp"
 #include "gyrorig/core/version.hpp"
@@ -46,10 +49,9 @@ io::ReportTable ranked_table(const sweep::SweepPlan& plan,
   return t;
 }
 
-// The rig at the release of the point's first case, as the scene's camera sees it.
-std::string frame_png(const sweep::SweepPlan& plan, std::size_t point) {
-  const sweep::CaseSetup setup = plan.setup(point * plan.spec().seeds);
-  const scene::Scene s = plan.scene(setup);
+// The rig at the release of case `index`, as the scene's camera sees it.
+std::string frame_png(const sweep::SweepPlan& plan, std::size_t index) {
+  const scene::Scene s = plan.scene(plan.setup(index));
   const auto physics = pipeline::simulate_physics(s);
   const auto frames = pipeline::frames_at(s, *physics, {physics->trace.release_t_s});
   RenderOptions ro;
@@ -59,26 +61,66 @@ std::string frame_png(const sweep::SweepPlan& plan, std::size_t point) {
   return renders::encode_png(renderer.render(frames.front().scene));
 }
 
+// The first case of `point` that ran ok: a failed case's scene may not even load (a sampled
+// value outside its key's range), and the report must not fail where the sweep did not.
+std::optional<std::size_t> ok_case_of(const sweep::SweepPlan& plan,
+                                      const std::vector<sweep::CaseResult>& cases,
+                                      std::size_t point) {
+  const std::size_t seeds = plan.spec().seeds;
+  for (std::size_t k = point * seeds; k < (point + 1) * seeds && k < cases.size(); ++k)
+    if (cases[k].id.point == point && cases[k].status == "ok") return k;
+  return std::nullopt;
+}
+
+// The best and the worst ranked points that have an ok case to draw (the worst only when it
+// is another point), each with that case.
+std::vector<std::pair<const sweep::PointSummary*, std::size_t>> drawable_ends(
+    const sweep::SweepPlan& plan, const std::vector<sweep::CaseResult>& cases,
+    const std::vector<sweep::PointSummary>& ranked) {
+  std::vector<std::pair<const sweep::PointSummary*, std::size_t>> ends;
+  for (const auto& p : ranked) {
+    if (const auto k = ok_case_of(plan, cases, p.point)) {
+      ends.emplace_back(&p, *k);
+      break;
+    }
+  }
+  for (auto it = ranked.rbegin(); !ends.empty() && it != ranked.rend(); ++it) {
+    if (&*it == ends.front().first) break;
+    if (const auto k = ok_case_of(plan, cases, it->point)) {
+      ends.emplace_back(&*it, *k);
+      break;
+    }
+  }
+  return ends;
+}
+
 io::ReportSection frames_section(const sweep::SweepPlan& plan,
+                                 const std::vector<sweep::CaseResult>& cases,
                                  const std::vector<sweep::PointSummary>& ranked) {
   io::ReportSection s{"The rig at the best and the worst design point", {}, {}, {}};
-  if (ranked.empty()) return s;
   const auto describe = [&](const sweep::PointSummary& p) {
     std::string d = "point " + std::to_string(p.point) + " (rank " + std::to_string(p.rank) + ")";
     for (std::size_t k = 0; k < plan.design().keys.size(); ++k)
       d += ", " + plan.design().keys[k] + " = " + plan.design().points[p.point][k];
     return d;
   };
+  const auto ends = drawable_ends(plan, cases, ranked);
+  if (ends.empty()) {
+    if (!ranked.empty()) s.paragraphs.push_back("No frames: every case failed.");
+    return s;
+  }
   try {
-    s.images.push_back(
-        {"best: " + describe(ranked.front()), frame_png(plan, ranked.front().point), 0});
-    if (ranked.size() > 1)
-      s.images.push_back(
-          {"worst: " + describe(ranked.back()), frame_png(plan, ranked.back().point), 0});
+    for (std::size_t e = 0; e < ends.size(); ++e)
+      s.images.push_back({(e == 0 ? "best: " : "worst: ") + describe(*ends[e].first),
+                          frame_png(plan, ends[e].second), 0});
     s.paragraphs.push_back("Each frame is the rig at release, drawn from its Simbody model.");
   } catch (const renders::GlUnavailable& e) {
     s.paragraphs.push_back(std::string("No frames: OpenGL could not be had (") + e.what() + ").");
   }
+  if (ends.back().first != &ranked.back())
+    s.paragraphs.push_back(
+        "The worst drawn is the worst point with a case that ran; the points "
+        "ranked below it failed in every case.");
   return s;
 }
 
@@ -107,7 +149,7 @@ void write_sweep_report(const fs::path& dir, const sweep::SweepPlan& plan,
   for (const auto& f : figures)
     figs.images.push_back({f.filename().string(), io::read_text(f, "a figure just written"), 900});
   r.sections.push_back(std::move(figs));
-  r.sections.push_back(frames_section(plan, ranked));
+  r.sections.push_back(frames_section(plan, cases, ranked));
   io::write_file_atomic(dir / "report.html", io::report_html(r));
 }
 

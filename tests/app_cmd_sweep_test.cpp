@@ -1,9 +1,11 @@
 // gyrorig sweep as a user runs it: a bad sweep file exits 2 with FILE:LINE: key and writes
 // nothing; 1 and 2 threads write the same bytes; --case N writes a trial folder that
 // `gyrorig simulate` and `gyrorig calibrate` repeat to the last digit; sobol samples write
-// sensitivity indices.
+// sensitivity indices; a design point that fails in every case is a failed row with the
+// figures on as with them off; a key of a million values is checked in seconds, not hours.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -135,6 +137,73 @@ TEST(SweepCommand, SobolSampleWritesSensitivityIndices) {
             std::string::npos)
       << s;
   EXPECT_NE(s.find(",calibrate.bootstrap_replicates,"), std::string::npos);
+}
+
+TEST(SweepCommand, FailedPointsAreRowsWithTheFiguresOnAsOff) {
+  TempDir dir("sweep_cmd");
+  // The normal's mean passes the check; LHS puts one point of four in its lowest quarter,
+  // where every draw is a negative damping the scene refuses.
+  const std::string file =
+      write_sweep(dir,
+                  "grid:\n"
+                  "  trial.max_duration_s: [20]\n"
+                  "  calibrate.bootstrap_replicates: [50]\n"
+                  "sample:\n"
+                  "  count: 4\n"
+                  "  params:\n"
+                  "    rig.pivot.viscous_Nms_per_rad: {normal: [0.002, 0.004]}\n");
+  const auto figures = dir.path() / "figures", none = dir.path() / "none";
+  const auto a = run_gyrorig("sweep " + file + " --out " + figures.string());
+  const auto b = run_gyrorig("sweep " + file + " --no-figures --out " + none.string());
+  ASSERT_EQ(b.status, 0) << b.err;
+  ASSERT_EQ(a.status, 0) << a.err;
+  EXPECT_NE(a.out.find("4 of 4 cases (4 design points x 1 seeds), 1 failed"), std::string::npos)
+      << a.out;
+  EXPECT_EQ(read_text(figures / "results.csv"), read_text(none / "results.csv"));
+  const std::string html = read_text(figures / "report.html");
+  EXPECT_NE(html.find("<figcaption>worst: point"), std::string::npos);
+  EXPECT_NE(html.find("the points ranked below it failed in every case"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(figures / "manifest.json"));
+}
+
+TEST(SweepCommand, ASampledRangeOutsideTheKeysIsRefusedBeforeAnyCase) {
+  TempDir dir("sweep_cmd");
+  const std::string file =
+      write_sweep(dir,
+                  "sample:\n  count: 4\n  params:\n"
+                  "    rig.pivot.viscous_Nms_per_rad: {uniform: [-0.01, 0.03]}\n");
+  const auto out = dir.path() / "out";
+  const auto r = run_gyrorig("sweep " + file + " --out " + out.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(file + ":6: sample.params.rig.pivot.viscous_Nms_per_rad: at -0.01: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(SweepCommand, AMillionValueGridIsCheckedOncePerKey) {
+  TempDir dir("sweep_cmd");
+  // At 2 to 6 ms a value on the base scene, checking each value took an hour or more.
+  const std::string file =
+      write_sweep(dir,
+                  "grid:\n  trial.max_duration_s: [20]\n  calibrate.bootstrap_replicates: [50]\n"
+                  "  rig.pivot.viscous_Nms_per_rad: {from: 0.001, to: 0.004, count: 1000000}\n");
+  const auto out = dir.path() / "out";
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run_gyrorig("sweep " + file + " --case 999999 --no-figures --out " + out.string());
+  const double took_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("case 999999 (point 999999, seed 0)"), std::string::npos) << r.out;
+  EXPECT_LT(took_s, 120.0);
+  // A value in a range that the scene refuses is still found, at the range's end.
+  const std::string bad = write_sweep(
+      dir, "grid:\n  rig.pivot.viscous_Nms_per_rad: {from: 0.004, to: -0.001, count: 1000000}\n",
+      "bad.yaml");
+  const auto rb = run_gyrorig("sweep " + bad + " --case 0 --out " + (dir.path() / "b").string());
+  EXPECT_EQ(rb.status, 2);
+  EXPECT_NE(rb.err.find(":4: grid.rig.pivot.viscous_Nms_per_rad: at -0.001: "), std::string::npos)
+      << rb.err;
 }
 
 }  // namespace

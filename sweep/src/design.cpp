@@ -1,5 +1,7 @@
 #include "gyrorig/sweep/design.hpp"
 
+#include "gyrorig/core/interrupt.hpp"
+
 namespace gyrorig::sweep {
 
 namespace {
@@ -35,6 +37,8 @@ Design make_design(const SweepSpec& spec) {
   d.points.reserve(d.grid_points * d.sample_points);
   for (const auto& u : d.sample_rows) {
     for (const auto& g : grid) {
+      // A million points take seconds: Ctrl-C and SIGTERM are honoured meanwhile.
+      if (d.points.size() % 65536 == 0) core::throw_if_interrupted();
       std::vector<std::string> values;
       for (std::size_t k = 0; k < spec.grid.size(); ++k) {
         values.push_back(spec.grid[k].values.text_of(g[k]));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/sweep/number_text.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
 
@@ -53,6 +54,7 @@ Distribution read_range(const YAML::Node& node, const std::string& file, const s
   Distribution d;
   d.kind = DistributionKind::kLinear;
   for (std::int64_t i = 0; i < count; ++i) {
+    if (i % 65536 == 0) core::throw_if_interrupted();  // a million values take a second
     // The ends exactly as written; the inside points by linear interpolation.
     const double v = i == count - 1 && count > 1
                          ? to

@@ -1,11 +1,18 @@
 // The checks of a sweep file against its base scene: every key applied to the scene, the
 // objective against the results' columns, and the scene's calibrated channels.
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+
+#include "gyrorig/core/interrupt.hpp"
 
 #include "gyrorig/io/recording_files.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sensors/suite.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
+#include "gyrorig/sweep/number_text.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
 #include "sweep_checks.hpp"
 
@@ -47,13 +54,68 @@ void check_key(const SweepSpec& s, const SweptKey& k, const std::string& section
   }
 }
 
+std::optional<double> number_of(const std::string& text) {
+  double v = 0.0;
+  if (!YAML::convert<double>::decode(YAML::Node(text), v)) return std::nullopt;
+  return v;
+}
+
+// A list's or a range's stand-ins: the smallest and the largest number, the first fraction,
+// a 0, and every distinct word.
+std::vector<std::string> discrete_probes(const Distribution& d) {
+  std::vector<std::string> probes;
+  std::set<std::string> words;
+  std::optional<std::size_t> lo, hi, fraction, zero;
+  double lo_v = 0.0, hi_v = 0.0;
+  for (std::size_t i = 0; i < d.values.size(); ++i) {
+    if (i % 65536 == 0) core::throw_if_interrupted();
+    const auto v = number_of(d.values[i]);
+    if (!v) {
+      if (words.insert(d.values[i]).second) probes.push_back(d.values[i]);
+      continue;
+    }
+    if (!lo || *v < lo_v) lo = i, lo_v = *v;
+    if (!hi || *v > hi_v) hi = i, hi_v = *v;
+    if (!fraction && std::floor(*v) != *v) fraction = i;
+    if (!zero && *v == 0.0) zero = i;
+  }
+  for (const auto& i : {lo, hi, fraction, zero})
+    if (i) probes.push_back(d.values[*i]);
+  return probes;
+}
+
 }  // namespace
 
-void check_keys_on_base(const SweepSpec& s) {
-  for (const auto& k : s.grid) {
-    for (const auto& v : k.values.values) check_key(s, k, "grid", v);
+std::vector<std::string> probe_values(const Distribution& d) {
+  std::vector<std::string> probes;
+  switch (d.kind) {
+    case DistributionKind::kList:
+    case DistributionKind::kLinear:
+      probes = discrete_probes(d);
+      break;
+    case DistributionKind::kNormal:
+      probes = {number_text(d.a)};  // unbounded: no end to check
+      break;
+    default:  // uniform, log_uniform: both ends (a draw may round onto b), a fraction, 0
+      probes = {number_text(d.a), number_text(d.b), d.text_at(0.5)};
+      if (d.a < 0.0 && d.b > 0.0) probes.push_back("0");
   }
-  for (const auto& k : s.sample.params) check_key(s, k, "sample.params", k.values.text_at(0.5));
+  std::vector<std::string> distinct;
+  for (auto& p : probes)
+    if (std::find(distinct.begin(), distinct.end(), p) == distinct.end())
+      distinct.push_back(std::move(p));
+  return distinct;
+}
+
+void check_keys_on_base(const SweepSpec& s) {
+  const auto check = [&](const SweptKey& k, const std::string& section) {
+    for (const auto& v : probe_values(k.values)) {
+      core::throw_if_interrupted();
+      check_key(s, k, section, v);
+    }
+  };
+  for (const auto& k : s.grid) check(k, "grid");
+  for (const auto& k : s.sample.params) check(k, "sample.params");
 }
 
 void default_objective(SweepSpec& s) {
