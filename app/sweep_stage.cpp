@@ -14,6 +14,7 @@
 #include "progress.hpp"
 #include "sweep_cases.hpp"
 #include "sweep_report.hpp"
+#include "sweep_shards.hpp"
 
 namespace gyrorig::app {
 
@@ -33,10 +34,10 @@ sweep::JournalHeader header_of(const sweep::SweepPlan& plan, const SweepCommandO
 // What the journal of an interrupted run already holds, if resuming.
 std::map<std::size_t, sweep::CaseResult> finished_cases(const fs::path& journal,
                                                         const sweep::JournalHeader& header,
+                                                        const sweep::SweepPlan& plan,
                                                         const SweepCommandOptions& o) {
-  std::map<std::size_t, sweep::CaseResult> done;
-  if (!o.resume) return done;
-  const auto j = sweep::read_case_journal(journal);
+  if (!o.resume) return {};
+  auto j = sweep::read_case_journal(journal, sweep::JournalRead::kResume);
   if (!j) {
     throw InputError("--resume: " + o.out.string() +
                      " holds no journal of an earlier run of this sweep; run it without --resume");
@@ -48,17 +49,13 @@ std::map<std::size_t, sweep::CaseResult> finished_cases(const fs::path& journal,
                      " (the sweep file, its base scene or --shard changed); run without "
                      "--resume to start again");
   }
-  for (auto& c : j->cases) {
-    if (o.retry_failed && c.status != "ok") continue;
-    done.emplace(c.id.index, std::move(c));
-  }
-  return done;
+  return kept_cases(std::move(*j), journal, plan, o.retry_failed);
 }
 
 std::string cases_jsonl(const sweep::JournalHeader& h, const std::vector<sweep::CaseResult>& cs) {
   std::string out = sweep::journal_header_line(h) + "\n";
   for (const auto& c : cs)
-    if (c.status != "not_run") out += sweep::case_record(c) + "\n";
+    if (c.status != "not_run") out += sweep::journal_line(c) + "\n";
   return out;
 }
 
@@ -112,7 +109,7 @@ void run_sweep_command(const sweep::SweepPlan& plan, const SweepCommandOptions& 
     io::OutputFolder out(o.out, "sweep", {"--out", {"*"}});
     const sweep::JournalHeader header = header_of(plan, o);
     const fs::path journal_path = out.dir() / kSweepJournal;
-    auto done = finished_cases(journal_path, header, o);
+    auto done = finished_cases(journal_path, header, plan, o);
     sweep::CaseJournal journal(journal_path, header, false);
     for (const auto& [k, c] : done) journal.append(c);  // the kept cases, then the new ones
     out.add_input("sweep_sha256", header.sweep_sha256);
@@ -136,57 +133,13 @@ void run_sweep_command(const sweep::SweepPlan& plan, const SweepCommandOptions& 
   }
 }
 
-namespace {
-
-struct Shards {
-  sweep::JournalHeader header;
-  std::vector<sweep::CaseResult> cases;  // by index, every case of the sweep
-};
-
-Shards read_shards(const std::vector<fs::path>& dirs) {
-  if (dirs.empty()) throw InputError("gyrorig sweep merge: give the shard folders to join");
-  Shards s;
-  std::vector<bool> seen;
-  for (const auto& d : dirs) {
-    io::require_complete_folder(d, "shard folder");
-    const auto j = sweep::read_case_journal(d / kSweepCases);
-    if (!j) throw InputError((d / kSweepCases).string() + ": not found (not a sweep shard folder)");
-    if (seen.empty()) {
-      s.header = j->header;
-      s.cases.resize(j->header.cases);
-      seen.assign(j->header.cases, false);
-    } else if (j->header.sweep_sha256 != s.header.sweep_sha256 ||
-               j->header.cases != s.header.cases) {
-      throw InputError((d / kSweepCases).string() + ": a shard of another sweep than " +
-                       (dirs.front() / kSweepCases).string());
-    }
-    for (const auto& c : j->cases) {
-      if (seen[c.id.index])
-        throw InputError((d / kSweepCases).string() + ": case " + std::to_string(c.id.index) +
-                         " is in two shards");
-      seen[c.id.index] = true;
-      s.cases[c.id.index] = c;
-    }
-  }
-  const auto missing = std::count(seen.begin(), seen.end(), false);
-  if (missing > 0) {
-    const auto first = std::find(seen.begin(), seen.end(), false) - seen.begin();
-    throw InputError(
-        fmt::format("gyrorig sweep merge: {} of {} cases are in no shard (the "
-                    "first: case {}); run the missing shards first",
-                    missing, seen.size(), first));
-  }
-  return s;
-}
-
-}  // namespace
-
 void merge_sweep_shards(const std::vector<fs::path>& shard_dirs,
                         const std::optional<std::string>& sweep_file,
                         const SweepCommandOptions& options) {
   Shards s = read_shards(shard_dirs);
   const std::string file = sweep_file.value_or(s.header.sweep_file);
-  const sweep::SweepPlan plan(sweep::read_sweep_file(file, {s.header.cases}));
+  // The count the shards ran is allowed (they may have had --max-cases) and expected.
+  const sweep::SweepPlan plan(sweep::read_sweep_file(file, {s.header.cases, s.header.cases}));
   SweepCommandOptions o = options;
   o.shard.reset();
   const sweep::JournalHeader header = header_of(plan, o);
@@ -195,9 +148,9 @@ void merge_sweep_shards(const std::vector<fs::path>& shard_dirs,
                      ": not the sweep the shards ran (it or its base scene changed); "
                      "give the shards' sweep file with --sweep");
   }
-  for (std::size_t k = 0; k < s.cases.size(); ++k) {
-    if (s.cases[k].id.point != plan.case_id(k).point || s.cases[k].id.seed != plan.case_id(k).seed)
-      throw InputError(fmt::format("shard case {}: its point and seed do not match the sweep", k));
+  for (const auto& c : s.cases) {
+    if (const std::string why = record_misfit(c, plan); !why.empty())
+      throw InputError("gyrorig sweep merge: " + why + " (a shard's cases.jsonl)");
   }
   io::OutputFolder out(o.out, "sweep", {"--out", {"*"}});
   out.add_input("sweep_sha256", header.sweep_sha256);

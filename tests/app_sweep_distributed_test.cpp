@@ -18,17 +18,10 @@ namespace gyrorig {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::kRigSweep;
 using testing::pixels_of;
 using testing::run_gyrorig;
 using testing::TempDir;
-
-// Two rig designs (physics per point) x 2 seeds on a 20 s swing: 4 cases.
-const char* const kRigSweep =
-    "seeds: 2\n"
-    "grid:\n"
-    "  trial.max_duration_s: [20]\n"
-    "  calibrate.bootstrap_replicates: [50]\n"
-    "  rig.pivot.viscous_Nms_per_rad: [0.001, 0.004]\n";
 
 const char* const kFiles[] = {"results.csv", "summary.csv", "cases.jsonl"};
 

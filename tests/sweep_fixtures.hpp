@@ -23,6 +23,14 @@ inline const char* const kSmallSweep =
     "  calibrate.bootstrap_replicates: [50]\n"
     "  sensors.board.gyro.axes.y.noise_density_dps_per_rtHz: [0.01, 0.03]\n";
 
+// Two rig designs (physics per point) x 2 seeds on a 20 s swing: 4 cases.
+inline const char* const kRigSweep =
+    "seeds: 2\n"
+    "grid:\n"
+    "  trial.max_duration_s: [20]\n"
+    "  calibrate.bootstrap_replicates: [50]\n"
+    "  rig.pivot.viscous_Nms_per_rad: [0.001, 0.004]\n";
+
 // Writes `body` to DIR/NAME after a header naming the sweep and its base (the paper scene).
 inline std::string write_sweep(const TempDir& dir, const std::string& body,
                                const std::string& name = "s.yaml") {

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gyrorig/core/interrupt.hpp"
 #include "support/scene_error_of.hpp"
 #include "sweep_fixtures.hpp"
 
@@ -114,9 +115,15 @@ TEST(SweepFile, BadFilesAreRefusedWithLineAndKey) {
   EXPECT_NE(error_of(million).find("1001000 cases (1001 points x 1000 seeds) exceed a million; "
                                    "give --max-cases N"),
             std::string::npos);
-  EXPECT_NE(error_of("seeds: 3\ngrid:\n  rig.bob.mass_kg: [0.4, 0.5]\n", {std::size_t{5}})
-                .find("6 cases (2 points x 3 seeds) exceed --max-cases 5"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("seeds: 3\ngrid:\n  rig.bob.mass_kg: [0.4, 0.5]\n", {std::size_t{5}, std::nullopt})
+          .find("6 cases (2 points x 3 seeds) exceed --max-cases 5"),
+      std::string::npos);
+  // A sweep file changed since its shards ran is named so, not blamed on a --max-cases.
+  EXPECT_EQ(error_of("seeds: 3\ngrid:\n  rig.bob.mass_kg: [0.4, 0.5]\n",
+                     {std::size_t{4}, std::size_t{4}}),
+            "s.yaml: 6 cases, where it had 4 when its shards ran: the sweep file or its base "
+            "scene changed since the shards were made");
   EXPECT_NE(error_of("seedz: 3\n").find("s.yaml:3: seedz: unknown key"), std::string::npos);
   EXPECT_NE(error_of("seeds: 3\nseeds: 4\n").find("s.yaml:4: seeds: given twice"),
             std::string::npos);
@@ -159,6 +166,18 @@ TEST(SweepFile, HeaderAndBaseAreChecked) {
             std::string::npos);
   EXPECT_NE(write("sweep: {name: a}\n").find("base: required key is missing"), std::string::npos);
   EXPECT_NE(write("sweep: {name: a\n").find("YAML syntax error"), std::string::npos);
+}
+
+TEST(SweepFile, ReadingHonoursAnInterrupt) {
+  // Reading a large sweep (a million values, each key checked on the base scene) takes
+  // seconds: SIGTERM, which raises this flag, ends it there.
+  const TempDir dir("sweep_file");
+  const std::string path = write_sweep(
+      dir, "grid:\n  rig.pivot.viscous_Nms_per_rad: {from: 0.001, to: 0.004, count: 3}\n");
+  core::request_interrupt();
+  EXPECT_THROW(read_sweep_file(path), core::Interrupted);
+  core::clear_interrupt();
+  EXPECT_EQ(read_sweep_file(path).grid_points(), 3u);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/io/atomic_file.hpp"
+#include "gyrorig/io/crc32.hpp"
 #include "gyrorig/sweep/case_record.hpp"
 
 namespace gyrorig::sweep {
@@ -20,14 +21,42 @@ namespace fs = std::filesystem;
 using core::InputError;
 using nlohmann::json;
 
-std::string journal_header_line(const JournalHeader& h) {
-  return json({{"format", kCaseJournalFormat},
-               {"sweep_sha256", h.sweep_sha256},
-               {"sweep_file", h.sweep_file},
-               {"cases", h.cases},
-               {"shard", h.shard}})
-      .dump();
+namespace {
+
+// {"crc32":"xxxxxxxx", — what a sealed line begins with, before the rest of the object.
+constexpr std::string_view kSealOpen = "{\"crc32\":\"";
+constexpr std::size_t kSealBytes = kSealOpen.size() + 8 + 2;
+
+}  // namespace
+
+std::string sealed_line(std::string_view json_object) {
+  std::string line(kSealOpen);
+  line += io::crc32_hex(json_object);
+  line += "\",";
+  line += json_object.substr(1);
+  return line;
 }
+
+std::optional<std::string> unsealed(std::string_view line) {
+  if (line.size() <= kSealBytes || line.substr(0, kSealOpen.size()) != kSealOpen ||
+      line.substr(kSealBytes - 2, 2) != "\",")
+    return std::nullopt;
+  std::string object(1, '{');
+  object.append(line.data() + kSealBytes, line.size() - kSealBytes);
+  if (io::crc32_hex(object) != line.substr(kSealOpen.size(), 8)) return std::nullopt;
+  return object;
+}
+
+std::string journal_header_line(const JournalHeader& h) {
+  return sealed_line(json({{"format", kCaseJournalFormat},
+                           {"sweep_sha256", h.sweep_sha256},
+                           {"sweep_file", h.sweep_file},
+                           {"cases", h.cases},
+                           {"shard", h.shard}})
+                         .dump());
+}
+
+std::string journal_line(const CaseResult& result) { return sealed_line(case_record(result)); }
 
 namespace {
 
@@ -40,6 +69,8 @@ JournalHeader parse_header(const std::string& line, const std::string& where) {
   }
   if (!j.is_object() || j.value("format", "") != kCaseJournalFormat)
     throw InputError(where + ": not a gyrorig sweep case file (format " + kCaseJournalFormat + ")");
+  if (!unsealed(line))
+    throw InputError(where + ": the header differs from its CRC-32 (it was changed)");
   JournalHeader h;
   try {
     h.sweep_sha256 = j.at("sweep_sha256").get<std::string>();
@@ -63,27 +94,47 @@ std::string whole_lines(const fs::path& path) {
   return text;
 }
 
+// One record line: its case, or nullopt (kResume) with the reason added to `dropped`.
+std::optional<CaseResult> record_of(const std::string& line, const std::string& where,
+                                    JournalRead mode, std::vector<std::string>& dropped) {
+  const auto object = unsealed(line);
+  try {
+    if (!object) throw InputError(where + ": the line differs from its CRC-32 (it was changed)");
+    return parse_case_record(*object, where);
+  } catch (const InputError& e) {
+    if (mode == JournalRead::kPublished) throw;
+    dropped.push_back(e.what());
+    return std::nullopt;
+  }
+}
+
 }  // namespace
 
-std::optional<JournalContents> read_case_journal(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) return std::nullopt;
-  std::istringstream in(whole_lines(path));
+JournalContents parse_case_journal(const std::string& text, const std::string& name,
+                                   JournalRead mode) {
+  std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line)) throw InputError(path.string() + ": empty (no header)");
+  if (!std::getline(in, line)) throw InputError(name + ": empty (no header)");
   JournalContents out;
-  out.header = parse_header(line, path.string() + ":1");
+  out.header = parse_header(line, name + ":1");
   std::set<std::size_t> seen;
   for (int number = 2; std::getline(in, line); ++number) {
-    const std::string where = path.string() + ":" + std::to_string(number);
-    CaseResult r = parse_case_record(line, where);
-    if (r.id.index >= out.header.cases)
-      throw InputError(where + ": case " + std::to_string(r.id.index) + " is not in the sweep");
-    if (!seen.insert(r.id.index).second)
-      throw InputError(where + ": case " + std::to_string(r.id.index) + " written twice");
-    out.cases.push_back(std::move(r));
+    const std::string where = name + ":" + std::to_string(number);
+    auto r = record_of(line, where, mode, out.dropped);
+    if (!r) continue;
+    if (r->id.index >= out.header.cases)
+      throw InputError(where + ": case " + std::to_string(r->id.index) + " is not in the sweep");
+    if (!seen.insert(r->id.index).second)
+      throw InputError(where + ": case " + std::to_string(r->id.index) + " written twice");
+    out.cases.push_back(std::move(*r));
   }
   return out;
+}
+
+std::optional<JournalContents> read_case_journal(const fs::path& path, JournalRead mode) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return std::nullopt;
+  return parse_case_journal(whole_lines(path), path.string(), mode);
 }
 
 CaseJournal::CaseJournal(fs::path path, const JournalHeader& header, bool append)
@@ -105,7 +156,7 @@ CaseJournal::~CaseJournal() {
 }
 
 void CaseJournal::append(const CaseResult& result) {
-  const std::string line = case_record(result) + "\n";
+  const std::string line = journal_line(result) + "\n";
   const std::lock_guard<std::mutex> lock(mutex_);
   io::write_all(fd_, line, path_);
 }

@@ -186,6 +186,14 @@ SweepSpec read_sweep_node(const YAML::Node& root, const std::string& path,
   }
   fill_from_base(s);
   detail::read_objective(s, root["objective"]);
+  if (options.expected_cases && s.cases() != *options.expected_cases) {
+    throw core::InputError(
+        core::Where{path, 0, ""},
+        std::to_string(s.cases()) + " cases, where it had " +
+            std::to_string(*options.expected_cases) +
+            " when its shards ran: the sweep file or its base scene changed since the "
+            "shards were made");
+  }
   const std::size_t limit = options.max_cases.value_or(kDefaultMaxCases);
   if (s.cases() > limit) {
     throw core::InputError(

@@ -3,19 +3,22 @@
 // sweep: the resume journal of an interrupted run, a shard's cases.jsonl for
 // `gyrorig sweep merge`, the cases rank 0 gathered from MPI ranks. A line is written whole
 // with one write(2) and the journal ends at its last newline: a run killed while writing
-// leaves at most a partial last line, which the reader ignores.
+// leaves at most a partial last line, which the reader ignores. Each line carries the CRC-32
+// of its record (io/crc32.hpp), as the dataset's record files do, so that a line garbled by a
+// crash or changed by hand is never taken for a finished case.
 #include <cstddef>
 #include <filesystem>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gyrorig/sweep/engine.hpp"
 
 namespace gyrorig::sweep {
 
-inline constexpr const char* kCaseJournalFormat = "gyrorig-sweep-cases/1";
+inline constexpr const char* kCaseJournalFormat = "gyrorig-sweep-cases/2";
 
 struct JournalHeader {
   std::string sweep_sha256;  // sweep_identity()
@@ -27,14 +30,34 @@ struct JournalHeader {
 struct JournalContents {
   JournalHeader header;
   std::vector<CaseResult> cases;  // in the order written; no case twice
+  // JournalRead::kResume: "FILE:LINE: why" of each record line left out (its case runs again).
+  std::vector<std::string> dropped;
 };
 
-// The header line (no newline), as the journal and cases.jsonl begin.
+// A JSON object's text sealed as a journal line: {"crc32":"<8 hex digits>", then the rest of
+// the object, the CRC taken over the object as given (no newline).
+std::string sealed_line(std::string_view json_object);
+// The object a sealed line was made from, or nullopt when the line is not sealed or its text
+// differs from its CRC.
+std::optional<std::string> unsealed(std::string_view line);
+
+// The header line and a case's line (sealed, no newline), as the journal and cases.jsonl hold.
 std::string journal_header_line(const JournalHeader& header);
+std::string journal_line(const CaseResult& result);
+
+enum class JournalRead {
+  kResume,     // a record line that fails its CRC or is no record is dropped (and named)
+  kPublished,  // cases.jsonl: every line must be whole and as written
+};
 
 // nullopt when `path` does not exist. core::InputError (naming the file and line) for another
-// format, a malformed line before the last, a case index out of range or written twice.
-std::optional<JournalContents> read_case_journal(const std::filesystem::path& path);
+// format, a header that fails its CRC, a case index out of range or written twice; with
+// kPublished also for any record line that fails its CRC or is no record.
+std::optional<JournalContents> read_case_journal(const std::filesystem::path& path,
+                                                 JournalRead mode);
+// The same for a file's text already read (`name` names it in messages).
+JournalContents parse_case_journal(const std::string& text, const std::string& name,
+                                   JournalRead mode);
 
 class CaseJournal {
  public:

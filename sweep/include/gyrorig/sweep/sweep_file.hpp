@@ -18,8 +18,8 @@
 //
 // Keys are the scene's own paths as --set takes them, or calibrate.<option>
 // (calibration_keys.hpp). Everything is checked before any case runs: each key is applied to
-// the base scene (every grid value; a sampled key at its median), and a bad file is a
-// core::InputError "FILE:LINE: key: message".
+// the base scene at the few values that stand for all it takes (sweep_checks.hpp), and a bad
+// file is a core::InputError "FILE:LINE: key: message".
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -83,6 +83,10 @@ inline constexpr std::size_t kDefaultMaxCases = 1'000'000;
 struct ReadOptions {
   // More cases than this are refused; without it, more than kDefaultMaxCases.
   std::optional<std::size_t> max_cases;
+  // The case count its shards recorded (cases.jsonl, for merge): another count is refused as
+  // "the sweep file or its base scene changed since the shards were made", before any limit or
+  // key check.
+  std::optional<std::size_t> expected_cases;
 };
 
 // Reads and checks a sweep file. Throws core::InputError naming the file, line and key.
