@@ -12,20 +12,25 @@
 
 namespace gyrorig::app {
 
-CLI::Validator seed_validator() {
-  return CLI::Validator(
-      [](std::string& s) -> std::string {
-        const bool digits =
-            !s.empty() && s.size() <= 19 &&
-            std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
-        if (!digits || (s.size() == 19 && s > "9223372036854775807")) {
-          return "the seed must be a whole number from 0 to 9223372036854775807, got " +
-                 core::excerpt(s);
-        }
-        return {};
-      },
-      "SEED");
+std::string whole_number_problem(const std::string& text, std::uint64_t lo, std::uint64_t hi) {
+  std::uint64_t v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  // from_chars takes no sign, so "-1" and "+1" fail here instead of wrapping to 2^64 - 1, and
+  // a value past 2^64 - 1 fails instead of saturating.
+  if (text.empty() || r.ec != std::errc() || r.ptr != text.data() + text.size() || v < lo ||
+      v > hi) {
+    return fmt::format("{} is not a whole number from {} to {}", core::excerpt(text), lo, hi);
+  }
+  return {};
 }
+
+CLI::Validator whole_number_validator(std::uint64_t lo, std::uint64_t hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& s) -> std::string { return whole_number_problem(s, lo, hi); },
+      fmt::format("{}...{}", lo, hi));
+}
+
+CLI::Validator seed_validator() { return whole_number_validator(0, kMaxSeed); }
 
 CLI::Validator domain_validator(const io::Domain& domain) {
   return CLI::Validator(

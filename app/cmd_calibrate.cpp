@@ -168,11 +168,11 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
                   "Pot fit order for the angle: 0 auto (a cubic with 6 or more angles), 1 the "
                   "paper's line, up to 5")
       ->capture_default_str()
-      ->check(CLI::Range(0, 5))
+      ->check(whole_number_validator(0, 5))
       ->group(g_m);
   cmd->add_option("--bootstrap", o.bootstrap_replicates, "Bootstrap replicates")
       ->capture_default_str()
-      ->check(CLI::Range(20, 100000))
+      ->check(whole_number_validator(20, 100000))
       ->group(g_m);
   cmd->add_option("--seed", o.seed, "Seed of the bootstrap")
       ->capture_default_str()

@@ -79,7 +79,7 @@ void add_output_options(CLI::App* cmd, DatasetArgs& args) {
   cmd->add_option("--format", args.format, "hdf5 (default), csv or both")
       ->check(CLI::IsMember({"hdf5", "csv", "both"}));
   cmd->add_option("--threads", args.threads, "Threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
+      ->check(whole_number_validator(0, 1024));
   cmd->add_flag("--no-figures", args.no_figures, "No DIR/overview.png");
 }
 

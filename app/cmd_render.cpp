@@ -48,8 +48,9 @@ void add_render_command(CLI::App& app) {
                   "Rendering threads, one OpenGL context each (default 0: one per core)");
   cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scene's)")
       ->check(seed_validator());
-  cmd->add_option("--set", args->sets,
-                  "Override a scene key, e.g. --set camera.fov_y_deg=40 (repeatable)");
+  cmd->add_option(
+      "--set", args->sets,
+      "Override a scene key, e.g. --set camera.fov_y_deg=40 (repeatable, each key once)");
   cmd->callback([args] {
     const std::string path = args->scene.empty() ? scene::default_scene_path() : args->scene;
     const scene::Scene s = load_scene_with_overrides(path, args->seed, args->sets);

@@ -168,7 +168,8 @@ void add_run_command(CLI::App& app) {
   cmd->add_option("--out,-o", args->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", args->seed, "Seed of every random stream (overrides the scenes')")
       ->check(seed_validator());
-  cmd->add_option("--set", args->sets, "Override a scene key in every scene (repeatable)");
+  cmd->add_option("--set", args->sets,
+                  "Override a scene key in every scene (repeatable, each key once)");
   cmd->add_flag("--no-frames", args->no_frames, "Skip the rendered frames");
   cmd->add_flag("--no-figures", args->no_figures, "Skip the PNG figures (numbers only)");
   cmd->callback([args] {

@@ -57,7 +57,7 @@ void add_simulate_command(CLI::App& app) {
       ->check(seed_validator());
   cmd->add_option("--set", args->sets,
                   "Override a scene key, e.g. --set rig.pivot.viscous_Nms_per_rad=0 "
-                  "(repeatable)");
+                  "(repeatable, each key once)");
   cmd->add_option("--truth-rate", args->truth_rate_Hz,
                   "Rate of truth.csv in Hz (default: the logger's rate; at most the internal "
                   "rate)");

@@ -5,11 +5,16 @@
 // writes its full trial folder, as `gyrorig run` writes a scene's.
 #include <fmt/core.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/output_folder.hpp"
@@ -29,19 +34,49 @@ struct SweepArgs {
   SweepCommandOptions run;
   std::string out;
   std::optional<std::string> shard;
-  std::optional<std::size_t> case_index;
+  std::optional<std::string> case_index;  // as typed: checked against the sweep's cases
   std::optional<std::size_t> max_cases;
   bool no_figures = false;
   std::vector<std::string> merge_dirs;
   std::optional<std::string> merge_sweep;
 };
 
-// --case N: the case alone, its trial folder written as `gyrorig run` writes a scene's.
-void replay_case(const sweep::SweepPlan& plan, std::size_t index, const SweepArgs& args) {
-  if (index >= plan.cases()) {
-    throw InputError(fmt::format("--case {}: the sweep has {} cases (0 ... {})", index,
+// --case TEXT: a case index of the plan, or InputError naming what was typed and the range.
+std::size_t case_index_of(const std::string& text, const sweep::SweepPlan& plan) {
+  if (!whole_number_problem(text, 0, plan.cases() - 1).empty()) {
+    throw InputError(fmt::format("--case {}: the sweep has {} cases (0 ... {})", core::cut(text),
                                  plan.cases(), plan.cases() - 1));
   }
+  return static_cast<std::size_t>(std::stoull(text));
+}
+
+// Options that cannot go together, refused before anything is read or written: --case runs
+// one case alone (no shard, journal or ranks of its own), and merge takes only its own.
+void refuse_conflicts(const SweepArgs& a, bool merging) {
+  const std::vector<std::pair<bool, const char*>> run_options = {
+      {a.shard.has_value(), "--shard"},
+      {a.run.resume, "--resume"},
+      {a.run.retry_failed, "--retry-failed"},
+      {a.run.mpi, "--mpi"},
+      {a.max_cases.has_value(), "--max-cases"}};
+  for (const auto& [given, name] : run_options) {
+    if (given && merging) {
+      throw InputError(std::string("gyrorig sweep merge: ") + name +
+                       " is an option of a sweep run, not of merge; give merge its shard "
+                       "folders, --out, --sweep and --no-figures only");
+    }
+    if (given && a.case_index && std::string(name) != "--max-cases") {
+      throw InputError("--case " + core::cut(*a.case_index) + " runs one case alone: " + name +
+                       " cannot go with it (drop one of the two)");
+    }
+  }
+  if (merging && a.case_index) {
+    throw InputError("gyrorig sweep merge: --case is an option of a sweep run, not of merge");
+  }
+}
+
+// --case N: the case alone, its trial folder written as `gyrorig run` writes a scene's.
+void replay_case(const sweep::SweepPlan& plan, std::size_t index, const SweepArgs& args) {
   const sweep::CaseSetup setup = plan.setup(index);
   io::OutputFolder out(args.out, "simulate", {"--out", {"*"}});
   const pipeline::TrialResult trial = sweep::run_case_trial(plan, index);
@@ -74,14 +109,16 @@ void add_sweep_command(CLI::App& app) {
   cmd->add_option("sweep", args->file, "The sweep file (YAML)")->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "Output folder (created if missing)");
   cmd->add_option("--threads", args->run.threads, "Threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
+      ->check(whole_number_validator(0, 1024));
   cmd->add_option("--case", args->case_index,
-                  "Run case N alone and write its full trial folder to DIR");
+                  "Run case N alone and write its full trial folder to DIR (not with --shard, "
+                  "--resume, --retry-failed or --mpi)");
   cmd->add_option("--max-cases", args->max_cases,
                   "Allow up to N cases (default: refuse more than a million)")
-      ->check(CLI::PositiveNumber);
+      ->check(whole_number_validator(1, SIZE_MAX));
   cmd->add_flag("--resume", args->run.resume,
-                "Continue an interrupted sweep in DIR: keep its finished cases, run the rest");
+                "Continue an interrupted sweep in DIR: keep its finished cases, run the rest "
+                "(a journal line that fails its CRC is named and its case run again)");
   cmd->add_flag("--retry-failed", args->run.retry_failed,
                 "With the journal in DIR: run its failed cases again, keep the others");
   cmd->add_option("--shard", args->shard,
@@ -92,7 +129,8 @@ void add_sweep_command(CLI::App& app) {
   auto* merge = cmd->add_subcommand(
       "merge",
       "Join the folders of `gyrorig sweep --shard K/N` runs into the files one run of\n"
-      "the whole sweep writes.");
+      "the whole sweep writes. Each shard is checked against its manifest.json first\n"
+      "(every file's size and sha256); a folder without one is refused.");
   merge->add_option("dirs", args->merge_dirs, "The shard folders")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -105,6 +143,7 @@ void add_sweep_command(CLI::App& app) {
   cmd->callback([args, merge] {
     args->run.out = args->out;
     args->run.figures = !args->no_figures;
+    refuse_conflicts(*args, merge->parsed());
     if (merge->parsed()) {
       std::vector<std::filesystem::path> dirs(args->merge_dirs.begin(), args->merge_dirs.end());
       merge_sweep_shards(dirs, args->merge_sweep, args->run);
@@ -119,7 +158,7 @@ void add_sweep_command(CLI::App& app) {
     opt.max_cases = args->max_cases;
     const sweep::SweepPlan plan(sweep::read_sweep_file(args->file, opt));
     if (args->case_index) {
-      replay_case(plan, *args->case_index, *args);
+      replay_case(plan, case_index_of(*args->case_index, plan), *args);
     } else {
       run_sweep_command(plan, args->run);
     }

@@ -41,7 +41,7 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--junit", args->junit, "Write the JUnit XML here")
       ->check(output_file_validator());
   cmd->add_option("--threads", args->threads, "Threads (0: one per core)")
-      ->check(CLI::Range(0, 1024));
+      ->check(whole_number_validator(0, 1024));
   cmd->add_option("--calibrator", args->calibrator,
                   "An external calibrator: 'CMD {dir}' run per seed on its recording folder\n"
                   "(recording.csv, recording.json, pot_static.csv); it writes\n"

@@ -2,7 +2,9 @@
 // The gyrorig subcommands. Each file cmd_<name>.cpp registers one on the CLI11 app; its
 // callback throws InputError (exit status 2) for bad input, or any other exception (1).
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <stdexcept>
+#include <string>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/io/input_domains.hpp"
@@ -12,8 +14,19 @@ namespace gyrorig::app {
 // Bad input from the user, a file or a library below: exit status 2, one-line message.
 using core::InputError;
 
-// --seed: a whole number 0 ... 2^63 - 1, written out; an empty or negative value is refused
-// (CLI11 would read '' as not given and -1 as 2^64 - 1).
+// Empty when `text` is a whole number lo ... hi written in decimal digits; otherwise "TEXT is not
+// a whole number from LO to HI". A sign, a fraction or a value past 2^64 - 1 is refused
+// (CLI11 would read -1 as 2^64 - 1 and say "not in range 0.000000 to 1.797...e308").
+std::string whole_number_problem(const std::string& text, std::uint64_t lo, std::uint64_t hi);
+
+// Every integer option's check: whole_number_problem as a CLI11 validator.
+CLI::Validator whole_number_validator(std::uint64_t lo, std::uint64_t hi);
+
+// The largest seed: every random stream takes a signed 64-bit seed.
+inline constexpr std::uint64_t kMaxSeed = 9223372036854775807u;
+
+// --seed: a whole number 0 ... kMaxSeed (an empty value too is refused: CLI11 would read ''
+// as not given).
 CLI::Validator seed_validator();
 
 // A number in `domain` (io/input_domains.hpp), the one check its mapping-file and

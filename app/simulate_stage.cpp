@@ -3,9 +3,11 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 
 #include "commands.hpp"
 #include "figure_model.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/recording_files.hpp"
@@ -14,9 +16,27 @@
 
 namespace gyrorig::app {
 
+namespace {
+
+// --set K=a --set K=b would silently keep b: refused, as a scene file refuses a repeated key.
+void refuse_repeated_sets(const std::vector<std::string>& sets) {
+  std::map<std::string, std::string> first;
+  for (const auto& s : sets) {
+    const auto [it, fresh] = first.emplace(s.substr(0, s.find('=')), s);
+    if (!fresh) {
+      throw InputError("--set " + core::cut(s) + ": " + core::cut(it->first) +
+                       " is already set by --set " + core::cut(it->second) +
+                       "; give each key once");
+    }
+  }
+}
+
+}  // namespace
+
 scene::Scene load_scene_with_overrides(const std::string& path,
                                        const std::optional<std::uint64_t>& seed,
                                        const std::vector<std::string>& sets) {
+  refuse_repeated_sets(sets);
   std::vector<std::string> overrides = sets;
   if (seed) overrides.push_back("seed=" + std::to_string(*seed));
   return scene::load_scene(path, overrides);
