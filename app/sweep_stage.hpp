@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/sweep/case_record.hpp"
 #include "gyrorig/sweep/engine.hpp"
 
@@ -24,7 +25,7 @@ struct SweepCommandOptions {
 };
 
 // The journal of a sweep in progress, inside its output folder (hidden: it is not a result).
-inline constexpr const char* kSweepJournal = ".gyrorig-sweep-journal.jsonl";
+using io::kSweepJournal;
 // The published record of every case run, which `gyrorig sweep merge` reads.
 inline constexpr const char* kSweepCases = "cases.jsonl";
 

@@ -178,5 +178,14 @@ TEST(OutputFolder, RefusesAFileWhereTheFolderShouldBeAndAnUnwritableOne) {
   EXPECT_THROW(OutputFolder("/proc/gyrorig_cannot_be_here", "simulate"), core::InputError);
 }
 
+// Every file a batch run keeps beside what it publishes is known here, so a check of a
+// published folder (dataset verify, sweep merge's check of a shard) tells them from additions.
+TEST(OutputFolder, KnowsTheJournalsOfEveryBatchRun) {
+  EXPECT_TRUE(is_journal_name(kSweepJournal));
+  EXPECT_TRUE(is_journal_name(kDatasetJournal));
+  EXPECT_FALSE(is_journal_name("results.csv"));
+  EXPECT_FALSE(is_journal_name(std::string(kSweepJournal) + ".bak"));
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -62,7 +62,7 @@ void check_unlisted(const fs::path& dir, const std::set<std::string>& listed,
     const std::string rel = it->path().lexically_relative(dir).generic_string();
     const bool folder = it->is_directory(ec) && !it->is_symlink(ec);
     if (it.depth() == 0 &&
-        (rel == kDatasetJournal || (folder && io::is_staging_folder_name(rel)))) {
+        ((!folder && io::is_journal_name(rel)) || (folder && io::is_staging_folder_name(rel)))) {
       report.notes.push_back(rel +
                              ": kept by a run in progress or a killed one (--resume, or "
                              "the next run into the folder, removes it)");

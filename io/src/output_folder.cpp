@@ -31,6 +31,10 @@ bool is_staging_folder_name(const std::string& name) {
   return name.rfind(detail::kStagingPrefix, 0) == 0;
 }
 
+bool is_journal_name(const std::string& name) {
+  return name == kSweepJournal || name == kDatasetJournal;
+}
+
 OutputFolder::OutputFolder(fs::path dir, std::string command, OutputFolderOptions options)
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;

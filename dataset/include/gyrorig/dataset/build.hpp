@@ -15,6 +15,7 @@
 
 #include "gyrorig/dataset/record_file.hpp"
 #include "gyrorig/dataset/spec.hpp"
+#include "gyrorig/io/output_folder.hpp"
 #include "gyrorig/sweep/case_record.hpp"
 #include "gyrorig/sweep/mpi_farm.hpp"
 
@@ -24,7 +25,7 @@ enum class Format { kHdf5, kCsv, kBoth };
 
 // The journal of a run in progress, in its output folder (hidden: it is not a result), and
 // the records a shard publishes for `gyrorig dataset merge`.
-inline constexpr const char* kDatasetJournal = ".gyrorig-dataset-journal.records";
+using io::kDatasetJournal;
 inline constexpr const char* kShardRecords = "trials.records";
 
 struct BuildOptions {

@@ -25,6 +25,13 @@ struct OutputFolderOptions {
 // killed: the next run into the folder removes it).
 bool is_staging_folder_name(const std::string& name);
 
+// The journals a batch run keeps in its output folder as cases finish (hidden, beside the
+// published files, listed by no manifest): what --resume continues from. Named here, with the
+// staging folder, so that whoever checks a published folder knows every file a run keeps.
+inline constexpr const char* kSweepJournal = ".gyrorig-sweep-journal.jsonl";
+inline constexpr const char* kDatasetJournal = ".gyrorig-dataset-journal.records";
+bool is_journal_name(const std::string& name);
+
 class OutputFolder {
  public:
   // Creates `dir` if missing, takes its lock (core::InputError if another run holds it),
