@@ -147,5 +147,26 @@ TEST(SuiteFile, RefusesBadLimitsWordsAndKeys) {
   EXPECT_EQ(e.rfind("s.yaml:5: cases[0].set.rig.bob.mass_kgg: at 1: ", 0), 0u) << e;
 }
 
+TEST(SuiteFile, RefusesBoundsNoValueCanPass) {
+  const std::string head = std::string(kHeader) + "  - name: a\n    scene: SCENE\n";
+  EXPECT_EQ(error_of(head + "    expect: {zeta: {min: 1, max: 0}}\n"),
+            "s.yaml:5: cases[0].expect.zeta.max: max 0 contradicts min 1 (line 5): no value "
+            "can pass both");
+  EXPECT_EQ(error_of(head + "    expect:\n      zero_bias_err_mV:\n        abs_max: 2\n"
+                            "        min: 3\n"),
+            "s.yaml:8: cases[0].expect.zero_bias_err_mV.min: min 3 contradicts abs_max 2 "
+            "(line 7): no value can pass both");
+  EXPECT_EQ(error_of(head + "    expect: {zeta: {max: -3, abs_max: 2}}\n"),
+            "s.yaml:5: cases[0].expect.zeta.abs_max: abs_max 2 contradicts max -3 (line 5): no "
+            "value can pass both");
+  EXPECT_EQ(error_of(head + "    expect: {zeta: {min: .nan}}\n"),
+            "s.yaml:5: cases[0].expect.zeta.min: must be a finite number, got '.nan'");
+  // Bounds that meet still leave one value that passes.
+  TempDir dir("suite_file");
+  const auto path = (dir.path() / "s.yaml").string();
+  testing::write_text(path, with_scene(head + "    expect: {zeta: {min: 0.5, max: 0.5}}\n"));
+  EXPECT_EQ(read_suite_file(path).cases.at(0).criteria.size(), 2u);
+}
+
 }  // namespace
 }  // namespace gyrorig::validate

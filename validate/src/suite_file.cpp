@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <limits>
 #include <set>
 
+#include "gyrorig/core/fields.hpp"
 #include "gyrorig/core/file_name.hpp"
 #include "gyrorig/core/outcomes.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
@@ -40,6 +42,32 @@ Criterion word_criterion(const YAML::Node& key, const YAML::Node& value, const s
                           : "in_spec, out_of_spec, inconclusive, no_datasheet"));
   }
   return c;
+}
+
+// A metric's bounds so far: min, max and abs_max (as [-X, X]) must leave a value that passes,
+// or the criterion fails on every run whatever the calibration does (zeta: {min: 1, max: 0}).
+void require_satisfiable(const Criterion& c, const std::vector<Criterion>& earlier,
+                         const YAML::Node& value, const std::string& file,
+                         const std::string& where) {
+  const auto lower = [](const Criterion& k) {
+    return k.kind == CriterionKind::kMin      ? k.limit
+           : k.kind == CriterionKind::kAbsMax ? -k.limit
+                                              : -std::numeric_limits<double>::infinity();
+  };
+  const auto upper = [](const Criterion& k) {
+    return k.kind == CriterionKind::kMax || k.kind == CriterionKind::kAbsMax
+               ? k.limit
+               : std::numeric_limits<double>::infinity();
+  };
+  for (const Criterion& e : earlier) {
+    if (e.metric != c.metric) continue;
+    if (std::max(lower(c), lower(e)) > std::min(upper(c), upper(e))) {
+      fail_at(value, file, where,
+              to_string(c.kind) + " " + core::format_number(c.limit) + " contradicts " +
+                  to_string(e.kind) + " " + core::format_number(e.limit) + " (line " +
+                  std::to_string(e.line) + "): no value can pass both");
+    }
+  }
 }
 
 // METRIC: {abs_max: X, max: X, min: X, rate_min: X} or METRIC.nees: {chi2_band: P}.
@@ -79,6 +107,7 @@ void numeric_criteria(const YAML::Node& key, const YAML::Node& value, const std:
     if (c.kind == CriterionKind::kAbsMax && c.limit < 0.0) {
       fail_at(it->second, file, kwhere, "must be >= 0");
     }
+    require_satisfiable(c, out, it->second, file, kwhere);
     out.push_back(c);
   }
 }
