@@ -45,7 +45,16 @@ void add_validate_command(CLI::App& app) {
   cmd->add_option("--calibrator", args->calibrator,
                   "An external calibrator: 'CMD {dir}' run per seed on its recording folder\n"
                   "(recording.csv, recording.json, pot_static.csv); it writes\n"
-                  "{dir}/calibration.json (schema: docs/validate.md)");
+                  "{dir}/calibration.json (schema: docs/validate.md)")
+      ->check(CLI::Validator(
+          [](std::string& s) -> std::string {
+            // CLI11 reads '' as the option left out: the built-in calibrator would be
+            // judged in place of the user's without a word.
+            if (s.find_first_not_of(" \t\n") == std::string::npos)
+              return "is empty: give the command, e.g. 'python3 my_calibration.py {dir}'";
+            return {};
+          },
+          "CMD"));
   cmd->add_option("--calibrator-timeout", args->calibrator_timeout_s,
                   "Seconds per seed before the calibrator is killed (default 60)")
       ->check(CLI::Range(0.1, 86400.0));

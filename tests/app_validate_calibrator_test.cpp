@@ -52,6 +52,18 @@ std::string pass_table(const std::filesystem::path& csv) {
   return out;
 }
 
+TEST(ValidateCalibrator, AnEmptyCommandIsRefusedNotReadAsTheBuiltInCalibrator) {
+  const TempDir dir("validate_calibrator_empty");
+  const std::string suite = write_suite(dir);
+  for (const char* cmd : {"''", "' '"}) {
+    const auto r = run_gyrorig("validate " + suite + " --calibrator " + cmd + " --junit " +
+                               (dir.path() / "j.xml").string());
+    EXPECT_EQ(r.status, 2) << cmd << r.err;
+    EXPECT_NE(r.err.find("--calibrator: is empty: give the command"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "j.xml"));
+  }
+}
+
 TEST(ValidateCalibrator, PythonLeastSquaresGivesTheBuiltInTable) {
   TempDir dir("validate_ext");
   const std::string suite = write_suite(dir);
