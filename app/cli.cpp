@@ -9,6 +9,7 @@
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/core/version.hpp"
+#include "gyrorig/io/output_path.hpp"
 
 namespace gyrorig::app {
 
@@ -50,6 +51,9 @@ CLI::Validator output_file_validator() {
         if (fs::is_directory(p, ec)) {
           return core::excerpt(s) + " is a folder; give a file name in it, e.g. " +
                  (p / "calibration.json").string();
+        }
+        if (const std::string why = io::replace_problem(p); !why.empty()) {
+          return core::excerpt(s) + " " + why;
         }
         const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
         if (!fs::is_directory(parent, ec)) {

@@ -21,7 +21,8 @@ CLI::Validator seed_validator();
 CLI::Validator domain_validator(const io::Domain& domain);
 
 // A file to write: not a folder, in a folder that exists (else the writer failed with exit
-// status 1, "cannot write ... .tmp.PID").
+// status 1, "cannot write ... .tmp.PID"), and not a device, FIFO or symlink (the rename would
+// replace it: io/output_path.hpp).
 CLI::Validator output_file_validator();
 
 void add_simulate_command(CLI::App& app);   // cmd_simulate.cpp

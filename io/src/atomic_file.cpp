@@ -9,6 +9,7 @@
 #include <string>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/io/output_path.hpp"
 
 namespace gyrorig::io {
 
@@ -24,6 +25,7 @@ void write_all(int fd, std::string_view bytes, const std::filesystem::path& path
 }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  require_replaceable(path);
   // The pid keeps concurrent writers (threads write distinct paths; processes may share a
   // folder) from sharing a temp name.
   const std::filesystem::path tmp =

@@ -7,6 +7,7 @@
 #include "gyrorig/core/version.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/output_path.hpp"
 #include "output_folder_steps.hpp"
 
 namespace gyrorig::io {
@@ -77,6 +78,7 @@ const Manifest& OutputFolder::publish() {
   run.command = m.command;
   run.inputs = m.inputs;
   run.files = detail::staged_files(m.staging);
+  for (const auto& f : run.files) require_replaceable(m.dir / f.path);  // before the marker
   std::vector<std::string> superseded = m.options.supersedes;
   superseded.push_back(m.command);
   std::vector<std::string> removed;
