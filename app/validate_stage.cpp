@@ -1,7 +1,6 @@
 #include "validate_stage.hpp"
 
 #include <fmt/core.h>
-#include <unistd.h>
 
 #include "figures_validate.hpp"
 #include "gyrorig/core/version.hpp"
@@ -80,11 +79,7 @@ io::ReportSection case_section(const validate::CaseOutcome& c, const fs::path& f
 // A private folder for the calibrator's seeds, removed with the object.
 struct TempWork {
   fs::path dir;
-  TempWork() {
-    dir = fs::temp_directory_path() / ("gyrorig-validate-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
+  TempWork() : dir(validate::make_calibrator_work()) {}
   ~TempWork() {
     std::error_code ec;
     fs::remove_all(dir, ec);

@@ -64,6 +64,54 @@ TEST(ValidateCalibrator, AnEmptyCommandIsRefusedNotReadAsTheBuiltInCalibrator) {
   }
 }
 
+// One 20 s case named `name`, judged on its polarity.
+std::string write_one_case_suite(const TempDir& dir, const std::string& name) {
+  testing::write_text(dir.path() / "s.yaml",
+                      "suite: {name: ext}\ncases:\n  - name: \"" + name +
+                          "\"\n    scene: " + testing::paper_scene() +
+                          "\n    set: {trial.max_duration_s: 20}\n    expect:\n"
+                          "      polarity: normal\n");
+  return (dir.path() / "s.yaml").string();
+}
+
+// The probe's two injections through a case name (issue 19): refused with exit 2 before any
+// command runs, and nothing touched.
+TEST(ValidateCalibrator, ACaseNameCannotInjectACommand) {
+  const TempDir dir("validate_inject");
+  const std::vector<std::pair<std::string, std::string>> attacks = {
+      {"a;touch X;b", "--calibrator \"true '{dir}'\""},
+      {"a$(touch X)b", "--calibrator 'true \"{dir}\"'"}};
+  for (const auto& [name, option] : attacks) {
+    const std::string suite = write_one_case_suite(dir, name);
+    const auto r =
+        run_gyrorig("validate " + suite + " " + option, "cd " + dir.path().string() + ";");
+    EXPECT_EQ(r.status, 2) << name << r.err;
+    EXPECT_NE(r.err.find("cases[0].name: '" + name + "' must hold only"), std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir.path() / "X")) << name;
+  }
+}
+
+// {dir} bare, in '...' and in "...": the command is handed its seed's folder each time, with
+// no quote of gyrorig's in the path.
+TEST(ValidateCalibrator, TheFolderSurvivesTheUsersQuoting) {
+  const TempDir dir("validate_quoting");
+  const std::string suite = write_one_case_suite(dir, "c");
+  const std::string where = calibrator("where.sh");
+  for (const std::string& option :
+       {"'" + where + " {dir}'", "\"" + where + " '{dir}'\"", "'" + where + " \"{dir}\"'"}) {
+    const auto out = dir.path() / "out";
+    const auto r =
+        run_gyrorig("validate " + suite + " --out " + out.string() + " --calibrator " + option);
+    EXPECT_EQ(r.status, 1) << option << r.err;
+    EXPECT_NE(read_text(out / "criteria.csv")
+                  .find("the calibrator exited with status 3: handed the seed's folder"),
+              std::string::npos)
+        << option << "\n"
+        << read_text(out / "criteria.csv");
+  }
+}
+
 TEST(ValidateCalibrator, PythonLeastSquaresGivesTheBuiltInTable) {
   TempDir dir("validate_ext");
   const std::string suite = write_suite(dir);

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <thread>
 
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/core/file_name.hpp"
 #include "support/run_gyrorig.hpp"
 #include "support/scene_error_of.hpp"
 
@@ -19,10 +21,29 @@ namespace {
 
 using testing::TempDir;
 
-TEST(External, CommandQuotesTheFolder) {
-  EXPECT_EQ(command_for("calib {dir} --in {dir}", "/a b/it's"),
-            "calib '/a b/it'\\''s' --in '/a b/it'\\''s'");
-  EXPECT_EQ(command_for("calib", "/x"), "calib '/x'");
+// The folder goes in bare, so any quoting the user wrote around {dir} hands over the same path;
+// a folder a shell could read otherwise is refused.
+TEST(External, TheFolderSurvivesAnyQuotingAndNoOtherIsHandedOver) {
+  const std::string d = "/tmp/gyrorig-validate-Ab12Cd/case_1/seed_0";
+  EXPECT_EQ(command_for("calib {dir} --in {dir}", d), "calib " + d + " --in " + d);
+  EXPECT_EQ(command_for("calib '{dir}'", d), "calib '" + d + "'");
+  EXPECT_EQ(command_for("calib \"{dir}\"", d), "calib \"" + d + "\"");
+  EXPECT_EQ(command_for("calib", d), "calib " + d);
+  for (const char* bad :
+       {"/w/a;touch X;b/seed_0", "/w/a$(touch X)b/seed_0", "/a b/it's", "-rf/x"}) {
+    EXPECT_THROW(command_for("calib '{dir}'", bad), core::InputError) << bad;
+  }
+}
+
+TEST(External, TheSeedsFolderIsNewPrivateAndPortable) {
+  const auto a = make_calibrator_work();
+  const auto b = make_calibrator_work();
+  EXPECT_NE(a, b);
+  EXPECT_TRUE(std::filesystem::is_directory(a));
+  EXPECT_TRUE(core::is_portable_path(a.string())) << a;
+  EXPECT_NO_THROW(command_for("calib '{dir}'", a / "case" / "seed_0"));
+  std::filesystem::remove(a);
+  std::filesystem::remove(b);
 }
 
 TEST(External, RunsTheCommandAndKeepsItsOutput) {

@@ -147,6 +147,19 @@ TEST(SuiteFile, RefusesBadLimitsWordsAndKeys) {
   EXPECT_EQ(e.rfind("s.yaml:5: cases[0].set.rig.bob.mass_kgg: at 1: ", 0), 0u) << e;
 }
 
+// A case's name is its seeds' folder, handed to --calibrator as {dir}: the two injections the
+// probe found are refused where the suite is read (issue 19).
+TEST(SuiteFile, RefusesACaseNameAShellWouldRead) {
+  for (const char* name : {"'a;touch X;b'", "'a$(touch X)b'", "'two words'"}) {
+    EXPECT_EQ(error_of(std::string(kHeader) + "  - name: " + name +
+                       "\n    scene: SCENE\n    expect: {polarity: normal}\n"),
+              std::string("s.yaml:3: cases[0].name: '") +
+                  std::string(name).substr(1, std::string(name).size() - 2) +
+                  "' must hold only the characters A-Z a-z 0-9 . _ - (it names a folder that "
+                  "is handed to a shell command)");
+  }
+}
+
 TEST(SuiteFile, RefusesBoundsNoValueCanPass) {
   const std::string head = std::string(kHeader) + "  - name: a\n    scene: SCENE\n";
   EXPECT_EQ(error_of(head + "    expect: {zeta: {min: 1, max: 0}}\n"),

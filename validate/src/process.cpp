@@ -3,11 +3,17 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 #include <thread>
 
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/core/file_name.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/validate/external.hpp"
 
 namespace gyrorig::validate {
@@ -68,18 +74,39 @@ ProcessResult run_with_timeout(const std::string& command_line, double timeout_s
 }
 
 std::string command_for(const std::string& command, const std::filesystem::path& dir) {
-  std::string quoted = "'";
-  for (char c : dir.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  quoted += "'";
+  // Substituted bare: a path of portable characters means the same to the shell unquoted,
+  // in '{dir}' and in "{dir}", so the user's quoting can neither break out nor add quotes.
+  const std::string path = dir.string();
+  if (!core::is_portable_path(path) || path.front() == '-') {
+    throw core::InputError("the calibrator's folder " + core::excerpt(path) +
+                           " holds a character other than A-Z a-z 0-9 . _ - /, which a shell "
+                           "could read: it cannot be handed over as {dir}");
+  }
   const std::string token = "{dir}";
-  if (command.find(token) == std::string::npos) return command + " " + quoted;
+  if (command.find(token) == std::string::npos) return command + " " + path;
   std::string out;
   std::size_t from = 0;
   for (auto at = command.find(token); at != std::string::npos; at = command.find(token, from)) {
-    out += command.substr(from, at - from) + quoted;
+    out += command.substr(from, at - from) + path;
     from = at + token.size();
   }
   return out + command.substr(from);
+}
+
+std::filesystem::path make_calibrator_work() {
+  namespace fs = std::filesystem;
+  // $TMPDIR when its path is absolute and portable (the folder is handed to a shell), else /tmp.
+  std::error_code ec;
+  fs::path base = fs::temp_directory_path(ec);
+  if (ec || !base.is_absolute() || !core::is_portable_path(base.string())) base = "/tmp";
+  // mkdtemp: a new folder only this process owns (a fixed name in a shared /tmp could be a
+  // link another user planted), its six letters portable.
+  std::string name = (base / "gyrorig-validate-XXXXXX").string();
+  if (::mkdtemp(name.data()) == nullptr) {
+    throw std::runtime_error("cannot make a folder for the calibrator's seeds in " + base.string() +
+                             ": " + std::strerror(errno));
+  }
+  return name;
 }
 
 }  // namespace gyrorig::validate

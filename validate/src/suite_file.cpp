@@ -192,7 +192,8 @@ SuiteCase read_case(const YAML::Node& n, const std::string& file, std::size_t in
   SuiteCase c;
   c.line = n.Mark().line + 1;
   c.name = text_value(n["name"], file, where + ".name");
-  if (const std::string why = core::plain_file_name_problem(c.name); !why.empty()) {
+  // The name is the folder of the case's seeds, handed to --calibrator's command line.
+  if (const std::string why = core::portable_file_name_problem(c.name); !why.empty()) {
     fail_at(n["name"], file, where + ".name", "'" + c.name + "' " + why);
   }
   std::size_t seeds = 1;

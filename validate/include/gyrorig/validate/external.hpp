@@ -16,7 +16,7 @@
 namespace gyrorig::validate {
 
 struct ExternalCalibrator {
-  std::string command;         // "{dir}" replaced by the folder (shell-quoted); else appended
+  std::string command;         // "{dir}" replaced by the folder; else the folder appended
   double timeout_s = 60;       // per seed
   std::filesystem::path work;  // where the seeds' folders are made (kept: a user reads them)
 };
@@ -34,8 +34,16 @@ struct ProcessResult {
 ProcessResult run_with_timeout(const std::string& command_line, double timeout_s,
                                const std::filesystem::path& log);
 
-// The command with every {dir} replaced by the single-quoted folder, or the folder appended.
+// The command with every {dir} replaced by the folder, or the folder appended. The folder is
+// put in bare: it must be made of A-Z a-z 0-9 . _ - / only (core::InputError otherwise),
+// which no shell quoting changes, so 'CMD {dir}', "CMD '{dir}'" and 'CMD "{dir}"' all hand
+// the command the same path, and no case name can inject a command.
 std::string command_for(const std::string& command, const std::filesystem::path& dir);
+
+// A new private folder for the seeds' folders (mkdtemp): under $TMPDIR when its path is
+// absolute and portable, else under /tmp, so its path is one command_for accepts. Throws
+// std::runtime_error if it cannot be made.
+std::filesystem::path make_calibrator_work();
 
 // The gyros of calibration.json, as far as the comparison with the truth reads them (per gyro:
 // each method's value and 95 % interval, ZB, polarity, verdict). Throws core::InputError
