@@ -59,5 +59,39 @@ TEST(RecordingFiles, ANumberPastDoubleIsInvalidJson) {
   EXPECT_NE(e.find("number overflow"), std::string::npos) << e;
 }
 
+// recording.json whose second gyro channel is named `name`; the text before the channels holds
+// brackets, braces and escaped quotes in strings, which the line finder must skip.
+std::string recording_with_second_gyro(const std::string& name, bool calibrated) {
+  return "{\n  \"format\": \"gyrorig-recording/1\",\n"
+         "  \"rest_periods\": [{\"start_s\": 0, \"end_s\": 1, \"what\": \"a \\\"}] [{ b\"}],\n"
+         "  \"channels\": [\n"
+         "    {\"name\": \"pot\", \"kind\": \"potentiometer\"},\n"
+         "    {\"name\": \"g_y\", \"kind\": \"gyro\", \"calibrate\": true},\n"
+         "    {\"kind\": \"gyro\", \"calibrate\": " +
+         std::string(calibrated ? "true" : "false") + ",\n     \"column\": \"g_x_V\",\n" +
+         "     \"name\": \"" + name + "\"}\n  ]\n}\n";
+}
+
+// A channel renamed to another's name (calibrated or not) and a name that is a path are
+// refused where recording.json is read, with its file, line and key (issue 19).
+TEST(RecordingFiles, ChannelNamesArePlainAndUnique) {
+  const testing::TempDir dir("io_recording_names");
+  const fs::path f = dir.path() / "recording.json";
+  for (const bool calibrated : {false, true}) {
+    testing::write_text(f, recording_with_second_gyro("g_y", calibrated));
+    EXPECT_EQ(scene_error_of([&] { read_recording_json(f); }),
+              f.string() +
+                  ":9: channels[2].name: 'g_y' is also the name of channels[1]; give each "
+                  "channel its own name");
+  }
+  testing::write_text(f, recording_with_second_gyro("../../evil", false));
+  EXPECT_EQ(scene_error_of([&] { read_recording_json(f); }),
+            f.string() +
+                ":9: channels[2].name: '../../evil' must be a plain file name, without '/' or "
+                "'\\' (it names a file or folder)");
+  testing::write_text(f, recording_with_second_gyro("g_x", true));
+  EXPECT_EQ(read_recording_json(f).channels.at(2).name, "g_x");
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -1,5 +1,9 @@
 #include "json_read.hpp"
 
+#include <algorithm>
+#include <cstring>
+#include <string_view>
+
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
@@ -69,13 +73,101 @@ std::vector<calib::TimeWindow> read_windows(const json& j, const std::string& wh
 }
 
 json parse_json_file(const fs::path& file) {
-  const std::string text = read_text(file, "check the path");
+  return parse_json_text(read_text(file, "check the path"), file);
+}
+
+json parse_json_text(const std::string& text, const fs::path& file) {
   try {
     return json::parse(text);
   } catch (const json::exception& e) {
     // Not only parse_error: a number past double (1e400) is out_of_range.406 (found by
     // fuzz_camera_json; it escaped as an internal error from every JSON reader).
     throw InputError(file.string() + ": not valid JSON (" + e.what() + ")");
+  }
+}
+
+namespace {
+
+// The scanner's place in `text`: position, line, and the key path of the value it is at.
+struct JsonCursor {
+  std::string_view text;
+  std::size_t at = 0;
+  int line = 1;
+  std::string path;
+  struct Open {
+    bool object;
+    std::size_t path_size;  // path's length before this container's key or index
+    std::size_t index;
+  };
+  std::vector<Open> open;
+
+  char peek() const { return at < text.size() ? text[at] : '\0'; }
+  void blanks() {
+    for (; at < text.size() && std::strchr(" \t\r\n", text[at]); ++at) line += text[at] == '\n';
+  }
+  std::string_view string_token() {  // at the opening quote; the raw text between the quotes
+    const std::size_t from = ++at;
+    while (at < text.size() && text[at] != '"') at += text[at] == '\\' ? 2 : 1;
+    return text.substr(from, std::min(at++, text.size()) - from);
+  }
+  void next_member() {  // after '{' or ',' of an object: its key, then the ':'
+    blanks();
+    const std::string_view key = string_token();
+    path.resize(open.back().path_size);
+    if (!path.empty()) path += '.';
+    path.append(key.data(), key.size());
+    blanks();
+    ++at;  // ':'
+  }
+  void next_element() {
+    path.resize(open.back().path_size);
+    path += '[';
+    path += std::to_string(open.back().index);
+    path += ']';
+  }
+};
+
+}  // namespace
+
+int json_line_of(std::string_view text, const std::string& key) {
+  JsonCursor c;
+  c.text = text;
+  for (;;) {
+    c.blanks();
+    if (c.path == key && !key.empty()) return c.line;
+    const char v = c.peek();
+    if (v == '{' || v == '[') {
+      c.open.push_back({v == '{', c.path.size(), 0});
+      ++c.at;
+      c.blanks();
+      if (c.peek() != '}' && c.peek() != ']') {
+        v == '{' ? c.next_member() : c.next_element();
+        continue;
+      }
+    } else if (v == '"') {
+      c.string_token();
+      c.blanks();
+    } else {
+      while (c.at < text.size() && !std::strchr(",]} \t\r\n", text[c.at])) ++c.at;
+      c.blanks();
+    }
+    // After a value: the next member or element, or the end of one or more containers.
+    while (!c.open.empty()) {
+      c.blanks();
+      if (c.at >= text.size()) return 0;
+      if (text[c.at++] == ',') {
+        if (c.open.back().object) {
+          c.next_member();
+        } else {
+          ++c.open.back().index;
+          c.next_element();
+        }
+        break;
+      }
+      c.path.resize(c.open.back().path_size);
+      c.open.pop_back();
+    }
+    if (c.open.empty()) return 0;
   }
 }
 

@@ -37,5 +37,13 @@ std::optional<std::string> opt_string(const nlohmann::json& j, const char* key,
 // A list of {start_s, end_s, what}, each with start_s < end_s (times: domain::kTimeS).
 std::vector<calib::TimeWindow> read_windows(const nlohmann::json& j, const std::string& where);
 nlohmann::json parse_json_file(const std::filesystem::path& file);
+// `text` read from `file` (named in the error).
+nlohmann::json parse_json_text(const std::string& text, const std::filesystem::path& file);
+
+// The 1-based line where the value at `key` starts in `text` (valid JSON, as parse_json_file
+// read it), e.g. key "channels[2].name"; 0 if there is none. nlohmann keeps no positions, and
+// a message must name the line. Iterative, O(depth) memory: a 1 MiB file nested 500 000 deep
+// costs no stack.
+int json_line_of(std::string_view text, const std::string& key);
 
 }  // namespace gyrorig::io::detail

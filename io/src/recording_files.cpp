@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/file_name.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
@@ -201,6 +202,30 @@ ChannelMeta channel_meta(const json& c, const std::string& list_where, std::size
   return ch;
 }
 
+// A channel's name names a gyro's figure files (fig4_<name>.png) and its calibration.json
+// key, and the mapping picks a gyro by it: a path, or a name given twice (one channel would
+// be calibrated under another's name), is refused here, where the file is read, for every
+// channel, calibrated or not. The key is FILE's "channels[i].name" (read_recording_json adds
+// its line).
+void check_channel_names(const std::vector<ChannelMeta>& channels, const json& list,
+                         const std::string& file) {
+  for (std::size_t i = 0; i < channels.size(); ++i) {
+    if (!list[i].contains("name")) continue;
+    const std::string key = "channels[" + std::to_string(i) + "].name";
+    const std::string& name = channels[i].name;
+    if (const std::string why = core::plain_file_name_problem(name); !why.empty()) {
+      throw InputError(core::Where{file, 0, key}, core::excerpt(name) + " " + why);
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (channels[k].name == name) {
+        throw InputError(core::Where{file, 0, key},
+                         core::excerpt(name) + " is also the name of channels[" +
+                             std::to_string(k) + "]; give each channel its own name");
+      }
+    }
+  }
+}
+
 void read_adc(const json& adc, const std::string& w, RecordingMeta& m) {
   check_keys(adc, {"bits", "vref_V", "input_min_V", "input_max_V", "lsb_V"}, w);
   m.lsb_V = opt_number(adc, "lsb_V", w, domain::kLsbV);
@@ -247,6 +272,7 @@ RecordingMeta recording_meta(const json& j, const std::string& w) {
       for (std::size_t i = 0; i < j["channels"].size(); ++i) {
         m.channels.push_back(channel_meta(j["channels"][i], w + ".channels", i));
       }
+      check_channel_names(m.channels, j["channels"], w);
     }
   } catch (const json::exception& e) {
     throw InputError(w + ": " + e.what());
@@ -296,7 +322,15 @@ calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
 }
 
 RecordingMeta read_recording_json(const fs::path& file) {
-  return recording_meta(parse_json_file(file), file.string());
+  const std::string text = read_text(file, "check the path");
+  try {
+    return recording_meta(parse_json_text(text, file), file.string());
+  } catch (const InputError& e) {
+    // Errors that name a key of this file get the key's line from the text.
+    const core::Where& at = e.where();
+    if (at.file != file.string() || at.line != 0 || at.key.empty()) throw;
+    throw InputError(core::Where{at.file, json_line_of(text, at.key), at.key}, e.message());
+  }
 }
 
 calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows) {
