@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/camera_files.hpp"
@@ -72,6 +73,25 @@ void check_options(const RenderOptions& o) {
 
 std::string frame_name(std::size_t k) { return fmt::format("frame_{:05d}.png", k); }
 
+// What a render holds at once: a frame being drawn on each thread, and the thumbnails the
+// contact sheet and the animation keep (a quarter of the frame each: 3 bytes a pixel on the
+// sheet, 1 in the animation). The duration before it is clipped to the trial: an upper bound.
+std::uint64_t render_memory_bytes(const renders::CameraSpec& c, const RenderOptions& o) {
+  // Options not checked yet (camera_for runs first): a bad --fps or --duration counts 1 frame.
+  const double fps = o.fps > 0.0 && o.fps <= 1000.0 ? o.fps : 1.0;
+  const double wanted = o.duration_s.value_or(10.0) * fps;
+  const double frames = wanted >= 1.0 && wanted <= 1e9 ? std::floor(wanted) + 1.0 : 1.0;
+  const auto threads = static_cast<std::uint64_t>(
+      resolve_threads(o.threads, static_cast<std::size_t>(std::min(frames, 1e6))));
+  const double gif_step = std::max(1.0, std::ceil(fps / kGifMaxFps - 1e-9));
+  const auto gif = static_cast<std::uint64_t>(
+      std::min(static_cast<double>(kGifMaxFrames), std::ceil(frames / gif_step)));
+  const std::uint64_t thumb =
+      static_cast<std::uint64_t>(c.width_px) * static_cast<std::uint64_t>(c.height_px) / 4;
+  return threads * renders::frame_working_bytes(c) +
+         (o.contact_sheet ? kSheetTiles * 3 * thumb : 0) + (o.animation ? gif * thumb : 0);
+}
+
 }  // namespace
 
 renders::CameraSpec camera_for(const scene::Scene& scene, const RenderOptions& options) {
@@ -83,6 +103,14 @@ renders::CameraSpec camera_for(const scene::Scene& scene, const RenderOptions& o
         fmt::format("{}x{} at camera.supersample {} exceeds OSMesa's largest frame "
                     "(16384 a side)",
                     c.width_px, c.height_px, c.supersample));
+  }
+  if (const std::string why = core::memory_problem(render_memory_bytes(c, options)); !why.empty()) {
+    const bool options_size = options.width_px || options.height_px;
+    throw InputError(fmt::format(
+        "{} {}x{}: rendering at camera.supersample {} on {} threads {}; lower the size, "
+        "camera.supersample or --threads",
+        options_size ? "--width x --height" : "camera.width_px x camera.height_px", c.width_px,
+        c.height_px, c.supersample, resolve_threads(options.threads, 1 << 20), why));
   }
   return c;
 }

@@ -29,6 +29,27 @@ TEST(RenderCommand, RendersAShortTrialAndRejectsBadInput) {
   EXPECT_NE(bad.err.find("camera.markers.arm_color_rgb"), std::string::npos) << bad.err;
 }
 
+// An 8192 x 8192 frame at supersample 2 needs about 4 GiB to draw: under a 3 GiB ulimit it
+// is refused at once, naming the size's key, instead of std::bad_alloc (issue 19).
+TEST(RenderCommand, AFrameLargerThanMemoryIsRefusedBeforeAllocation) {
+  testing::TempDir dir("render_memory");
+  const std::string args = "render --out " + dir.str() + "/r --threads 1 --duration 0.1";
+  const std::string limit = "ulimit -v 3000000;";
+  const auto opt = testing::run_gyrorig(args + " --width 8192 --height 8192", limit);
+  EXPECT_EQ(opt.status, 2) << opt.err;
+  EXPECT_NE(opt.err.find("--width x --height 8192x8192: rendering at camera.supersample 2 on 1 "
+                         "threads needs about "),
+            std::string::npos)
+      << opt.err;
+  EXPECT_NE(opt.err.find("GiB this process may use"), std::string::npos) << opt.err;
+  const auto key =
+      testing::run_gyrorig(args + " --set camera.width_px=8192 --set camera.height_px=8192", limit);
+  EXPECT_EQ(key.status, 2) << key.err;
+  EXPECT_NE(key.err.find("camera.width_px x camera.height_px 8192x8192"), std::string::npos)
+      << key.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "r"));
+}
+
 TEST(RenderCommand, WithoutOsmesaRenderSaysSoAndTheRestRuns) {
   testing::TempDir dir("render_nogl");
   // The child inherits this: gyrorig loads OSMesa at run time from the named file.

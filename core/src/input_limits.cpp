@@ -1,5 +1,10 @@
 #include "gyrorig/core/input_limits.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -18,6 +23,31 @@ std::string format_bytes(std::uintmax_t bytes) {
     ++unit;
   }
   return std::to_string(bytes) + " " + kUnits[unit];
+}
+
+std::uint64_t memory_limit_bytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  std::uint64_t limit = pages > 0 && page > 0
+                            ? static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(page)
+                            : UINT64_MAX;
+  for (const int resource : {RLIMIT_AS, RLIMIT_DATA}) {
+    struct rlimit r {};
+    if (::getrlimit(resource, &r) == 0 && r.rlim_cur != RLIM_INFINITY)
+      limit = std::min<std::uint64_t>(limit, r.rlim_cur);
+  }
+  return limit;
+}
+
+std::string memory_problem(std::uint64_t bytes) {
+  const std::uint64_t limit = memory_limit_bytes();
+  if (bytes <= limit) return {};
+  const double gib = 1024.0 * 1024.0 * 1024.0;
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "needs about %.1f GiB at once, more than the %.1f GiB this process may use (the "
+                "machine's memory, or less under ulimit -v)",
+                static_cast<double>(bytes) / gib, static_cast<double>(limit) / gib);
+  return text;
 }
 
 std::string input_file_problem(const fs::path& file, std::uintmax_t max_bytes) {

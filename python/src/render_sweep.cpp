@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "bindings.hpp"
+#include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/pipeline/frames.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
 #include "gyrorig/sweep/engine.hpp"
@@ -30,6 +31,18 @@ py::array_t<std::uint8_t> render(const scene::Scene& scene, const std::vector<do
     if (!std::isfinite(times_s[i])) {
       input_error("render(times_s[" + std::to_string(i) + "])", "every time must be finite");
     }
+  }
+  // The array of every frame, and one renderer's working frame, before either is allocated
+  // (100 000 frames at 640 x 480 would be 85.8 GiB: a MemoryError from numpy otherwise).
+  const std::uint64_t frame_bytes_out =
+      static_cast<std::uint64_t>(cam.width_px) * static_cast<std::uint64_t>(cam.height_px) * 3;
+  if (const std::string why = core::memory_problem(times_s.size() * frame_bytes_out +
+                                                   renders::frame_working_bytes(cam));
+      !why.empty()) {
+    input_error("render(times_s)", std::to_string(times_s.size()) + " frames of " +
+                                       std::to_string(cam.width_px) + " x " +
+                                       std::to_string(cam.height_px) + " x 3 bytes " + why +
+                                       "; render fewer times at once");
   }
   const auto n = static_cast<py::ssize_t>(times_s.size());
   py::array_t<std::uint8_t> out({n, static_cast<py::ssize_t>(cam.height_px),

@@ -143,3 +143,13 @@ def test_an_argument_of_the_wrong_python_type_is_a_type_error(call):
         call()
     assert "The following argument types are supported" in str(e.value)
 
+
+
+def test_render_refuses_more_frames_than_memory_before_allocating():
+    # 100 000 frames of 640 x 480 are 85.8 GiB: an InputError naming the key, not numpy's
+    # MemoryError, and at once (nothing is simulated or allocated first).
+    scene = gyrorig.load_scene()
+    with pytest.raises(gyrorig.InputError) as e:
+        gyrorig.render(scene, times_s=[3.0] * 100000)
+    assert e.value.key == "render(times_s)"
+    assert "100000 frames of 640 x 480 x 3 bytes needs about 85.8 GiB at once" in str(e.value)

@@ -44,6 +44,15 @@ std::string cut(std::string_view text);
 // U+10FFFF); otherwise where it is not ("byte 0xE9 at offset 4 is not UTF-8").
 std::string utf8_problem(std::string_view text);
 
+// What this process may hold in memory: the machine's physical memory, or less under
+// `ulimit -v` (RLIMIT_AS) or `ulimit -d` (RLIMIT_DATA).
+std::uint64_t memory_limit_bytes();
+
+// Empty when `bytes`, what a task holds at once, fit in memory_limit_bytes(); otherwise "needs
+// about 85.8 GiB at once, more than the 23.4 GiB this process may use (...)". Checked before
+// the allocation, so a size that cannot be met is a message, not std::bad_alloc.
+std::string memory_problem(std::uint64_t bytes);
+
 // A byte count as "1 MiB", "1 GiB", "64 KiB" when exact, else bytes.
 std::string format_bytes(std::uintmax_t bytes);
 

@@ -5,6 +5,7 @@
 // (unit, range, doc) for the scene reader and scenes/README.md. Public headers stay C++17 and
 // Simbody-free.
 #include <array>
+#include <cstdint>
 #include <optional>
 
 #include "gyrorig/core/fields.hpp"
@@ -54,6 +55,17 @@ struct CameraSpec {
   bool overlay = true;  // time and angle in the top-left corner
   MarkerSpec markers;
 };
+
+// Bytes one renderer holds while it draws, captions and encodes a frame of `c`, for the check
+// before allocation: OSMesa's colour and depth buffers and the read-back at the supersampled
+// size, about 14 bytes a drawn pixel (an 8192 x 8192 frame at supersample 2 peaked at 3.7 GB
+// resident), and 9 bytes an output pixel (the image, its PNG, a thumbnail's copy).
+inline std::uint64_t frame_working_bytes(const CameraSpec& c) {
+  const auto w = static_cast<std::uint64_t>(c.width_px),
+             h = static_cast<std::uint64_t>(c.height_px);
+  const auto ss = static_cast<std::uint64_t>(c.supersample);
+  return 14 * w * ss * h * ss + 9 * w * h;
+}
 
 // ---- The scene keys of each struct (scenes/README.md's "camera" table is made from these).
 
