@@ -98,11 +98,11 @@ renders::CameraSpec camera_for(const scene::Scene& scene, const RenderOptions& o
   renders::CameraSpec c = scene.camera;
   if (options.width_px) c.width_px = *options.width_px;
   if (options.height_px) c.height_px = *options.height_px;
-  if (c.width_px * c.supersample > 16384 || c.height_px * c.supersample > 16384) {
+  if (!renders::fits_viewport(c)) {
     throw InputError(
         fmt::format("{}x{} at camera.supersample {} exceeds OSMesa's largest frame "
-                    "(16384 a side)",
-                    c.width_px, c.height_px, c.supersample));
+                    "({} a side)",
+                    c.width_px, c.height_px, c.supersample, renders::kMaxViewportPx));
   }
   if (const std::string why = core::memory_problem(render_memory_bytes(c, options)); !why.empty()) {
     const bool options_size = options.width_px || options.height_px;
@@ -177,11 +177,11 @@ OpticalTrack track_frames(const std::filesystem::path& dir, int threads) {
 
 namespace {
 
-// Frame times: from --start (default 0.5 s before release) for --duration at --fps, clipped
-// to the end of the trace.
+// Frame times: from --start (default pipeline::kFramesBeforeRelease_s before release) for
+// --duration at --fps, clipped to the end of the trace.
 std::vector<double> frame_times(const sim::TruthTrace& trace, const RenderOptions& options) {
   const double t_end = trace.t_s.back();
-  const double start = options.start_s.value_or(std::max(0.0, trace.release_t_s - 0.5));
+  const double start = options.start_s.value_or(pipeline::default_frames_start_s(trace));
   if (start > t_end) {
     throw InputError(
         fmt::format("--start {} s is after the end of the trial ({:.3f} s)", start, t_end));
@@ -189,12 +189,7 @@ std::vector<double> frame_times(const sim::TruthTrace& trace, const RenderOption
   const double duration = options.duration_s.value_or(10.0);
   // A tiny slack so 10 s at 30 fps is 300 frames despite rounding in duration * fps.
   const auto wanted = static_cast<std::size_t>(std::floor(duration * options.fps + 1e-9));
-  std::vector<double> times;
-  for (std::size_t k = 0; k < wanted; ++k) {
-    const double t = start + static_cast<double>(k) / options.fps;
-    if (t > t_end + 1e-12) break;
-    times.push_back(t);
-  }
+  const std::vector<double> times = pipeline::swing_frame_times(trace, start, options.fps, wanted);
   if (times.empty()) {
     throw InputError(
         fmt::format("--duration {} s at --fps {} gives no frame", duration, options.fps));

@@ -31,6 +31,22 @@ TEST(Frames, PendulumBetweenSamplesMatchesTheQuinticTrace) {
   EXPECT_LT(worst, 1e-8);
 }
 
+// One rule for where a swing's frames fall, for render and datasets alike: from half a second
+// before the release, one each 1/fps, none past the trace's end.
+TEST(Frames, TimesStartBeforeTheReleaseAndStopAtTheTracesEnd) {
+  sim::TruthTrace tr;
+  tr.t_s = {0.0, 1.0, 2.0, 3.0};
+  tr.release_t_s = 2.0;
+  EXPECT_EQ(default_frames_start_s(tr), 1.5);
+  tr.release_t_s = 0.2;
+  EXPECT_EQ(default_frames_start_s(tr), 0.0);  // never before the trace
+  const std::vector<double> t = swing_frame_times(tr, 1.5, 4.0, 100);
+  ASSERT_EQ(t.size(), 7u);  // 1.5, 1.75, ..., 3.0
+  EXPECT_DOUBLE_EQ(t.back(), 3.0);
+  EXPECT_EQ(swing_frame_times(tr, 1.5, 4.0, 3).size(), 3u);
+  EXPECT_TRUE(swing_frame_times(tr, 3.5, 4.0, 3).empty());
+}
+
 TEST(Frames, RunTrialDescribesEachFrame) {
   TrialOptions o;
   o.calibrate = false;

@@ -33,14 +33,8 @@ Column column(const char* name, const char* unit, std::size_t n) {
 }  // namespace
 
 std::vector<double> frame_times(const sim::TruthTrace& trace, const FramesSpec& spec) {
-  const double start = std::max(0.0, trace.release_t_s - 0.5);
-  std::vector<double> t;
-  for (std::size_t k = 0; k < spec.count; ++k) {
-    const double at = start + static_cast<double>(k) / spec.fps;
-    if (at > trace.t_s.back() + 1e-12) break;
-    t.push_back(at);
-  }
-  return t;
+  return pipeline::swing_frame_times(trace, pipeline::default_frames_start_s(trace), spec.fps,
+                                     spec.count);
 }
 
 FrameSet render_frames(const pipeline::TrialResult& trial, const FramesSpec& spec) {

@@ -7,6 +7,7 @@
 #include "chunk_codec.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/dataset/record_file.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 
 namespace gyrorig::dataset {
 
@@ -161,8 +162,9 @@ FrameSet get_frames(In& in) {
   FrameSet f;
   f.columns = get_columns(in);
   const std::uint64_t w = in.u64(), h = in.u64();
-  const bool sized = w >= 1 && w <= 16384 && h >= 1 && h <= 16384;
-  if ((f.count() > 0 && !sized) || w > 16384 || h > 16384)
+  constexpr std::uint64_t side = renders::kMaxViewportPx;
+  const bool sized = w >= 1 && w <= side && h >= 1 && h <= side;
+  if ((f.count() > 0 && !sized) || w > side || h > side)
     in.fail("frames of " + std::to_string(w) + "x" + std::to_string(h));
   f.width_px = static_cast<int>(w);
   f.height_px = static_cast<int>(h);

@@ -5,6 +5,21 @@
 
 namespace gyrorig::pipeline {
 
+double default_frames_start_s(const sim::TruthTrace& trace) {
+  return std::max(0.0, trace.release_t_s - kFramesBeforeRelease_s);
+}
+
+std::vector<double> swing_frame_times(const sim::TruthTrace& trace, double start_s, double fps,
+                                      std::size_t count) {
+  std::vector<double> times;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double t = start_s + static_cast<double>(k) / fps;
+    if (t > trace.t_s.back() + 1e-12) break;
+    times.push_back(t);
+  }
+  return times;
+}
+
 PendulumAt pendulum_at(const sim::TruthTrace& tr, double t_s) {
   const double h = 1.0 / tr.rate_Hz;
   const std::size_t last = tr.size() - 1;

@@ -8,6 +8,7 @@
 #include "bindings.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/pipeline/frames.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/renders_gl/renderer.hpp"
 #include "gyrorig/sweep/engine.hpp"
 #include "gyrorig/sweep/results.hpp"
@@ -18,14 +19,11 @@ namespace gyrorig::python {
 
 namespace {
 
-// OSMesa's largest frame (app/render_stage.cpp's camera_for says the same).
-constexpr int kMaxSidePx = 16384;
-
 py::array_t<std::uint8_t> render(const scene::Scene& scene, const std::vector<double>& times_s) {
   const renders::CameraSpec& cam = scene.camera;
-  if (cam.width_px * cam.supersample > kMaxSidePx || cam.height_px * cam.supersample > kMaxSidePx) {
-    input_error("camera",
-                "the frame at camera.supersample exceeds OSMesa's largest (16384 a side)");
+  if (!renders::fits_viewport(cam)) {
+    input_error("camera", "the frame at camera.supersample exceeds OSMesa's largest (" +
+                              std::to_string(renders::kMaxViewportPx) + " a side)");
   }
   for (std::size_t i = 0; i < times_s.size(); ++i) {
     if (!std::isfinite(times_s[i])) {

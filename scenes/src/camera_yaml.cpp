@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "field_reader.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 #include "sections.hpp"
 
 namespace gyrorig::scene {
@@ -58,11 +59,9 @@ renders::CameraSpec read_camera(YamlReader& r) {
   if (!(norm(side) > 0.01 * norm(view) * norm(c.up))) {
     r.fail("up", "must not be zero or along the viewing direction (eye_m to target_m)");
   }
-  // OSMesa's largest viewport is 16384 pixels a side (Mesa's MAX_VIEWPORT_WIDTH).
-  if (c.width_px * c.supersample > 16384 || c.height_px * c.supersample > 16384) {
-    r.fail("supersample",
-           "width_px or height_px times supersample exceeds 16384, "
-           "OSMesa's largest frame");
+  if (!renders::fits_viewport(c)) {
+    r.fail("supersample", "width_px or height_px times supersample exceeds " +
+                              std::to_string(renders::kMaxViewportPx) + ", OSMesa's largest frame");
   }
   r.finish();
   return c;

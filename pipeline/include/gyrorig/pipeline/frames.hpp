@@ -22,6 +22,15 @@ struct PendulumAt {
 // theta'''') is far below 1e-9 rad. Clamped to the trace's ends.
 PendulumAt pendulum_at(const sim::TruthTrace& trace, double t_s);
 
+// Where a swing's frames start unless told: this long before the release, so the first frames
+// show the pendulum held at its release angle (`gyrorig render`, a dataset's frames).
+inline constexpr double kFramesBeforeRelease_s = 0.5;
+double default_frames_start_s(const sim::TruthTrace& trace);
+
+// Frame k at start_s + k / fps, at most `count` of them, none after the trace's end.
+std::vector<double> swing_frame_times(const sim::TruthTrace& trace, double start_s, double fps,
+                                      std::size_t count);
+
 struct TrialFrame {
   double t_s = 0.0;
   PendulumAt truth;

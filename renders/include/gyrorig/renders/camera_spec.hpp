@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "gyrorig/core/fields.hpp"
 
@@ -55,6 +56,15 @@ struct CameraSpec {
   bool overlay = true;  // time and angle in the top-left corner
   MarkerSpec markers;
 };
+
+// OSMesa's largest viewport, pixels a side (Mesa's MAX_VIEWPORT_WIDTH): the frame is drawn at
+// width_px x height_px times supersample, so that product is what must fit. Also the bound of
+// a frame's side wherever frames are read back (a dataset's records).
+inline constexpr int kMaxViewportPx = 16384;
+inline bool fits_viewport(const CameraSpec& c) {
+  return c.width_px * c.supersample <= kMaxViewportPx &&
+         c.height_px * c.supersample <= kMaxViewportPx;
+}
 
 // Bytes one renderer holds while it draws, captions and encodes a frame of `c`, for the check
 // before allocation: OSMesa's colour and depth buffers and the read-back at the supersampled
@@ -125,7 +135,7 @@ void visit_fields(V& v, S& c) {
       "supersample", c.supersample,
       FieldInfo("–", "antialiasing: drawn at this many times the size per axis and box-filtered",
                 Range::between(1, 4))
-          .and_also("size × it ≤ 16384"));
+          .and_also("size × it ≤ " + std::to_string(kMaxViewportPx)));
   v.field("background_rgb", c.background_rgb, {"–", "background colour", unit});
   v.field("overlay", c.overlay, {"–", "time and angle in the top-left corner"});
   v.child("light", c.light, {"", "one directional light plus an ambient term"});
