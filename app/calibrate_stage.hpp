@@ -9,6 +9,7 @@
 #include "gyrorig/calib/calibrate.hpp"
 #include "gyrorig/io/mapping_file.hpp"
 #include "gyrorig/pipeline/calibration_inputs.hpp"
+#include "text_tables.hpp"
 
 namespace gyrorig::app {
 
@@ -39,9 +40,5 @@ nlohmann::json write_calibration(const std::filesystem::path& dir, const std::fi
                                  const pipeline::LoadedInputs& inputs,
                                  const calib::CalibrationResult& result,
                                  const CalibrateOptions& options, bool write_figures);
-
-// The paper's Table 1 for a calibration JSON: the specification, the calibrated scale factor
-// per method with its 95 % interval, ZB, polarity and verdict, one column per gyro axis.
-std::string format_table1(const nlohmann::json& calibration);
 
 }  // namespace gyrorig::app

@@ -184,6 +184,12 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
       ->capture_default_str()
       ->check(domain_validator(io::domain::kMaxDelayS))
       ->group(g_m);
+  cmd->add_option("--clock-tolerance-ppm", o.clock_tolerance_ppm,
+                  "The logger's clock rate within +- this, for the uncertainty budget "
+                  "(assumed: a common crystal's 50 ppm)")
+      ->capture_default_str()
+      ->check(domain_validator(io::domain::kClockTolerancePpm))
+      ->group(g_m);
   cmd->add_flag("--zero-rate-scale", o.zero_rate_scale,
                 "Correct every Kc to the slope at zero rate by a cubic fitted beside the line "
                 "(the gyro's nonlinearity; wider intervals)")
@@ -216,10 +222,10 @@ void add_calibrate_command(CLI::App& app) {
   add_layout_options(cmd, a.get());
   add_method_options(cmd, a.get());
   cmd->add_flag("--no-figures", a->no_figures, "Write calibration.json only");
-  cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1");
+  cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1 and the uncertainty budget");
   cmd->callback([a] {
     const auto cal = calibrate_directory(a->dir, options_from_args(*a), !a->no_figures);
-    if (!a->quiet) fmt::print("{}", format_table1(cal));
+    if (!a->quiet) fmt::print("{}\n{}", format_table1(cal), format_budget_table(cal));
   });
 }
 

@@ -202,7 +202,7 @@ void add_run_command(CLI::App& app) {
       const json calibration =
           write_calibration(dir, dir / io::kCalibrationJson, *trial.inputs, *trial.calibration,
                             CalibrateOptions{}, !args->no_figures);
-      fmt::print("{}\n", format_table1(calibration));
+      fmt::print("{}\n{}\n", format_table1(calibration), format_budget_table(calibration));
       auto r = rows_of(trial);
       rows.insert(rows.end(), r.begin(), r.end());
     }

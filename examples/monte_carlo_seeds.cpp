@@ -3,7 +3,8 @@
 // as-built truth. A scene with an encoder (scenes/paper_idg300_encoder.yaml) also reports
 // least squares against the encoder, the same estimator on the second reference. Beside each
 // reference: the recording's own Cramer-Rao bound on Kc and every method's efficiency,
-// (bound / sd over the seeds)^2.
+// (bound / sd over the seeds)^2; and the least-squares Kc's uncertainty budget, each line's
+// rms over the seeds beside the spread it should explain, and how often Kc +- U holds the truth.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -20,11 +21,23 @@ namespace {
 struct Spread {
   std::map<std::string, std::vector<double>> err_pct;
   std::vector<double> bound_var_pct2;
+  std::map<std::string, std::vector<double>> budget_var_pct2;  // per line, and "combined"
+  int budget_covered = 0;
 
   void add(const std::vector<gyrorig::pipeline::MethodComparison>& methods,
-           const gyrorig::calib::CramerRaoBound& bound) {
+           const gyrorig::calib::GyroCalibration& g) {
     for (const auto& m : methods) err_pct[m.method].push_back(m.relative_error_pct);
-    bound_var_pct2.push_back(std::pow(100.0 * bound.kc_sd_rel, 2));
+    bound_var_pct2.push_back(std::pow(100.0 * g.cramer_rao.kc_sd_rel, 2));
+    const gyrorig::calib::UncertaintyBudget& b = g.uncertainty_budget;
+    const double kc = std::abs(b.kc_V_per_dps);
+    for (const auto& l : b.lines)
+      budget_var_pct2[l.source].push_back(std::pow(100.0 * l.contribution_V_per_dps / kc, 2));
+    budget_var_pct2["combined"].push_back(std::pow(100.0 * b.combined_V_per_dps / kc, 2));
+    for (const auto& m : methods) {
+      if (m.method == "least_squares" &&
+          std::abs(m.relative_error_pct) <= 100.0 * b.expanded_V_per_dps / kc)
+        ++budget_covered;
+    }
   }
 };
 
@@ -54,7 +67,11 @@ void report(const std::string& what, const Spread& s) {
   for (const auto& [method, err] : s.err_pct) {
     std::printf(" %s %.3g", method.c_str(), bound_var / variance_of(err));
   }
-  std::printf("\n");
+  std::printf("\n    uncertainty budget (rms over seeds, %%):");
+  for (const auto& [source, var] : s.budget_var_pct2) {
+    if (mean_of(var) > 0.0) std::printf(" %s %.5f", source.c_str(), std::sqrt(mean_of(var)));
+  }
+  std::printf("\n    Kc +- U (budget) holds the truth %d / %zu\n", s.budget_covered, ls.size());
 }
 
 }  // namespace
@@ -74,9 +91,9 @@ int main(int argc, char** argv) {
       o.calibration.seed = static_cast<std::uint64_t>(seed);
       const pipeline::TrialResult r = pipeline::run_trial(s, o);
       const pipeline::ChannelComparison& c = r.comparison->channels.front();
-      pot.add(c.methods, r.calibration->gyros.front().cramer_rao);
+      pot.add(c.methods, r.calibration->gyros.front());
       if (!c.encoder_methods.empty())
-        encoder.add(c.encoder_methods, r.calibration->encoder->gyros.front().cramer_rao);
+        encoder.add(c.encoder_methods, r.calibration->encoder->gyros.front());
     }
     report(s.name + ", " + std::to_string(seeds) + " seeds", pot);
     if (!encoder.err_pct.empty()) report("  against the encoder", encoder);

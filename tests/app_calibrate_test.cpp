@@ -1,5 +1,6 @@
 #include "calibrate_stage.hpp"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -93,6 +94,22 @@ TEST_F(AppCalibrate, TableOneShowsEveryMethodAndTheVerdicts) {
   }
   EXPECT_NE(t.find("1.90"), std::string::npos) << t;
   EXPECT_NE(t.find("-0.83"), std::string::npos) << t;
+}
+
+TEST_F(AppCalibrate, TheBudgetTableShowsEverySourceAndItsTotalPerGyro) {
+  const nlohmann::json cal = calibrate_directory(dir_, CalibrateOptions{}, false);
+  const std::string t = format_budget_table(cal);
+  for (const char* s : {"idg300_gyro_y", "idg500_gyro_y", "gyro_noise", "reference_scale", "clock",
+                        "combined u_c", "expanded U (95 %)", "dominant"}) {
+    EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
+  }
+  // The combined row is calibration.json's combined_pct, to the table's four decimals.
+  const double pct = cal["gyros"]["idg300_gyro_y"]["uncertainty_budget"]["combined_pct"];
+  EXPECT_NE(t.find(fmt::format("{:.4f}", pct)), std::string::npos) << t;
+  // No budget, no table.
+  nlohmann::json bare = cal;
+  for (auto& [name, g] : bare["gyros"].items()) g.erase("uncertainty_budget");
+  EXPECT_EQ(format_budget_table(bare), "");
 }
 
 TEST_F(AppCalibrate, SameInputSameSeedSameBytes) {

@@ -65,6 +65,8 @@ TEST_F(HostileInput, EveryFloatingOptionIsRefusedOutsideItsDomain) {
       {{"--scale-tolerance-pct", "101"}, "must be greater than 0 and at most 100"},
       {{"--max-delay-s", "nan"}, "--max-delay-s: must be a finite number, got NaN"},
       {{"--max-delay-s", "-0.01"}, "--max-delay-s: value -0.01 is out of range"},
+      {{"--clock-tolerance-ppm", "-1"}, "--clock-tolerance-ppm: value -1 is out of range"},
+      {{"--clock-tolerance-ppm", "nan"}, "--clock-tolerance-ppm: must be a finite number"},
       {{"--cutoff-Hz", "inf"}, "--cutoff-Hz: value inf is out of range"},
       {{"--stop-Hz", "-8"}, "--stop-Hz: value -8 is out of range"},
       {{"--stop-Hz", "3"}, "--cutoff-Hz 4 must be below --stop-Hz 3"},

@@ -158,6 +158,14 @@ TEST(RecordingFiles, EncoderChannelNamesItsCountsAndLimit) {
   EXPECT_EQ(e.counts_per_rev, 10000);
   EXPECT_EQ(e.max_count_frequency_Hz, 360e3);
   EXPECT_EQ(e.overspeed_column, "encoder_overspeed");
+  // The scene's eccentricity, as the module's stated error for the uncertainty budget.
+  EXPECT_EQ(e.eccentricity_arcsec, s.sensors.encoder->eccentricity_arcsec);
+  j["channels"][1]["eccentricity_arcsec"] = -3.0;
+  const std::string neg = scene_error_of([&] { recording_meta(j, "x/recording.json"); });
+  EXPECT_NE(neg.find("channels.encoder.eccentricity_arcsec"), std::string::npos) << neg;
+  EXPECT_NE(neg.find("out of range"), std::string::npos) << neg;
+  j["channels"][1].erase("eccentricity_arcsec");
+  EXPECT_FALSE(recording_meta(j, "x/recording.json").channels[1].eccentricity_arcsec);
   j["channels"][1]["counts_per_rev"] = 9000;
   EXPECT_EQ(scene_error_of([&] { recording_meta(j, "x/recording.json"); }),
             "x/recording.json.channels.encoder.counts_per_rev: 9000 is not 4 x lines_per_rev "

@@ -20,7 +20,7 @@ struct Columns {
   Eigen::VectorXd counts = (Eigen::VectorXd(5) << 0, 3, 8, 12, 12).finished();
   Eigen::VectorXd flags = Eigen::VectorXd::Zero(5);
   std::vector<long> line{2, 3, 4, 5, 6};
-  EncoderPlan plan{"encoder_counts", "encoder_overspeed", "channels[3]", 10000, 1000.0};
+  EncoderPlan plan{"encoder_counts", "encoder_overspeed", "channels[3]", 10000, 1000.0, 20.0};
 };
 
 std::string error_of(const Columns& c) {

@@ -19,6 +19,7 @@ TEST(CalibrationKeys, EachOptionLandsInItsField) {
   set_calibration_option(o, "max_delay_s", "0.02");
   set_calibration_option(o, "compensate_delay", "false");
   set_calibration_option(o, "zero_rate_scale", "true");
+  set_calibration_option(o, "clock_tolerance_ppm", "20");
   EXPECT_EQ(o.cutoff_Hz, 3.5);
   EXPECT_EQ(o.stop_Hz, 9.0);
   EXPECT_EQ(o.attenuation_dB, 40.0);
@@ -28,7 +29,8 @@ TEST(CalibrationKeys, EachOptionLandsInItsField) {
   EXPECT_EQ(o.max_delay_s, 0.02);
   EXPECT_FALSE(o.compensate_delay);
   EXPECT_TRUE(o.zero_rate_scale);
-  EXPECT_EQ(calibration_option_names().size(), 9u);
+  EXPECT_EQ(o.clock_tolerance_ppm, 20.0);
+  EXPECT_EQ(calibration_option_names().size(), 10u);
 }
 
 TEST(CalibrationKeys, OutOfRangeAndUnknownAreInputErrors) {
@@ -39,6 +41,8 @@ TEST(CalibrationKeys, OutOfRangeAndUnknownAreInputErrors) {
   EXPECT_THROW(set_calibration_option(o, "pot_order", "1.5"), core::InputError);
   EXPECT_THROW(set_calibration_option(o, "bootstrap_replicates", "-3"), core::InputError);
   EXPECT_THROW(set_calibration_option(o, "compensate_delay", "maybe"), core::InputError);
+  EXPECT_THROW(set_calibration_option(o, "clock_tolerance_ppm", "-1"), core::InputError);
+  EXPECT_THROW(set_calibration_option(o, "clock_tolerance_ppm", "nan"), core::InputError);
   EXPECT_THROW(set_calibration_option(o, "zero_rate_scale", "1.5"), core::InputError);
   EXPECT_THROW(set_calibration_option(o, "seed", "3"), core::InputError);
   EXPECT_EQ(o.cutoff_Hz, calib::CalibrationOptions{}.cutoff_Hz);  // untouched by a refusal

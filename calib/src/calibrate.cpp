@@ -34,6 +34,7 @@ struct Reference {
   const PendulumFit& pendulum;
   double noise_variance;  // of the filtered rate, for the errors-in-variables fit
   const VectorXd& omega_swing;
+  double angle_lsb_deg;  // the reference angle's step
 };
 
 // About the chip's own axis: the value and its interval mirrored for a reversed mounting.
@@ -94,6 +95,46 @@ void record_fits(const PaperScale& paper, const SwingLineFits& lines, const Half
   out.pot_slope_rel_std_pointwise = pot.pointwise;
   out.pot_slope_rel_std_swing = pot.swing;
   out.pot_slope_rel_std_half_swings = pot.half_swings;
+}
+
+// The least-squares Kc's budget from the recording's rest scatter, the swing and the fits.
+UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const BootstrapScales& boot,
+                            const PotSlopeUncertainty& pot, const BendCorrections& bend,
+                            const GyroCalibration& out) {
+  const CalibrationInput& in = ref.input;
+  BudgetInput b;
+  b.kc_V_per_dps = out.least_squares.value;
+  const SwingMoments m = swing_moments(ref.omega_swing, ref.fs_Hz);
+  b.s_omega_dps2 = m.s_omega_dps2;
+  b.s_alpha_dps2_per_s2 = m.s_alpha_dps2_per_s2;
+  b.swing_frequency_Hz = out.output_filter.swing_frequency_Hz;
+  b.sample_rate_Hz = ref.fs_Hz;
+  b.gyro_rest_variance_V2 = pooled_variance(g.V, ref.rest.windows);
+  b.gyro_lsb_V = in.gyro_lsb_V;
+  b.gyro_rest_dof = std::max(
+      1.0, static_cast<double>(out.zero_bias.n_samples) / std::max(1.0, out.zero_bias.tau_samples) -
+               1.0);
+  b.angle_rest_variance_deg2 = pooled_variance(ref.signals.angle_deg, ref.rest.windows);
+  b.angle_lsb_deg = ref.angle_lsb_deg;
+  b.angle_rest_dof = b.gyro_rest_dof;
+  const ScaleEstimate& ls = boot.least_squares;
+  b.swing_bootstrap_rel_variance =
+      std::max(0.0, std::pow(ls.std_error / ls.value, 2) - std::pow(pot.swing, 2));
+  b.swing_bootstrap_dof = ls.dof;
+  const PotFit& p = ref.signals.pot;
+  b.reference_scale_rel_std = pot.swing;
+  b.reference_scale_dof =
+      p.from_table ? static_cast<double>(p.n_points - p.coefficients.size()) : 0.0;
+  b.reference_scale_note = p.from_table ? "the static pot table's fit (its coefficient covariance)"
+                                        : "the pot slope given, with its stated uncertainty";
+  b.reference_is_encoder = in.reference_is_encoder;
+  b.eccentricity_arcsec = in.reference_eccentricity_arcsec;
+  b.output_filter = dc_correction(out.output_filter);
+  b.bend = bend.line;
+  b.bend_applied = ref.options.zero_rate_scale;
+  b.bend_shift_pct = out.nonlinearity.slope_shift_pct;
+  b.clock_tolerance_ppm = ref.options.clock_tolerance_ppm;
+  return uncertainty_budget(b);
 }
 
 GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, const Clipping& clip) {
@@ -162,6 +203,7 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.cramer_rao = cramer_rao_kc(ref.omega_swing,
                                  std::sqrt(raw_noise_variance(g.V, ref.rest, ref.input.gyro_lsb_V)),
                                  out.least_squares.value);
+  out.uncertainty_budget = budget_of(g, ref, boot, pot, bend, out);
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);
   out.V_filtered = std::move(gyro.filtered);
   return out;
@@ -189,8 +231,8 @@ GyroCalibration calibrate_gyro(const GyroSignal& g, const Reference& ref) {
   if (!clip.found()) return calibrate_gyro_on(g, ref, clip);
   const Swing sw = unclipped_swing(ref, clip);
   const VectorXd omega = ref.signals.omega_dps.segment(sw.begin, sw.end - sw.begin);
-  const Reference clean{ref.input, ref.options,  ref.fs_Hz,          ref.signals, ref.rest,
-                        sw,        ref.pendulum, ref.noise_variance, omega};
+  const Reference clean{ref.input,    ref.options,        ref.fs_Hz, ref.signals,      ref.rest, sw,
+                        ref.pendulum, ref.noise_variance, omega,     ref.angle_lsb_deg};
   return calibrate_gyro_on(g, clean, clip);
 }
 
@@ -234,6 +276,8 @@ EncoderCalibration calibrate_against_encoder(const CalibrationInput& in,
   by_encoder.pot_static.reset();
   by_encoder.pot_given = pot_fit_from_line(1.0, 0.0);
   by_encoder.pot_lsb_V = step_deg;
+  by_encoder.reference_is_encoder = true;
+  by_encoder.reference_eccentricity_arcsec = enc.eccentricity_arcsec;
   CalibrationOptions exact = opt;
   exact.pot_slope_rel_std = 0.0;
   CalibrationResult r = calibrate(by_encoder, exact);
@@ -262,7 +306,7 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
   const double var_ref = filtered_noise_variance(sig.angle_deg, sig.omega_dps, rest, pot_lsb_deg,
                                                  white_noise_gain(sig.zplp, true));
   const VectorXd omega_swing = sig.omega_dps.segment(sw.begin, sw.end - sw.begin);
-  const Reference ref{in, opt, fs, sig, rest, sw, pend, var_ref, omega_swing};
+  const Reference ref{in, opt, fs, sig, rest, sw, pend, var_ref, omega_swing, pot_lsb_deg};
   CalibrationResult res = reference_result(in, fs, sig, sw, pend);
   for (const auto& g : in.gyros) res.gyros.push_back(calibrate_gyro(g, ref));
   if (in.encoder) res.encoder = calibrate_against_encoder(in, opt);

@@ -74,6 +74,34 @@ json cramer_rao_json(const calib::CramerRaoBound& b) {
           {"assumes", "white gyro noise measured at rest, exact reference rate"}};
 }
 
+// The least-squares Kc's GUM budget (calib/uncertainty_budget.hpp): a line per source, then
+// the combined and expanded uncertainty; an infinite dof (a Type B bound) is null.
+json uncertainty_budget_json(const calib::UncertaintyBudget& b) {
+  json lines = json::array();
+  for (const auto& l : b.lines) {
+    lines.push_back({{"source", l.source},
+                     {"type", l.type},
+                     {"distribution", l.distribution},
+                     {"standard_uncertainty", number_or_null(l.standard_uncertainty)},
+                     {"unit", l.unit},
+                     {"sensitivity", number_or_null(l.sensitivity)},
+                     {"contribution_V_per_dps", number_or_null(l.contribution_V_per_dps)},
+                     {"contribution_pct",
+                      number_or_null(100.0 * l.contribution_V_per_dps / std::abs(b.kc_V_per_dps))},
+                     {"dof", number_or_null(l.dof)},
+                     {"note", l.note}});
+  }
+  return {{"of", "least_squares"},
+          {"kc_V_per_dps", number_or_null(b.kc_V_per_dps)},
+          {"lines", lines},
+          {"combined_V_per_dps", number_or_null(b.combined_V_per_dps)},
+          {"combined_pct", number_or_null(100.0 * b.combined_V_per_dps / std::abs(b.kc_V_per_dps))},
+          {"dof_effective", number_or_null(b.dof_effective)},
+          {"coverage_factor", number_or_null(b.coverage_factor)},
+          {"expanded_V_per_dps", number_or_null(b.expanded_V_per_dps)},
+          {"dominant", b.dominant}};
+}
+
 // What the fits leave behind: the least-squares residual's terms and the paper's histogram.
 void add_diagnostics_json(const calib::GyroCalibration& g, json& j) {
   json terms = json::object();
@@ -123,6 +151,7 @@ json gyro_json(const calib::GyroCalibration& g, const std::string& column,
                        {"zero_rate_correction_rel_std", nl.correction.rel_std},
                        {"applied", opt.zero_rate_scale}};
   j["cramer_rao"] = cramer_rao_json(g.cramer_rao);
+  j["uncertainty_budget"] = uncertainty_budget_json(g.uncertainty_budget);
   // Clipped samples (rails, rate saturation, ADC end codes), when any: how many, and how many
   // swing samples the fits left out for them (the swing before the last one). Absent
   // otherwise, so an unclipped recording's file is what it was.
@@ -194,7 +223,8 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
                   {"seed", opt.seed},
                   {"compensate_delay", opt.compensate_delay},
                   {"max_delay_s", opt.max_delay_s},
-                  {"zero_rate_scale", opt.zero_rate_scale}};
+                  {"zero_rate_scale", opt.zero_rate_scale},
+                  {"clock_tolerance_ppm", opt.clock_tolerance_ppm}};
   const auto& p = r.pot;
   j["potentiometer"] = {
       {"slope_V_per_deg", p.slope_V_per_deg},

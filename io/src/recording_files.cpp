@@ -49,6 +49,7 @@ json encoder_channel_json(const sensors::EncoderSpec& e) {
       {"counts_per_rev", 4 * e.lines_per_rev},
       {"max_count_frequency_Hz",
        std::isfinite(e.max_count_frequency_Hz) ? json(e.max_count_frequency_Hz) : json(nullptr)},
+      {"eccentricity_arcsec", e.eccentricity_arcsec},
       {"overspeed_column", kEncoderOverspeedColumn}};
 }
 
@@ -177,6 +178,7 @@ void read_encoder_keys(const json& c, const std::string& cw, ChannelMeta& ch) {
   ch.max_count_frequency_Hz =
       opt_number(c, "max_count_frequency_Hz", cw, domain::kCountFrequencyHz);
   ch.overspeed_column = opt_string(c, "overspeed_column", cw);
+  ch.eccentricity_arcsec = opt_number(c, "eccentricity_arcsec", cw, domain::kEccentricityArcsec);
   if (ch.kind != "encoder") return;
   if (!ch.counts_per_rev) {
     throw InputError(core::Where{"", 0, cw + ".counts_per_rev"},
@@ -219,6 +221,7 @@ ChannelMeta channel_meta(const json& c, const std::string& list_where, std::size
               "lines_per_rev",
               "counts_per_rev",
               "max_count_frequency_Hz",
+              "eccentricity_arcsec",
               "overspeed_column"},
              iw);
   ChannelMeta ch;

@@ -273,8 +273,8 @@ std::optional<EncoderPlan> encoder_plan(const io::RecordingMeta& meta,
       throw InputError(key + ": a second encoder channel (" + plan->key + " is one); keep one");
     }
     check_utf8("encoder column", c.column);
-    plan = EncoderPlan{c.column, c.overspeed_column.value_or(""), key, *c.counts_per_rev,
-                       c.max_count_frequency_Hz};
+    plan = EncoderPlan{c.column,          c.overspeed_column.value_or(""), key,
+                       *c.counts_per_rev, c.max_count_frequency_Hz,        c.eccentricity_arcsec};
   }
   return plan;
 }

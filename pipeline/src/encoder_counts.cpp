@@ -64,7 +64,7 @@ calib::EncoderCounts encoder_counts(const std::string& where, const std::vector<
       }
     }
   }
-  return {counts, plan.counts_per_rev};
+  return {counts, plan.counts_per_rev, plan.eccentricity_arcsec};
 }
 
 }  // namespace gyrorig::pipeline

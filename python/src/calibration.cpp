@@ -194,7 +194,8 @@ void bind_calibration(py::module_& m) {
 
 Options, as the command line's: cutoff_Hz=4.0, stop_Hz=8.0, attenuation_dB=60.0,
 min_rate_dps=20.0, pot_order=0 (0 auto, 1..5), bootstrap_replicates=400, seed=1,
-compensate_delay=True, max_delay_s=0.05, pot_slope_rel_std=0.0, zero_rate_scale=False.
+compensate_delay=True, max_delay_s=0.05, pot_slope_rel_std=0.0, zero_rate_scale=False,
+clock_tolerance_ppm=50.0.
 Releases the GIL; raises InputError for options or a recording it cannot use.)");
 }
 

@@ -59,6 +59,8 @@ calib::CalibrationOptions calibration_options(const py::kwargs& options,
        number(&calib::CalibrationOptions::attenuation_dB, io::domain::kAttenuationDb)},
       {"min_rate_dps", number(&calib::CalibrationOptions::min_rate_dps, io::domain::kMinRateDps)},
       {"max_delay_s", number(&calib::CalibrationOptions::max_delay_s, io::domain::kMaxDelayS)},
+      {"clock_tolerance_ppm",
+       number(&calib::CalibrationOptions::clock_tolerance_ppm, io::domain::kClockTolerancePpm)},
       {"pot_slope_rel_std", number(&calib::CalibrationOptions::pot_slope_rel_std, kRelStd)},
       {"pot_order",
        [](auto& o, py::handle v, const auto& key) {

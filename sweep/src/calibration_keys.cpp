@@ -10,10 +10,11 @@
 namespace gyrorig::sweep {
 
 const std::vector<std::string>& calibration_option_names() {
-  static const std::vector<std::string> names = {
-      "cutoff_Hz",    "stop_Hz",          "attenuation_dB",
-      "min_rate_dps", "pot_order",        "bootstrap_replicates",
-      "max_delay_s",  "compensate_delay", "zero_rate_scale"};
+  static const std::vector<std::string> names = {"cutoff_Hz",       "stop_Hz",
+                                                 "attenuation_dB",  "min_rate_dps",
+                                                 "pot_order",       "bootstrap_replicates",
+                                                 "max_delay_s",     "compensate_delay",
+                                                 "zero_rate_scale", "clock_tolerance_ppm"};
   return names;
 }
 
@@ -74,6 +75,8 @@ void set_calibration_option(calib::CalibrationOptions& o, const std::string& nam
     o.compensate_delay = boolean(text);
   } else if (name == "zero_rate_scale") {
     o.zero_rate_scale = boolean(text);
+  } else if (name == "clock_tolerance_ppm") {
+    o.clock_tolerance_ppm = number(text, 0.0, Low::kClosed, 1e5);  // as --clock-tolerance-ppm
   } else {
     std::string list;
     for (const auto& n : calibration_option_names()) list += (list.empty() ? "" : ", ") + n;

@@ -18,6 +18,7 @@
 #include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/calib/residuals.hpp"
 #include "gyrorig/calib/scale_estimate.hpp"
+#include "gyrorig/calib/uncertainty_budget.hpp"
 #include "gyrorig/calib/verdict.hpp"
 #include "gyrorig/calib/zero_bias.hpp"
 #include "gyrorig/calib/zero_rate_scale.hpp"
@@ -40,6 +41,9 @@ struct GyroSignal {
 struct EncoderCounts {
   Eigen::VectorXd counts;  // whole numbers, one per sample of t_s
   int counts_per_rev = 0;  // x4 counts per revolution, > 0
+  // The stated once-per-turn error (the module's datasheet), for the uncertainty budget;
+  // absent: not stated, and the budget says so.
+  std::optional<double> eccentricity_arcsec;
 };
 
 struct CalibrationInput {
@@ -55,6 +59,10 @@ struct CalibrationInput {
   std::optional<PotFit> pot_given;
   // Present: every gyro is also calibrated against the encoder (CalibrationResult::encoder).
   std::optional<EncoderCounts> encoder;
+  // Set by the encoder's own pass: the angle is the encoder's, its scale exact, with this
+  // stated eccentricity (the uncertainty budget's reference lines).
+  bool reference_is_encoder = false;
+  std::optional<double> reference_eccentricity_arcsec;
 };
 
 struct CalibrationOptions {
@@ -75,6 +83,9 @@ struct CalibrationOptions {
   bool zero_rate_scale = false;
   // Relative standard uncertainty of the pot slope when pot_given has none (0: ignored).
   double pot_slope_rel_std = 0.0;
+  // The logger's clock rate within +- this, for the uncertainty budget (assumed: a common
+  // crystal's +-50 ppm; the recording cannot show it).
+  double clock_tolerance_ppm = 50.0;
 };
 
 struct GyroCalibration {
@@ -94,6 +105,9 @@ struct GyroCalibration {
   // The white-noise bound on Kc over the swing the line is fitted to: the raw gyro noise at
   // rest against the reference rate, relative to the least-squares Kc.
   CramerRaoBound cramer_rao;
+  // The least-squares Kc's GUM budget: which source limits it, and the ones the bootstrap
+  // cannot see (clock, eccentricity, delay).
+  UncertaintyBudget uncertainty_budget;
   // Relative standard uncertainty of each method's effective pot slope (which every Kc
   // scales with), from the static fit's coefficient covariance: pointwise (histogram), swing
   // (LS, TLS), half swings (integrated).

@@ -61,6 +61,9 @@ inline const Domain kCountsPerRev{Range::between(4, 400000), false, true,
                                   "x4 counts of an encoder of 1 to 100000 lines"};
 inline const Domain kLinesPerRev{Range::between(1, 100000), false, true,
                                  "an encoder disc of 1 to 100000 lines"};
+inline const Domain kEccentricityArcsec{
+    Range::between(0.0, 36000.0), false, false,
+    "an encoder's once-per-turn error is arcseconds to arcminutes, under 10 degrees"};
 inline const Domain kCountFrequencyHz{Range::above(0.0, 1e9), false, false,
                                       "an encoder module follows up to a few MHz of lines"};
 // The potentiometer line given instead of pot_static.csv.
@@ -77,6 +80,8 @@ inline const Domain kMinRateDps{Range::above(0.0, 1e4), false, false,
                                 "a threshold above 0 and within a MEMS gyro's range"};
 inline const Domain kMaxDelayS{Range::above(0.0, 1.0), false, false,
                                "a gyro's filters delay it by milliseconds, never a second"};
+inline const Domain kClockTolerancePpm{Range::between(0.0, 1e5), false, false,
+                                       "a logger's clock is within 0 to 10 % of its rate"};
 }  // namespace domain
 
 // Empty when v lies in d; otherwise what is wrong and why ("value -10 is out of range: must

@@ -26,6 +26,7 @@ struct ChannelMeta {
   std::optional<int> counts_per_rev;
   std::optional<double> max_count_frequency_Hz;
   std::optional<std::string> overspeed_column;
+  std::optional<double> eccentricity_arcsec;  // the module's stated once-per-turn error
 };
 
 struct RecordingMeta {

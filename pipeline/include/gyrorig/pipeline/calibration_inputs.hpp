@@ -41,6 +41,7 @@ struct EncoderPlan {
   std::string key;                               // "recording.json channels[i]", for messages
   int counts_per_rev = 0;                        // x4
   std::optional<double> max_count_frequency_Hz;  // line cycles per second; none: no limit
+  std::optional<double> eccentricity_arcsec;     // stated; none: not stated
 };
 
 // Which columns to read, from the mapping and recording.json.

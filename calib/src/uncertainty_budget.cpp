@@ -1,0 +1,184 @@
+#include "gyrorig/calib/uncertainty_budget.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
+#include "message_format.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kArcsecRad = kPi / (180.0 * 3600.0);
+
+BudgetLine line(std::string source, std::string type, std::string distribution, double u,
+                std::string unit, double c, double dof, std::string note) {
+  BudgetLine l;
+  l.source = std::move(source);
+  l.type = std::move(type);
+  l.distribution = std::move(distribution);
+  l.standard_uncertainty = u;
+  l.unit = std::move(unit);
+  l.sensitivity = c;
+  l.contribution_V_per_dps = std::abs(c) * u;
+  l.dof = dof;
+  l.note = std::move(note);
+  return l;
+}
+
+BudgetLine absent(std::string source, std::string note) {
+  return line(std::move(source), "B", "none", 0.0, "1", 0.0, kInf, std::move(note));
+}
+
+void check(const BudgetInput& in) {
+  const auto bad = [](double v) { return !std::isfinite(v) || v < 0.0; };
+  if (!std::isfinite(in.kc_V_per_dps) || in.kc_V_per_dps == 0.0)
+    throw core::InputError("the uncertainty budget needs a finite, nonzero Kc");
+  if (!(in.s_omega_dps2 > 0.0) || !std::isfinite(in.s_omega_dps2))
+    throw core::InputError("the uncertainty budget needs a swing whose rate varies");
+  for (double v : {in.s_alpha_dps2_per_s2, in.gyro_rest_variance_V2, in.gyro_lsb_V,
+                   in.angle_rest_variance_deg2, in.angle_lsb_deg, in.swing_bootstrap_rel_variance,
+                   in.reference_scale_rel_std, in.clock_tolerance_ppm, in.swing_frequency_Hz}) {
+    if (bad(v)) throw core::InputError("the uncertainty budget's inputs must be finite and >= 0");
+  }
+  if (!(in.sample_rate_Hz > 0.0))
+    throw core::InputError("the uncertainty budget needs a sample rate");
+}
+
+// The swing's noise: white gyro and reference noise and their ADC steps, from the rest
+// periods, then whatever more the swing's bootstrap saw (noise that wanders over the swing).
+void noise_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
+  const double kc = std::abs(in.kc_V_per_dps);
+  // LS slope error from gyro noise e: sum (omega - mean) e / S_ww, sd sigma / sqrt(S_ww); from
+  // reference noise delta = eta' (eta the filtered angle noise): -Kc sum omega delta / S_ww =
+  // Kc sum alpha eta / S_ww by parts, sd Kc sigma_theta sqrt(S_aa) / S_ww (the zero-phase
+  // kernel has unit DC gain and alpha hardly changes over it).
+  const double c_gyro = 1.0 / std::sqrt(in.s_omega_dps2);
+  const double c_ref = kc * std::sqrt(in.s_alpha_dps2_per_s2) / in.s_omega_dps2;
+  const double q_g = in.gyro_lsb_V * in.gyro_lsb_V / 12.0;
+  const double q_a = in.angle_lsb_deg * in.angle_lsb_deg / 12.0;
+  out.push_back(line("gyro_noise", "A", "normal",
+                     std::sqrt(std::max(0.0, in.gyro_rest_variance_V2 - q_g)), "V", c_gyro,
+                     in.gyro_rest_dof,
+                     "the raw gyro's scatter at rest less its ADC step, white; through "
+                     "1/sqrt(sum (omega - mean)^2)"));
+  out.push_back(line("reference_noise", "A", "normal",
+                     std::sqrt(std::max(0.0, in.angle_rest_variance_deg2 - q_a)), "deg", c_ref,
+                     in.angle_rest_dof,
+                     "the reference angle's scatter at rest less its step, white; through "
+                     "Kc sqrt(sum alpha^2) / sum (omega - mean)^2"));
+  out.push_back(line("gyro_quantisation", "B", "rectangular", std::sqrt(q_g), "V", c_gyro, kInf,
+                     "the gyro's ADC step / sqrt(12)"));
+  out.push_back(line("reference_quantisation", "B", "rectangular", std::sqrt(q_a), "deg", c_ref,
+                     kInf, "the reference's step (ADC code or encoder count) / sqrt(12)"));
+  double white_rel2 = 0.0;
+  for (const BudgetLine& l : out) white_rel2 += std::pow(l.contribution_V_per_dps / kc, 2);
+  const double excess = std::max(0.0, in.swing_bootstrap_rel_variance - white_rel2);
+  out.push_back(line("gyro_noise_wander", "A", "normal", std::sqrt(excess), "1", kc,
+                     in.swing_bootstrap_dof,
+                     "the swing bootstrap's variance beyond the white lines above: bias "
+                     "instability, rate random walk, anything that wanders over the swing"));
+}
+
+void reference_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
+  const double kc = std::abs(in.kc_V_per_dps);
+  if (in.reference_is_encoder) {
+    out.push_back(absent("reference_scale", "exact: the encoder's counts per revolution"));
+  } else {
+    out.push_back(line("reference_scale", "A", "normal", in.reference_scale_rel_std, "1", kc,
+                       in.reference_scale_dof > 0.0 ? in.reference_scale_dof : kInf,
+                       in.reference_scale_note));
+  }
+  if (!in.reference_is_encoder) {
+    out.push_back(absent("eccentricity", "no encoder"));
+  } else if (!in.eccentricity_arcsec) {
+    out.push_back(absent("eccentricity",
+                         "not stated (recording.json's encoder "
+                         "eccentricity_arcsec): not in the budget"));
+  } else {
+    // A sin(theta + phi) over a swing of tens of degrees reads theta scaled by 1 + A cos(phi):
+    // the phase unknown, cos(phi) is arcsine-distributed with standard deviation 1/sqrt(2).
+    out.push_back(line("eccentricity", "B", "arcsine",
+                       *in.eccentricity_arcsec * kArcsecRad / std::sqrt(2.0), "1", kc, kInf,
+                       "the stated once-per-turn error A, phase unknown: A / sqrt(2)"));
+  }
+}
+
+void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
+  const double kc = std::abs(in.kc_V_per_dps);
+  out.push_back(line("bandwidth_correction", "B",
+                     in.output_filter.min < in.output_filter.max ? "rectangular" : "none",
+                     in.output_filter.rel_std, "1", kc, kInf,
+                     "the output filter's gain at the swing, between a single pole's and 1"));
+  if (in.bend_applied) {
+    out.push_back(line("bend", "A", "normal", in.bend.rel_std, "1", kc, in.swing_bootstrap_dof,
+                       "the cubic's standard error (Newey-West) times the line's beta"));
+  } else {
+    out.push_back(absent("bend", "not applied: Kc is the line's slope over this swing, " +
+                                     num(in.bend_shift_pct, "%.4f") +
+                                     " % above the scale at zero rate (zero_rate_scale)"));
+  }
+  out.push_back(line("clock", "B", "rectangular", in.clock_tolerance_ppm * 1e-6 / std::sqrt(3.0),
+                     "1", kc, kInf,
+                     "the logger's clock within +-" + num(in.clock_tolerance_ppm, "%.1f") +
+                         " ppm (clock_tolerance_ppm): every reference rate reads as much off"));
+  // The delay is where the correlation peaks, so Kc is first-order insensitive to a residual
+  // lag d: the line of omega(t - d) on omega(t) has the slope cos(2 pi f d) ~ 1 - (2 pi f d)^2/2.
+  // Assumed: within +-0.05 sample, rectangular; the parabola-refined peak finds a shifted copy
+  // to 0.01 sample (tests/calib_delay_test.cpp), and the noise's share is far below that.
+  const double u_d = 0.05 / (in.sample_rate_Hz * std::sqrt(3.0));
+  const double w = 2.0 * kPi * in.swing_frequency_Hz;
+  out.push_back(line("delay", "B", "rectangular", u_d, "s", kc * w * w * u_d / 2.0, kInf,
+                     "a residual lag within +-0.05 sample (assumed), second order: "
+                     "Kc (2 pi f u_d)^2 / 2"));
+  out.push_back(absent("level",
+                       "rotation about the pivot is what the reference and the gyro "
+                       "both measure; the platform's level moves only the equilibrium "
+                       "and omega_n"));
+}
+
+}  // namespace
+
+SwingMoments swing_moments(const Eigen::Ref<const Eigen::VectorXd>& w, double fs_Hz) {
+  SwingMoments m;
+  const Eigen::Index n = w.size();
+  if (n < 3) return m;
+  m.s_omega_dps2 = (w.array() - w.mean()).square().sum();
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double a = i == 0       ? (w(1) - w(0)) * fs_Hz
+                     : i == n - 1 ? (w(n - 1) - w(n - 2)) * fs_Hz
+                                  : (w(i + 1) - w(i - 1)) * fs_Hz / 2.0;
+    m.s_alpha_dps2_per_s2 += a * a;
+  }
+  return m;
+}
+
+UncertaintyBudget uncertainty_budget(const BudgetInput& in) {
+  check(in);
+  UncertaintyBudget b;
+  b.kc_V_per_dps = in.kc_V_per_dps;
+  noise_lines(in, b.lines);
+  reference_lines(in, b.lines);
+  correction_lines(in, b.lines);
+  double var = 0.0, ws = 0.0, largest = -1.0;
+  for (const BudgetLine& l : b.lines) {
+    const double u2 = l.contribution_V_per_dps * l.contribution_V_per_dps;
+    var += u2;
+    if (std::isfinite(l.dof) && l.dof > 0.0) ws += u2 * u2 / l.dof;
+    if (l.contribution_V_per_dps > largest) {
+      largest = l.contribution_V_per_dps;
+      b.dominant = l.source;
+    }
+  }
+  b.combined_V_per_dps = std::sqrt(var);
+  b.dof_effective = ws > 0.0 ? var * var / ws : kInf;
+  b.coverage_factor = student_t95(b.dof_effective);
+  b.expanded_V_per_dps = b.coverage_factor * b.combined_V_per_dps;
+  return b;
+}
+
+}  // namespace gyrorig::calib
