@@ -1,5 +1,6 @@
 #include "calibration_bootstrap.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 
 #include "gyrorig/calib/bootstrap.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "normal_equations.hpp"
 
 namespace gyrorig::calib {
 
@@ -126,12 +128,59 @@ SwingUnits swing_units(const BootstrapInput& in) {
   return u;
 }
 
+// Least squares resamples the residual of V = a + b omega + c omega^3 over the swing, not the
+// (omega, V) pairs: the line's slope is a fixed function of this swing's rates, and with a
+// bent gyro a run of large early half swings draws a steeper line than a run of small late
+// ones, so resampled pairs scatter by the bend (four times the spread over seeds against an
+// exact reference; docs/calibrate.md, "Uncertainty budget"). A replicate's slope is the
+// line's plus sum w_i r*_i / S_ww, w = omega - mean: the omitted cubic is in the fitted part,
+// which every replicate shares. The residual runs are laid over the swing's own runs of whole
+// half swings, where omega crosses zero, so the reference noise's sum against w still
+// telescopes whatever run the residual is taken from.
+struct LineResiduals {
+  VectorXd w, r;
+  double s_ww = 0.0;
+};
+
+LineResiduals line_residuals(const BootstrapInput& in) {
+  const Index n = in.omega_swing.size();
+  LineResiduals out;
+  out.w = (in.omega_swing.array() - in.omega_swing.mean()).matrix();
+  out.s_ww = out.w.squaredNorm();
+  const double peak = in.omega_swing.cwiseAbs().maxCoeff();
+  Eigen::MatrixXd X(n, 3);
+  X.col(0).setOnes();
+  X.col(1) = in.omega_swing / (peak > 0.0 ? peak : 1.0);
+  X.col(2) = X.col(1).array().cube().matrix();
+  const Eigen::Vector3d b = Eigen::LDLT<Eigen::Matrix3d>(gram(X)).solve(cross(X, in.lines.V));
+  out.r = in.lines.V - X * b;
+  return out;
+}
+
 struct ReplicateSetup {
   SwingPointwise pointwise;
   HalfSwingBlocks half;
   PotErrorBasis pot;
   SwingUnits units;
+  LineResiduals residuals;
 };
+
+// sum w_i r*_i over the swing's runs of units.per_block half swings, each run's residual
+// taken from a start drawn uniformly over the swing.
+double resampled_residual_sum(const ReplicateSetup& su, Rng& rng) {
+  const SwingUnits& u = su.units;
+  const LineResiduals& lr = su.residuals;
+  const auto n = static_cast<Index>(lr.r.size());
+  double sum = 0.0;
+  for (Index k = 0; k < u.count(); k += u.per_block) {
+    const Index a = u.cuts[static_cast<std::size_t>(k)];
+    const Index b = u.cuts[static_cast<std::size_t>(std::min(k + u.per_block, u.count()))];
+    const Index len = b - a;
+    const auto s = static_cast<Index>(rng.below(static_cast<std::uint64_t>(n - len + 1)));
+    sum += lr.w.segment(a, len).dot(lr.r.segment(s, len));
+  }
+  return sum;
+}
 
 struct Replicates {
   std::vector<double> mode, ls, tls, integ;
@@ -167,7 +216,7 @@ double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& d
 // half swings come from their own stream, line_rng, so the other methods' replicates stay
 // what they were before the lines had blocks of their own.
 Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, Rng& rng,
-                           Rng& line_rng, int B) {
+                           Rng& line_rng, Rng& residual_rng, int B) {
   const Index n_sw = in.omega_swing.size(), L = in.lines.block_length;
   const Index m_hs = su.half.count, L_hs = su.half.block_length;
   Replicates r;
@@ -197,7 +246,9 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
       s += in.lines.prefix[static_cast<std::size_t>(units.cuts[st + units.per_block])] -
            in.lines.prefix[static_cast<std::size_t>(units.cuts[st])];
     }
-    r.ls.push_back(ols_line(s, in.lines.x0, in.lines.y0).slope * f_sw);
+    r.ls.push_back((in.lines.least_squares.slope +
+                    resampled_residual_sum(su, residual_rng) / su.residuals.s_ww) *
+                   f_sw);
     r.tls.push_back(deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope * f_sw);
     draw_block_starts(rng, m_hs, L_hs, hs_starts);
     IntegratedSums is;
@@ -217,9 +268,10 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
   // intervals do not depend on which others are calibrated with it.
   const std::uint64_t channel_seed = derive_seed(seed, core::fnv1a64(in.channel));
   Rng rng(channel_seed), line_rng(derive_seed(channel_seed, core::fnv1a64("line blocks")));
+  Rng residual_rng(derive_seed(channel_seed, core::fnv1a64("line residual blocks")));
   const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
-                          swing_units(in)};
-  const Replicates r = draw_replicates(in, su, rng, line_rng, B);
+                          swing_units(in), line_residuals(in)};
+  const Replicates r = draw_replicates(in, su, rng, line_rng, residual_rng, B);
   // Degrees of freedom of a bootstrap variance: about one per independent block.
   const std::string how = "moving-block bootstrap";
   const Index n_sw = in.omega_swing.size();
