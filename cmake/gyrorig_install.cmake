@@ -46,6 +46,14 @@ function(gyrorig_install_package)
   if(MPI_CXX_FOUND)
     string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libopenmpi-dev")
   endif()
+  # The Python module is for one interpreter (python3.X, its ABI in the file name) and hands
+  # out numpy arrays.
+  if(TARGET gyrorig_python)
+    math(EXPR next_minor "${Python3_VERSION_MINOR} + 1")
+    string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS
+           ", python3 (>= ${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}), "
+           "python3 (<< ${Python3_VERSION_MAJOR}.${next_minor}), python3-numpy")
+  endif()
   set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libosmesa6")
   set(CPACK_DEBIAN_PACKAGE_SECTION science)
   include(CPack)

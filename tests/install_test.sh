@@ -25,6 +25,26 @@ GYRORIG_SCENES_DIR="$scratch/prefix/share/gyrorig/scenes" "$scratch/prefix/bin/g
   simulate --no-figures --out "$scratch/run" >/dev/null
 [ -s "$scratch/run/recording.csv" ] || { echo "install: the installed command wrote no recording"; exit 1; }
 
+# The Python module, when built: installed beside Debian python3's own dist-packages, imported
+# from there by the interpreter it was built for, and that folder (under /usr, the package's
+# prefix) is on that interpreter's path without PYTHONPATH.
+if [ -e "$build/python" ] && ls "$build"/python/gyrorig*.so >/dev/null 2>&1; then
+  python=/usr/bin/python3
+  pydir="$($python -c 'import sys; print("lib/python%d.%d/dist-packages" % sys.version_info[:2])')"
+  ls "$scratch/prefix/$pydir"/gyrorig*.so >/dev/null 2>&1 ||
+    { echo "install: no Python module in $pydir"; exit 1; }
+  where="$(cd "$scratch" && PYTHONPATH="$scratch/prefix/$pydir" $python -c "
+import gyrorig
+s = gyrorig.load_scene('$scratch/prefix/share/gyrorig/scenes/paper_idg300.yaml')
+print(gyrorig.__file__)
+")"
+  grep -q "^$scratch/prefix/$pydir/gyrorig" <<<"$where" ||
+    { echo "install: python3 imported gyrorig from elsewhere: $where"; exit 1; }
+  env -u PYTHONPATH $python -c "import sys; sys.exit(0 if '/usr/$pydir' in sys.path else 1)" ||
+    { echo "install: /usr/$pydir is not on $python's path"; exit 1; }
+  python_module="/usr/$pydir/gyrorig"
+fi
+
 (cd "$build" && cpack -G DEB -B "$scratch/deb" >/dev/null)
 deb="$(ls "$scratch"/deb/gyrorig_*.deb)"
 depends="$(dpkg-deb -f "$deb" Depends)"
@@ -39,4 +59,9 @@ grep -q "\./usr/lib/.*cmake/gyrorig/gyrorigTargets.cmake" <<<"$files" ||
   { echo "install: no CMake package in $deb"; exit 1; }
 grep -q "\./usr/share/gyrorig/scenes/paper_idg300.yaml" <<<"$files" ||
   { echo "install: no scenes in $deb"; exit 1; }
+if [ -n "${python_module:-}" ]; then
+  grep -q "\.$python_module\.cpython-.*\.so$" <<<"$files" ||
+    { echo "install: no $python_module*.so in $deb"; exit 1; }
+  grep -q "python3-numpy" <<<"$depends" || { echo "install: the package does not depend on python3-numpy"; exit 1; }
+fi
 echo "install: ok"
