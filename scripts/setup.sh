@@ -20,6 +20,8 @@ packages=(
   # The Python module (python/) and its tests, and validate's external calibrator test (numpy):
   # Debian's interpreter and packages.
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  # examples/design_exploration.ipynb, run by python/tests/test_notebook.py
+  python3-nbclient python3-nbformat python3-ipykernel
 )
 
 missing=()
