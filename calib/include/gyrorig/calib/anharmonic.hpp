@@ -1,0 +1,64 @@
+#pragma once
+// Self-calibration with no angle reference (docs/calibrate.md, "Self-calibration with no
+// reference (`anharmonic`)"): a pendulum's half period grows with its amplitude,
+// T(A) = 2 K(sin(A / 2)) / w0, and the gyro's own integral over a half swing reads that
+// amplitude in volt-seconds, integral (V - ZB) dt = Kc * 2A. As the swing decays the pairs
+// (integral, half period) trace T against A / Kc, whose curvature gives Kc and w0 with no pot.
+#include <Eigen/Core>
+#include <string>
+
+namespace gyrorig::calib {
+
+// Half swings between the gyro's own sign changes.
+struct GyroHalfSwings {
+  Eigen::VectorXd crossing_t_s;  // m + 1 zero crossings, linearly interpolated
+  Eigen::VectorXd integral_Vs;   // m integrals of (V - zero) between consecutive crossings
+};
+
+// The crossings of V_filtered - zero_V within samples [begin, end) with hysteresis: a sign
+// counts once the signal passes +-hysteresis_V (so noise near zero at rest or at a crossing
+// makes no extra half swings), and the crossing is the last sign change before that. The
+// integral is of the raw V's linear interpolant between crossings, less its curvature term
+// -(f'' / 2) s (h - s) per interval (f'' from second differences): the trapezoid alone reads
+// a sinusoid's half swing (w h)^2 / 12 low, 4e-5 on the paper's pendulum, and that is a
+// scale error. t0_s is the time of sample 0; fs_Hz the sample rate.
+GyroHalfSwings gyro_half_swings(const Eigen::Ref<const Eigen::VectorXd>& V_raw,
+                                const Eigen::Ref<const Eigen::VectorXd>& V_filtered, double zero_V,
+                                double hysteresis_V, double t0_s, double fs_Hz, Eigen::Index begin,
+                                Eigen::Index end);
+
+// The half period of an undamped pendulum of amplitude A (rad) and small-swing frequency w0:
+// 2 K(sin(A / 2)) / w0, K the complete elliptic integral of the first kind.
+double pendulum_half_period_s(double amplitude_rad, double omega0_rad_s);
+
+struct AnharmonicOptions {
+  Eigen::Index min_half_swings = 10;
+  // Below it the period changes by less than A^2 / 16 = 0.19 % over the whole swing and a
+  // 1e-4 timing error alone moves Kc by 2.6 %.
+  double min_largest_amplitude_deg = 10.0;
+  double max_rel_std_error = 0.05;  // above it the fit is reported absent, not as a number
+};
+
+struct AnharmonicFit {
+  bool estimated = false;
+  std::string absent_reason;  // why not, when !estimated
+  double kc_V_per_dps = 0.0, kc_std_error_V_per_dps = 0.0;
+  double omega0_rad_s = 0.0, omega0_std_error_rad_s = 0.0;  // damped, at zero amplitude
+  double rate_offset_dps = 0.0;  // the swing's bias minus the zero used, in deg/s
+  double dof = 0.0;              // crossings / tau - parameters
+  double tau_crossings = 1.0;    // integrated autocorrelation time of the residuals
+  double residual_rms_s = 0.0;
+  Eigen::Index half_swings = 0;
+  double amplitude_min_deg = 0.0, amplitude_max_deg = 0.0;  // fitted, (min, max) of |dtheta| / 2
+};
+
+// Fits the crossing times t_j = t_0 + sum_{k<j} T_k with T_k the half period at the half
+// swing's amplitude A_k = s_k (I_k / Kc - b T_k) / 2 (s_k its sign, b the rate offset) plus
+// b's shift of the crossings, s_k 2 b / (w0^2 sin A_k): parameters t_0, Kc, w0 and b by
+// Gauss-Newton. Fitting the crossing times, not the half periods, keeps the timing errors
+// white (a half period's two ends are shared with its neighbours). The covariance is the
+// fit's, scaled by the residual variance and its autocorrelation time. Never throws on
+// data: a swing it cannot estimate comes back !estimated with the reason.
+AnharmonicFit fit_anharmonic(const GyroHalfSwings& half_swings, const AnharmonicOptions& options);
+
+}  // namespace gyrorig::calib

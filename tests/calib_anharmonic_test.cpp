@@ -1,0 +1,155 @@
+#include "gyrorig/calib/anharmonic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "gyrorig/calib/bootstrap.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegPerRad = 180.0 / kPi;
+
+// theta'' = -w0^2 sin(theta) - 2 zeta w0 theta', released from rest at theta0 after rest_s,
+// by RK4 at 1e-4 s (its error per step (w h)^5 / 120 ~ 2e-14, some 1e-10 rad over a minute)
+// and sampled at fs_Hz: the rate in deg/s.
+struct Pendulum {
+  double w0_rad_s = 4.78, zeta = 0.0088, theta0_deg = -40.0, rest_s = 2.0, duration_s = 60.0;
+  double fs_Hz = 200.0;
+};
+
+Eigen::VectorXd pendulum_rate_dps(const Pendulum& p) {
+  const int substeps = static_cast<int>(std::lround(1e4 / p.fs_Hz));
+  const double h = 1.0 / (p.fs_Hz * substeps);
+  const auto n = static_cast<Eigen::Index>(std::lround(p.duration_s * p.fs_Hz));
+  const auto rest = static_cast<Eigen::Index>(std::lround(p.rest_s * p.fs_Hz));
+  Eigen::VectorXd rate = Eigen::VectorXd::Zero(n);
+  double th = p.theta0_deg / kDegPerRad, om = 0.0;
+  const auto acc = [&](double t, double o) {
+    return -p.w0_rad_s * p.w0_rad_s * std::sin(t) - 2.0 * p.zeta * p.w0_rad_s * o;
+  };
+  for (Eigen::Index i = rest; i < n; ++i) {
+    rate(i) = om * kDegPerRad;
+    for (int s = 0; s < substeps; ++s) {
+      const double k1t = om, k1o = acc(th, om);
+      const double k2t = om + 0.5 * h * k1o, k2o = acc(th + 0.5 * h * k1t, k2t);
+      const double k3t = om + 0.5 * h * k2o, k3o = acc(th + 0.5 * h * k2t, k3t);
+      const double k4t = om + h * k3o, k4o = acc(th + h * k3t, k4t);
+      th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
+      om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
+    }
+  }
+  return rate;
+}
+
+constexpr double kKc = 0.0019, kZb = 1.5;
+
+AnharmonicFit fit(const Eigen::VectorXd& V, const Eigen::VectorXd& V_crossings, double zero_V,
+                  double hysteresis_V, double fs, Eigen::Index begin) {
+  const GyroHalfSwings h =
+      gyro_half_swings(V, V_crossings, zero_V, hysteresis_V, 0.0, fs, begin, V.size());
+  return fit_anharmonic(h, AnharmonicOptions{});
+}
+
+TEST(Anharmonic, HalfPeriodIsTheEllipticIntegral) {
+  // Small swings: pi / w0; at 40 deg 3.1 % longer (the series 1 + A^2/16 + 11 A^4/3072 +
+  // 173 A^6/737280, whose next term is 1e-6 there).
+  EXPECT_NEAR(pendulum_half_period_s(1e-6, 4.0), kPi / 4.0, 1e-12);
+  const double a = 40.0 / kDegPerRad;
+  EXPECT_NEAR(
+      pendulum_half_period_s(a, 1.0) / kPi,
+      1.0 + a * a / 16.0 + 11.0 * std::pow(a, 4) / 3072.0 + 173.0 * std::pow(a, 6) / 737280.0,
+      2e-6);
+  EXPECT_NEAR(pendulum_half_period_s(a, 1.0) / kPi - 1.0, 0.0313, 5e-4);
+}
+
+TEST(Anharmonic, ExactOnANoiseFreePhysicalPendulum) {
+  // With the swing's bias 2 mV off the zero used, so every crossing moves and every integral
+  // gains e T: both are in the model. Left is damping's: a decaying half swing's period is not
+  // quite the period at the mean of its ends' amplitudes. That term goes as zeta^2 (measured
+  // -3.5 zeta^2 of Kc: -1.4e-5 at zeta = 0.002, -2.5e-4 at the paper's 0.0088, 0.025 %, a
+  // twelfth of the 0.3 % target), so it is bounded here at both dampings by 4 zeta^2.
+  for (const double zeta : {0.002, 0.0088}) {
+    Pendulum p;
+    p.zeta = zeta;
+    const Eigen::VectorXd rate = pendulum_rate_dps(p);
+    const Eigen::VectorXd V = (kKc * rate.array() + kZb + 0.002).matrix();
+    const AnharmonicFit f = fit(V, V, kZb, 1e-4, p.fs_Hz, 1);
+    ASSERT_TRUE(f.estimated) << f.absent_reason;
+    EXPECT_LT(f.kc_V_per_dps / kKc - 1.0, 0.0);
+    EXPECT_GT(f.kc_V_per_dps / kKc - 1.0, -4.0 * zeta * zeta);
+    // w0 is the damped small-swing frequency wn sqrt(1 - zeta^2).
+    EXPECT_NEAR(f.omega0_rad_s / (p.w0_rad_s * std::sqrt(1.0 - zeta * zeta)), 1.0, 3e-6);
+    EXPECT_NEAR(f.rate_offset_dps, 0.002 / kKc, 1e-3);
+    EXPECT_GT(f.half_swings, 80);
+    // The first half swing runs from the first peak after the release to the next.
+    EXPECT_GT(f.amplitude_max_deg, 40.0 * std::exp(-2.0 * kPi * zeta));
+    EXPECT_LT(f.amplitude_max_deg, 40.0);
+  }
+  // Undamped, the swing keeps one amplitude: the curvature is not seen, and no number comes.
+  Pendulum undamped;
+  undamped.zeta = 0.0;
+  undamped.duration_s = 20.0;
+  const Eigen::VectorXd V0 = (kKc * pendulum_rate_dps(undamped).array() + kZb).matrix();
+  EXPECT_FALSE(fit(V0, V0, kZb, 1e-4, undamped.fs_Hz, 1).estimated);
+}
+
+TEST(Anharmonic, AbsentWithTheReasonForASmallRelease) {
+  // Released at 8 deg the period changes by 0.12 % over the whole swing.
+  Pendulum p;
+  p.theta0_deg = -8.0;
+  const Eigen::VectorXd V = (kKc * pendulum_rate_dps(p).array() + kZb).matrix();
+  const AnharmonicFit f = fit(V, V, kZb, 1e-4, p.fs_Hz, 1);
+  EXPECT_FALSE(f.estimated);
+  EXPECT_NE(f.absent_reason.find("below 10.0 deg"), std::string::npos) << f.absent_reason;
+  // A flat gyro: no half swings at all.
+  const AnharmonicFit none = fit(Eigen::VectorXd::Constant(2000, kZb),
+                                 Eigen::VectorXd::Constant(2000, kZb), kZb, 1e-4, 200.0, 1);
+  EXPECT_FALSE(none.estimated);
+  EXPECT_NE(none.absent_reason.find("half swings"), std::string::npos);
+}
+
+TEST(Anharmonic, IntervalCoversOverNoisyTrials) {
+  // White gyro noise of 1 mV per sample (three times the IDG-300's) found through a 5-point
+  // moving mean, as the pipeline finds them through its ZPLP. Over 200 seeds the 95 %
+  // interval holds the truth in 190 +- 3 sd (sd = sqrt(200 * 0.95 * 0.05) = 3.1): 181..199.
+  Pendulum p;
+  p.duration_s = 50.0;
+  const Eigen::VectorXd rate = pendulum_rate_dps(p);
+  const Eigen::Index n = rate.size();
+  const Eigen::VectorXd clean = (kKc * rate.array() + kZb).matrix();
+  const double noise_free = fit(clean, clean, kZb, 0.01, p.fs_Hz, 1).kc_V_per_dps / kKc - 1.0;
+  int covered = 0;
+  double sum = 0.0, sum2 = 0.0, sum_se = 0.0;
+  const int trials = 200;
+  for (int seed = 1; seed <= trials; ++seed) {
+    Rng rng(static_cast<std::uint64_t>(seed));
+    Eigen::VectorXd V(n);
+    for (Eigen::Index i = 0; i < n; ++i) V(i) = kKc * rate(i) + kZb + 1e-3 * rng.normal();
+    Eigen::VectorXd smooth = V;
+    for (Eigen::Index i = 2; i + 2 < n; ++i) smooth(i) = V.segment(i - 2, 5).mean();
+    const AnharmonicFit f = fit(V, smooth, kZb, 0.01, p.fs_Hz, 1);
+    ASSERT_TRUE(f.estimated) << f.absent_reason;
+    const double t = 1.96 + 2.4 / f.dof;  // t95 for these dof, to 1e-3
+    const double err = f.kc_V_per_dps - kKc;
+    if (std::abs(err) <= t * f.kc_std_error_V_per_dps) ++covered;
+    sum += err / kKc;
+    sum2 += err * err / (kKc * kKc);
+    sum_se += f.kc_std_error_V_per_dps / kKc;
+  }
+  const double mean = sum / trials, sd = std::sqrt(sum2 / trials - mean * mean);
+  EXPECT_GE(covered, 181);
+  EXPECT_LE(covered, 199);
+  EXPECT_LT(std::abs(mean - noise_free), 4.0 * sd / std::sqrt(trials));  // the noise adds none
+  // Geyer's tau, never below 1 and noisy at 70 crossings, makes the SE about 1.15 of the
+  // spread on white noise: conservative, not narrow.
+  EXPECT_GT(sum_se / trials / sd, 0.9);
+  EXPECT_LT(sum_se / trials / sd, 1.3);
+  std::printf("coverage %d/%d, mean %+.4f %%, sd %.4f %%, mean SE %.4f %%\n", covered, trials,
+              100 * mean, 100 * sd, 100 * sum_se / trials);
+}
+
+}  // namespace
+}  // namespace gyrorig::calib
