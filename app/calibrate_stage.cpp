@@ -128,11 +128,9 @@ std::string format_table1(const json& cal) {
     return std::isfinite(tol) ? fmt::format("{} +- {:g} %", mv(nom), tol) : mv(nom);
   });
   const std::pair<const char*, const char*> methods[] = {
-      {"histogram_mode", "histogram mode (paper)"},
-      {"least_squares", "least squares"},
-      {"total_least_squares", "total least squares"},
-      {"integrated", "integrated"},
-      {"camera", "camera (optical angle)"}};
+      {"histogram_mode", "histogram mode (paper)"},   {"least_squares", "least squares"},
+      {"total_least_squares", "total least squares"}, {"integrated", "integrated"},
+      {"anharmonic", "anharmonic (no reference)"},    {"camera", "camera (optical angle)"}};
   for (const auto& [key, label] : methods) {
     const bool any = std::any_of(names.begin(), names.end(), [&, key = key](const auto& n) {
       return cal["gyros"][n]["scale_V_per_dps"].contains(key);

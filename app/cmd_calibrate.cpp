@@ -202,7 +202,8 @@ void add_calibrate_command(CLI::App& app) {
       "calibrate",
       "Calibrate the gyros of a recording: the paper's method (pot regression, differentiated\n"
       "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
-      "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
+      "least squares, total least squares and the integrated form, each with a 95 % interval,\n"
+      "and the anharmonic self-calibration from the gyro alone (no angle reference).\n"
       "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
       "file described by the options or --mapping, see docs/calibrate.md); writes\n"
       "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"

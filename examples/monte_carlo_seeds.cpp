@@ -3,7 +3,9 @@
 // as-built truth. A scene with an encoder (scenes/paper_idg300_encoder.yaml) also reports
 // least squares against the encoder, the same estimator on the second reference. Beside each
 // reference: the recording's own Cramer-Rao bound on Kc and every method's efficiency,
-// (bound / sd over the seeds)^2.
+// (bound / sd over the seeds)^2. Then every method's mean error, sd, rms and the coverage of its
+// 95 % interval; the anharmonic self-calibration, which needs no reference, also says on how
+// many seeds it was absent.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,12 +21,18 @@ namespace {
 // Each method's relative errors, and the bound's relative variance, of one reference.
 struct Spread {
   std::map<std::string, std::vector<double>> err_pct;
+  std::map<std::string, int> covers;
   std::vector<double> bound_var_pct2;
+  int seeds = 0;
 
   void add(const std::vector<gyrorig::pipeline::MethodComparison>& methods,
            const gyrorig::calib::CramerRaoBound& bound) {
-    for (const auto& m : methods) err_pct[m.method].push_back(m.relative_error_pct);
+    for (const auto& m : methods) {
+      err_pct[m.method].push_back(m.relative_error_pct);
+      covers[m.method] += m.covers ? 1 : 0;
+    }
     bound_var_pct2.push_back(std::pow(100.0 * bound.kc_sd_rel, 2));
+    ++seeds;
   }
 };
 
@@ -55,6 +63,17 @@ void report(const std::string& what, const Spread& s) {
     std::printf(" %s %.3g", method.c_str(), bound_var / variance_of(err));
   }
   std::printf("\n");
+  for (const auto& [method, err] : s.err_pct) {
+    double mean_square = 0.0;
+    for (double e : err) mean_square += e * e / static_cast<double>(err.size());
+    std::printf("    %-20s mean %+.4f %%, sd %.4f %%, rms %.4f %%, covered %d/%zu", method.c_str(),
+                mean_of(err), err.size() > 1 ? std::sqrt(variance_of(err)) : 0.0,
+                std::sqrt(mean_square), s.covers.at(method), err.size());
+    if (static_cast<int>(err.size()) < s.seeds) {
+      std::printf(", absent on %d", s.seeds - static_cast<int>(err.size()));
+    }
+    std::printf("\n");
+  }
 }
 
 }  // namespace

@@ -117,6 +117,20 @@ TEST(Calibrate, APivotAxisSignOfMinusOneMirrorsEveryScale) {
   EXPECT_THROW(calibrate(syn.input, CalibrationOptions{}), core::InputError);
 }
 
+TEST(Calibrate, TheAnharmonicKcIsAbsentOnAHarmonicSwing) {
+  // The synthetic swing is the linear model: its period does not change with amplitude, so
+  // the gyro alone cannot give Kc. Reported absent with the reason, not as a number.
+  const auto syn = test::make_synthetic(test::SyntheticSpec{}, 2);
+  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
+  const GyroCalibration& g = r.gyros[0];
+  EXPECT_FALSE(g.anharmonic_fit.estimated);
+  EXPECT_FALSE(g.anharmonic_fit.absent_reason.empty());
+  EXPECT_TRUE(std::isnan(g.anharmonic.value));
+  EXPECT_EQ(g.anharmonic.method, ScaleMethod::anharmonic);
+  EXPECT_GT(g.anharmonic_fit.half_swings, 40);  // the half swings were found
+  EXPECT_TRUE(std::isfinite(g.least_squares.value));
+}
+
 TEST(Calibrate, FindsTheReleaseWhenNotGiven) {
   auto syn = test::make_synthetic(test::SyntheticSpec{}, 2);
   syn.input.release_t_s.reset();

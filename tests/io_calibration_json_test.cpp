@@ -46,5 +46,33 @@ TEST(CalibrationJson, ANonFiniteBoundIsNull) {
   EXPECT_TRUE(j.at("gyros").at("idg300_gyro_y").at("cramer_rao").at("kc_sd_pct").is_null());
 }
 
+TEST(CalibrationJson, TheAnharmonicKcOrTheReasonItIsAbsent) {
+  auto r = one_gyro_result();
+  CalibrationSources src;
+  src.gyro_columns = {"gyro_y_V"};
+  r.gyros[0].anharmonic_fit.absent_reason = "only 3 half swings (10 needed)";
+  auto j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& absent = j.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps").at("anharmonic");
+  EXPECT_TRUE(absent.at("value").is_null());
+  EXPECT_TRUE(absent.at("omega0_rad_s").is_null());
+  EXPECT_EQ(absent.at("absent_reason").get<std::string>(), "only 3 half swings (10 needed)");
+  calib::AnharmonicFit& f = r.gyros[0].anharmonic_fit;
+  f.estimated = true;
+  f.omega0_rad_s = 4.78;
+  f.half_swings = 68;
+  f.amplitude_min_deg = 4.4;
+  f.amplitude_max_deg = 38.2;
+  r.gyros[0].anharmonic.value = 0.0019;
+  r.gyros[0].anharmonic.ci95_lo = 0.00189;
+  r.gyros[0].anharmonic.ci95_hi = 0.00191;
+  j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& a = j.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps").at("anharmonic");
+  EXPECT_EQ(a.at("value").get<double>(), 0.0019);
+  EXPECT_TRUE(a.at("absent_reason").is_null());
+  EXPECT_EQ(a.at("half_swings").get<long>(), 68);
+  EXPECT_EQ(a.at("omega0_rad_s").get<double>(), 4.78);
+  EXPECT_EQ(a.at("amplitude_range_deg").at(1).get<double>(), 38.2);
+}
+
 }  // namespace
 }  // namespace gyrorig::io

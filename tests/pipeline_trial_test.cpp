@@ -92,6 +92,29 @@ TEST(RunTrial, AReversedMountingReportsTheChipsOwnScaleAndPolarity) {
   EXPECT_LT(std::abs(cb.method("least_squares")->relative_error_pct), 1.0);
 }
 
+TEST(RunTrial, TheAnharmonicSelfCalibrationFindsKcWithNoReference) {
+  // The paper's rig, 30 s of swing from 40 deg: Kc from the gyro alone within 0.3 % (its
+  // bias on this rig, mostly the cubic bend, is +0.09 %, docs/calibrate.md), with the
+  // direction least squares gives; released at 8 deg it is absent with its reason and the
+  // other methods are as before.
+  const scene::Scene s = paper();
+  const TrialResult r = run_trial(s, with_seed(2, nullptr));
+  const auto& c = r.comparison->channels.at(0);
+  const MethodComparison* a = c.method("anharmonic");
+  ASSERT_NE(a, nullptr) << r.calibration->gyros.at(0).anharmonic_fit.absent_reason;
+  EXPECT_LT(std::abs(a->relative_error_pct), 0.3);
+  EXPECT_GT(r.calibration->gyros.at(0).anharmonic_fit.amplitude_max_deg, 30.0);
+  const auto dir = std::filesystem::path(scene::default_scene_path()).parent_path();
+  const scene::Scene small = scene::load_scene((dir / "paper_idg300.yaml").string(),
+                                               {"trial.max_duration_s=30", "trial.release_deg=-8"});
+  const TrialResult b = run_trial(small, with_seed(2, nullptr));
+  const auto& g = b.calibration->gyros.at(0);
+  EXPECT_TRUE(std::isnan(g.anharmonic.value));
+  EXPECT_FALSE(g.anharmonic_fit.absent_reason.empty());
+  EXPECT_EQ(b.comparison->channels.at(0).method("anharmonic"), nullptr);
+  EXPECT_TRUE(std::isfinite(g.least_squares.value));
+}
+
 TEST(CompareWithTruth, IsTheArithmeticItNames) {
   io::GyroTruth t;
   t.name = "g";
@@ -120,6 +143,15 @@ TEST(CompareWithTruth, IsTheArithmeticItNames) {
   EXPECT_EQ(ch.verdict, core::Verdict::kOutOfSpec);
   EXPECT_EQ(ch.polarity, core::Polarity::kInverted);
   EXPECT_EQ(c.channel("other"), nullptr);
+  // An absent anharmonic Kc (NaN, the default) has no row: no NaN error, no miss counted.
+  EXPECT_EQ(ch.method("anharmonic"), nullptr);
+  r.gyros[0].anharmonic.value = -0.0008008;
+  r.gyros[0].anharmonic.ci95_lo = -0.000802;
+  r.gyros[0].anharmonic.ci95_hi = -0.000799;
+  const MethodComparison* a = compare_with_truth({t}, r).channel("g")->method("anharmonic");
+  ASSERT_NE(a, nullptr);
+  EXPECT_NEAR(a->relative_error_pct, 0.1, 1e-9);
+  EXPECT_TRUE(a->covers);
   t.name = "not g";
   EXPECT_THROW(compare_with_truth({t}, r), std::logic_error);
 }

@@ -84,7 +84,7 @@ TEST(Results, OneRowPerCaseWithItsMetrics) {
   EXPECT_EQ(h[3], "rig.k");
   EXPECT_EQ(h[4], "omega_n_rad_s");
   EXPECT_EQ(h.back(), "reason");
-  EXPECT_EQ(h.size(), 3 + 1 + 4 + 4 * 4 + 2 + 2u);
+  EXPECT_EQ(h.size(), 3 + 1 + 4 + 5 * 4 + 2 + 2u);  // five methods, anharmonic the last
   const auto r = split(row0);
   ASSERT_EQ(r.size(), h.size());
   const auto col = [&](const std::string& name) {
@@ -99,8 +99,33 @@ TEST(Results, OneRowPerCaseWithItsMetrics) {
   EXPECT_NEAR(std::stod(col("g.least_squares.ci95_width_pct")), 2.0, 1e-9);
   EXPECT_NEAR(std::stod(col("g.zero_bias_err_mV")), 0.1, 1e-15);
   EXPECT_EQ(col("status"), "ok");
+  EXPECT_EQ(col("g.anharmonic.scale_err_pct"), "2");
   // The failure: empty metrics, its reason quoted (it holds a comma and quotes).
   EXPECT_NE(csv.find(",,failed,\"rig.k: out of range, \"\"badly\"\"\"\n"), std::string::npos);
+}
+
+TEST(Results, AnAbsentAnharmonicLeavesItsCellsEmpty) {
+  // Without a row of its own (calibrate could not estimate it), its four cells are empty and
+  // the other methods' are filled: never an error of NaN or a coverage of 0.
+  std::vector<CaseResult> c = {ok_case(0, 1, true)};
+  auto& methods = c[0].channels[0].methods;
+  methods.erase(std::remove_if(methods.begin(), methods.end(),
+                               [](const auto& m) { return m.method == "anharmonic"; }),
+                methods.end());
+  const std::string csv = results_csv(plan_of(), c);
+  std::stringstream ss(csv);
+  std::string header, row0;
+  std::getline(ss, header);
+  std::getline(ss, row0);
+  const auto h = split(header), r = split(row0);
+  ASSERT_EQ(r.size(), h.size());
+  const auto col = [&](const std::string& name) {
+    return r[static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin())];
+  };
+  for (const char* q : {"scale_V_per_dps", "scale_err_pct", "ci95_width_pct", "covers"}) {
+    EXPECT_EQ(col(std::string("g.anharmonic.") + q), "") << q;
+  }
+  EXPECT_EQ(col("g.least_squares.scale_err_pct"), "1");
 }
 
 TEST(Summary, StatisticsOverEachPointsSeeds) {

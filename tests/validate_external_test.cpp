@@ -94,6 +94,21 @@ TEST(External, ReadsTheGyrosAndRefusesWhatIsWrong) {
   EXPECT_EQ(c.gyros[0].least_squares.ci95_hi, 0.0021);
   EXPECT_TRUE(std::isnan(c.gyros[0].histogram_mode.value));  // left out: no value
   EXPECT_EQ(c.gyros[0].verdict.polarity, core::Polarity::kInverted);
+  // The anharmonic Kc reported absent with its reason reads as left out; a null value without
+  // a reason is still refused.
+  std::string absent = good;
+  const std::string ls = R"({"least_squares")";
+  absent.replace(
+      absent.find(ls), ls.size(),
+      R"({"anharmonic": {"value": null, "absent_reason": "too small"}, "least_squares")");
+  testing::write_text(dir.path() / "calibration.json", absent);
+  const auto a = read_external_calibration(dir.path() / "calibration.json");
+  EXPECT_TRUE(std::isnan(a.gyros[0].anharmonic.value));
+  EXPECT_EQ(a.gyros[0].least_squares.value, 0.002);
+  std::string null_value = good;
+  null_value.replace(null_value.find(ls), ls.size(),
+                     R"({"anharmonic": {"value": null, "ci95": [0, 1]}, "least_squares")");
+  EXPECT_EQ(error_of(null_value), ": gyros.g.scale_V_per_dps.anharmonic.value: expected a number");
   EXPECT_NE(error_of("{\"format\": ").find(": not JSON: "), std::string::npos);
   EXPECT_EQ(error_of(R"({"format": "x", "gyros": {}})"),
             ": format: expected \"gyrorig-calibration/1\"");

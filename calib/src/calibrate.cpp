@@ -96,6 +96,29 @@ void record_fits(const PaperScale& paper, const SwingLineFits& lines, const Half
   out.pot_slope_rel_std_half_swings = pot.half_swings;
 }
 
+// The anharmonic self-calibration (anharmonic.hpp): from the gyro alone, its crossings on the
+// ZPLP's output (zero phase: the half periods are the gyro's own) past a hysteresis of five
+// filtered noise sds and an ADC step, over the swing's samples.
+void anharmonic_scale(const GyroSignal& g, const AlignedGyro& gyro, double zb, double var_gyro,
+                      const Reference& ref, GyroCalibration& out) {
+  const double hysteresis_V = 5.0 * std::sqrt(var_gyro) + ref.input.gyro_lsb_V;
+  out.anharmonic_fit =
+      fit_anharmonic(gyro_half_swings(g.V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
+                                      ref.fs_Hz, ref.swing.begin, ref.swing.end),
+                     AnharmonicOptions{});
+  out.anharmonic = scale_estimate(ScaleMethod::anharmonic, Estimate{});
+  const AnharmonicFit& f = out.anharmonic_fit;
+  if (!f.estimated) return;
+  const ScaleEstimate kc = scale_estimate(
+      ScaleMethod::anharmonic,
+      t_estimate(f.kc_V_per_dps, f.kc_std_error_V_per_dps, f.dof,
+                 "Gauss-Newton covariance of the crossing times x their autocorrelation time"));
+  // The direction is the only thing taken from the reference: least squares' sign, which
+  // already carries the mounting's.
+  out.anharmonic = signed_by(apply_correction(kc, dc_correction(out.output_filter)),
+                             out.least_squares.value < 0.0 ? -1 : 1);
+}
+
 GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, const Clipping& clip) {
   const ReferenceSignals& sig = ref.signals;
   const CalibrationOptions& opt = ref.options;
@@ -162,6 +185,7 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.cramer_rao = cramer_rao_kc(ref.omega_swing,
                                  std::sqrt(raw_noise_variance(g.V, ref.rest, ref.input.gyro_lsb_V)),
                                  out.least_squares.value);
+  anharmonic_scale(g, gyro, zb, var_gyro, ref, out);
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);
   out.V_filtered = std::move(gyro.filtered);
   return out;

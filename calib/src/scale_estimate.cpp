@@ -12,6 +12,8 @@ const char* scale_method_name(ScaleMethod method) {
       return "total_least_squares";
     case ScaleMethod::integrated:
       return "integrated";
+    case ScaleMethod::anharmonic:
+      return "anharmonic";
   }
   return "unknown";
 }

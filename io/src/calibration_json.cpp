@@ -26,6 +26,25 @@ json window_json(const calib::TimeWindow& w) {
   return {{"start_s", w.start_s}, {"end_s", w.end_s}, {"what", w.what}};
 }
 
+// The self-calibration with no angle reference (calib/anharmonic.hpp): its Kc, or nulls and
+// the reason it is absent, and what the period-amplitude fit saw.
+json anharmonic_json(const calib::GyroCalibration& g) {
+  const calib::AnharmonicFit& f = g.anharmonic_fit;
+  json j = estimate_json(g.anharmonic);
+  j["absent_reason"] = f.estimated ? json(nullptr) : json(f.absent_reason);
+  j["half_swings"] = f.half_swings;
+  const bool fitted = f.omega0_rad_s > 0.0;
+  const auto fitted_or_null = [&](double v) { return fitted ? number_or_null(v) : json(nullptr); };
+  j["omega0_rad_s"] = fitted_or_null(f.omega0_rad_s);
+  j["omega0_std_error_rad_s"] = fitted_or_null(f.omega0_std_error_rad_s);
+  j["amplitude_range_deg"] =
+      json::array({fitted_or_null(f.amplitude_min_deg), fitted_or_null(f.amplitude_max_deg)});
+  j["rate_offset_dps"] = fitted_or_null(f.rate_offset_dps);
+  j["residual_rms_s"] = fitted_or_null(f.residual_rms_s);
+  j["tau_crossings"] = fitted_or_null(f.tau_crossings);
+  return j;
+}
+
 // Every method's Kc with what each adds: the keys under scale_V_per_dps.
 json scales_json(const calib::GyroCalibration& g) {
   json sc;
@@ -43,6 +62,7 @@ json scales_json(const calib::GyroCalibration& g) {
   sc["integrated"]["half_swings"] = g.n_half_swings;
   sc["integrated"]["zero_bias_offset_V"] = g.integrated_zero_bias_offset_V;
   sc["integrated"]["pot_slope_rel_std"] = g.pot_slope_rel_std_half_swings;
+  sc["anharmonic"] = anharmonic_json(g);
   return sc;
 }
 

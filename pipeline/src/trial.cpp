@@ -19,11 +19,15 @@ MethodComparison compare(const std::string& method, const calib::Estimate& e, do
   return m;
 }
 
+// The anharmonic self-calibration only when it was estimated: absent, it has no row (its
+// columns stay empty) rather than an error of NaN that would count as a miss.
 std::vector<MethodComparison> compare_methods(const calib::GyroCalibration& g, double truth) {
-  return {compare("histogram_mode", g.histogram_mode, truth),
-          compare("least_squares", g.least_squares, truth),
-          compare("total_least_squares", g.total_least_squares, truth),
-          compare("integrated", g.integrated, truth)};
+  std::vector<MethodComparison> out{compare("histogram_mode", g.histogram_mode, truth),
+                                    compare("least_squares", g.least_squares, truth),
+                                    compare("total_least_squares", g.total_least_squares, truth),
+                                    compare("integrated", g.integrated, truth)};
+  if (std::isfinite(g.anharmonic.value)) out.push_back(compare("anharmonic", g.anharmonic, truth));
+  return out;
 }
 
 }  // namespace

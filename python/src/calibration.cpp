@@ -97,6 +97,14 @@ void bind_gyro(py::module_& m) {
       .def_readonly("least_squares", &G::least_squares, "Kc (V/(deg/s)), joint fit.")
       .def_readonly("total_least_squares", &G::total_least_squares, "Kc (V/(deg/s)), Deming.")
       .def_readonly("integrated", &G::integrated, "Kc (V/(deg/s)), no differentiation.")
+      .def_readonly("anharmonic", &G::anharmonic,
+                    "Kc (V/(deg/s)) with no angle reference; NaN when absent.")
+      .def_property_readonly(
+          "anharmonic_absent_reason",
+          [](const G& g) {
+            return g.anharmonic_fit.estimated ? std::string() : g.anharmonic_fit.absent_reason;
+          },
+          "Why the anharmonic Kc is absent ('' when it was estimated).")
       .def_readonly("zero_bias_V", &G::zero_bias_V, "ZB (V) with its 95 % interval.")
       .def_readonly("delay_s", &G::delay_s, "The gyro's lag behind the reference.")
       .def_readonly("output_filter", &G::output_filter,
@@ -109,7 +117,8 @@ void bind_gyro(py::module_& m) {
       .def_property_readonly("methods",
                              [](const G&) {
                                return std::vector<std::string>{"histogram_mode", "least_squares",
-                                                               "total_least_squares", "integrated"};
+                                                               "total_least_squares", "integrated",
+                                                               "anharmonic"};
                              })
       .def("__repr__", [](const G& g) {
         return "<gyrorig.GyroCalibration " + g.name +

@@ -52,7 +52,7 @@ std::size_t SweepSpec::sample_points() const {
 
 const std::vector<std::string>& calibration_methods() {
   static const std::vector<std::string> m = {"histogram_mode", "least_squares",
-                                             "total_least_squares", "integrated"};
+                                             "total_least_squares", "integrated", "anharmonic"};
   return m;
 }
 

@@ -60,10 +60,16 @@ calib::GyroCalibration gyro_at(const std::string& name, const json& g, const fs:
       {"histogram_mode", &c.histogram_mode},
       {"least_squares", &c.least_squares},
       {"total_least_squares", &c.total_least_squares},
-      {"integrated", &c.integrated}};
+      {"integrated", &c.integrated},
+      {"anharmonic", &c.anharmonic}};
   bool any = false;
   for (const auto& [m, e] : methods) {
     if (!s.contains(m)) continue;
+    // A method the calibrator reports absent, with its reason, is left out like a missing one.
+    if (s[m].is_object() && s[m].contains("value") && s[m]["value"].is_null() &&
+        s[m].contains("absent_reason") && s[m]["absent_reason"].is_string()) {
+      continue;
+    }
     *e = scale_at(s[m], file, key + ".scale_V_per_dps." + m);
     any = true;
   }

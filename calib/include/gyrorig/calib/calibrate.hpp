@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/calib/anharmonic.hpp"
 #include "gyrorig/calib/clipping.hpp"
 #include "gyrorig/calib/cramer_rao.hpp"
 #include "gyrorig/calib/estimate.hpp"
@@ -89,8 +90,14 @@ struct GyroCalibration {
   ScaleEstimate least_squares;        // V/(deg/s), joint fit, delay compensated
   ScaleEstimate total_least_squares;  // V/(deg/s), Deming
   ScaleEstimate integrated;           // V/(deg/s), no differentiation
-  OutputFilter output_filter;         // from the delay: the gain correction and its spread
-  ZeroRateScale nonlinearity;         // the cubic beside the line: the zero-rate correction
+  // V/(deg/s) with no angle reference: the period's growth with the gyro's own integrated
+  // amplitude. NaN when anharmonic_fit.estimated is false (its absent_reason says why); its
+  // sign is the least-squares line's (the gyro alone cannot tell which way the arm turns),
+  // and it is corrected for the output filter but never for the bend.
+  ScaleEstimate anharmonic;
+  AnharmonicFit anharmonic_fit;
+  OutputFilter output_filter;  // from the delay: the gain correction and its spread
+  ZeroRateScale nonlinearity;  // the cubic beside the line: the zero-rate correction
   // The white-noise bound on Kc over the swing the line is fitted to: the raw gyro noise at
   // rest against the reference rate, relative to the least-squares Kc.
   CramerRaoBound cramer_rao;

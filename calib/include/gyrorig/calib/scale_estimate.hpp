@@ -5,7 +5,13 @@
 
 namespace gyrorig::calib {
 
-enum class ScaleMethod { histogram_mode, least_squares, total_least_squares, integrated };
+enum class ScaleMethod {
+  histogram_mode,
+  least_squares,
+  total_least_squares,
+  integrated,
+  anharmonic
+};
 
 // The key the calibration file files the method under, e.g. "least_squares".
 const char* scale_method_name(ScaleMethod method);

@@ -39,7 +39,8 @@ LabRecording lab_recording(const scene::Scene& scene, const SensorsResult& senso
 // One calibration method's estimate of a channel against the truth (each field's name in the files:
 // comparison_fields.hpp).
 struct MethodComparison {
-  std::string method;  // histogram_mode, least_squares, total_least_squares, integrated
+  // histogram_mode, least_squares, total_least_squares, integrated, anharmonic (when estimated)
+  std::string method;
   double scale_V_per_dps = 0.0;
   double error_V_per_dps = 0.0;  // estimate - truth
   double relative_error_pct = 0.0;
