@@ -110,7 +110,9 @@ TEST(RunTrial, TheAnharmonicSelfCalibrationFindsKcWithNoReference) {
   const TrialResult b = run_trial(small, with_seed(2, nullptr));
   const auto& g = b.calibration->gyros.at(0);
   EXPECT_TRUE(std::isnan(g.anharmonic.value));
-  EXPECT_FALSE(g.anharmonic_fit.absent_reason.empty());
+  // The fit converges from its far start (steps halved) and says what is wrong: the swing.
+  EXPECT_NE(g.anharmonic_fit.absent_reason.find("below 10.0 deg"), std::string::npos)
+      << g.anharmonic_fit.absent_reason;
   EXPECT_EQ(b.comparison->channels.at(0).method("anharmonic"), nullptr);
   EXPECT_TRUE(std::isfinite(g.least_squares.value));
 }

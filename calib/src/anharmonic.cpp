@@ -81,7 +81,8 @@ bool initial_guess(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& 
   return true;
 }
 
-// Gauss-Newton on the crossing times, central-difference Jacobian; false when it fails.
+// Gauss-Newton on the crossing times, central-difference Jacobian, steps halved until the
+// residual falls; false when it fails.
 bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& p,
                   Eigen::MatrixXd& J, VectorXd& r) {
   const Index n = h.crossing_t_s.size();
@@ -100,8 +101,19 @@ bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& p
                  (2.0 * step(c));
       if (!ok_hi || !ok_lo) return false;
     }
-    const Eigen::Vector4d dp = J.colPivHouseholderQr().solve(r);
+    Eigen::Vector4d dp = J.colPivHouseholderQr().solve(r);
     if (!dp.allFinite()) return false;
+    // Halved while it leaves the model's domain (a Kc that makes some swing past 171 deg) or
+    // raises the squared residual: a far start on a small swing overshoots otherwise.
+    // When no fraction of the step lowers it, p is the minimum to rounding.
+    const double ssr = r.squaredNorm();
+    for (int halving = 0;; ++halving) {
+      bool ok_try = true;
+      const VectorXd r_try = h.crossing_t_s - predicted_crossings(h, T, p + dp, &ok_try);
+      if (ok_try && r_try.squaredNorm() <= ssr) break;
+      if (halving == 40) return true;
+      dp *= 0.5;
+    }
     p += dp;
     if (std::abs(dp(1)) < 1e-8 && std::abs(dp(2)) < 1e-9) {
       r = h.crossing_t_s - predicted_crossings(h, T, p, &ok);
