@@ -204,7 +204,9 @@ void add_calibrate_command(CLI::App& app) {
       "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
       "least squares, total least squares and the integrated form, each with a 95 % interval.\n"
       "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
-      "file described by the options or --mapping, see docs/calibrate.md); writes\n"
+      "file described by the options or --mapping, see docs/calibrate.md), and\n"
+      "DIR/accel_six_position.csv when recording.json names the accelerometer as the static\n"
+      "reference (pot_static_reference); writes\n"
       "DIR/calibration.json and the figures fig3_pot_static.png, fig4_<gyro>.png,\n"
       "fig5_<gyro>.png, and prints Table 1.");
   cmd->add_option("dir", a->dir, "Folder with the recording (and where the outputs go)")

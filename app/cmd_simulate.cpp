@@ -45,7 +45,9 @@ void add_simulate_command(CLI::App& app) {
       "Writes DIR/truth.csv (t_s, theta_deg, omega_dps, alpha_dps2, IMU body rates and specific\n"
       "forces), DIR/truth.json (rig constants, release_t_s, as-built sensor parameters),\n"
       "DIR/scene.yaml (the fully resolved scene), DIR/recording.csv, DIR/recording.json and\n"
-      "DIR/pot_static.csv (what the lab's logger would have).");
+      "DIR/pot_static.csv (what the lab's logger would have; with\n"
+      "sensors.pot_static.accelerometer also the accelerometer's columns there and\n"
+      "DIR/accel_six_position.csv).");
   cmd->add_option("scene", args->scene,
                   "Scene file (YAML); default: the paper's rig with the IDG-300 board")
       ->check(CLI::ExistingFile);

@@ -11,6 +11,7 @@
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/recording_files.hpp"
+#include "gyrorig/io/tilt_files.hpp"
 #include "gyrorig/io/truth_files.hpp"
 #include "progress.hpp"
 
@@ -66,7 +67,11 @@ void write_simulation(const pipeline::TrialResult& trial, const std::filesystem:
   io::write_file_atomic(out_dir / io::kRecordingCsv, io::recording_csv(sensors.recording));
   io::write_file_atomic(out_dir / io::kRecordingJson,
                         io::recording_json(scene, sensors.recording).dump(2) + "\n");
-  io::write_file_atomic(out_dir / io::kPotStaticCsv, io::pot_static_csv(sensors.pot_static));
+  const sensors::AccelStatic* accel = sensors.accel_static ? &*sensors.accel_static : nullptr;
+  io::write_file_atomic(out_dir / io::kPotStaticCsv, io::pot_static_csv(sensors.pot_static, accel));
+  if (accel) {
+    io::write_file_atomic(out_dir / io::kAccelSixPositionCsv, io::accel_six_position_csv(*accel));
+  }
   nlohmann::json sensors_truth = io::sensors_truth_json(
       scene, sensors.recording, sensors.pot_static, sensors.gyro_truth, physics.motion.rate_Hz);
   const nlohmann::json truth = io::truth_json(scene, physics.trace, truth_Hz, physics.constants,

@@ -19,11 +19,15 @@ namespace {
 // Each method's relative errors, and the bound's relative variance, of one reference.
 struct Spread {
   std::map<std::string, std::vector<double>> err_pct;
+  std::map<std::string, int> covers;  // seeds whose 95 % interval holds the truth
   std::vector<double> bound_var_pct2;
 
   void add(const std::vector<gyrorig::pipeline::MethodComparison>& methods,
            const gyrorig::calib::CramerRaoBound& bound) {
-    for (const auto& m : methods) err_pct[m.method].push_back(m.relative_error_pct);
+    for (const auto& m : methods) {
+      err_pct[m.method].push_back(m.relative_error_pct);
+      covers[m.method] += m.covers ? 1 : 0;
+    }
     bound_var_pct2.push_back(std::pow(100.0 * bound.kc_sd_rel, 2));
   }
 };
@@ -46,8 +50,10 @@ void report(const std::string& what, const Spread& s) {
   double ms = 0.0;
   for (double e : ls) ms += e * e / static_cast<double>(ls.size());
   std::printf(
-      "%s: least-squares Kc error against the truth %+.4f %% +- %.4f %% (sd), rms %.4f %%\n",
-      what.c_str(), mean_of(ls), std::sqrt(variance_of(ls)), std::sqrt(ms));
+      "%s: least-squares Kc error against the truth %+.4f %% +- %.4f %% (sd), rms %.4f %%, "
+      "95 %% coverage %.2f\n",
+      what.c_str(), mean_of(ls), std::sqrt(variance_of(ls)), std::sqrt(ms),
+      s.covers.at("least_squares") / static_cast<double>(ls.size()));
   const double bound_var = mean_of(s.bound_var_pct2);
   std::printf("    Cramer-Rao bound %.5f %% (rms over seeds); efficiency (bound / sd)^2:",
               std::sqrt(bound_var));
@@ -65,6 +71,8 @@ int main(int argc, char** argv) {
     const scene::Scene s = scene::load_scene(argc > 1 ? argv[1] : scene::default_scene_path());
     const int seeds = argc > 2 ? std::atoi(argv[2]) : 20;
     if (seeds < 2 || seeds > 100000) throw core::InputError("seeds: give 2 to 100000");
+    // A third argument "zero-rate-scale": every Kc corrected to the slope at zero rate.
+    const bool zero_rate = argc > 3 && std::string(argv[3]) == "zero-rate-scale";
     const auto physics = pipeline::simulate_physics(s);
     Spread pot, encoder;
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -72,6 +80,7 @@ int main(int argc, char** argv) {
       o.physics = physics;
       o.sensor_seed = static_cast<std::uint64_t>(seed);
       o.calibration.seed = static_cast<std::uint64_t>(seed);
+      o.calibration.zero_rate_scale = zero_rate;
       const pipeline::TrialResult r = pipeline::run_trial(s, o);
       const pipeline::ChannelComparison& c = r.comparison->channels.front();
       pot.add(c.methods, r.calibration->gyros.front().cramer_rao);

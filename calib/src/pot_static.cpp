@@ -62,7 +62,8 @@ Poly fit_polynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int orde
 
 // The table's columns as vectors, with its distinct set angles and trials.
 struct TablePoints {
-  Eigen::VectorXd x, y;  // angle, voltage
+  Eigen::VectorXd x, y;  // angle (the reference's), voltage
+  Eigen::VectorXd set;   // the protractor's set angle, which groups the trials
   std::set<long> angles;
   std::set<int> trials;
 };
@@ -73,16 +74,23 @@ TablePoints table_points(const PotStaticTable& table) {
       table.trial.size() != table.angle_deg.size()) {
     throw core::InputError("pot static table: columns of different lengths");
   }
+  const bool other = !table.reference_angle_deg.empty();
+  if (other && table.reference_angle_deg.size() != table.angle_deg.size()) {
+    throw core::InputError("pot static table: reference angles of a different length");
+  }
   TablePoints p;
   p.x.resize(n);
   p.y.resize(n);
+  p.set.resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
-    p.x(i) = table.angle_deg[static_cast<std::size_t>(i)];
-    p.y(i) = table.pot_V[static_cast<std::size_t>(i)];
-    if (!std::isfinite(p.x(i)) || !std::isfinite(p.y(i))) {
+    const auto k = static_cast<std::size_t>(i);
+    p.set(i) = table.angle_deg[k];
+    p.x(i) = other ? table.reference_angle_deg[k] : p.set(i);
+    p.y(i) = table.pot_V[k];
+    if (!std::isfinite(p.x(i)) || !std::isfinite(p.y(i)) || !std::isfinite(p.set(i))) {
       throw core::InputError("pot static table row " + std::to_string(i + 1) + " is not a number");
     }
-    p.angles.insert(angle_key(p.x(i)));
+    p.angles.insert(angle_key(p.set(i)));
     p.trials.insert(table.trial[static_cast<std::size_t>(i)]);
   }
   return p;
@@ -130,7 +138,12 @@ void fit_curve(const TablePoints& p, double syy, PotFit& fit) {
 // Per set angle: scatter across trials and the mean's distance from the line.
 void per_angle_spread(const TablePoints& p, const PotStaticTable& table, PotFit& fit) {
   std::map<long, std::vector<double>> by_angle;
-  for (Eigen::Index i = 0; i < p.x.size(); ++i) by_angle[angle_key(p.x(i))].push_back(p.y(i));
+  std::map<long, double> x_sum;  // the reference's mean angle at each set point
+  for (Eigen::Index i = 0; i < p.x.size(); ++i) {
+    by_angle[angle_key(p.set(i))].push_back(p.y(i));
+    x_sum[angle_key(p.set(i))] += p.x(i);
+  }
+  const bool other = !table.reference_angle_deg.empty();
   double max_dev = 0.0;
   fit.max_std_V = 0.0;
   for (const auto& [key, v] : by_angle) {
@@ -140,7 +153,8 @@ void per_angle_spread(const TablePoints& p, const PotStaticTable& table, PotFit&
       fit.max_std_V = std::max(fit.max_std_V,
                                std::sqrt((vv.array() - m).square().sum() / double(vv.size() - 1)));
     }
-    const double a = static_cast<double>(key) * 1e-6;
+    const double a =
+        other ? x_sum[key] / static_cast<double>(v.size()) : static_cast<double>(key) * 1e-6;
     max_dev = std::max(max_dev, std::abs(m - (fit.slope_V_per_deg * a + fit.offset_V)));
   }
   if (fit.n_trials < 2) fit.max_std_V = std::nan("");
@@ -150,6 +164,31 @@ void per_angle_spread(const TablePoints& p, const PotStaticTable& table, PotFit&
   for (double s : table.pot_std_V) {
     if (std::isfinite(s)) fit.max_hold_std_V = std::max(fit.max_hold_std_V, s);
   }
+}
+
+// The reference's errors common to every hold: each column moves every angle at once, so
+// the fit is made again on the moved angles and the coefficients' change, one standard
+// deviation of that error, joins their covariance (and the line's slope error) in quadrature.
+void add_systematic(const TablePoints& p, const Eigen::MatrixXd& sys, PotFit& fit) {
+  if (sys.cols() == 0) return;
+  if (sys.rows() != p.x.size()) {
+    throw core::InputError("pot static table: systematic angle errors of a different length");
+  }
+  const auto line_slope = [](const Eigen::VectorXd& x, const Eigen::VectorXd& y) {
+    const Eigen::ArrayXd dx = x.array() - x.mean();
+    return (dx * (y.array() - y.mean())).sum() / dx.square().sum();
+  };
+  const Poly base = fit_polynomial(p.x, p.y, fit.order);
+  const double base_slope = line_slope(p.x, p.y);
+  double var_slope = 0.0;
+  for (Eigen::Index k = 0; k < sys.cols(); ++k) {
+    const Eigen::VectorXd x = p.x + sys.col(k);
+    const Eigen::VectorXd dc = fit_polynomial(x, p.y, fit.order).c - base.c;
+    fit.coefficient_covariance += dc * dc.transpose();
+    var_slope += std::pow(line_slope(x, p.y) - base_slope, 2);
+  }
+  fit.slope_systematic_std_V_per_deg = std::sqrt(var_slope);
+  fit.slope_std_error_V_per_deg = std::hypot(fit.slope_std_error_V_per_deg, std::sqrt(var_slope));
 }
 
 }  // namespace
@@ -180,9 +219,12 @@ PotFit fit_pot_static(const PotStaticTable& table, int order) {
   fit.n_angles = static_cast<int>(p.angles.size());
   fit.angle_min_deg = p.x.minCoeff();
   fit.angle_max_deg = p.x.maxCoeff();
+  fit.reference = table.reference;
+  fit.tilt = table.tilt;
   const double syy = fit_line(p, fit);
   fit_curve(p, syy, fit);
   per_angle_spread(p, table, fit);
+  add_systematic(p, table.reference_systematic_deg, fit);
   return fit;
 }
 

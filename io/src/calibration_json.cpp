@@ -171,6 +171,25 @@ void add_encoder_json(const CalibrationSources& li, const calib::EncoderCalibrat
 
 }  // namespace
 
+namespace {
+
+// The accelerometer's angles per hold and what the six faces gave (docs/formats.md).
+json tilt_json(const calib::TiltReference& t) {
+  return {{"angle_deg", t.angle_deg},
+          {"angle_std_deg", t.angle_std_deg},
+          {"in_plane_g", t.in_plane_g},
+          {"zero_g_V", {t.zero_g_V[0], t.zero_g_V[1]}},
+          {"sensitivity_V_per_g",
+           {{t.sensitivity_V_per_g(0, 0), t.sensitivity_V_per_g(0, 1)},
+            {t.sensitivity_V_per_g(1, 0), t.sensitivity_V_per_g(1, 1)}}},
+          {"scale_mismatch_pct", t.scale_mismatch_pct},
+          {"angle_offset_deg", t.angle_offset_deg},
+          {"minus_protractor_std_deg", t.minus_protractor_std_deg},
+          {"systematic_terms", t.systematic_deg.cols()}};
+}
+
+}  // namespace
+
 json calibration_json(const CalibrationSources& li, const calib::CalibrationResult& r,
                       const calib::CalibrationOptions& opt) {
   json j;
@@ -214,6 +233,14 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
       {"n_trials", p.n_trials},
       {"n_angles", p.n_angles},
       {"source", p.from_table ? "pot_static table" : "given slope and offset"}};
+  if (p.reference != "protractor") {
+    // Only then: the paper's calibration.json does not move.
+    j["potentiometer"]["source"] = "pot_static table against the " + p.reference +
+                                   (p.reference == "both" ? " (protractor and accelerometer)" : "");
+    j["potentiometer"]["reference"] = p.reference;
+    j["potentiometer"]["slope_systematic_std_V_per_deg"] = p.slope_systematic_std_V_per_deg;
+  }
+  if (p.tilt) j["potentiometer"]["accelerometer"] = tilt_json(*p.tilt);
   const auto& z = r.zplp;
   j["zplp"] = {{"window", "kaiser"},
                {"taps", z.taps},

@@ -1,4 +1,5 @@
 #include "gyrorig/io/recording_files.hpp"
+#include "gyrorig/io/tilt_files.hpp"
 
 #include <algorithm>
 #include <array>
@@ -82,21 +83,30 @@ std::string recording_csv(const sensors::SuiteRecording& r) {
   return out;
 }
 
-std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows) {
-  std::string out = "trial,angle_deg,pot_V,pot_std_V\n";
+std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows,
+                           const sensors::AccelStatic* accel) {
+  std::string out = "trial,angle_deg,pot_V,pot_std_V";
+  if (accel) {
+    for (const auto& c : accel->tilt_axes) out += "," + c.name + "_V," + c.name + "_std_V";
+  }
+  out += '\n';
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const auto& row = rows[i];
-    for (const auto& [name, v] :
-         {std::pair<const char*, double>{"pot_V", row.pot_V}, {"pot_std_V", row.pot_std_V}}) {
-      if (!std::isfinite(v)) non_finite_sample(kPotStaticCsv, name, i, v);
+    std::vector<std::pair<std::string, double>> values{{"pot_V", row.pot_V},
+                                                       {"pot_std_V", row.pot_std_V}};
+    for (std::size_t k = 0; accel && k < 2; ++k) {
+      const std::string c = accel->tilt_axes[k].name;
+      values.emplace_back(c + "_V", accel->hold_V[i][k]);
+      values.emplace_back(c + "_std_V", accel->hold_std_V[i][k]);
     }
     out += std::to_string(row.trial);
     out += ',';
     append_number(out, row.angle_deg);
-    out += ',';
-    append_number(out, row.pot_V);
-    out += ',';
-    append_number(out, row.pot_std_V);
+    for (const auto& [name, v] : values) {
+      if (!std::isfinite(v)) non_finite_sample(kPotStaticCsv, name, i, v);
+      out += ',';
+      append_number(out, v);
+    }
     out += '\n';
   }
   return out;
@@ -148,7 +158,7 @@ json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r)
     rest.push_back({{"start_s", p.start_s}, {"end_s", p.end_s}, {"what", p.what}});
   }
   const auto& l = s.logger;
-  return {
+  json out = {
       {"format", kRecordingFormat},
       {"sample_rate_Hz", l.sample_rate_Hz},
       {"samples", r.t_s.size()},
@@ -165,6 +175,13 @@ json recording_json(const scene::Scene& scene, const sensors::SuiteRecording& r)
       {"rest_periods", rest},
       {"channels", channels},
   };
+  // Only when the accelerometer was recorded at the holds: the paper's files do not move.
+  if (const auto& t = s.pot_static.accelerometer) {
+    for (const auto& [e, name] : enum_names(t->reference)) {
+      if (e == t->reference) out["pot_static_reference"] = name;
+    }
+  }
+  return out;
 }
 
 namespace {
@@ -245,7 +262,8 @@ ChannelMeta channel_meta(const json& c, const std::string& list_where, std::size
         "nominal_bandwidth_Hz", "nominal_scale_V_per_g", "nominal_zero_g_V", "range_g"}) {
     opt_number(c, k, cw);
   }
-  for (const char* k : {"board", "output", "axis"}) opt_string(c, k, cw);
+  for (const char* k : {"board", "output"}) opt_string(c, k, cw);
+  ch.axis = opt_string(c, "axis", cw).value_or("");
   read_encoder_keys(c, cw, ch);
   return ch;
 }
@@ -302,7 +320,7 @@ void read_adc(const json& adc, const std::string& w, RecordingMeta& m) {
 RecordingMeta recording_meta(const json& j, const std::string& w) {
   check_keys(j,
              {"format", "sample_rate_Hz", "samples", "duration_s", "adc", "channel_skew_s",
-              "anti_alias", "release_t_s", "rest_periods", "channels"},
+              "anti_alias", "release_t_s", "rest_periods", "channels", "pot_static_reference"},
              w);
   RecordingMeta m;
   try {
@@ -322,6 +340,13 @@ RecordingMeta recording_meta(const json& j, const std::string& w) {
       opt_number(j["anti_alias"], "corner_Hz", w + ".anti_alias", domain::kCornerHz);
       opt_int(j["anti_alias"], "order", w + ".anti_alias", {core::Range::between(0, 4)});
     }
+    m.pot_static_reference = opt_string(j, "pot_static_reference", w);
+    if (m.pot_static_reference && *m.pot_static_reference != "protractor" &&
+        *m.pot_static_reference != "accelerometer" && *m.pot_static_reference != "both") {
+      throw InputError(
+          core::Where{"", 0, "pot_static_reference"},
+          core::excerpt(*m.pot_static_reference) + " is not protractor, accelerometer or both");
+    }
     if (j.contains("adc")) read_adc(j["adc"], w + ".adc", m);
     if (j.contains("rest_periods"))
       m.rest_periods = read_windows(j["rest_periods"], w + ".rest_periods");
@@ -337,6 +362,32 @@ RecordingMeta recording_meta(const json& j, const std::string& w) {
   }
   return m;
 }
+
+namespace {
+
+bool ends_with(const std::string& s, const std::string& end) {
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+std::string std_column(const std::string& c, bool counts) {
+  const std::string unit = counts ? "_counts" : "_V";
+  return c.substr(0, c.size() - unit.size()) + "_std" + unit;
+}
+
+// The accelerometer's columns of pot_static.csv: <board>_accel_<axis>_V (or _counts).
+std::vector<std::string> accel_columns(const std::vector<std::string>& header, bool counts) {
+  const std::string unit = counts ? "_counts" : "_V";
+  std::vector<std::string> out;
+  for (const auto& h : header) {
+    if (h.find("_accel_") != std::string::npos && ends_with(h, unit) &&
+        !ends_with(h, "_std" + unit)) {
+      out.push_back(h);
+    }
+  }
+  return out;
+}
+
+}  // namespace
 
 calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
                                           double volts_per_count) {
@@ -357,6 +408,17 @@ calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
                                  {"angle_deg", "give the protractor angle of each hold"},
                                  {vcol, "give the mean pot voltage of each hold (pot_V)"}};
   if (with_std) req.push_back({scol, ""});
+  const std::vector<std::string> accel = accel_columns(probe.header, in_counts);
+  if (!accel.empty() && accel.size() != 2) {
+    throw InputError(core::Where{file.string(), 1, accel[0]},
+                     "the accelerometer needs exactly the two axes of the swing plane, not " +
+                         std::to_string(accel.size()));
+  }
+  const std::size_t first_accel = req.size();
+  for (const auto& c : accel) {
+    req.push_back({c, ""});
+    req.push_back({std_column(c, in_counts), "give each hold's standard deviation"});
+  }
   const CsvColumns csv = read_csv(file, req);
   const double scale = in_counts ? volts_per_count : 1.0;
   // Each value in its domain, named by its line and column (a pot voltage of 1e300 passed
@@ -376,6 +438,21 @@ calib::PotStaticTable read_pot_static_csv(const fs::path& file, bool counts,
     t.pot_V.push_back(value(2, i, domain::kLoggerVoltageV, scale));
     if (with_std) t.pot_std_V.push_back(value(3, i, domain::kPotStdV, scale));
   }
+  if (accel.empty()) return t;
+  calib::AccelHolds h;
+  h.where = file.string();
+  h.columns = {accel[0], accel[1]};
+  for (Eigen::Index i = 0; i < csv.columns[0].size(); ++i) {
+    std::array<double, 2> v{}, sd{};
+    for (std::size_t k = 0; k < 2; ++k) {
+      v[k] = value(first_accel + 2 * k, i, domain::kLoggerVoltageV, scale);
+      sd[k] = value(first_accel + 2 * k + 1, i, domain::kPotStdV, scale);
+    }
+    h.V.push_back(v);
+    h.std_V.push_back(sd);
+    h.line.push_back(static_cast<int>(csv.line[static_cast<std::size_t>(i)]));
+  }
+  t.accel = std::move(h);
   return t;
 }
 
@@ -391,7 +468,8 @@ RecordingMeta read_recording_json(const fs::path& file) {
   }
 }
 
-calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows) {
+calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows,
+                                       const sensors::AccelStatic* accel) {
   calib::PotStaticTable t;
   for (const auto& r : rows) {
     t.trial.push_back(r.trial);
@@ -399,6 +477,7 @@ calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>&
     t.pot_V.push_back(r.pot_V);
     t.pot_std_V.push_back(r.pot_std_V);
   }
+  if (accel) t.accel = accel_holds(*accel);
   return t;
 }
 

@@ -12,6 +12,8 @@
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/csv.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/tilt_files.hpp"
+#include "tilt_inputs.hpp"
 #include "time_checks.hpp"
 
 namespace gyrorig::pipeline {
@@ -234,6 +236,9 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
   }
   out.sources.pot_static = lab.pot_static_name;
   in.pot_static = *lab.pot_static;
+  apply_static_reference(*in.pot_static, lab.meta ? &*lab.meta : nullptr,
+                         lab.meta_name.value_or("recording.json"), lab.six_position,
+                         lab.six_position_where);
   // The table's own faults (one angle, a flat voltage) named by its file here: calibrate's
   // messages name the recording.
   try {
@@ -409,6 +414,12 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
       lab.pot_static_name = p.filename().string();
       check_utf8("file name", *lab.pot_static_name);
       files.push_back(p);
+    }
+    const fs::path six = p.parent_path() / io::kAccelSixPositionCsv;
+    lab.six_position_where = six.string();
+    if (lab.pot_static && lab.pot_static->accel && fs::exists(six, ec)) {
+      lab.six_position = io::read_accel_six_position_csv(six);
+      files.push_back(six);
     }
   }
   LoadedInputs out = calibration_inputs(lab, m);

@@ -1,8 +1,12 @@
 // The sensors of a trial: the suite and the logger on the physics, and what each gyro's
 // calibration should find (truth.json's pivot_scale_V_per_dps and rest_zero_rate_V, from
 // sensors/expected_calibration.hpp).
+#include <cmath>
+#include <stdexcept>
+
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/tilt_files.hpp"
 #include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/sensors/expected_calibration.hpp"
 #include "gyrorig/sensors/sensors.hpp"
@@ -28,14 +32,34 @@ io::GyroTruth gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& 
   return t;
 }
 
+// The board at rest at each hold feels gravity alone, through its placement on the arm (and
+// the platform's level error): sim's kinematics at zero rate.
+sensors::AccelStatic accel_static(const scene::Scene& scene, double rate_Hz, std::uint64_t seed,
+                                  const std::vector<sensors::PotStaticRow>& holds,
+                                  const sim::ImuGeometry& imu) {
+  const Eigen::Vector3d pivot =
+      sensors::rotation_xyz_deg(scene.rig.imu.mounting_rpy_deg).row(2).transpose();
+  const auto force = [&imu](double theta_rad) {
+    const auto f = sim::imu_motion(imu, theta_rad, 0.0, 0.0).f_I_m_s2;
+    return Eigen::Vector3d(f[0], f[1], f[2]);
+  };
+  const auto& g = imu.gravity_G_m_s2;
+  return sensors::record_accel_static(scene.sensors, rate_Hz, seed, holds, force, pivot,
+                                      std::sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]));
+}
+
 }  // namespace
 
 SensorsResult record_sensors(const scene::Scene& scene, const sensors::MotionTruth& motion,
-                             std::uint64_t seed) {
+                             std::uint64_t seed, const sim::ImuGeometry* imu) {
   SensorsResult out;
   try {
     out.recording = sensors::record_suite(scene.sensors, motion, seed);
     out.pot_static = sensors::record_pot_static(scene.sensors, motion.rate_Hz, seed);
+    if (scene.sensors.pot_static.accelerometer) {
+      if (!imu) throw std::logic_error("record_sensors: the accelerometer's holds need the board");
+      out.accel_static = accel_static(scene, motion.rate_Hz, seed, out.pot_static, *imu);
+    }
   } catch (const core::InputError& e) {
     throw core::InputError(std::string("sensors.") + e.what() +
                            " (trial.internal_rate_Hz = " + std::to_string(motion.rate_Hz) + " Hz)");
@@ -78,7 +102,9 @@ LabRecording lab_recording(const scene::Scene& scene, const SensorsResult& senso
   for (std::size_t i = 0; i < lab.line.size(); ++i) lab.line[i] = static_cast<long>(i) + 2;
   lab.meta = io::recording_meta(io::recording_json(scene, rec), io::kRecordingJson);
   lab.meta_name = io::kRecordingJson;
-  lab.pot_static = io::pot_static_table(sensors.pot_static);
+  const sensors::AccelStatic* accel = sensors.accel_static ? &*sensors.accel_static : nullptr;
+  lab.pot_static = io::pot_static_table(sensors.pot_static, accel);
+  if (accel) lab.six_position = io::six_position_table(*accel);
   lab.pot_static_name = io::kPotStaticCsv;
   return lab;
 }

@@ -79,7 +79,8 @@ TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options) {
   } else {
     r.physics = simulate_physics(scene, options.progress);
   }
-  r.sensors = record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed));
+  r.sensors = record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed),
+                             &r.physics->model->imu_geometry());
   if (!options.frame_times_s.empty()) {
     r.frames = frames_at(scene, *r.physics, options.frame_times_s);
   }

@@ -1,12 +1,10 @@
 #include <algorithm>
 
-#include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/sensors/sensors.hpp"
 #include "validation.hpp"
 
 namespace gyrorig::sensors {
-
-namespace {}  // namespace
 
 Accelerometer::Accelerometer(const BoardSpec& board, int axis_index, double rate_Hz)
     : axis_(detail::axis_at(board.accel.axes, axis_index, "board.accel.axes")),
@@ -25,10 +23,15 @@ Eigen::VectorXd Accelerometer::ideal_V(const MotionTruth& m) const {
 }
 
 AnalogOutput Accelerometer::measure(const MotionTruth& m, std::uint64_t seed) const {
+  return measure(m, seed, name_);
+}
+
+AnalogOutput Accelerometer::measure(const MotionTruth& m, std::uint64_t seed,
+                                    const std::string& stream) const {
   AnalogOutput out;
   Eigen::VectorXd a = m.f_I_m_s2 * (sense_ / kStandardGravity_m_s2);
   {
-    core::RandomStream white(seed, name_, "white");
+    core::RandomStream white(seed, stream, "white");
     add_white_noise(a, axis_.noise_density_g_per_rtHz, rate_Hz_, white);
   }
   const double range = axis_.range_g;

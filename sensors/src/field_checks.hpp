@@ -1,4 +1,5 @@
 #pragma once
+#include <type_traits>
 // Bounds checks from the field lists (suite_fields.hpp): every number finite (or infinite where
 // the list says infinity switches it off), non-zero where it must be, and inside its range:
 // all of it where the range is the model's own (kHardRange), else only its sign.
@@ -28,6 +29,9 @@ class FieldChecker {
   }
   void field(const char*, bool, const core::FieldInfo&) const {}
   void field(const char*, const std::string&, const core::FieldInfo&) const {}
+  // A choice: the reader already refused any name enum_names does not list.
+  template <class E, std::enable_if_t<std::is_enum_v<E>, int> = 0>
+  void field(const char*, E, const core::FieldInfo&) const {}
 
   template <class S>
   void child(const char* key, const S& sub, const core::FieldInfo& info) const {

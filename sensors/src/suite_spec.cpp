@@ -204,6 +204,7 @@ SuiteSpec make_ideal(SuiteSpec s) {
   s.logger.clock_drift_ppm = 0.0;
   s.logger.anti_alias = FilterSpec{};
   s.pot_static.angle_setting_std_deg = 0.0;
+  if (s.pot_static.accelerometer) s.pot_static.accelerometer->six_position_setting_std_deg = 0.0;
   if (s.encoder) {
     s.encoder->eccentricity_arcsec = 0.0;
     s.encoder->interpolation_error_arcsec = 0.0;

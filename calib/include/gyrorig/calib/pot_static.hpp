@@ -2,8 +2,11 @@
 // Steps 1 and 2 of the paper: the static potentiometer calibration (voltage regressed on the
 // protractor angle over the trials) and the angle from a voltage through its inverse.
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "gyrorig/calib/tilt_reference.hpp"
 
 namespace gyrorig::calib {
 
@@ -13,6 +16,16 @@ struct PotStaticTable {
   std::vector<double> angle_deg;
   std::vector<double> pot_V;      // mean voltage over the hold
   std::vector<double> pot_std_V;  // its standard deviation over the hold (may be empty)
+  // The accelerometer's two in-plane axes per hold, when pot_static.csv has them.
+  std::optional<AccelHolds> accel;
+  // Not empty: each hold's angle by a reference other than the protractor (the fit's abscissa;
+  // angle_deg stays the set point the trials are grouped by), with the reference's errors
+  // common to every hold, one standard deviation per column (holds x k), which the fit's
+  // coefficient covariance carries beside its residual scatter.
+  std::vector<double> reference_angle_deg;
+  Eigen::MatrixXd reference_systematic_deg;
+  std::string reference = "protractor";  // protractor, accelerometer, both
+  std::optional<TiltReference> tilt;     // the accelerometer's angles, when used
 };
 
 struct PotFit {
@@ -32,7 +45,11 @@ struct PotFit {
   double nonlinearity_pct_fs = 0.0;        // max |per-angle mean - line| / output span * 100
   double angle_min_deg = 0.0, angle_max_deg = 0.0;
   int n_points = 0, n_trials = 0, n_angles = 0;
-  bool from_table = false;  // false: slope and offset were given directly
+  bool from_table = false;               // false: slope and offset were given directly
+  std::string reference = "protractor";  // whose angles the table was fitted against
+  // The reference's common errors' share of slope_std_error_V_per_deg (0 for the protractor).
+  double slope_systematic_std_V_per_deg = 0.0;
+  std::optional<TiltReference> tilt;  // the table's, for the report
 };
 
 // Fits the table with a polynomial of `order`, or with order 0 ("auto") a cubic when the

@@ -16,6 +16,9 @@ inline constexpr const char* kRecordingJson = "recording.json";
 inline constexpr const char* kEncoderCountsColumn = "encoder_counts";
 inline constexpr const char* kEncoderOverspeedColumn = "encoder_overspeed";
 inline constexpr const char* kPotStaticCsv = "pot_static.csv";
+// The accelerometer's six-position pre-calibration, when the scene records the accelerometer
+// at the static holds (sensors.pot_static.accelerometer).
+inline constexpr const char* kAccelSixPositionCsv = "accel_six_position.csv";
 inline constexpr const char* kTruthCsv = "truth.csv";
 inline constexpr const char* kTruthJson = "truth.json";
 inline constexpr const char* kSceneYaml = "scene.yaml";

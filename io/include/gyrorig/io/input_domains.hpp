@@ -45,6 +45,11 @@ inline const Domain kAngleDeg{Range::between(-360.0, 360.0), false, false,
                               "a protractor angle within a turn either way"};
 inline const Domain kTrial{Range::between(1, 1e6), false, true, "trials are numbered 1, 2, ..."};
 inline const Domain kSamples{Range::between(3, 1e12), false, true, "calibrate needs 3 rows"};
+// accel_six_position.csv: a face's nominal gravity along a board axis, and its samples.
+inline const Domain kUnitG{Range::between(-1, 1), false, true,
+                           "-1, 0 or 1 g along each board axis"};
+inline const Domain kFaceSamples{Range::between(1, 1e9), false, true,
+                                 "a face is logged for at least one sample"};
 inline const Domain kPivotAxisSign{Range::between(-1, 1), true, true,
                                    "+1 or -1: along or against the pivot axis"};
 // Datasheet values, with the scene's own ranges (scenes/README.md, sensors.board.gyro).

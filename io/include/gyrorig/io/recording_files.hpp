@@ -12,12 +12,14 @@
 
 #include "gyrorig/calib/calibrate.hpp"
 #include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sensors/accel_static.hpp"
 #include "gyrorig/sensors/suite.hpp"
 
 namespace gyrorig::io {
 
 struct ChannelMeta {
   std::string name, column, unit, kind, part;
+  std::string axis;  // the chip axis a gyro or accelerometer channel senses (x, y, z)
   bool calibrate = false;
   std::optional<int> pivot_axis_sign;  // +1 or -1, on the channels to calibrate
   calib::GyroDatasheet sheet;
@@ -35,6 +37,8 @@ struct RecordingMeta {
   std::optional<long> samples;  // rows of recording.csv
   std::optional<std::vector<calib::TimeWindow>> rest_periods;
   std::vector<ChannelMeta> channels;
+  // The static calibration's reference (absent: the protractor's, the paper's).
+  std::optional<std::string> pot_static_reference;
 };
 
 // recording.json's content, written by simulate, read by calibrate.
@@ -49,10 +53,14 @@ std::string recording_csv(const sensors::SuiteRecording& r);
 
 // pot_static.csv: trial, angle_deg, pot_V, pot_std_V (or pot_counts, pot_std_counts: then
 // volts_per_count converts them, and must be > 0).
-std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows);
+// With accel (sensors.pot_static.accelerometer), then <channel>_V,<channel>_std_V of the two
+// accelerometer axes spanning the swing plane; the reader takes them when present.
+std::string pot_static_csv(const std::vector<sensors::PotStaticRow>& rows,
+                           const sensors::AccelStatic* accel = nullptr);
 calib::PotStaticTable read_pot_static_csv(const std::filesystem::path& file, bool counts,
                                           double volts_per_count);
 // The table as the reader would return it from pot_static_csv(rows)'s text.
-calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows);
+calib::PotStaticTable pot_static_table(const std::vector<sensors::PotStaticRow>& rows,
+                                       const sensors::AccelStatic* accel = nullptr);
 
 }  // namespace gyrorig::io

@@ -31,6 +31,9 @@ struct LabRecording {
   std::optional<calib::PotStaticTable> pot_static;  // pot_static.csv
   std::optional<std::string> pot_static_name;
   std::string pot_static_where = "pot_static.csv";  // where it was looked for, in messages
+  // accel_six_position.csv, when the accelerometer is the static reference.
+  std::optional<calib::SixPositionTable> six_position;
+  std::string six_position_where = "accel_six_position.csv";
 };
 
 // recording.json's encoder channel: where its counts and its decoder's flag are, and what

@@ -16,7 +16,9 @@
 #include "gyrorig/pipeline/frames.hpp"
 #include "gyrorig/pipeline/physics.hpp"
 #include "gyrorig/scene/scene.hpp"
+#include "gyrorig/sensors/accel_static.hpp"
 #include "gyrorig/sensors/suite.hpp"
+#include "gyrorig/sim/imu_kinematics.hpp"
 
 namespace gyrorig::pipeline {
 
@@ -24,13 +26,17 @@ namespace gyrorig::pipeline {
 struct SensorsResult {
   sensors::SuiteRecording recording;
   std::vector<sensors::PotStaticRow> pot_static;
+  // With sensors.pot_static.accelerometer: the accelerometer at the holds and on six faces.
+  std::optional<sensors::AccelStatic> accel_static;
   std::vector<io::GyroTruth> gyro_truth;  // every gyro channel, in recording order
 };
 
 // Runs the scene's sensors and logger on the physics with `seed`. Throws core::InputError
-// (key path under sensors.) for a sensor spec the internal rate cannot carry.
+// (key path under sensors.) for a sensor spec the internal rate cannot carry. The board's
+// placement and gravity (`imu`) are needed when the scene records the accelerometer at the
+// static holds (std::logic_error without them).
 SensorsResult record_sensors(const scene::Scene& scene, const sensors::MotionTruth& motion,
-                             std::uint64_t seed);
+                             std::uint64_t seed, const sim::ImuGeometry* imu = nullptr);
 
 // The recording as its files would hold it (recording.csv, recording.json, pot_static.csv),
 // in memory: calibration_inputs on it gives what reading the files gives.

@@ -1,6 +1,7 @@
 #pragma once
-// One class per sensor. Each takes its parameter struct (validated on construction: core::InputError)
-// and has three separate steps, as Drake keeps a continuous sensor apart from its sampler:
+// One class per sensor. Each takes its parameter struct (validated on construction:
+// core::InputError) and has three separate steps, as Drake keeps a continuous sensor apart from its
+// sampler:
 //   ideal_V():   the ideal transfer of the truth, every error off (what the tests compare to);
 //   measure():   the analog output with the full error model, at the internal rate, noise
 //                generated there and passed through the sensor's own filter;
@@ -105,7 +106,9 @@ class Accelerometer {
 
   // Every error off: zero_g_V + scale_V_per_g * (f_I along the nominal axis, in g).
   Eigen::VectorXd ideal_V(const MotionTruth& m) const;
+  // Noise stream (seed, stream, "white"); the swing's stream is the channel's name.
   AnalogOutput measure(const MotionTruth& m, std::uint64_t seed) const;
+  AnalogOutput measure(const MotionTruth& m, std::uint64_t seed, const std::string& stream) const;
 
  private:
   AccelAxisSpec axis_;

@@ -284,6 +284,27 @@ void visit_fields(V& v, S& s) {
   v.field("hold_s", s.hold_s, {"s", "logged per angle", Range::above(0.0, 3600.0)});
   v.field("angle_setting_std_deg", s.angle_setting_std_deg,
           {"deg", "protractor setting error per hold", Range::between(0.0, 10.0)});
+  v.optional("accelerometer", s.accelerometer,
+             {"",
+              "the board's accelerometer as an inclinometer at the holds, with its six-position "
+              "pre-calibration; absent unless the section is given (`accelerometer: {}`: the "
+              "defaults below)"});
+}
+
+template <class V, class S, core::if_is<S, AccelTiltSpec> = 0>
+void visit_fields(V& v, S& s) {
+  using namespace fields;
+  v.field("reference", s.reference,
+          FieldInfo("–",
+                    "each hold's angle in the static fit: the accelerometer's, the protractor's, "
+                    "or both combined")
+              .set(core::kNotInTruth));
+  v.field("average_s", s.average_s,
+          {"s", "accelerometer samples averaged per hold", Range::above(0.0, 3600.0)});
+  v.field("six_position_hold_s", s.six_position_hold_s,
+          {"s", "logged per face of the six-position pre-calibration", Range::above(0.0, 3600.0)});
+  v.field("six_position_setting_std_deg", s.six_position_setting_std_deg,
+          {"deg", "the board's placement error on each face", Range::between(0.0, 10.0)});
 }
 
 // The encoder's datasheet sources: at EncoderSpec (suite_spec.hpp).

@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace gyrorig::sensors {
@@ -159,6 +160,28 @@ struct EncoderSpec {
   double latency_s = 0.0;  // s, >= 0: counter latched this long after the shaft angle; assumed
 };
 
+// What the static pot calibration takes as each hold's angle: the protractor's set angle, the
+// board's accelerometer as an inclinometer (the in-plane gravity angle), or both combined.
+enum class StaticReference { kProtractor, kAccelerometer, kBoth };
+
+inline std::array<std::pair<StaticReference, const char*>, 3> enum_names(StaticReference) {
+  return {{{StaticReference::kAccelerometer, "accelerometer"},
+           {StaticReference::kProtractor, "protractor"},
+           {StaticReference::kBoth, "both"}}};
+}
+
+// The board's accelerometer at the static holds: its two axes spanning the swing plane are
+// averaged over each hold, and the six-position pre-calibration (the board off the arm, laid
+// on each face of a square block) gives each axis' zero-g output and sensitivity vector.
+struct AccelTiltSpec {
+  StaticReference reference = StaticReference::kAccelerometer;
+  double average_s = 2.0;             // s, > 0: the accelerometer's samples averaged per hold
+  double six_position_hold_s = 10.0;  // s, > 0: logged per face of the pre-calibration
+  // deg, >= 0: how far the board sits off each face's nominal orientation (assumed: a board
+  // pressed onto a machined block, 0.1 deg).
+  double six_position_setting_std_deg = 0.1;
+};
+
 // The static potentiometer calibration: the pendulum held at protractor angles.
 struct PotStaticSpec {
   double angle_min_deg = -40.0;
@@ -167,6 +190,8 @@ struct PotStaticSpec {
   int trials = 5;                      // 1..1000
   double hold_s = 2.0;                 // s, > 0: logged per angle
   double angle_setting_std_deg = 0.0;  // deg, >= 0: how well the protractor is set per hold
+  // Absent: the protractor alone (the paper's); given: the accelerometer is recorded too.
+  std::optional<AccelTiltSpec> accelerometer;
 };
 
 struct SuiteSpec {
