@@ -103,6 +103,19 @@ TEST(TiltReference, TheFacesUndoPlantedOffsetScaleAndCrossAxisSoTheSlopeIsTheHan
   EXPECT_GT(std::abs(fit_pot_static(s.table, 1).slope_V_per_deg / 0.033 - 1.0), 0.03);
 }
 
+TEST(TiltReference, AFaceSetAskewMovesNoZeroBecauseEachZeroComesFromItsOwnFaces) {
+  // The board tilted 0.3 deg on both x faces: the z axis, level there, reads g sin(0.3 deg)
+  // more on each; averaged into z's zero (as all four faces once were), that 0.0052 g would
+  // move the slope by about 0.5 %.
+  Synthetic s = synthetic(0.0);
+  for (int f = 0; f < 2; ++f)
+    s.six.V[static_cast<std::size_t>(f)][2] += 0.295 * std::sin(0.3 * kDeg);
+  const TiltReference t = tilt_reference(s.holds, s.six, 1, s.table.angle_deg, 0.0);
+  EXPECT_NEAR(t.zero_g_V[1], 1.521, 1e-12);
+  s.table.reference_angle_deg = t.angle_deg;
+  EXPECT_NEAR(fit_pot_static(s.table, 1).slope_V_per_deg / 0.033 - 1.0, 0.0, 1e-4);
+}
+
 TEST(TiltReference, TheFacesNoiseReachesTheSlopeUncertaintyInProportion) {
   auto systematic_rel = [](double face_std_V) {
     Synthetic s = synthetic(face_std_V);

@@ -67,23 +67,9 @@ void check_finite(double v, const std::string& file, int line, const std::string
   if (!std::isfinite(v)) throw InputError(Where{file, line, column}, "is not a finite number");
 }
 
-}  // namespace
-
-int tilt_handedness(int a, int b, int pivot_axis, int pivot_sign) {
-  // e_a x e_b = eps(a, b, c) e_c with c the remaining axis.
-  const int c = 3 - a - b;
-  const int eps = ((b - a + 3) % 3 == 1) ? 1 : -1;
-  if (c != pivot_axis) return 0;
-  return -eps * pivot_sign;
-}
-
-TiltReference tilt_reference(const AccelHolds& holds, const SixPositionTable& six, int handedness,
-                             const std::vector<double>& set_angle_deg, double lsb_V) {
-  if (handedness != 1 && handedness != -1) {
-    throw InputError(Where{holds.where, 0, holds.columns[0]},
-                     "the accelerometer's columns do not span the swing plane of the calibrated "
-                     "gyro's pivot axis");
-  }
+// Each tilt column's place in the six-position table and the rows of its two faces.
+std::pair<std::array<int, 2>, std::array<std::array<int, 2>, 2>> locate(
+    const AccelHolds& holds, const SixPositionTable& six) {
   std::array<int, 2> col{};
   for (int i = 0; i < 2; ++i) {
     const auto it = std::find(six.columns.begin(), six.columns.end(), holds.columns[i]);
@@ -108,6 +94,58 @@ TiltReference tilt_reference(const AccelHolds& holds, const SixPositionTable& si
       face[j][s] = static_cast<int>(it - six.position.begin());
     }
   }
+  return {col, face};
+}
+
+// Every face's mean moved by its standard error, one at a time: the angles move together.
+Eigen::MatrixXd systematic(const AccelHolds& holds, const SixPositionTable& six,
+                           const std::array<int, 2>& col,
+                           const std::array<std::array<int, 2>, 2>& face, int handedness,
+                           const std::vector<double>& a, double lsb_V) {
+  std::vector<Eigen::VectorXd> cols;
+  for (int j = 0; j < 2; ++j) {
+    for (int s = 0; s < 2; ++s) {
+      const auto row = static_cast<std::size_t>(face[j][s]);
+      for (int i = 0; i < 2; ++i) {
+        const auto c = static_cast<std::size_t>(col[i]);
+        const double sd = mean_std_error(six.std_V.empty() ? 0.0 : six.std_V[row][c],
+                                         six.samples.empty() ? 0 : six.samples[row], lsb_V);
+        if (!(sd > 0.0)) continue;
+        auto v = six.V;
+        v[row][c] += sd;
+        const std::vector<double> moved =
+            angles_rad(holds, calibrate_axes(v, face, col), handedness, nullptr);
+        Eigen::VectorXd d(static_cast<Eigen::Index>(a.size()));
+        for (std::size_t r = 0; r < a.size(); ++r)
+          d(static_cast<Eigen::Index>(r)) = (moved[r] - a[r]) * core::kDegPerRad;
+        cols.push_back(d.array() - d.mean());  // a common shift is the offset's, not the slope's
+      }
+    }
+  }
+  Eigen::MatrixXd out;
+  out.resize(static_cast<Eigen::Index>(a.size()), static_cast<Eigen::Index>(cols.size()));
+  for (std::size_t k = 0; k < cols.size(); ++k) out.col(static_cast<Eigen::Index>(k)) = cols[k];
+  return out;
+}
+
+}  // namespace
+
+int tilt_handedness(int a, int b, int pivot_axis, int pivot_sign) {
+  // e_a x e_b = eps(a, b, c) e_c with c the remaining axis.
+  const int c = 3 - a - b;
+  const int eps = ((b - a + 3) % 3 == 1) ? 1 : -1;
+  if (c != pivot_axis) return 0;
+  return -eps * pivot_sign;
+}
+
+TiltReference tilt_reference(const AccelHolds& holds, const SixPositionTable& six, int handedness,
+                             const std::vector<double>& set_angle_deg, double lsb_V) {
+  if (handedness != 1 && handedness != -1) {
+    throw InputError(Where{holds.where, 0, holds.columns[0]},
+                     "the accelerometer's columns do not span the swing plane of the calibrated "
+                     "gyro's pivot axis");
+  }
+  const auto [col, face] = locate(holds, six);
   for (std::size_t r = 0; r < six.V.size(); ++r) {
     for (int i = 0; i < 2; ++i) {
       check_finite(six.V[r][static_cast<std::size_t>(col[i])], six.where, six.line[r],
@@ -165,31 +203,7 @@ TiltReference tilt_reference(const AccelHolds& holds, const SixPositionTable& si
     t.angle_std_deg.push_back(core::kDegPerRad * std::hypot(dphi_dV(0) * s0, dphi_dV(1) * s1));
   }
 
-  // Every face's mean moved by its standard error, one at a time: the angles move together.
-  std::vector<Eigen::VectorXd> cols;
-  for (int j = 0; j < 2; ++j) {
-    for (int s = 0; s < 2; ++s) {
-      const auto row = static_cast<std::size_t>(face[j][s]);
-      for (int i = 0; i < 2; ++i) {
-        const auto c = static_cast<std::size_t>(col[i]);
-        const double sd = mean_std_error(six.std_V.empty() ? 0.0 : six.std_V[row][c],
-                                         six.samples.empty() ? 0 : six.samples[row], lsb_V);
-        if (!(sd > 0.0)) continue;
-        auto v = six.V;
-        v[row][c] += sd;
-        const std::vector<double> moved =
-            angles_rad(holds, calibrate_axes(v, face, col), handedness, nullptr);
-        Eigen::VectorXd d(static_cast<Eigen::Index>(a.size()));
-        for (std::size_t r = 0; r < a.size(); ++r)
-          d(static_cast<Eigen::Index>(r)) = (moved[r] - a[r]) * core::kDegPerRad;
-        cols.push_back(d.array() - d.mean());  // a common shift is the offset's, not the slope's
-      }
-    }
-  }
-  t.systematic_deg.resize(static_cast<Eigen::Index>(a.size()),
-                          static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t k = 0; k < cols.size(); ++k)
-    t.systematic_deg.col(static_cast<Eigen::Index>(k)) = cols[k];
+  t.systematic_deg = systematic(holds, six, col, face, handedness, a, lsb_V);
   return t;
 }
 

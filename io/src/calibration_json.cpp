@@ -188,6 +188,17 @@ json tilt_json(const calib::TiltReference& t) {
           {"systematic_terms", t.systematic_deg.cols()}};
 }
 
+// Only for a reference other than the protractor: the paper's calibration.json does not move.
+void add_static_reference(json& pot, const calib::PotFit& p) {
+  if (p.reference != "protractor") {
+    pot["source"] = "pot_static table against the " + p.reference +
+                    (p.reference == "both" ? " (protractor and accelerometer)" : "");
+    pot["reference"] = p.reference;
+    pot["slope_systematic_std_V_per_deg"] = p.slope_systematic_std_V_per_deg;
+  }
+  if (p.tilt) pot["accelerometer"] = tilt_json(*p.tilt);
+}
+
 }  // namespace
 
 json calibration_json(const CalibrationSources& li, const calib::CalibrationResult& r,
@@ -233,14 +244,7 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
       {"n_trials", p.n_trials},
       {"n_angles", p.n_angles},
       {"source", p.from_table ? "pot_static table" : "given slope and offset"}};
-  if (p.reference != "protractor") {
-    // Only then: the paper's calibration.json does not move.
-    j["potentiometer"]["source"] = "pot_static table against the " + p.reference +
-                                   (p.reference == "both" ? " (protractor and accelerometer)" : "");
-    j["potentiometer"]["reference"] = p.reference;
-    j["potentiometer"]["slope_systematic_std_V_per_deg"] = p.slope_systematic_std_V_per_deg;
-  }
-  if (p.tilt) j["potentiometer"]["accelerometer"] = tilt_json(*p.tilt);
+  add_static_reference(j["potentiometer"], p);
   const auto& z = r.zplp;
   j["zplp"] = {{"window", "kaiser"},
                {"taps", z.taps},
