@@ -30,7 +30,7 @@ TEST(ExampleSweeps, EachReadsAndItsEndCasesRun) {
           << entry.path() << " case " << k;
     }
   }
-  EXPECT_EQ(files, 7u);
+  EXPECT_EQ(files, 8u);
 }
 
 }  // namespace

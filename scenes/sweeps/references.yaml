@@ -10,7 +10,7 @@ sweep:
     The pot's static reference (protractor, accelerometer or both) against the protractor's
     setting error, on the tilt rig (IDG-300), Kc at zero rate.
 base: ../paper_idg300_tilt.yaml
-seeds: 20
+seeds: 10
 grid:
   sensors.pot_static.accelerometer.reference: [protractor, accelerometer, both]
   sensors.pot_static.angle_setting_std_deg: [0.25, 0.05, 0]
