@@ -77,13 +77,13 @@ TEST(ValidateCommand, TheStressSuiteGivesItsExpectedOutcomes) {
   const auto r =
       run_gyrorig("validate " + shipped_suite("stress.yaml") + " --junit " + junit.string());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  // 15 cases and 9 known failures: clock drift, the default's line slope, intervals too wide.
-  EXPECT_NE(r.out.find("suite stress: 24 cases, 0 failed, 9 expected failures, "
+  // 15 cases and 7 known failures: clock drift, the default's line slope, intervals too wide.
+  EXPECT_NE(r.out.find("suite stress: 22 cases, 0 failed, 7 expected failures, "
                        "0 unexpected passes"),
             std::string::npos)
       << r.out;
   const std::string parsed = testing::junit_summary(junit);
-  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "182 0 17") << parsed;
+  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "182 0 16") << parsed;
   std::istringstream lines(parsed.substr(parsed.find('\n') + 1));
   for (std::string line; std::getline(lines, line);) {
     const bool known = line.find("_known_failure|") != std::string::npos;
@@ -162,7 +162,11 @@ namespace gyrorig {
 namespace {
 
 // A gyro saturating at 100 deg/s (the swing peaks near 190): before clipped samples were left
-// out, least squares gave 1.618 mV/(deg/s) against the true 1.90 with no warning.
+// out, least squares gave 1.618 mV/(deg/s) against the true 1.90 with no warning. The
+// interval's honesty is judged by the mean NEES in its chi-square band over the 2 seeds: an
+// honest 95 % interval misses one of two seeds 1 time in 10, and seed 1 does (error 0.68 %,
+// NEES 3.95) since the truth is the scale at the swing's temperature, while the 15 % error of
+// the clipped fit would put the NEES in the hundreds.
 TEST(ValidateCommand, ASaturatedGyroIsCalibratedOnItsUnclippedSwing) {
   TempDir dir("validate_cmd");
   const auto path = dir.path() / "s.yaml";
@@ -172,7 +176,7 @@ TEST(ValidateCommand, ASaturatedGyroIsCalibratedOnItsUnclippedSwing) {
                 "    seeds: 2\n    expect:\n"
                 "      least_squares.scale_err_pct: {abs_max: 1.0}\n"
                 "      integrated.scale_err_pct: {abs_max: 1.0}\n"
-                "      least_squares.covers: {rate_min: 1}\n"
+                "      least_squares.nees: {chi2_band: 0.95}\n"
                 "      verdict: in_spec\n");
   const auto r = run_gyrorig("validate " + path.string());
   EXPECT_EQ(r.status, 0) << r.out << r.err;

@@ -55,5 +55,46 @@ TEST(ExpectedGyroCalibration, ScaleAlongThePivotAndTheRestOutputTermByTerm) {
   EXPECT_NEAR(e.rest_zero_rate_V, want, 1e-12);
 }
 
+// A warming board whose scale drifts with temperature: the label is the slope a least-squares
+// line through the gyro's own noise-free output over the swing has (through its zero-rate
+// output), computed here from the measured samples, not from the label's formula; the
+// reference temperature's scale stays beside it.
+TEST(ExpectedGyroCalibration, TheScaleIsTheSwingsAtItsTemperature) {
+  BoardSpec b = make_ideal(paper_suite("idg300")).board;
+  GyroAxisSpec& y = b.gyro.axes[1];
+  y.scale_tc_pct_per_C = 0.5;
+  b.temperature_C = 20.0;  // 5 degC below the reference, warming 0.4 degC/s over the record
+  b.temperature_ramp_C_per_s = 0.4;
+  const MotionTruth m = testing::swing_motion(testing::Swing{});
+  const Eigen::Vector3d pivot(0.0, 1.0, 0.0);
+  const GyroExpectation e = expected_gyro_calibration(b, 1, m, pivot, 0.0);
+  const RateGyro g(b, 1, m.rate_Hz);
+  const Eigen::VectorXd V = g.measure(m, 7).V, w = g.sensed_rate_dps(m);
+  double sxy = 0.0, sxx = 0.0;
+  for (Eigen::Index k = 4000; k < V.size(); ++k) {  // after the release at 2 s, 2000 Hz
+    sxy += w[k] * (V[k] - y.zero_rate_V);
+    sxx += w[k] * w[k];
+  }
+  EXPECT_NEAR(e.pivot_scale_V_per_dps / (sxy / sxx), 1.0, 1e-12);
+  EXPECT_EQ(e.pivot_scale_at_reference_V_per_dps, y.scale_V_per_dps);
+  // The swing decays, so its weight sits early: between the release's 20.8 degC and the
+  // record's mean after it, 22.8 degC.
+  EXPECT_GT(e.swing_temperature_C, 20.8);
+  EXPECT_LT(e.swing_temperature_C, 22.8);
+  // 0.5 %/degC a few degC below the reference: the two labels differ by percent.
+  EXPECT_LT(e.pivot_scale_V_per_dps / e.pivot_scale_at_reference_V_per_dps, 0.99);
+}
+
+// A board at a constant temperature has the scale at that temperature, whatever the motion.
+TEST(ExpectedGyroCalibration, AConstantTemperatureScalesTheLabelByItsCoefficient) {
+  BoardSpec b = make_ideal(paper_suite("idg300")).board;
+  b.gyro.axes[1].scale_tc_pct_per_C = 0.03;
+  b.temperature_C = b.reference_temperature_C - 1.0;  // the paper scenes' 24 degC
+  const MotionTruth m = testing::swing_motion(testing::Swing{});
+  const GyroExpectation e = expected_gyro_calibration(b, 1, m, Eigen::Vector3d(0, 1, 0), 0.0);
+  EXPECT_NEAR(e.swing_temperature_C, b.temperature_C, 1e-12);
+  EXPECT_NEAR(e.pivot_scale_V_per_dps, b.gyro.axes[1].scale_V_per_dps * (1.0 - 0.0003), 1e-15);
+}
+
 }  // namespace
 }  // namespace gyrorig::sensors

@@ -54,6 +54,8 @@ json gyro_truth(const scene::Scene& scene, const GyroTruth& t, double rate_Hz) {
       {"misalignment_deg", vec3(b.gyro.misalignment_deg)},
       {"sensing_vector_I", vec3(g.sensing_vector())},
       {"pivot_scale_V_per_dps", t.pivot_scale_V_per_dps},
+      {"pivot_scale_at_reference_V_per_dps", t.pivot_scale_at_reference_V_per_dps},
+      {"swing_temperature_C", t.swing_temperature_C},
       {"rest_drift_mean_dps", t.rest_drift_mean_dps},
       {"drift_mean_dps", t.drift_mean_dps},
       {"rest_zero_rate_V", t.rest_zero_rate_V},

@@ -26,6 +26,8 @@ io::GyroTruth gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& 
   t.name = c.name;
   t.index = c.index;
   t.pivot_scale_V_per_dps = e.pivot_scale_V_per_dps;
+  t.pivot_scale_at_reference_V_per_dps = e.pivot_scale_at_reference_V_per_dps;
+  t.swing_temperature_C = e.swing_temperature_C;
   t.rest_drift_mean_dps = rest_drift_dps;
   t.drift_mean_dps = drift_dps;
   t.rest_zero_rate_V = e.rest_zero_rate_V;

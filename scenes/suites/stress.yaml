@@ -28,7 +28,7 @@
 # binary built at 12:34 UTC; scripts/measure_suite.py scenes/suites/stress.yaml prints every
 # number and the suite's table.
 #
-# Expected failures: criteria that genuinely fail, 9 cases of them. Each sits in a case of its
+# Expected failures: criteria that genuinely fail, 7 cases of them. Each sits in a case of its
 # own, `<case>_known_failure` (known_failure: true, the same trials as the case above it),
 # holding only those criteria, so that the case above still checks everything else and a fixed
 # defect shows as an unexpected pass (exit status 0 all the same: the summary line and
@@ -107,13 +107,14 @@ cases:
       histogram_mode.covers: {rate_min: 0.9}
       integrated.covers: {rate_min: 0.9}
       histogram_mode.nees: {chi2_band: 0.95}
-      integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
-  # Known failure: least squares coverage 0.85, least squares NEES 2.01 (too tight). Why:
-  # without calibrate.zero_rate_scale Kc is the slope of the line through the swing, +0.14 %
-  # above the scale at zero rate the truth is (the gyro's cubic nonlinearity), and its interval
-  # does not carry the difference; the same case with nonlinearity_pct_fs: 0 gives least squares
-  # coverage 0.90, least squares NEES 1.40.
+  # Known failure: least squares coverage 0.80, least squares NEES 2.22 and integrated NEES 1.77
+  # (too tight; 2026-12-23, the truth at the swing's temperature). Why: without
+  # calibrate.zero_rate_scale Kc is the slope of the line through the swing, +0.14 % above the
+  # scale at zero rate the truth is (the gyro's cubic nonlinearity), and its interval does not
+  # carry the difference; the same case with nonlinearity_pct_fs: 0 gave least squares coverage
+  # 0.90, least squares NEES 1.40 (2026-12-16). The truth's label moving to the swing's
+  # temperature (+0.03 % on every error here) took integrated NEES from 1.57 to 1.77.
   - name: reference_line_slope_known_failure
     scene: ../paper_idg500.yaml
     set:
@@ -123,6 +124,7 @@ cases:
     expect:
       least_squares.covers: {rate_min: 0.9}
       least_squares.nees: {chi2_band: 0.95}
+      integrated.nees: {chi2_band: 0.95}
   # --- noise_x10 ------------------------------------------------------------------------------
   # Every noise of the gyro (white, flicker, rate random walk) and of the pot (wiper, op-amp)
   # ten times the scene's. Expected: the estimates barely move (the static pot table's error is
@@ -350,23 +352,14 @@ cases:
       histogram_mode.covers: {rate_min: 0.9}
       integrated.covers: {rate_min: 0.9}
       least_squares.nees: {chi2_band: 0.95}
+      histogram_mode.nees: {chi2_band: 0.95}
       integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
-  # Known failure: histogram NEES 0.45 (too wide). Why: the output filter's gain range at this
-  # phase is as wide as for the 10 Hz single pole, which the interval must cover, while a
-  # second-order Butterworth loses nearly nothing; until issue 20 the line's bend correction
-  # left this histogram 0.126 % of the bend low, an error that filled the interval (NEES 0.64).
-  - name: gyro_filter_10hz_second_order_known_failure
-    scene: ../paper_idg500.yaml
-    set:
-      trial.release_deg: -40
-      sensors.board.gyro.axes.y.lpf.order: 2
-      sensors.board.gyro.axes.y.lpf.corner_Hz: 10
-      calibrate.zero_rate_scale: true
-    seeds: 20
-    known_failure: true
-    expect:
-      histogram_mode.nees: {chi2_band: 0.95}
+  # Histogram NEES 0.49 since truth.json labels the scale at the swing's temperature (issue 20),
+  # at the band's lower edge (0.48): the interval is still wide for this filter (its gain range at
+  # this phase is as wide as for the 10 Hz single pole, which the interval must cover, while a
+  # second-order Butterworth loses nearly nothing), no longer beyond the band; it was a known
+  # failure at NEES 0.45 while the label was the 25 degC scale.
   # --- adc_8bit -------------------------------------------------------------------------------
   # An 8-bit logger: one code is 12.9 mV, 15.5 deg/s of this gyro. The rest's noise (0.1 mV) no
   # longer dithers the samples, so ZB is the nearest code's, up to half a code (6.4 mV) off; the
@@ -542,24 +535,12 @@ cases:
       integrated.covers: {rate_min: 0.9}
       least_squares.nees: {chi2_band: 0.95}
       histogram_mode.nees: {chi2_band: 0.95}
-      zero_bias_err_mV: {abs_max: 0.5}
-  # Known failure: integrated NEES 0.39 (too wide). Why: the errors on this swing come out
-  # smaller than the reference's (integrated -0.22 ... +0.18 % against -0.39 ... +0.26 %; the
-  # static pot table is the same, the swing spends its time at other angles) while the interval
-  # is nearly as wide (0.78 % against 0.90 %); why the table's error weighs less here is not
-  # established.
-  - name: coulomb_damping_known_failure
-    scene: ../paper_idg500.yaml
-    set:
-      trial.release_deg: -40
-      rig.pivot.coulomb_Nm: 0.01
-      rig.pivot.viscous_Nms_per_rad: 0.001
-      rig.pivot.air_drag_Nms2_per_rad2: 0
-      calibrate.zero_rate_scale: true
-    seeds: 20
-    known_failure: true
-    expect:
       integrated.nees: {chi2_band: 0.95}
+      zero_bias_err_mV: {abs_max: 0.5}
+  # Integrated NEES 0.50 since truth.json labels the scale at the swing's temperature (issue 20),
+  # at the band's lower edge (0.48): the errors on this swing still come out smaller than the
+  # reference's while the interval is nearly as wide (why the static table's error weighs less
+  # here is not established); it was a known failure at NEES 0.39 on 2026-12-16.
   # --- clock_drift_1e4ppm ---------------------------------------------------------------------
   # The logger's clock 1e4 ppm slow: each true sample period is 1 % longer than the time column
   # says. The pot's rate, differentiated in logged time, reads 1 % high against the gyro, so
@@ -640,6 +621,8 @@ cases:
   # A logger at 50 Hz instead of 200: a quarter of the samples; the ZPLP (4 Hz / 8 Hz at 60 dB)
   # has 47 taps instead of 183 and the gyro's 140 Hz filter lies above the Nyquist frequency
   # (its noise aliases; the swing is at 0.76 Hz). Expected: as the reference.
+  # Re-measured 2026-12-23 (the truth at the swing's temperature): histogram -0.51 ... +0.82 %,
+  # whose limit is set again by the rule above (0.82 x 1.3, rounded up: 1.1).
   # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.46 ... +0.37 %, coverage 1.00,
   # NEES 0.92, interval 0.96 % wide, +0.00 % against the reference; histogram -0.54 ... +0.60 %,
   # coverage 1.00, NEES 0.69, interval 1.62 % wide, +0.03 % against the reference; integrated
@@ -656,7 +639,7 @@ cases:
       verdict: out_of_spec
       polarity: inverted
       least_squares.scale_err_pct: {abs_max: 0.6}
-      histogram_mode.scale_err_pct: {abs_max: 0.8}
+      histogram_mode.scale_err_pct: {abs_max: 1.1}
       integrated.scale_err_pct: {abs_max: 0.6}
       least_squares.covers: {rate_min: 0.9}
       histogram_mode.covers: {rate_min: 0.9}

@@ -15,12 +15,15 @@
 namespace gyrorig::io {
 
 // What the calibration of one gyro channel should find: the as-built sensitivity along the
-// pivot axis (the misalignment included) and the output at rest (the bias drift of the hold
-// at the stopper included).
+// pivot axis (the misalignment included) at the swing's temperature, and the output at rest
+// (the bias drift of the hold at the stopper included); the sensitivity at the datasheet's
+// reference temperature beside it.
 struct GyroTruth {
   std::string name;  // the channel, e.g. idg300_gyro_y
   int index = 0;     // the board's gyro axis
   double pivot_scale_V_per_dps = 0.0;
+  double pivot_scale_at_reference_V_per_dps = 0.0;
+  double swing_temperature_C = 0.0;
   double rest_zero_rate_V = 0.0;
   double rest_drift_mean_dps = 0.0;
   double drift_mean_dps = 0.0;

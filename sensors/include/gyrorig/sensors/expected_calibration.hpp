@@ -12,9 +12,18 @@
 namespace gyrorig::sensors {
 
 struct GyroExpectation {
-  // The sensitivity to the pendulum's rate: the as-built scale times the sensing vector's
-  // component along the pivot.
+  // The sensitivity to the pendulum's rate during the swing: the as-built scale at the board's
+  // temperature on the swing, times the sensing vector's component along the pivot. A
+  // calibration measures the gyro as it runs; a board 1 degC below the datasheet's reference
+  // at 0.03 %/degC is 0.03 % less sensitive, and labelling the run with the reference's scale
+  // made that look like an error of every method (docs/calibrate.md, "The floor of the method").
   double pivot_scale_V_per_dps = 0.0;
+  // The same at the reference temperature (the datasheet's condition).
+  double pivot_scale_at_reference_V_per_dps = 0.0;
+  // The swing's temperature: its mean over the samples after the release weighted by the
+  // sensed rate squared, so that a least-squares line through a warming swing (its slope is
+  // sum k(t) w^2 / sum w^2) has exactly the scale at it.
+  double swing_temperature_C = 0.0;
   // What the output averages to over the hold before the release: the zero-rate output plus
   // the g-sensitivity, the slow bias and the temperature term, at the as-built sensitivity.
   double rest_zero_rate_V = 0.0;
