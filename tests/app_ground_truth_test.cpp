@@ -57,11 +57,13 @@ const scene::Scene& scene_of(const std::string& file) {
   return it->second;
 }
 
-pipeline::TrialResult trial_of(const std::string& file, std::uint64_t seed) {
+pipeline::TrialResult trial_of(const std::string& file, std::uint64_t seed,
+                               bool zero_rate_scale = calib::CalibrationOptions{}.zero_rate_scale) {
   pipeline::TrialOptions o;
   o.cache = &physics_cache();
   o.sensor_seed = seed;
   o.calibration.seed = seed;
+  o.calibration.zero_rate_scale = zero_rate_scale;
   return pipeline::run_trial(scene_of(file), o);
 }
 
@@ -92,16 +94,15 @@ bool covers(const calib::Estimate& e, double truth) {
 
 // The straight line a least-squares fit over the swing should find for this gyro, from the
 // as-built parameters and the true motion: the sensors model outputs
-// S (1 + tc dT) (r + k3 r^3) with r the rate along the sensing vector, and the line through
-// r + k3 r^3 against r has slope 1 + k3 <r^4> / <r^2> for a zero-mean swing.
+// S (r + k3 r^3), S at the board's temperature, with r the rate along the sensing vector, and the
+// line through r + k3 r^3 against r has slope 1 + k3 <r^4> / <r^2> for a zero-mean swing.
 double expected_straight_line(const pipeline::TrialResult& r, const io::GyroTruth& t, double t0,
                               double t1) {
   const auto& b = r.scene.sensors.board;
   const sensors::RateGyro gyro(b, t.index, r.physics->motion.rate_Hz);
   const auto& a = gyro.axis();
   const sensors::MotionTruth& m = r.physics->motion;
-  const double S = t.pivot_scale_V_per_dps;
-  const double dT = b.temperature_C - b.reference_temperature_C;
+  const double S = t.pivot_scale_V_per_dps;  // already at the swing's (constant) temperature
   const double fs = a.full_scale_dps;
   const double k3 = 0.01 * a.nonlinearity_pct_fs / 0.4 / (fs * fs);
   const double c = S / a.scale_V_per_dps;  // sensing projection
@@ -113,7 +114,7 @@ double expected_straight_line(const pipeline::TrialResult& r, const io::GyroTrut
     s2 += w * w;
     s4 += w * w * w * w;
   }
-  return S * (1.0 + 0.01 * a.scale_tc_pct_per_C * dT) * (1.0 + k3 * s4 / s2);
+  return S * (1.0 + k3 * s4 / s2);
 }
 
 struct Case {
@@ -178,60 +179,85 @@ TEST(GroundTruth, InMemoryCalibrationIsTheFilesCalibration) {
   fs::remove_all(dir);
 }
 
-TEST(GroundTruth, MonteCarloOverSeedsOnTheSimulatedRig) {
-  // 100 seeds per board: an honest 95 % interval covers 95 +- 2.2 % of them.
-  constexpr int kSeeds = 100;
-  const char* methods[] = {"histogram_mode", "least_squares", "total_least_squares", "integrated"};
-  for (const Case& c : kCases) {
-    SCOPED_TRACE(c.scene);
-    std::map<std::string, double> s1, s2, se;
-    std::map<std::string, int> cov;
-    double zb_max = 0.0, line_err = 0.0;
-    for (int s = 1; s <= kSeeds; ++s) {
-      const pipeline::TrialResult r = trial_of(c.scene, static_cast<std::uint64_t>(s));
-      const io::GyroTruth& t = truth_of(r, c.channel);
-      const calib::GyroCalibration& g = gyro_of(r, c.channel);
-      const double k = t.pivot_scale_V_per_dps;
-      for (const char* m : methods) {
-        const calib::Estimate& e = estimate(g, m);
-        const double err = e.value / k - 1.0;
-        s1[m] += err;
-        s2[m] += err * err;
-        se[m] += e.std_error / std::abs(k);
-        cov[m] += covers(e, k);
-      }
-      const auto& cal = *r.calibration;
-      line_err += g.least_squares.value / expected_straight_line(r, t, cal.t_s(cal.swing_begin),
+// Each method's errors against the as-built scale over 100 seeds of a board, and least
+// squares' against the straight line the as-built gyro draws over each swing.
+struct OverSeeds {
+  static constexpr int kSeeds = 100;  // an honest 95 % interval covers 95 +- 2.2 % of them
+  std::map<std::string, double> s1, s2, se;
+  std::map<std::string, int> cov;
+  double zb_max = 0.0, line_err = 0.0;
+  double mean(const std::string& m) const { return s1.at(m) / kSeeds; }
+  double sd(const std::string& m) const { return std::sqrt(s2.at(m) / kSeeds - mean(m) * mean(m)); }
+};
+
+constexpr const char* kMethods[] = {"histogram_mode", "least_squares", "total_least_squares",
+                                    "integrated"};
+
+OverSeeds over_seeds(const Case& c, bool zero_rate_scale) {
+  OverSeeds o;
+  for (int s = 1; s <= OverSeeds::kSeeds; ++s) {
+    const pipeline::TrialResult r =
+        trial_of(c.scene, static_cast<std::uint64_t>(s), zero_rate_scale);
+    const io::GyroTruth& t = truth_of(r, c.channel);
+    const calib::GyroCalibration& g = gyro_of(r, c.channel);
+    const double k = t.pivot_scale_V_per_dps;
+    for (const char* m : kMethods) {
+      const calib::Estimate& e = estimate(g, m);
+      const double err = e.value / k - 1.0;
+      o.s1[m] += err;
+      o.s2[m] += err * err;
+      o.se[m] += e.std_error / std::abs(k);
+      o.cov[m] += covers(e, k);
+    }
+    const auto& cal = *r.calibration;
+    o.line_err += g.least_squares.value / expected_straight_line(r, t, cal.t_s(cal.swing_begin),
                                                                  cal.t_s(cal.swing_end - 1)) -
                   1.0;
-      zb_max = std::max(zb_max, std::abs(g.zero_bias_V.value - t.rest_zero_rate_V));
-    }
-    // One simulation per board, whatever the number of seeds.
-    EXPECT_LE(physics_cache().simulations(), 2u);
-    std::printf("\n%s, %s (%d seeds, physics shared): error against the as-built scale, %%\n",
-                c.scene, c.channel, kSeeds);
-    std::printf("  %-20s %9s %9s %9s %9s\n", "method", "mean", "sd", "mean SE", "coverage");
-    for (const char* m : methods) {
-      const double mean = s1[m] / kSeeds, sd = std::sqrt(s2[m] / kSeeds - mean * mean);
-      std::printf("  %-20s %+9.4f %9.4f %9.4f %9.2f\n", m, 100 * mean, 100 * sd,
-                  100 * se[m] / kSeeds, static_cast<double>(cov[m]) / kSeeds);
-    }
-    const double sd_ls =
-        std::sqrt(s2["least_squares"] / kSeeds - std::pow(s1["least_squares"] / kSeeds, 2));
-    std::printf(
-        "  LS mean error against the straight line the as-built gyro draws over this swing"
-        " (its cubic nonlinearity and temperature coefficient): %+.4f %%; worst |ZB error| "
-        "%.4f mV\n",
-        100 * line_err / kSeeds, 1e3 * zb_max);
-    // Every interval honest: coverage of the as-built scale within [90, 99] %.
-    for (const char* m : methods) {
-      EXPECT_GE(cov[m], 90) << m;
-      EXPECT_LE(cov[m], 99) << m;
-    }
-    // LS unbiased for what it estimates: within 3 standard errors of the mean of that line.
-    EXPECT_LT(std::abs(line_err / kSeeds), 3.0 * sd_ls / std::sqrt(kSeeds));
-    EXPECT_LT(zb_max, 1e-3);
+    o.zb_max = std::max(o.zb_max, std::abs(g.zero_bias_V.value - t.rest_zero_rate_V));
   }
+  std::printf("\n%s, %s (%d seeds, physics shared, %s): error against the as-built scale, %%\n",
+              c.scene, c.channel, OverSeeds::kSeeds,
+              zero_rate_scale ? "Kc at zero rate" : "the line's slope");
+  std::printf("  %-20s %9s %9s %9s %9s\n", "method", "mean", "sd", "mean SE", "coverage");
+  for (const char* m : kMethods) {
+    std::printf("  %-20s %+9.4f %9.4f %9.4f %9.2f\n", m, 100 * o.mean(m), 100 * o.sd(m),
+                100 * o.se.at(m) / OverSeeds::kSeeds,
+                static_cast<double>(o.cov.at(m)) / OverSeeds::kSeeds);
+  }
+  std::printf(
+      "  LS mean error against the straight line the as-built gyro draws over this swing"
+      " (its cubic nonlinearity): %+.4f %%; worst |ZB error| %.4f mV\n",
+      100 * o.line_err / OverSeeds::kSeeds, 1e3 * o.zb_max);
+  return o;
+}
+
+TEST(GroundTruth, MonteCarloOverSeedsOnTheSimulatedRig) {
+  const double root_n = std::sqrt(static_cast<double>(OverSeeds::kSeeds));
+  for (const Case& c : kCases) {
+    SCOPED_TRACE(c.scene);
+    // The line's slope (--line-slope): every interval honest for the as-built scale, coverage
+    // within [90, 99] %, and least squares unbiased for what it estimates, the line: within 3
+    // standard errors of the mean of it.
+    const OverSeeds line = over_seeds(c, false);
+    for (const char* m : kMethods) {
+      EXPECT_GE(line.cov.at(m), 90) << m;
+      EXPECT_LE(line.cov.at(m), 99) << m;
+    }
+    EXPECT_LT(std::abs(line.line_err / OverSeeds::kSeeds), 3.0 * line.sd("least_squares") / root_n);
+    EXPECT_LT(line.zb_max, 1e-3);
+    // The default, Kc at zero rate: least squares and Deming unbiased for the as-built scale
+    // and their intervals honest, [90, 99] %. The histogram's and the integrated form's are
+    // wide here (mean SE 0.41 and 0.18 % against sds of 0.29 and 0.165 % on the IDG-500,
+    // 100 of 100 covered; docs/calibrate.md), so they are held to covering at least 90.
+    const OverSeeds zero_rate = over_seeds(c, true);
+    for (const char* m : kMethods) EXPECT_GE(zero_rate.cov.at(m), 90) << m;
+    for (const char* m : {"least_squares", "total_least_squares"}) {
+      EXPECT_LE(zero_rate.cov.at(m), 99) << m;
+      EXPECT_LT(std::abs(zero_rate.mean(m)), 3.0 * zero_rate.sd(m) / root_n) << m;
+    }
+  }
+  // One simulation per board, whatever the number of seeds and calibrations.
+  EXPECT_LE(physics_cache().simulations(), 2u);
 }
 
 TEST(GroundTruth, CountsInAnotherLayoutWithTheMappingOptionsGiveTheSameAnswer) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <cmath>
 
 namespace gyrorig::calib {
@@ -66,6 +67,60 @@ TEST(PotSlopeUncertainty, ALineGivesEveryMethodItsSlopesRelativeError) {
   EXPECT_EQ(given.swing, 0.003);
   EXPECT_EQ(given.pointwise, 0.003);
   EXPECT_EQ(given.half_swings, 0.003);
+}
+
+// Least squares corrected to zero rate: the linear coefficient b of V = a + b w + c w^3 fitted
+// by QR to a gyro V = Kc w against the rate reference w' = w p'(theta) / p'_d(theta) that a pot
+// whose coefficients are off by d gives, each coefficient's derivative of b by a central
+// difference, and sqrt(J C J') / b: the share of the pot in the zero-rate Kc, computed apart
+// from the hat-matrix weights. A decaying swing at a pot with curvature, so that weights
+// matter: the line's share differs from it by more than 5 %.
+TEST(PotSlopeUncertainty, TheZeroRateShareIsTheCubicFitsOwn) {
+  PotFit pot = cubic();
+  // The shape uncertain as well as the slope: the local slope's error then varies along the
+  // swing, which the two weightings see differently.
+  pot.coefficient_covariance = Eigen::Vector4d(1e-8, 1e-12, 1e-14, 1e-15).asDiagonal();
+  const Index n = 4000;
+  Eigen::VectorXd angle(n), omega(n);
+  for (Index i = 0; i < n; ++i) {
+    const double t = 0.01 * static_cast<double>(i), A = 40.0 * std::exp(-t / 15.0);
+    const double ph = 2.0 * M_PI * 0.76 * t;
+    angle(i) = A * std::cos(ph);
+    omega(i) = -A * 2.0 * M_PI * 0.76 * std::sin(ph) - A / 15.0 * std::cos(ph);
+  }
+  const auto slope = [](const Eigen::VectorXd& c, double th) {
+    return c(1) + 2.0 * c(2) * th + 3.0 * c(3) * th * th;
+  };
+  const auto zero_rate_b = [&](const Eigen::VectorXd& c) {
+    Eigen::MatrixXd X(n, 3);
+    Eigen::VectorXd V(n);
+    for (Index i = 0; i < n; ++i) {
+      const double w = omega(i) * slope(pot.coefficients, angle(i)) / slope(c, angle(i));
+      X.row(i) << 1.0, w, w * w * w;
+      V(i) = 2e-3 * omega(i);
+    }
+    return X.colPivHouseholderQr().solve(V)(1);
+  };
+  Eigen::VectorXd J(4);
+  for (Index j = 0; j < 4; ++j) {
+    const double h = 1e-3 * std::sqrt(pot.coefficient_covariance(j, j));
+    Eigen::VectorXd up = pot.coefficients, down = pot.coefficients;
+    up(j) += h;
+    down(j) -= h;
+    J(j) = (zero_rate_b(up) - zero_rate_b(down)) / (2.0 * h);
+  }
+  const double want =
+      std::sqrt(J.dot(pot.coefficient_covariance * J)) / zero_rate_b(pot.coefficients);
+  Swing sw;
+  sw.begin = 0;
+  sw.end = n;
+  const HalfSwingFit half;
+  const auto zero = zero_rate_pot_slope_uncertainty(pot, angle, omega, sw, {}, half, 0.0, {});
+  const auto line = pot_slope_uncertainty(pot, angle, omega, sw, {}, half, 0.0);
+  // The share takes each sample's slope error relative to the mean slope, not to its own: the
+  // pot's local slope varies by about 1 % over +-40 deg here, so they agree to 1 %.
+  EXPECT_NEAR(zero.swing / want, 1.0, 0.01);
+  EXPECT_GT(std::abs(line.swing / zero.swing - 1.0), 0.05);
 }
 
 }  // namespace

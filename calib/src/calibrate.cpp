@@ -53,6 +53,7 @@ ScaleEstimate signed_by(ScaleEstimate e, int sign) {
 // mode moves with c by the mean omega^2 of the samples in its bin.
 struct BendCorrections {
   ScaleCorrection line, integrated, histogram_mode;
+  ZeroRateWeights weights;  // the betas above, for the pot's share (pot_slope_uncertainty.hpp)
 };
 
 BendCorrections bend_corrections(const ZeroRateScale& z, const PaperScale& paper,
@@ -60,9 +61,9 @@ BendCorrections bend_corrections(const ZeroRateScale& z, const PaperScale& paper
   BendCorrections b;
   b.line = z.correction;
   const ReferenceSignals& sig = ref.signals;
-  b.integrated =
-      bend_correction(z, half_swing_cubic_beta_dps2(half, sig.omega_dps, sig.angle_deg, ref.fs_Hz),
-                      half.fit.kc_V_per_dps);
+  b.weights.beta_integrated_dps2 =
+      half_swing_cubic_beta_dps2(half, sig.omega_dps, sig.angle_deg, ref.fs_Hz);
+  b.integrated = bend_correction(z, b.weights.beta_integrated_dps2, half.fit.kc_V_per_dps);
   const Histogram& h = paper.histogram;
   const double lo = h.edges(h.modal_bin), hi = h.edges(h.modal_bin + 1);
   double sum_w2 = 0.0;
@@ -74,8 +75,9 @@ BendCorrections bend_corrections(const ZeroRateScale& z, const PaperScale& paper
     ++n;
   }
   b.histogram_mode = bend_correction(z, 0.0, paper.kc_V_per_dps);
+  if (n > 0) b.weights.histogram_mean_w2_dps2 = sum_w2 / static_cast<double>(n);
   if (n > 0 && paper.kc_V_per_dps != 0.0) {
-    b.histogram_mode.rel_std = z.cubic_std_error_V_per_dps3 * sum_w2 / static_cast<double>(n) /
+    b.histogram_mode.rel_std = z.cubic_std_error_V_per_dps3 * b.weights.histogram_mean_w2_dps2 /
                                std::abs(paper.kc_V_per_dps);
   }
   return b;
@@ -191,9 +193,18 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
       fit_half_swings({gyro.filtered_aligned, gyro.raw_aligned, sig.angle_deg, sig.omega_dps,
                        clip.found() ? ref.swing.begin : 0},
                       ref.pendulum, zb, lines.least_squares.intercept, ref.fs_Hz, opt.min_rate_dps);
+  const BendCorrections bend = opt.zero_rate_scale
+                                   ? bend_corrections(out.nonlinearity, paper, half, ref)
+                                   : BendCorrections{};
+  // Each method carries the pot's share of the Kc it reports: the line's, or corrected to
+  // zero rate that of the line and the cubic together.
   const PotSlopeUncertainty pot =
-      pot_slope_uncertainty(sig.pot, sig.angle_deg, sig.omega_dps, ref.swing, paper.pointwise.index,
-                            half, opt.pot_slope_rel_std);
+      opt.zero_rate_scale
+          ? zero_rate_pot_slope_uncertainty(sig.pot, sig.angle_deg, sig.omega_dps, ref.swing,
+                                            paper.pointwise.index, half, opt.pot_slope_rel_std,
+                                            bend.weights)
+          : pot_slope_uncertainty(sig.pot, sig.angle_deg, sig.omega_dps, ref.swing,
+                                  paper.pointwise.index, half, opt.pot_slope_rel_std);
   record_fits(paper, lines, half, pot, out);
   out.zero_bias_swing_shift_V =
       swing_bias_shift(lines.V, ref.omega_swing, lines.least_squares, zb, ref.fs_Hz);
@@ -211,9 +222,6 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
                                     ref.omega_swing);
   out.output_filter = estimate_output_filter(out.delay_s, ref.pendulum.pendulum.damped_period_s);
   out.pivot_axis_sign = g.pivot_axis_sign;
-  const BendCorrections bend = opt.zero_rate_scale
-                                   ? bend_corrections(out.nonlinearity, paper, half, ref)
-                                   : BendCorrections{};
   const auto to_dc_zero_rate = [&](const ScaleEstimate& e, const ScaleCorrection& zero_rate) {
     return signed_by(
         apply_correction(apply_correction(e, zero_rate), dc_correction(out.output_filter)),

@@ -1,25 +1,35 @@
 #include "pot_slope_uncertainty.hpp"
 
+#include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
+
+#include "normal_equations.hpp"
 
 namespace gyrorig::calib {
 
 using Eigen::Index;
 using Eigen::VectorXd;
 
-VectorXd local_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
-                              const std::vector<double>& w) {
+VectorXd weighted_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
+                                 const std::vector<double>& w) {
   const Index m = pot.coefficients.size();
   VectorXd g = VectorXd::Zero(m);
-  double sw = 0.0;
   for (std::size_t i = 0; i < theta.size(); ++i) {
     double p = 1.0;  // theta^(k-1)
     for (Index k = 1; k < m; ++k) {
       g(k) += w[i] * static_cast<double>(k) * p;
       p *= theta[i];
     }
-    sw += w[i];
   }
+  return g;
+}
+
+VectorXd local_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
+                              const std::vector<double>& w) {
+  double sw = 0.0;
+  for (const double x : w) sw += x;
+  const VectorXd g = weighted_slope_gradient(pot, theta, w);
   return sw > 0.0 ? VectorXd(g / sw) : g;
 }
 
@@ -64,6 +74,44 @@ PotSlopeUncertainty pot_slope_uncertainty(const PotFit& pot, const VectorXd& ang
   }
   u.pointwise = pot_slope_rel_std(pot, local_slope_gradient(pot, th, w));
   u.half_swings = pot_slope_rel_std(pot, secant_slope_gradient(pot, angle_deg, half));
+  return u;
+}
+
+PotSlopeUncertainty zero_rate_pot_slope_uncertainty(const PotFit& pot, const VectorXd& angle_deg,
+                                                    const VectorXd& omega_dps, const Swing& sw,
+                                                    const std::vector<Index>& pointwise_index,
+                                                    const HalfSwingFit& half, double given_rel_std,
+                                                    const ZeroRateWeights& z) {
+  PotSlopeUncertainty u;
+  if (!pot.from_table) {
+    u.swing = u.pointwise = u.half_swings = given_rel_std;
+    return u;
+  }
+  const Index n = sw.end - sw.begin;
+  double peak = 0.0;
+  for (Index i = sw.begin; i < sw.end; ++i) peak = std::max(peak, std::abs(omega_dps(i)));
+  if (n < 4 || peak == 0.0) return u;
+  Eigen::MatrixXd X(n, 3);
+  X.col(0).setOnes();
+  X.col(1) = omega_dps.segment(sw.begin, n) / peak;
+  X.col(2) = X.col(1).array().cube().matrix();
+  const Eigen::LDLT<Eigen::MatrixXd> G(gram(X));
+  const VectorXd vb = G.solve(Eigen::Vector3d::UnitY()), vc = G.solve(Eigen::Vector3d::UnitZ());
+  std::vector<double> th(static_cast<std::size_t>(n)), wb(th.size()), wc(th.size());
+  for (Index i = 0; i < n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    th[k] = angle_deg(sw.begin + i);
+    wb[k] = X(i, 1) * X.row(i).dot(vb);
+    wc[k] = X(i, 1) * X.row(i).dot(vc);
+  }
+  const VectorXd g_c = weighted_slope_gradient(pot, th, wc);
+  u.swing = pot_slope_rel_std(pot, weighted_slope_gradient(pot, th, wb));
+  u.half_swings = pot_slope_rel_std(pot, secant_slope_gradient(pot, angle_deg, half) -
+                                             z.beta_integrated_dps2 / (peak * peak) * g_c);
+  std::vector<double> th_pw, w_pw(pointwise_index.size(), 1.0);
+  for (Index i : pointwise_index) th_pw.push_back(angle_deg(i));
+  u.pointwise = pot_slope_rel_std(
+      pot, local_slope_gradient(pot, th_pw, w_pw) - z.histogram_mean_w2_dps2 / (peak * peak) * g_c);
   return u;
 }
 

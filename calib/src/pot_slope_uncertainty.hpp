@@ -16,6 +16,10 @@ struct PotSlopeUncertainty {
   double half_swings = 0.0;  // the integrated form: secants between turning points, by dtheta^2
 };
 
+// sum_i w_i d p'(theta_i) / d(coefficients): g_k = k sum_i w_i theta_i^(k-1).
+Eigen::VectorXd weighted_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
+                                        const std::vector<double>& w);
+
 // d(effective slope)/d(coefficients) for the mean local slope p'(theta) over samples with
 // weights w: g_k = k E_w[theta^(k-1)].
 Eigen::VectorXd local_slope_gradient(const PotFit& pot, const std::vector<double>& theta,
@@ -32,5 +36,23 @@ PotSlopeUncertainty pot_slope_uncertainty(const PotFit& pot, const Eigen::Vector
                                           const Eigen::VectorXd& omega_dps, const Swing& swing,
                                           const std::vector<Eigen::Index>& pointwise_index,
                                           const HalfSwingFit& half, double given_rel_std);
+
+// Corrected to zero rate (zero_rate_scale.hpp), each method's Kc also moves with the cubic c
+// fitted beside the line, and the pot's error reaches c too: a relative error e(theta) of the
+// rate reference moves the linear and the cubic coefficient of V = a + b u + C u^3
+// (u = omega / peak) by b sum wb_i e_i and b sum wc_i e_i, with wb_i = u_i hb_i and
+// wc_i = u_i hc_i from the fit's hat-matrix rows hb, hc. So least squares and Deming carry
+// the gradient of sum wb p' (the line's omega^2 weights overstate the pot's share: 0.23 % for
+// a spread of 0.185 % on the paper's IDG-300 rig, 100 of 100 covered), the integrated form its
+// secants' less beta_int / peak^2 times that of sum wc p', the histogram its pointwise one less
+// mean_w2 / peak^2 times it (beta_int: the half swings' regression of omega^3 on omega;
+// mean_w2: the mean omega^2 of the modal bin's samples; both deg^2/s^2).
+struct ZeroRateWeights {
+  double beta_integrated_dps2 = 0.0, histogram_mean_w2_dps2 = 0.0;
+};
+PotSlopeUncertainty zero_rate_pot_slope_uncertainty(
+    const PotFit& pot, const Eigen::VectorXd& angle_deg, const Eigen::VectorXd& omega_dps,
+    const Swing& swing, const std::vector<Eigen::Index>& pointwise_index, const HalfSwingFit& half,
+    double given_rel_std, const ZeroRateWeights& z);
 
 }  // namespace gyrorig::calib

@@ -85,9 +85,9 @@ cases:
       integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
   # --- reference_line_slope -------------------------------------------------------------------
-  # The reference with the calibration's default, Kc the slope of the line through the swing (no
-  # calibrate.zero_rate_scale): the gyro's 1 % FS cubic bend makes it steeper than the scale at
-  # zero rate, the truth. Expected: every method high by about 0.14 %, least squares' interval
+  # The reference with the calibration's default, Kc the slope of the line through the swing
+  # (calibrate.zero_rate_scale: false, written out): the gyro's 1 % FS cubic bend makes it
+  # steeper than the scale at zero rate, the truth. Expected: every method high by about 0.14 %, least squares' interval
   # missing the truth too often (below); the conclusion unchanged.
   # Measured (2026-12-16 12:35 UTC, 20 seeds): least squares -0.42 ... +0.64 %, coverage 0.85,
   # NEES 2.01 (too tight), interval 0.95 % wide; histogram -0.47 ... +1.12 %, coverage 0.95,
@@ -97,6 +97,7 @@ cases:
     scene: ../paper_idg500.yaml
     set:
       trial.release_deg: -40
+      calibrate.zero_rate_scale: false
     seeds: 20
     expect:
       verdict: out_of_spec
@@ -119,6 +120,7 @@ cases:
     scene: ../paper_idg500.yaml
     set:
       trial.release_deg: -40
+      calibrate.zero_rate_scale: false
     seeds: 20
     known_failure: true
     expect:
