@@ -161,6 +161,19 @@ TEST(ValidateCommand, BadSuiteFilesExit2AndWriteNothing) {
 namespace gyrorig {
 namespace {
 
+// Issue 20's references suite: the zero-rate Kc honest with every static reference, the
+// default's line slope failing coverage and NEES with each protractor (its three known
+// failures), and nothing passing unexpectedly. The counts follow the suite: update them with it
+// (scripts/measure_suite.py scenes/suites/references.yaml).
+TEST(ValidateCommand, TheReferencesSuiteGivesItsExpectedOutcomes) {
+  const auto r = run_gyrorig("validate " + shipped_suite("references.yaml"));
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("suite references: 10 cases, 0 failed, 3 expected failures, "
+                       "0 unexpected passes"),
+            std::string::npos)
+      << r.out;
+}
+
 // A gyro saturating at 100 deg/s (the swing peaks near 190): before clipped samples were left
 // out, least squares gave 1.618 mV/(deg/s) against the true 1.90 with no warning. The
 // interval's honesty is judged by the mean NEES in its chi-square band over the 2 seeds: an
