@@ -67,10 +67,15 @@ else()
   set(gyrorig_python_default OFF)
 endif()
 option(GYRORIG_PYTHON "Build the gyrorig Python module (python/)" ${gyrorig_python_default})
-if(GYRORIG_PYTHON)
-  # The module is a shared object that links the static libraries: they need -fPIC.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(GYRORIG_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "GYRORIG_PYTHON=ON needs Debian's python3-dev and pybind11-dev "
+                      "(bash scripts/setup.sh all), or configure with -DGYRORIG_PYTHON=OFF")
 endif()
+# The module is a shared object that links the static libraries, so they need -fPIC. Always on,
+# module or not: the main job's build (the `main` preset, no module) and the test command's
+# (the `release` preset) share build/release, and the test command then reuses every object
+# the main job compiled instead of compiling them all again.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(core)
 add_subdirectory(sim)

@@ -74,6 +74,11 @@ add_test(NAME layering.includes_follow_the_layers
 # The size limits: files within 500 lines, functions within 80 (tests/check_sizes.sh).
 add_test(NAME sizes.files_and_functions_within_their_limits
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_sizes.sh)
+# The first run's packages: the main set configures, and holds everything the command includes
+# and links (tests/first_run_test.sh).
+add_test(NAME first_run.main_set_builds_the_command
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/first_run_test.sh ${PROJECT_BINARY_DIR}
+                 ${PROJECT_SOURCE_DIR})
 
 # The examples run and say what they should.
 if(TARGET calibrate_in_memory)
