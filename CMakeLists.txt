@@ -90,6 +90,19 @@ add_subdirectory(sweep)
 add_subdirectory(dataset)
 add_subdirectory(validate)
 add_subdirectory(app)
+# Precompiled where it measurably paid in a clean build (docs/performance.md, "The first run"):
+# calib's Eigen, and the libraries above io whose units nearly all include Eigen, nlohmann/json
+# and yaml-cpp (app also CLI11 and fmt). Not sim (Simbody in 4 of its 9 units: the header cost
+# more to precompile than it saved), scenes and pipeline (gains within the noise), nor sensors
+# (GCC 12's -Warray-bounds false positive in std::string's move, char_traits.h, is no longer
+# silenced as a system header's when that header comes in through the precompiled one).
+gyrorig_precompile(gyrorig_calib <Eigen/Dense>)
+gyrorig_precompile(gyrorig_io <Eigen/Core> <nlohmann/json.hpp>)
+foreach(library sweep dataset validate)
+  gyrorig_precompile(gyrorig_${library} <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h>)
+endforeach()
+gyrorig_precompile(gyrorig_app <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <CLI/CLI.hpp>
+                   <fmt/core.h>)
 if(GYRORIG_PYTHON)
   add_subdirectory(python)
 endif()

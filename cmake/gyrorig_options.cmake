@@ -17,3 +17,23 @@ endfunction()
 function(gyrorig_simbody_cxx17 target)
   set_target_properties(${target} PROPERTIES CXX_STANDARD 17)
 endfunction()
+
+# Precompiled headers for the heavy third-party headers most of a library's units include
+# (docs/performance.md, "The first run"): a clean build, such as the main job's on a fresh
+# machine, parses Eigen, nlohmann/json, CLI11, yaml-cpp or Simbody once per library instead
+# of once per unit. Off by default under a compiler launcher: ccache caches no unit built
+# against a precompiled header unless its sloppiness allows pch_defines and time_macros, and
+# with a warm cache a rebuild parses nothing anyway.
+if(CMAKE_CXX_COMPILER_LAUNCHER OR DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+  set(gyrorig_pch_default OFF)
+else()
+  set(gyrorig_pch_default ON)
+endif()
+option(GYRORIG_PCH "Precompile each library's heaviest third-party headers" ${gyrorig_pch_default})
+
+# target's precompiled headers (the <...> given), when GYRORIG_PCH is on.
+function(gyrorig_precompile target)
+  if(GYRORIG_PCH)
+    target_precompile_headers(${target} PRIVATE ${ARGN})
+  endif()
+endfunction()
