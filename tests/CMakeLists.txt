@@ -79,6 +79,9 @@ add_test(NAME sizes.files_and_functions_within_their_limits
 add_test(NAME first_run.main_set_builds_the_command
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/first_run_test.sh ${PROJECT_BINARY_DIR}
                  ${PROJECT_SOURCE_DIR})
+# scripts/bench.sh's table of figures beside their targets, on made-up results (nothing timed).
+add_test(NAME bench.table_beside_targets
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_table_test.py)
 
 # The examples run and say what they should.
 if(TARGET calibrate_in_memory)
