@@ -36,10 +36,13 @@ echo "sweep_cases $(($(wc -l <"$results/sweep/results.csv") - 1))" >>"$results/p
 echo "render_ms $(wall_ms "$bin" render --out "$results/render")" >>"$results/process.txt"
 echo "render_frames $(find "$results/render/frames" -name 'frame_*.png' | wc -l)" \
   >>"$results/process.txt"
-# A trial as a user runs it: simulate, then calibrate, numbers only.
-echo "trial_ms $(wall_ms bash -c "'$bin' simulate --no-figures --out '$results/trial' &&
-                                  '$bin' calibrate '$results/trial' --no-figures -q")" \
-  >>"$results/process.txt"
+# A trial as a user runs it: simulate, then calibrate, numbers only; the median of 5, as a
+# third of a second is within one other process's reach on a shared machine.
+for _ in 1 2 3 4 5; do
+  rm -rf "$results/trial"
+  wall_ms bash -c "'$bin' simulate --no-figures --out '$results/trial' &&
+                   '$bin' calibrate '$results/trial' --no-figures -q"
+done | sort -n | sed -n 3p | sed 's/^/trial_ms /' >>"$results/process.txt"
 # Its peer, a numpy/scipy script of the same trial, where the repository has one and this
 # python3 can run it; otherwise bench_table.py says which of the two is missing.
 scipy_script=bench/trial_scipy.py

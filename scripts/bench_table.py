@@ -109,10 +109,12 @@ def figure(kind, runs, process):
     if kind == "sweep_process":
         cases, ms = process_value(process, "sweep_cases"), process_value(process, "sweep_ms")
         return cases / (ms / 1e3), f"{cases:.0f} cases in {ms / 1e3:.2f} s"
-    if kind == "sweep_engine":
-        return bench_value(runs, "bench_sweep", "BM_SensorOnlySweep/2", "cases_per_s"), ""
-    if kind == "rig_sweep":
-        return bench_value(runs, "bench_sweep", "BM_RigSweep/2", "cases_per_s"), ""
+    if kind in ("sweep_engine", "rig_sweep"):
+        name = "BM_SensorOnlySweep/2" if kind == "sweep_engine" else "BM_RigSweep/2"
+        rate = bench_value(runs, "bench_sweep", name, "cases_per_s")
+        # The CPU a case costs does not move with the machine's load; the wall-clock rate does.
+        cpu_ms = bench_value(runs, "bench_sweep", name, "cpu_ms_per_case")
+        return rate, f"{cpu_ms:.1f} ms of CPU a case: {2e3 / cpu_ms:.0f} cases/s on 2 idle cores"
     if kind == "physics_ratio":
         simbody = bench_value(runs, "bench_sim", "BM_Swing60s/6", "cpu_time")
         limit = bench_value(runs, "bench_one_dof", "BM_OneDofRk4", "cpu_time")

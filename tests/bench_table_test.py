@@ -21,8 +21,10 @@ def entry(name, family, real_ms, cpu_ms, **counters):
 BENCHES = {
     "bench_sweep": [
         entry("BM_SensorOnlySweep/1/iterations:1/real_time", 0, 7000, 7000, cases_per_s=28.0),
-        entry("BM_SensorOnlySweep/2/iterations:1/real_time", 0, 2000, 2000, cases_per_s=100.0),
-        entry("BM_RigSweep/2/iterations:1/real_time", 1, 4000, 4000, cases_per_s=12.5),
+        entry("BM_SensorOnlySweep/2/iterations:1/real_time", 0, 2000, 2000, cases_per_s=100.0,
+              cpu_ms_per_case=25.0),
+        entry("BM_RigSweep/2/iterations:1/real_time", 1, 4000, 4000, cases_per_s=12.5,
+              cpu_ms_per_case=160.0),
     ],
     # BM_Swing60s/6 alone (family 0), then again inside its range (family 1) at another time.
     "bench_sim": [entry("BM_Swing60s/6", 0, 130, 120), entry("BM_Swing60s/6", 1, 999, 999)],
@@ -57,10 +59,12 @@ class BenchTable(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertEqual(self.row(r.stdout, "sweep, whole process")[1:5],
                          ["50 cases/s", ">= 40 cases/s", "1.25", "meets"])
-        self.assertEqual(self.row(r.stdout, "sweep, in-process engine")[1:5],
-                         ["100 cases/s", ">= 80 cases/s", "1.25", "meets"])
-        self.assertEqual(self.row(r.stdout, "rig sweep")[1:5],
-                         ["12.5 cases/s", ">= 20 cases/s", "0.62", "MISSES"])
+        self.assertEqual(self.row(r.stdout, "sweep, in-process engine")[1:6],
+                         ["100 cases/s", ">= 80 cases/s", "1.25", "meets",
+                          "25.0 ms of CPU a case: 80 cases/s on 2 idle cores"])
+        self.assertEqual(self.row(r.stdout, "rig sweep")[1:6],
+                         ["12.5 cases/s", ">= 20 cases/s", "0.62", "MISSES",
+                          "160.0 ms of CPU a case: 12 cases/s on 2 idle cores"])
         # CPU time over CPU time, the first BM_Swing60s/6 only: 120 / 12.
         self.assertEqual(self.row(r.stdout, "physics against its 1-DOF limit")[1:5],
                          ["10 x", "<= 5 x", "2.00", "MISSES"])
