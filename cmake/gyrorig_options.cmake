@@ -23,8 +23,10 @@ endfunction()
 # machine, parses Eigen, nlohmann/json, CLI11, yaml-cpp or Simbody once per library instead
 # of once per unit. Off by default under a compiler launcher: ccache caches no unit built
 # against a precompiled header unless its sloppiness allows pch_defines and time_macros, and
-# with a warm cache a rebuild parses nothing anyway.
-if(CMAKE_CXX_COMPILER_LAUNCHER OR DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER})
+# with a warm cache a rebuild parses nothing anyway. On by default only where it was measured
+# and checked (g++, no sanitizers): clang's fuzz build and the sanitizer builds keep plain units.
+if(CMAKE_CXX_COMPILER_LAUNCHER OR DEFINED ENV{CMAKE_CXX_COMPILER_LAUNCHER}
+   OR NOT CMAKE_CXX_COMPILER_ID STREQUAL "GNU" OR GYRORIG_SANITIZE OR GYRORIG_FUZZ)
   set(gyrorig_pch_default OFF)
 else()
   set(gyrorig_pch_default ON)
