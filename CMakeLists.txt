@@ -67,10 +67,15 @@ else()
   set(gyrorig_python_default OFF)
 endif()
 option(GYRORIG_PYTHON "Build the gyrorig Python module (python/)" ${gyrorig_python_default})
-if(GYRORIG_PYTHON)
-  # The module is a shared object that links the static libraries: they need -fPIC.
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(GYRORIG_PYTHON AND NOT (Python3_FOUND AND pybind11_FOUND))
+  message(FATAL_ERROR "GYRORIG_PYTHON=ON needs Debian's python3-dev and pybind11-dev "
+                      "(bash scripts/setup.sh all), or configure with -DGYRORIG_PYTHON=OFF")
 endif()
+# The module is a shared object that links the static libraries, so they need -fPIC. Always on,
+# module or not: the main job's build (the `main` preset, no module) and the test command's
+# (the `release` preset) share build/release, and the test command then reuses every object
+# the main job compiled instead of compiling them all again.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 add_subdirectory(core)
 add_subdirectory(sim)
@@ -85,6 +90,19 @@ add_subdirectory(sweep)
 add_subdirectory(dataset)
 add_subdirectory(validate)
 add_subdirectory(app)
+# Precompiled where it measurably paid in a clean build (docs/performance.md, "The first run"):
+# calib's Eigen, and the libraries above io whose units nearly all include Eigen, nlohmann/json
+# and yaml-cpp (app also CLI11 and fmt). Not sim (Simbody in 4 of its 9 units: the header cost
+# more to precompile than it saved), scenes and pipeline (gains within the noise), nor sensors
+# (GCC 12's -Warray-bounds false positive in std::string's move, char_traits.h, is no longer
+# silenced as a system header's when that header comes in through the precompiled one).
+gyrorig_precompile(gyrorig_calib <Eigen/Dense>)
+gyrorig_precompile(gyrorig_io <Eigen/Core> <nlohmann/json.hpp>)
+foreach(library sweep dataset validate)
+  gyrorig_precompile(gyrorig_${library} <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h>)
+endforeach()
+gyrorig_precompile(gyrorig_app <Eigen/Core> <nlohmann/json.hpp> <yaml-cpp/yaml.h> <CLI/CLI.hpp>
+                   <fmt/core.h>)
 if(GYRORIG_PYTHON)
   add_subdirectory(python)
 endif()
