@@ -43,7 +43,7 @@ OneDof one_dof(const RigModel& model) {
   const auto& pivot = model.spec().pivot;
   return {c.inertia_pivot_kg_m2,
           c.mass_kg * c.gravity_effective_m_s2 * c.com_distance_m,
-          c.rest_angle_deg * gyrorig::core::kPi / 180.0,
+          gyrorig::core::deg_to_rad(c.rest_angle_deg),
           pivot.viscous_Nms_per_rad,
           pivot.air_drag_Nms2_per_rad2,
           pivot.coulomb_Nm};
@@ -70,7 +70,7 @@ TruthTrace swing(const OneDof& p, const RigModel& model, const TrialSpec& trial)
   tr.alpha_rad_s2.resize(n);
   tr.imu_w_I_rad_s.resize(n);
   tr.imu_f_I_m_s2.resize(n);
-  double theta = trial.release_deg * gyrorig::core::kPi / 180.0, omega = 0.0;
+  double theta = gyrorig::core::deg_to_rad(trial.release_deg), omega = 0.0;
   for (std::size_t k = 0; k < n; ++k) {
     const double alpha = p.alpha(theta, omega);
     tr.t_s[k] = static_cast<double>(k) * h_s;
