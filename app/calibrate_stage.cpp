@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "camera_stage.hpp"
 #include "commands.hpp"
@@ -20,6 +23,20 @@ namespace gyrorig::app {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+namespace {
+
+// Said when the logger's clock is off beyond the tolerance the budget would have assumed.
+std::string clock_note(const calib::LoggerClock& c, double tolerance_ppm) {
+  if (std::abs(c.rate_error_ppm()) <= tolerance_ppm) return "";
+  return fmt::format(
+      "note: the logger's clock runs {:+.1f} ppm (+-{:.1f}) against the camera's, beyond "
+      "+-{:.1f} ppm (--clock-tolerance-ppm); every time was put on the camera's clock before "
+      "calibrating",
+      c.rate_error_ppm(), c.rate_std * 1e6, tolerance_ppm);
+}
+
+}  // namespace
+
 calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& li,
                                           const calib::CalibrationOptions& method) {
   try {
@@ -31,10 +48,11 @@ calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& li,
 
 json write_calibration(const fs::path& dir, const fs::path& out, const pipeline::LoadedInputs& li,
                        const calib::CalibrationResult& result, const CalibrateOptions& options,
-                       bool write_figures) {
+                       bool write_figures, const CameraEvidence* camera) {
   json j = io::calibration_json(li.sources, result, options.method);
-  if (options.camera) {
-    for (const auto& c : calibrate_against_camera(dir, li, result)) {
+  if (camera) {
+    j["logger_clock"] = logger_clock_json(camera->clock);
+    for (const auto& c : calibrate_against_camera(dir, camera->track, li, result)) {
       json cam = io::estimate_json(c.scale.kc_V_per_dps);
       cam.update(camera_json(c.scale));
       j["gyros"][c.gyro]["scale_V_per_dps"]["camera"] = cam;
@@ -67,20 +85,28 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
   io::InputMapping mapping = options.mapping;
   if (options.mapping_file)
     mapping = io::merge_mappings(io::read_mapping_file(*options.mapping_file), mapping);
-  const pipeline::LoadedInputs li = pipeline::load_calibration_inputs(dir, mapping);
-  std::string note;
+  pipeline::LoadedInputs li = pipeline::load_calibration_inputs(dir, mapping);
+  std::vector<std::string> notes;
+  std::optional<CameraEvidence> camera;
   if (options.camera) {
     require_camera_files(dir);
-    note = check_frames_match_recording(dir);
+    notes.push_back(check_frames_match_recording(dir));
+    camera = camera_evidence(dir, li);
+    // Every rate the calibration sees is then true to the camera's clock, whatever the
+    // logger's crystal did (issue 20, item 8).
+    li.input = calib::on_outside_clock(li.input, camera->clock);
+    notes.push_back(clock_note(camera->clock, options.method.clock_tolerance_ppm));
   }
   const calib::CalibrationResult result = calibrate_inputs(li, options.method);
   add_file_inputs(out, li.files_read);
   if (options.mapping_file) add_file_inputs(out, {*options.mapping_file});
   if (options.camera) add_file_inputs(out, {dir / io::kCameraJson, dir / io::kFramesCsv});
-  json j =
-      write_calibration(dir, out.staging() / target.filename(), li, result, options, write_figures);
+  json j = write_calibration(dir, out.staging() / target.filename(), li, result, options,
+                             write_figures, camera ? &*camera : nullptr);
   out.publish();
-  if (!note.empty()) fmt::print(stderr, "gyrorig: {}\n", note);
+  for (const std::string& note : notes) {
+    if (!note.empty()) fmt::print(stderr, "gyrorig: {}\n", note);
+  }
   return j;
 }
 

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "camera_stage.hpp"
 #include "gyrorig/calib/calibrate.hpp"
 #include "gyrorig/io/mapping_file.hpp"
 #include "gyrorig/pipeline/calibration_inputs.hpp"
@@ -20,7 +21,9 @@ struct CalibrateOptions {
   // Default DIR/calibration.json; the figures go beside it, and its folder is published as a
   // whole (io/output_folder.hpp).
   std::optional<std::filesystem::path> out;
-  bool camera = false;  // also fit Kc against DIR's frames (app/camera_stage.hpp)
+  // Also fit Kc against DIR's frames, and put every time on the camera's clock first
+  // (app/camera_stage.hpp).
+  bool camera = false;
 };
 
 // Reads DIR's recording (or the mapped files), calibrates, writes the JSON (atomically; and
@@ -33,12 +36,13 @@ nlohmann::json calibrate_directory(const std::filesystem::path& dir,
 calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& inputs,
                                           const calib::CalibrationOptions& method);
 
-// Writes the calibration JSON `out` for a calibration already made, with the camera fit
-// against DIR's frames (options.camera) and, with write_figures, the PNG figures beside it;
-// returns the JSON.
+// Writes the calibration JSON `out` for a calibration already made, with the logger's clock
+// and the camera fit against DIR's frames when `camera` is given and, with write_figures, the
+// PNG figures beside it; returns the JSON.
 nlohmann::json write_calibration(const std::filesystem::path& dir, const std::filesystem::path& out,
                                  const pipeline::LoadedInputs& inputs,
                                  const calib::CalibrationResult& result,
-                                 const CalibrateOptions& options, bool write_figures);
+                                 const CalibrateOptions& options, bool write_figures,
+                                 const CameraEvidence* camera = nullptr);
 
 }  // namespace gyrorig::app

@@ -25,16 +25,32 @@ void require_camera_files(const fs::path& dir) {
   }
 }
 
-std::vector<CameraCalibration> calibrate_against_camera(const fs::path& dir,
-                                                        const pipeline::LoadedInputs& li,
-                                                        const calib::CalibrationResult& r) {
+CameraEvidence camera_evidence(const fs::path& dir, const pipeline::LoadedInputs& li) {
   require_camera_files(dir);
-  OpticalTrack track;
+  CameraEvidence out;
   try {
-    track = track_frames(dir);
+    out.track = track_frames(dir);
   } catch (const InputError& e) {
     throw InputError(std::string(e.what()) + " (" + kHowToMake + ")");
   }
+  const auto nf = static_cast<Eigen::Index>(out.track.t_s.size());
+  calib::ClockFitInput in;
+  in.frame_t_s = Eigen::Map<const Eigen::VectorXd>(out.track.t_s.data(), nf);
+  in.theta_deg = Eigen::Map<const Eigen::VectorXd>(out.track.theta_deg.data(), nf);
+  in.t_s = li.input.t_s;
+  in.pot_V = li.input.pot_V;
+  try {
+    out.clock = calib::fit_logger_clock(in);
+  } catch (const core::InputError& e) {
+    throw InputError((dir / "frames.csv").string() + ": the logger's clock: " + e.what());
+  }
+  return out;
+}
+
+std::vector<CameraCalibration> calibrate_against_camera(const fs::path& dir,
+                                                        const OpticalTrack& track,
+                                                        const pipeline::LoadedInputs& li,
+                                                        const calib::CalibrationResult& r) {
   const auto nf = static_cast<Eigen::Index>(track.t_s.size());
   calib::CameraReferenceInput in;
   in.frame_t_s = Eigen::Map<const Eigen::VectorXd>(track.t_s.data(), nf);
@@ -65,6 +81,18 @@ json camera_json(const calib::CameraScale& s) {
           {"gyro_noise_V2s", s.gyro_noise_V2s},
           {"optical_noise_Vs", s.optical_noise_Vs},
           {"tau_intervals", s.tau_intervals}};
+}
+
+json logger_clock_json(const calib::LoggerClock& c) {
+  return {{"reference", "the camera's frame times (frames.csv), through the pot's angle"},
+          {"rate_error_ppm", c.rate_error_ppm()},
+          {"rate_error_std_ppm", c.rate_std * 1e6},
+          {"offset_s", c.offset_s},
+          {"frames_used", c.frames_used},
+          {"frames_rejected", c.frames_rejected},
+          {"residual_rms_deg", c.residual_rms_deg},
+          {"tau_frames", c.tau_frames},
+          {"times_corrected", true}};
 }
 
 }  // namespace gyrorig::app

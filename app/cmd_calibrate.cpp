@@ -186,7 +186,7 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
       ->group(g_m);
   cmd->add_option("--clock-tolerance-ppm", o.clock_tolerance_ppm,
                   "The logger's clock rate within +- this, for the uncertainty budget "
-                  "(assumed: a common crystal's 50 ppm)")
+                  "(assumed: a common crystal's 50 ppm); with --camera, the camera's clock")
       ->capture_default_str()
       ->check(domain_validator(io::domain::kClockTolerancePpm))
       ->group(g_m);
@@ -196,7 +196,9 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
       ->group(g_m);
   cmd->add_flag("--camera", a->options.camera,
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "
-                "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`)")
+                "camera.json, frames/ from `gyrorig simulate --frames` or `gyrorig render`), "
+                "after timing the logger's clock by the frames' times and putting every time "
+                "on the camera's clock (calibration.json logger_clock)")
       ->group(g_m);
 }
 

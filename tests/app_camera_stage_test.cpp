@@ -108,6 +108,54 @@ TEST(CameraStage, CalibratesAgainstTheRenderedFramesAndNeedsThem) {
   EXPECT_FALSE(plain["gyros"]["idg300_gyro_y"]["scale_V_per_dps"].contains("camera"));
 }
 
+// Issue 20, item 8: a logger whose crystal runs 1 % slow makes every Kc 1 % low, and nothing
+// in the recording shows it. The camera's frame times show it: the logger's rate must come out
+// within 4 of its own standard errors of 1 / 1.01, and every pot method's Kc within the issue's
+// 0.05 % of what the same seed gives with an exact logger clock (the same noise draws, so what
+// is left is the clock fit's ~15 ppm and where the samples fall). Without --camera the same
+// folder is ~1 % low, so the comparison can fail.
+TEST(CameraStage, TimesASlowLoggerClockByTheFramesAndCorrectsEveryKc) {
+  testing::TempDir slow("camera_clock_slow"), exact("camera_clock_exact");
+  const std::string scene = std::string(GYRORIG_TEST_DATA_DIR) + "/../../scenes/paper_idg500.yaml";
+  const std::string common = " --seed 3 --no-figures --set trial.release_deg=-40";
+  auto sim = testing::run_gyrorig("simulate " + scene + " --out " + slow.str() + common +
+                                  " --frames --set sensors.logger.clock_drift_ppm=10000");
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  sim = testing::run_gyrorig("simulate " + scene + " --out " + exact.str() + common +
+                             " --set sensors.logger.clock_drift_ppm=0");
+  ASSERT_EQ(sim.status, 0) << sim.err;
+  const auto plain = testing::run_gyrorig("calibrate " + slow.str() + " --no-figures -q");
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  const json uncorrected = json::parse(testing::read_text(slow.path() / "calibration.json"));
+  const auto cal = testing::run_gyrorig("calibrate " + slow.str() + " --camera --no-figures -q");
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  EXPECT_NE(cal.err.find("beyond +-50.0 ppm"), std::string::npos) << cal.err;
+  ASSERT_EQ(testing::run_gyrorig("calibrate " + exact.str() + " --no-figures -q").status, 0);
+  const json c = json::parse(testing::read_text(slow.path() / "calibration.json"));
+  const json e = json::parse(testing::read_text(exact.path() / "calibration.json"));
+
+  const json& clock = c.at("logger_clock");
+  const double ppm = clock.at("rate_error_ppm"), u_ppm = clock.at("rate_error_std_ppm");
+  EXPECT_LT(u_ppm, 50.0);
+  EXPECT_NEAR(ppm, (1.0 / 1.01 - 1.0) * 1e6, 4.0 * u_ppm);
+  const auto kc = [](const json& j, const char* method) {
+    return j.at("gyros")
+        .at("idg500_gyro_y")
+        .at("scale_V_per_dps")
+        .at(method)
+        .at("value")
+        .get<double>();
+  };
+  for (const char* m : {"least_squares", "total_least_squares", "integrated"}) {
+    EXPECT_NEAR(kc(c, m) / kc(e, m), 1.0, 5e-4) << m;
+    EXPECT_LT(kc(uncorrected, m) / kc(e, m), 1.0 - 9e-3) << m;
+  }
+  bool fit_line = false;
+  for (const json& line : c.at("gyros").at("idg500_gyro_y").at("uncertainty_budget").at("lines"))
+    fit_line = fit_line || line.at("source") == "clock_fit";
+  EXPECT_TRUE(fit_line);
+}
+
 TEST(CameraStage, RequireCameraFilesNamesWhatIsMissing) {
   testing::TempDir dir("camera_files");
   try {

@@ -136,6 +136,8 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
   b.bend_applied = ref.options.zero_rate_scale;
   b.bend_shift_pct = out.nonlinearity.slope_shift_pct;
   b.clock_tolerance_ppm = ref.options.clock_tolerance_ppm;
+  b.clock_fit_rel_std = in.clock_fit_rel_std;
+  b.clock_fit_dof = in.clock_fit_dof;
   return uncertainty_budget(b);
 }
 

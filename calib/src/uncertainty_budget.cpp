@@ -122,10 +122,17 @@ void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
                                      num(in.bend_shift_pct, "%.4f") +
                                      " % above the scale at zero rate (zero_rate_scale)"));
   }
+  const std::string whose =
+      in.clock_fit_rel_std ? "the camera's clock, which timed the logger's," : "the logger's clock";
   out.push_back(line("clock", "B", "rectangular", in.clock_tolerance_ppm * 1e-6 / std::sqrt(3.0),
                      "1", kc, kInf,
-                     "the logger's clock within +-" + num(in.clock_tolerance_ppm, "%.1f") +
+                     whose + " within +-" + num(in.clock_tolerance_ppm, "%.1f") +
                          " ppm (clock_tolerance_ppm): every reference rate reads as much off"));
+  if (in.clock_fit_rel_std) {
+    out.push_back(line("clock_fit", "A", "normal", *in.clock_fit_rel_std, "1", kc, in.clock_fit_dof,
+                       "the logger's rate against the camera's frame times: the fit's "
+                       "standard error (logger_clock)"));
+  }
   // The delay is where the correlation peaks, so Kc is first-order insensitive to a residual
   // lag d: the line of omega(t - d) on omega(t) has the slope cos(2 pi f d) ~ 1 - (2 pi f d)^2/2.
   // Assumed: within +-0.05 sample, rectangular; the parabola-refined peak finds a shifted copy

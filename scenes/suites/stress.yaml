@@ -35,8 +35,11 @@
 # tests/app_cmd_validate_test.cpp tell). Their causes, each case's comment saying which:
 # - The logger's clock drift (clock_drift_1e4ppm): the logger's clock is the recording's only
 #   time base, so the pot's rate reads 1 % high against the gyro and every Kc is 1 % low, and
-#   nothing in the recording can show it; no interval covers. It would take an outside time base
-#   (a second clock, the camera's frame times) to correct.
+#   nothing in the recording can show it; no interval covers. An outside time base corrects it:
+#   `gyrorig calibrate DIR --camera` times the logger by the frames' clock and puts every time
+#   on it (docs/calibrate.md "The logger's clock, timed by the camera": on this case's trial,
+#   every pot method within 0.01 % of the exact clock's Kc, tests/app_camera_stage_test.cpp).
+#   A validation suite draws no frames, so here it stays a known failure.
 # - The default calibration's line slope (reference_line_slope): least squares' interval is
 #   too tight for the DC scale by the cubic's share.
 # - Intervals too wide (NEES below the band, every one covering): the histogram's when the
@@ -570,9 +573,9 @@ cases:
       zero_bias_err_mV: {abs_max: 0.5}
   # Known failure: least squares coverage 0.00, histogram coverage 0.40, integrated coverage
   # 0.00, least squares NEES 16.39 (too tight), histogram NEES 5.07 (too tight), integrated NEES
-  # 19.75 (too tight). Why: the calibration does not model the logger's clock drift and cannot
+  # 19.75 (too tight). Why: without frames the calibration cannot see the logger's clock drift
   # (see the top): it neither corrects Kc, widens its interval nor says the result is
-  # unreliable.
+  # unreliable. With the camera's frames it does (`calibrate --camera`).
   - name: clock_drift_1e4ppm_known_failure
     scene: ../paper_idg500.yaml
     set:

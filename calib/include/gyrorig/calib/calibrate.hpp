@@ -64,6 +64,11 @@ struct CalibrationInput {
   // stated eccentricity (the uncertainty budget's reference lines).
   bool reference_is_encoder = false;
   std::optional<double> reference_eccentricity_arcsec;
+  // Set when the times were moved onto an outside clock (logger_clock.hpp): that fit's
+  // relative standard uncertainty of the logger's rate and its degrees of freedom. The
+  // budget's clock line is then the outside clock's tolerance, and this fit a line of its own.
+  std::optional<double> clock_fit_rel_std;
+  double clock_fit_dof = 0.0;
 };
 
 struct CalibrationOptions {

@@ -65,6 +65,10 @@ struct BudgetInput {
   bool bend_applied = false;
   double bend_shift_pct = 0.0;  // the line's slope above the scale at zero rate
   double clock_tolerance_ppm = 0.0;
+  // The times corrected against an outside clock (CalibrationInput::clock_fit_rel_std): the
+  // tolerance above is then that clock's, and the rate fit's own uncertainty a Type A line.
+  std::optional<double> clock_fit_rel_std;
+  double clock_fit_dof = 0.0;
 };
 
 // Throws core::InputError for a zero or non-finite Kc, a swing without spread, or a negative
