@@ -6,12 +6,12 @@
 #include <cmath>
 #include <unsupported/Eigen/FFT>
 
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/sensors/allan.hpp"
 #include "gyrorig/sensors/data_logger.hpp"
 #include "gyrorig/sensors/presets.hpp"
 #include "gyrorig/sensors/sensors.hpp"
-#include "gyrorig/core/error.hpp"
 #include "support/sensors_fixtures.hpp"
 
 namespace gyrorig::sensors {
@@ -103,6 +103,21 @@ TEST(RateGyro, NonlinearityIsTheBestStraightLineDeviation) {
   // At zero rate the slope is the as-built sensitivity.
   EXPECT_NEAR((v[n / 2 + 1] - v[n / 2 - 1]) / (r[n / 2 + 1] - r[n / 2 - 1]), s, 1e-9);
   EXPECT_NEAR(v[n / 2], z, 1e-15);
+}
+
+// IEEE Std 952's asymmetry: the slopes for positive and negative rates, from the outputs at
+// +-w about the zero-rate output, differ by exactly a = (K+ - K-) / K of their mean.
+TEST(RateGyro, AsymmetryIsTheDifferenceOfThePositiveAndNegativeSlopes) {
+  BoardSpec b = ideal_board();
+  b.gyro.axes[1].scale_asymmetry_ppm = 3000.0;
+  const double s = b.gyro.axes[1].scale_V_per_dps, z = b.gyro.axes[1].zero_rate_V;
+  const double up = RateGyro(b, 1, 2000.0).measure(spinning({0, 120, 0}), 1).V[5];
+  const double down = RateGyro(b, 1, 2000.0).measure(spinning({0, -120, 0}), 1).V[5];
+  const double k_plus = (up - z) / 120.0, k_minus = (z - down) / 120.0;
+  EXPECT_NEAR((k_plus - k_minus) / s * 1e6, 3000.0, 1e-6);
+  EXPECT_NEAR((k_plus + k_minus) / 2.0, s, 1e-15);  // the mean slope stays the as-built scale
+  b.gyro.axes[1].scale_asymmetry_ppm = 2e5;         // beyond +-10 %: refused
+  EXPECT_THROW(RateGyro(b, 1, 2000.0), core::InputError);
 }
 
 TEST(RateGyro, SaturatesAtFullScaleAndClipsAtTheRails) {

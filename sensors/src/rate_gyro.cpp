@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/sensors/sensors.hpp"
 #include "validation.hpp"
 
 namespace gyrorig::sensors {
@@ -68,6 +68,7 @@ AnalogOutput RateGyro::measure(const MotionTruth& m, std::uint64_t seed) const {
   }
   const double k3 = cubic_coefficient(axis_);
   const double sat = axis_.saturation_dps;
+  const double half_asymmetry = 0.5e-6 * axis_.scale_asymmetry_ppm;
   const bool thermal = axis_.bias_tc_dps_per_C != 0.0 || axis_.scale_tc_pct_per_C != 0.0;
   out.V.resize(n);
   for (Eigen::Index k = 0; k < n; ++k) {
@@ -79,6 +80,7 @@ AnalogOutput RateGyro::measure(const MotionTruth& m, std::uint64_t seed) const {
       scale *= 1.0 + 0.01 * axis_.scale_tc_pct_per_C * dT;
     }
     rate += k3 * rate * rate * rate;
+    rate *= rate >= 0.0 ? 1.0 + half_asymmetry : 1.0 - half_asymmetry;
     rate = std::clamp(rate, -sat, sat);
     out.V[k] = std::clamp(axis_.zero_rate_V + scale * rate, axis_.rail_low_V, axis_.rail_high_V);
   }

@@ -142,6 +142,11 @@ void visit_fields(V& v, S& a) {
           {"%/°C", "sensitivity drift with temperature", Range::between(-10.0, 10.0)});
   v.field("nonlinearity_pct_fs", a.nonlinearity_pct_fs,
           {"% of FS", "best-straight-line nonlinearity (cubic)", Range::between(0.0, 10.0)});
+  // Hard: +-10 % is far beyond any MEMS part's, and at +-2e6 ppm one side's scale is 0.
+  v.field("scale_asymmetry_ppm", a.scale_asymmetry_ppm,
+          FieldInfo("ppm", "(K+ - K-) / K: positive rates see K (1 + a/2), negative K (1 - a/2)",
+                    Range::between(-1e5, 1e5))
+              .set(core::kHardRange));
   v.field("cross_axis_pct", a.cross_axis_pct,
           FieldInfo("%",
                     "sensitivity to the other two chip axes, % of the main sensitivity (keys: "

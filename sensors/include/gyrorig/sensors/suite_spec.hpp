@@ -73,6 +73,9 @@ struct GyroAxisSpec {
   double bias_tc_dps_per_C = 0.0;              // deg/s/degC: zero-rate drift with temperature
   double scale_tc_pct_per_C = 0.0;             // %/degC: sensitivity drift with temperature
   double nonlinearity_pct_fs = 0.0;  // % of full scale, >= 0: cubic, best-straight-line definition
+  // ppm: (K+ - K-) / K, the scale for positive rates K (1 + a/2), for negative K (1 - a/2)
+  // (IEEE Std 952's scale-factor asymmetry); 0 assumed, as no datasheet of the parts gives it.
+  double scale_asymmetry_ppm = 0.0;
   // %: sensitivity to the rates about the chip's other axes, % of the main sensitivity; the
   // component of the own axis must be 0.
   std::array<double, 3> cross_axis_pct{0.0, 0.0, 0.0};
