@@ -34,9 +34,9 @@ void expect_same_files(const fs::path& a, const fs::path& b) {
 
 struct Fixture {
   TempDir dir{"sweep_dist"};
-  std::string file = testing::write_sweep(dir, kRigSweep);
+  std::string file;
   fs::path one = dir.path() / "one";
-  Fixture() {
+  explicit Fixture(const std::string& body = kRigSweep) : file(testing::write_sweep(dir, body)) {
     const auto r = run_gyrorig("sweep " + file + " --no-figures --out " + one.string());
     EXPECT_EQ(r.status, 0) << r.err;
   }
@@ -110,6 +110,67 @@ TEST(SweepDistributed, MpiRanksGiveOneRun) {
       (f.dir.path() / "mpi.log").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << testing::read_text(f.dir.path() / "mpi.log");
   expect_same_files(f.one, m);
+}
+
+// Common seeds: shards, MPI ranks, a resume and --case give one run's bytes, and a journal of
+// the same sweep without them (the file's text differs) is not joined.
+TEST(SweepDistributed, CommonSeedsSplitAnyWayAreOneRun) {
+  std::string body = kRigSweep;
+  body.replace(body.find("seeds: 2"), 8, "seeds: {count: 2, common: true}");
+  const Fixture f(body);
+  const auto s1 = f.dir.path() / "s1", s2 = f.dir.path() / "s2", m = f.dir.path() / "m";
+  ASSERT_EQ(
+      run_gyrorig(f.sweep("--shard 1/2 --threads 1 --no-figures --out " + s1.string())).status, 0);
+  ASSERT_EQ(run_gyrorig(f.sweep("--shard 2/2 --no-figures --out " + s2.string())).status, 0);
+  ASSERT_EQ(run_gyrorig("sweep merge " + s2.string() + " " + s1.string() + " --no-figures --out " +
+                        m.string())
+                .status,
+            0);
+  expect_same_files(f.one, m);
+  const auto mpi = f.dir.path() / "mpi";
+  const std::string cmd =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n 3 " +
+      std::string(GYRORIG_BINARY) + " " + f.sweep("--mpi --no-figures --out " + mpi.string()) +
+      " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  expect_same_files(f.one, mpi);
+  // Case 3 (point 1, seed 1) alone prints the row results.csv holds.
+  const auto alone =
+      run_gyrorig(f.sweep("--case 3 --no-figures --out " + (f.dir.path() / "c3").string()));
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const std::string results = testing::read_text(f.one / "results.csv");
+  const auto row3 = results.find("\n3,1,1,");
+  ASSERT_NE(row3, std::string::npos);
+  const std::string row = results.substr(row3 + 1, results.find('\n', row3 + 1) - row3);
+  EXPECT_NE(alone.out.find(row), std::string::npos) << alone.out << "\n" << row;
+  // A run killed after two cases, resumed.
+  std::ifstream one(f.one / "cases.jsonl");
+  std::string header, c0, c1;
+  std::getline(one, header);
+  std::getline(one, c0);
+  std::getline(one, c1);
+  const auto resumed = f.dir.path() / "resumed";
+  testing::write_text(resumed / ".gyrorig-sweep-journal.jsonl",
+                      header + "\n" + c1 + "\n" + c0 + "\n");
+  ASSERT_EQ(run_gyrorig(f.sweep("--resume --no-figures --out " + resumed.string())).status, 0);
+  expect_same_files(f.one, resumed);
+  // The journal of the same file with seeds of their own (only the seeds line differs),
+  // resumed under common seeds: refused, since the sweep's identity hashes the file's text.
+  const auto seeds_line = [&](const std::string& from, const std::string& to) {
+    std::string text = testing::read_text(f.file);
+    text.replace(text.find(from), from.size(), to);
+    testing::write_text(f.file, text);
+  };
+  const auto apart = f.dir.path() / "apart", r = f.dir.path() / "r";
+  seeds_line("seeds: {count: 2, common: true}", "seeds: 2");
+  ASSERT_EQ(run_gyrorig(f.sweep("--no-figures --out " + apart.string())).status, 0);
+  seeds_line("seeds: 2", "seeds: {count: 2, common: true}");
+  testing::write_text(r / ".gyrorig-sweep-journal.jsonl",
+                      testing::read_text(apart / "cases.jsonl"));
+  const auto bad = run_gyrorig(f.sweep("--resume --no-figures --out " + r.string()));
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("is of another sweep"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(r / "results.csv"));
 }
 
 TEST(SweepDistributed, BadShardsAreRefusedBeforeAnythingIsWritten) {

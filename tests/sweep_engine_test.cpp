@@ -21,6 +21,19 @@ SweepPlan small_plan(const TempDir& dir) {
   return SweepPlan(read_sweep_file(write_sweep(dir, testing::kSmallSweep)));
 }
 
+// The sweep on 1 and on 2 threads: results.csv and summary.csv the same bytes. The first run.
+SweepRun same_bytes_on_one_and_two_threads(const SweepPlan& plan) {
+  RunOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  SweepRun a = run_sweep(plan, one);
+  const SweepRun b = run_sweep(plan, two);
+  EXPECT_EQ(results_csv(plan, a.cases), results_csv(plan, b.cases));
+  EXPECT_EQ(summary_csv(plan, summarize(plan, a.cases)),
+            summary_csv(plan, summarize(plan, b.cases)));
+  return a;
+}
+
 TEST(Engine, CasesAreTheTrialsRunAlone) {
   TempDir dir("sweep_engine");
   const SweepPlan plan = small_plan(dir);
@@ -63,16 +76,36 @@ TEST(Engine, CasesAreTheTrialsRunAlone) {
             run.cases[1].channels[0].method("least_squares")->scale_V_per_dps);
 }
 
+TEST(Engine, CommonSeedsDrawSeedJAlikeOnEveryPointAndReplayAlone) {
+  TempDir dir("sweep_engine");
+  std::string body = testing::kSmallSweep;
+  body.replace(body.find("seeds: 2"), 8, "seeds: {count: 2, common: true}");
+  const SweepPlan plan(read_sweep_file(write_sweep(dir, body)));
+  const SweepPlan apart = small_plan(dir);
+  for (std::size_t k = 0; k < plan.cases(); ++k) {
+    // Case k = (point k / 2, seed k % 2) draws from (the sweep's seed 1, k % 2), not from k.
+    const batch::CaseSeeds want = batch::case_seeds(1, k % 2);
+    const CaseSetup c = plan.setup(k);
+    EXPECT_EQ(c.seeds.sensors, want.sensors) << k;
+    EXPECT_EQ(c.seeds.calibration, want.calibration) << k;
+    EXPECT_EQ(c.calibration.seed, want.calibration) << k;
+    EXPECT_EQ(c.scene_overrides.back(), "seed=" + std::to_string(want.sensors)) << k;
+    EXPECT_EQ(apart.setup(k).seeds.sensors, batch::case_seeds(1, k).sensors) << k;  // default
+  }
+  const SweepRun a = same_bytes_on_one_and_two_threads(plan);
+  for (std::size_t k = 0; k < plan.cases(); ++k) {
+    EXPECT_EQ(case_metrics(run_case(plan, k), plan.spec().channels),
+              case_metrics(a.cases[k], plan.spec().channels))
+        << k;
+  }
+  // The two seeds of a point still differ.
+  EXPECT_NE(a.cases[0].channels[0].method("least_squares")->scale_V_per_dps,
+            a.cases[1].channels[0].method("least_squares")->scale_V_per_dps);
+}
+
 TEST(Engine, ThreadCountChangesNoByte) {
   TempDir dir("sweep_engine");
-  const SweepPlan plan = small_plan(dir);
-  RunOptions one, two;
-  one.threads = 1;
-  two.threads = 2;
-  const SweepRun a = run_sweep(plan, one), b = run_sweep(plan, two);
-  EXPECT_EQ(results_csv(plan, a.cases), results_csv(plan, b.cases));
-  EXPECT_EQ(summary_csv(plan, summarize(plan, a.cases)),
-            summary_csv(plan, summarize(plan, b.cases)));
+  same_bytes_on_one_and_two_threads(small_plan(dir));
 }
 
 TEST(Engine, ARefusedCaseIsARowWithItsReason) {

@@ -24,6 +24,41 @@ std::string error_of(const std::string& body, const ReadOptions& o = {}) {
   return at == std::string::npos ? e : e.substr(0, at) + "s.yaml" + e.substr(at + path.size());
 }
 
+TEST(SweepFile, SeedsAreACountOrACountThatIsCommon) {
+  TempDir dir("sweep_file");
+  const SweepSpec plain = read_sweep_file(write_sweep(dir, "seeds: 4\n"));
+  EXPECT_EQ(plain.seeds, 4u);
+  EXPECT_FALSE(plain.common_seeds);  // today's behaviour stays the default
+  const SweepSpec common =
+      read_sweep_file(write_sweep(dir, "seeds: {count: 3, common: true}\n", "c.yaml"));
+  EXPECT_EQ(common.seeds, 3u);
+  EXPECT_TRUE(common.common_seeds);
+  const SweepSpec apart =
+      read_sweep_file(write_sweep(dir, "seeds: {count: 2, common: false}\n", "a.yaml"));
+  EXPECT_FALSE(apart.common_seeds);
+  EXPECT_EQ(read_sweep_file(write_sweep(dir, "seeds: {count: 2}\n", "n.yaml")).common_seeds, false);
+}
+
+TEST(SweepFile, RefusesBadSeedsWithTheirLineAndKey) {
+  EXPECT_EQ(error_of("seeds: {count: 2, common: maybe}\n"),
+            "s.yaml:3: seeds.common: expected true or false, got 'maybe'");
+  EXPECT_EQ(error_of("seeds: {count: 2, common: [true]}\n"),
+            "s.yaml:3: seeds.common: expected true or false, got ''");
+  EXPECT_EQ(error_of("seeds: {common: true}\n"), "s.yaml:3: seeds.count: required key is missing");
+  EXPECT_EQ(error_of("seeds:\n  common: true\n  count: 2.5\n"),
+            "s.yaml:5: seeds.count: expected a whole number, got '2.5'");
+  EXPECT_EQ(error_of("seeds: {count: 0, common: true}\n"),
+            "s.yaml:3: seeds.count: must be between 1 and 1000000, got 0");
+  EXPECT_EQ(error_of("seeds: {count: 1000001}\n"),
+            "s.yaml:3: seeds.count: must be between 1 and 1000000, got 1000001");
+  EXPECT_NE(error_of("seeds:\n  count: 2\n  shared: true\n")
+                .find("s.yaml:5: seeds.shared: unknown key (expected one of: common, count)"),
+            std::string::npos);
+  EXPECT_NE(error_of("seeds: {count: 2, count: 3}\n").find("seeds.count: given twice"),
+            std::string::npos);
+  EXPECT_EQ(error_of("seeds: [2]\n"), "s.yaml:3: seeds: expected a whole number, got ''");
+}
+
 TEST(SweepFile, ReadsTheIssuesExample) {
   TempDir dir("sweep_file");
   const std::string path =

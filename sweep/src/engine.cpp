@@ -35,7 +35,8 @@ CaseId SweepPlan::case_id(std::size_t index) const {
 CaseSetup SweepPlan::setup(std::size_t index) const {
   CaseSetup c;
   c.id = case_id(index);
-  c.seeds = batch::case_seeds(spec_.base_seed, index);
+  // Common seeds: the case's streams from its seed index alone, the same on every point.
+  c.seeds = batch::case_seeds(spec_.base_seed, spec_.common_seeds ? c.id.seed : index);
   const auto& values = design_.points[c.id.point];
   const std::string prefix = kCalibratePrefix;
   for (std::size_t k = 0; k < design_.keys.size(); ++k) {

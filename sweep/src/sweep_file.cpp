@@ -132,6 +132,19 @@ void read_sample(SweepSpec& s, const YAML::Node& n) {
   }
 }
 
+// seeds: N, or seeds: {count: N, common: BOOL} (count required).
+void read_seeds(SweepSpec& s, const YAML::Node& n) {
+  if (!n.IsMap()) {
+    s.seeds = static_cast<std::size_t>(detail::whole_number(n, s.file, "seeds", 1, kMaxSeeds));
+    return;
+  }
+  only_keys(n, s.file, "seeds", {"count", "common"});
+  if (!n["count"]) fail_at(n, s.file, "seeds.count", "required key is missing");
+  s.seeds = static_cast<std::size_t>(
+      detail::whole_number(n["count"], s.file, "seeds.count", 1, kMaxSeeds));
+  if (n["common"]) s.common_seeds = detail::boolean_value(n["common"], s.file, "seeds.common");
+}
+
 // The base scene's seed and calibrated channels.
 void fill_from_base(SweepSpec& s) {
   const scene::Scene scene = scene::load_scene(s.base);
@@ -170,10 +183,7 @@ SweepSpec read_sweep_node(const YAML::Node& root, const std::string& path,
   if (!std::filesystem::is_regular_file(s.base)) {
     fail_at(root["base"], path, "base", "no scene file " + s.base);
   }
-  if (root["seeds"]) {
-    s.seeds =
-        static_cast<std::size_t>(detail::whole_number(root["seeds"], path, "seeds", 1, kMaxSeeds));
-  }
+  if (root["seeds"]) read_seeds(s, root["seeds"]);
   if (root["grid"]) s.grid = read_keys(root["grid"], path, "grid", true);
   if (root["sample"]) read_sample(s, root["sample"]);
   for (const auto& p : s.sample.params) {

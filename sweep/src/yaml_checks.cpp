@@ -42,6 +42,15 @@ std::int64_t whole_number(const YAML::Node& node, const std::string& file, const
   return v;
 }
 
+bool boolean_value(const YAML::Node& node, const std::string& file, const std::string& key) {
+  bool v = false;
+  if (!node || !node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
+    fail_at(node, file, key,
+            "expected true or false, got '" + (node && node.IsScalar() ? node.Scalar() : "") + "'");
+  }
+  return v;
+}
+
 void check_mapping(const YAML::Node& node, const std::string& file, const std::string& key) {
   if (!node.IsMap()) fail_at(node, file, key, "expected a mapping of keys");
   std::set<std::string> seen;

@@ -1,7 +1,8 @@
 #pragma once
 // The sweep engine (after Drake's MonteCarloSimulation): cases enumerated deterministically,
 // case k = design point k / seeds, seed index k % seeds; each case's seeds derive from (the
-// sweep's seed, k) alone, one stream each for the physics, the sensors and the calibration;
+// sweep's seed, k) alone, or with common seeds from (the sweep's seed, its seed index) alone,
+// one stream each for the physics, the sensors and the calibration;
 // every case runs through pipeline::run_trial with a shared pipeline::PhysicsCache, so cases
 // that share a rig design simulate the pendulum once. Cases run on oneTBB threads; results
 // are stored by case index, so they never depend on the thread count or the finishing order.

@@ -3,7 +3,8 @@
 //
 //   sweep: {name: dead_weight, description: ...}   # name required, a plain file name
 //   base: ../paper_idg300.yaml                      # the scene, relative to this file
-//   seeds: 5                                        # cases per design point (default 1)
+//   seeds: 5                                        # cases per design point (default 1), or
+//   seeds: {count: 5, common: true}                 # seed j the same on every point (paired)
 //   grid:                                           # a cross product, keys in written order
 //     rig.dead_weights[0].mass_kg: [0.1, 0.2, 0.4]
 //     trial.release_deg: {from: -20, to: -60, count: 5}
@@ -68,6 +69,9 @@ struct SweepSpec {
   std::uint64_t base_seed = 1;  // the base scene's seed: the sweep's seed
   std::vector<std::string> channels;  // the base scene's calibrated gyro channels
   std::size_t seeds = 1;
+  // seeds: {common: true}: case (point p, seed j) draws from (base_seed, j), not from its case
+  // index, so seed j of every point sees the same noise and points differ by their keys alone.
+  bool common_seeds = false;
   std::vector<SweptKey> grid;
   SampleSpec sample;
   Objective objective;  // default: minimize <first channel>.least_squares.scale_err_pct

@@ -25,6 +25,9 @@ double finite_number(const YAML::Node& node, const std::string& file, const std:
 std::int64_t whole_number(const YAML::Node& node, const std::string& file, const std::string& key,
                           std::int64_t min, std::int64_t max);
 
+// true or false (yaml-cpp's spellings of a boolean), or an InputError naming the key.
+bool boolean_value(const YAML::Node& node, const std::string& file, const std::string& key);
+
 // Refuses a node that is not a mapping, or a mapping with a key given twice.
 void check_mapping(const YAML::Node& node, const std::string& file, const std::string& key);
 
