@@ -103,7 +103,9 @@ void add_sweep_command(CLI::App& app) {
       "sweep",
       "Design exploration: every case of a sweep file (design points x seeds) simulated,\n"
       "recorded, calibrated and compared with the truth in memory, on all cores (or MPI ranks).\n"
-      "Publishes DIR/results.csv, DIR/summary.csv (ranked by the objective), DIR/cases.jsonl,\n"
+      "Publishes DIR/results.csv, DIR/summary.csv (ranked by the objective, with its 95 %\n"
+      "interval and each point's difference to the best: paired when the file's seeds are\n"
+      "{count: N, common: true}, Welch's otherwise), DIR/cases.jsonl,\n"
       "the figures and DIR/report.html, and for sobol and morris samples DIR/sensitivity.csv.\n"
       "Keys: scenes/sweeps/README.md; many machines: docs/sweeps.md.");
   cmd->add_option("sweep", args->file, "The sweep file (YAML)")->check(CLI::ExistingFile);

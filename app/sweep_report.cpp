@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <optional>
+#include <sstream>
 #include <utility>
 #include <vector>
 
@@ -26,23 +27,36 @@ namespace {
 
 std::string cell(double v) { return std::isfinite(v) ? fmt::format("{:.4g}", v) : "-"; }
 
+std::string span(const sweep::Interval95& i) {
+  return std::isfinite(i.lo) ? cell(i.lo) + " ... " + cell(i.hi) : "-";
+}
+
 io::ReportTable ranked_table(const sweep::SweepPlan& plan,
                              const std::vector<sweep::PointSummary>& ranked) {
   io::ReportTable t;
   t.caption = "Design points, best first (objective: " +
               std::string(plan.spec().objective.minimize ? "minimize " : "maximize ") + "mean " +
               plan.spec().objective.column + " over " + std::to_string(plan.spec().seeds) +
-              " seeds)";
+              (plan.spec().common_seeds ? " common seeds; differences paired by seed)"
+                                        : " seeds; differences by Welch's interval)");
   t.header = {"rank", "point"};
   for (const auto& k : plan.design().keys) t.header.push_back(k);
-  t.header.insert(t.header.end(), {"ok", "failed", "objective"});
+  t.header.insert(t.header.end(),
+                  {"ok", "failed", "objective", "95 % interval", "difference to the best",
+                   "its 95 % interval", "told from the best"});
   for (std::size_t c = 0; c < t.header.size(); ++c)
     if (c < 2 || c >= 2 + plan.design().keys.size()) t.numeric_columns.push_back(c);
   for (std::size_t r = 0; r < ranked.size() && r < 50; ++r) {
     const auto& p = ranked[r];
     std::vector<std::string> row = {std::to_string(p.rank), std::to_string(p.point)};
     for (const auto& v : plan.design().points[p.point]) row.push_back(v);
-    row.insert(row.end(), {std::to_string(p.ok), std::to_string(p.failed), cell(p.objective)});
+    const auto& d = p.diff_to_best;
+    row.insert(row.end(), {std::to_string(p.ok), std::to_string(p.failed), cell(p.objective),
+                           span(p.objective_ci95), cell(d.mean), span(d),
+                           p.rank == 1                       ? "best"
+                           : !std::isfinite(d.lo)            ? "-"
+                           : p.indistinguishable_from_best() ? "no"
+                                                             : "yes"});
     t.rows.push_back(std::move(row));
   }
   if (!t.rows.empty()) t.highlight_rows = {0};
@@ -141,10 +155,15 @@ void write_sweep_report(const fs::path& dir, const sweep::SweepPlan& plan,
              {"base scene", fs::path(spec.base).filename().string()},
              {"cases", fmt::format("{} ({} design points x {} seeds), {} failed", plan.cases(),
                                    plan.design().points.size(), spec.seeds, failed)},
-             {"seed", std::to_string(spec.base_seed)},
+             {"seed", std::to_string(spec.base_seed) +
+                          (spec.common_seeds ? ", common: seed j the same on every point"
+                                             : ", each case its own")},
              {"gyrorig", core::kVersion}};
   io::ReportSection designs{"Designs", {}, {ranked_table(plan, ranked)}, {}};
-  if (!ranked.empty()) designs.paragraphs.push_back(sweep::best_point(plan, ranked));
+  if (!ranked.empty()) {
+    std::istringstream best(sweep::best_point(plan, ranked));  // a paragraph a line
+    for (std::string line; std::getline(best, line);) designs.paragraphs.push_back(line);
+  }
   r.sections.push_back(std::move(designs));
   io::ReportSection figs{"Figures", {}, {}, {}};
   for (const auto& f : figures)

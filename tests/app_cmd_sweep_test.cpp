@@ -33,6 +33,8 @@ TEST(SweepCommand, BadSweepFilesExit2AndWriteNothing) {
       {"sample:\n  count: 3\n  params:\n    rig.bob.mass_kg: {normal: [0.5, 0]}\n",
        ":6: sample.params.rig.bob.mass_kg.normal: the standard deviation must be > 0"},
       {"seeds: 0\n", ":3: seeds: must be between 1"},
+      {"seeds: {count: 2, common: often}\n", ":3: seeds.common: expected true or false"},
+      {"seeds: {common: true}\n", ":3: seeds.count: required key is missing"},
       {"objective: {minimize: least_squares.nothing}\n", ":3: objective.minimize: "},
       {"seeds: 1000\ngrid:\n  rig.bob.mass_kg: {from: 0.1, to: 1, count: 1001}\n",
        ": 1001000 cases (1001 points x 1000 seeds) exceed a million; give --max-cases N"},
@@ -57,6 +59,12 @@ TEST(SweepCommand, ThreadsChangeNoByteAndCaseReplaysExactly) {
   const auto r2 = run_gyrorig("sweep " + file + " --out " + two.string() + " --threads 2");
   ASSERT_EQ(r2.status, 0) << r2.err;
   EXPECT_NE(r2.out.find("best point "), std::string::npos) << r2.out;
+  // Whether the best stands out, in the terminal and in the report.
+  EXPECT_NE(r2.out.find("distinguishable from the other point: the 95 % interval"),
+            std::string::npos)
+      << r2.out;
+  EXPECT_NE(read_text(two / "report.html").find("distinguishable from the other point"),
+            std::string::npos);
   for (const char* f : {"results.csv", "summary.csv"}) {
     EXPECT_EQ(read_text(one / f), read_text(two / f)) << f;
   }

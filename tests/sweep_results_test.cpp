@@ -163,7 +163,9 @@ TEST(Summary, CsvAndTableNameTheObjective) {
   const std::string csv = summary_csv(plan, ranked);
   EXPECT_EQ(
       csv.substr(0, csv.find('\n'))
-          .rfind("rank,point,rig.k,cases_ok,cases_failed,mean_abs(g.least_squares.scale_err_pct),",
+          .rfind("rank,point,rig.k,cases_ok,cases_failed,mean_abs(g.least_squares.scale_err_pct),"
+                 "objective_ci95_lo,objective_ci95_hi,diff_to_best,diff_to_best_ci95_lo,"
+                 "diff_to_best_ci95_hi,indistinguishable_from_best,",
                  0),
       0u);
   EXPECT_EQ(split(csv.substr(csv.find('\n') + 1)).at(2), "2");  // the best point's rig.k
@@ -171,8 +173,50 @@ TEST(Summary, CsvAndTableNameTheObjective) {
   EXPECT_NE(table.find("min |g.least_squares.scale_err_pct|"), std::string::npos) << table;
   EXPECT_NE(table.find("(1 more points in summary.csv)"), std::string::npos);
   EXPECT_EQ(best_point(plan, ranked),
-            "best point 1: rig.k=2; g.least_squares.scale_err_pct 0.5 over 2 seeds\n");
+            "best point 1: rig.k=2; g.least_squares.scale_err_pct 0.5 over 2 seeds (95 % "
+            "interval 0.5 ... 0.5)\nthe best is NOT distinguishable from the other point: the "
+            "95 % interval of the difference to it (Welch's, the seeds not common) holds 0\n");
   EXPECT_EQ(sensitivity_csv(plan, ranked), "");  // a grid has no indices
+}
+
+// The hand-made cases' intervals, worked out here: point 1 (the best) |err| 0.5, 0.5 and a
+// failure; point 0 |err| 1, 2, 3.
+TEST(Summary, IntervalsOfTheObjectiveAndOfTheDifferenceToTheBest) {
+  const double t2 = 0.95 / std::sqrt(2.0 * 0.975 * 0.025);  // Student's t95, 2 dof
+  const SweepPlan plan = plan_of();
+  const auto ranked = summarize(plan, cases());
+  const PointSummary &best = ranked[0], &p0 = ranked[1];
+  EXPECT_EQ(best.objective_ci95.lo, 0.5);  // no scatter
+  EXPECT_EQ(best.diff_to_best.mean, 0.0);
+  EXPECT_FALSE(best.indistinguishable_from_best());
+  EXPECT_NEAR(p0.objective_ci95.lo, 2.0 - t2 / std::sqrt(3.0), 1e-12);  // sd 1
+  // Welch: va = 1 / 3, vb = 0, so nu = 2 and the half width t2 sqrt(1 / 3).
+  EXPECT_DOUBLE_EQ(p0.diff_to_best.mean, 1.5);
+  EXPECT_NEAR(p0.diff_to_best.dof, 2.0, 1e-12);
+  EXPECT_NEAR(p0.diff_to_best.lo, 1.5 - t2 / std::sqrt(3.0), 1e-12);
+  EXPECT_TRUE(p0.indistinguishable_from_best());
+  // Common seeds pair seeds 0 and 1 (point 1's seed 2 failed): differences 0.5 and 1.5.
+  SweepSpec s = plan.spec();
+  s.common_seeds = true;
+  const auto paired = summarize(SweepPlan(s), cases());
+  const double t1 = std::tan(M_PI * (0.975 - 0.5));  // Cauchy: Student's t, 1 dof
+  EXPECT_DOUBLE_EQ(paired[1].diff_to_best.mean, 1.0);
+  EXPECT_NEAR(paired[1].diff_to_best.hi, 1.0 + t1 * std::sqrt(0.5) / std::sqrt(2.0), 1e-9);
+  // The csv: the best's difference 0 with no interval or mark, point 0's marked 1.
+  std::stringstream csv(summary_csv(plan, ranked));
+  std::string header, row_best, row_0;
+  std::getline(csv, header);
+  std::getline(csv, row_best);
+  std::getline(csv, row_0);
+  const auto h = split(header);
+  const auto at = [&](const std::string& row, const std::string& name) {
+    return split(row).at(static_cast<std::size_t>(std::find(h.begin(), h.end(), name) - h.begin()));
+  };
+  EXPECT_EQ(at(row_best, "diff_to_best"), "0");
+  EXPECT_EQ(at(row_best, "diff_to_best_ci95_lo"), "");
+  EXPECT_EQ(at(row_best, "indistinguishable_from_best"), "");
+  EXPECT_EQ(at(row_0, "diff_to_best"), "1.5");
+  EXPECT_EQ(at(row_0, "indistinguishable_from_best"), "1");
 }
 
 // A sample's points with the objective y = 3 u0 + u1 of their unit coordinates (the

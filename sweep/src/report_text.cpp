@@ -49,6 +49,41 @@ std::string padded(const std::vector<std::vector<std::string>>& rows) {
   return out;
 }
 
+// "the other point", "all 7 other points", "3 of the 7 other points".
+std::string of_others(std::size_t n, std::size_t others) {
+  if (others == 1) return "the other point";
+  if (n == others) return "all " + std::to_string(others) + " other points";
+  return std::to_string(n) + " of the " + std::to_string(others) + " other points";
+}
+
+// Whether the best point stands out: how many of the others its seeds cannot tell from it.
+std::string distinction_line(const SweepSpec& spec, const std::vector<PointSummary>& ranked) {
+  std::size_t others = 0, judged = 0, tied = 0;
+  for (const auto& p : ranked) {
+    if (p.rank == 1 || !std::isfinite(p.objective)) continue;
+    ++others;
+    judged += std::isfinite(p.diff_to_best.lo);
+    tied += p.indistinguishable_from_best();
+  }
+  if (others == 0) return "";
+  const std::string how =
+      spec.common_seeds ? "paired over common seeds" : "Welch's, the seeds not common";
+  std::string out;
+  if (tied > 0) {
+    out = "the best is NOT distinguishable from " + of_others(tied, others) +
+          ": the 95 % interval of the difference to it (" + how + ") holds 0";
+  } else if (judged > 0) {
+    out = "the best is distinguishable from " + of_others(judged, others) +
+          ": the 95 % interval of the difference to it (" + how + ") excludes 0";
+  }
+  if (judged < others) {
+    out += (out.empty() ? "" : "; ") + of_others(others - judged, others) +
+           (others - judged == 1 ? " has" : " have") +
+           " too few ok seeds (two needed) to be told from the best";
+  }
+  return out + "\n";
+}
+
 }  // namespace
 
 std::string ranked_table(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
@@ -93,8 +128,13 @@ std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& r
     out += " " + keys[k] + "=" + plan.design().points[p.point][k];
   }
   if (keys.empty()) out += " (the base scene)";
-  return out + "; " + plan.spec().objective.column + " " + short_number(p.objective) + " over " +
-         std::to_string(p.ok) + " seeds\n";
+  out += "; " + plan.spec().objective.column + " " + short_number(p.objective) + " over " +
+         std::to_string(p.ok) + " seeds";
+  if (std::isfinite(p.objective_ci95.lo)) {
+    out += " (95 % interval " + short_number(p.objective_ci95.lo) + " ... " +
+           short_number(p.objective_ci95.hi) + ")";
+  }
+  return out + "\n" + distinction_line(plan.spec(), ranked);
 }
 
 namespace {

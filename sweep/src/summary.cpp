@@ -13,21 +13,6 @@ const char* const kStats[] = {"abs_scale_err_pct_mean", "abs_scale_err_pct_sd",
                               "abs_scale_err_pct_p95",  "scale_err_pct_mean",
                               "ci95_width_pct_mean",    "coverage"};
 
-double mean(const std::vector<double>& v) {
-  if (v.empty()) return kNoValue;
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double sd(const std::vector<double>& v) {
-  if (v.size() < 2) return kNoValue;
-  const double m = mean(v);
-  double ss = 0.0;
-  for (double x : v) ss += (x - m) * (x - m);
-  return std::sqrt(ss / static_cast<double>(v.size() - 1));
-}
-
 // Linear interpolation between order statistics (Hyndman and Fan's type 7).
 double percentile(std::vector<double> v, double q) {
   if (v.empty()) return kNoValue;
@@ -63,11 +48,26 @@ std::vector<double> point_stats(const std::vector<std::vector<double>>& rows,
         if (std::isfinite(r[iw])) width.push_back(r[iw]);
         if (std::isfinite(r[ic])) covers.push_back(r[ic]);
       }
-      stats.insert(stats.end(), {mean(abs_err), sd(abs_err), percentile(abs_err, 0.95), mean(err),
-                                 mean(width), mean(covers)});
+      stats.insert(stats.end(),
+                   {sample_mean(abs_err), sample_sd(abs_err), percentile(abs_err, 0.95),
+                    sample_mean(err), sample_mean(width), sample_mean(covers)});
     }
   }
   return stats;
+}
+
+// Each point's objective against the best's (ranked.front()), by seed when they are common.
+void compare_with_best(std::vector<PointSummary>& ranked, bool common_seeds) {
+  if (ranked.empty()) return;
+  const std::vector<double> best = ranked.front().objective_by_seed;
+  for (auto& p : ranked) {
+    if (p.rank == 1) {
+      p.diff_to_best.mean = std::isfinite(p.objective) ? 0.0 : kNoValue;
+      continue;
+    }
+    p.diff_to_best = common_seeds ? paired_difference95(p.objective_by_seed, best)
+                                  : welch_difference95(p.objective_by_seed, best);
+  }
 }
 
 }  // namespace
@@ -96,22 +96,22 @@ std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<Cas
   const bool magnitude = ranks_by_magnitude(spec.objective.column);
   std::vector<PointSummary> out(plan.design().points.size());
   std::vector<std::vector<std::vector<double>>> rows(out.size());
+  for (auto& p : out) p.objective_by_seed.assign(spec.seeds, kNoValue);
   for (const auto& c : cases) {
     PointSummary& p = out[c.id.point];
     if (c.status == core::TrialStatus::kOk) {
       ++p.ok;
       rows[c.id.point].push_back(case_metrics(c, spec.channels));
+      const double v = rows[c.id.point].back()[io];
+      p.objective_by_seed.at(c.id.seed) = magnitude ? std::abs(v) : v;
     } else if (c.status != core::TrialStatus::kNotRun) {
       ++p.failed;
     }
   }
   for (std::size_t k = 0; k < out.size(); ++k) {
     out[k].point = k;
-    std::vector<double> obj;
-    for (const auto& r : rows[k]) {
-      if (std::isfinite(r[io])) obj.push_back(magnitude ? std::abs(r[io]) : r[io]);
-    }
-    out[k].objective = mean(obj);
+    out[k].objective_ci95 = mean_interval95(out[k].objective_by_seed);
+    out[k].objective = out[k].objective_ci95.mean;
     out[k].stats = point_stats(rows[k], columns, spec.channels);
   }
   const bool minimize = spec.objective.minimize;
@@ -122,6 +122,7 @@ std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<Cas
     return minimize ? a.objective < b.objective : a.objective > b.objective;
   });
   for (std::size_t r = 0; r < out.size(); ++r) out[r].rank = r + 1;
+  compare_with_best(out, spec.common_seeds);
   return out;
 }
 
@@ -129,9 +130,12 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<PointSummary>& 
   const auto& spec = plan.spec();
   std::vector<std::string> header = {"rank", "point"};
   for (const auto& k : plan.design().keys) header.push_back(k);
-  header.insert(header.end(), {"cases_ok", "cases_failed",
-                               (ranks_by_magnitude(spec.objective.column) ? "mean_abs(" : "mean(") +
-                                   spec.objective.column + ")"});
+  header.insert(header.end(),
+                {"cases_ok", "cases_failed",
+                 (ranks_by_magnitude(spec.objective.column) ? "mean_abs(" : "mean(") +
+                     spec.objective.column + ")",
+                 "objective_ci95_lo", "objective_ci95_hi", "diff_to_best", "diff_to_best_ci95_lo",
+                 "diff_to_best_ci95_hi", "indistinguishable_from_best"});
   for (const auto& s : summary_stat_columns(spec.channels)) header.push_back(s);
   std::string out;
   const auto cell = [](double v) { return std::isnan(v) ? std::string() : number_text(v); };
@@ -143,7 +147,12 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<PointSummary>& 
   for (const auto& p : ranked) {
     std::vector<std::string> f = {std::to_string(p.rank), std::to_string(p.point)};
     for (const auto& v : plan.design().points[p.point]) f.push_back(csv_field(v));
-    f.insert(f.end(), {std::to_string(p.ok), std::to_string(p.failed), cell(p.objective)});
+    const auto& d = p.diff_to_best;
+    const bool judged = p.rank > 1 && std::isfinite(d.lo);
+    f.insert(f.end(),
+             {std::to_string(p.ok), std::to_string(p.failed), cell(p.objective),
+              cell(p.objective_ci95.lo), cell(p.objective_ci95.hi), cell(d.mean), cell(d.lo),
+              cell(d.hi), judged ? (p.indistinguishable_from_best() ? "1" : "0") : ""});
     for (double v : p.stats) f.push_back(cell(v));
     for (std::size_t i = 0; i < f.size(); ++i) {
       if (i) out += ',';

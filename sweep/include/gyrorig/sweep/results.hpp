@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gyrorig/sweep/engine.hpp"
+#include "gyrorig/sweep/ranking.hpp"
 
 namespace gyrorig::sweep {
 
@@ -30,7 +31,14 @@ struct PointSummary {
   std::size_t rank = 0;  // 1 is the best; points without a value rank last, in point order
   std::size_t ok = 0, failed = 0;
   double objective = kNoValue;
+  std::vector<double> objective_by_seed;  // the value ranked, by seed index; kNoValue: not ok
+  Interval95 objective_ci95;              // of `objective` over the ok seeds
+  // This point's objective less the best point's with its interval (ranking.hpp): paired per
+  // seed with common seeds, Welch's otherwise. The best point's is 0 with no interval.
+  Interval95 diff_to_best;
   std::vector<double> stats;  // in summary_stat_columns order
+  // Not the best, and the interval of its difference to the best holds 0.
+  bool indistinguishable_from_best() const { return rank > 1 && diff_to_best.holds_zero(); }
 };
 
 // Per channel and method: abs_scale_err_pct_{mean,sd,p95}, scale_err_pct_mean,
@@ -41,7 +49,9 @@ std::vector<std::string> summary_stat_columns(const std::vector<std::string>& ch
 std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<CaseResult>& cases);
 
 // summary.csv: rank, point, the varied keys, cases_ok, cases_failed, the objective as
-// "mean(<column>)" or "mean_abs(<column>)", then the stats.
+// "mean(<column>)" or "mean_abs(<column>)", objective_ci95_lo, objective_ci95_hi,
+// diff_to_best, diff_to_best_ci95_lo, diff_to_best_ci95_hi, indistinguishable_from_best (1 or
+// 0; empty for the best and where there is no interval), then the stats.
 std::string summary_csv(const SweepPlan& plan, const std::vector<PointSummary>& ranked);
 
 // The ranked table for a terminal (the first max_rows points) and the best point's line.
