@@ -1,7 +1,7 @@
 // The physics' speed: the default trial's 60 s of swing with the 2 kHz truth trace (target:
 // under 120 ms, 500x real time, on one core), the accuracy setting against speed and against
 // the energy and period errors, the model build and the resampling to the logger's rate.
-// Run: build/<dir>/bench/bench_sim (figures in docs/performance.md, "Physics").
+// Run: build/<dir>/bench/bench_sim (figures in docs/performance_physics.md).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

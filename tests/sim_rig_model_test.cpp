@@ -55,7 +55,7 @@ TEST(RigModel, EnergyIsConservedWithoutLosses) {
   for (std::size_t k = 0; k < tr.size(); k += 20) {
     worst = std::max(worst, std::abs(energy(k) - e0) / swing_energy);
   }
-  // The bound; at accuracy 1e-8 the drift measured 1e-7 (docs/performance.md).
+  // The bound; at accuracy 1e-8 the drift measured 1e-7 (docs/performance_physics.md).
   EXPECT_LT(worst, 1e-6);
 }
 
