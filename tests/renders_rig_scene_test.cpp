@@ -1,4 +1,4 @@
-// The rig as drawn: every body of the real model in the frame scene at the pose Simbody gives
+// The rig as drawn: every part of the real model in the frame scene at the pose Simbody gives
 // it, a dead weight appearing with no renderer change, and the markers where the camera spec
 // and the model put them. The drawn frame against the golden image:
 // renders_gl_golden_frame_test.cpp.
@@ -40,11 +40,13 @@ TEST(RigScene, EveryBodyAndEveryGroundPartIsDrawn) {
   const auto n = items_per_body(scene);
   // Ground: base, two posts, axle, potentiometer, stopper pin and stand.
   EXPECT_EQ(n.at(0), 7);
-  for (const auto& b : sim::simbody_bodies(model)) {
-    EXPECT_EQ(n.at(static_cast<int>(b.index)), 1) << b.name;
-  }
-  EXPECT_EQ(n.at(-1), 4);  // renders' own: two chips on the board, two markers
-  EXPECT_EQ(scene.items.size(), 7 + sim::simbody_bodies(model).size() + 4);
+  // The pendulum's parts: one body for the dynamics, one decoration per part.
+  const auto& parts = sim::simbody_parts(model);
+  EXPECT_EQ(n.at(static_cast<int>(sim::simbody_arm(model).getMobilizedBodyIndex())),
+            static_cast<int>(parts.size()));
+  EXPECT_EQ(parts.size(), 5u);  // arm, bob, end_weight, board, bracket
+  EXPECT_EQ(n.at(-1), 4);       // renders' own: two chips on the board, two markers
+  EXPECT_EQ(scene.items.size(), 7 + parts.size() + 4);
 }
 
 TEST(RigScene, EachPartSitsWhereSimbodyPutsItsBody) {
@@ -52,16 +54,17 @@ TEST(RigScene, EachPartSitsWhereSimbodyPutsItsBody) {
   const sim::RigModel model(spec, -40.0);
   const RigDrawing drawing(model, CameraSpec{});
   const auto& matter = sim::simbody_matter(model);
-  std::map<int, std::string> name;
-  for (const auto& b : sim::simbody_bodies(model)) name[static_cast<int>(b.index)] = b.name;
+  const auto& parts = sim::simbody_parts(model);
   const FrameScene at_rest = drawing.scene_at(0.0);
   for (double theta : {-0.7, 0.45}) {
     const SimTK::State s = sim::state_at(model, theta);
     const FrameScene scene = drawing.scene_at(theta);
     ASSERT_EQ(scene.items.size(), at_rest.items.size());
+    std::size_t on_pendulum = 0;  // the pendulum's decorations come in the parts' order
     for (std::size_t i = 0; i < scene.items.size(); ++i) {
       const FrameItem& it = scene.items[i];
       if (it.body < 0) continue;
+      const std::string name = it.body == 0 ? "ground" : parts.at(on_pendulum++).name;
       const SimTK::Transform X_GB =
           matter.getMobilizedBody(SimTK::MobilizedBodyIndex(it.body)).getBodyTransform(s);
       // Rigidly attached: the item's place in its body's frame is what it is at rest, where
@@ -73,22 +76,23 @@ TEST(RigScene, EachPartSitsWhereSimbodyPutsItsBody) {
                                            at_rest.items[i].X_GD.p[2]);
       EXPECT_LT((p_B - p_B0).norm(), 1e-14);
       // And the closed form for the parts the spec places: R(theta) (0, -d, z).
-      const sim::PartSpec* part = name[it.body] == "bob"          ? &spec.bob
-                                  : name[it.body] == "end_weight" ? &spec.dead_weights[0]
-                                                                  : nullptr;
+      const sim::PartSpec* part = name == "bob"          ? &spec.bob
+                                  : name == "end_weight" ? &spec.dead_weights[0]
+                                                         : nullptr;
       double d = 0.0, z = 0.0;
       if (part != nullptr) {
         d = part->distance_m;
         z = part->offset_z_m;
-      } else if (name[it.body] == "arm") {
+      } else if (name == "arm") {
         d = (spec.arm.length_m - spec.arm.overhang_m) / 2;  // the bar's centre
       } else {
         continue;
       }
-      EXPECT_NEAR(it.X_GD.p[0], d * std::sin(theta), 1e-12) << name[it.body];
-      EXPECT_NEAR(it.X_GD.p[1], -d * std::cos(theta), 1e-12) << name[it.body];
-      EXPECT_NEAR(it.X_GD.p[2], z, 1e-12) << name[it.body];
+      EXPECT_NEAR(it.X_GD.p[0], d * std::sin(theta), 1e-12) << name;
+      EXPECT_NEAR(it.X_GD.p[1], -d * std::cos(theta), 1e-12) << name;
+      EXPECT_NEAR(it.X_GD.p[2], z, 1e-12) << name;
     }
+    EXPECT_EQ(on_pendulum, parts.size());
   }
 }
 
@@ -161,9 +165,8 @@ TEST(RigScene, TheBoardsChipsSitOnItsComponentSide) {
   const double theta = -0.3;
   const SimTK::State s = sim::state_at(model, theta);
   SimTK::Transform X_GI;
-  for (const auto& b : sim::simbody_bodies(model)) {
-    if (b.name == "imu_board")
-      X_GI = sim::simbody_matter(model).getMobilizedBody(b.index).getBodyTransform(s);
+  for (const auto& part : sim::simbody_parts(model)) {
+    if (part.name == "imu_board") X_GI = sim::part_pose(model, part, s);
   }
   int chips = 0;
   for (const FrameItem& it : drawing.scene_at(theta).items) {

@@ -1,28 +1,30 @@
 // The exact kinematic relation for the IMU (sim/src/imu_kinematics.cpp) against Simbody's own
-// calculation on the board body at arbitrary states.
+// calculation for the board's frame at arbitrary states.
 #include "gyrorig/sim/imu_kinematics.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 
 #include "gyrorig/sim/simbody_access.hpp"
 
 namespace gyrorig::sim {
 namespace {
 
-SimTK::MobilizedBodyIndex board_of(const RigModel& model) {
-  for (const auto& b : simbody_bodies(model)) {
-    if (b.name == "imu_board") return b.index;
+const SimbodyPart& board_of(const RigModel& model) {
+  for (const auto& p : simbody_parts(model)) {
+    if (p.name == "imu_board") return p;
   }
-  return SimTK::MobilizedBodyIndex();
+  throw std::logic_error("no imu_board");
 }
 
 void check_against_simbody(const RigSpec& spec) {
   const RigModel model(spec);
   const auto& sys = simbody_system(model);
-  const auto& board = simbody_matter(model).getMobilizedBody(board_of(model));
+  const SimbodyPart& board = board_of(model);
+  const auto& body = simbody_matter(model).getMobilizedBody(board.body);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> th(-3.0, 3.0), w(-6.0, 6.0);
   for (int i = 0; i < 50; ++i) {
@@ -32,17 +34,19 @@ void check_against_simbody(const RigSpec& spec) {
     const double u = simbody_arm(model).getOneU(s, 0);
     const double a = simbody_arm(model).getOneUDot(s, 0);
     const ImuMotion m = imu_motion(model.imu_geometry(), q, u, a);
-    // Simbody: the board body's frame is I; its angular velocity and its origin's
-    // acceleration in ground, re-expressed in I; minus gravity for the specific force.
-    const SimTK::Rotation& R_GI = board.getBodyRotation(s);
-    const SimTK::Vec3 w_I = ~R_GI * board.getBodyAngularVelocity(s);
+    // Simbody: the board's frame I on the body that carries it; that body's angular velocity
+    // and the acceleration of I's origin as a station of it, in ground, re-expressed in I;
+    // minus gravity for the specific force.
+    const SimTK::Rotation R_GI = part_pose(model, board, s).R();
+    const SimTK::Vec3 w_I = ~R_GI * body.getBodyAngularVelocity(s);
     // Gravity in the rig frame, from the spec: R_WG = Rx(tilt_x) Rz(tilt_z), g_G = R_WG^T g_W.
     const double ta = spec.environment.tilt_x_deg * SimTK::Pi / 180;
     const double tb = spec.environment.tilt_z_deg * SimTK::Pi / 180;
     const double g = spec.environment.gravity_m_s2;
     const SimTK::Vec3 gravity(-g * std::cos(ta) * std::sin(tb), -g * std::cos(ta) * std::cos(tb),
                               g * std::sin(ta));
-    const SimTK::Vec3 f_I = ~R_GI * (board.getBodyOriginAcceleration(s) - gravity);
+    const SimTK::Vec3 a_G = body.findStationAccelerationInGround(s, board.X_BP.p());
+    const SimTK::Vec3 f_I = ~R_GI * (a_G - gravity);
     for (int k = 0; k < 3; ++k) {
       // Both are a few products of numbers of order 10: agreement to rounding.
       EXPECT_NEAR(m.w_I_rad_s[k], w_I[k], 1e-12);

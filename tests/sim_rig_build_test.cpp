@@ -1,5 +1,6 @@
 // The built Simbody model (sim/src/rig_build.cpp): combined mass properties against hand
-// parallel-axis sums, derived constants against their formulas, decorations and bodies.
+// parallel-axis sums and a closed form, derived constants against their formulas, the parts and
+// their decorations on the one pinned body.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -144,25 +145,87 @@ TEST(RigBuild, DeadWeightsAtTheEndLowerZetaAsTheFormulasPredict) {
   EXPECT_LT(b.omega_n_rad_s, a.omega_n_rad_s);
 }
 
-TEST(RigBuild, EveryPartIsItsOwnWeldedBodyWithItsDecoration) {
+// A thin rod (the arm) and point masses (tiny spheres, a board and bracket of 1 nm) off the
+// swing plane: the lumped body's whole inertia tensor about the pivot in closed form,
+// sum of m (|p|^2 1 - p p^T) plus the rod's m (L^2 + w^2) / 12 about its centre.
+TEST(RigBuild, TheLumpedBodyHasTheClosedFormInertiaOfARodAndPointMasses) {
+  RigSpec s;
+  s.arm.mass_kg = 0.3, s.arm.length_m = 0.5, s.arm.overhang_m = 0.1;
+  s.arm.width_m = 1e-6, s.arm.thickness_m = 1e-6;
+  const double tiny = 1e-9;
+  auto point = [&](double mass, double d, double z) {
+    PartSpec p;
+    p.shape = Shape::kSphere, p.radius_m = tiny, p.mass_kg = mass, p.distance_m = d;
+    p.offset_z_m = z;
+    return p;
+  };
+  s.bob = point(0.2, 0.45, 0.0);
+  s.dead_weights = {point(0.1, 0.3, 0.02), point(0.05, -0.08, -0.015)};
+  s.imu.mass_kg = 0.01, s.imu.bracket_mass_kg = 0.02, s.imu.distance_m = 0.25;
+  s.imu.offset_z_m = 0.01;
+  s.imu.size_x_m = s.imu.size_y_m = s.imu.size_z_m = tiny;
+  s.imu.bracket_size_x_m = s.imu.bracket_size_y_m = s.imu.bracket_size_z_m = tiny;
+  struct Point {
+    double m, y, z;
+  };
+  // The default mounting has z_I = +y_B: the bracket sits its 1 nm further down the arm.
+  const std::vector<Point> points{{0.2, -0.45, 0.0},
+                                  {0.1, -0.3, 0.02},
+                                  {0.05, 0.08, -0.015},
+                                  {0.01, -0.25, 0.01},
+                                  {0.02, -0.25 - tiny, 0.01}};
+  const double L = 0.6, yc = (0.1 - 0.5) / 2, mr = 0.3;
+  double m = mr, my = mr * yc, mz = 0.0;
+  double Ixx = mr * (L * L / 12 + yc * yc), Iyy = 0.0, Izz = Ixx, Iyz = 0.0;
+  for (const Point& p : points) {
+    m += p.m, my += p.m * p.y, mz += p.m * p.z;
+    Ixx += p.m * (p.y * p.y + p.z * p.z);
+    Iyy += p.m * p.z * p.z;
+    Izz += p.m * p.y * p.y;
+    Iyz -= p.m * p.y * p.z;  // the tensor's element, -sum m y z
+  }
+  const RigModel model(s);
+  ASSERT_EQ(simbody_matter(model).getNumBodies(), 2);  // ground and the pendulum
+  const SimTK::MassProperties mp = simbody_arm(model).getBodyMassProperties(state_at(model, 0.0));
+  EXPECT_NEAR(mp.getMass(), m, 1e-15);
+  EXPECT_NEAR(mp.getMassCenter()[0], 0.0, 1e-15);
+  EXPECT_NEAR(mp.getMassCenter()[1], my / m, 1e-15);
+  EXPECT_NEAR(mp.getMassCenter()[2], mz / m, 1e-15);
+  const SimTK::Inertia I = mp.getInertia();
+  // The 1e-6 m cross-section and 1e-9 m points add at most 1e-13 kg m^2.
+  EXPECT_NEAR(I.getMoments()[0], Ixx, 1e-13);
+  EXPECT_NEAR(I.getMoments()[1], Iyy, 1e-13);
+  EXPECT_NEAR(I.getMoments()[2], Izz, 1e-13);
+  EXPECT_NEAR(I.getProducts()[0], 0.0, 1e-15);  // xy
+  EXPECT_NEAR(I.getProducts()[1], 0.0, 1e-15);  // xz
+  EXPECT_NEAR(I.getProducts()[2], Iyz, 1e-15);  // yz
+  EXPECT_NEAR(model.constants().inertia_pivot_kg_m2, Izz, 1e-13);
+}
+
+TEST(RigBuild, EveryPartIsPlacedOnTheOnePinnedBodyWithItsDecoration) {
   RigSpec s;
   PartSpec w;
   w.name = "end_weight";
   w.radius_m = 0.02, w.length_m = 0.01, w.mass_kg = 0.2, w.distance_m = 0.49;
   s.dead_weights = {w};
   const RigModel model(s, -35.0);
-  const auto& bodies = simbody_bodies(model);
+  const auto& parts = simbody_parts(model);
   std::vector<std::string> names;
-  for (const auto& b : bodies) names.push_back(b.name);
+  for (const auto& p : parts) names.push_back(p.name);
   EXPECT_EQ(names,
             (std::vector<std::string>{"arm", "bob", "end_weight", "imu_board", "imu_bracket"}));
   const auto& matter = simbody_matter(model);
-  EXPECT_EQ(matter.getNumBodies(), 6);  // with ground
-  EXPECT_EQ(matter.getMobilizedBody(bodies[0].index).getNumU(state_at(model, 0.0)), 1);
-  for (std::size_t i = 1; i < bodies.size(); ++i) {
-    EXPECT_EQ(
-        matter.getMobilizedBody(bodies[i].index).getParentMobilizedBody().getMobilizedBodyIndex(),
-        bodies[0].index);
+  // Welded parts are one rigid body for the dynamics: one mobilized body besides ground.
+  EXPECT_EQ(matter.getNumBodies(), 2);
+  EXPECT_EQ(simbody_arm(model).getNumU(state_at(model, 0.0)), 1);
+  for (const auto& p : parts) EXPECT_EQ(p.body, simbody_arm(model).getMobilizedBodyIndex());
+  // The board's frame is where the IMU kinematics put it.
+  const ImuGeometry& imu = model.imu_geometry();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(parts[3].X_BP.p()[i], imu.p_BI_m[static_cast<std::size_t>(i)]);
+    for (int j = 0; j < 3; ++j) {
+      EXPECT_EQ(parts[3].X_BP.R()[i][j], imu.R_BI[static_cast<std::size_t>(3 * i + j)]);
+    }
   }
 
   const double theta = 0.4;
@@ -171,21 +234,22 @@ TEST(RigBuild, EveryPartIsItsOwnWeldedBodyWithItsDecoration) {
   for (int st = 0; st <= static_cast<int>(state.getSystemStage()); ++st) {
     simbody_system(model).calcDecorativeGeometryAndAppend(state, SimTK::Stage(st), geometry);
   }
-  // Ground: base, two posts, axle, potentiometer, stopper pin and stand; one per body.
-  std::multiset<int> ids;
-  for (const auto& g : geometry) ids.insert(g.getBodyId());
-  EXPECT_EQ(ids.count(0), 7u);
-  for (const auto& b : bodies) EXPECT_EQ(ids.count(static_cast<int>(b.index)), 1u) << b.name;
-
-  // Each body's decoration lands where the part is: the bob's disc centre, turned with the
-  // arm to R(theta) (0, -d, 0) in ground.
-  for (const auto& g : geometry) {
-    if (g.getBodyId() != static_cast<int>(bodies[1].index)) continue;
-    const auto& bob = matter.getMobilizedBody(bodies[1].index);
-    const SimTK::Vec3 p = (bob.getBodyTransform(state) * g.getTransform()).p();
-    EXPECT_NEAR(p[0], s.bob.distance_m * std::sin(theta), 1e-15);
-    EXPECT_NEAR(p[1], -s.bob.distance_m * std::cos(theta), 1e-15);
+  // Ground: base, two posts, axle, potentiometer, stopper pin and stand; then one decoration
+  // per part on the pendulum, in the parts' order.
+  ASSERT_EQ(geometry.size(), 7u + parts.size());
+  const int arm_id = static_cast<int>(simbody_arm(model).getMobilizedBodyIndex());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const auto& g = geometry[static_cast<unsigned>(7 + i)];
+    EXPECT_EQ(g.getBodyId(), arm_id) << parts[i].name;
+    // Each decoration is centred on its part's frame, so it lands where the part is.
+    const SimTK::Vec3 p = (simbody_arm(model).getBodyTransform(state) * g.getTransform()).p();
+    const SimTK::Vec3 want = part_pose(model, parts[i], state).p();
+    EXPECT_LT((p - want).norm(), 1e-15) << parts[i].name;
   }
+  // The bob's disc centre, turned with the arm to R(theta) (0, -d, 0) in ground.
+  const SimTK::Vec3 bob = part_pose(model, parts[1], state).p();
+  EXPECT_NEAR(bob[0], s.bob.distance_m * std::sin(theta), 1e-15);
+  EXPECT_NEAR(bob[1], -s.bob.distance_m * std::cos(theta), 1e-15);
 }
 
 TEST(RigBuild, RejectsWhatThePhysicsCannotBuild) {

@@ -23,9 +23,24 @@ TEST(SimbodyAccess, ExposesTheModelsOwnSystem) {
   const RigModel model{RigSpec{}};
   EXPECT_EQ(simbody_system(model).getMatterSubsystem().getMySubsystemIndex(),
             simbody_matter(model).getMySubsystemIndex());
-  EXPECT_EQ(simbody_bodies(model).front().name, "arm");
-  EXPECT_EQ(simbody_bodies(model).front().index, simbody_arm(model).getMobilizedBodyIndex());
+  EXPECT_EQ(simbody_parts(model).front().name, "arm");
+  EXPECT_EQ(simbody_parts(model).front().body, simbody_arm(model).getMobilizedBodyIndex());
   EXPECT_TRUE(simbody_system(model).systemTopologyHasBeenRealized());
+}
+
+TEST(SimbodyAccess, APartsPoseIsItsBodysPoseComposedWithItsPlacement) {
+  const RigModel model{RigSpec{}};
+  const SimTK::State s = state_at(model, -0.6);
+  for (const SimbodyPart& part : simbody_parts(model)) {
+    const SimTK::Transform X_GP = part_pose(model, part, s);
+    const SimTK::Transform want = simbody_arm(model).getBodyTransform(s) * part.X_BP;
+    EXPECT_LT((X_GP.p() - want.p()).norm(), 1e-16) << part.name;
+    EXPECT_LT((X_GP.R().asMat33() - want.R().asMat33()).norm(), 1e-16) << part.name;
+  }
+  // The bob hangs d below the pivot along the arm: R(theta) (0, -d, 0).
+  const SimTK::Vec3 bob = part_pose(model, simbody_parts(model)[1], s).p();
+  EXPECT_NEAR(bob[0], RigSpec{}.bob.distance_m * std::sin(-0.6), 1e-15);
+  EXPECT_NEAR(bob[1], -RigSpec{}.bob.distance_m * std::cos(-0.6), 1e-15);
 }
 
 }  // namespace

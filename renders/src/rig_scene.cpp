@@ -137,10 +137,9 @@ FrameItem marker_disc(const Pose& X_GB, const Vec3& p_B, double radius_m, const 
 // the bracket is on -z): the gyro (IDG-300/500, 6 x 6 x 1.5 mm QFN) and the accelerometer
 // (ADXL330/335, 4 x 4 x 1.45 mm LFCSP). Placement on the board is assumed. Purely drawn.
 void add_board_chips(const sim::RigModel& model, const SimTK::State& state, FrameScene& out) {
-  const SimTK::SimbodyMatterSubsystem& matter = sim::simbody_matter(model);
-  for (const sim::SimbodyBody& b : sim::simbody_bodies(model)) {
-    if (b.name != "imu_board") continue;
-    const Pose X_GI = to_pose(matter.getMobilizedBody(b.index).getBodyTransform(state));
+  for (const sim::SimbodyPart& part : sim::simbody_parts(model)) {
+    if (part.name != "imu_board") continue;
+    const Pose X_GI = to_pose(sim::part_pose(model, part, state));
     const sim::ImuSpec& imu = model.spec().imu;
     struct Chip {
       double size_m, height_m, x_frac;

@@ -1,5 +1,5 @@
-// Builds the rig's Simbody system from a RigSpec: bodies, welds, gravity, losses, decorations,
-// and reads back the combined mass properties (docs/physics.md).
+// Builds the rig's Simbody system from a RigSpec: the arm and its parts lumped into one pinned
+// body, gravity, losses, decorations, and reads back the mass properties (docs/physics.md).
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -179,76 +179,105 @@ SimTK::Vec3 gravity_in_rig_frame(const EnvironmentSpec& e) {
   return ~R_WG * SimTK::Vec3(0, -e.gravity_m_s2, 0);
 }
 
-// The arm: a bar from overhang_m above the pivot to length_m below it, body frame B on the
-// pivot axis, so that the parts and the IMU can be placed from the spec's distances.
-SimTK::Body::Rigid arm_body(const ArmSpec& a) {
+// The arm and every part welded to it, lumped into the one body the pin carries: welded
+// parts move as one rigid body, so their combined mass properties give the same dynamics,
+// and the recursions the integrator runs a few thousand times a trial then visit one body
+// instead of one per part. Each part keeps its name, its placement X_BP on the arm and its
+// decoration there, so the drawing and the board's frame are what they were.
+class ArmLump {
+ public:
+  ArmLump() : inertia_B_(0.0) {}
+
+  // A part of `mass` whose centre is its frame P's origin, with unit inertia `unit` in P.
+  void add(const std::string& name, double mass, const SimTK::UnitInertia& unit,
+           const SimTK::DecorativeGeometry& geometry, const SimTK::Transform& X_BP) {
+    // Simbody's arithmetic: the part's inertia re-expressed in B, then shifted from its centre
+    // to B's origin (the pivot) by the parallel-axis theorem.
+    const SimTK::MassProperties in_B =
+        SimTK::MassProperties(mass, SimTK::Vec3(0), unit).calcTransformedMassProps(~X_BP);
+    mass_kg_ += mass;
+    moment_kg_m_ += mass * in_B.getMassCenter();
+    inertia_B_ += in_B.getInertia();
+    SimTK::DecorativeGeometry g = geometry;
+    g.setTransform(X_BP * geometry.getTransform());
+    decorations_.push_back(g);
+    parts_.push_back({name, X_BP});
+  }
+
+  // The lumped body, its origin and frame B on the pivot axis.
+  SimTK::Body::Rigid body() const {
+    SimTK::Body::Rigid b(SimTK::MassProperties(mass_kg_, moment_kg_m_ / mass_kg_, inertia_B_));
+    for (const SimTK::DecorativeGeometry& g : decorations_) b.addDecoration(SimTK::Transform(), g);
+    return b;
+  }
+
+  // Every part on the body with index `arm`, in the order added.
+  std::vector<SimbodyPart> parts_on(SimTK::MobilizedBodyIndex arm) const {
+    std::vector<SimbodyPart> out;
+    for (const Placed& p : parts_) out.push_back({p.name, arm, p.X_BP});
+    return out;
+  }
+
+ private:
+  struct Placed {
+    std::string name;
+    SimTK::Transform X_BP;
+  };
+  double mass_kg_ = 0.0;
+  SimTK::Vec3 moment_kg_m_{0.0};
+  SimTK::Inertia inertia_B_;
+  std::vector<SimTK::DecorativeGeometry> decorations_;
+  std::vector<Placed> parts_;
+};
+
+// The arm: a bar from overhang_m above the pivot to length_m below it. B is on the pivot axis,
+// so that the parts and the IMU can be placed from the spec's distances; the bar's own frame
+// is at its centre, B's orientation.
+void add_arm(ArmLump& lump, const ArmSpec& a) {
   const double span = a.length_m + a.overhang_m;
   const double arm_mass =
       a.mass_kg ? *a.mass_kg : a.density_kg_m3 * span * a.width_m * a.thickness_m;
   const SimTK::Vec3 arm_half(a.width_m / 2, span / 2, a.thickness_m / 2);
   const SimTK::Vec3 arm_centre(0, (a.overhang_m - a.length_m) / 2, 0);
-  // MassProperties wants the inertia about the body origin: shift the bar's central inertia.
-  SimTK::Body::Rigid body(SimTK::MassProperties(
-      arm_mass, arm_centre, SimTK::UnitInertia::brick(arm_half).shiftFromCentroid(arm_centre)));
-  body.addDecoration(SimTK::Transform(arm_centre),
-                     SimTK::DecorativeBrick(arm_half).setColor(rgb(a.color_rgb)));
-  return body;
+  lump.add("arm", arm_mass, SimTK::UnitInertia::brick(arm_half),
+           SimTK::DecorativeBrick(arm_half).setColor(rgb(a.color_rgb)),
+           SimTK::Transform(arm_centre));
 }
 
-// Each part is its own body, origin at its centre, welded to the arm: Simbody then combines
-// the masses, and the renderer and the body list see every part by name.
-class Welder {
- public:
-  Welder(SimTK::MobilizedBody& arm, std::vector<SimbodyBody>& bodies)
-      : arm_(arm), bodies_(bodies) {}
+void add_part(ArmLump& lump, const PartSpec& p, const std::string& name) {
+  Solid solid = solid_of(p);
+  solid.geometry.setColor(rgb(p.color_rgb));
+  lump.add(name, p.mass_kg, solid.unit_inertia, solid.geometry,
+           SimTK::Transform(SimTK::Vec3(0, -p.distance_m, p.offset_z_m)));
+}
 
-  void weld(const std::string& name, double mass, const SimTK::UnitInertia& unit,
-            const SimTK::DecorativeGeometry& geometry, const SimTK::Transform& X_BP) {
-    SimTK::Body::Rigid body(SimTK::MassProperties(mass, SimTK::Vec3(0), unit));
-    body.addDecoration(SimTK::Transform(), geometry);
-    SimTK::MobilizedBody::Weld part(arm_, X_BP, body, SimTK::Transform());
-    bodies_.push_back({name, part.getMobilizedBodyIndex()});
-  }
-
-  void weld_part(const PartSpec& p, const std::string& name) {
-    Solid solid = solid_of(p);
-    solid.geometry.setColor(rgb(p.color_rgb));
-    weld(name, p.mass_kg, solid.unit_inertia, solid.geometry,
-         SimTK::Transform(SimTK::Vec3(0, -p.distance_m, p.offset_z_m)));
-  }
-
- private:
-  SimTK::MobilizedBody& arm_;
-  std::vector<SimbodyBody>& bodies_;
-};
-
-// The bob first, then the dead weights in the spec's order: the body list (and so the
+// The bob first, then the dead weights in the spec's order: the part list (and so the
 // decorations' order) follows it.
-void weld_parts(Welder& welder, const RigSpec& s) {
-  welder.weld_part(s.bob, "bob");
+void add_parts(ArmLump& lump, const RigSpec& s) {
+  add_part(lump, s.bob, "bob");
   for (std::size_t i = 0; i < s.dead_weights.size(); ++i) {
     const PartSpec& p = s.dead_weights[i];
-    welder.weld_part(p, p.name.empty() ? "dead_weight_" + std::to_string(i) : p.name);
+    add_part(lump, p, p.name.empty() ? "dead_weight_" + std::to_string(i) : p.name);
   }
 }
 
 // The board and, behind it, its bracket. Returns the board's placement X_BI on the arm,
 // which the exact kinematic relation needs (imu_kinematics.hpp).
-SimTK::Transform weld_imu(Welder& welder, const ImuSpec& m) {
+SimTK::Transform add_imu(ArmLump& lump, const ImuSpec& m) {
   const SimTK::Rotation R_BI(SimTK::BodyRotationSequence, m.mounting_rpy_deg[0] * kDeg,
                              SimTK::XAxis, m.mounting_rpy_deg[1] * kDeg, SimTK::YAxis,
                              m.mounting_rpy_deg[2] * kDeg, SimTK::ZAxis);
   const SimTK::Vec3 p_BI(0, -m.distance_m, m.offset_z_m);
   const SimTK::Vec3 board_half(m.size_x_m / 2, m.size_y_m / 2, m.size_z_m / 2);
-  welder.weld("imu_board", m.mass_kg, SimTK::UnitInertia::brick(board_half),
-              SimTK::DecorativeBrick(board_half).setColor(SimTK::Vec3(0.05, 0.45, 0.15)),
-              SimTK::Transform(R_BI, p_BI));
+  lump.add("imu_board", m.mass_kg, SimTK::UnitInertia::brick(board_half),
+           SimTK::DecorativeBrick(board_half).setColor(SimTK::Vec3(0.05, 0.45, 0.15)),
+           SimTK::Transform(R_BI, p_BI));
   const SimTK::Vec3 bracket_half(m.bracket_size_x_m / 2, m.bracket_size_y_m / 2,
                                  m.bracket_size_z_m / 2);
   const SimTK::Vec3 p_IK(0, 0, -(m.size_z_m / 2 + m.bracket_size_z_m / 2));
-  welder.weld("imu_bracket", m.bracket_mass_kg, SimTK::UnitInertia::brick(bracket_half),
-              SimTK::DecorativeBrick(bracket_half).setColor(SimTK::Vec3(0.55, 0.56, 0.58)),
-              SimTK::Transform(R_BI, p_BI + R_BI * p_IK));
+  lump.add("imu_bracket", m.bracket_mass_kg, SimTK::UnitInertia::brick(bracket_half),
+           SimTK::DecorativeBrick(bracket_half).setColor(SimTK::Vec3(0.55, 0.56, 0.58)),
+           SimTK::Transform(R_BI, p_BI + R_BI * p_IK));
   return SimTK::Transform(R_BI, p_BI);
 }
 
@@ -262,8 +291,8 @@ ImuGeometry imu_geometry_of(const SimTK::Transform& X_BI, const SimTK::Vec3& gra
   return imu;
 }
 
-// Simbody combines the bodies: the totals are read back rather than summed here, so they
-// are exactly what the integrator swings. Needs the topology realized.
+// The totals are read back from Simbody rather than taken from the lump, so they are exactly
+// what the integrator swings. Needs the topology realized.
 RigConstants combined_constants(const SimTK::MultibodySystem& system,
                                 const SimTK::SimbodyMatterSubsystem& matter,
                                 const SimTK::Vec3& gravity_G, const PivotSpec& pivot) {
@@ -306,14 +335,15 @@ RigModel::Impl::Impl(const RigSpec& s, double stopper) : spec(s), stopper_deg(st
   gravity_G = gravity_in_rig_frame(s.environment);
   SimTK::Force::Gravity(forces, matter, gravity_G);
 
+  ArmLump lump;
+  add_arm(lump, s.arm);
+  add_parts(lump, s);
+  const SimTK::Transform X_BI = add_imu(lump, s.imu);
   // The pin's frames coincide at theta = 0.
-  SimTK::MobilizedBody::Pin arm(matter.Ground(), SimTK::Transform(), arm_body(s.arm),
+  SimTK::MobilizedBody::Pin arm(matter.Ground(), SimTK::Transform(), lump.body(),
                                 SimTK::Transform());
   arm_index = arm.getMobilizedBodyIndex();
-  bodies.push_back({"arm", arm_index});
-  Welder welder(arm, bodies);
-  weld_parts(welder, s);
-  const SimTK::Transform X_BI = weld_imu(welder, s.imu);
+  parts = lump.parts_on(arm_index);
 
   coulomb = add_pivot_losses(forces, arm, s.pivot);
   decorate_ground(matter.updGround(), s, stopper_deg * kDeg);

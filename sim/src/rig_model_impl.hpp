@@ -23,7 +23,7 @@ struct RigModel::Impl {
   SimTK::SimbodyMatterSubsystem matter{system};
   SimTK::GeneralForceSubsystem forces{system};
   SimTK::MobilizedBodyIndex arm_index;
-  std::vector<SimbodyBody> bodies;    // every body but ground, arm first
+  std::vector<SimbodyPart> parts;     // every part of the pendulum, arm first
   SimTK::Vec3 gravity_G;              // gravity in ground, level error applied
   std::optional<PinCoulomb> coulomb;  // none without Coulomb friction
   ImuGeometry imu;

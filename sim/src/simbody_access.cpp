@@ -10,8 +10,11 @@ const SimTK::SimbodyMatterSubsystem& simbody_matter(const RigModel& model) {
   return model.impl().matter;
 }
 
-const std::vector<SimbodyBody>& simbody_bodies(const RigModel& model) {
-  return model.impl().bodies;
+const std::vector<SimbodyPart>& simbody_parts(const RigModel& model) { return model.impl().parts; }
+
+SimTK::Transform part_pose(const RigModel& model, const SimbodyPart& part,
+                           const SimTK::State& state) {
+  return model.impl().matter.getMobilizedBody(part.body).getBodyTransform(state) * part.X_BP;
 }
 
 const SimTK::MobilizedBody& simbody_arm(const RigModel& model) { return model.impl().arm(); }

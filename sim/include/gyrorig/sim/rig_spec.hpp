@@ -129,8 +129,8 @@ struct TrialSpec {
   double post_stop_s = 0.0;          // recording continues this long after the stop
   double internal_rate_Hz = 2000.0;  // truth trace rate
   // RungeKuttaMerson accuracy. 1e-6 keeps the truth's energy error near 1e-5 and its period
-  // error near 1e-6 over 60 s (docs/performance.md), far below what the 12-bit logger can
-  // see, at about 80 ms per simulated minute; tighten it for validation runs.
+  // error near 1e-6 over 60 s (docs/performance_physics.md), far below what the 12-bit logger
+  // can see, at about 80 ms per simulated minute; tighten it for validation runs.
   double integrator_accuracy = 1e-6;
 };
 
@@ -162,7 +162,7 @@ void visit_part_fields(V& v, S& p, bool named) {
   using namespace fields;
   if (named) {
     v.field("name", p.name,
-            FieldInfo("–", "the body's name")
+            FieldInfo("–", "the part's name")
                 .shown_default("dead_weight_<i>")
                 .and_also("unique, not arm/bob/imu_board/imu_bracket"));
   }
@@ -303,7 +303,8 @@ void visit_fields(V& v, S& r) {
   v.child("arm", r.arm, {"", "the bar from the pivot axis to the bob"});
   v.child("bob", r.bob, {"", "the mass at the arm's end"},
           [](auto& bv, auto& bob) { visit_part_fields(bv, bob, false); });
-  v.list("dead_weights", r.dead_weights, {"–", "extra masses, each its own body welded to the arm"},
+  v.list("dead_weights", r.dead_weights,
+         {"–", "extra masses, each a part welded to the arm (one body with it for the dynamics)"},
          [](std::size_t i) {
            PartSpec p;
            p.name = "dead_weight_" + std::to_string(i);
@@ -339,7 +340,7 @@ void visit_fields(V& v, S& t) {
   v.field("internal_rate_Hz", t.internal_rate_Hz,
           {"Hz", "rate of the truth trace the sensors sample", Range::between(200.0, 10000.0)});
   v.field("integrator_accuracy", t.integrator_accuracy,
-          {"–", "RungeKuttaMerson accuracy (speed against error: docs/performance.md)",
+          {"–", "RungeKuttaMerson accuracy (speed against error: docs/performance_physics.md)",
            Range::between(1e-10, 1e-3)});
 }
 

@@ -12,17 +12,23 @@
 
 namespace gyrorig::sim {
 
-// One body of the model: "arm" (the pinned body, frame B), "bob", each dead weight by its
-// spec name (or "dead_weight_<i>"), "imu_board" (frame I) and "imu_bracket"; all but the arm
-// are welded to it. Everything drawn is a decoration on one of these or on ground.
-struct SimbodyBody {
+// One part of the pendulum: "arm" (the bar; its frame P at the bar's centre), "bob", each dead
+// weight by its spec name (or "dead_weight_<i>"), "imu_board" (frame I) and "imu_bracket".
+// Welded parts move as one rigid body, so all of them ride on the pinned body (frame B) with
+// their combined mass properties; each keeps its placement X_BP there and its decoration.
+// Everything drawn is a decoration on that body or on ground.
+struct SimbodyPart {
   std::string name;
-  SimTK::MobilizedBodyIndex index;
+  SimTK::MobilizedBodyIndex body;  // the mobilized body that carries the part
+  SimTK::Transform X_BP;           // the part's frame P (origin at its centre) in that body's
 };
 
 const SimTK::MultibodySystem& simbody_system(const RigModel& model);
 const SimTK::SimbodyMatterSubsystem& simbody_matter(const RigModel& model);
-const std::vector<SimbodyBody>& simbody_bodies(const RigModel& model);
+const std::vector<SimbodyPart>& simbody_parts(const RigModel& model);
+// The part's frame in ground, X_GP, in a state realized to Stage::Position.
+SimTK::Transform part_pose(const RigModel& model, const SimbodyPart& part,
+                           const SimTK::State& state);
 // The pin (arm) body; its single q is theta, its u is theta dot.
 const SimTK::MobilizedBody& simbody_arm(const RigModel& model);
 // A state of the model at pin angle theta and rate omega, realized to Stage::Velocity.
