@@ -10,6 +10,11 @@
 //   printed digit of a few values (18 of 155 160 on the paper rig under an emulated CPU
 //   without FMA). 1e-9 is one unit of that digit; 1e-12 covers the rounding-noise columns
 //   (imu_wx near 1e-15).
+// - truth.json: against tests/data/run_paper/<scene>_truth.json (without "scene_file"), every
+//   string and key as recorded, every number within 1e-12 of its magnitude plus 1e-15. Its
+//   full-precision numbers from the trajectory (stop_t_s, the model-against-Simbody errors)
+//   carry the same last-bit differences: under an emulated CPU without FMA they move by 3e-16
+//   of their value.
 // - frames/*.png and contact_sheet.png: test::same_frame against tests/data/run_paper/ (the
 //   renderer compiles its shaders for the CPU it runs on).
 // The two paper scenes are one rig and one camera with two boards, so both scenes' truth and
@@ -24,6 +29,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "gyrorig/io/sha256.hpp"
 #include "gyrorig/renders_gl/png.hpp"
@@ -91,6 +98,40 @@ inline void expect_truth_close(const fs::path& truth_csv) {
   EXPECT_EQ(off, 0) << truth_csv << ": numbers off";
 }
 
+// Equal but for numbers, which may differ by the last bits of the CPU's libm (see the top).
+inline void expect_json_close(const nlohmann::json& got, const nlohmann::json& want,
+                              const std::string& where, int& off) {
+  if (want.is_number() && got.is_number()) {
+    const double g = got.get<double>(), w = want.get<double>();
+    if (!(std::abs(g - w) <= 1e-12 * std::abs(w) + 1e-15) && ++off <= 5) {
+      ADD_FAILURE() << where << ": " << g << " against " << w;
+    }
+  } else if (want.is_object() && got.is_object() && got.size() == want.size()) {
+    for (auto it = want.begin(); it != want.end(); ++it) {
+      if (!got.contains(it.key())) {
+        if (++off <= 5) ADD_FAILURE() << where << "." << it.key() << " is missing";
+      } else {
+        expect_json_close(got.at(it.key()), *it, where + "." + it.key(), off);
+      }
+    }
+  } else if (want.is_array() && got.is_array() && got.size() == want.size()) {
+    for (std::size_t i = 0; i < want.size(); ++i) {
+      expect_json_close(got.at(i), want.at(i), where + "[" + std::to_string(i) + "]", off);
+    }
+  } else if (got != want && ++off <= 5) {
+    ADD_FAILURE() << where << ": " << got.dump() << " against " << want.dump();
+  }
+}
+
+inline void expect_truth_json_close(const fs::path& truth_json, const fs::path& reference) {
+  std::ifstream g(truth_json), w(reference);
+  nlohmann::json got = nlohmann::json::parse(g), want = nlohmann::json::parse(w);
+  got.erase("scene_file");
+  int off = 0;
+  expect_json_close(got, want, truth_json.string(), off);
+  EXPECT_EQ(off, 0) << truth_json << ": values off";
+}
+
 inline void expect_same_frame(const fs::path& png, const fs::path& reference) {
   const renders::RgbImage got = renders::read_png(png), want = renders::read_png(reference);
   ASSERT_EQ(got.width, want.width) << png;
@@ -110,6 +151,10 @@ inline void expect_run_paper_promise(const fs::path& dir,
       EXPECT_EQ(hashes.at(path), rec.sha256) << path;
     } else if (fs::path(path).extension() == ".csv") {
       expect_truth_close(dir / path);
+    } else if (fs::path(path).extension() == ".json") {
+      // ./<scene>/truth.json
+      const std::string scene = path.substr(2, path.find('/', 2) - 2);
+      expect_truth_json_close(dir / path, run_paper_data() / "run_paper" / (scene + "_truth.json"));
     } else {
       // ./<scene>/frames/frame_N.png or ./<scene>/contact_sheet.png
       const std::string in_scene = path.substr(path.find('/', 2) + 1);
