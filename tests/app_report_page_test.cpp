@@ -2,6 +2,7 @@
 // highlighted row and the embedded figure are on the screen, at the size asked for.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 
 #include "gyrorig/io/atomic_file.hpp"
@@ -36,6 +37,56 @@ TEST(ReportPage, ChromiumShowsTheTableTheBestRowAndTheFigure) {
   // band across the table, hundreds of pixels, present only if the styled table rendered.
   EXPECT_GT(pixels_of(page, 0x1f, 0x77, 0xb4), 2000u);
   EXPECT_GT(pixels_of(page, 0xff, 0xf3, 0xc4), 2000u);
+}
+
+// A sweep's ranked table (scenes/sweeps/references.yaml's: three dotted keys and the ranking's
+// interval columns) at a common 1280 px window: the keys wrap at their dots and underscores,
+// so the table fits the page instead of running off its right edge, as it did before.
+TEST(ReportPage, ATableOfLongKeysFitsThePage) {
+  const testing::TempDir tmp("report_page_wide");
+  io::Report r;
+  r.title = "wide table";
+  const std::vector<std::string> header = {"rank",
+                                           "point",
+                                           "sensors.pot_static.accelerometer.reference",
+                                           "sensors.pot_static.angle_setting_std_deg",
+                                           "calibrate.zero_rate_scale",
+                                           "ok",
+                                           "failed",
+                                           "objective",
+                                           "95 % interval",
+                                           "difference to the best",
+                                           "its 95 % interval",
+                                           "told from the best"};
+  const std::vector<std::string> row = {"2",
+                                        "8",
+                                        "accelerometer",
+                                        "0.25",
+                                        "true",
+                                        "10",
+                                        "0",
+                                        "0.007712",
+                                        "0.004992 ... 0.01043",
+                                        "0.0005979",
+                                        "-0.003324 ... 0.00452",
+                                        "no"};
+  io::ReportTable t{"ranked designs", header, {row}, {}, {0, 1, 5, 6, 7, 8, 9, 10, 11}};
+  r.sections.push_back({"Designs", {}, {t}, {}});
+  const auto html = tmp.path() / "report.html";
+  io::write_file_atomic(html, io::report_html(r));
+  const auto shot = testing::screenshot(html, 1280, 600);
+  ASSERT_FALSE(shot.empty()) << "headless chromium failed (scripts/setup.sh installs it)";
+  const renders::RgbImage page = renders::read_png(shot);
+  // The header band's rightmost pixel: inside the page's right margin, not at its edge.
+  int right = -1;
+  for (int y = 0; y < page.height; ++y) {
+    for (int x = 0; x < page.width; ++x) {
+      const std::uint8_t* p = page.at(x, y);
+      if (p[0] == 0x1f && p[1] == 0x77 && p[2] == 0xb4) right = std::max(right, x);
+    }
+  }
+  ASSERT_GE(right, 0) << "no table header on the page";
+  EXPECT_LT(right, page.width - 10);
 }
 
 }  // namespace

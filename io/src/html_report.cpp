@@ -58,7 +58,8 @@ std::string base64(std::string_view bytes) {
 namespace {
 
 // Readable on screen and in print; the header colour is the figures' blue.
-const char* const kStyle = R"(body{font-family:sans-serif;margin:2em auto;padding:0 1.5em;max-width:75em;color:#222}
+const char* const kStyle =
+    R"(body{font-family:sans-serif;margin:2em auto;padding:0 1.5em;max-width:75em;color:#222}
 h1{font-size:1.6em}h2{font-size:1.25em;border-bottom:1px solid #ccc;margin-top:2em}
 dl.facts{display:grid;grid-template-columns:max-content auto;gap:.2em 1em}
 dl.facts dt{font-weight:bold}dl.facts dd{margin:0;font-family:monospace}
@@ -90,6 +91,18 @@ void check_table(const ReportTable& t) {
   }
 }
 
+// A column's name escaped, with a break opportunity after each '.' and '_': a dotted key
+// (sensors.pot_static.accelerometer.reference) wraps at its parts, so a table of them fits the
+// page, while short names (rank, failed) stay whole.
+std::string breakable_name(std::string_view name) {
+  std::string out;
+  for (const char c : name) {
+    out += html_escape(std::string_view(&c, 1));
+    if (c == '.' || c == '_') out += "<wbr>";
+  }
+  return out;
+}
+
 std::string table_html(const ReportTable& t) {
   check_table(t);
   const auto numeric = [&](std::size_t c) {
@@ -98,7 +111,7 @@ std::string table_html(const ReportTable& t) {
   std::string out = "<table>\n";
   if (!t.caption.empty()) out += "<caption>" + html_escape(t.caption) + "</caption>\n";
   out += "<tr>";
-  for (const auto& h : t.header) out += "<th>" + html_escape(h) + "</th>";
+  for (const auto& h : t.header) out += "<th>" + breakable_name(h) + "</th>";
   out += "</tr>\n";
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const bool best = std::count(t.highlight_rows.begin(), t.highlight_rows.end(), r) > 0;
