@@ -276,11 +276,11 @@ struct MonteCarlo {
       integ{"integrated"}, zb{"zero_bias"};
 };
 
-MonteCarlo run_monte_carlo(const std::string& title, const test::SyntheticSpec& spec, int seeds) {
+MonteCarlo run_monte_carlo(const std::string& title, const test::SyntheticSpec& spec, int seeds,
+                           CalibrationOptions opt = {}) {
   MonteCarlo mc;
   for (auto* m : {&mc.mode, &mc.ls, &mc.tls, &mc.integ}) m->truth = spec.gyros[0].kc_V_per_dps;
   mc.zb.truth = spec.gyros[0].zb_V;
-  CalibrationOptions opt;
   for (int s = 1; s <= seeds; ++s) {
     opt.seed = static_cast<std::uint64_t>(1000 + s);
     const auto r = calibrate(test::make_synthetic(spec, static_cast<std::uint64_t>(s)).input, opt);
@@ -332,6 +332,21 @@ TEST(CalibrateMonteCarlo, SwingOnlyErrorsShowTheHistogramModeIsCoarser) {
   const MonteCarlo mc = run_monte_carlo("swing noise only (exact pot slope)", spec, kSeeds);
   for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) expect_covers(*m);
   EXPECT_GT(mc.mode.sd(), 3.0 * mc.ls.sd());
+}
+
+TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversWithSwingNoiseOnly) {
+  // The scale at zero rate (b of V = a + b omega + c omega^3) against an exact pot slope: the
+  // cubic is fitted on a gyro that has none, so b scatters more than the line's slope (omega
+  // and omega^3 are 0.9 correlated over a swing), and its interval must say by how much.
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  CalibrationOptions opt;
+  opt.zero_rate_scale = true;
+  const MonteCarlo mc = run_monte_carlo("zero-rate scale, swing noise only", spec, kSeeds, opt);
+  for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) {
+    expect_covers(*m);
+    EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;
+  }
 }
 
 TEST(CalibrateMonteCarlo, GSensitiveBiasShiftBiasesTheHistogramModeOnly) {

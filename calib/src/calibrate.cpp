@@ -121,7 +121,8 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
   b.angle_rest_dof = b.gyro_rest_dof;
   const ScaleEstimate& ls = boot.least_squares;
   b.swing_bootstrap_rel_variance =
-      std::max(0.0, std::pow(ls.std_error / ls.value, 2) - std::pow(pot.swing, 2));
+      std::max(0.0, std::pow(ls.std_error / ls.value, 2) - std::pow(pot.swing, 2) -
+                        std::pow(boot.bend_line_rel_std, 2));
   b.swing_bootstrap_dof = ls.dof;
   const PotFit& p = ref.signals.pot;
   b.reference_scale_rel_std = pot.swing;
@@ -133,6 +134,7 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
   b.eccentricity_arcsec = in.reference_eccentricity_arcsec;
   b.output_filter = dc_correction(out.output_filter);
   b.bend = bend.line;
+  b.bend.rel_std = boot.bend_line_rel_std;
   b.bend_applied = ref.options.zero_rate_scale;
   b.bend_shift_pct = out.nonlinearity.slope_shift_pct;
   b.clock_tolerance_ppm = ref.options.clock_tolerance_ppm;
@@ -162,6 +164,26 @@ void anharmonic_scale(const GyroSignal& g, const AlignedGyro& gyro, double zb, d
   // already carries the mounting's.
   out.anharmonic = signed_by(apply_correction(kc, dc_correction(out.output_filter)),
                              out.least_squares.value < 0.0 ? -1 : 1);
+}
+
+// Every Kc at DC, at zero rate when the bend is applied, about the chip's own axis. The
+// bootstrap drew the cubic with least squares, Deming and the integrated form
+// (calibration_bootstrap.hpp): their corrections move the value and add no uncertainty; the
+// histogram's adds c's standard error through its bin's mean omega^2.
+void report_scales(const BootstrapScales& boot, const BendCorrections& bend, int axis_sign,
+                   GyroCalibration& out) {
+  const ScaleCorrection dc = dc_correction(out.output_filter);
+  const auto to_dc_zero_rate = [&](const ScaleEstimate& e, const ScaleCorrection& zero_rate) {
+    return signed_by(apply_correction(apply_correction(e, zero_rate), dc), axis_sign);
+  };
+  const auto drawn = [](ScaleCorrection c) {
+    c.rel_std = 0.0;
+    return c;
+  };
+  out.histogram_mode = to_dc_zero_rate(boot.histogram_mode, bend.histogram_mode);
+  out.least_squares = to_dc_zero_rate(boot.least_squares, drawn(bend.line));
+  out.total_least_squares = to_dc_zero_rate(boot.total_least_squares, drawn(bend.line));
+  out.integrated = to_dc_zero_rate(boot.integrated, drawn(bend.integrated));
 }
 
 GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, const Clipping& clip) {
@@ -211,9 +233,13 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.zero_bias_swing_shift_V =
       swing_bias_shift(lines.V, ref.omega_swing, lines.least_squares, zb, ref.fs_Hz);
 
+  const ZeroRateScale& z = out.nonlinearity;
+  const ZeroRateBend bend_drawn{z.cubic_u_V, z.peak_rate_dps, z.beta_u / z.peak_rate_dps,
+                                bend.weights.beta_integrated_dps2 / std::pow(z.peak_rate_dps, 3)};
   const BootstrapScales boot = bootstrap_scales(
       {g.name, ref.swing, ref.omega_swing, sig.angle_deg, sig.pot, paper, lines, half, pot,
-       std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V)},
+       std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V),
+       opt.zero_rate_scale ? &bend_drawn : nullptr},
       opt.seed, opt.bootstrap_replicates);
   out.integrated_block_length = boot.integrated_block_length;
   const Index n_sw = ref.swing.end - ref.swing.begin;
@@ -224,15 +250,7 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
                                     ref.omega_swing);
   out.output_filter = estimate_output_filter(out.delay_s, ref.pendulum.pendulum.damped_period_s);
   out.pivot_axis_sign = g.pivot_axis_sign;
-  const auto to_dc_zero_rate = [&](const ScaleEstimate& e, const ScaleCorrection& zero_rate) {
-    return signed_by(
-        apply_correction(apply_correction(e, zero_rate), dc_correction(out.output_filter)),
-        g.pivot_axis_sign);
-  };
-  out.histogram_mode = to_dc_zero_rate(boot.histogram_mode, bend.histogram_mode);
-  out.least_squares = to_dc_zero_rate(boot.least_squares, bend.line);
-  out.total_least_squares = to_dc_zero_rate(boot.total_least_squares, bend.line);
-  out.integrated = to_dc_zero_rate(boot.integrated, bend.integrated);
+  report_scales(boot, bend, g.pivot_axis_sign, out);
   out.cramer_rao = cramer_rao_kc(ref.omega_swing,
                                  std::sqrt(raw_noise_variance(g.V, ref.rest, ref.input.gyro_lsb_V)),
                                  out.least_squares.value);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "gyrorig/calib/bootstrap.hpp"
@@ -139,6 +140,8 @@ SwingUnits swing_units(const BootstrapInput& in) {
 // telescopes whatever run the residual is taken from.
 struct LineResiduals {
   VectorXd w, r;
+  VectorXd h_c;    // c_u's influence: row 3 of (X'X)^-1 X', so c_u's error is sum h_c,i r_i
+  VectorXd h_int;  // the integrated Kc's, through each half swing's trapezoid (with a bend)
   double s_ww = 0.0;
 };
 
@@ -152,9 +155,35 @@ LineResiduals line_residuals(const BootstrapInput& in) {
   X.col(0).setOnes();
   X.col(1) = in.omega_swing / (peak > 0.0 ? peak : 1.0);
   X.col(2) = X.col(1).array().cube().matrix();
-  const Eigen::Vector3d b = Eigen::LDLT<Eigen::Matrix3d>(gram(X)).solve(cross(X, in.lines.V));
+  const Eigen::LDLT<Eigen::Matrix3d> ldlt(gram(X));
+  const Eigen::Vector3d b = ldlt.solve(cross(X, in.lines.V));
   out.r = in.lines.V - X * b;
+  out.h_c = X * ldlt.solve(Eigen::Vector3d::UnitZ());
   return out;
+}
+
+// The integrated Kc is row 1 of (A'A)^-1 A' applied to the half swings' integrals (A: their
+// angle changes and durations), each integral dt times a trapezoid over its samples, so a
+// volt added to sample i moves Kc by dt w_i q_k: the residual bootstrap can then draw the
+// integrated form on the same residual as the cubic.
+VectorXd integrated_influence(const BootstrapInput& in) {
+  const Index n_sw = in.omega_swing.size();
+  VectorXd h = VectorXd::Zero(n_sw);
+  const HalfSwings& hs = in.half.half_swings;
+  const IntegratedSums s = integrated_sums(hs, in.half.begin, in.half.end);
+  const double det = s.dd * s.TT - s.dT * s.dT;
+  if (!(std::abs(det) > 0.0)) return h;
+  for (Index k = in.half.begin; k < in.half.end; ++k) {
+    const Index a = in.half.ends[static_cast<std::size_t>(k)].index - in.swing.begin;
+    const Index b = in.half.ends[static_cast<std::size_t>(k + 1)].index - in.swing.begin;
+    if (b <= a) continue;
+    const double q = (hs.delta_theta_deg(k) * s.TT - hs.duration_s(k) * s.dT) / det;
+    const double dt = hs.duration_s(k) / static_cast<double>(b - a);
+    for (Index i = std::max<Index>(a, 0); i <= std::min(b, n_sw - 1); ++i) {
+      h(i) += (i == a || i == b ? 0.5 : 1.0) * dt * q;
+    }
+  }
+  return h;
 }
 
 struct ReplicateSetup {
@@ -163,28 +192,73 @@ struct ReplicateSetup {
   PotErrorBasis pot;
   SwingUnits units;
   LineResiduals residuals;
+  bool bend = false;  // the residual also draws the cubic and the integrated form
 };
 
-// sum w_i r*_i over the swing's runs of units.per_block half swings, each run's residual
-// taken from a start drawn uniformly over the swing.
-double resampled_residual_sum(const ReplicateSetup& su, Rng& rng) {
+struct ResidualSums {
+  double w = 0.0, c = 0.0, integ = 0.0;
+};
+
+// sum w_i r*_i (and, with a bend, h_c and h_int against r*) over the swing's runs of
+// units.per_block half swings, each run's residual taken from a start drawn uniformly over
+// the swing.
+ResidualSums resampled_residual_sums(const ReplicateSetup& su, Rng& rng) {
   const SwingUnits& u = su.units;
   const LineResiduals& lr = su.residuals;
   const auto n = static_cast<Index>(lr.r.size());
-  double sum = 0.0;
+  ResidualSums sum;
   for (Index k = 0; k < u.count(); k += u.per_block) {
     const Index a = u.cuts[static_cast<std::size_t>(k)];
     const Index b = u.cuts[static_cast<std::size_t>(std::min(k + u.per_block, u.count()))];
     const Index len = b - a;
     const auto s = static_cast<Index>(rng.below(static_cast<std::uint64_t>(n - len + 1)));
-    sum += lr.w.segment(a, len).dot(lr.r.segment(s, len));
+    sum.w += lr.w.segment(a, len).dot(lr.r.segment(s, len));
+    if (su.bend) {
+      sum.c += lr.h_c.segment(a, len).dot(lr.r.segment(s, len));
+      sum.integ += lr.h_int.segment(a, len).dot(lr.r.segment(s, len));
+    }
   }
   return sum;
 }
 
 struct Replicates {
   std::vector<double> mode, ls, tls, integ;
+  std::vector<double> ls_bend;  // g_line c_u* of least squares' replicates, with a bend
+  // The integrated form's pot factors, and with a bend its error and c_u's as the residual
+  // draws them (the integrated form is corrected after the draws: integrated_with_bend).
+  std::vector<double> integ_pot, integ_residual, cubic;
 };
+
+// The integrated form's own replicates (half-swing blocks) hold its variance best: they see
+// the turning points' angle noise as the integrated form does, which the residual of the
+// cubic sees only through the filtered rate. The cubic's replicates come from the residual,
+// so the two are drawn apart; what ties them is carried by regressing c_u's residual draws
+// on the integrated form's own residual draws (gamma), and letting each half-swing replicate
+// move c_u by gamma times its own deviation, plus the part of c_u the integrated form does
+// not explain. With the swing's noise alone the interval, added in quadrature, was 0.80 of
+// the spread over seeds; drawn on the residual alone, 0.83.
+void integrated_with_bend(const ZeroRateBend* bend, double kc_int, Replicates& r) {
+  const std::size_t B = r.integ.size();
+  if (!bend || B < 2) {
+    for (std::size_t b = 0; b < B; ++b) r.integ[b] *= r.integ_pot[b];
+    return;
+  }
+  double mk = 0.0, mc = 0.0;
+  for (std::size_t b = 0; b < B; ++b) mk += r.integ_residual[b], mc += r.cubic[b];
+  mk /= static_cast<double>(B);
+  mc /= static_cast<double>(B);
+  double skk = 0.0, skc = 0.0;
+  for (std::size_t b = 0; b < B; ++b) {
+    skk += (r.integ_residual[b] - mk) * (r.integ_residual[b] - mk);
+    skc += (r.integ_residual[b] - mk) * (r.cubic[b] - mc);
+  }
+  const double gamma = skk > 0.0 ? skc / skk : 0.0;
+  for (std::size_t b = 0; b < B; ++b) {
+    const double own = r.integ[b] - kc_int;
+    const double c = bend->c_u_V + gamma * own + (r.cubic[b] - gamma * r.integ_residual[b]);
+    r.integ[b] = (r.integ[b] - bend->g_integrated * c) * r.integ_pot[b];
+  }
+}
 
 // Recounts hb with the replicate's blocks of pointwise Kc, shifted by the ZB error dzb and
 // rescaled by the pot coefficient error dc; returns the replicate's mode.
@@ -228,6 +302,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
   std::vector<Index> starts, line_starts, hs_starts;
   const SwingUnits& units = su.units;
   Histogram hb = in.paper.histogram;
+  const ZeroRateBend* bend = in.bend;
   for (int b = 0; b < B; ++b) {
     const double z = rng.normal();
     const double f_pw = su.pot.per_sample ? 1.0 : 1.0 + in.pot_slope.pointwise * z;
@@ -246,17 +321,26 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
       s += in.lines.prefix[static_cast<std::size_t>(units.cuts[st + units.per_block])] -
            in.lines.prefix[static_cast<std::size_t>(units.cuts[st])];
     }
-    r.ls.push_back((in.lines.least_squares.slope +
-                    resampled_residual_sum(su, residual_rng) / su.residuals.s_ww) *
-                   f_sw);
-    r.tls.push_back(deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope * f_sw);
+    const ResidualSums rs = resampled_residual_sums(su, residual_rng);
+    const double c_star = bend ? bend->c_u_V + rs.c : 0.0;
+    const double ls_bend = bend ? bend->g_line * c_star : 0.0;
+    r.ls.push_back((in.lines.least_squares.slope + rs.w / su.residuals.s_ww - ls_bend) * f_sw);
+    if (bend) r.ls_bend.push_back(ls_bend * f_sw);
+    const double tls_bend = bend ? bend->g_line * c_star : 0.0;
+    r.tls.push_back(
+        (deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope - tls_bend) * f_sw);
     draw_block_starts(rng, m_hs, L_hs, hs_starts);
     IntegratedSums is;
     for (Index st : hs_starts) {
       is += su.half.prefix[static_cast<std::size_t>(st + L_hs)] -
             su.half.prefix[static_cast<std::size_t>(st)];
     }
-    r.integ.push_back(solve_integrated(is).kc_V_per_dps * f_hs);
+    r.integ.push_back(solve_integrated(is).kc_V_per_dps);
+    r.integ_pot.push_back(f_hs);
+    if (bend) {
+      r.integ_residual.push_back(rs.integ);
+      r.cubic.push_back(rs.c);
+    }
   }
   return r;
 }
@@ -269,9 +353,14 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
   const std::uint64_t channel_seed = derive_seed(seed, core::fnv1a64(in.channel));
   Rng rng(channel_seed), line_rng(derive_seed(channel_seed, core::fnv1a64("line blocks")));
   Rng residual_rng(derive_seed(channel_seed, core::fnv1a64("line residual blocks")));
-  const ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
-                          swing_units(in), line_residuals(in)};
-  const Replicates r = draw_replicates(in, su, rng, line_rng, residual_rng, B);
+  ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
+                    swing_units(in),     line_residuals(in),         false};
+  if (in.bend) {
+    su.bend = true;
+    su.residuals.h_int = integrated_influence(in);
+  }
+  Replicates r = draw_replicates(in, su, rng, line_rng, residual_rng, B);
+  integrated_with_bend(in.bend, in.half.fit.kc_V_per_dps, r);
   // Degrees of freedom of a bootstrap variance: about one per independent block.
   const std::string how = "moving-block bootstrap";
   const Index n_sw = in.omega_swing.size();
@@ -280,17 +369,34 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
       static_cast<double>(std::max<Index>(1, su.units.count() / su.units.per_block - 1));
   const auto dof_hs =
       static_cast<double>(std::max<Index>(1, su.half.count / su.half.block_length - 1));
-  const auto scale = [&](ScaleMethod m, double value, const std::vector<double>& reps, double dof) {
-    return scale_estimate(m, t_estimate(value, summarize_replicates(reps).std_error, dof, how));
+  // The replicates are of the corrected Kc0 = K - g c_u; the value stays K, so the standard
+  // error is Kc0's divided by the factor Kc0 / K the correction applies.
+  const auto scale = [&](ScaleMethod m, double value, const std::vector<double>& reps, double dof,
+                         double g) {
+    const double corrected = in.bend ? value - g * in.bend->c_u_V : value;
+    const double factor = value != 0.0 && corrected != 0.0 ? std::abs(corrected / value) : 1.0;
+    return scale_estimate(
+        m, t_estimate(value, summarize_replicates(reps).std_error / factor, dof,
+                      in.bend ? how + " of the scale at zero rate (the cubic refitted on each "
+                                      "replicate's samples)"
+                              : how));
   };
+  const double g_line = in.bend ? in.bend->g_line : 0.0;
+  const double g_int = in.bend ? in.bend->g_integrated : 0.0;
   BootstrapScales out;
-  out.histogram_mode = scale(ScaleMethod::histogram_mode, in.paper.kc_V_per_dps, r.mode, dof_sw);
+  out.histogram_mode =
+      scale(ScaleMethod::histogram_mode, in.paper.kc_V_per_dps, r.mode, dof_sw, 0.0);
   out.least_squares =
-      scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_lines);
+      scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_lines, g_line);
   out.total_least_squares =
-      scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_lines);
-  out.integrated = scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ, dof_hs);
+      scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_lines, g_line);
+  out.integrated = scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ, dof_hs, g_int);
   out.integrated_block_length = su.half.block_length;
+  if (in.bend) {
+    const double kc0 = in.lines.least_squares.slope - g_line * in.bend->c_u_V;
+    out.bend_line_rel_std =
+        kc0 != 0.0 ? summarize_replicates(r.ls_bend).std_error / std::abs(kc0) : 0.0;
+  }
   return out;
 }
 

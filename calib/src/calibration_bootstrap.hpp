@@ -12,6 +12,14 @@
 
 namespace gyrorig::calib {
 
+// The cubic bend, when every Kc is corrected to zero rate: Kc0 = K - g c_u with each method's
+// own g (V/(deg/s) per volt of c_u: the line's beta_u / peak, the half swings'
+// beta_dps2 / peak^3). Each replicate then draws c_u with K from the same samples, so the
+// interval carries their correlation (cubic_blocks.hpp).
+struct ZeroRateBend {
+  double c_u_V = 0.0, peak_dps = 1.0, g_line = 0.0, g_integrated = 0.0;
+};
+
 struct BootstrapInput {
   const std::string& channel;  // names the random stream
   const Swing& swing;
@@ -22,12 +30,18 @@ struct BootstrapInput {
   const SwingLineFits& lines;
   const HalfSwingFit& half;
   const PotSlopeUncertainty& pot_slope;
-  double zero_bias_std_V;  // the paper's ZB error as the swing sees it
+  double zero_bias_std_V;              // the paper's ZB error as the swing sees it
+  const ZeroRateBend* bend = nullptr;  // null: every Kc is the line's slope over this swing
 };
 
+// With a bend, least squares, Deming and the integrated form carry the correction's
+// uncertainty in their own: their value is still uncorrected, their standard error that of the
+// corrected Kc divided by the correction's factor, so the correction applied afterwards must
+// add no uncertainty of its own (calibrate.cpp).
 struct BootstrapScales {
   ScaleEstimate histogram_mode, least_squares, total_least_squares, integrated;
   Eigen::Index integrated_block_length = 0;  // in half swings
+  double bend_line_rel_std = 0.0;  // the bend's share of least squares' (sd of g c_u* / Kc0)
 };
 
 // `replicates` replicates from the stream derive_seed(seed, core::fnv1a64(channel)). Each also

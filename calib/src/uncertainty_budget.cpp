@@ -116,7 +116,8 @@ void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
                      "the output filter's gain at the swing, between a single pole's and 1"));
   if (in.bend_applied) {
     out.push_back(line("bend", "A", "normal", in.bend.rel_std, "1", kc, in.swing_bootstrap_dof,
-                       "the cubic's standard error (Newey-West) times the line's beta"));
+                       "the cubic refitted on each least-squares replicate, times the line's "
+                       "beta: its share of the bootstrap"));
   } else {
     out.push_back(absent("bend", "not applied: Kc is the line's slope over this swing, " +
                                      num(in.bend_shift_pct, "%.4f") +

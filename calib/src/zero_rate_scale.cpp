@@ -62,6 +62,7 @@ ZeroRateScale zero_rate_scale(const Eigen::VectorXd& omega_dps, const Eigen::Vec
   z.peak_rate_dps = peak;
   z.cubic_u_V = c_u;
   z.cubic_u_std_error_V = se_c_u;
+  z.beta_u = beta;
   z.cubic_V_per_dps3 = c_u / (peak * peak * peak);
   z.cubic_std_error_V_per_dps3 = se_c_u / (peak * peak * peak);
   z.cubic_t_value = se_c_u > 0.0 ? c_u / se_c_u : 0.0;

@@ -21,6 +21,7 @@ struct ZeroRateScale {
   double cubic_std_error_V_per_dps3 = 0.0;
   // The fit's own numbers, in u = omega / peak (every correction is computed from these).
   double peak_rate_dps = 0.0, cubic_u_V = 0.0, cubic_u_std_error_V = 0.0;
+  double beta_u = 0.0;  // the line's slope of u^3 on u over the swing
   double slope_shift_pct = 0.0;  // (line's slope - Kc at zero rate) / line's slope, %
   ScaleCorrection correction;    // Kc at zero rate = the line's Kc * factor
 };
