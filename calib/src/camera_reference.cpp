@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -68,18 +68,19 @@ void check_camera_input(const CameraReferenceInput& in) {
   const Eigen::Index ng = in.gyro_t_s.size();
   if (in.theta_deg.size() != nf) {
     throw core::InputError("camera reference: " + std::to_string(nf) + " frame times but " +
-                     std::to_string(in.theta_deg.size()) + " angles");
+                           std::to_string(in.theta_deg.size()) + " angles");
   }
   if (in.gyro_V.size() != ng || ng < 2) {
-    throw core::InputError("camera reference: need two or more gyro samples, as many times as values");
+    throw core::InputError(
+        "camera reference: need two or more gyro samples, as many times as values");
   }
   if (!std::isfinite(in.zero_bias_V) || !std::isfinite(in.delay_s)) {
     throw core::InputError("camera reference: zero bias and delay must be finite");
   }
   for (Eigen::Index i = 1; i < nf; ++i) {
     if (!(in.frame_t_s(i) > in.frame_t_s(i - 1))) {
-      throw core::InputError("camera reference: frame times must increase (frame " + std::to_string(i) +
-                       ")");
+      throw core::InputError("camera reference: frame times must increase (frame " +
+                             std::to_string(i) + ")");
     }
   }
 }
@@ -118,8 +119,8 @@ Intervals frame_intervals(const CameraReferenceInput& in, const Eigen::VectorXd&
   const auto n = static_cast<Eigen::Index>(iv.I.size());
   if (n < 10) {
     throw core::InputError("camera reference: only " + std::to_string(n) +
-                     " intervals between tracked frames inside the recording (need 10 or "
-                     "more); check the frames cover the swing and the markers are visible");
+                           " intervals between tracked frames inside the recording (need 10 or "
+                           "more); check the frames cover the swing and the markers are visible");
   }
   out.intervals = n;
   out.frames_used = std::count(used.begin(), used.end(), 1);

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 
@@ -13,7 +13,7 @@ Histogram make_histogram(const Eigen::Ref<const Eigen::VectorXd>& values, long m
   const Eigen::Index n = values.size();
   if (n < 10) {
     throw core::InputError("only " + std::to_string(n) +
-                     " pointwise scale factors: too few for a frequency distribution");
+                           " pointwise scale factors: too few for a frequency distribution");
   }
   std::vector<double> v(values.data(), values.data() + n);
   const double q1 = quantile_of(v, 0.25), q3 = quantile_of(v, 0.75), med = quantile_of(v, 0.5);

@@ -67,9 +67,10 @@ std::vector<TurningPoint> find_turning_points(const Eigen::Ref<const Eigen::Vect
 PendulumId identify_pendulum(const std::vector<TurningPoint>& tps) {
   const auto n = static_cast<Eigen::Index>(tps.size());
   if (n < 4) {
-    throw core::InputError("only " + std::to_string(n) +
-                     " turning points in the swing: at least 4 (two periods) are needed to "
-                     "identify the pendulum; release it from a larger angle or record longer");
+    throw core::InputError(
+        "only " + std::to_string(n) +
+        " turning points in the swing: at least 4 (two periods) are needed to "
+        "identify the pendulum; release it from a larger angle or record longer");
   }
   const Eigen::Index m = n - 1;  // peak-to-peak amplitudes
   Eigen::VectorXd k(m), lnP(m), kt(n), t(n);

@@ -1,7 +1,7 @@
 #include "reference_signals.hpp"
 
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/derivative.hpp"
+#include "gyrorig/core/error.hpp"
 
 namespace gyrorig::calib {
 

@@ -34,9 +34,10 @@ std::vector<std::vector<Index>> window_samples(const CalibrationInput& in) {
   for (const auto& w : in.rest_periods) {
     std::vector<Index> idx = samples_in_windows(in.t_s, {w});
     if (idx.size() < 10) {
-      throw core::InputError("rest period " + window_text(w) + " holds " + std::to_string(idx.size()) +
-                       " samples; at least 10 are needed (the recording spans " +
-                       num(in.t_s(0), "%.3f") + "-" + num(in.t_s(n - 1), "%.3f") + " s)");
+      throw core::InputError("rest period " + window_text(w) + " holds " +
+                             std::to_string(idx.size()) +
+                             " samples; at least 10 are needed (the recording spans " +
+                             num(in.t_s(0), "%.3f") + "-" + num(in.t_s(n - 1), "%.3f") + " s)");
     }
     rest.push_back(std::move(idx));
   }
@@ -50,8 +51,9 @@ void require_still(const CalibrationInput& in, const Eigen::VectorXd& omega_dps,
     for (Index i : w) {
       if (std::abs(omega_dps(i)) > 0.5 * min_rate_dps) {
         throw core::InputError("the pendulum moves during the rest period (its speed reaches " +
-                         num(std::abs(omega_dps(i)), "%.1f") + " deg/s at t = " +
-                         num(in.t_s(i), "%.3f") + " s): give a rest period when it was still");
+                               num(std::abs(omega_dps(i)), "%.1f") +
+                               " deg/s at t = " + num(in.t_s(i), "%.3f") +
+                               " s): give a rest period when it was still");
       }
     }
   }

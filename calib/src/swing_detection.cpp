@@ -29,10 +29,10 @@ Swing detect_swing(const VectorXd& omega_dps, const std::vector<char>& at_rest, 
   }
   if (sw.begin < 0 || sw.end - sw.begin < static_cast<Index>(std::lround(2.0 * fs))) {
     throw core::InputError("swing too small: the pendulum's speed peaks at " +
-                     num(sw.peak_rate_dps, "%.1f") + " deg/s and stays above the " +
-                     num(min_rate_dps, "%.1f") +
-                     " deg/s threshold for less than 2 s; release it from a larger angle or "
-                     "lower --min-rate-dps");
+                           num(sw.peak_rate_dps, "%.1f") + " deg/s and stays above the " +
+                           num(min_rate_dps, "%.1f") +
+                           " deg/s threshold for less than 2 s; release it from a larger angle or "
+                           "lower --min-rate-dps");
   }
   sw.motion_end = valid_end;
   for (Index i = sw.end; i < valid_end; ++i) {

@@ -4,8 +4,8 @@
 #include <numbers>
 #include <string>
 
-#include "gyrorig/core/error.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::calib {
@@ -32,7 +32,7 @@ ZeroBias estimate_zero_bias(const Eigen::Ref<const Eigen::VectorXd>& V,
   for (const auto& w : rest_windows) total += static_cast<Eigen::Index>(w.size());
   if (total < 10) {
     throw core::InputError("the rest period holds " + std::to_string(total) +
-                     " samples; at least 10 are needed for the zero bias");
+                           " samples; at least 10 are needed for the zero bias");
   }
   double sum = 0.0;
   Eigen::VectorXd all(total);

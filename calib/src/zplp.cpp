@@ -23,8 +23,9 @@ ZplpDesign design_zplp(double fs, double cutoff_Hz, double stop_Hz, double atten
   if (!(fs > 0.0) || !(cutoff_Hz > 0.0) || !(stop_Hz > cutoff_Hz) || !(stop_Hz < 0.5 * fs) ||
       !(attenuation_dB > 0.0)) {
     throw core::InputError("ZPLP design needs 0 < cut-off (" + std::to_string(cutoff_Hz) +
-                     " Hz) < stop (" + std::to_string(stop_Hz) + " Hz) < half the sample rate (" +
-                     std::to_string(0.5 * fs) + " Hz) and a positive attenuation");
+                           " Hz) < stop (" + std::to_string(stop_Hz) +
+                           " Hz) < half the sample rate (" + std::to_string(0.5 * fs) +
+                           " Hz) and a positive attenuation");
   }
   ZplpDesign d;
   d.sample_rate_Hz = fs;
@@ -70,9 +71,10 @@ Eigen::VectorXd zero_phase_filter(const ZplpDesign& design,
                                   const Eigen::Ref<const Eigen::VectorXd>& x) {
   const Eigen::Index n = x.size(), pad = design.pad_length;
   if (n <= pad) {
-    throw core::InputError("the signal (" + std::to_string(n) + " samples) is too short for the ZPLP (" +
-                     std::to_string(design.taps) + " taps, " + std::to_string(pad) +
-                     " samples of padding); record longer or raise the cut-off and stop band");
+    throw core::InputError(
+        "the signal (" + std::to_string(n) + " samples) is too short for the ZPLP (" +
+        std::to_string(design.taps) + " taps, " + std::to_string(pad) +
+        " samples of padding); record longer or raise the cut-off and stop band");
   }
   // Odd reflection about the end samples keeps the value and the slope continuous there.
   Eigen::VectorXd ext(n + 2 * pad);
