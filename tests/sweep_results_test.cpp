@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -70,6 +71,36 @@ std::vector<std::string> split(const std::string& line) {
   while (std::getline(ss, f, ',')) out.push_back(f);
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
+}
+
+TEST(Results, EncoderMethodsFollowTheChannelsOwnAndAreFoundByName) {
+  CaseResult c = ok_case(0, 1, true);
+  for (const auto& m : calibration_methods()) {
+    pipeline::MethodComparison mc;
+    mc.method = m;
+    mc.relative_error_pct = m == "least_squares" ? 0.01 : 0.02;
+    mc.scale_V_per_dps = 0.002 * (1 + mc.relative_error_pct / 100);
+    c.channels[0].encoder_methods.push_back(mc);
+  }
+  const auto cols = metric_columns({"g"}, true);
+  const auto m = case_metrics(c, {"g"}, true);
+  ASSERT_EQ(cols.size(), m.size());
+  const auto at = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), name) - cols.begin());
+  };
+  ASSERT_LT(at("g.encoder.least_squares.scale_err_pct"), cols.size());
+  EXPECT_DOUBLE_EQ(m[at("g.encoder.least_squares.scale_err_pct")], 0.01);
+  EXPECT_DOUBLE_EQ(m[at("g.least_squares.scale_err_pct")], 1.0);  // the pot's, as before
+  EXPECT_EQ(m[at("g.encoder.least_squares.covers")], 0.0);
+  // After every method against the pot, before the channel's truth.
+  EXPECT_LT(at("g.anharmonic.covers"), at("g.encoder.histogram_mode.scale_V_per_dps"));
+  EXPECT_LT(at("g.encoder.anharmonic.covers"), at("g.truth_scale_V_per_dps"));
+  // A case with no encoder leaves those columns empty; without the flag they are not there.
+  const auto none = case_metrics(ok_case(0, 1, true), {"g"}, true);
+  EXPECT_TRUE(std::isnan(none[at("g.encoder.least_squares.scale_err_pct")]));
+  EXPECT_EQ(case_metrics(c, {"g"}).size(), metric_columns({"g"}).size());
+  EXPECT_EQ(find_method(&c.channels[0], "encoder.integrated")->relative_error_pct, 0.02);
+  EXPECT_EQ(find_method(&c.channels[0], "encoder.nothing"), nullptr);
 }
 
 TEST(Results, OneRowPerCaseWithItsMetrics) {

@@ -39,6 +39,31 @@ TEST(SweepFile, SeedsAreACountOrACountThatIsCommon) {
   EXPECT_EQ(read_sweep_file(write_sweep(dir, "seeds: {count: 2}\n", "n.yaml")).common_seeds, false);
 }
 
+TEST(SweepFile, AnEncoderOnTheBaseOrInTheKeysAddsItsMethods) {
+  TempDir dir("sweep_file");
+  const SweepSpec pot = read_sweep_file(write_sweep(dir, "seeds: 1\n"));
+  EXPECT_FALSE(pot.encoder);
+  for (const auto& c : metric_columns(pot.channels, pot.encoder)) {
+    EXPECT_EQ(c.find("encoder"), std::string::npos) << c;  // a pot-only sweep's columns as before
+  }
+  // A swept sensors.encoder.* key fits an encoder on the pot's rig.
+  const SweepSpec swept =
+      read_sweep_file(write_sweep(dir,
+                                  "seeds: 1\ngrid:\n  sensors.encoder.lines_per_rev: [500, 2500]\n"
+                                  "objective: {minimize: encoder.least_squares.scale_err_pct}\n",
+                                  "e.yaml"));
+  EXPECT_TRUE(swept.encoder);
+  EXPECT_EQ(swept.objective.column, "idg300_gyro_y.encoder.least_squares.scale_err_pct");
+  const auto path = dir.path() / "b.yaml";
+  std::ofstream(path) << "sweep: {name: t}\nbase: "
+                      << testing::paper_scene("paper_idg300_encoder.yaml") << "\nseeds: 1\n";
+  EXPECT_TRUE(read_sweep_file(path.string()).encoder);
+  // Without an encoder its methods are no column, and the objective is refused.
+  EXPECT_NE(error_of("objective: {minimize: encoder.least_squares.scale_err_pct}\n")
+                .find("s.yaml:3: objective.minimize"),
+            std::string::npos);
+}
+
 TEST(SweepFile, RefusesBadSeedsWithTheirLineAndKey) {
   EXPECT_EQ(error_of("seeds: {count: 2, common: maybe}\n"),
             "s.yaml:3: seeds.common: expected true or false, got 'maybe'");

@@ -93,6 +93,26 @@ TEST(SuiteFile, RefusesAnUnknownMetric) {
             std::string::npos);
 }
 
+TEST(SuiteFile, RefusesAnEncoderMetricOnARigWithoutOne) {
+  // A reference named but absent from the recording: exit 2 before any case runs.
+  EXPECT_EQ(error_of(std::string(kHeader) + "  - name: a\n    scene: SCENE\n    expect:\n"
+                                            "      encoder.least_squares.scale_err_pct: "
+                                            "{abs_max: 1}\n"),
+            "s.yaml:6: cases[0].expect.encoder.least_squares.scale_err_pct: the scene has no "
+            "encoder (sensors.encoder) to calibrate against");
+  // The same criterion on the encoder rig reads.
+  TempDir dir("suite_file");
+  const auto path = (dir.path() / "s.yaml").string();
+  testing::write_text(path, std::string(kHeader) + "  - name: a\n    scene: " +
+                                testing::paper_scene("paper_idg300_encoder.yaml") +
+                                "\n    expect:\n      encoder.least_squares.nees: "
+                                "{chi2_band: 0.95}\n");
+  const SuiteSpec s = read_suite_file(path);
+  ASSERT_EQ(s.cases.size(), 1u);
+  EXPECT_TRUE(s.cases[0].sweep.encoder);
+  EXPECT_EQ(s.cases[0].criteria.at(0).metric, "encoder.least_squares.nees");
+}
+
 TEST(SuiteFile, RefusesAnUnknownCaseKey) {
   const std::string e = error_of(std::string(kHeader) +
                                  "  - name: a\n    scene: SCENE\n    seed: 3\n"

@@ -20,11 +20,16 @@ std::string short_number(double v) {
 
 // The objective channel's least-squares stats: |err| mean, width mean, coverage.
 std::vector<std::size_t> headline_stats(const SweepSpec& spec) {
-  const auto cols = summary_stat_columns(spec.channels);
-  const std::string ch = spec.objective.column.substr(0, spec.objective.column.find('.'));
+  const auto cols = summary_stat_columns(spec.channels, spec.encoder);
+  const std::string& col = spec.objective.column;
+  const std::string ch = col.substr(0, col.find('.'));
+  // An objective against the encoder heads the report with least squares against it too.
+  const std::string encoder = ch + "." + kEncoderPrefix;
+  const std::string method =
+      col.rfind(encoder, 0) == 0 ? encoder + "least_squares." : ch + ".least_squares.";
   std::vector<std::size_t> idx;
   for (const char* s : {"abs_scale_err_pct_mean", "ci95_width_pct_mean", "coverage"}) {
-    const auto it = std::find(cols.begin(), cols.end(), ch + ".least_squares." + s);
+    const auto it = std::find(cols.begin(), cols.end(), method + s);
     idx.push_back(static_cast<std::size_t>(it - cols.begin()));
   }
   return idx;

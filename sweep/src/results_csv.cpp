@@ -15,15 +15,27 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::string>& channels) {
+const pipeline::MethodComparison* find_method(const pipeline::ChannelComparison* ch,
+                                              const std::string& key) {
+  if (!ch) return nullptr;
+  const std::string prefix = kEncoderPrefix;
+  if (key.rfind(prefix, 0) != 0) return ch->method(key);
+  for (const auto& m : ch->encoder_methods) {
+    if (m.method == key.substr(prefix.size())) return &m;
+  }
+  return nullptr;
+}
+
+std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::string>& channels,
+                                 bool encoder) {
   std::vector<double> v = {c.omega_n_rad_s, c.zeta, c.swing_s, c.peak_rate_dps};
   for (const auto& name : channels) {
     const pipeline::ChannelComparison* ch = nullptr;
     for (const auto& x : c.channels) {
       if (x.channel == name) ch = &x;
     }
-    for (const auto& m : calibration_methods()) {
-      const pipeline::MethodComparison* mc = ch ? ch->method(m) : nullptr;
+    for (const auto& m : method_keys(encoder)) {
+      const pipeline::MethodComparison* mc = find_method(ch, m);
       if (!mc) {
         v.insert(v.end(), 4, kNoValue);
         continue;
@@ -42,7 +54,7 @@ std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::str
 std::vector<std::string> results_header(const SweepPlan& plan) {
   std::vector<std::string> h = {"case", "point", "seed"};
   for (const auto& k : plan.design().keys) h.push_back(k);
-  for (const auto& c : metric_columns(plan.spec().channels)) h.push_back(c);
+  for (const auto& c : metric_columns(plan.spec().channels, plan.spec().encoder)) h.push_back(c);
   h.push_back("status");
   h.push_back("reason");
   return h;
@@ -67,7 +79,7 @@ std::string results_csv(const SweepPlan& plan, const std::vector<CaseResult>& ca
     std::vector<std::string> f = {std::to_string(c.id.index), std::to_string(c.id.point),
                                   std::to_string(c.id.seed)};
     for (const auto& v : plan.design().points[c.id.point]) f.push_back(v);
-    for (double m : case_metrics(c, plan.spec().channels)) {
+    for (double m : case_metrics(c, plan.spec().channels, plan.spec().encoder)) {
       f.push_back(std::isnan(m) ? std::string() : number_text(m));
     }
     f.push_back(core::to_string(c.status));

@@ -31,10 +31,10 @@ std::size_t column_index(const std::vector<std::string>& columns, const std::str
 // The point's stats from its ok cases' metric rows.
 std::vector<double> point_stats(const std::vector<std::vector<double>>& rows,
                                 const std::vector<std::string>& columns,
-                                const std::vector<std::string>& channels) {
+                                const std::vector<std::string>& channels, bool encoder) {
   std::vector<double> stats;
   for (const auto& ch : channels) {
-    for (const auto& m : calibration_methods()) {
+    for (const auto& m : method_keys(encoder)) {
       const std::string p = ch + "." + m + ".";
       const auto ie = column_index(columns, p + "scale_err_pct");
       const auto iw = column_index(columns, p + "ci95_width_pct");
@@ -79,10 +79,11 @@ bool ranks_by_magnitude(const std::string& column) {
   return ends("_err_pct") || ends("_err_mV");
 }
 
-std::vector<std::string> summary_stat_columns(const std::vector<std::string>& channels) {
+std::vector<std::string> summary_stat_columns(const std::vector<std::string>& channels,
+                                              bool encoder) {
   std::vector<std::string> out;
   for (const auto& ch : channels) {
-    for (const auto& m : calibration_methods()) {
+    for (const auto& m : method_keys(encoder)) {
       for (const char* s : kStats) out.push_back(ch + "." + m + "." + s);
     }
   }
@@ -91,7 +92,7 @@ std::vector<std::string> summary_stat_columns(const std::vector<std::string>& ch
 
 std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<CaseResult>& cases) {
   const auto& spec = plan.spec();
-  const auto columns = metric_columns(spec.channels);
+  const auto columns = metric_columns(spec.channels, spec.encoder);
   const auto io = column_index(columns, spec.objective.column);
   const bool magnitude = ranks_by_magnitude(spec.objective.column);
   std::vector<PointSummary> out(plan.design().points.size());
@@ -101,7 +102,7 @@ std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<Cas
     PointSummary& p = out[c.id.point];
     if (c.status == core::TrialStatus::kOk) {
       ++p.ok;
-      rows[c.id.point].push_back(case_metrics(c, spec.channels));
+      rows[c.id.point].push_back(case_metrics(c, spec.channels, spec.encoder));
       const double v = rows[c.id.point].back()[io];
       p.objective_by_seed.at(c.id.seed) = magnitude ? std::abs(v) : v;
     } else if (c.status != core::TrialStatus::kNotRun) {
@@ -112,7 +113,7 @@ std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<Cas
     out[k].point = k;
     out[k].objective_ci95 = mean_interval95(out[k].objective_by_seed);
     out[k].objective = out[k].objective_ci95.mean;
-    out[k].stats = point_stats(rows[k], columns, spec.channels);
+    out[k].stats = point_stats(rows[k], columns, spec.channels, spec.encoder);
   }
   const bool minimize = spec.objective.minimize;
   std::stable_sort(out.begin(), out.end(), [&](const PointSummary& a, const PointSummary& b) {
@@ -136,7 +137,7 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<PointSummary>& 
                      spec.objective.column + ")",
                  "objective_ci95_lo", "objective_ci95_hi", "diff_to_best", "diff_to_best_ci95_lo",
                  "diff_to_best_ci95_hi", "indistinguishable_from_best"});
-  for (const auto& s : summary_stat_columns(spec.channels)) header.push_back(s);
+  for (const auto& s : summary_stat_columns(spec.channels, spec.encoder)) header.push_back(s);
   std::string out;
   const auto cell = [](double v) { return std::isnan(v) ? std::string() : number_text(v); };
   for (std::size_t i = 0; i < header.size(); ++i) {

@@ -141,7 +141,7 @@ void read_objective(SweepSpec& s, const YAML::Node& n) {
   if (!m.IsScalar()) fail_at(m, s.file, key, "expected a results column");
   s.objective.metric = m.Scalar();
   s.objective.line = m.Mark().line + 1;
-  const auto columns = metric_columns(s.channels);
+  const auto columns = metric_columns(s.channels, s.encoder);
   for (const auto& c : columns) {
     if (c == s.objective.metric) s.objective.column = c;
   }

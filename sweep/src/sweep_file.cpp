@@ -56,10 +56,18 @@ const std::vector<std::string>& calibration_methods() {
   return m;
 }
 
-std::vector<std::string> metric_columns(const std::vector<std::string>& channels) {
+std::vector<std::string> method_keys(bool encoder) {
+  std::vector<std::string> m = calibration_methods();
+  if (encoder) {
+    for (const auto& k : calibration_methods()) m.push_back(kEncoderPrefix + k);
+  }
+  return m;
+}
+
+std::vector<std::string> metric_columns(const std::vector<std::string>& channels, bool encoder) {
   std::vector<std::string> c = {"omega_n_rad_s", "zeta", "swing_s", "peak_rate_dps"};
   for (const auto& ch : channels) {
-    for (const auto& m : calibration_methods()) {
+    for (const auto& m : method_keys(encoder)) {
       for (const char* q : {"scale_V_per_dps", "scale_err_pct", "ci95_width_pct", "covers"}) {
         c.push_back(ch + "." + m + "." + q);
       }
@@ -150,6 +158,16 @@ void fill_from_base(SweepSpec& s) {
   const scene::Scene scene = scene::load_scene(s.base);
   s.base_seed = scene.seed;
   s.channels = calibrated_channels(scene);
+  s.encoder = scene.sensors.encoder.has_value();
+}
+
+// A swept key that sets the encoder's parameters makes one (scene.hpp's overrides).
+void note_swept_encoder(SweepSpec& s) {
+  const auto sets_encoder = [](const std::string& key) {
+    return key.rfind("sensors.encoder.", 0) == 0 || key == "sensors.encoder";
+  };
+  for (const auto& k : s.grid) s.encoder = s.encoder || sets_encoder(k.key);
+  for (const auto& p : s.sample.params) s.encoder = s.encoder || sets_encoder(p.key);
 }
 
 }  // namespace
@@ -163,6 +181,7 @@ SweepSpec point_sweep(const std::string& file, const std::string& name, const st
   s.seeds = seeds;
   s.grid = std::move(keys);
   fill_from_base(s);
+  note_swept_encoder(s);
   detail::default_objective(s);
   detail::check_keys_on_base(s);
   return s;
@@ -195,6 +214,7 @@ SweepSpec read_sweep_node(const YAML::Node& root, const std::string& path,
     }
   }
   fill_from_base(s);
+  note_swept_encoder(s);
   detail::read_objective(s, root["objective"]);
   if (options.expected_cases && s.cases() != *options.expected_cases) {
     throw core::InputError(

@@ -73,14 +73,15 @@ std::string unfinished(const std::vector<sweep::CaseResult>& seeds) {
 std::vector<double> metric_values(const std::string& metric,
                                   const std::vector<sweep::CaseResult>& seeds,
                                   const std::string& channel) {
-  const auto columns = sweep::metric_columns({channel});
+  // Every column a case can have, encoder's included: the metric is found by its name.
+  const auto columns = sweep::metric_columns({channel}, true);
   std::size_t col = columns.size();
   for (std::size_t i = 0; i < columns.size(); ++i) {
     if (columns[i] == metric || columns[i] == channel + "." + metric) col = i;
   }
   std::vector<double> v;
   for (const auto& s : seeds) {
-    const auto m = sweep::case_metrics(s, {channel});
+    const auto m = sweep::case_metrics(s, {channel}, true);
     v.push_back(col < m.size() ? m[col] : sweep::kNoValue);
   }
   return v;
@@ -140,7 +141,7 @@ CriterionResult judge_nees(const Criterion& c, const std::vector<sweep::CaseResu
   for (const auto& s : seeds) {
     const pipeline::MethodComparison* m = nullptr;
     for (const auto& ch : s.channels) {
-      if (ch.channel == channel) m = ch.method(method);
+      if (ch.channel == channel) m = sweep::find_method(&ch, method);
     }
     per_seed.push_back(m ? nees_of(*m) : sweep::kNoValue);
     sum += per_seed.back();

@@ -180,6 +180,13 @@ void resolve_case(SuiteCase& c, const YAML::Node& n, const std::string& file,
     fail_at(n, file, where + ".channel",
             "the scene calibrates " + std::to_string(channels.size()) + " channels: name one");
   }
+  // A reference named but absent: a criterion against the encoder on a rig without one.
+  for (const Criterion& k : c.criteria) {
+    if (!c.sweep.encoder && k.metric.rfind(sweep::kEncoderPrefix, 0) == 0) {
+      throw core::InputError(core::Where{file, k.line, where + ".expect." + k.metric},
+                             "the scene has no encoder (sensors.encoder) to calibrate against");
+    }
+  }
 }
 
 SuiteCase read_case(const YAML::Node& n, const std::string& file, std::size_t index) {
@@ -218,10 +225,10 @@ SuiteCase read_case(const YAML::Node& n, const std::string& file, std::size_t in
 std::vector<std::string> suite_metrics() {
   const std::string ch = "ch";
   std::vector<std::string> out;
-  for (const auto& c : sweep::metric_columns({ch})) {
+  for (const auto& c : sweep::metric_columns({ch}, true)) {
     out.push_back(c.rfind(ch + ".", 0) == 0 ? c.substr(ch.size() + 1) : c);
   }
-  for (const auto& m : sweep::calibration_methods()) out.push_back(m + ".nees");
+  for (const auto& m : sweep::method_keys(true)) out.push_back(m + ".nees");
   return out;
 }
 

@@ -13,9 +13,15 @@
 
 namespace gyrorig::sweep {
 
-// A case's metrics in metric_columns(channels) order (kNoValue where absent: not ok, or a
-// channel the case did not calibrate). covers is 1 or 0.
-std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::string>& channels);
+// A case's metrics in metric_columns(channels, encoder) order (kNoValue where absent: not ok,
+// a channel the case did not calibrate, or no encoder in its recording). covers is 1 or 0.
+std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::string>& channels,
+                                 bool encoder = false);
+
+// The channel's method named by a method_keys() name (encoder.<method>: against the encoder);
+// nullptr when the case has none.
+const pipeline::MethodComparison* find_method(const pipeline::ChannelComparison* channel,
+                                              const std::string& key);
 
 // results.csv: case,point,seed, one column per varied key (its path), the metrics, status,
 // reason.
@@ -43,7 +49,8 @@ struct PointSummary {
 
 // Per channel and method: abs_scale_err_pct_{mean,sd,p95}, scale_err_pct_mean,
 // ci95_width_pct_mean, coverage (the share of ok seeds whose interval holds the truth).
-std::vector<std::string> summary_stat_columns(const std::vector<std::string>& channels);
+std::vector<std::string> summary_stat_columns(const std::vector<std::string>& channels,
+                                              bool encoder = false);
 
 // One summary per point, best first. `cases` by case index (SweepRun::cases).
 std::vector<PointSummary> summarize(const SweepPlan& plan, const std::vector<CaseResult>& cases);

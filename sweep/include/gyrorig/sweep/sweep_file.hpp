@@ -68,6 +68,9 @@ struct SweepSpec {
   std::string base;             // the base scene's path (resolved against the sweep file's folder)
   std::uint64_t base_seed = 1;  // the base scene's seed: the sweep's seed
   std::vector<std::string> channels;  // the base scene's calibrated gyro channels
+  // The base scene has an encoder, or a swept key is one of sensors.encoder.*: results then
+  // also carry every method against the encoder (encoder.<method>, method_keys).
+  bool encoder = false;
   std::size_t seeds = 1;
   // seeds: {common: true}: case (point p, seed j) draws from (base_seed, j), not from its case
   // index, so seed j of every point sees the same noise and points differ by their keys alone.
@@ -111,9 +114,15 @@ SweepSpec point_sweep(const std::string& file, const std::string& name, const st
 // omega_n_rad_s, zeta, swing_s, peak_rate_dps, then per channel and method
 // <channel>.<method>.{scale_V_per_dps, scale_err_pct, ci95_width_pct, covers}, then per channel
 // <channel>.truth_scale_V_per_dps and <channel>.zero_bias_err_mV.
-std::vector<std::string> metric_columns(const std::vector<std::string>& channels);
+// With `encoder`, each channel's methods are followed by the same methods against the
+// encoder, <channel>.encoder.<method>.{...}.
+std::vector<std::string> metric_columns(const std::vector<std::string>& channels,
+                                        bool encoder = false);
 
 // The calibration methods compared with the truth, in pipeline::compare_with_truth's order.
 const std::vector<std::string>& calibration_methods();
+// calibration_methods(), then with `encoder` each again as encoder.<method>.
+std::vector<std::string> method_keys(bool encoder);
+inline constexpr const char* kEncoderPrefix = "encoder.";
 
 }  // namespace gyrorig::sweep
