@@ -31,8 +31,13 @@ Focus focus_of(const sweep::SweepPlan& plan) {
       std::count(spec.channels.begin(), spec.channels.end(), col.substr(0, dot))) {
     f.channel = col.substr(0, dot);
     f.method = col.substr(dot + 1, dot2 - dot - 1);
+    // <channel>.encoder.<method>.<metric>: the method against the encoder.
+    const auto dot3 = col.find('.', dot2 + 1);
+    if (f.method + "." == sweep::kEncoderPrefix && dot3 != std::string::npos) {
+      f.method = col.substr(dot + 1, dot3 - dot - 1);
+    }
   }
-  const auto stats = sweep::summary_stat_columns(spec.channels);
+  const auto stats = sweep::summary_stat_columns(spec.channels, spec.encoder);
   const auto at = [&](const char* s) {
     const auto it = std::find(stats.begin(), stats.end(), f.channel + "." + f.method + "." + s);
     return static_cast<std::size_t>(it - stats.begin());
@@ -109,7 +114,9 @@ fs::path error_figure(const fs::path& dir, const sweep::SweepPlan& plan,
       all.push_back(0.0);
       const Range xr = range_of(x, 0.0), yr = range_of(all, 0.2);
       frame(*pls, xr.lo, xr.hi, yr.lo, yr.hi, plan.design().keys[k].c_str(), "% of the true Kc",
-            ("Kc error (" + f.method + ") against " + plan.design().keys[k]).c_str());
+            // The x axis names the key; a title naming it too ran off a 1200 px figure
+            // for sensors.encoder.* keys with an encoder method.
+            ("Kc error of " + f.method + " over the seeds").c_str());
       pls->col0(kBlue);
       for (std::size_t p = 0; p < x.size(); ++p) {
         if (std::isfinite(lo[p]) && std::isfinite(hi[p])) pls->join(x[p], lo[p], x[p], hi[p]);
@@ -138,7 +145,8 @@ fs::path coverage_figure(const fs::path& dir, const std::vector<sweep::PointSumm
       x.push_back(static_cast<double>(p));
       y.push_back(pts[p]->stats[f.coverage]);
     }
-    frame(*pls, -0.5, static_cast<double>(pts.size()) - 0.5, 0.0, 1.15, "design point",
+    // Below 0 so that a point that covers no seed is not drawn on the axis itself.
+    frame(*pls, -0.5, static_cast<double>(pts.size()) - 0.5, -0.05, 1.15, "design point",
           "share of seeds covered",
           ("95 % interval coverage of the true Kc (" + f.method + ")").c_str());
     pls->col0(kGrey);
@@ -147,7 +155,7 @@ fs::path coverage_figure(const fs::path& dir, const std::vector<sweep::PointSumm
     for (std::size_t p = 0; p < x.size(); ++p) {
       if (std::isfinite(y[p])) pls->join(x[p], 0.0, x[p], y[p]);
     }
-    pls->poin(static_cast<PLINT>(x.size()), x.data(), y.data(), 17);
+    pls->poin(static_cast<PLINT>(x.size()), x.data(), y.data(), 4);
     note(*pls, kGrey, 0, "grey: the nominal 95 %");
   }
   return file.commit();

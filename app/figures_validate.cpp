@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gyrorig/sweep/results.hpp"
 #include "plot.hpp"
 
 namespace gyrorig::app {
@@ -15,8 +16,8 @@ using namespace plot;
 namespace {
 
 struct MethodSeries {
-  const char* method;
-  const char* label;
+  std::string method;  // a method_keys() name
+  std::string label;
   int colour;
   double x_offset;
   std::vector<double> x, err, lo, hi;
@@ -28,7 +29,7 @@ void collect(MethodSeries& m, const validate::CaseOutcome& c, const std::string&
   for (std::size_t s = 0; s < c.seeds.size(); ++s) {
     for (const auto& ch : c.seeds[s].channels) {
       if (ch.channel != channel) continue;
-      const auto* e = ch.method(m.method);
+      const auto* e = sweep::find_method(&ch, m.method);
       if (e == nullptr || !(ch.truth_scale_V_per_dps != 0.0)) continue;
       // In % of |truth|, as results.csv's scale_err_pct.
       const double t = ch.truth_scale_V_per_dps, k = 100.0 / std::abs(t);
@@ -41,12 +42,23 @@ void collect(MethodSeries& m, const validate::CaseOutcome& c, const std::string&
   }
 }
 
+// A case judged against the encoder (its criteria name encoder.* metrics) is drawn so.
+bool judged_on_encoder(const validate::CaseOutcome& c) {
+  return std::any_of(c.criteria.begin(), c.criteria.end(), [](const validate::CriterionResult& r) {
+    return r.label.rfind(sweep::kEncoderPrefix, 0) == 0;
+  });
+}
+
 }  // namespace
 
 fs::path case_interval_figure(const fs::path& dir, std::size_t index,
                               const validate::CaseOutcome& c, const std::string& channel) {
-  MethodSeries series[] = {{"least_squares", "least squares", kBlue, -0.15, {}, {}, {}, {}, 0},
-                           {"histogram_mode", "histogram mode", kRed, 0.15, {}, {}, {}, {}, 0}};
+  const bool encoder = judged_on_encoder(c);
+  const std::string key = encoder ? sweep::kEncoderPrefix : "";
+  const std::string against = encoder ? " (encoder)" : "";
+  MethodSeries series[] = {
+      {key + "least_squares", "least squares" + against, kBlue, -0.15, {}, {}, {}, {}, 0},
+      {key + "histogram_mode", "histogram mode" + against, kRed, 0.15, {}, {}, {}, {}, 0}};
   double lo = 0.0, hi = 0.0;
   for (auto& m : series) {
     collect(m, c, channel);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "gyrorig/sweep/engine.hpp"
+#include "gyrorig/sweep/results.hpp"
 #include "sweep_fixtures.hpp"
 
 namespace gyrorig::sweep {
@@ -28,9 +29,13 @@ TEST(ExampleSweeps, EachReadsAndItsEndCasesRun) {
       // Every example calibrates within a few per cent of the as-built truth.
       EXPECT_LT(std::abs(c.channels[0].method("least_squares")->relative_error_pct), 5.0)
           << entry.path() << " case " << k;
+      // A sweep ranked against the encoder has its methods to rank by.
+      if (plan.spec().objective.column.find(".encoder.") != std::string::npos) {
+        ASSERT_NE(find_method(&c.channels[0], "encoder.least_squares"), nullptr) << entry.path();
+      }
     }
   }
-  EXPECT_EQ(files, 8u);
+  EXPECT_EQ(files, 9u);
 }
 
 }  // namespace

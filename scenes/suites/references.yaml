@@ -8,21 +8,24 @@
 # suites, so the criterion is coverage at least 0.85 and the NEES inside its chi-square 95 % band
 # ([0.480, 1.708]). Limits on |error| are the measured worst case over the 20 seeds plus 30 %,
 # rounded up to 0.01 % (scripts/measure_suite.py scenes/suites/references.yaml prints every
-# number). The encoder (paper_idg300_encoder.yaml) is not a case: validate judges the
-# calibration against the pot, and the encoder's Kc is not one of its metrics yet;
-# `build/release/examples/monte_carlo_seeds scenes/paper_idg300_encoder.yaml 100 zero-rate-scale`
-# measures it (docs/calibrate.md, "The floor of the method").
+# number). The encoder rig (paper_idg300_encoder.yaml) is judged on its encoder.* metrics, the
+# same methods against the encoder (docs/validate.md): 20 seeds at zero rate, worst |error|
+# 0.0192 %, coverage 0.95, NEES 1.02; the line 0.136 %, coverage 0.00, NEES 452 (measured
+# 2026-12-24 with `gyrorig validate`; over 100 seeds, monte_carlo_seeds, the zero-rate interval
+# covers 0.91: the 20″ eccentricity's −0.0095 % is a bias no fit of one swing sees).
 #
 # Expected failures, each in its own `<case>_known_failure`: the default's line slope (the gyro's
 # cubic bend puts it 0.13 % above the scale at zero rate, which its interval does not carry:
-# coverage 0.80, 0.15 and 0.00 with the paper's, the 0.05 deg and the exact protractor here).
+# coverage 0.80, 0.15 and 0.00 with the paper's, the 0.05 deg and the exact protractor here,
+# 0.00 against the encoder).
 # Measured 2026-12-23 (scripts/measure_suite.py, 20 seeds; the limits' worst cases): least
 # squares' worst |error| 0.66 % (paper, line), 0.43 % (paper, zero rate), 0.23 / 0.091 %
 # (0.05 deg, line / zero rate), 0.146 / 0.015 % (exact), 0.032 % (tilt, zero rate); coverage at
 # zero rate 0.95, 0.90, 1.00 and 0.95, NEES 1.39, 1.28, 0.57 and 1.00. Over 100 seeds
-# (monte_carlo_seeds, other seeds) the tilt reference's zero-rate interval covers 0.84, below the
-# target: its reference-scale line under-counts the accelerometer's common errors; these 20
-# seeds do not show it.
+# (monte_carlo_seeds, other seeds) the tilt reference's zero-rate interval covers 0.89 (0.84
+# before the cubic was drawn with each bootstrap replicate), below the target: its
+# reference-scale line under-counts the accelerometer's common errors; these 20 seeds do not
+# show it.
 suite:
   name: references
   description: >-
@@ -102,3 +105,23 @@ cases:
       least_squares.scale_err_pct: {abs_max: 0.05}
       least_squares.covers: {rate_min: 0.85}
       least_squares.nees: {chi2_band: 0.95}
+  - name: encoder_line
+    scene: ../paper_idg300_encoder.yaml
+    seeds: 20
+    expect:
+      encoder.least_squares.scale_err_pct: {abs_max: 0.18}
+  - name: encoder_line_known_failure
+    scene: ../paper_idg300_encoder.yaml
+    seeds: 20
+    known_failure: true
+    expect:
+      encoder.least_squares.covers: {rate_min: 0.85}
+      encoder.least_squares.nees: {chi2_band: 0.95}
+  - name: encoder_zero_rate
+    scene: ../paper_idg300_encoder.yaml
+    set: {calibrate.zero_rate_scale: true}
+    seeds: 20
+    expect:
+      encoder.least_squares.scale_err_pct: {abs_max: 0.03}
+      encoder.least_squares.covers: {rate_min: 0.85}
+      encoder.least_squares.nees: {chi2_band: 0.95}
