@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "gyrorig/core/allocator.hpp"
 #include "gyrorig/sweep/engine.hpp"
 
 namespace {
@@ -99,4 +100,13 @@ BENCHMARK(BM_CaseOnSharedPhysics)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+// The engine with the allocator setting gyrorig's main makes, so that the in-process figure
+// and the whole process measure the same code.
+int main(int argc, char** argv) {
+  gyrorig::core::keep_freed_buffers_for_reuse();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
