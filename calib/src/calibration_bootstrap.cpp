@@ -19,23 +19,30 @@ using Eigen::VectorXd;
 
 namespace {
 
-// Pointwise Kc by sample of the swing (NaN where not used), and its ZB sensitivity 1 / omega
-// (0 where not used).
+// Pointwise Kc at the samples of the swing it uses, in swing order, and its ZB sensitivity
+// 1 / omega there. A replicate's block [st, st + L) of swing samples is the run of used
+// samples [first[st], first[st + L]): a replicate recounts only what it uses, and its values
+// are computed for every used sample in one pass the compiler vectorises (the same arithmetic
+// per sample as a loop over the blocks, so the same intervals to the bit).
 struct SwingPointwise {
-  VectorXd kc_at, inv_w;
+  std::vector<Index> first;  // n_sw + 1: how many used samples precede swing sample i
+  VectorXd kc, inv_w;        // at the used samples
 };
 
 SwingPointwise swing_pointwise(const BootstrapInput& in) {
   const Index n_sw = in.omega_swing.size();
-  SwingPointwise p;
-  p.kc_at = VectorXd::Constant(n_sw, std::numeric_limits<double>::quiet_NaN());
-  p.inv_w = VectorXd::Zero(n_sw);
   const PointwiseScale& pw = in.paper.pointwise;
-  for (std::size_t j = 0; j < pw.index.size(); ++j) {
-    const Index i = pw.index[j] - in.swing.begin;
-    p.kc_at(i) = pw.kc_V_per_dps(static_cast<Index>(j));
-    p.inv_w(i) = 1.0 / in.omega_swing(i);
+  const auto n_used = static_cast<Index>(pw.index.size());
+  SwingPointwise p;
+  p.first.assign(static_cast<std::size_t>(n_sw + 1), 0);
+  p.kc = pw.kc_V_per_dps;
+  p.inv_w.resize(n_used);
+  for (Index j = 0; j < n_used; ++j) {
+    const Index i = pw.index[static_cast<std::size_t>(j)] - in.swing.begin;
+    p.inv_w(j) = 1.0 / in.omega_swing(i);
+    ++p.first[static_cast<std::size_t>(i + 1)];
   }
+  for (std::size_t i = 1; i < p.first.size(); ++i) p.first[i] += p.first[i - 1];
   return p;
 }
 
@@ -72,9 +79,9 @@ HalfSwingBlocks half_swing_blocks(const HalfSwingFit& h) {
 // mode samples that error.
 struct PotErrorBasis {
   bool per_sample = false;
-  Index m = 0;                      // coefficients
-  std::vector<double> slope_basis;  // n_sw x m, row major: d(ratio)/dc_k
-  Eigen::MatrixXd cov_root;         // cov_root * cov_root' = C
+  Index m = 0;                  // coefficients
+  Eigen::MatrixXd slope_basis;  // used samples x m: d(ratio)/dc_k (column 0 unused)
+  Eigen::MatrixXd cov_root;     // cov_root * cov_root' = C
 };
 
 PotErrorBasis pot_error_basis(const BootstrapInput& in) {
@@ -83,16 +90,16 @@ PotErrorBasis pot_error_basis(const BootstrapInput& in) {
   e.m = pot.coefficients.size();
   e.per_sample = pot.from_table && pot.coefficient_covariance.rows() == e.m && e.m > 1;
   if (!e.per_sample) return e;
-  const Index n_sw = in.omega_swing.size(), m_c = e.m;
-  e.slope_basis.assign(static_cast<std::size_t>(n_sw * m_c), 0.0);
-  for (Index i0 : in.paper.pointwise.index) {
-    const double th = in.angle_deg(i0);
+  const Index m_c = e.m;
+  const std::vector<Index>& used = in.paper.pointwise.index;
+  e.slope_basis = Eigen::MatrixXd::Zero(static_cast<Index>(used.size()), m_c);
+  for (std::size_t j = 0; j < used.size(); ++j) {
+    const double th = in.angle_deg(used[j]);
     double dp = 0.0, p = 1.0;
     for (Index k = 1; k < m_c; ++k, p *= th) dp += static_cast<double>(k) * pot.coefficients(k) * p;
     p = 1.0;
     for (Index k = 1; k < m_c; ++k, p *= th) {
-      e.slope_basis[static_cast<std::size_t>((i0 - in.swing.begin) * m_c + k)] =
-          static_cast<double>(k) * p / dp;
+      e.slope_basis(static_cast<Index>(j), k) = static_cast<double>(k) * p / dp;
     }
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(pot.coefficient_covariance);
@@ -187,24 +194,34 @@ struct Replicates {
 };
 
 // Recounts hb with the replicate's blocks of pointwise Kc, shifted by the ZB error dzb and
-// rescaled by the pot coefficient error dc; returns the replicate's mode.
+// rescaled by the pot coefficient error dc; returns the replicate's mode. bin_pos is scratch
+// kept across replicates.
 double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& dc, double dzb,
-                      const std::vector<Index>& starts, Index L) {
+                      const std::vector<Index>& starts, Index L, VectorXd& bin_pos) {
   const double lo = hb.edges(0), inv_bw = 1.0 / hb.bin_width;
-  const auto bins = static_cast<Index>(hb.counts.size());
-  const Index m_c = su.pot.m;
+  const auto bins = static_cast<double>(hb.counts.size());
+  const SwingPointwise& pw = su.pointwise;
+  const Index n_used = pw.kc.size();
+  bin_pos.resize(n_used);
+  double* pos = bin_pos.data();
+  const double *kc = pw.kc.data(), *inv_w = pw.inv_w.data();
+  if (su.pot.per_sample) {
+    // The ratio 1 + sum_k basis_k dc_k, summed in k's order as for one sample alone.
+    std::fill(pos, pos + n_used, 1.0);
+    for (Index k = 1; k < su.pot.m; ++k) {
+      const double* basis = su.pot.slope_basis.col(k).data();
+      const double d = dc(k);
+      for (Index c = 0; c < n_used; ++c) pos[c] += basis[c] * d;
+    }
+    for (Index c = 0; c < n_used; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) * pos[c] - lo) * inv_bw;
+  } else {
+    for (Index c = 0; c < n_used; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) - lo) * inv_bw;
+  }
   std::fill(hb.counts.begin(), hb.counts.end(), 0L);
   for (Index st : starts) {
-    for (Index i = st; i < st + L; ++i) {
-      if (su.pointwise.inv_w(i) == 0.0) continue;
-      double ratio = 1.0;
-      if (su.pot.per_sample) {
-        const double* row = su.pot.slope_basis.data() + i * m_c;
-        for (Index k = 1; k < m_c; ++k) ratio += row[k] * dc(k);
-      }
-      const double pos =
-          ((su.pointwise.kc_at(i) - dzb * su.pointwise.inv_w(i)) * ratio - lo) * inv_bw;
-      if (pos >= 0.0 && pos < static_cast<double>(bins)) ++hb.counts[static_cast<std::size_t>(pos)];
+    const Index end = pw.first[static_cast<std::size_t>(st + L)];
+    for (Index c = pw.first[static_cast<std::size_t>(st)]; c < end; ++c) {
+      if (pos[c] >= 0.0 && pos[c] < bins) ++hb.counts[static_cast<std::size_t>(pos[c])];
     }
   }
   hb.modal_bin = std::max_element(hb.counts.begin(), hb.counts.end()) - hb.counts.begin();
@@ -228,6 +245,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
   std::vector<Index> starts, line_starts, hs_starts;
   const SwingUnits& units = su.units;
   Histogram hb = in.paper.histogram;
+  VectorXd bin_pos;
   for (int b = 0; b < B; ++b) {
     const double z = rng.normal();
     const double f_pw = su.pot.per_sample ? 1.0 : 1.0 + in.pot_slope.pointwise * z;
@@ -239,7 +257,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
     const double f_hs = 1.0 + in.pot_slope.half_swings * z;
     const double dzb = in.zero_bias_std_V * rng.normal();
     draw_block_starts(rng, n_sw, L, starts);
-    r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L) * f_pw);
+    r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L, bin_pos) * f_pw);
     draw_block_starts(line_rng, units.count(), units.per_block, line_starts);
     LineSums s;
     for (Index st : line_starts) {
