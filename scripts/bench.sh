@@ -45,11 +45,15 @@ for _ in 1 2 3 4 5; do
 done | sort -n | sed -n 3p | sed 's/^/trial_ms /' >>"$results/process.txt"
 # Its peer, a numpy/scipy script of the same trial, where the repository has one and this
 # python3 can run it; otherwise bench_table.py says which of the two is missing.
+# Debian's interpreter, where setup.sh installed python3-numpy, python3-scipy and python3-yaml
+# (a python3 earlier on PATH, a virtualenv's or pyenv's, may have none of them).
 scipy_script=bench/trial_scipy.py
-if [ -f "$scipy_script" ] && python3 -c "import numpy, scipy" 2>/dev/null; then
-  echo "scipy_ms $(wall_ms python3 "$scipy_script" --out "$results/scipy")" >>"$results/process.txt"
+py=/usr/bin/python3
+[ -x "$py" ] || py=python3
+if [ -f "$scipy_script" ] && "$py" -c "import numpy, scipy, yaml" 2>/dev/null; then
+  echo "scipy_ms $(wall_ms "$py" "$scipy_script" --out "$results/scipy")" >>"$results/process.txt"
 elif [ -f "$scipy_script" ]; then
-  echo "scipy_missing python3 cannot import numpy and scipy (Debian's python3-numpy, python3-scipy)" \
+  echo "scipy_missing $py cannot import numpy, scipy and yaml (Debian's python3-numpy, python3-scipy, python3-yaml)" \
     >>"$results/process.txt"
 else
   echo "scipy_missing the repository has no scipy script of the trial ($scipy_script)" \

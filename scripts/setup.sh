@@ -36,6 +36,7 @@ rest_packages=(
   # The Python module (python/) and its tests, and validate's external calibrator test (numpy):
   # Debian's interpreter and packages.
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  python3-scipy python3-yaml  # bench/trial_scipy.py, the scipy peer scripts/bench.sh times
   # examples/design_exploration.ipynb, run by python/tests/test_notebook.py
   python3-nbclient python3-nbformat python3-ipykernel
 )

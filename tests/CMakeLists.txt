@@ -82,6 +82,9 @@ add_test(NAME first_run.main_set_builds_the_command
 # scripts/bench.sh's table of figures beside their targets, on made-up results (nothing timed).
 add_test(NAME bench.table_beside_targets
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/bench_table_test.py)
+# bench/trial_scipy.py, bench.sh's scipy peer of a trial, does the trial it claims (not timed).
+add_test(NAME bench.trial_scipy_peer
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/trial_scipy_test.py)
 
 # The examples run and say what they should.
 if(TARGET calibrate_in_memory)
