@@ -84,6 +84,28 @@ TEST(RandomStream, FillNormalScalesAndKeepsOrder) {
   for (int i = 0; i < 10; ++i) EXPECT_EQ(v[i], 2.5 * b.normal());
 }
 
+// The normals themselves are part of every recorded output: the same seed must give the same
+// numbers to the bit whichever way they are drawn (one at a time, filled, added), through the
+// wedges and the tail too (585 of these million lie beyond the tail's start). The sum's bits
+// were recorded at 8b2cbcc, before the ziggurat's common case was split from the rest.
+TEST(RandomStream, NormalsKeepTheirRecordedValues) {
+  constexpr int kDraws = 1000000;
+  RandomStream one(42), filled(42), added(42);
+  Eigen::VectorXd f(kDraws), a = Eigen::VectorXd::Constant(kDraws, 1.0);
+  filled.fill_normal(f, 1.0);
+  added.add_normal(a, 1.0);
+  double sum = 0.0, tail = 0.0;
+  for (int i = 0; i < kDraws; ++i) {
+    const double z = one.normal();
+    ASSERT_EQ(f[i], z) << i;
+    ASSERT_EQ(a[i], 1.0 + z) << i;
+    sum += z;
+    if (std::abs(z) > 3.442619855899) tail += 1.0;
+  }
+  EXPECT_EQ(tail, 585.0);
+  EXPECT_EQ(sum, -0x1.273c1193c6ec4p+2);
+}
+
 // The FNV-1a test vectors (Fowler, Noll, Vo): a channel's name hashes the same everywhere.
 TEST(RandomStream, NameHashIsFnv1a) {
   EXPECT_EQ(fnv1a64(""), 0xcbf29ce484222325ULL);

@@ -112,10 +112,14 @@ std::uint64_t RandomStream::below(std::uint64_t n) {
   return static_cast<std::uint64_t>(m >> 64);
 }
 
-double RandomStream::normal() {
-  const ZigguratTables& z = tables();
-  for (;;) {
-    const std::uint64_t r = next_u64();
+namespace {
+
+// What the ziggurat does when the draw r misses its layer's rectangle (about 1 in 80): the
+// tail or the wedge, then fresh draws until one is accepted. Out of line, so that the common
+// case below inlines into the loops that fill whole noise streams.
+[[gnu::noinline]] double normal_beyond_rectangle(RandomStream& rng, const ZigguratTables& z,
+                                                 std::uint64_t r) {
+  for (;; r = rng.next_u64()) {
     // Top 53 bits: a uniform in [-1, 1); the low 7 (disjoint) bits: the layer.
     const double u = static_cast<double>(r >> 11) * 0x1.0p-52 - 1.0;
     const int i = static_cast<int>(r & 0x7f);
@@ -124,8 +128,8 @@ double RandomStream::normal() {
       // The tail beyond r, by Marsaglia's exponential rejection; uniforms kept off 0.
       double a = 0.0, b = 0.0;
       do {
-        a = -std::log(1.0 - uniform()) / kTailStart;
-        b = -std::log(1.0 - uniform());
+        a = -std::log(1.0 - rng.uniform()) / kTailStart;
+        b = -std::log(1.0 - rng.uniform());
       } while (2.0 * b < a * a);
       return u < 0.0 ? -(kTailStart + a) : kTailStart + a;
     }
@@ -133,16 +137,32 @@ double RandomStream::normal() {
     const double x = u * z.x[i];
     const double f0 = std::exp(-0.5 * (z.x[i] * z.x[i] - x * x));
     const double f1 = std::exp(-0.5 * (z.x[i + 1] * z.x[i + 1] - x * x));
-    if (f1 + uniform() * (f0 - f1) < 1.0) return x;
+    if (f1 + rng.uniform() * (f0 - f1) < 1.0) return x;
   }
 }
 
+// One standard normal: the draw inside its layer's rectangle, or the rest above. The same
+// draws in the same order whichever way it is reached.
+inline double ziggurat_normal(RandomStream& rng, const ZigguratTables& z) {
+  const std::uint64_t r = rng.next_u64();
+  const double u = static_cast<double>(r >> 11) * 0x1.0p-52 - 1.0;
+  const int i = static_cast<int>(r & 0x7f);
+  if (std::fabs(u) < z.ratio[i]) return u * z.x[i];
+  return normal_beyond_rectangle(rng, z, r);
+}
+
+}  // namespace
+
+double RandomStream::normal() { return ziggurat_normal(*this, tables()); }
+
 void RandomStream::fill_normal(Eigen::Ref<Eigen::VectorXd> out, double sigma) {
-  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = sigma * normal();
+  const ZigguratTables& z = tables();
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = sigma * ziggurat_normal(*this, z);
 }
 
 void RandomStream::add_normal(Eigen::Ref<Eigen::VectorXd> x, double sigma) {
-  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += sigma * normal();
+  const ZigguratTables& z = tables();
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += sigma * ziggurat_normal(*this, z);
 }
 
 double BoxMullerNormal::operator()(RandomStream& rng) {
