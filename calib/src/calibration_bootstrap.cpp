@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -193,37 +194,71 @@ struct Replicates {
   std::vector<double> mode, ls, tls, integ;
 };
 
+// What a replicate's recount reuses: each used sample's position in bins and its bin, the
+// samples outside the histogram in one extra bin that is then dropped (so the count itself
+// has no branch), and four copies of the counts with that bin.
+struct RecountScratch {
+  VectorXd pos;
+  std::vector<std::int32_t> bin;
+  std::vector<long> counts;
+};
+
 // Recounts hb with the replicate's blocks of pointwise Kc, shifted by the ZB error dzb and
-// rescaled by the pot coefficient error dc; returns the replicate's mode. bin_pos is scratch
-// kept across replicates.
+// rescaled by the pot coefficient error dc; returns the replicate's mode.
 double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& dc, double dzb,
-                      const std::vector<Index>& starts, Index L, VectorXd& bin_pos) {
+                      const std::vector<Index>& starts, Index L, RecountScratch& scratch) {
   const double lo = hb.edges(0), inv_bw = 1.0 / hb.bin_width;
-  const auto bins = static_cast<double>(hb.counts.size());
+  const auto bins = static_cast<std::int32_t>(hb.counts.size());
+  const auto top = static_cast<double>(bins);
   const SwingPointwise& pw = su.pointwise;
   const Index n_used = pw.kc.size();
-  bin_pos.resize(n_used);
-  double* pos = bin_pos.data();
+  scratch.pos.resize(n_used);
+  scratch.bin.resize(static_cast<std::size_t>(n_used));
+  double* pos = scratch.pos.data();
+  std::int32_t* bin = scratch.bin.data();
   const double *kc = pw.kc.data(), *inv_w = pw.inv_w.data();
   if (su.pot.per_sample) {
-    // The ratio 1 + sum_k basis_k dc_k, summed in k's order as for one sample alone.
-    std::fill(pos, pos + n_used, 1.0);
-    for (Index k = 1; k < su.pot.m; ++k) {
-      const double* basis = su.pot.slope_basis.col(k).data();
-      const double d = dc(k);
-      for (Index c = 0; c < n_used; ++c) pos[c] += basis[c] * d;
+    // The ratio 1 + sum_k basis_k dc_k, summed in k's order as for one sample alone (per_sample
+    // has m > 1, so there is a k = 1), a chunk of samples at a time so that its passes over k
+    // stay in the cache.
+    constexpr Index kChunk = 512;
+    for (Index c0 = 0; c0 < n_used; c0 += kChunk) {
+      const Index c1 = std::min(n_used, c0 + kChunk);
+      const double* basis1 = su.pot.slope_basis.col(1).data();
+      const double d1 = dc(1);
+      for (Index c = c0; c < c1; ++c) pos[c] = 1.0 + basis1[c] * d1;
+      for (Index k = 2; k < su.pot.m; ++k) {
+        const double* basis = su.pot.slope_basis.col(k).data();
+        const double d = dc(k);
+        for (Index c = c0; c < c1; ++c) pos[c] += basis[c] * d;
+      }
+      for (Index c = c0; c < c1; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) * pos[c] - lo) * inv_bw;
     }
-    for (Index c = 0; c < n_used; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) * pos[c] - lo) * inv_bw;
   } else {
     for (Index c = 0; c < n_used; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) - lo) * inv_bw;
   }
-  std::fill(hb.counts.begin(), hb.counts.end(), 0L);
-  for (Index st : starts) {
-    const Index end = pw.first[static_cast<std::size_t>(st + L)];
-    for (Index c = pw.first[static_cast<std::size_t>(st)]; c < end; ++c) {
-      if (pos[c] >= 0.0 && pos[c] < bins) ++hb.counts[static_cast<std::size_t>(pos[c])];
-    }
+  // Half-open bins; NaN fails both tests and lands outside too.
+  for (Index c = 0; c < n_used; ++c) {
+    bin[c] = pos[c] >= 0.0 && pos[c] < top ? static_cast<std::int32_t>(pos[c]) : bins;
   }
+  // Neighbouring samples mostly share a bin, and one array of counts would make each increment
+  // wait for the one before it (a store and a load of one address): four copies, taken in
+  // turn, then summed (integers: the same histogram).
+  const auto stride = static_cast<std::size_t>(bins) + 1;
+  scratch.counts.assign(4 * stride, 0L);
+  long *c0 = scratch.counts.data(), *c1 = c0 + stride, *c2 = c1 + stride, *c3 = c2 + stride;
+  for (Index st : starts) {
+    Index c = pw.first[static_cast<std::size_t>(st)];
+    const Index end = pw.first[static_cast<std::size_t>(st + L)];
+    for (; c + 4 <= end; c += 4) {
+      ++c0[bin[c]];
+      ++c1[bin[c + 1]];
+      ++c2[bin[c + 2]];
+      ++c3[bin[c + 3]];
+    }
+    for (; c < end; ++c) ++c0[bin[c]];
+  }
+  for (std::int32_t j = 0; j < bins; ++j) hb.counts[j] = c0[j] + c1[j] + c2[j] + c3[j];
   hb.modal_bin = std::max_element(hb.counts.begin(), hb.counts.end()) - hb.counts.begin();
   return histogram_mode(hb);
 }
@@ -245,7 +280,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
   std::vector<Index> starts, line_starts, hs_starts;
   const SwingUnits& units = su.units;
   Histogram hb = in.paper.histogram;
-  VectorXd bin_pos;
+  RecountScratch scratch;
   for (int b = 0; b < B; ++b) {
     const double z = rng.normal();
     const double f_pw = su.pot.per_sample ? 1.0 : 1.0 + in.pot_slope.pointwise * z;
@@ -257,7 +292,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
     const double f_hs = 1.0 + in.pot_slope.half_swings * z;
     const double dzb = in.zero_bias_std_V * rng.normal();
     draw_block_starts(rng, n_sw, L, starts);
-    r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L, bin_pos) * f_pw);
+    r.mode.push_back(replicate_mode(hb, su, dc, dzb, starts, L, scratch) * f_pw);
     draw_block_starts(line_rng, units.count(), units.per_block, line_starts);
     LineSums s;
     for (Index st : line_starts) {
