@@ -114,7 +114,7 @@ std::uint64_t RandomStream::below(std::uint64_t n) {
 
 namespace {
 
-// What the ziggurat does when the draw r misses its layer's rectangle (about 1 in 80): the
+// What the ziggurat does when the draw r misses its layer's rectangle (2.8 % of the draws): the
 // tail or the wedge, then fresh draws until one is accepted. Out of line, so that the common
 // case below inlines into the loops that fill whole noise streams.
 [[gnu::noinline]] double normal_beyond_rectangle(RandomStream& rng, const ZigguratTables& z,
