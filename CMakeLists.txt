@@ -89,6 +89,7 @@ add_subdirectory(batch)
 add_subdirectory(sweep)
 add_subdirectory(dataset)
 add_subdirectory(validate)
+add_subdirectory(design)
 add_subdirectory(app)
 # Precompiled where it measurably paid in a clean build (docs/performance.md, "The first run"):
 # calib's Eigen, and the libraries above io whose units nearly all include Eigen, nlohmann/json

@@ -42,7 +42,7 @@ function(gyrorig_install_package)
   # paths need their -dev packages, and find_dependency(MPI) OpenMPI's when built with it.
   set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
   set(CPACK_DEBIAN_PACKAGE_DEPENDS
-      "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev, libssl-dev, libhdf5-dev, libdeflate-dev")
+      "libsimbody-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev, libpng-dev, libgif-dev, libtbb-dev, libfmt-dev, libssl-dev, libhdf5-dev, libdeflate-dev, libnlopt-cxx-dev")
   if(MPI_CXX_FOUND)
     string(APPEND CPACK_DEBIAN_PACKAGE_DEPENDS ", libopenmpi-dev")
   endif()

@@ -22,6 +22,7 @@ main_packages=(
   libtbb-dev libssl-dev
   libboost-math-dev  # the normal, t and chi-square distributions (header-only at build time)
   libhdf5-dev libdeflate-dev  # `gyrorig dataset` is in the binary: dataset.h5 and its chunks
+  libnlopt-cxx-dev  # `gyrorig design` is in the binary: NLopt's global and local searches
 )
 
 # Everything else: asked for by the test command and the benchmarks only.

@@ -4,7 +4,7 @@ include(GoogleTest)
 # One test executable per library: tests/<lib>_*_test.cpp, one file per source under test.
 # renders_gl_x_test.cpp also matches renders_*_test.cpp: a file goes to the longest library
 # name it starts with, so each executable links only what its tests need.
-set(GYRORIG_TEST_LIBS core sim sensors calib renders renders_gl scene io pipeline batch sweep dataset validate app)
+set(GYRORIG_TEST_LIBS core sim sensors calib renders renders_gl scene io pipeline batch sweep dataset validate design app)
 function(gyrorig_add_tests lib)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${lib}_*_test.cpp)
   foreach(longer ${GYRORIG_TEST_LIBS})
@@ -62,6 +62,7 @@ if(TARGET dataset_tests)
   add_dependencies(dataset_tests gyrorig)
 endif()
 gyrorig_add_tests(validate gyrorig::validate)
+gyrorig_add_tests(design gyrorig::design)
 # The app tests read the frames back (PNG) and check GlUnavailable.
 gyrorig_add_tests(app gyrorig::app gyrorig::renders_gl)
 if(TARGET app_tests)

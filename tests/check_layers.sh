@@ -18,8 +18,9 @@ declare -A allowed=(
   [fuzz]="core sim sensors calib renders scene io dataset"
   [dataset]="core sim sensors calib renders renders_gl scene io pipeline batch sweep dataset"
   # The top layer beside app/: the Python module uses every library, never app/.
-  [python]="core sim sensors calib renders renders_gl scene io pipeline batch sweep dataset validate"
+  [python]="core sim sensors calib renders renders_gl scene io pipeline batch sweep dataset validate design"
   [validate]="core sim sensors calib renders scene io pipeline batch sweep validate"
+  [design]="core sim sensors calib renders scene io pipeline batch sweep design"
 )
 status=0
 for lib in "${!allowed[@]}"; do

@@ -177,12 +177,7 @@ SweepSpec read_sweep_node(const YAML::Node& root, const std::string& path,
   s.file = path;
   only_keys(root, path, "", {"sweep", "base", "seeds", "grid", "sample", "objective"});
   detail::read_named_header(root, path, "sweep", s.name, s.description);
-  if (!root["base"]) fail_at(root, path, "base", "required key is missing (the base scene)");
-  const std::filesystem::path base = text_value(root["base"], path, "base");
-  s.base = (base.is_absolute() ? base : folder / base).string();
-  if (!std::filesystem::is_regular_file(s.base)) {
-    fail_at(root["base"], path, "base", "no scene file " + s.base);
-  }
+  s.base = detail::base_scene_path(root, path, folder);
   if (root["seeds"]) read_seeds(s, root["seeds"]);
   if (root["grid"]) s.grid = read_keys(root["grid"], path, "grid", true);
   if (root["sample"]) read_sample(s, root["sample"]);

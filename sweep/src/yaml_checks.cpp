@@ -95,6 +95,17 @@ void read_named_header(const YAML::Node& root, const std::string& file, const st
   if (h["description"]) description = text_value(h["description"], file, section + ".description");
 }
 
+std::string base_scene_path(const YAML::Node& root, const std::string& file,
+                            const std::filesystem::path& folder) {
+  if (!root["base"]) fail_at(root, file, "base", "required key is missing (the base scene)");
+  const std::filesystem::path base = text_value(root["base"], file, "base");
+  const std::string path = (base.is_absolute() ? base : folder / base).string();
+  if (!std::filesystem::is_regular_file(path)) {
+    fail_at(root["base"], file, "base", "no scene file " + path);
+  }
+  return path;
+}
+
 YAML::Node parse_yaml_mapping(const std::string& text, const std::string& name,
                               const std::string& what) {
   try {

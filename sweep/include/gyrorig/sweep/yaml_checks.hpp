@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -41,6 +42,11 @@ std::string text_value(const YAML::Node& node, const std::string& file, const st
 // The SECTION: {name, description} header of a sweep or suite file; the name a plain file name.
 void read_named_header(const YAML::Node& root, const std::string& file, const std::string& section,
                        std::string& name, std::string& description);
+
+// The root's required `base:` scene, resolved against `folder` when relative; refused naming
+// the file and line when missing or not a file.
+std::string base_scene_path(const YAML::Node& root, const std::string& file,
+                            const std::filesystem::path& folder);
 
 // The file's root mapping; `what` names it in messages ("the sweep file").
 YAML::Node load_yaml_mapping(const std::string& path, const std::string& what);
