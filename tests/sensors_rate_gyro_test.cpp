@@ -103,6 +103,9 @@ TEST(RateGyro, NonlinearityIsTheBestStraightLineDeviation) {
   // At zero rate the slope is the as-built sensitivity.
   EXPECT_NEAR((v[n / 2 + 1] - v[n / 2 - 1]) / (r[n / 2 + 1] - r[n / 2 - 1]), s, 1e-9);
   EXPECT_NEAR(v[n / 2], z, 1e-15);
+  // The coefficient a design's prediction reads (design/model.cpp) is the one measured: the
+  // best line over [-FS, FS] steepens by k E[r^4] / E[r^2] = k 0.6 FS^2.
+  EXPECT_NEAR(cubic_coefficient_per_dps2(b.gyro.axes[1]) * 0.6 * fs_dps * fs_dps, 0.015, 1e-12);
 }
 
 // IEEE Std 952's asymmetry: the slopes for positive and negative rates, from the outputs at

@@ -7,16 +7,12 @@
 
 namespace gyrorig::sensors {
 
-namespace {
-
 // The cubic that gives a best-straight-line nonlinearity of p % of full scale: deviation
 // k FS u^3 (u = rate / FS) minus its least-squares line over [-1, 1] (0.6 u) peaks at
 // 0.4 k FS, so k = p / 100 / 0.4; the slope at zero rate stays the as-built sensitivity.
-double cubic_coefficient(const GyroAxisSpec& a) {
+double cubic_coefficient_per_dps2(const GyroAxisSpec& a) {
   return 0.01 * a.nonlinearity_pct_fs / 0.4 / (a.full_scale_dps * a.full_scale_dps);
 }
-
-}  // namespace
 
 RateGyro::RateGyro(const BoardSpec& board, int axis_index, double rate_Hz)
     : axis_(detail::axis_at(board.gyro.axes, axis_index, "board.gyro.axes")),
@@ -66,7 +62,7 @@ AnalogOutput RateGyro::measure(const MotionTruth& m, std::uint64_t seed) const {
     core::RandomStream white(seed, noise_name_, "white");
     add_white_noise(r, axis_.noise_density_dps_per_rtHz, rate_Hz_, white);
   }
-  const double k3 = cubic_coefficient(axis_);
+  const double k3 = cubic_coefficient_per_dps2(axis_);
   const double sat = axis_.saturation_dps;
   const double half_asymmetry = 0.5e-6 * axis_.scale_asymmetry_ppm;
   const bool thermal = axis_.bias_tc_dps_per_C != 0.0 || axis_.scale_tc_pct_per_C != 0.0;

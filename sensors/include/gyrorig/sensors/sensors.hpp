@@ -65,6 +65,10 @@ class Potentiometer {
   LowPassFilter lpf_;
 };
 
+// The cubic k of an output's nonlinearity, rate + k rate^3 (1/(deg/s)^2): what a datasheet's
+// best-straight-line nonlinearity of nonlinearity_pct_fs % of full_scale_dps means.
+double cubic_coefficient_per_dps2(const GyroAxisSpec& axis);
+
 // One output of a rate gyro on the board.
 class RateGyro {
  public:
