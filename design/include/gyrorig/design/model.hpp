@@ -1,0 +1,81 @@
+#pragma once
+// The prediction of a rig design without Monte Carlo: the design's one recording (the sweep
+// engine's case 0 of the design as a one-point sweep on the file's seed, its physics from a
+// shared pipeline::PhysicsCache, so a rig design is simulated once however often the search
+// comes back to it), calibrated, and Kc's uncertainty read from the calibration's GUM budget
+// (calib/uncertainty_budget.hpp) of that recording. The line's bend (the least-squares slope
+// above the scale at zero rate: the scene's gyro cubic over the recorded swing) is a bias no
+// interval carries: the expected rms error adds it to u_c in quadrature. The derived quantities a
+// constraint may name come from the same trial: the truth's peak rate over the gyro's full scale,
+// the swing, the time on the rig and the swinging mass.
+#include <array>
+#include <cstddef>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/uncertainty_budget.hpp"
+#include "gyrorig/design/design_file.hpp"
+#include "gyrorig/pipeline/physics.hpp"
+#include "gyrorig/sweep/sweep_file.hpp"
+
+namespace gyrorig::design {
+
+struct Evaluation {
+  std::size_t index = 0;            // in the order evaluated
+  std::string phase;                // global, local, profile, sensitivity, base
+  std::vector<double> x;            // snapped (empty for the base scene as written)
+  std::vector<std::string> values;  // each variable's --set text
+  bool ok = false;                  // false: the design's trial failed (reason says why)
+  std::string reason;
+  std::array<double, kQuantities> q{};  // by Quantity
+  double bias_pct = 0.0;                // the line's bend (0 at zero rate)
+  calib::UncertaintyBudget budget;      // the recording's, for the report
+  double objective = 0.0;               // the file's objective, time weight included
+  bool feasible = false;
+  double violation = 0.0;  // sum of each constraint's excess relative to its limit
+  // Per constraint of the file: limit - value (max) or value - limit (min), the smaller of the
+  // two when both; >= 0 where it holds.
+  std::vector<double> margins;
+  double quantity(Quantity w) const { return q[static_cast<std::size_t>(w)]; }
+  // What the search minimises: the objective where feasible, above every feasible objective
+  // by the violation where not, higher still where the trial failed.
+  double penalised() const;
+};
+
+// The design's sweep keys: the file's set: keys, then every variable at its value (one-item
+// lists), as a sweep's grid.
+std::vector<sweep::SweptKey> design_keys(const DesignSpec& spec,
+                                         const std::vector<std::string>& values);
+// A sweep of the design: `seeds` cases on common seeds from the file's seed; no values: the
+// base scene with the file's set: keys alone.
+sweep::SweepSpec design_sweep(const DesignSpec& spec, const std::vector<std::string>& values,
+                              std::size_t seeds);
+
+class Model {
+ public:
+  explicit Model(DesignSpec spec);
+  const DesignSpec& spec() const { return spec_; }
+
+  // The design at x (snapped first). An evaluation of values already seen is not run again:
+  // its record is copied with this phase, so design.csv lists what the search asked for.
+  const Evaluation& evaluate(const std::vector<double>& x, const std::string& phase);
+  // The base scene as written (the configuration the design is compared with).
+  const Evaluation& evaluate_base();
+
+  const std::vector<Evaluation>& evaluations() const { return evaluations_; }
+  std::size_t simulations() const { return cache_.simulations(); }
+  std::size_t trials() const { return trials_; }
+
+ private:
+  Evaluation predict(const std::vector<std::string>& values) const;
+  void judge(Evaluation& e) const;
+  DesignSpec spec_;
+  mutable pipeline::PhysicsCache cache_;
+  std::map<std::vector<std::string>, std::size_t> seen_;  // values -> first evaluation
+  std::vector<Evaluation> evaluations_;
+  mutable std::size_t trials_ = 0;
+};
+
+}  // namespace gyrorig::design

@@ -1,0 +1,187 @@
+#include "gyrorig/design/advisor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "gyrorig/sweep/engine.hpp"
+#include "gyrorig/sweep/ranking.hpp"
+
+namespace gyrorig::design {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kProfilePoints = 9;
+
+// No evaluated design met the constraints: the constraint most of them miss, by its line.
+[[noreturn]] void refuse_infeasible(const DesignSpec& spec, const std::vector<Evaluation>& all) {
+  std::vector<std::size_t> missed(spec.constraints.size(), 0);
+  std::size_t ok = 0;
+  std::string reason;
+  for (const auto& e : all) {
+    if (!e.ok) {
+      if (reason.empty()) reason = e.reason;
+      continue;
+    }
+    ++ok;
+    for (std::size_t c = 0; c < missed.size(); ++c) missed[c] += !(e.margins[c] >= 0.0);
+  }
+  if (ok == 0 || missed.empty()) {
+    throw core::InputError(core::Where{spec.file, spec.variables.front().line, "variables"},
+                           "no design the search tried could be simulated and calibrated (" +
+                               std::to_string(all.size()) + " tried; the first: " + reason + ")");
+  }
+  const std::size_t c =
+      static_cast<std::size_t>(std::max_element(missed.begin(), missed.end()) - missed.begin());
+  const Constraint& k = spec.constraints[c];
+  double nearest = -std::numeric_limits<double>::infinity(), value = kNaN;
+  for (const auto& e : all) {
+    if (e.ok && e.margins[c] > nearest) nearest = e.margins[c], value = e.quantity(k.quantity);
+  }
+  throw core::InputError(core::Where{spec.file, k.line, "constraints." + to_string(k.quantity)},
+                         "no feasible design: " + std::to_string(missed[c]) + " of the " +
+                             std::to_string(ok) +
+                             " designs the search evaluated miss it, the nearest at " +
+                             std::to_string(value) + " (loosen it or widen the variables' bounds)");
+}
+
+std::vector<double> profile_values(const Variable& v, double at) {
+  std::vector<double> xs;
+  if (v.kind != VariableKind::kContinuous) {
+    const double s = v.kind == VariableKind::kChoice ? 1.0 : v.step;
+    const auto n = static_cast<std::size_t>(std::floor((v.max - v.min) / s + 1e-9)) + 1;
+    const std::size_t stride =
+        n <= kProfilePoints ? 1 : (n + kProfilePoints - 2) / (kProfilePoints - 1);
+    for (std::size_t i = 0; i < n; i += stride) xs.push_back(v.min + static_cast<double>(i) * s);
+    xs.push_back(v.max);
+  } else {
+    for (std::size_t i = 0; i < kProfilePoints; ++i) {
+      xs.push_back(v.min + (v.max - v.min) * static_cast<double>(i) / (kProfilePoints - 1));
+    }
+  }
+  xs.push_back(at);
+  for (auto& x : xs) x = v.snap(x);
+  std::sort(xs.begin(), xs.end());
+  xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+  return xs;
+}
+
+double objective_at(Model& m, std::vector<double> x, std::size_t i, double xi) {
+  x[i] = xi;
+  const Evaluation& e = m.evaluate(x, "sensitivity");
+  return e.ok ? e.objective : kNaN;
+}
+
+double slope_at(Model& m, const std::vector<double>& x, std::size_t i) {
+  const Variable& v = m.spec().variables[i];
+  if (v.kind == VariableKind::kChoice) return kNaN;
+  const double h = v.kind == VariableKind::kStepped ? v.step : 0.01 * (v.max - v.min);
+  const double lo = std::max(v.min, x[i] - h), hi = std::min(v.max, x[i] + h);
+  const double a = lo < x[i] ? v.snap(lo) : x[i];
+  const double b = hi > x[i] ? v.snap(hi) : x[i];
+  if (!(b > a)) return kNaN;
+  return (objective_at(m, x, i, b) - objective_at(m, x, i, a)) / (b - a);
+}
+
+// The best feasible designs, distinct by their values, best first (earliest on a tie).
+std::vector<std::size_t> top_designs(const std::vector<Evaluation>& all, std::size_t k) {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < all.size(); ++i)
+    if (all[i].feasible && all[i].phase != "base") order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return all[a].objective < all[b].objective;
+  });
+  std::vector<std::size_t> top;
+  std::set<std::vector<std::string>> seen;
+  for (std::size_t i : order) {
+    if (top.size() == k) break;
+    if (seen.insert(all[i].values).second) top.push_back(i);
+  }
+  return top;
+}
+
+Confirmation confirm(const DesignSpec& spec, const Evaluation& e, const AdvisorOptions& o,
+                     std::size_t& simulations) {
+  const sweep::SweepPlan plan(design_sweep(spec, e.values, spec.seeds));
+  sweep::RunOptions ro;
+  ro.threads = o.threads;
+  if (o.progress) {
+    ro.progress = [&](double, std::size_t done) { o.progress("confirm", done, plan.cases()); };
+  }
+  const sweep::SweepRun run = sweep::run_sweep(plan, ro);
+  simulations += run.simulations;
+  Confirmation c;
+  c.evaluation = e.index;
+  c.measured = measured_errors(run.cases, spec.channel);
+  c.predicted_sd_pct = e.quantity(Quantity::kCombinedUncertaintyPct);
+  c.predicted_rms_pct = e.quantity(Quantity::kExpectedRmsErrorPct);
+  return c;
+}
+
+}  // namespace
+
+Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std::string& channel) {
+  Measured m;
+  m.seeds = cases.size();
+  double sum2 = 0.0;
+  for (const auto& c : cases) {
+    double err = kNaN;
+    for (const auto& ch : c.channels) {
+      if (ch.channel != channel) continue;
+      if (const auto* ls = ch.method("least_squares")) err = ls->relative_error_pct;
+    }
+    m.errors_pct.push_back(err);
+    if (c.status == core::TrialStatus::kOk && std::isfinite(err)) ++m.ok, sum2 += err * err;
+  }
+  m.mean_err_pct = sweep::sample_mean(m.errors_pct);
+  m.sd_pct = sweep::sample_sd(m.errors_pct);
+  m.rms_pct = m.ok > 0 ? std::sqrt(sum2 / static_cast<double>(m.ok)) : kNaN;
+  return m;
+}
+
+DesignResult run_design(const DesignSpec& spec, const AdvisorOptions& o) {
+  Model model(spec);
+  std::vector<double> lo, hi, x0;
+  for (const auto& v : spec.variables) {
+    lo.push_back(v.min);
+    hi.push_back(v.max);
+    x0.push_back(v.snap(0.5 * (v.min + v.max)));
+  }
+  const std::size_t budget = static_cast<std::size_t>(spec.global.evaluations) +
+                             static_cast<std::size_t>(spec.local.evaluations);
+  const SearchFunction f = [&](const std::vector<double>& x, const char* phase) {
+    const double v = model.evaluate(x, phase).penalised();
+    if (o.progress) o.progress("search", model.evaluations().size(), budget);
+    return v;
+  };
+  DesignResult r;
+  r.spec = spec;
+  r.search = minimise(f, lo, hi, x0, {spec.global.name, spec.global.evaluations},
+                      {spec.local.name, spec.local.evaluations}, spec.seed);
+  const auto top = top_designs(model.evaluations(), spec.top);
+  if (top.empty()) refuse_infeasible(spec, model.evaluations());
+  r.optimum = top.front();
+  const std::vector<double> best = model.evaluations()[r.optimum].x;
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    Profile p;
+    p.variable = i;
+    for (double xi : profile_values(spec.variables[i], best[i])) {
+      std::vector<double> x = best;
+      x[i] = xi;
+      p.evaluations.push_back(model.evaluate(x, "profile").index);
+    }
+    r.profiles.push_back(std::move(p));
+    r.sensitivity.push_back(slope_at(model, best, i));
+  }
+  const std::size_t base = model.evaluate_base().index;
+  r.evaluations = model.evaluations();
+  for (std::size_t i : top)
+    r.confirmed.push_back(confirm(spec, r.evaluations[i], o, r.simulations));
+  r.base = confirm(spec, r.evaluations[base], o, r.simulations);
+  r.simulations += model.simulations();
+  return r;
+}
+
+}  // namespace gyrorig::design

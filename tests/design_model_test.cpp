@@ -1,0 +1,110 @@
+// The prediction of one design: the recording's budget, the derived quantities, the
+// constraints and the cache of what was evaluated.
+#include "gyrorig/design/model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "design_fixtures.hpp"
+#include "gyrorig/sweep/engine.hpp"
+
+namespace gyrorig::design {
+namespace {
+
+using testing::quick_design;
+using testing::read_test_design;
+
+TEST(DesignModel, PredictsTheBudgetOfTheDesignsOneRecording) {
+  Model m(read_test_design(quick_design()));
+  const Evaluation e = m.evaluate({7.2}, "global");
+  ASSERT_TRUE(e.ok) << e.reason;
+  EXPECT_EQ(e.values, std::vector<std::string>{"7"});
+  // The same case as the sweep engine runs it: the design's keys, the file's seed, case 0.
+  const sweep::SweepPlan plan(design_sweep(m.spec(), {"7"}, 1));
+  const auto t = sweep::run_case_trial(plan, 0);
+  const auto& b = t.calibration->gyros.front().uncertainty_budget;
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kCombinedUncertaintyPct),
+                   100.0 * b.combined_V_per_dps / std::abs(b.kc_V_per_dps));
+  EXPECT_EQ(e.budget.dominant, "reference_scale");  // the protractor's 0.25 deg
+  // The line's bend is a bias beside u_c: the expected rms error is their quadrature sum.
+  EXPECT_GT(e.bias_pct, 0.0);
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kExpectedRmsErrorPct),
+                   std::hypot(e.quantity(Quantity::kCombinedUncertaintyPct), e.bias_pct));
+}
+
+TEST(DesignModel, TheDerivedQuantitiesComeFromTheTrial) {
+  Model m(read_test_design(quick_design()));
+  const Evaluation e = m.evaluate({4}, "global");
+  ASSERT_TRUE(e.ok) << e.reason;
+  const sweep::SweepPlan plan(design_sweep(m.spec(), {"4"}, 1));
+  const auto t = sweep::run_case_trial(plan, 0);
+  const auto row = sweep::case_result(plan.case_id(0), t);
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kSwingS), row.swing_s);
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kPeakRateFraction), row.peak_rate_dps / 500.0);
+  // 9 angles x 4 passes x 2 s held, the 5 s rest, the swing.
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kTimeOnRigS), 9 * 4 * 2.0 + 5.0 + row.swing_s);
+  EXPECT_DOUBLE_EQ(e.quantity(Quantity::kArmMassKg), t.physics->constants.mass_kg);
+}
+
+TEST(DesignModel, MoreStaticPassesPredictASmallerUncertainty) {
+  Model m(read_test_design(quick_design()));
+  const double u3 = m.evaluate({3}, "global").quantity(Quantity::kCombinedUncertaintyPct);
+  const double u12 = m.evaluate({12}, "global").quantity(Quantity::kCombinedUncertaintyPct);
+  // The reference scale's line goes as 1 / sqrt(passes): 4 times the passes, about half.
+  EXPECT_NEAR(u12 / u3, 0.5, 0.15);
+}
+
+TEST(DesignModel, ADesignAskedForAgainIsNotSimulatedAgain) {
+  Model m(read_test_design(quick_design()));
+  const Evaluation a = m.evaluate({5.0}, "global");
+  const Evaluation b = m.evaluate({5.3}, "local");  // snaps onto 5
+  EXPECT_EQ(m.trials(), 1u);
+  EXPECT_EQ(m.simulations(), 1u);
+  ASSERT_EQ(m.evaluations().size(), 2u);
+  EXPECT_EQ(b.phase, "local");
+  EXPECT_EQ(b.index, 1u);
+  EXPECT_EQ(a.objective, b.objective);
+  m.evaluate({6.0}, "global");  // another recording, the same rig: no new physics
+  EXPECT_EQ(m.trials(), 2u);
+  EXPECT_EQ(m.simulations(), 1u);
+}
+
+TEST(DesignModel, ConstraintsGiveMarginsAndRankInfeasibleDesignsLast) {
+  // At most 100 s on the rig: 9 x 3 x 2 s + 5 s + the 20 s swing holds, 9 x 12 x 2 s does not.
+  Model m(read_test_design(quick_design("constraints:\n  time_on_rig_s: {max: 100}\n")));
+  const Evaluation ok = m.evaluate({3}, "global");
+  const Evaluation no = m.evaluate({12}, "global");
+  ASSERT_TRUE(ok.ok && no.ok);
+  EXPECT_TRUE(ok.feasible);
+  EXPECT_DOUBLE_EQ(ok.margins[0], 100.0 - ok.quantity(Quantity::kTimeOnRigS));
+  EXPECT_FALSE(no.feasible);
+  EXPECT_DOUBLE_EQ(no.violation, (no.quantity(Quantity::kTimeOnRigS) - 100.0) / 100.0);
+  // Though 12 passes predict the smaller uncertainty, the search sees it as the worse design.
+  EXPECT_LT(no.objective, ok.objective);
+  EXPECT_GT(no.penalised(), ok.penalised());
+}
+
+TEST(DesignModel, TheTimeWeightAddsToTheObjective) {
+  std::string text = quick_design();
+  text.replace(text.find("combined_uncertainty_pct}"), 25,
+               "combined_uncertainty_pct, time_on_rig_weight_pct_per_s: 0.001}");
+  Model m(read_test_design(text));
+  const Evaluation e = m.evaluate({3}, "global");
+  EXPECT_DOUBLE_EQ(e.objective, e.quantity(Quantity::kCombinedUncertaintyPct) +
+                                    0.001 * e.quantity(Quantity::kTimeOnRigS));
+}
+
+TEST(DesignModel, ABaseWithoutTheVariablesIsTheSceneWithTheSetKeys) {
+  Model m(read_test_design(quick_design()));
+  const Evaluation b = m.evaluate_base();
+  ASSERT_TRUE(b.ok) << b.reason;
+  EXPECT_EQ(b.phase, "base");
+  EXPECT_TRUE(b.values.empty());
+  // The scene's own 5 passes.
+  EXPECT_DOUBLE_EQ(b.quantity(Quantity::kTimeOnRigS),
+                   9 * 5 * 2.0 + 5.0 + b.quantity(Quantity::kSwingS));
+}
+
+}  // namespace
+}  // namespace gyrorig::design
