@@ -45,6 +45,7 @@ void add_run_command(CLI::App& app);        // cmd_run.cpp
 void add_sweep_command(CLI::App& app);      // cmd_sweep.cpp
 void add_dataset_command(CLI::App& app);    // cmd_dataset.cpp
 void add_validate_command(CLI::App& app);   // cmd_validate.cpp
+void add_design_command(CLI::App& app);     // cmd_design.cpp
 
 // Runs gyrorig with argv as the command line would; returns the exit status. Used by main()
 // and by in-process tests.
