@@ -20,12 +20,24 @@ TEST(DesignModel, PredictsTheBudgetOfTheDesignsOneRecording) {
   const Evaluation e = m.evaluate({7.2}, "global");
   ASSERT_TRUE(e.ok) << e.reason;
   EXPECT_EQ(e.values, std::vector<std::string>{"7"});
-  // The same case as the sweep engine runs it: the design's keys, the file's seed, case 0.
-  const sweep::SweepPlan plan(design_sweep(m.spec(), {"7"}, 1));
-  const auto t = sweep::run_case_trial(plan, 0);
-  const auto& b = t.calibration->gyros.front().uncertainty_budget;
+  // The same case as the sweep engine runs it (the design's keys, the file's seed, case 0) for
+  // the reference scale, and the same with the protractor exact for every other line.
+  const auto budget = [&](const sweep::SweepSpec& s) {
+    return sweep::run_case_trial(sweep::SweepPlan(s), 0)
+        .calibration->gyros.front()
+        .uncertainty_budget;
+  };
+  const auto real = budget(design_sweep(m.spec(), {"7"}, 1));
+  const auto exact = budget(exact_table_sweep(m.spec(), {"7"}));
+  double sum2 = 0.0;
+  for (std::size_t i = 0; i < real.lines.size(); ++i) {
+    const auto& line = real.lines[i].source == "reference_scale" ? real.lines[i] : exact.lines[i];
+    sum2 += std::pow(line.contribution_V_per_dps, 2);
+  }
   EXPECT_DOUBLE_EQ(e.quantity(Quantity::kCombinedUncertaintyPct),
-                   100.0 * b.combined_V_per_dps / std::abs(b.kc_V_per_dps));
+                   100.0 * std::sqrt(sum2) / std::abs(real.kc_V_per_dps));
+  // The exact table's own reference_scale line is a rounding's, far below the design's.
+  EXPECT_LT(exact.lines[5].contribution_V_per_dps, 0.05 * real.lines[5].contribution_V_per_dps);
   EXPECT_EQ(e.budget.dominant, "reference_scale");  // the protractor's 0.25 deg
   // The line's bend is a bias beside u_c: the expected rms error is their quadrature sum.
   EXPECT_GT(e.bias_pct, 0.0);
@@ -59,14 +71,14 @@ TEST(DesignModel, ADesignAskedForAgainIsNotSimulatedAgain) {
   Model m(read_test_design(quick_design()));
   const Evaluation a = m.evaluate({5.0}, "global");
   const Evaluation b = m.evaluate({5.3}, "local");  // snaps onto 5
-  EXPECT_EQ(m.trials(), 1u);
+  EXPECT_EQ(m.trials(), 2u);  // the design's recording and its exact-table twin
   EXPECT_EQ(m.simulations(), 1u);
   ASSERT_EQ(m.evaluations().size(), 2u);
   EXPECT_EQ(b.phase, "local");
   EXPECT_EQ(b.index, 1u);
   EXPECT_EQ(a.objective, b.objective);
-  m.evaluate({6.0}, "global");  // another recording, the same rig: no new physics
-  EXPECT_EQ(m.trials(), 2u);
+  m.evaluate({6.0}, "global");  // other recordings, the same rig: no new physics
+  EXPECT_EQ(m.trials(), 4u);
   EXPECT_EQ(m.simulations(), 1u);
 }
 

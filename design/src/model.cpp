@@ -16,6 +16,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 // below every feasible one; a failed trial ranks below both.
 constexpr double kInfeasible = 1.0e6;
 constexpr double kFailed = 1.0e9;
+constexpr const char* kReferenceScale = "reference_scale";
+constexpr const char* kProtractorKey = "sensors.pot_static.angle_setting_std_deg";
 
 const calib::GyroCalibration* gyro_of(const pipeline::TrialResult& t, const std::string& name) {
   if (!t.calibration) return nullptr;
@@ -55,6 +57,45 @@ double line_bend_pct(const pipeline::TrialResult& t, const std::string& channel)
 }
 
 }  // namespace
+
+calib::UncertaintyBudget merged_budget(const calib::UncertaintyBudget& design,
+                                       const calib::UncertaintyBudget& exact_table) {
+  calib::UncertaintyBudget b = exact_table;
+  b.kc_V_per_dps = design.kc_V_per_dps;
+  double sum2 = 0.0, largest = -1.0;
+  for (auto& line : b.lines) {
+    if (line.source == kReferenceScale) {
+      for (const auto& d : design.lines)
+        if (d.source == kReferenceScale) line = d;
+    }
+    sum2 += line.contribution_V_per_dps * line.contribution_V_per_dps;
+    if (line.contribution_V_per_dps > largest) {
+      largest = line.contribution_V_per_dps;
+      b.dominant = line.source;
+    }
+  }
+  b.combined_V_per_dps = std::sqrt(sum2);
+  b.expanded_V_per_dps = b.coverage_factor * b.combined_V_per_dps;
+  return b;
+}
+
+sweep::SweepSpec exact_table_sweep(const DesignSpec& spec, const std::vector<std::string>& values) {
+  std::vector<sweep::SweptKey> keys = design_keys(spec, values);
+  bool replaced = false;
+  for (auto& k : keys) {
+    if (k.key == kProtractorKey) k.values.values = {"0"}, replaced = true;
+  }
+  if (!replaced) {
+    sweep::SweptKey k;
+    k.key = kProtractorKey;
+    k.values.values = {"0"};
+    keys.push_back(std::move(k));
+  }
+  sweep::SweepSpec s = sweep::point_sweep(spec.file, spec.name, spec.base, std::move(keys), 1);
+  s.base_seed = spec.seed;
+  s.common_seeds = true;
+  return s;
+}
 
 double Evaluation::penalised() const {
   if (!ok) return kFailed;
@@ -96,16 +137,18 @@ Evaluation Model::predict(const std::vector<std::string>& values) const {
   e.q.fill(kNaN);
   try {
     const sweep::SweepPlan plan(design_sweep(spec_, values, 1));
-    ++trials_;
+    const sweep::SweepPlan exact(exact_table_sweep(spec_, values));
+    trials_ += 2;
     const pipeline::TrialResult t = sweep::run_case_trial(plan, 0, &cache_);
+    const pipeline::TrialResult tx = sweep::run_case_trial(exact, 0, &cache_);
     const sweep::CaseResult row = sweep::case_result(plan.case_id(0), t);
     const calib::GyroCalibration* g = gyro_of(t, spec_.channel);
-    if (!g) throw core::InputError("the calibration has no channel " + spec_.channel);
-    const auto& b = g->uncertainty_budget;
-    const double u_pct = 100.0 * b.combined_V_per_dps / std::abs(b.kc_V_per_dps);
+    const calib::GyroCalibration* gx = gyro_of(tx, spec_.channel);
+    if (!g || !gx) throw core::InputError("the calibration has no channel " + spec_.channel);
+    e.budget = merged_budget(g->uncertainty_budget, gx->uncertainty_budget);
+    const double u_pct = 100.0 * e.budget.combined_V_per_dps / std::abs(e.budget.kc_V_per_dps);
     const bool at_zero_rate = plan.setup(0).calibration.zero_rate_scale;
     e.bias_pct = at_zero_rate ? 0.0 : line_bend_pct(t, spec_.channel);
-    e.budget = b;
     e.q[static_cast<std::size_t>(Quantity::kCombinedUncertaintyPct)] = u_pct;
     e.q[static_cast<std::size_t>(Quantity::kExpectedRmsErrorPct)] = std::hypot(u_pct, e.bias_pct);
     e.q[static_cast<std::size_t>(Quantity::kPeakRateFraction)] =

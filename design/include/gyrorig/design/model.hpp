@@ -1,13 +1,20 @@
 #pragma once
-// The prediction of a rig design without Monte Carlo: the design's one recording (the sweep
+// The prediction of a rig design without Monte Carlo: the design's recording (the sweep
 // engine's case 0 of the design as a one-point sweep on the file's seed, its physics from a
 // shared pipeline::PhysicsCache, so a rig design is simulated once however often the search
 // comes back to it), calibrated, and Kc's uncertainty read from the calibration's GUM budget
-// (calib/uncertainty_budget.hpp) of that recording. The line's bend (the least-squares slope
-// above the scale at zero rate: the scene's gyro cubic over the recorded swing) is a bias no
-// interval carries: the expected rms error adds it to u_c in quadrature. The derived quantities a
-// constraint may name come from the same trial: the truth's peak rate over the gyro's full scale,
-// the swing, the time on the rig and the swinging mass.
+// (calib/uncertainty_budget.hpp). The budget's reference_scale line is that recording's (the
+// static table's fit covariance); every other line is from a second recording of the same
+// design and seed with the protractor exact. The static table's error is one draw common to the
+// whole swing, and in a single recording the lines that resample the swing's residuals (the
+// bootstrap's wander, the cubic's Newey-West error) see its shape as swing noise and count it a
+// second time: on the paper rig at 28 passes, zero rate, they add 0.046 % to a reference_scale
+// line of 0.061 % where 100 seeds spread by 0.061 % (docs/design.md, "The prediction").
+// The line's bend (the least-squares slope above the scale at zero rate: the scene's gyro cubic
+// over the recorded swing) is a bias no interval carries: the expected rms error adds it to u_c
+// in quadrature. The derived quantities a constraint may name come from the same trial: the
+// truth's peak rate over the gyro's full scale, the swing, the time on the rig and the swinging
+// mass.
 #include <array>
 #include <cstddef>
 #include <map>
@@ -52,6 +59,13 @@ std::vector<sweep::SweptKey> design_keys(const DesignSpec& spec,
 // base scene with the file's set: keys alone.
 sweep::SweepSpec design_sweep(const DesignSpec& spec, const std::vector<std::string>& values,
                               std::size_t seeds);
+
+// The budget of `design` with every line but reference_scale taken from `exact_table` (the
+// same design's recording with the protractor exact), u_c and the dominant line recomputed.
+calib::UncertaintyBudget merged_budget(const calib::UncertaintyBudget& design,
+                                       const calib::UncertaintyBudget& exact_table);
+// design_sweep of one seed with sensors.pot_static.angle_setting_std_deg at 0.
+sweep::SweepSpec exact_table_sweep(const DesignSpec& spec, const std::vector<std::string>& values);
 
 class Model {
  public:
