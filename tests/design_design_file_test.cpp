@@ -65,6 +65,14 @@ TEST(DesignFile, ReadsVariablesConstraintsObjectiveAndSearch) {
   EXPECT_EQ(s.seeds, 30u);
 }
 
+TEST(DesignFile, TheShippedDesignsRead) {
+  const DesignSpec s = read_design_file((scenes_dir() / "designs" / "paper_pot.yaml").string());
+  EXPECT_EQ(s.name, "paper_pot");
+  EXPECT_EQ(s.variables.size(), 3u);
+  EXPECT_EQ(s.constraints.size(), 3u);
+  EXPECT_EQ(s.seeds, 100u);
+}
+
 TEST(DesignFile, TheSeedDefaultsToTheBaseScenes) {
   EXPECT_EQ(read(kHead + kVariables + kTail).seed,
             scene::load_scene(scene::default_scene_path()).seed);
