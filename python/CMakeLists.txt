@@ -7,7 +7,7 @@ set_target_properties(gyrorig_python PROPERTIES OUTPUT_NAME gyrorig
                                                 LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python)
 target_link_libraries(gyrorig_python PRIVATE gyrorig::pipeline gyrorig::scene gyrorig::io
                                              gyrorig::calib gyrorig::renders_gl gyrorig::batch gyrorig::sweep
-                                             gyrorig::validate)
+                                             gyrorig::validate gyrorig::design)
 gyrorig_target_options(gyrorig_python)
 
 # Installed where Debian's python3 looks (its sys.path holds /usr/lib/python3.X/dist-packages

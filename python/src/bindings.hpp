@@ -11,5 +11,6 @@ void bind_recording(py::module_& m);
 void bind_render(py::module_& m);
 void bind_sweep(py::module_& m);
 void bind_validate(py::module_& m);
+void bind_design(py::module_& m);
 
 }  // namespace gyrorig::python

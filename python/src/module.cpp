@@ -8,7 +8,8 @@ PYBIND11_MODULE(gyrorig, m) {
       "gyrorig: a virtual test rig for calibrating MEMS gyros on a compound pendulum.\n\n"
       "load_scene -> Scene; simulate(scene) -> Trial; calibrate(recording) -> Calibration;\n"
       "run_trial(scene) -> TrialResult; render(scene, times_s=...) -> uint8 (N, H, W, 3);\n"
-      "sweep(path) -> rows. Bad input raises InputError (a ValueError) with file, line, key.";
+      "sweep(path) -> rows; design(path) -> design.json's dict. Bad input raises InputError (a "
+      "ValueError) with file, line, key.";
   m.attr("__version__") = gyrorig::core::kVersion;
   register_errors(m);
   bind_scene(m);
@@ -18,4 +19,5 @@ PYBIND11_MODULE(gyrorig, m) {
   bind_render(m);
   bind_sweep(m);
   bind_validate(m);
+  bind_design(m);
 }

@@ -75,21 +75,14 @@ py::object cell(const std::string& column, const std::string& text) {
   return py::float_(v);
 }
 
-// A sweep file's path, or the file's content as a dict (written as JSON, which YAML reads):
-// its relative base scene is then under the working folder.
+// A sweep file's path, or its content as a dict.
 sweep::SweepSpec sweep_spec(py::handle path_or_dict) {
-  if (py::isinstance<py::dict>(path_or_dict)) {
-    const std::string text =
-        py::module_::import("json").attr("dumps")(path_or_dict).cast<std::string>();
-    const std::string cwd = py::module_::import("os").attr("getcwd")().cast<std::string>();
-    return sweep::read_sweep_text(text, "<sweep dict>", cwd);
-  }
-  if (!py::isinstance<py::str>(path_or_dict) &&
-      !py::isinstance(path_or_dict, py::module_::import("os").attr("PathLike"))) {
-    throw py::type_error("sweep(path_or_dict): a path or a dict, not " +
-                         py::str(path_or_dict.get_type()).cast<std::string>());
-  }
-  return sweep::read_sweep_file(py::str(path_or_dict).cast<std::string>());
+  return read_path_or_dict<sweep::SweepSpec>(
+      path_or_dict, "sweep",
+      [](const std::string& text, const std::string& name, const std::string& cwd) {
+        return sweep::read_sweep_text(text, name, cwd);
+      },
+      [](const std::string& path) { return sweep::read_sweep_file(path); });
 }
 
 py::object sweep(py::handle path_or_dict, int threads, py::handle as_frame) {
