@@ -132,11 +132,12 @@ void add_design_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "design",
       "Rig design advisor: searches the design file's variables (scene keys and calibrate.*\n"
-      "options, within bounds) for the rig whose Kc uncertainty, predicted from one recording's\n"
-      "uncertainty budget, is smallest under its constraints (NLopt: a global then a local\n"
-      "algorithm), then confirms the best designs and the base scene by Monte Carlo on common\n"
-      "seeds. Publishes DIR/design.json, DIR/design.csv (every evaluation),\n"
-      "DIR/fig_design_profiles.png and DIR/report.html. File format: docs/design.md.");
+      "options, within bounds) for the rig whose Kc uncertainty, predicted from the GUM budget\n"
+      "of the design's recording (its swing lines from a twin with the protractor exact), is\n"
+      "smallest under its constraints (NLopt: a global then a local algorithm), then confirms\n"
+      "the best designs and the base scene by Monte Carlo on common seeds. Publishes\n"
+      "DIR/design.json, DIR/design.csv (every evaluation), DIR/fig_design_profiles.png and\n"
+      "DIR/report.html. File format and the prediction: docs/design.md.");
   cmd->add_option("design", args->file, "The design file (YAML)")
       ->required()
       ->check(CLI::ExistingFile);
