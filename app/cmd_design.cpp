@@ -82,7 +82,7 @@ void write_report(const fs::path& dir, const design::DesignResult& r,
                {"seed", std::to_string(r.spec.seed)},
                {"gyrorig", core::kVersion}};
   io::ReportTable t{
-      "Predicted (the budget of one recording) against measured (Monte Carlo on "
+      "Predicted (the budget of the design's recording) against measured (Monte Carlo on "
       "common seeds): the least-squares Kc's error against the truth",
       confirmed_header(),
       confirmed_rows(r),
