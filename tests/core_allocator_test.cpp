@@ -16,6 +16,11 @@ using gyrorig::core::keep_freed_buffers_for_reuse;
 constexpr std::size_t kTrialBuffer_bytes = std::size_t{16} << 20;
 
 TEST(Allocator, TrialSizedBuffersComeFromTheHeapAndStayMappedAfterFree) {
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer replaces glibc's allocator: its mallopt does nothing and returns 0, and
+  // mallinfo2 reports glibc's unused arena, so there is no setting to test (scripts/sanitize.sh).
+  GTEST_SKIP() << "the allocator is AddressSanitizer's, not glibc's";
+#endif
   ASSERT_TRUE(keep_freed_buffers_for_reuse());
   const auto mapped_before = mallinfo2().hblkhd;
   void* buffer = std::malloc(kTrialBuffer_bytes);
