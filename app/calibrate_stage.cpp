@@ -35,6 +35,17 @@ std::string clock_note(const calib::LoggerClock& c, double tolerance_ppm) {
       c.rate_error_ppm(), c.rate_std * 1e6, tolerance_ppm);
 }
 
+// Said when the swing leaves the static table's angles: the pot's fit is extrapolated there.
+std::string extrapolation_note(const calib::CalibrationResult& r) {
+  const auto b = calib::swing_beyond_table(r);
+  if (!b) return "";
+  return fmt::format(
+      "note: the swing reaches {:.1f} ... {:.1f} deg, beyond the static table's {:.1f} ... {:.1f} "
+      "deg: the pot's fit is extrapolated there and no line of the uncertainty budget carries "
+      "that; set the table's angles to cover the release angle",
+      b->swing_min_deg, b->swing_max_deg, b->table_min_deg, b->table_max_deg);
+}
+
 }  // namespace
 
 calib::CalibrationResult calibrate_inputs(const pipeline::LoadedInputs& li,
@@ -98,6 +109,7 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
     notes.push_back(clock_note(camera->clock, options.method.clock_tolerance_ppm));
   }
   const calib::CalibrationResult result = calibrate_inputs(li, options.method);
+  notes.push_back(extrapolation_note(result));
   add_file_inputs(out, li.files_read);
   if (options.mapping_file) add_file_inputs(out, {*options.mapping_file});
   if (options.camera) add_file_inputs(out, {dir / io::kCameraJson, dir / io::kFramesCsv});

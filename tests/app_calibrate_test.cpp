@@ -8,6 +8,7 @@
 
 #include "app_calib_fixtures.hpp"
 #include "commands.hpp"
+#include "support/run_gyrorig.hpp"
 
 namespace gyrorig::app {
 namespace {
@@ -118,6 +119,24 @@ TEST_F(AppCalibrate, SameInputSameSeedSameBytes) {
   const std::string a = slurp(dir_ / "calibration.json");
   calibrate_directory(dir_, o, false);
   EXPECT_EQ(slurp(dir_ / "calibration.json"), a);
+}
+
+// Released from -51 deg the swing reaches past the static table's -40 ... 40 deg, where the pot's
+// fit is extrapolated (+0.02 % on Kc with an exact protractor, docs/design.md): calibrate says
+// so. The paper's own -40 deg stays inside and says nothing.
+TEST(AppCalibrateNote, ASwingBeyondTheStaticTableIsNamed) {
+  for (const char* release : {"-51", "-40"}) {
+    testing::TempDir dir("calibrate_note");
+    const auto sim =
+        testing::run_gyrorig("simulate --out " + dir.str() + " --no-figures" +
+                             " --set trial.max_duration_s=12 --set trial.release_deg=" + release);
+    ASSERT_EQ(sim.status, 0) << sim.err;
+    const auto cal = testing::run_gyrorig("calibrate " + dir.str() + " --no-figures");
+    ASSERT_EQ(cal.status, 0) << cal.err;
+    const bool named =
+        cal.err.find("beyond the static table's -40.0 ... 40.0 deg") != std::string::npos;
+    EXPECT_EQ(named, std::string(release) == "-51") << release << ": " << cal.err;
+  }
 }
 
 TEST_F(AppCalibrate, CommandExitsWithStatusTwoAndWritesNothingOnBadInput) {

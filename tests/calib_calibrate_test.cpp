@@ -349,6 +349,31 @@ TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversWithSwingNoiseOnly) {
   }
 }
 
+TEST(SwingBeyondTable, SaysWhenTheSwingLeavesTheStaticTablesAngles) {
+  CalibrationResult r;
+  r.pot.from_table = true;
+  r.pot.angle_min_deg = -40.0;
+  r.pot.angle_max_deg = 40.0;
+  // The rest before the swing sits at -60 deg: only the swing's samples count.
+  r.angle_deg = (Eigen::VectorXd(6) << -60.0, -40.6, 39.2, -30.0, 20.0, 0.0).finished();
+  r.swing_begin = 1;
+  r.swing_end = 6;
+  EXPECT_FALSE(swing_beyond_table(r).has_value());  // within the 1 deg tolerance
+  r.angle_deg(1) = -50.9;
+  const auto b = swing_beyond_table(r);
+  ASSERT_TRUE(b.has_value());
+  EXPECT_EQ(b->swing_min_deg, -50.9);
+  EXPECT_EQ(b->swing_max_deg, 39.2);
+  EXPECT_EQ(b->table_min_deg, -40.0);
+  EXPECT_EQ(b->table_max_deg, 40.0);
+  EXPECT_FALSE(swing_beyond_table(r, 11.0).has_value());
+  r.angle_deg(1) = -40.0;
+  r.angle_deg(2) = 41.5;  // beyond the top end too
+  EXPECT_TRUE(swing_beyond_table(r).has_value());
+  r.pot.from_table = false;  // a slope given, not fitted to a table: nothing to leave
+  EXPECT_FALSE(swing_beyond_table(r).has_value());
+}
+
 TEST(CalibrateMonteCarlo, GSensitiveBiasShiftBiasesTheHistogramModeOnly) {
   // A bias 3 mV higher while swinging than at rest (g-sensitivity): Kc(t) = Kc + e / omega(t)
   // splits the distribution, and the mode moves; least squares fits its own intercept and the

@@ -366,3 +366,22 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
 }
 
 }  // namespace gyrorig::calib
+
+namespace gyrorig::calib {
+
+std::optional<SwingBeyondTable> swing_beyond_table(const CalibrationResult& r,
+                                                   double tolerance_deg) {
+  const Eigen::Index n = r.swing_end - r.swing_begin;
+  if (!r.pot.from_table || n <= 0 || r.swing_begin < 0 || r.swing_end > r.angle_deg.size()) {
+    return std::nullopt;
+  }
+  const auto swing = r.angle_deg.segment(r.swing_begin, n);
+  SwingBeyondTable b{swing.minCoeff(), swing.maxCoeff(), r.pot.angle_min_deg, r.pot.angle_max_deg};
+  if (b.swing_min_deg >= b.table_min_deg - tolerance_deg &&
+      b.swing_max_deg <= b.table_max_deg + tolerance_deg) {
+    return std::nullopt;
+  }
+  return b;
+}
+
+}  // namespace gyrorig::calib

@@ -175,6 +175,17 @@ struct CalibrationResult {
   std::optional<EncoderCalibration> encoder;  // with CalibrationInput::encoder
 };
 
+// The swing's reference angles against the static table's: a swing that reaches beyond the
+// table's angles by more than tolerance_deg is read through the pot's fit extrapolated, an
+// error no line of the budget carries (+0.02 % on the paper's IDG-300 rig released from -51 deg
+// with an exact protractor, docs/design.md). Empty when the swing stays inside or the pot's
+// slope was given rather than fitted to a table.
+struct SwingBeyondTable {
+  double swing_min_deg = 0.0, swing_max_deg = 0.0, table_min_deg = 0.0, table_max_deg = 0.0;
+};
+std::optional<SwingBeyondTable> swing_beyond_table(const CalibrationResult& result,
+                                                   double tolerance_deg = 1.0);
+
 // Throws core::InputError (a one-line message saying what to do) for input it cannot calibrate.
 CalibrationResult calibrate(const CalibrationInput& input, const CalibrationOptions& options);
 
