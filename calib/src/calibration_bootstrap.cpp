@@ -275,7 +275,29 @@ struct RecountScratch {
   VectorXd pos;
   std::vector<std::int32_t> bin;
   std::vector<long> counts;
+  std::vector<Index> sorted_starts;
+  std::vector<std::pair<Index, Index>> runs;
 };
+
+// The used samples the replicate's blocks cover, as disjoint runs [begin, end) in order: blocks
+// drawn with replacement cover about 1 - 1/e of the swing, and only those samples need their
+// position in bins, which each sample computes alone, so the counts are what they were.
+void covered_runs(const std::vector<Index>& starts, Index L, const std::vector<Index>& first,
+                  RecountScratch& scratch) {
+  scratch.sorted_starts.assign(starts.begin(), starts.end());
+  std::sort(scratch.sorted_starts.begin(), scratch.sorted_starts.end());
+  scratch.runs.clear();
+  for (Index st : scratch.sorted_starts) {
+    const Index a = first[static_cast<std::size_t>(st)];
+    const Index b = first[static_cast<std::size_t>(st + L)];
+    if (a == b) continue;
+    if (!scratch.runs.empty() && a <= scratch.runs.back().second) {
+      scratch.runs.back().second = std::max(scratch.runs.back().second, b);
+    } else {
+      scratch.runs.emplace_back(a, b);
+    }
+  }
+}
 
 // Recounts hb with the replicate's blocks of pointwise Kc, shifted by the ZB error dzb and
 // rescaled by the pot coefficient error dc; returns the replicate's mode.
@@ -291,29 +313,34 @@ double replicate_mode(Histogram& hb, const ReplicateSetup& su, const VectorXd& d
   double* pos = scratch.pos.data();
   std::int32_t* bin = scratch.bin.data();
   const double *kc = pw.kc.data(), *inv_w = pw.inv_w.data();
-  if (su.pot.per_sample) {
-    // The ratio 1 + sum_k basis_k dc_k, summed in k's order as for one sample alone (per_sample
-    // has m > 1, so there is a k = 1), a chunk of samples at a time so that its passes over k
-    // stay in the cache.
-    constexpr Index kChunk = 512;
-    for (Index c0 = 0; c0 < n_used; c0 += kChunk) {
-      const Index c1 = std::min(n_used, c0 + kChunk);
-      const double* basis1 = su.pot.slope_basis.col(1).data();
-      const double d1 = dc(1);
-      for (Index c = c0; c < c1; ++c) pos[c] = 1.0 + basis1[c] * d1;
-      for (Index k = 2; k < su.pot.m; ++k) {
-        const double* basis = su.pot.slope_basis.col(k).data();
-        const double d = dc(k);
-        for (Index c = c0; c < c1; ++c) pos[c] += basis[c] * d;
+  covered_runs(starts, L, pw.first, scratch);
+  for (const auto& [run_begin, run_end] : scratch.runs) {
+    if (su.pot.per_sample) {
+      // The ratio 1 + sum_k basis_k dc_k, summed in k's order as for one sample alone
+      // (per_sample has m > 1, so there is a k = 1), a chunk of samples at a time so that its
+      // passes over k stay in the cache.
+      constexpr Index kChunk = 512;
+      for (Index c0 = run_begin; c0 < run_end; c0 += kChunk) {
+        const Index c1 = std::min(run_end, c0 + kChunk);
+        const double* basis1 = su.pot.slope_basis.col(1).data();
+        const double d1 = dc(1);
+        for (Index c = c0; c < c1; ++c) pos[c] = 1.0 + basis1[c] * d1;
+        for (Index k = 2; k < su.pot.m; ++k) {
+          const double* basis = su.pot.slope_basis.col(k).data();
+          const double d = dc(k);
+          for (Index c = c0; c < c1; ++c) pos[c] += basis[c] * d;
+        }
+        for (Index c = c0; c < c1; ++c) {
+          pos[c] = ((kc[c] - dzb * inv_w[c]) * pos[c] - lo) * inv_bw;
+        }
       }
-      for (Index c = c0; c < c1; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) * pos[c] - lo) * inv_bw;
+    } else {
+      for (Index c = run_begin; c < run_end; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) - lo) * inv_bw;
     }
-  } else {
-    for (Index c = 0; c < n_used; ++c) pos[c] = ((kc[c] - dzb * inv_w[c]) - lo) * inv_bw;
-  }
-  // Half-open bins; NaN fails both tests and lands outside too.
-  for (Index c = 0; c < n_used; ++c) {
-    bin[c] = pos[c] >= 0.0 && pos[c] < top ? static_cast<std::int32_t>(pos[c]) : bins;
+    // Half-open bins; NaN fails both tests and lands outside too.
+    for (Index c = run_begin; c < run_end; ++c) {
+      bin[c] = pos[c] >= 0.0 && pos[c] < top ? static_cast<std::int32_t>(pos[c]) : bins;
+    }
   }
   // Neighbouring samples mostly share a bin, and one array of counts would make each increment
   // wait for the one before it (a store and a load of one address): four copies, taken in
