@@ -104,9 +104,16 @@ fs::path heatmap_figure(const fs::path& dir, const sweep::SweepPlan& plan,
     PLFLT pos[] = {0.0, 0.5, 1.0}, r[] = {0.27, 0.13, 0.99}, g[] = {0.0, 0.57, 0.91},
           b[] = {0.33, 0.55, 0.15};
     pls->scmap1l(true, 3, pos, r, g, b, nullptr);
+    // Beyond six columns a cell's text runs into its neighbours': the cells go unlabelled and
+    // each axis names the values its first and last cells hold instead.
+    const bool roomy = xs.size() <= 6 && ys.size() <= 12;
+    const auto axis = [&](std::size_t k, const std::map<double, int>& cells) {
+      if (roomy) return plan.design().keys[k] + " (cell)";
+      return plan.design().keys[k] + " (cells: " + fmt("%.4g", cells.begin()->first) + " ... " +
+             fmt("%.4g", cells.rbegin()->first) + ")";
+    };
     frame(*pls, -0.5, static_cast<double>(xs.size()) - 0.5, -0.5,
-          static_cast<double>(ys.size()) - 0.5, (plan.design().keys[kx] + " (cell)").c_str(),
-          (plan.design().keys[ky] + " (cell)").c_str(),
+          static_cast<double>(ys.size()) - 0.5, axis(kx, xs).c_str(), axis(ky, ys).c_str(),
           ("mean " + plan.spec().objective.metric + " (dark low, light high)").c_str());
     for (const auto& s : ranked) {
       const auto& p = plan.design().points[s.point];
@@ -120,6 +127,7 @@ fs::path heatmap_figure(const fs::path& dir, const sweep::SweepPlan& plan,
         pls->col0(kGrey);
       }
       pls->fill(4, px, py);
+      if (!roomy) continue;
       pls->col0(ok && hi > lo && (s.objective - lo) / (hi - lo) > 0.5 ? kInk : kBackground);
       // Each cell names its point: the axes count cells, the values are written in them.
       pls->ptex(cx, cy + 0.12, 1.0, 0.0, 0.5,
