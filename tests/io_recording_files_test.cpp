@@ -179,5 +179,27 @@ TEST(RecordingFiles, EncoderChannelNamesItsCountsAndLimit) {
   EXPECT_NE(why.find("whole number"), std::string::npos) << why;
 }
 
+// Two heads: their summed counts are 8 per line, the once-per-turn error cancelled in the
+// reading (so the lab states none), and a count per revolution that does not fit the heads,
+// or a third head, is refused by key. One head's channel has no read_heads key at all.
+TEST(RecordingFiles, TwoReadHeadsSumEightCountsPerLine) {
+  scene::Scene s =
+      scene::load_scene(std::string(GYRORIG_SCENES_DIR) + "/paper_idg300_encoder.yaml");
+  EXPECT_FALSE(recording_json(s, recording_with_encoder())["channels"][1].contains("read_heads"));
+  s.sensors.encoder->read_heads = 2;
+  nlohmann::json j = recording_json(s, recording_with_encoder());
+  EXPECT_EQ(j["channels"][1]["read_heads"], 2);
+  const ChannelMeta e = recording_meta(j, "x/recording.json").channels[1];
+  EXPECT_EQ(e.counts_per_rev, 20000);
+  EXPECT_EQ(e.eccentricity_arcsec, 0.0);
+  j["channels"][1]["counts_per_rev"] = 10000;
+  EXPECT_EQ(scene_error_of([&] { recording_meta(j, "x/recording.json"); }),
+            "x/recording.json.channels.encoder.counts_per_rev: 10000 is not 4 x lines_per_rev "
+            "(2500) x read_heads (2)");
+  j["channels"][1]["read_heads"] = 3;
+  const std::string three = scene_error_of([&] { recording_meta(j, "x/recording.json"); });
+  EXPECT_NE(three.find("channels.encoder.read_heads"), std::string::npos) << three;
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -173,3 +173,81 @@ TEST(Encoder, MissedCountsAboveTheLargestCountFrequencyAreFlagged) {
 
 }  // namespace
 }  // namespace gyrorig::sensors
+
+namespace gyrorig::sensors {
+namespace {
+
+// Two heads half a turn apart: the summed count is 8 per line, and with every error off it
+// is floor(angle / (q_head / 2)), the interleaved heads resolving half a head count.
+TEST(EncoderTwoHeads, SumTheirCountsAtHalfAHeadCount) {
+  EncoderSpec spec = ideal_spec(2500);
+  spec.read_heads = 2;
+  const Encoder e(spec);
+  EXPECT_EQ(e.counts_per_rev(), 20000);
+  EXPECT_DOUBLE_EQ(e.head_step_rad(), core::kTwoPi / 10000.0);
+  EXPECT_DOUBLE_EQ(e.count_step_rad(), core::kTwoPi / 20000.0);
+  const double q = e.count_step_rad();
+  for (int i = -4000; i <= 4000; ++i) {
+    const double theta = (i + 0.37) * q;  // off every edge
+    EXPECT_EQ(e.count_at(theta), i) << i;
+    EXPECT_EQ(e.ideal_count(theta), i) << i;
+  }
+}
+
+// The disc's offset moves the pattern +A sin(phi + p) under one head and -A sin(phi + p)
+// under the other: the summed count's angle is off by no more than its own half count, where
+// one head is off by the eccentricity (600 arcsec here, 10 counts of 130 arcsec).
+TEST(EncoderTwoHeads, CancelTheOncePerTurnError) {
+  EncoderSpec spec = ideal_spec(2500);
+  spec.eccentricity_arcsec = 600.0;
+  spec.eccentricity_phase_deg = 35.0;
+  const Encoder one(spec);
+  spec.read_heads = 2;
+  const Encoder two(spec);
+  double worst_one = 0.0, worst_two = 0.0;
+  for (int i = 0; i < 36000; ++i) {
+    const double phi = core::kTwoPi * (i + 0.5) / 36000.0;
+    const double c1 = static_cast<double>(one.count_at(phi)) + 0.5;
+    const double c2 = static_cast<double>(two.count_at(phi)) + 0.5;
+    worst_one = std::max(worst_one, std::abs(c1 * one.count_step_rad() - phi));
+    worst_two = std::max(worst_two, std::abs(c2 * two.count_step_rad() - phi));
+  }
+  EXPECT_GT(worst_one / kArcsec, 590.0);
+  // Each head's floor is within a head count; their errors cancel to within the two floors'.
+  EXPECT_LE(worst_two, 0.5 * two.head_step_rad() + 1e-12);
+  EXPECT_NEAR(two.apparent_angle_rad(0.3, 0) + two.apparent_angle_rad(0.3, 1), 0.6, 1e-15);
+}
+
+// The per-line error sits at lines x pi under the second head: with an even number of lines
+// it is the same error under both, so the sum keeps it (it does not cancel).
+TEST(EncoderTwoHeads, KeepTheLinesError) {
+  EncoderSpec spec = ideal_spec(2500);
+  spec.interpolation_error_arcsec = 14.4;
+  spec.read_heads = 2;
+  const Encoder e(spec);
+  for (double phi : {0.1, 0.7, 1.3}) {
+    EXPECT_NEAR(e.apparent_angle_rad(phi, 1) - phi, e.apparent_angle_rad(phi, 0) - phi, 1e-13);
+  }
+  spec.read_heads = 3;
+  EXPECT_THROW(Encoder{spec}, core::InputError);
+}
+
+// Latched by the logger, the two heads' sum is count_at at each instant (no counts missed).
+TEST(EncoderTwoHeads, RecordLatchesTheSum) {
+  EncoderSpec spec = ideal_spec(2500);
+  spec.eccentricity_arcsec = 20.0;
+  spec.read_heads = 2;
+  const Encoder e(spec);
+  const double fs = 2000.0;
+  Eigen::VectorXd theta(4000);
+  for (Eigen::Index k = 0; k < theta.size(); ++k)
+    theta[k] = 0.2 * std::sin(3.0 * static_cast<double>(k) / fs);
+  const EncoderSamples s = e.record(theta, DataLogger(logger_at(200.0), fs), fs, 390);
+  for (std::size_t n = 0; n < s.counts.size(); ++n) {
+    EXPECT_EQ(s.counts[n], e.count_at(theta[static_cast<Eigen::Index>(10 * n)])) << n;
+  }
+  EXPECT_EQ(s.missed_counts, 0);
+}
+
+}  // namespace
+}  // namespace gyrorig::sensors

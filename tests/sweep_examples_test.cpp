@@ -35,7 +35,7 @@ TEST(ExampleSweeps, EachReadsAndItsEndCasesRun) {
       }
     }
   }
-  EXPECT_EQ(files, 9u);
+  EXPECT_EQ(files, 10u);
 }
 
 }  // namespace

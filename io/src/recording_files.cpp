@@ -40,18 +40,22 @@ double nominal_bandwidth_Hz(const sensors::BoardSpec& b, const std::string& outp
 
 // What a lab knows of its encoder: the disc and the module's limit (null: none), and where
 // the counts and the decoder's flag are.
+// Two heads sum their counts and cancel the once-per-turn error, so what the lab states of
+// the reading is no eccentricity; one head's recording keeps the keys it always had.
 json encoder_channel_json(const sensors::EncoderSpec& e) {
-  return {
+  json c = {
       {"name", "encoder"},
       {"column", kEncoderCountsColumn},
       {"unit", "counts"},
       {"kind", "encoder"},
       {"lines_per_rev", e.lines_per_rev},
-      {"counts_per_rev", 4 * e.lines_per_rev},
+      {"counts_per_rev", 4 * e.lines_per_rev * e.read_heads},
       {"max_count_frequency_Hz",
        std::isfinite(e.max_count_frequency_Hz) ? json(e.max_count_frequency_Hz) : json(nullptr)},
-      {"eccentricity_arcsec", e.eccentricity_arcsec},
+      {"eccentricity_arcsec", e.read_heads == 2 ? 0.0 : e.eccentricity_arcsec},
       {"overspeed_column", kEncoderOverspeedColumn}};
+  if (e.read_heads != 1) c["read_heads"] = e.read_heads;
+  return c;
 }
 
 }  // namespace
@@ -192,6 +196,8 @@ namespace {
 void read_encoder_keys(const json& c, const std::string& cw, ChannelMeta& ch) {
   ch.counts_per_rev = opt_int(c, "counts_per_rev", cw, domain::kCountsPerRev);
   const auto lines = opt_int(c, "lines_per_rev", cw, domain::kLinesPerRev);
+  // Absent: one head, as every recording before the key existed.
+  const int heads = opt_int(c, "read_heads", cw, domain::kReadHeads).value_or(1);
   ch.max_count_frequency_Hz =
       opt_number(c, "max_count_frequency_Hz", cw, domain::kCountFrequencyHz);
   ch.overspeed_column = opt_string(c, "overspeed_column", cw);
@@ -201,10 +207,11 @@ void read_encoder_keys(const json& c, const std::string& cw, ChannelMeta& ch) {
     throw InputError(core::Where{"", 0, cw + ".counts_per_rev"},
                      "an encoder channel needs its x4 counts per revolution");
   }
-  if (lines && *ch.counts_per_rev != 4 * *lines) {
+  if (lines && *ch.counts_per_rev != 4 * *lines * heads) {
     throw InputError(core::Where{"", 0, cw + ".counts_per_rev"},
                      std::to_string(*ch.counts_per_rev) + " is not 4 x lines_per_rev (" +
-                         std::to_string(*lines) + ")");
+                         std::to_string(*lines) + ")" +
+                         (heads == 1 ? "" : " x read_heads (" + std::to_string(heads) + ")"));
   }
 }
 
@@ -237,6 +244,7 @@ ChannelMeta channel_meta(const json& c, const std::string& list_where, std::size
               "range_g",
               "lines_per_rev",
               "counts_per_rev",
+              "read_heads",
               "max_count_frequency_Hz",
               "eccentricity_arcsec",
               "overspeed_column"},

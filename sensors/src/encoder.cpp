@@ -20,17 +20,34 @@ double Encoder::count_step_rad() const {
   return core::kTwoPi / static_cast<double>(counts_per_rev());
 }
 
-double Encoder::apparent_angle_rad(double theta_rad) const {
+double Encoder::head_step_rad() const {
+  return core::kTwoPi / (4.0 * static_cast<double>(spec_.lines_per_rev));
+}
+
+double Encoder::apparent_angle_rad(double theta_rad, int head) const {
   const double phi = theta_rad - spec_.index_angle_deg * core::kRadPerDeg;
-  const double ecc = spec_.eccentricity_arcsec * kRadPerArcsec *
+  const double sign = head == 0 ? 1.0 : -1.0;
+  const double ecc = sign * spec_.eccentricity_arcsec * kRadPerArcsec *
                      std::sin(phi + spec_.eccentricity_phase_deg * core::kRadPerDeg);
-  const double interp = spec_.interpolation_error_arcsec * kRadPerArcsec *
-                        std::sin(static_cast<double>(spec_.lines_per_rev) * phi);
+  const double lines_phase = static_cast<double>(spec_.lines_per_rev) * phi;
+  const double interp =
+      spec_.interpolation_error_arcsec * kRadPerArcsec *
+      std::sin(head == 0 ? lines_phase
+                         : lines_phase + static_cast<double>(spec_.lines_per_rev) * core::kPi);
   return phi + ecc + interp;
 }
 
+std::int64_t Encoder::head_count(double apparent_rad, int head) const {
+  // Head 1's counter was zeroed half a count on (assumed: the heads' quarter-line edges
+  // interleave), so the sum of the two floors is floor(2 x): half a head count resolved.
+  const double x = apparent_rad / head_step_rad() + (head == 0 ? 0.0 : 0.5);
+  return static_cast<std::int64_t>(std::floor(x));
+}
+
 std::int64_t Encoder::count_at(double theta_rad) const {
-  return static_cast<std::int64_t>(std::floor(apparent_angle_rad(theta_rad) / count_step_rad()));
+  std::int64_t sum = 0;
+  for (int h = 0; h < spec_.read_heads; ++h) sum += head_count(apparent_angle_rad(theta_rad, h), h);
+  return sum;
 }
 
 std::int64_t Encoder::ideal_count(double theta_rad) const {
@@ -58,6 +75,8 @@ EncoderSamples Encoder::record(const Eigen::VectorXd& theta_rad, const DataLogge
                                           std::abs(step) * internal_rate_Hz * lines / core::kTwoPi);
     previous = now;
   }
+  // A second head's pattern passes as fast (its eccentricity aside), so head 0's losses
+  // stand for both: each loses the same angle, heads x as many of the summed counts.
   const double q = count_step_rad();
   out.counts.resize(static_cast<std::size_t>(n_samples));
   out.overspeed.resize(static_cast<std::size_t>(n_samples));
@@ -69,7 +88,10 @@ EncoderSamples Encoder::record(const Eigen::VectorXd& theta_rad, const DataLogge
         std::clamp<Eigen::Index>(static_cast<Eigen::Index>(std::floor(pos)), 0, n_int - 1);
     const double m = missed[k];
     const auto i = static_cast<std::size_t>(n);
-    out.counts[i] = static_cast<std::int64_t>(std::floor((apparent_angle_rad(theta) - m) / q));
+    std::int64_t count = 0;
+    for (int h = 0; h < spec_.read_heads; ++h)
+      count += head_count(apparent_angle_rad(theta, h) - m, h);
+    out.counts[i] = count;
     out.overspeed[i] = m != missed_before ? 1 : 0;
     missed_before = m;
   }

@@ -62,8 +62,10 @@ inline const Domain kNominalZeroRateV{Range::between(-10.0, 10.0), false, false,
 inline const Domain kFullScaleDps{Range::above(0.0, 1e5), false, false,
                                   "no MEMS gyro's range reaches 10^5 °/s"};
 // The encoder's channel (sensors.encoder: 1 to 100000 lines, x4).
-inline const Domain kCountsPerRev{Range::between(4, 400000), false, true,
-                                  "x4 counts of an encoder of 1 to 100000 lines"};
+inline const Domain kCountsPerRev{Range::between(4, 800000), false, true,
+                                  "x4 counts of an encoder of 1 to 100000 lines, 1 or 2 heads"};
+inline const Domain kReadHeads{Range::between(1, 2), false, true,
+                               "one read head, or two diametrically opposite"};
 inline const Domain kLinesPerRev{Range::between(1, 100000), false, true,
                                  "an encoder disc of 1 to 100000 lines"};
 inline const Domain kEccentricityArcsec{

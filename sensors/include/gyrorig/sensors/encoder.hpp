@@ -27,13 +27,20 @@ class Encoder {
   explicit Encoder(const EncoderSpec& spec);  // validates: core::InputError "encoder.KEY: ..."
 
   const EncoderSpec& spec() const { return spec_; }
-  std::int64_t counts_per_rev() const { return 4 * static_cast<std::int64_t>(spec_.lines_per_rev); }
-  double count_step_rad() const;  // 2 pi / counts_per_rev
+  // Of the heads' summed count: 4 lines x heads.
+  std::int64_t counts_per_rev() const {
+    return 4 * static_cast<std::int64_t>(spec_.lines_per_rev) * spec_.read_heads;
+  }
+  double count_step_rad() const;  // 2 pi / counts_per_rev: the angle of one summed count
+  double head_step_rad() const;   // 2 pi / (4 lines): one head's count
 
   // phi = theta - index angle, plus eccentricity A sin(phi + phase) and interpolation error
-  // B sin(lines phi): where the disc's pattern shows the shaft to be, in radians.
-  double apparent_angle_rad(double theta_rad) const;
-  // floor(apparent angle / count step): the count of a decoder that kept up.
+  // B sin(lines phi): where the disc's pattern shows the shaft to be under head 0, in radians.
+  // Head 1 (read_heads 2) sits half a turn on, where the eccentricity is -A sin(phi + phase)
+  // and the lines' error B sin(lines (phi + pi)).
+  double apparent_angle_rad(double theta_rad, int head = 0) const;
+  // The sum over the heads of floor(apparent angle / head step): the count of a decoder that
+  // kept up.
   std::int64_t count_at(double theta_rad) const;
   // Every error off: floor((theta - index) / count step).
   std::int64_t ideal_count(double theta_rad) const;
@@ -45,6 +52,8 @@ class Encoder {
                         double internal_rate_Hz, Eigen::Index n_samples) const;
 
  private:
+  std::int64_t head_count(double apparent_rad, int head) const;
+
   EncoderSpec spec_;
 };
 

@@ -328,6 +328,12 @@ void visit_fields(V& v, S& e) {
            Range::between(0.0, 36000.0)});
   v.field("eccentricity_phase_deg", e.eccentricity_phase_deg,
           {"deg", "phase of the once-per-turn error", Range::between(-360.0, 360.0)});
+  v.field("read_heads", e.read_heads,
+          FieldInfo("heads",
+                    "1, or 2 diametrically opposite heads whose counts are summed: the "
+                    "once-per-turn error cancels, counts per revolution 4 · lines · heads",
+                    Range::between(1, 2))
+              .set(core::kHardRange));
   v.field("interpolation_error_arcsec", e.interpolation_error_arcsec,
           FieldInfo("″", "per-line angle error B·sin(lines·φ) (edge placement within a line)",
                     Range::non_negative())

@@ -154,6 +154,11 @@ struct EncoderSpec {
   // 10 arcmin, taken as all eccentricity (its form assumed).
   double eccentricity_arcsec = 600.0;
   double eccentricity_phase_deg = 0.0;  // deg: assumed
+  // Read heads on the disc: 1, or 2 diametrically opposite, whose counts the counter sums.
+  // The disc's offset from the shaft moves the pattern one way under one head and the other
+  // way under the other, so the once-per-turn error cancels in the sum (the heads' placement
+  // taken as exact: assumed); the per-line errors do not. The E2 and HEDS kits have one head.
+  int read_heads = 1;
   // arcsec, >= 0: per-line error B sin(lines phi); HEDS-9140 state width error, typical 10
   // electrical degrees = 10/360 of a line = 14.4 arcsec at 2500 lines (its form assumed).
   double interpolation_error_arcsec = 14.4;
