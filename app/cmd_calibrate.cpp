@@ -93,10 +93,23 @@ void add_input_options(CLI::App* cmd, CalibrateArgs* a) {
 void add_layout_options(CLI::App* cmd, CalibrateArgs* a) {
   auto& m = a->options.mapping;
   auto* g_map = "Logger layout (override recording.json and the mapping file)";
-  cmd->add_option("--time-column", a->time_column, "Time column (default t_s; '' for none)")
+  cmd->add_option("--time-column", a->time_column,
+                  "Time column by name or position (#1; default t_s; '' for none)")
       ->group(g_map);
-  cmd->add_option("--time-unit", m.time_unit, "Unit of the time column: s, ms or us")
+  cmd->add_option("--time-unit", m.time_unit,
+                  "Unit of the time column: s, ms, us, or ticks (of --tick-s)")
       ->check(CLI::IsMember(io::kTimeUnits))
+      ->group(g_map);
+  cmd->add_option("--tick-s", m.tick_s, "One tick of a time column counted in ticks, in s")
+      ->check(domain_validator(io::domain::kTickS))
+      ->group(g_map);
+  cmd->add_option("--delimiter", m.delimiter,
+                  "Fields split at commas (comma, default) or at spaces and tabs (whitespace)")
+      ->check(CLI::IsMember(io::kDelimiters))
+      ->group(g_map);
+  cmd->add_flag_callback(
+         "--no-header", [&m] { m.header = false; },
+         "The file has no header line: give every column by position, #1 the first")
       ->group(g_map);
   cmd->add_option("--sample-rate-Hz", m.sample_rate_Hz,
                   "Logger rate, for a file without time column")

@@ -84,7 +84,7 @@ TEST_F(HostileInput, EveryFloatingOptionIsRefusedOutsideItsDomain) {
       {{"--release-s", "100"}, "release time 100 s is outside recording.csv"},
       {{"--release-s", "x"}, "--release-s: 'x' is not a number"},
       {{"--units", "volts"}, "--units: volts not in {V,counts}"},
-      {{"--time-unit", "h"}, "--time-unit: h not in {s,ms,us}"},
+      {{"--time-unit", "h"}, "--time-unit: h not in {s,ms,us,ticks}"},
   };
   for (const auto& [args, says] : cases) expect_refused(args, says);
 }

@@ -31,7 +31,23 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
-std::vector<std::string_view> split(std::string_view line) {
+// Runs of spaces and tabs separate the fields; leading and trailing ones separate nothing.
+std::vector<std::string_view> split_whitespace(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t k = 0;
+  while (true) {
+    k = line.find_first_not_of(" \t\r", k);
+    if (k == std::string_view::npos) break;
+    const std::size_t end = line.find_first_of(" \t\r", k);
+    out.push_back(trim(line.substr(k, end == std::string_view::npos ? line.npos : end - k)));
+    if (end == std::string_view::npos) break;
+    k = end;
+  }
+  return out;
+}
+
+std::vector<std::string_view> split(std::string_view line, bool whitespace) {
+  if (whitespace) return split_whitespace(line);
   std::vector<std::string_view> out;
   std::size_t start = 0;
   while (true) {
@@ -86,12 +102,33 @@ class LineReader {
 
 namespace {
 
-// The header's index of each wanted column; throws on a missing or doubled one.
+// The index of each wanted column in a line of `fields` fields: by position ("#N"), or by the
+// header's name; throws on a missing, doubled or ambiguous one, or a name without a header.
 std::vector<int> column_indices(const fs::path& file, long line_no,
-                                const std::vector<std::string>& header,
-                                const std::vector<ColumnRequest>& wanted) {
+                                const std::vector<std::string>& header, std::size_t fields,
+                                const std::vector<ColumnRequest>& wanted, bool has_header) {
   std::vector<int> index;
   for (const auto& w : wanted) {
+    if (const auto pos = column_position(w.name)) {
+      if (static_cast<std::size_t>(*pos) > fields) {
+        throw InputError(file.string() + ":" + std::to_string(line_no) + ": column " + w.name +
+                         " asked for, but the line has " + std::to_string(fields) + " fields; " +
+                         w.hint);
+      }
+      if (std::find(header.begin(), header.end(), w.name) != header.end()) {
+        throw InputError(file.string() + ":" + std::to_string(line_no) +
+                         ": the header names a "
+                         "column " +
+                         core::excerpt(w.name) + " too: position or name? rename it");
+      }
+      index.push_back(*pos - 1);
+      continue;
+    }
+    if (!has_header) {
+      throw InputError(file.string() + ": no header line to find column " + core::excerpt(w.name) +
+                       " by; give it by position (#1 is the first " +
+                       "field), or say the file has a header");
+    }
     const auto it = std::find(header.begin(), header.end(), w.name);
     if (it == header.end()) {
       std::string names;
@@ -139,7 +176,18 @@ void check_whole(std::string_view s, const fs::path& file, long line_no,
 
 }  // namespace
 
-CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& wanted) {
+std::optional<int> column_position(const std::string& request) {
+  if (request.size() < 2 || request.size() > 5 || request[0] != '#') return std::nullopt;
+  int n = 0;
+  const auto r = std::from_chars(request.data() + 1, request.data() + request.size(), n);
+  if (r.ec != std::errc() || r.ptr != request.data() + request.size() || n < 1) {
+    return std::nullopt;
+  }
+  return n;
+}
+
+CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& wanted,
+                    const CsvLayout& layout) {
   CsvColumns csv;
   csv.file = file;
   LineReader reader(file);
@@ -152,17 +200,21 @@ CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& want
     const long line_no = reader.number();
     const std::string_view t = trim(line);
     if (t.empty() || t.front() == '#') continue;
-    const auto f = split(line);
+    const auto f = split(line, layout.whitespace);
     if (!have_header) {
+      // Without a header the first line of data sets the number of fields.
       have_header = true;
       fields = f.size();
-      for (auto h : f) csv.header.emplace_back(h);
-      index = column_indices(file, line_no, csv.header, wanted);
-      continue;
+      if (layout.header) {
+        for (auto h : f) csv.header.emplace_back(h);
+      }
+      index = column_indices(file, line_no, csv.header, fields, wanted, layout.header);
+      if (layout.header) continue;
     }
     if (f.size() != fields) {
       throw InputError(file.string() + " line " + std::to_string(line_no) + ": " +
-                       std::to_string(f.size()) + " fields where the header has " +
+                       std::to_string(f.size()) + " fields where " +
+                       (layout.header ? "the header has " : "the first line has ") +
                        std::to_string(fields) + "; repair or delete the line");
     }
     for (std::size_t k = 0; k < wanted.size(); ++k) {
@@ -172,7 +224,10 @@ CsvColumns read_csv(const fs::path& file, const std::vector<ColumnRequest>& want
     }
     csv.line.push_back(line_no);
   }
-  if (!have_header) throw InputError(file.string() + ": empty file (no header line)");
+  if (!have_header) {
+    throw InputError(file.string() +
+                     (layout.header ? ": empty file (no header line)" : ": empty file (no data)"));
+  }
   for (auto& c : cols) {
     csv.columns.push_back(
         Eigen::Map<Eigen::VectorXd>(c.data(), static_cast<Eigen::Index>(c.size())));

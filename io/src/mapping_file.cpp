@@ -5,6 +5,7 @@
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/input_limits.hpp"
+#include "gyrorig/io/csv.hpp"
 #include "json_read.hpp"
 
 namespace gyrorig::io {
@@ -44,6 +45,16 @@ void check_choice(const std::optional<std::string>& v, const std::vector<std::st
   throw InputError(where + ": " + core::excerpt(*v) + " is not one of " + list);
 }
 
+// A column by its header's name, or by its 1-based position (a whole number, stored as "#N",
+// which is how the CSV reader is asked for a position).
+std::optional<std::string> opt_column(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key) || !j[key].is_number()) return opt_string(j, key, where);
+  // Appended, not "#" + to_string(): GCC 12 warns of a memcpy overlap that cannot happen.
+  std::string column = "#";
+  column += std::to_string(*opt_int(j, key, where, domain::kColumnPosition));
+  return column;
+}
+
 std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w) {
   if (!list.is_array()) throw InputError(w + ": must be a list");
   std::vector<GyroColumn> out;
@@ -55,8 +66,12 @@ std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w
                 "nominal_zero_rate_V", "full_scale_dps"},
                gw);
     GyroColumn c;
-    c.column = opt_string(g, "column", gw).value_or("");
+    c.column = opt_column(g, "column", gw).value_or("");
     if (c.column.empty()) throw InputError(gw + ": needs a column");
+    // A position is no name: calibration.json and the figures would be keyed "#3".
+    if (column_position(c.column) && !g.contains("name")) {
+      throw InputError(gw + ": a gyro given by its column's position needs a name");
+    }
     c.name = opt_string(g, "name", gw).value_or(c.column);
     c.part = opt_string(g, "part", gw);
     c.nominal_scale_V_per_dps =
@@ -69,14 +84,36 @@ std::vector<GyroColumn> read_gyro_columns(const json& list, const std::string& w
   return out;
 }
 
+// "format" and "time": how the file's fields are split and what its time column counts.
+void read_layout(const json& j, const std::string& w, InputMapping& m) {
+  if (j.contains("format")) {
+    check_keys(j["format"], {"delimiter", "header"}, w + ".format");
+    m.delimiter = opt_string(j["format"], "delimiter", w + ".format");
+    check_choice(m.delimiter, kDelimiters, w + ".format.delimiter");
+    m.header = opt_bool(j["format"], "header", w + ".format");
+  }
+  if (j.contains("time")) {
+    check_keys(j["time"], {"column", "unit", "tick_s", "sample_rate_Hz"}, w + ".time");
+    if (j["time"].contains("column") && j["time"]["column"].is_null()) {
+      m.time_column = "";
+    } else {
+      m.time_column = opt_column(j["time"], "column", w + ".time");
+    }
+    m.time_unit = opt_string(j["time"], "unit", w + ".time");
+    check_choice(m.time_unit, kTimeUnits, w + ".time.unit");
+    m.tick_s = opt_number(j["time"], "tick_s", w + ".time", domain::kTickS);
+    m.sample_rate_Hz = opt_number(j["time"], "sample_rate_Hz", w + ".time", domain::kSampleRateHz);
+  }
+}
+
 }  // namespace
 
 InputMapping read_mapping_file(const fs::path& file) {
   const json j = parse_json_file(file);
   const std::string w = file.string();
   check_keys(j,
-             {"recording", "metadata", "pot_static", "time", "pot", "units", "adc", "gyros",
-              "rest_periods", "release_t_s", "pot_calibration", "datasheet"},
+             {"recording", "metadata", "pot_static", "format", "time", "pot", "units", "adc",
+              "gyros", "rest_periods", "release_t_s", "pot_calibration", "datasheet"},
              w);
   const fs::path base = file.parent_path();
   auto rel = [&](const std::string& p) {
@@ -93,21 +130,10 @@ InputMapping read_mapping_file(const fs::path& file) {
       }
     }
     if (const auto p = opt_string(j, "pot_static", w)) m.pot_static_csv = rel(*p);
-    if (j.contains("time")) {
-      check_keys(j["time"], {"column", "unit", "sample_rate_Hz"}, w + ".time");
-      if (j["time"].contains("column") && j["time"]["column"].is_null()) {
-        m.time_column = "";
-      } else {
-        m.time_column = opt_string(j["time"], "column", w + ".time");
-      }
-      m.time_unit = opt_string(j["time"], "unit", w + ".time");
-      check_choice(m.time_unit, kTimeUnits, w + ".time.unit");
-      m.sample_rate_Hz =
-          opt_number(j["time"], "sample_rate_Hz", w + ".time", domain::kSampleRateHz);
-    }
+    read_layout(j, w, m);
     if (j.contains("pot")) {
       check_keys(j["pot"], {"column"}, w + ".pot");
-      m.pot_column = opt_string(j["pot"], "column", w + ".pot");
+      m.pot_column = opt_column(j["pot"], "column", w + ".pot");
     }
     m.units = opt_string(j, "units", w);
     check_choice(m.units, kValueUnits, w + ".units");
@@ -157,6 +183,9 @@ InputMapping merge_mappings(const InputMapping& base, const InputMapping& over) 
   take(m.pot_static_csv, over.pot_static_csv);
   take(m.time_column, over.time_column);
   take(m.time_unit, over.time_unit);
+  take(m.tick_s, over.tick_s);
+  take(m.delimiter, over.delimiter);
+  take(m.header, over.header);
   take(m.sample_rate_Hz, over.sample_rate_Hz);
   take(m.pot_column, over.pot_column);
   if (!over.gyros.empty()) m.gyros = over.gyros;

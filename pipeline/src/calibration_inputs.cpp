@@ -23,11 +23,26 @@ namespace fs = std::filesystem;
 
 namespace {
 
-double time_scale(const std::string& unit, const std::string& where) {
+// Seconds per unit of the time column; a count of ticks needs the tick, and a tick given for
+// a column in s, ms or us would be ignored, so both mistakes are refused.
+double time_scale(const io::InputMapping& m) {
+  const std::string unit = m.time_unit.value_or("s");
+  if (unit == "ticks") {
+    if (!m.tick_s) {
+      throw InputError(
+          "--time-unit ticks: give the logger's tick with --tick-s (mapping file: "
+          "time.tick_s)");
+    }
+    return *m.tick_s;
+  }
+  if (m.tick_s) {
+    throw InputError("--tick-s " + core::format_number(*m.tick_s) + ": the time column is in " +
+                     unit + ", not in ticks (give --time-unit ticks, or drop the tick)");
+  }
   if (unit == "s") return 1.0;
   if (unit == "ms") return 1e-3;
   if (unit == "us") return 1e-6;
-  throw InputError(where + ": time unit '" + unit + "' is not s, ms or us");
+  throw InputError("--time-unit: time unit '" + unit + "' is not s, ms, us or ticks");
 }
 
 // The recording's units and the ADC that turns counts into volts.
@@ -131,7 +146,7 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
                      " rows of data; the two files are not of one recording (or one was cut)");
   }
   if (!plan.time_column.empty()) {
-    in.t_s = column(lab, plan.time_column) * time_scale(m.time_unit.value_or("s"), "--time-unit");
+    in.t_s = column(lab, plan.time_column) * time_scale(m);
     check_time(lab.csv_where, lab.line, in.t_s, plan.time_column);
     check_time_unit(lab.csv_where, in.t_s, plan.time_column, m.time_unit.value_or("s"));
   } else {
@@ -399,7 +414,10 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
       req.push_back({plan.encoder->overspeed_column, hint, true});
     }
   }
-  io::CsvColumns table = io::read_csv(csv, req);
+  io::CsvLayout layout;
+  layout.whitespace = m.delimiter.value_or("comma") == "whitespace";
+  layout.header = m.header.value_or(true);
+  io::CsvColumns table = io::read_csv(csv, req, layout);
   lab.header = table.header;
   lab.line = std::move(table.line);
   for (std::size_t k = 0; k < req.size(); ++k)

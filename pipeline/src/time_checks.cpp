@@ -60,7 +60,7 @@ void check_time_unit(const std::string& where, const Eigen::VectorXd& t_s,
       !why.empty()) {
     throw InputError(where + ", column '" + column + "': its time steps in " + unit + " give " +
                      num(rate_Hz) + " samples per second, which " + why +
-                     "; is the time unit right (--time-unit s, ms or us)?");
+                     "; is the time unit right (--time-unit s, ms, us, or ticks with --tick-s)?");
   }
 }
 

@@ -37,6 +37,12 @@ inline const Domain kPotStdV{Range::between(0.0, 100.0), false, false,
                              "a standard deviation is not negative"};
 // Times on the recording's clock; where they must lie within the recording is checked once
 // it is read.
+// A logger's tick, for a time column counted in ticks (1 ns to 1 min).
+inline const Domain kTickS{Range::between(1e-9, 60.0), false, false,
+                           "a logger's tick, between 1 ns and a minute"};
+// A column by position, #1 to #9999 (a line holds at most core::kMaxLineBytes).
+inline const Domain kColumnPosition{Range::between(1, 9999), false, true,
+                                    "a column's 1-based position in its line"};
 inline const Domain kTimeS{Range::between(-1e9, 1e9), false, false, "a time on the logger's clock"};
 inline const Domain kDurationS{Range::between(0.0, 1e9), false, false, "a duration"};
 inline const Domain kCornerHz{Range::between(0.0, 1e5), false, false,

@@ -29,7 +29,10 @@ struct InputMapping {
   bool no_recording_json = false;                       // ignore DIR/recording.json
   std::optional<std::filesystem::path> pot_static_csv;  // default DIR/pot_static.csv
   std::optional<std::string> time_column;               // default "t_s"
-  std::optional<std::string> time_unit;                 // "s" (default), "ms", "us"
+  std::optional<std::string> time_unit;                 // "s" (default), "ms", "us", "ticks"
+  std::optional<double> tick_s;                         // with time_unit "ticks": one tick
+  std::optional<std::string> delimiter;                 // "comma" (default) or "whitespace"
+  std::optional<bool> header;                           // default true; false: columns "#N"
   std::optional<double> sample_rate_Hz;                 // with time_column "": t = row / rate
   std::optional<std::string> pot_column;                // default "pot_V"
   std::vector<GyroColumn> gyros;                        // default: recording.json's calibrate: true
@@ -46,7 +49,8 @@ struct InputMapping {
 
 // What "units" and "time.unit" (--units, --time-unit) may be.
 inline const std::vector<std::string> kValueUnits{"V", "counts"};
-inline const std::vector<std::string> kTimeUnits{"s", "ms", "us"};
+inline const std::vector<std::string> kTimeUnits{"s", "ms", "us", "ticks"};
+inline const std::vector<std::string> kDelimiters{"comma", "whitespace"};
 
 // Reads a mapping file (JSON, layout in docs/calibrate.md). Relative paths in it are taken
 // relative to the mapping file's folder. Unknown keys are errors (a typo must not be ignored),
