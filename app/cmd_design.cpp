@@ -41,7 +41,8 @@ std::vector<std::vector<std::string>> confirmed_rows(const design::DesignResult&
     for (const auto& v : r.evaluations[c.evaluation].values)
       values += (values.empty() ? "" : " ") + v;
     rows.push_back({name, values.empty() ? "(as written)" : values, pct(c.predicted_sd_pct),
-                    pct(c.measured.sd_pct), pct(c.predicted_rms_pct), pct(c.measured.rms_pct),
+                    pct(c.predicted_spread_pct), pct(c.measured.sd_pct), pct(c.predicted_rms_pct),
+                    pct(c.measured.rms_pct),
                     fmt::format("{}/{}", c.measured.ok, c.measured.seeds)});
   };
   for (std::size_t i = 0; i < r.confirmed.size(); ++i) row(std::to_string(i + 1), r.confirmed[i]);
@@ -50,23 +51,53 @@ std::vector<std::vector<std::string>> confirmed_rows(const design::DesignResult&
 }
 
 const std::vector<std::string>& confirmed_header() {
-  static const std::vector<std::string> h = {"rank",          "values",          "predicted sd %",
-                                             "measured sd %", "predicted rms %", "measured rms %",
-                                             "seeds ok"};
+  static const std::vector<std::string> h = {
+      "rank",          "values",          "predicted u_c %", "predicted spread %",
+      "measured sd %", "predicted rms %", "measured rms %",  "seeds ok"};
   return h;
 }
 
 std::string summary_text(const design::DesignResult& r) {
   const auto& best = r.confirmed.front();
-  return fmt::format(
-      "optimum: predicted {} {} % (u_c {} %), measured rms {} % over {} seeds; the base scene "
-      "as written: measured rms {} % ({}x the optimum's); the optimum's budget is dominated by "
-      "{}",
-      design::to_string(r.spec.objective.quantity), pct(r.evaluations[best.evaluation].objective),
-      pct(best.predicted_sd_pct), pct(best.measured.rms_pct), best.measured.seeds,
-      pct(r.base.measured.rms_pct),
-      fmt::format("{:.2f}", r.base.measured.rms_pct / best.measured.rms_pct),
-      r.evaluations[best.evaluation].budget.dominant);
+  const std::string front =
+      r.spec.objective.second
+          ? fmt::format("the front of {} against {}: {} designs; its lowest {} is the ",
+                        design::to_string(r.spec.objective.quantity),
+                        design::to_string(*r.spec.objective.second), r.front.size(),
+                        design::to_string(r.spec.objective.quantity))
+          : std::string();
+  return front + fmt::format(
+                     "optimum: predicted {} {} % (u_c {} %), measured rms {} % over {} seeds; the "
+                     "base scene "
+                     "as written: measured rms {} % ({}x the optimum's); the optimum's budget is "
+                     "dominated by "
+                     "{}",
+                     design::to_string(r.spec.objective.quantity),
+                     pct(r.evaluations[best.evaluation].objective), pct(best.predicted_sd_pct),
+                     pct(best.measured.rms_pct), best.measured.seeds, pct(r.base.measured.rms_pct),
+                     fmt::format("{:.2f}", r.base.measured.rms_pct / best.measured.rms_pct),
+                     r.evaluations[best.evaluation].budget.dominant);
+}
+
+// With two objectives: the front, the lowest first objective first.
+io::ReportTable front_table(const design::DesignResult& r) {
+  const design::Quantity a = r.spec.objective.quantity, b = *r.spec.objective.second;
+  io::ReportTable t;
+  t.caption = "The Pareto front (predicted): no design the scans evaluated is lower in both";
+  t.header = {"point"};
+  for (const auto& v : r.spec.variables) t.header.push_back(v.key);
+  t.header.push_back(design::to_string(a));
+  t.header.push_back(design::to_string(b));
+  t.numeric_columns = {t.header.size() - 2, t.header.size() - 1};
+  for (std::size_t k = 0; k < r.front.size(); ++k) {
+    const auto& e = r.evaluations[r.front[k]];
+    std::vector<std::string> row = {std::to_string(k + 1)};
+    row.insert(row.end(), e.values.begin(), e.values.end());
+    row.push_back(fmt::format("{:.6g}", e.quantity(a)));
+    row.push_back(fmt::format("{:.6g}", e.quantity(b)));
+    t.rows.push_back(std::move(row));
+  }
+  return t;
 }
 
 void write_report(const fs::path& dir, const design::DesignResult& r,
@@ -87,8 +118,16 @@ void write_report(const fs::path& dir, const design::DesignResult& r,
       confirmed_header(),
       confirmed_rows(r),
       {0},
-      {2, 3, 4, 5}};
+      {2, 3, 4, 5, 6}};
   rep.sections.push_back({"Designs", {summary_text(r)}, {t}, {}});
+  if (r.spec.objective.second) {
+    rep.sections.push_back({"Pareto front",
+                            {"Scanned by minimising the first objective under bounds on the "
+                             "second (docs/design.md); the confirmed designs above are spread "
+                             "along it, its lowest first objective first."},
+                            {front_table(r)},
+                            {}});
+  }
   io::ReportSection figs{"Figures", {}, {}, {}};
   for (const auto& f : figures)
     figs.images.push_back({f.filename().string(), io::read_text(f, "a figure just written"), 900});
@@ -113,7 +152,10 @@ void run_design_command(const DesignArgs& a) {
   io::write_file_atomic(out.staging() / "design.json", design::design_json(r));
   io::write_file_atomic(out.staging() / "design.csv", design::design_csv(r));
   if (!a.no_figures) {
-    write_report(out.staging(), r, {design_profiles_figure(out.staging(), r)});
+    std::vector<fs::path> figures;
+    if (r.spec.objective.second) figures.push_back(design_pareto_figure(out.staging(), r));
+    figures.push_back(design_profiles_figure(out.staging(), r));
+    write_report(out.staging(), r, figures);
   }
   out.publish();
   fmt::print("{}\n", summary_text(r));
@@ -135,9 +177,12 @@ void add_design_command(CLI::App& app) {
       "options, within bounds) for the rig whose Kc uncertainty, predicted from the GUM budget\n"
       "of the design's recording (its swing lines from a twin with the protractor exact), is\n"
       "smallest under its constraints (NLopt: a global then a local algorithm), then confirms\n"
-      "the best designs and the base scene by Monte Carlo on common seeds. Publishes\n"
-      "DIR/design.json, DIR/design.csv (every evaluation), DIR/fig_design_profiles.png and\n"
-      "DIR/report.html. File format and the prediction: docs/design.md.");
+      "the best designs and the base scene by Monte Carlo on common seeds. With two\n"
+      "objectives (minimize: [a, b]) it scans their Pareto front (the first minimised under\n"
+      "bounds on the second) and confirms designs spread along it. Publishes DIR/design.json,\n"
+      "DIR/design.csv (every evaluation), DIR/fig_design_profiles.png (and\n"
+      "DIR/fig_design_pareto.png) and DIR/report.html. File format and the prediction:\n"
+      "docs/design.md.");
   cmd->add_option("design", args->file, "The design file (YAML)")
       ->required()
       ->check(CLI::ExistingFile);

@@ -53,7 +53,73 @@ void profile_plot(plstream& pls, const design::DesignResult& r, const design::Pr
   note(pls, kOrange, 2, "o: the optimum");
 }
 
+// A quantity's axis label with its unit, read from the name's suffix.
+std::string axis_label(design::Quantity q) {
+  const std::string n = design::to_string(q);
+  const auto ends = [&n](const std::string& s) {
+    return n.size() > s.size() && n.compare(n.size() - s.size(), s.size(), s) == 0;
+  };
+  if (ends("_pct")) return n + " (% of Kc)";
+  if (ends("_s")) return n + " (s)";
+  if (ends("_kg")) return n + " (kg)";
+  if (ends("_deg")) return n + " (deg)";
+  if (ends("_fraction")) return n + " (of the gyro's full scale)";
+  return n;
+}
+
+// x: the second objective (each scan's bound), y: the first (what each scan minimised).
+void pareto_plot(plstream& pls, const design::DesignResult& r) {
+  const design::Quantity a = r.spec.objective.quantity, b = *r.spec.objective.second;
+  std::vector<double> x, y, xi, yi, fx, fy, cx, cy;
+  for (const auto& e : r.evaluations) {
+    if (!e.ok || e.phase == "base" || !std::isfinite(e.quantity(a)) ||
+        !std::isfinite(e.quantity(b)))
+      continue;
+    (e.feasible ? x : xi).push_back(e.quantity(b));
+    (e.feasible ? y : yi).push_back(e.quantity(a));
+  }
+  for (std::size_t i : r.front) fx.push_back(r.evaluations[i].quantity(b));
+  for (std::size_t i : r.front) fy.push_back(r.evaluations[i].quantity(a));
+  for (const auto& c : r.confirmed) cx.push_back(r.evaluations[c.evaluation].quantity(b));
+  for (const auto& c : r.confirmed) cy.push_back(r.evaluations[c.evaluation].quantity(a));
+  std::vector<double> ax = x, ay = y;
+  ax.insert(ax.end(), xi.begin(), xi.end());
+  ay.insert(ay.end(), yi.begin(), yi.end());
+  if (ax.empty()) ax = ay = {0.0, 1.0};
+  const Range xr =
+      padded(*std::min_element(ax.begin(), ax.end()), *std::max_element(ax.begin(), ax.end()));
+  const Range yr = padded(std::min(0.0, *std::min_element(ay.begin(), ay.end())),
+                          *std::max_element(ay.begin(), ay.end()), 0.25);
+  const std::string title =
+      "the Pareto front, predicted: " + std::to_string(r.front.size()) + " designs";
+  frame(pls, xr.lo, xr.hi, yr.lo, yr.hi, axis_label(b).c_str(), axis_label(a).c_str(),
+        title.c_str());
+  pls.col0(kGrey);
+  if (!x.empty()) pls.poin(static_cast<PLINT>(x.size()), x.data(), y.data(), 17);
+  pls.col0(kRed);
+  if (!xi.empty()) pls.poin(static_cast<PLINT>(xi.size()), xi.data(), yi.data(), 5);
+  pls.col0(kBlue);
+  if (fx.size() > 1) pls.line(static_cast<PLINT>(fx.size()), fx.data(), fy.data());
+  if (!fx.empty()) pls.poin(static_cast<PLINT>(fx.size()), fx.data(), fy.data(), 17);
+  pls.col0(kOrange);
+  if (!cx.empty()) pls.poin(static_cast<PLINT>(cx.size()), cx.data(), cy.data(), 4);
+  note(pls, kGrey, 0, "every feasible design evaluated");
+  note(pls, kRed, 1, "x: misses a constraint");
+  note(pls, kBlue, 2, "the front (line): no design the scans evaluated is lower in both");
+  note(pls, kOrange, 3, "o: confirmed by Monte Carlo");
+}
+
 }  // namespace
+
+fs::path design_pareto_figure(const fs::path& dir, const design::DesignResult& r) {
+  const std::lock_guard<std::mutex> lock(plplot_mutex());
+  FigureFile file(dir / "fig_design_pareto.png");
+  {
+    auto pls = open_png(file.tmp(), 1);
+    pareto_plot(*pls, r);
+  }
+  return file.commit();
+}
 
 fs::path design_profiles_figure(const fs::path& dir, const design::DesignResult& r) {
   const std::lock_guard<std::mutex> lock(plplot_mutex());

@@ -7,6 +7,11 @@
 
 namespace gyrorig::app {
 
+// DIR/fig_design_pareto.png with two objectives: every evaluation's pair as a dot, the front as
+// a line through its points, the confirmed designs ringed; returns its path.
+std::filesystem::path design_pareto_figure(const std::filesystem::path& dir,
+                                           const design::DesignResult& r);
+
 // DIR/fig_design_profiles.png; returns its path.
 std::filesystem::path design_profiles_figure(const std::filesystem::path& dir,
                                              const design::DesignResult& r);

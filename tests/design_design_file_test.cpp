@@ -127,6 +127,56 @@ TEST(DesignFile, RefusesAConstraintOrObjectiveNamingNothingTheModelComputes) {
       << q;
 }
 
+TEST(DesignFile, ReadsTwoObjectivesForTheirFront) {
+  const DesignSpec s = read(kHead + kVariables +
+                            "objective:\n  minimize: [expected_rms_error_pct, time_on_rig_s]\n"
+                            "  front_points: 4\n" +
+                            kTail.substr(kTail.find("search:")));
+  EXPECT_EQ(s.objective.quantity, Quantity::kExpectedRmsErrorPct);
+  ASSERT_TRUE(s.objective.second.has_value());
+  EXPECT_EQ(*s.objective.second, Quantity::kTimeOnRigS);
+  EXPECT_EQ(s.objective.front_points, 4u);
+  EXPECT_EQ(s.objective.line, 8);
+  // Any two quantities, the default five points.
+  const DesignSpec t = read(kHead + kVariables + "objective: {minimize: [swing_s, arm_mass_kg]}\n" +
+                            kTail.substr(kTail.find("search:")));
+  EXPECT_EQ(t.objective.quantity, Quantity::kSwingS);
+  EXPECT_EQ(t.objective.front_points, 5u);
+  EXPECT_FALSE(read(kHead + kVariables + kTail).objective.second.has_value());
+}
+
+TEST(DesignFile, RefusesAFrontOfThreeOrOfOneNameTwiceOrOfAnUnknownName) {
+  const std::string search = kTail.substr(kTail.find("search:"));
+  const auto with = [&](const std::string& objective) {
+    return error_of(kHead + kVariables + "objective:\n" + objective + search);
+  };
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, time_on_rig_s, swing_s]\n")
+                .find("d.yaml:8: objective.minimize: a front takes two objectives, not 3"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct]\n")
+                .find("d.yaml:8: objective.minimize: a front takes two objectives, not 1"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize:\n    - swing_s\n    - swing_s\n")
+                .find("d.yaml:10: objective.minimize: 'swing_s' is named twice"),
+            std::string::npos)
+      << with("  minimize:\n    - swing_s\n    - swing_s\n");
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, minutes]\n")
+                .find("d.yaml:8: objective.minimize: 'minutes' names nothing the model computes"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, ~]\n").find("d.yaml:8: objective.minimize:"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, swing_s]\n"
+                 "  time_on_rig_weight_pct_per_s: 0.1\n")
+                .find("d.yaml:9: objective.time_on_rig_weight_pct_per_s: a weight folds"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: expected_rms_error_pct\n  front_points: 3\n")
+                .find("d.yaml:9: objective.front_points: is for two objectives"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, swing_s]\n  front_points: 1\n")
+                .find("d.yaml:9: objective.front_points:"),
+            std::string::npos);
+}
+
 TEST(DesignFile, RefusesAnAlgorithmNloptDoesNotHave) {
   std::string text = kHead + kVariables + kTail;
   text.replace(text.find("GN_DIRECT_L"), 11, "GN_MAGIC");

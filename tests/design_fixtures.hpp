@@ -34,6 +34,17 @@ inline std::string quick_design(const std::string& constraints = "",
          confirm;
 }
 
+// quick_design with two objectives, Kc's uncertainty against the time on the rig: more passes
+// lower the one and raise the other.
+inline std::string quick_front_design(int front_points) {
+  const std::string one = "objective: {minimize: combined_uncertainty_pct}";
+  std::string text = quick_design();
+  text.replace(text.find(one), one.size(),
+               "objective: {minimize: [combined_uncertainty_pct, time_on_rig_s], front_points: " +
+                   std::to_string(front_points) + "}");
+  return text;
+}
+
 inline design::DesignSpec read_test_design(const std::string& text) {
   return design::read_design_text(text, "d.yaml", design_scenes_dir());
 }

@@ -88,8 +88,9 @@ TEST(DesignReport, DesignCsvHasARowPerEvaluation) {
   EXPECT_EQ(header,
             "index,phase,sensors.pot_static.trials,status,feasible,objective,"
             "combined_uncertainty_pct,expected_rms_error_pct,peak_rate_fraction,swing_s,"
-            "time_on_rig_s,arm_mass_kg,bias_pct,violation,reason");
-  EXPECT_NE(csv.find("\n0,global,12,ok,1,0.1,0.1,0.5,0.5,0.5,0.5,0.5,0,0,\n"), std::string::npos)
+            "time_on_rig_s,arm_mass_kg,swing_beyond_table_deg,bias_pct,violation,reason");
+  EXPECT_NE(csv.find("\n0,global,12,ok,1,0.1,0.1,0.5,0.5,0.5,0.5,0.5,0.5,0,0,\n"),
+            std::string::npos)
       << csv;
   EXPECT_NE(csv.find("\n1,base,base,ok,1,0.2,0.2,"), std::string::npos) << csv;
 }

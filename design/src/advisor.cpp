@@ -7,6 +7,7 @@
 
 #include "gyrorig/sweep/engine.hpp"
 #include "gyrorig/sweep/ranking.hpp"
+#include "gyrorig/sweep/results.hpp"
 
 namespace gyrorig::design {
 
@@ -114,15 +115,86 @@ Confirmation confirm(const DesignSpec& spec, const Evaluation& e, const AdvisorO
   simulations += run.simulations;
   Confirmation c;
   c.evaluation = e.index;
-  c.measured = measured_errors(run.cases, spec.channel);
+  c.measured = measured_errors(run.cases, spec.channel,
+                               spec.encoder_reference ? "encoder.least_squares" : "least_squares");
   c.predicted_sd_pct = e.quantity(Quantity::kCombinedUncertaintyPct);
   c.predicted_rms_pct = e.quantity(Quantity::kExpectedRmsErrorPct);
+  c.predicted_spread_pct = seed_spread_pct(e.budget);
   return c;
+}
+
+// The objective along each variable through the optimum, and its slope there.
+void profile(Model& model, DesignResult& r) {
+  const DesignSpec& spec = model.spec();
+  const std::vector<double> best = model.evaluations()[r.optimum].x;
+  r.profiles.clear();
+  r.sensitivity.clear();
+  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
+    Profile p;
+    p.variable = i;
+    for (double xi : profile_values(spec.variables[i], best[i])) {
+      std::vector<double> x = best;
+      x[i] = xi;
+      p.evaluations.push_back(model.evaluate(x, "profile").index);
+    }
+    r.profiles.push_back(std::move(p));
+    r.sensitivity.push_back(slope_at(model, best, i));
+  }
+}
+
+// The search, one objective's or a front's; the designs to confirm, best first (or along the
+// front from its lowest first objective).
+std::vector<std::size_t> search(Model& model, const std::vector<double>& lo,
+                                const std::vector<double>& hi, const std::vector<double>& x0,
+                                const AdvisorOptions& o, DesignResult& r) {
+  const DesignSpec& spec = model.spec();
+  const std::size_t scans = spec.objective.second ? spec.objective.front_points + 1 : 1;
+  const std::size_t budget = scans * (static_cast<std::size_t>(spec.global.evaluations) +
+                                      static_cast<std::size_t>(spec.local.evaluations));
+  const auto progress = [&] {
+    if (o.progress) o.progress("search", model.evaluations().size(), budget);
+  };
+  if (!spec.objective.second) {
+    const SearchFunction f = [&](const std::vector<double>& x, const char* phase) {
+      const double v = model.evaluate(x, phase).penalised();
+      progress();
+      return v;
+    };
+    r.search = minimise(f, lo, hi, x0, {spec.global.name, spec.global.evaluations},
+                        {spec.local.name, spec.local.evaluations}, spec.seed);
+    return top_designs(model.evaluations(), spec.top);
+  }
+  r.scans = scan_front(model, lo, hi, x0, progress);
+  r.search = r.scans.front().search;
+  r.search.evaluations = 0;
+  for (const auto& s : r.scans) r.search.evaluations += s.search.evaluations;
+  // The scans' lowest first objective (the front's first) for the profiles; the front itself
+  // is taken once they are in.
+  const auto front =
+      pareto_front(model.evaluations(), spec.objective.quantity, *spec.objective.second);
+  return along_front(front, 1);
 }
 
 }  // namespace
 
-Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std::string& channel) {
+const std::vector<std::string>& fixed_lines() {
+  static const std::vector<std::string> n = {"eccentricity", "clock", "bandwidth_correction",
+                                             "delay"};
+  return n;
+}
+
+double seed_spread_pct(const calib::UncertaintyBudget& b) {
+  double sum2 = 0.0;
+  for (const auto& l : b.lines) {
+    const auto& f = fixed_lines();
+    if (std::find(f.begin(), f.end(), l.source) == f.end())
+      sum2 += l.contribution_V_per_dps * l.contribution_V_per_dps;
+  }
+  return 100.0 * std::sqrt(sum2) / std::abs(b.kc_V_per_dps);
+}
+
+Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std::string& channel,
+                         const std::string& method) {
   Measured m;
   m.seeds = cases.size();
   double sum2 = 0.0;
@@ -130,7 +202,7 @@ Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std:
     double err = kNaN;
     for (const auto& ch : c.channels) {
       if (ch.channel != channel) continue;
-      if (const auto* ls = ch.method("least_squares")) err = ls->relative_error_pct;
+      if (const auto* ls = sweep::find_method(&ch, method)) err = ls->relative_error_pct;
     }
     m.errors_pct.push_back(err);
     if (c.status == core::TrialStatus::kOk && std::isfinite(err)) ++m.ok, sum2 += err * err;
@@ -149,35 +221,29 @@ DesignResult run_design(const DesignSpec& spec, const AdvisorOptions& o) {
     hi.push_back(v.max);
     x0.push_back(v.snap(0.5 * (v.min + v.max)));
   }
-  const std::size_t budget = static_cast<std::size_t>(spec.global.evaluations) +
-                             static_cast<std::size_t>(spec.local.evaluations);
-  const SearchFunction f = [&](const std::vector<double>& x, const char* phase) {
-    const double v = model.evaluate(x, phase).penalised();
-    if (o.progress) o.progress("search", model.evaluations().size(), budget);
-    return v;
-  };
   DesignResult r;
   r.spec = spec;
-  r.search = minimise(f, lo, hi, x0, {spec.global.name, spec.global.evaluations},
-                      {spec.local.name, spec.local.evaluations}, spec.seed);
-  const auto top = top_designs(model.evaluations(), spec.top);
+  const auto top = search(model, lo, hi, x0, o, r);
   if (top.empty()) refuse_infeasible(spec, model.evaluations());
   r.optimum = top.front();
-  const std::vector<double> best = model.evaluations()[r.optimum].x;
-  for (std::size_t i = 0; i < spec.variables.size(); ++i) {
-    Profile p;
-    p.variable = i;
-    for (double xi : profile_values(spec.variables[i], best[i])) {
-      std::vector<double> x = best;
-      x[i] = xi;
-      p.evaluations.push_back(model.evaluate(x, "profile").index);
+  profile(model, r);
+  std::vector<std::size_t> confirmed = top;
+  if (spec.objective.second) {
+    // A profile may find a design the scans did not; the front is over every evaluation, and
+    // the profiles go through its lowest first objective (twice more at most).
+    const Quantity a = spec.objective.quantity, b = *spec.objective.second;
+    for (int round = 0; round < 3; ++round) {
+      r.front = pareto_front(model.evaluations(), a, b);
+      if (model.evaluations()[r.front.front()].values == model.evaluations()[r.optimum].values)
+        break;
+      r.optimum = r.front.front();
+      profile(model, r);
     }
-    r.profiles.push_back(std::move(p));
-    r.sensitivity.push_back(slope_at(model, best, i));
+    confirmed = along_front(r.front, spec.top);
   }
   const std::size_t base = model.evaluate_base().index;
   r.evaluations = model.evaluations();
-  for (std::size_t i : top)
+  for (std::size_t i : confirmed)
     r.confirmed.push_back(confirm(spec, r.evaluations[i], o, r.simulations));
   r.base = confirm(spec, r.evaluations[base], o, r.simulations);
   r.simulations += model.simulations();

@@ -42,7 +42,8 @@ const std::vector<std::string>& quantity_names() {
                                              "peak_rate_fraction",
                                              "swing_s",
                                              "time_on_rig_s",
-                                             "arm_mass_kg"};
+                                             "arm_mass_kg",
+                                             "swing_beyond_table_deg"};
   return n;
 }
 
@@ -202,19 +203,53 @@ std::vector<Constraint> read_constraints(const DesignSpec& s, const YAML::Node& 
   return out;
 }
 
+// minimize: [a, b]: two different quantities, whatever they are; the front is their trade-off,
+// so a weight that would fold one into the other is refused.
+void read_two_objectives(const DesignSpec& s, const YAML::Node& n, ObjectiveSpec& o) {
+  const YAML::Node m = n["minimize"];
+  const std::string key = "objective.minimize";
+  if (m.size() != 2) {
+    fail_at(m, s.file, key,
+            "a front takes two objectives, not " + std::to_string(m.size()) +
+                " (name one, or two in a list)");
+  }
+  o.quantity = quantity_of(m[0], text_value(m[0], s.file, key), s.file, key);
+  const std::string second = text_value(m[1], s.file, key);
+  o.second = quantity_of(m[1], second, s.file, key);
+  if (*o.second == o.quantity) {
+    fail_at(m[1], s.file, key, "'" + second + "' is named twice: a front needs two quantities");
+  }
+  if (n["time_on_rig_weight_pct_per_s"]) {
+    fail_at(n["time_on_rig_weight_pct_per_s"], s.file, "objective.time_on_rig_weight_pct_per_s",
+            "a weight folds a second objective into one; with two, the front is the trade-off");
+  }
+  if (n["front_points"]) {
+    o.front_points = static_cast<std::size_t>(
+        sweep::detail::whole_number(n["front_points"], s.file, "objective.front_points", 2, 64));
+  }
+}
+
 ObjectiveSpec read_objective(const DesignSpec& s, const YAML::Node& n) {
-  only_keys(n, s.file, "objective", {"minimize", "time_on_rig_weight_pct_per_s"});
+  only_keys(n, s.file, "objective", {"minimize", "time_on_rig_weight_pct_per_s", "front_points"});
   if (!n["minimize"]) fail_at(n, s.file, "objective.minimize", "required key is missing");
   ObjectiveSpec o;
+  o.line = n["minimize"].Mark().line + 1;
+  if (n["minimize"].IsSequence()) {
+    read_two_objectives(s, n, o);
+    return o;
+  }
+  if (n["front_points"]) {
+    fail_at(n["front_points"], s.file, "objective.front_points",
+            "is for two objectives (minimize: [a, b])");
+  }
   const std::string name = text_value(n["minimize"], s.file, "objective.minimize");
   o.quantity = quantity_of(n["minimize"], name, s.file, "objective.minimize");
-  o.line = n["minimize"].Mark().line + 1;
   if (o.quantity != Quantity::kCombinedUncertaintyPct &&
       o.quantity != Quantity::kExpectedRmsErrorPct) {
     fail_at(n["minimize"], s.file, "objective.minimize",
             "the objective is Kc's uncertainty: combined_uncertainty_pct or "
             "expected_rms_error_pct (constrain '" +
-                name + "' instead)");
+                name + "' instead, or name two for their front)");
   }
   if (n["time_on_rig_weight_pct_per_s"]) {
     const auto& w = n["time_on_rig_weight_pct_per_s"];
@@ -262,14 +297,25 @@ DesignSpec read_design_node(const YAML::Node& root, const std::string& path,
   DesignSpec s;
   s.file = path;
   only_keys(root, path, "",
-            {"design", "base", "seed", "variables", "constraints", "objective", "search", "confirm",
-             "set"});
+            {"design", "base", "seed", "reference", "variables", "constraints", "objective",
+             "search", "confirm", "set"});
   sweep::detail::read_named_header(root, path, "design", s.name, s.description);
   s.base = sweep::detail::base_scene_path(root, path, folder);
   const scene::Scene scene = scene::load_scene(s.base);
   const auto channels = sweep::calibrated_channels(scene);
   if (channels.empty()) fail_at(root["base"], path, "base", "the scene has no gyro to calibrate");
   s.channel = channels.front();
+  if (root["reference"]) {
+    const std::string ref = text_value(root["reference"], path, "reference");
+    if (ref != "pot" && ref != "encoder") {
+      fail_at(root["reference"], path, "reference", "'" + ref + "' is not pot or encoder");
+    }
+    s.encoder_reference = ref == "encoder";
+    if (s.encoder_reference && !scene.sensors.encoder) {
+      fail_at(root["reference"], path, "reference",
+              "the base scene has no encoder (its sensors.encoder section)");
+    }
+  }
   s.seed = root["seed"] ? static_cast<std::uint64_t>(
                               sweep::detail::whole_number(root["seed"], path, "seed", 0, kMaxSeed))
                         : scene.seed;

@@ -1,8 +1,10 @@
 #include "gyrorig/design/model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "gyrorig/calib/calibrate.hpp"
 #include "gyrorig/core/interrupt.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 #include "gyrorig/sweep/engine.hpp"
@@ -38,22 +40,39 @@ double time_on_rig_s(const scene::Scene& s, double swing_s) {
 
 // The least-squares line's bend, % of Kc: the as-built cubic k (the scene's gyro axis of the
 // channel) times the regression slope of omega^3 on omega over the swing the line was fitted
-// to (calib/zero_rate_scale.hpp). From the physics, not from the recording's own cubic fit,
-// whose c the pot's static error moves as much as the bend itself (0.21 % on the paper rig's
-// seed 1 against a mean line error of 0.11 % over 100 seeds).
-double line_bend_pct(const pipeline::TrialResult& t, const std::string& channel) {
+// to, [begin, end) (calib/zero_rate_scale.hpp). From the physics, not from the recording's own
+// cubic fit, whose c the pot's static error moves as much as the bend itself (0.21 % on the
+// paper rig's seed 1 against a mean line error of 0.11 % over 100 seeds). The rate is the pot's
+// filtered one: against the encoder, over the encoder's swing (the same samples, and a rate
+// noise far below the swing's hundreds of deg/s).
+double line_bend_pct(const pipeline::TrialResult& t, const std::string& channel, Eigen::Index begin,
+                     Eigen::Index end) {
   const sensors::GyroAxisSpec* axis = nullptr;
   for (const auto& g : t.sensors.gyro_truth) {
     if (g.name == channel)
       axis = &t.scene.sensors.board.gyro.axes.at(static_cast<std::size_t>(g.index));
   }
   if (!axis) return kNaN;
-  const auto& c = *t.calibration;
-  const Eigen::VectorXd w = c.omega_dps.segment(c.swing_begin, c.swing_end - c.swing_begin);
+  const Eigen::VectorXd w = t.calibration->omega_dps.segment(begin, end - begin);
   const Eigen::ArrayXd d = w.array() - w.mean();
   const Eigen::ArrayXd w3 = w.array().cube();
   const double beta_dps2 = (d * (w3 - w3.mean())).sum() / d.square().sum();
   return 100.0 * sensors::cubic_coefficient_per_dps2(*axis) * beta_dps2;
+}
+
+// The pot's swing beyond the static table's angles, deg (0 inside it or without a table).
+double beyond_table_deg(const calib::CalibrationResult& c) {
+  const auto b = calib::swing_beyond_table(c, 0.0);
+  if (!b) return 0.0;
+  return std::max({0.0, b->table_min_deg - b->swing_min_deg, b->swing_max_deg - b->table_max_deg});
+}
+
+const calib::GyroCalibration* encoder_gyro_of(const pipeline::TrialResult& t,
+                                              const std::string& name) {
+  if (!t.calibration || !t.calibration->encoder) return nullptr;
+  for (const auto& g : t.calibration->encoder->gyros)
+    if (g.name == name) return &g;
+  return nullptr;
 }
 
 }  // namespace
@@ -97,9 +116,10 @@ sweep::SweepSpec exact_table_sweep(const DesignSpec& spec, const std::vector<std
   return s;
 }
 
-double Evaluation::penalised() const {
+double Evaluation::penalised(double value, double extra_violation) const {
   if (!ok) return kFailed;
-  return feasible ? objective : kInfeasible * (1.0 + violation);
+  if (feasible && !(extra_violation > 0.0)) return value;
+  return kInfeasible * (1.0 + violation + extra_violation);
 }
 
 std::vector<sweep::SweptKey> design_keys(const DesignSpec& spec,
@@ -131,31 +151,57 @@ sweep::SweepSpec design_sweep(const DesignSpec& spec, const std::vector<std::str
 
 Model::Model(DesignSpec spec) : spec_(std::move(spec)), cache_(8) {}
 
+// Against the pot: the design's recording and its twin with the protractor exact (the budget's
+// swing lines from the twin, model.hpp). Against the encoder, whose scale is exact and has no
+// static table to count twice: the encoder block's budget of the one recording.
+Model::Recorded Model::record(const std::vector<std::string>& values) const {
+  const sweep::SweepPlan plan(design_sweep(spec_, values, 1));
+  Recorded r;
+  r.trial = sweep::run_case_trial(plan, 0, &cache_);
+  r.row = sweep::case_result(plan.case_id(0), r.trial);
+  r.zero_rate = plan.setup(0).calibration.zero_rate_scale;
+  ++trials_;
+  const calib::GyroCalibration* g = gyro_of(r.trial, spec_.channel);
+  if (!g) throw core::InputError("the calibration has no channel " + spec_.channel);
+  r.full_scale_dps = g->datasheet.full_scale_dps;
+  if (spec_.encoder_reference) {
+    const calib::GyroCalibration* ge = encoder_gyro_of(r.trial, spec_.channel);
+    if (!ge) throw core::InputError("no calibration against the encoder of " + spec_.channel);
+    r.budget = ge->uncertainty_budget;
+    r.swing_begin = r.trial.calibration->encoder->swing_begin;
+    r.swing_end = r.trial.calibration->encoder->swing_end;
+    return r;
+  }
+  const sweep::SweepPlan exact(exact_table_sweep(spec_, values));
+  const pipeline::TrialResult tx = sweep::run_case_trial(exact, 0, &cache_);
+  ++trials_;
+  const calib::GyroCalibration* gx = gyro_of(tx, spec_.channel);
+  if (!gx) throw core::InputError("the calibration has no channel " + spec_.channel);
+  r.budget = merged_budget(g->uncertainty_budget, gx->uncertainty_budget);
+  r.swing_begin = r.trial.calibration->swing_begin;
+  r.swing_end = r.trial.calibration->swing_end;
+  return r;
+}
+
 Evaluation Model::predict(const std::vector<std::string>& values) const {
   Evaluation e;
   e.values = values;
   e.q.fill(kNaN);
   try {
-    const sweep::SweepPlan plan(design_sweep(spec_, values, 1));
-    const sweep::SweepPlan exact(exact_table_sweep(spec_, values));
-    trials_ += 2;
-    const pipeline::TrialResult t = sweep::run_case_trial(plan, 0, &cache_);
-    const pipeline::TrialResult tx = sweep::run_case_trial(exact, 0, &cache_);
-    const sweep::CaseResult row = sweep::case_result(plan.case_id(0), t);
-    const calib::GyroCalibration* g = gyro_of(t, spec_.channel);
-    const calib::GyroCalibration* gx = gyro_of(tx, spec_.channel);
-    if (!g || !gx) throw core::InputError("the calibration has no channel " + spec_.channel);
-    e.budget = merged_budget(g->uncertainty_budget, gx->uncertainty_budget);
+    const Recorded r = record(values);
+    const pipeline::TrialResult& t = r.trial;
+    const sweep::CaseResult& row = r.row;
+    e.budget = r.budget;
     const double u_pct = 100.0 * e.budget.combined_V_per_dps / std::abs(e.budget.kc_V_per_dps);
-    const bool at_zero_rate = plan.setup(0).calibration.zero_rate_scale;
-    e.bias_pct = at_zero_rate ? 0.0 : line_bend_pct(t, spec_.channel);
-    e.q[static_cast<std::size_t>(Quantity::kCombinedUncertaintyPct)] = u_pct;
-    e.q[static_cast<std::size_t>(Quantity::kExpectedRmsErrorPct)] = std::hypot(u_pct, e.bias_pct);
-    e.q[static_cast<std::size_t>(Quantity::kPeakRateFraction)] =
-        row.peak_rate_dps / g->datasheet.full_scale_dps;
-    e.q[static_cast<std::size_t>(Quantity::kSwingS)] = row.swing_s;
-    e.q[static_cast<std::size_t>(Quantity::kTimeOnRigS)] = time_on_rig_s(t.scene, row.swing_s);
-    e.q[static_cast<std::size_t>(Quantity::kArmMassKg)] = t.physics->constants.mass_kg;
+    e.bias_pct = r.zero_rate ? 0.0 : line_bend_pct(t, spec_.channel, r.swing_begin, r.swing_end);
+    const auto set = [&e](Quantity q, double v) { e.q[static_cast<std::size_t>(q)] = v; };
+    set(Quantity::kCombinedUncertaintyPct, u_pct);
+    set(Quantity::kExpectedRmsErrorPct, std::hypot(u_pct, e.bias_pct));
+    set(Quantity::kPeakRateFraction, row.peak_rate_dps / r.full_scale_dps);
+    set(Quantity::kSwingS, row.swing_s);
+    set(Quantity::kTimeOnRigS, time_on_rig_s(t.scene, row.swing_s));
+    set(Quantity::kArmMassKg, t.physics->constants.mass_kg);
+    set(Quantity::kSwingBeyondTableDeg, beyond_table_deg(*t.calibration));
     e.ok = true;
   } catch (const core::Interrupted&) {
     throw;

@@ -57,6 +57,7 @@ ordered_json confirmation_of(const DesignResult& r, const Confirmation& c) {
           {"objective", number(e.objective)},
           {"predicted",
            {{"sd_pct", number(c.predicted_sd_pct)},
+            {"spread_pct", number(c.predicted_spread_pct)},
             {"rms_pct", number(c.predicted_rms_pct)},
             {"bias_pct", number(e.bias_pct)}}},
           {"measured",
@@ -66,7 +67,48 @@ ordered_json confirmation_of(const DesignResult& r, const Confirmation& c) {
             {"sd_pct", number(c.measured.sd_pct)},
             {"rms_pct", number(c.measured.rms_pct)}}},
           {"sd_deviation", number(c.sd_deviation())},
+          {"spread_deviation", number(c.spread_deviation())},
           {"rms_deviation", number(c.rms_deviation())}};
+}
+
+ordered_json objective_of(const DesignSpec& s) {
+  const ObjectiveSpec& o = s.objective;
+  if (!o.second) {
+    return {{"minimize", to_string(o.quantity)},
+            {"time_on_rig_weight_pct_per_s", o.time_weight_pct_per_s}};
+  }
+  return {{"minimize", {to_string(o.quantity), to_string(*o.second)}},
+          {"front_points", o.front_points}};
+}
+
+ordered_json scans_of(const DesignResult& r) {
+  ordered_json scans = ordered_json::array();
+  for (const auto& sc : r.scans) {
+    scans.push_back({{"minimized", to_string(sc.minimised)},
+                     {"bound_max", sc.bound ? number(*sc.bound) : ordered_json()},
+                     {"best_evaluation", sc.best},
+                     {"found", sc.found},
+                     {"global_result", sc.search.global_result},
+                     {"local_result", sc.search.local_result},
+                     {"evaluations", sc.search.evaluations}});
+  }
+  return scans;
+}
+
+// Each front design's variables and both objectives, the lowest first objective first.
+ordered_json front_of(const DesignResult& r) {
+  ordered_json front = ordered_json::array();
+  for (std::size_t i : r.front) {
+    const Evaluation& e = r.evaluations[i];
+    ordered_json objectives = ordered_json::object();
+    for (Quantity q : {r.spec.objective.quantity, *r.spec.objective.second})
+      objectives[to_string(q)] = number(e.quantity(q));
+    front.push_back({{"evaluation", i},
+                     {"variables", variables_of(r.spec, e)},
+                     {"objectives", objectives},
+                     {"bias_pct", number(e.bias_pct)}});
+  }
+  return front;
 }
 
 }  // namespace
@@ -76,10 +118,12 @@ std::string design_json(const DesignResult& r) {
   const Evaluation& best = r.evaluations[r.optimum];
   ordered_json j;
   j["format"] = "gyrorig-design/1";
-  j["design"] = {
-      {"name", s.name}, {"description", s.description}, {"seed", s.seed}, {"channel", s.channel}};
-  j["objective"] = {{"minimize", to_string(s.objective.quantity)},
-                    {"time_on_rig_weight_pct_per_s", s.objective.time_weight_pct_per_s}};
+  j["design"] = {{"name", s.name},
+                 {"description", s.description},
+                 {"seed", s.seed},
+                 {"channel", s.channel},
+                 {"reference", s.encoder_reference ? "encoder" : "pot"}};
+  j["objective"] = objective_of(s);
   j["search"] = {{"global", s.global.name},
                  {"local", s.local.name},
                  {"global_result", r.search.global_result},
@@ -87,6 +131,7 @@ std::string design_json(const DesignResult& r) {
                  {"search_evaluations", r.search.evaluations},
                  {"evaluations", r.evaluations.size()},
                  {"simulations", r.simulations}};
+  if (s.objective.second) j["search"]["scans"] = scans_of(r);
   ordered_json sens = ordered_json::object();
   for (std::size_t i = 0; i < s.variables.size(); ++i)
     sens[s.variables[i].key] = number(r.sensitivity[i]);
@@ -99,6 +144,7 @@ std::string design_json(const DesignResult& r) {
   ordered_json confirmed = ordered_json::array();
   for (const auto& c : r.confirmed) confirmed.push_back(confirmation_of(r, c));
   j["confirmed"] = confirmed;
+  if (s.objective.second) j["pareto_front"] = front_of(r);
   ordered_json base = confirmation_of(r, r.base);
   base["budget"] = budget_of(r.evaluations[r.base.evaluation]);
   j["base"] = base;
@@ -118,7 +164,12 @@ std::string design_csv(const DesignResult& r) {
   for (const char* c : {"status", "feasible", "objective"}) cell(c);
   for (const auto& n : quantity_names()) cell(n);
   for (const char* c : {"bias_pct", "violation", "reason"}) cell(c);
+  const bool two = s.objective.second.has_value();
+  if (two) cell("pareto_front");
   out += '\n';
+  const std::vector<bool> on_front =
+      two ? non_dominated(r.evaluations, s.objective.quantity, *s.objective.second)
+          : std::vector<bool>();
   for (const auto& e : r.evaluations) {
     out += std::to_string(e.index);
     cell(e.phase);
@@ -132,6 +183,7 @@ std::string design_csv(const DesignResult& r) {
     cell(sweep::number_text(e.bias_pct));
     cell(sweep::number_text(e.violation));
     cell(sweep::csv_field(e.reason));
+    if (two) cell(on_front[e.index] ? "1" : "0");
     out += '\n';
   }
   return out;

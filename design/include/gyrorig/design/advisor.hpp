@@ -10,6 +10,7 @@
 
 #include "gyrorig/design/design_file.hpp"
 #include "gyrorig/design/model.hpp"
+#include "gyrorig/design/pareto.hpp"
 #include "gyrorig/design/search.hpp"
 #include "gyrorig/sweep/engine.hpp"
 
@@ -27,10 +28,22 @@ struct Confirmation {
   Measured measured;
   double predicted_sd_pct = 0.0;   // u_c
   double predicted_rms_pct = 0.0;  // sqrt(u_c^2 + bias^2)
-  // predicted / measured - 1: the target is |.| <= 0.2 at every confirmed design.
+  // u_c less the lines of what the scene holds at one value on every seed (fixed_lines()):
+  // what a Monte Carlo of one rig can see as spread; the rest it sees in its mean error.
+  double predicted_spread_pct = 0.0;
+  // predicted / measured - 1: the target is |.| <= 0.2 at every confirmed design. Like with
+  // like: the rms (bias and every line) and the spread (the seed's lines); u_c against the
+  // sd only where the fixed lines are negligible (the pot's).
   double sd_deviation() const { return predicted_sd_pct / measured.sd_pct - 1.0; }
+  double spread_deviation() const { return predicted_spread_pct / measured.sd_pct - 1.0; }
   double rms_deviation() const { return predicted_rms_pct / measured.rms_pct - 1.0; }
 };
+
+// The budget lines whose source the scene holds fixed: the encoder's eccentricity (its
+// phase), the logger's clock (its drift), the output filter's gain and the delay's bound.
+const std::vector<std::string>& fixed_lines();
+// u_c of `b` without fixed_lines(), % of its Kc.
+double seed_spread_pct(const calib::UncertaintyBudget& b);
 
 struct Profile {
   std::size_t variable = 0;
@@ -48,6 +61,11 @@ struct DesignResult {
   // one-sided at a bound; NaN for a choice (its profile gives each) or where a neighbour
   // failed.
   std::vector<double> sensitivity;
+  // With two objectives: the scans (pareto.hpp) and the front, the lowest first objective
+  // first; the optimum is the front's first design, and the confirmed designs are spread
+  // along it. search then sums the scans' evaluations.
+  std::vector<FrontScan> scans;
+  std::vector<std::size_t> front;
   std::vector<Confirmation> confirmed;  // the top designs, best predicted first
   Confirmation base;                    // the base scene as written
   std::size_t simulations = 0;          // rig designs simulated (predictions and Monte Carlo)
@@ -62,7 +80,9 @@ struct AdvisorOptions {
 // the constraint most of them miss, with its file line) or every one failed.
 DesignResult run_design(const DesignSpec& spec, const AdvisorOptions& options = {});
 
-// The least-squares error over a finished sweep's cases of `channel`.
-Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std::string& channel);
+// The least-squares error over a finished sweep's cases of `channel`, against the pot or
+// (`method` encoder.least_squares) the encoder.
+Measured measured_errors(const std::vector<sweep::CaseResult>& cases, const std::string& channel,
+                         const std::string& method = "least_squares");
 
 }  // namespace gyrorig::design

@@ -5,6 +5,7 @@
 //   base: ../paper_idg300.yaml                     # the scene, relative to this file
 //   seed: 1                                        # NLopt's and the recordings' (default: the
 //                                                  # base scene's seed)
+//   reference: pot                                 # or encoder: the Kc judged (default pot)
 //   set:                                           # optional: keys every design and the base
 //     calibrate.bootstrap_replicates: 200          # take (a sweep's one-value grid)
 //   variables:                                     # scene keys or calibrate.<option>, as a
@@ -17,6 +18,8 @@
 //   objective:
 //     minimize: expected_rms_error_pct             # or combined_uncertainty_pct
 //     time_on_rig_weight_pct_per_s: 0.0001         # optional: + this x time_on_rig_s
+//   # or two of the quantities the model computes, for their Pareto front (pareto.hpp):
+//   #   objective: {minimize: [expected_rms_error_pct, time_on_rig_s], front_points: 5}
 //   search:
 //     global: {algorithm: GN_DIRECT_L, evaluations: 40}   # an NLopt GN_ algorithm
 //     local: {algorithm: LN_BOBYQA, evaluations: 20}      # then an NLopt LN_ one
@@ -60,8 +63,11 @@ enum class Quantity {
   kSwingS,                  // release to the swing's stop
   kTimeOnRigS,              // the static holds, the rest before release and the swing
   kArmMassKg,               // the swinging arm with all it carries
+  // How far the pot's swing reaches beyond the static table's angles (0 inside, or with no
+  // table): there the pot's fit is extrapolated, a bias no budget line carries.
+  kSwingBeyondTableDeg,
 };
-inline constexpr std::size_t kQuantities = 6;
+inline constexpr std::size_t kQuantities = 7;
 const std::vector<std::string>& quantity_names();  // in Quantity's order
 std::string to_string(Quantity q);
 
@@ -75,6 +81,10 @@ struct ObjectiveSpec {
   Quantity quantity = Quantity::kExpectedRmsErrorPct;
   int line = 0;
   double time_weight_pct_per_s = 0.0;  // objective += this x time_on_rig_s
+  // Present: the front of `quantity` against this one (any two different quantities; no
+  // time weight), scanned at front_points bounds on it (pareto.hpp).
+  std::optional<Quantity> second;
+  std::size_t front_points = 5;
 };
 
 struct Algorithm {
@@ -93,7 +103,10 @@ struct DesignSpec {
   std::string file, name, description;
   std::string base;  // resolved against the design file's folder
   std::uint64_t seed = 1;
-  std::string channel;          // the base scene's first calibrated gyro
+  std::string channel;  // the base scene's first calibrated gyro
+  // reference: encoder: Kc is the one against the base scene's encoder (its budget, its Monte
+  // Carlo errors); default the pot's.
+  bool encoder_reference = false;
   std::vector<FixedKey> fixed;  // set:
   std::vector<Variable> variables;
   std::vector<Constraint> constraints;

@@ -25,6 +25,7 @@
 #include "gyrorig/calib/uncertainty_budget.hpp"
 #include "gyrorig/design/design_file.hpp"
 #include "gyrorig/pipeline/physics.hpp"
+#include "gyrorig/sweep/engine.hpp"
 #include "gyrorig/sweep/sweep_file.hpp"
 
 namespace gyrorig::design {
@@ -48,7 +49,10 @@ struct Evaluation {
   double quantity(Quantity w) const { return q[static_cast<std::size_t>(w)]; }
   // What the search minimises: the objective where feasible, above every feasible objective
   // by the violation where not, higher still where the trial failed.
-  double penalised() const;
+  double penalised() const { return penalised(objective, 0.0); }
+  // The same of `value` (another quantity of this design, for a front's scans) with
+  // `extra_violation` (a scan's own bound, relative) counted as a constraint's.
+  double penalised(double value, double extra_violation) const;
 };
 
 // The design's sweep keys: the file's set: keys, then every variable at its value (one-item
@@ -83,6 +87,15 @@ class Model {
   std::size_t trials() const { return trials_; }
 
  private:
+  struct Recorded {
+    pipeline::TrialResult trial;                  // the design's recording, calibrated
+    sweep::CaseResult row;                        // its peak rate and swing
+    calib::UncertaintyBudget budget;              // the Kc's, as predicted
+    bool zero_rate = false;                       // calibrate.zero_rate_scale
+    double full_scale_dps = 0.0;                  // the gyro's datasheet range
+    Eigen::Index swing_begin = 0, swing_end = 0;  // the line's swing, against its reference
+  };
+  Recorded record(const std::vector<std::string>& values) const;
   Evaluation predict(const std::vector<std::string>& values) const;
   void judge(Evaluation& e) const;
   DesignSpec spec_;
