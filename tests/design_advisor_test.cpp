@@ -9,6 +9,7 @@
 #include "design_fixtures.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/design/report.hpp"
+#include "support/run_gyrorig.hpp"
 
 namespace gyrorig::design {
 namespace {
@@ -64,6 +65,44 @@ TEST(DesignAdvisor, TheLinesPredictedBiasIsTheMonteCarloMeanError) {
   EXPECT_NEAR(base.bias_pct, mc.mean_err_pct, 2.5 * mc.sd_pct / std::sqrt(60.0))
       << "predicted bias " << base.bias_pct << " %, measured mean error " << mc.mean_err_pct
       << " % (sd " << mc.sd_pct << " %)";
+}
+
+// scenes/designs/encoder.yaml with fast settings: a 40 s swing, 100 bootstrap replicates, a
+// shorter search, 2 designs and the base confirmed on 60 seeds.
+std::string fast_encoder_design() {
+  std::string text = testing::read_text(testing::design_scenes_dir() / "designs" / "encoder.yaml");
+  const auto swap = [&text](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  swap("variables:\n",
+       "set: {trial.max_duration_s: 40, calibrate.bootstrap_replicates: 100}\nvariables:\n");
+  swap("evaluations: 40", "evaluations: 12");
+  swap("evaluations: 20", "evaluations: 6");
+  swap("confirm: {top: 3, seeds: 100}", "confirm: {top: 2, seeds: 60}");
+  return text;
+}
+
+// Against the encoder the eccentricity's phase and the clock's drift are the scene's, the same
+// on every seed: Monte Carlo sees them in its mean error, not its spread, so the prediction is
+// judged by the rms (bias and every line) and by the spread of the lines a seed moves.
+TEST(DesignAdvisor, AnEncoderDesignsPredictedRmsAgreesWithMonteCarloWithin20Percent) {
+  const DesignSpec spec = design::read_design_text(fast_encoder_design(), "encoder.yaml",
+                                                   testing::design_scenes_dir() / "designs");
+  ASSERT_TRUE(spec.encoder_reference);
+  const DesignResult r = run_design(spec);
+  std::vector<Confirmation> all = r.confirmed;
+  all.push_back(r.base);
+  for (const Confirmation& c : all) {
+    EXPECT_EQ(c.measured.ok, 60u);
+    EXPECT_LE(std::abs(c.rms_deviation()), 0.2)
+        << "predicted rms " << c.predicted_rms_pct << " % against " << c.measured.rms_pct << " %";
+    EXPECT_LT(c.predicted_spread_pct, c.predicted_sd_pct);
+  }
+  // The base's u_c against its spread alone would not be like with like: the eccentricity's
+  // and the clock's lines are most of it and no seed moves them.
+  EXPECT_GT(r.base.sd_deviation(), 0.5) << r.base.predicted_sd_pct << " " << r.base.measured.sd_pct;
 }
 
 TEST(DesignAdvisor, ProfilesAndSensitivityGoThroughTheOptimum) {

@@ -71,6 +71,11 @@ TEST(DesignFile, TheShippedDesignsRead) {
   EXPECT_EQ(s.variables.size(), 3u);
   EXPECT_EQ(s.constraints.size(), 3u);
   EXPECT_EQ(s.seeds, 100u);
+  const DesignSpec e = read_design_file((scenes_dir() / "designs" / "encoder.yaml").string());
+  EXPECT_EQ(e.name, "encoder");
+  EXPECT_TRUE(e.encoder_reference);
+  EXPECT_EQ(e.variables.size(), 5u);
+  EXPECT_EQ(e.variables[1].choices, (std::vector<std::string>{"500", "1000", "2500", "5000"}));
 }
 
 TEST(DesignFile, TheSeedDefaultsToTheBaseScenes) {
@@ -174,6 +179,18 @@ TEST(DesignFile, RefusesAFrontOfThreeOrOfOneNameTwiceOrOfAnUnknownName) {
             std::string::npos);
   EXPECT_NE(with("  minimize: [expected_rms_error_pct, swing_s]\n  front_points: 1\n")
                 .find("d.yaml:9: objective.front_points:"),
+            std::string::npos);
+}
+
+TEST(DesignFile, TheReferenceIsThePotOrTheBaseScenesEncoder) {
+  EXPECT_FALSE(read(kHead + kVariables + kTail).encoder_reference);
+  const std::string encoder = "design: {name: t}\nbase: paper_idg300_encoder.yaml\n";
+  EXPECT_TRUE(read(encoder + "reference: encoder\n" + kVariables + kTail).encoder_reference);
+  EXPECT_NE(error_of(kHead + "reference: encoder\n" + kVariables + kTail)
+                .find("d.yaml:3: reference: the base scene has no encoder"),
+            std::string::npos);
+  EXPECT_NE(error_of(encoder + "reference: laser\n" + kVariables + kTail)
+                .find("d.yaml:3: reference: 'laser' is not pot or encoder"),
             std::string::npos);
 }
 
