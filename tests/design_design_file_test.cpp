@@ -69,7 +69,8 @@ TEST(DesignFile, TheShippedDesignsRead) {
   const DesignSpec s = read_design_file((scenes_dir() / "designs" / "paper_pot.yaml").string());
   EXPECT_EQ(s.name, "paper_pot");
   EXPECT_EQ(s.variables.size(), 3u);
-  EXPECT_EQ(s.constraints.size(), 3u);
+  ASSERT_EQ(s.constraints.size(), 4u);
+  EXPECT_EQ(s.constraints[3].quantity, Quantity::kSwingBeyondTableDeg);
   EXPECT_EQ(s.seeds, 100u);
   const DesignSpec e = read_design_file((scenes_dir() / "designs" / "encoder.yaml").string());
   EXPECT_EQ(e.name, "encoder");

@@ -118,5 +118,42 @@ TEST(DesignModel, ABaseWithoutTheVariablesIsTheSceneWithTheSetKeys) {
                    9 * 5 * 2.0 + 5.0 + b.quantity(Quantity::kSwingS));
 }
 
+// The release angle against the static table's angles, -40 ... 40 deg on the paper scene: a
+// swing released beyond them reads the pot through its fit extrapolated (calibrate's note), a
+// bias no budget line carries, which a constraint on swing_beyond_table_deg keeps out.
+TEST(DesignModel, TheSwingBeyondTheTableIsAQuantityAConstraintMayName) {
+  Model m(
+      read_test_design("design: {name: beyond}\n"
+                       "base: paper_idg300.yaml\n"
+                       "set: {trial.max_duration_s: 20, calibrate.bootstrap_replicates: 50}\n"
+                       "variables:\n"
+                       "  trial.release_deg: {min: -60, max: -30, step: 10}\n"
+                       "  sensors.pot_static.angle_min_deg: {min: -60, max: -40, step: 10}\n"
+                       "  sensors.pot_static.angle_max_deg: {min: 40, max: 60, step: 10}\n"
+                       "constraints:\n"
+                       "  swing_beyond_table_deg: {max: 1}\n"
+                       "objective: {minimize: combined_uncertainty_pct}\n"
+                       "search:\n"
+                       "  global: {algorithm: GN_DIRECT_L, evaluations: 6}\n"
+                       "  local: {algorithm: LN_NELDERMEAD, evaluations: 4}\n"));
+  const auto beyond = [&](std::vector<double> x) {
+    const Evaluation& e = m.evaluate(x, "global");
+    EXPECT_TRUE(e.ok) << e.reason;
+    return std::pair{e.quantity(Quantity::kSwingBeyondTableDeg), e.feasible};
+  };
+  // Released 10 deg past the table's -40: the pot's angle there, less the table's edge.
+  const auto [past, past_ok] = beyond({-50, -40, 40});
+  EXPECT_NEAR(past, 10.0, 0.5);
+  EXPECT_FALSE(past_ok);
+  // The table widened to +-50 deg covers the same swing (its first half swing too).
+  const auto [covered, covered_ok] = beyond({-50, -50, 50});
+  EXPECT_LT(covered, 1.0);
+  EXPECT_TRUE(covered_ok);
+  // A release at the table's edge stays within it.
+  EXPECT_LT(beyond({-40, -40, 40}).first, 1.0);
+  // Widened on one side only, the first half swing still passes +40 deg.
+  EXPECT_GT(beyond({-50, -50, 40}).first, 5.0);
+}
+
 }  // namespace
 }  // namespace gyrorig::design
