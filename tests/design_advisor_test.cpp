@@ -120,6 +120,29 @@ TEST(DesignAdvisor, ProfilesAndSensitivityGoThroughTheOptimum) {
   EXPECT_EQ(r.confirmed.front().evaluation, r.optimum);
 }
 
+// A search held to two evaluations stops at the middle of the passes; the profile through it
+// reaches 12, which becomes the optimum, the profiles drawn again through it.
+TEST(DesignAdvisor, ABetterDesignAProfileFindsIsTheOptimum) {
+  std::string text = quick_design();
+  for (const char* n : {"evaluations: 6", "evaluations: 4"})
+    text.replace(text.find(n), std::string(n).size(), "evaluations: 1");
+  const DesignResult r = run_design(read_test_design(text));
+  EXPECT_NE(r.evaluations[0].values, std::vector<std::string>{"12"});  // the search's point
+  double lowest = INFINITY;
+  for (const auto& e : r.evaluations)
+    if (e.feasible && e.phase != "base") lowest = std::min(lowest, e.objective);
+  EXPECT_EQ(r.evaluations[r.optimum].values, std::vector<std::string>{"12"});
+  EXPECT_EQ(r.evaluations[r.optimum].objective, lowest);
+  EXPECT_EQ(r.confirmed.front().evaluation, r.optimum);
+  // The last slope is taken at 12, one-sided at the bound: 12, then one step below it.
+  std::vector<std::vector<std::string>> slope;
+  for (const auto& e : r.evaluations)
+    if (e.phase == "sensitivity") slope.push_back(e.values);
+  ASSERT_GE(slope.size(), 2u);
+  EXPECT_EQ(slope[slope.size() - 2], std::vector<std::string>{"12"});
+  EXPECT_EQ(slope.back(), std::vector<std::string>{"11"});
+}
+
 TEST(DesignAdvisor, NoFeasibleDesignNamesTheConstraintItsFileLine) {
   // 9 angles x 3 passes x 2 s alone exceed a minute on the rig.
   const DesignSpec s = read_test_design(quick_design("constraints:\n  time_on_rig_s: {max: 60}\n"));

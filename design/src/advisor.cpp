@@ -142,6 +142,15 @@ void profile(Model& model, DesignResult& r) {
   }
 }
 
+// The least objective over every evaluation so far (with two, the front's first).
+std::size_t best_of_all(const Model& model, const DesignResult& r) {
+  const DesignSpec& spec = model.spec();
+  if (!spec.objective.second) return top_designs(model.evaluations(), 1).front();
+  const auto front =
+      pareto_front(model.evaluations(), spec.objective.quantity, *spec.objective.second);
+  return front.empty() ? r.optimum : front.front();
+}
+
 // The search, one objective's or a front's; the designs to confirm, best first (or along the
 // front from its lowest first objective).
 std::vector<std::size_t> search(Model& model, const std::vector<double>& lo,
@@ -227,20 +236,21 @@ DesignResult run_design(const DesignSpec& spec, const AdvisorOptions& o) {
   if (top.empty()) refuse_infeasible(spec, model.evaluations());
   r.optimum = top.front();
   profile(model, r);
-  std::vector<std::size_t> confirmed = top;
+  // A profile may find a better design than the search did (a search of tens of evaluations
+  // stops short): the best of every evaluation is the optimum, and the profiles go through it
+  // (twice more at most).
+  for (int round = 0; round < 2; ++round) {
+    const std::size_t best = best_of_all(model, r);
+    if (model.evaluations()[best].values == model.evaluations()[r.optimum].values) break;
+    r.optimum = best;
+    profile(model, r);
+  }
+  std::vector<std::size_t> confirmed = top_designs(model.evaluations(), spec.top);
   if (spec.objective.second) {
-    // A profile may find a design the scans did not; the front is over every evaluation, and
-    // the profiles go through its lowest first objective (twice more at most).
-    const Quantity a = spec.objective.quantity, b = *spec.objective.second;
-    for (int round = 0; round < 3; ++round) {
-      r.front = pareto_front(model.evaluations(), a, b);
-      if (model.evaluations()[r.front.front()].values == model.evaluations()[r.optimum].values)
-        break;
-      r.optimum = r.front.front();
-      profile(model, r);
-    }
+    r.front = pareto_front(model.evaluations(), spec.objective.quantity, *spec.objective.second);
     confirmed = along_front(r.front, spec.top);
   }
+  r.optimum = confirmed.front();
   const std::size_t base = model.evaluate_base().index;
   r.evaluations = model.evaluations();
   for (std::size_t i : confirmed)
