@@ -83,7 +83,7 @@ std::string summary_text(const design::DesignResult& r) {
 io::ReportTable front_table(const design::DesignResult& r) {
   const design::Quantity a = r.spec.objective.quantity, b = *r.spec.objective.second;
   io::ReportTable t;
-  t.caption = "The Pareto front (predicted): no design the scans evaluated is lower in both";
+  t.caption = "The Pareto front (predicted): no feasible design evaluated is lower in both";
   t.header = {"point"};
   for (const auto& v : r.spec.variables) t.header.push_back(v.key);
   t.header.push_back(design::to_string(a));
@@ -177,7 +177,9 @@ void add_design_command(CLI::App& app) {
       "options, within bounds) for the rig whose Kc uncertainty, predicted from the GUM budget\n"
       "of the design's recording (its swing lines from a twin with the protractor exact), is\n"
       "smallest under its constraints (NLopt: a global then a local algorithm), then confirms\n"
-      "the best designs and the base scene by Monte Carlo on common seeds. With two\n"
+      "the best designs and the base scene by Monte Carlo on common seeds (reference:\n"
+      "encoder judges the Kc against the encoder; the rms is compared with the rms, the\n"
+      "spread with the spread). A constraint may name swing_beyond_table_deg. With two\n"
       "objectives (minimize: [a, b]) it scans their Pareto front (the first minimised under\n"
       "bounds on the second) and confirms designs spread along it. Publishes DIR/design.json,\n"
       "DIR/design.csv (every evaluation), DIR/fig_design_profiles.png (and\n"

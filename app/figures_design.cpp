@@ -105,7 +105,7 @@ void pareto_plot(plstream& pls, const design::DesignResult& r) {
   if (!cx.empty()) pls.poin(static_cast<PLINT>(cx.size()), cx.data(), cy.data(), 4);
   note(pls, kGrey, 0, "every feasible design evaluated");
   note(pls, kRed, 1, "x: misses a constraint");
-  note(pls, kBlue, 2, "the front (line): no design the scans evaluated is lower in both");
+  note(pls, kBlue, 2, "the front (line): no feasible design evaluated is lower in both");
   note(pls, kOrange, 3, "o: confirmed by Monte Carlo");
 }
 
