@@ -69,8 +69,14 @@ TEST(DesignFile, TheShippedDesignsRead) {
   const DesignSpec s = read_design_file((scenes_dir() / "designs" / "paper_pot.yaml").string());
   EXPECT_EQ(s.name, "paper_pot");
   EXPECT_EQ(s.variables.size(), 3u);
-  EXPECT_EQ(s.constraints.size(), 3u);
+  ASSERT_EQ(s.constraints.size(), 4u);
+  EXPECT_EQ(s.constraints[3].quantity, Quantity::kSwingBeyondTableDeg);
   EXPECT_EQ(s.seeds, 100u);
+  const DesignSpec e = read_design_file((scenes_dir() / "designs" / "encoder.yaml").string());
+  EXPECT_EQ(e.name, "encoder");
+  EXPECT_TRUE(e.encoder_reference);
+  EXPECT_EQ(e.variables.size(), 5u);
+  EXPECT_EQ(e.variables[1].choices, (std::vector<std::string>{"500", "1000", "2500", "5000"}));
 }
 
 TEST(DesignFile, TheSeedDefaultsToTheBaseScenes) {
@@ -125,6 +131,68 @@ TEST(DesignFile, RefusesAConstraintOrObjectiveNamingNothingTheModelComputes) {
   const std::string q = error_of(kHead + kVariables + "objective: {minimize: swing_s}\n");
   EXPECT_NE(q.find("objective.minimize: the objective is Kc's uncertainty"), std::string::npos)
       << q;
+}
+
+TEST(DesignFile, ReadsTwoObjectivesForTheirFront) {
+  const DesignSpec s = read(kHead + kVariables +
+                            "objective:\n  minimize: [expected_rms_error_pct, time_on_rig_s]\n"
+                            "  front_points: 4\n" +
+                            kTail.substr(kTail.find("search:")));
+  EXPECT_EQ(s.objective.quantity, Quantity::kExpectedRmsErrorPct);
+  ASSERT_TRUE(s.objective.second.has_value());
+  EXPECT_EQ(*s.objective.second, Quantity::kTimeOnRigS);
+  EXPECT_EQ(s.objective.front_points, 4u);
+  EXPECT_EQ(s.objective.line, 8);
+  // Any two quantities, the default five points.
+  const DesignSpec t = read(kHead + kVariables + "objective: {minimize: [swing_s, arm_mass_kg]}\n" +
+                            kTail.substr(kTail.find("search:")));
+  EXPECT_EQ(t.objective.quantity, Quantity::kSwingS);
+  EXPECT_EQ(t.objective.front_points, 5u);
+  EXPECT_FALSE(read(kHead + kVariables + kTail).objective.second.has_value());
+}
+
+TEST(DesignFile, RefusesAFrontOfThreeOrOfOneNameTwiceOrOfAnUnknownName) {
+  const std::string search = kTail.substr(kTail.find("search:"));
+  const auto with = [&](const std::string& objective) {
+    return error_of(kHead + kVariables + "objective:\n" + objective + search);
+  };
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, time_on_rig_s, swing_s]\n")
+                .find("d.yaml:8: objective.minimize: a front takes two objectives, not 3"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct]\n")
+                .find("d.yaml:8: objective.minimize: a front takes two objectives, not 1"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize:\n    - swing_s\n    - swing_s\n")
+                .find("d.yaml:10: objective.minimize: 'swing_s' is named twice"),
+            std::string::npos)
+      << with("  minimize:\n    - swing_s\n    - swing_s\n");
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, minutes]\n")
+                .find("d.yaml:8: objective.minimize: 'minutes' names nothing the model computes"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, ~]\n").find("d.yaml:8: objective.minimize:"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, swing_s]\n"
+                 "  time_on_rig_weight_pct_per_s: 0.1\n")
+                .find("d.yaml:9: objective.time_on_rig_weight_pct_per_s: a weight folds"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: expected_rms_error_pct\n  front_points: 3\n")
+                .find("d.yaml:9: objective.front_points: is for two objectives"),
+            std::string::npos);
+  EXPECT_NE(with("  minimize: [expected_rms_error_pct, swing_s]\n  front_points: 1\n")
+                .find("d.yaml:9: objective.front_points:"),
+            std::string::npos);
+}
+
+TEST(DesignFile, TheReferenceIsThePotOrTheBaseScenesEncoder) {
+  EXPECT_FALSE(read(kHead + kVariables + kTail).encoder_reference);
+  const std::string encoder = "design: {name: t}\nbase: paper_idg300_encoder.yaml\n";
+  EXPECT_TRUE(read(encoder + "reference: encoder\n" + kVariables + kTail).encoder_reference);
+  EXPECT_NE(error_of(kHead + "reference: encoder\n" + kVariables + kTail)
+                .find("d.yaml:3: reference: the base scene has no encoder"),
+            std::string::npos);
+  EXPECT_NE(error_of(encoder + "reference: laser\n" + kVariables + kTail)
+                .find("d.yaml:3: reference: 'laser' is not pot or encoder"),
+            std::string::npos);
 }
 
 TEST(DesignFile, RefusesAnAlgorithmNloptDoesNotHave) {
