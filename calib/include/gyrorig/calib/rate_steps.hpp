@@ -1,0 +1,67 @@
+#pragma once
+// The rate table's estimates the IEEE way (IEEE Std 952, rate-transfer test), from the
+// recording and the commanded profile only: the commanded rates are a stated input, like the
+// pot's static table, never the truth. docs/campaigns.md gives the formulas.
+#include <Eigen/Core>
+#include <vector>
+
+#include "gyrorig/calib/estimate.hpp"
+
+namespace gyrorig::calib {
+
+// A step's stable window: the dwell at rate_dps with its ramp and the settle margin left out.
+struct RateStepWindow {
+  double rate_dps = 0.0;
+  double t0_s = 0.0, t1_s = 0.0;
+};
+
+struct RateStepMean {
+  double rate_dps = 0.0;
+  double mean_V = 0.0;
+  double std_error_V = 0.0;  // the window's sample scatter over sqrt(n): white noise alone
+  Eigen::Index samples = 0;
+  double residual_V = 0.0;  // mean minus the line at rate_dps
+  double residual_ppm_fs = 0.0;
+};
+
+struct RateStepFit {
+  // The least-squares line mean = scale * rate + bias over the steps; standard errors from
+  // the residuals' scatter (steps - 2 degrees of freedom), intervals by Student's t.
+  Estimate scale_V_per_dps;
+  Estimate bias_V;
+  double full_scale_output_V = 0.0;  // |scale| times the largest |rate|
+  double max_residual_ppm_fs = 0.0;  // the largest |residual| over full-scale output
+  std::vector<RateStepMean> steps;
+};
+
+// Throws core::InputError for a window with fewer than two samples or a non-finite sample
+// in it, fewer than three steps, or fewer than two distinct rates.
+RateStepFit fit_rate_steps(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                           const Eigen::Ref<const Eigen::VectorXd>& V,
+                           const std::vector<RateStepWindow>& windows);
+
+// Position mode: a move of whole turns, its window reaching into the rests either side
+// (where the rate is zero, so the window's ends do not matter).
+struct TurnWindow {
+  double t0_s = 0.0, t1_s = 0.0;
+  double angle_deg = 0.0;  // 360 N with the move's sign
+};
+
+struct TurnsFit {
+  // integral of V over move m = scale * angle_m + bias * duration_m, solved over the moves
+  // (exactly for two: out and back); free of the table's rate error, since the turns are
+  // whole. Standard error from the output's white noise measured at the rests.
+  Estimate scale_V_per_dps;
+  Estimate bias_V;
+  double noise_V = 0.0;  // per-sample standard deviation at the rests
+  std::vector<double> integral_Vs;
+};
+
+// `rests`: windows where the table stands still (the noise's scale). Throws core::InputError
+// for fewer than two moves, moves whose angles and durations cannot separate scale from bias,
+// a window without samples or a rest with fewer than two.
+TurnsFit fit_turns(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                   const Eigen::Ref<const Eigen::VectorXd>& V, const std::vector<TurnWindow>& moves,
+                   const std::vector<RateStepWindow>& rests);
+
+}  // namespace gyrorig::calib

@@ -1,0 +1,169 @@
+// The rate table's IEEE estimates: step means and their least-squares line, and the
+// position method over whole turns (docs/campaigns.md).
+#include "gyrorig/calib/rate_steps.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/core/fields.hpp"
+
+namespace gyrorig::calib {
+
+namespace {
+
+struct Span {
+  Eigen::Index begin = 0, end = 0;  // samples with t0 <= t <= t1
+};
+
+Span span_of(const Eigen::Ref<const Eigen::VectorXd>& t_s, double t0, double t1) {
+  const double* b = t_s.data();
+  const double* e = b + t_s.size();
+  return {std::lower_bound(b, e, t0) - b, std::upper_bound(b, e, t1) - b};
+}
+
+std::string window_name(const char* what, std::size_t i, double t0, double t1) {
+  return std::string(what) + " " + std::to_string(i) + " [" + core::format_number(t0) + ", " +
+         core::format_number(t1) + "] s";
+}
+
+// The window's samples, checked: at least min_samples, every one finite.
+Span checked_span(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                  const Eigen::Ref<const Eigen::VectorXd>& V, double t0, double t1,
+                  Eigen::Index min_samples, const std::string& name) {
+  if (!(t1 > t0) || !std::isfinite(t0) || !std::isfinite(t1)) {
+    throw core::InputError(name + ": the window must have finite ends, the end after the start");
+  }
+  const Span s = span_of(t_s, t0, t1);
+  if (s.end - s.begin < min_samples) {
+    throw core::InputError(name + ": " + std::to_string(s.end - s.begin) +
+                           " samples in the recording, at least " + std::to_string(min_samples) +
+                           " needed");
+  }
+  for (Eigen::Index i = s.begin; i < s.end; ++i) {
+    if (!std::isfinite(V(i))) {
+      throw core::InputError(name + ": a non-finite output at t = " + core::format_number(t_s(i)) +
+                             " s");
+    }
+  }
+  return s;
+}
+
+void check_signals(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                   const Eigen::Ref<const Eigen::VectorXd>& V) {
+  if (t_s.size() != V.size()) {
+    throw core::InputError("rate table: the time and the output have different lengths");
+  }
+}
+
+}  // namespace
+
+RateStepFit fit_rate_steps(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                           const Eigen::Ref<const Eigen::VectorXd>& V,
+                           const std::vector<RateStepWindow>& windows) {
+  check_signals(t_s, V);
+  if (windows.size() < 3) {
+    throw core::InputError("rate table: " + std::to_string(windows.size()) +
+                           " rate steps, at least 3 needed for a line with an uncertainty");
+  }
+  RateStepFit fit;
+  double sx = 0.0, sy = 0.0;
+  for (std::size_t i = 0; i < windows.size(); ++i) {
+    const RateStepWindow& w = windows[i];
+    const Span s =
+        checked_span(t_s, V, w.t0_s, w.t1_s, 2, window_name("rate step", i, w.t0_s, w.t1_s));
+    const auto seg = V.segment(s.begin, s.end - s.begin);
+    RateStepMean m;
+    m.rate_dps = w.rate_dps;
+    m.samples = seg.size();
+    m.mean_V = seg.mean();
+    const double var = (seg.array() - m.mean_V).square().sum() / double(m.samples - 1);
+    m.std_error_V = std::sqrt(var / double(m.samples));
+    fit.steps.push_back(m);
+    sx += m.rate_dps;
+    sy += m.mean_V;
+  }
+  const double n = double(fit.steps.size()), xm = sx / n, ym = sy / n;
+  double sxx = 0.0, sxy = 0.0, max_abs_rate = 0.0;
+  for (const auto& m : fit.steps) {
+    sxx += (m.rate_dps - xm) * (m.rate_dps - xm);
+    sxy += (m.rate_dps - xm) * (m.mean_V - ym);
+    max_abs_rate = std::max(max_abs_rate, std::abs(m.rate_dps));
+  }
+  if (!(sxx > 0.0)) throw core::InputError("rate table: the steps need two distinct rates");
+  const double k = sxy / sxx, b = ym - k * xm;
+  double ss = 0.0;
+  for (auto& m : fit.steps) {
+    m.residual_V = m.mean_V - (k * m.rate_dps + b);
+    ss += m.residual_V * m.residual_V;
+  }
+  const double dof = n - 2.0, s2 = ss / dof;
+  const char* how = "least-squares residual scatter over the rate steps";
+  fit.scale_V_per_dps = t_estimate(k, std::sqrt(s2 / sxx), dof, how);
+  fit.bias_V = t_estimate(b, std::sqrt(s2 * (1.0 / n + xm * xm / sxx)), dof, how);
+  fit.full_scale_output_V = std::abs(k) * max_abs_rate;
+  for (auto& m : fit.steps) {
+    m.residual_ppm_fs =
+        fit.full_scale_output_V > 0.0 ? m.residual_V / fit.full_scale_output_V * 1e6 : 0.0;
+    fit.max_residual_ppm_fs = std::max(fit.max_residual_ppm_fs, std::abs(m.residual_ppm_fs));
+  }
+  return fit;
+}
+
+TurnsFit fit_turns(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                   const Eigen::Ref<const Eigen::VectorXd>& V, const std::vector<TurnWindow>& moves,
+                   const std::vector<RateStepWindow>& rests) {
+  check_signals(t_s, V);
+  if (moves.size() < 2) {
+    throw core::InputError("rate table: position mode needs two moves (out and back), got " +
+                           std::to_string(moves.size()));
+  }
+  TurnsFit fit;
+  // Noise: pooled scatter of the rests about their own means.
+  double ss = 0.0, n_dof = 0.0;
+  for (std::size_t i = 0; i < rests.size(); ++i) {
+    const auto& r = rests[i];
+    const Span s = checked_span(t_s, V, r.t0_s, r.t1_s, 2, window_name("rest", i, r.t0_s, r.t1_s));
+    const auto seg = V.segment(s.begin, s.end - s.begin);
+    ss += (seg.array() - seg.mean()).square().sum();
+    n_dof += double(seg.size() - 1);
+  }
+  if (n_dof < 1.0) throw core::InputError("rate table: position mode needs a rest window");
+  fit.noise_V = std::sqrt(ss / n_dof);
+  // Normal equations of I_m = K A_m + b T_m, each I_m's variance sigma^2 T_m dt.
+  double aa = 0.0, at = 0.0, tt = 0.0, ai = 0.0, ti = 0.0;
+  double dt = 0.0;
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    const auto& m = moves[i];
+    const Span s = checked_span(t_s, V, m.t0_s, m.t1_s, 2, window_name("turns", i, m.t0_s, m.t1_s));
+    double integral = 0.0;
+    for (Eigen::Index j = s.begin + 1; j < s.end; ++j) {
+      integral += 0.5 * (t_s(j) - t_s(j - 1)) * (V(j) + V(j - 1));
+    }
+    const double T = t_s(s.end - 1) - t_s(s.begin);
+    dt = T / double(s.end - s.begin - 1);
+    fit.integral_Vs.push_back(integral);
+    aa += m.angle_deg * m.angle_deg / T;
+    at += m.angle_deg;  // A T / T
+    tt += T;
+    ai += m.angle_deg * integral / T;
+    ti += integral;
+  }
+  // Weighted by 1 / T_m: each integral's noise variance is proportional to its length.
+  const double det = aa * tt - at * at;
+  if (!(std::abs(det) > 1e-12 * aa * tt)) {
+    throw core::InputError(
+        "rate table: the moves' angles and durations cannot separate the "
+        "scale factor from the bias (give moves of both signs)");
+  }
+  const double k = (ai * tt - ti * at) / det, b = (aa * ti - at * ai) / det;
+  const double var_unit = fit.noise_V * fit.noise_V * dt;  // variance of I_m is var_unit T_m
+  const char* how = "white noise at the rests through the integrals";
+  fit.scale_V_per_dps = normal_estimate(k, std::sqrt(var_unit * tt / det), how);
+  fit.bias_V = normal_estimate(b, std::sqrt(var_unit * aa / det), how);
+  fit.scale_V_per_dps.dof = fit.bias_V.dof = n_dof;
+  return fit;
+}
+
+}  // namespace gyrorig::calib

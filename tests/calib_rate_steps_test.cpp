@@ -1,0 +1,190 @@
+// The rate table's IEEE estimates (calib/src/rate_steps.cpp) on synthetic recordings with a
+// known scale, bias and noise: the line against an independent least-squares solve, the
+// intervals' coverage over seeds, and the position method over whole turns.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "gyrorig/calib/distributions.hpp"
+#include "gyrorig/calib/rate_steps.hpp"
+#include "gyrorig/core/error.hpp"
+#include "gyrorig/core/random.hpp"
+
+namespace gyrorig::calib {
+namespace {
+
+constexpr double kRate_Hz = 200.0, kScale = 0.0019, kBias = 1.487;
+
+// Steps of +-10 ... +-300 deg/s, each 10 s of dwell (a 6 s window), 2 s ramps between.
+struct StepRecording {
+  Eigen::VectorXd t_s, V;
+  std::vector<RateStepWindow> windows;
+};
+
+// Each step's rate is off by a relative rate_error_rel * N(0, 1) (the table's stability);
+// the output carries white noise of noise_V per sample.
+StepRecording step_recording(std::uint64_t seed, double noise_V, double rate_error_rel) {
+  const std::vector<double> rates{10, -10, 20, -20, 50, -50, 100, -100, 200, -200, 300, -300};
+  const double step_s = 12.0, rest_s = 5.0;
+  const double end_s = rest_s + step_s * double(rates.size()) + rest_s;
+  const auto n = static_cast<Eigen::Index>(end_s * kRate_Hz);
+  StepRecording r;
+  r.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1) / kRate_Hz);
+  r.V = Eigen::VectorXd::Constant(n, kBias);
+  core::RandomStream rng(seed, "rate_steps_test", "noise");
+  std::vector<double> actual(rates.size());
+  for (std::size_t i = 0; i < rates.size(); ++i) {
+    actual[i] = rates[i] * (1.0 + rate_error_rel * rng.normal());
+    const double t0 = rest_s + step_s * double(i);
+    r.windows.push_back({rates[i], t0 + 2.0 + 2.0, t0 + 12.0 - 2.0});
+    for (Eigen::Index k = 0; k < n; ++k) {
+      if (r.t_s(k) >= t0 + 2.0 && r.t_s(k) < t0 + step_s) r.V(k) += kScale * actual[i];
+    }
+  }
+  rng.add_normal(r.V, noise_V);
+  return r;
+}
+
+TEST(RateSteps, TheLineIsTheLeastSquaresLineOfTheStepMeans) {
+  const StepRecording r = step_recording(3, 2e-3, 1e-4);
+  const RateStepFit fit = fit_rate_steps(r.t_s, r.V, r.windows);
+  ASSERT_EQ(fit.steps.size(), 12u);
+  // Independently: the means by direct selection, the line by Householder QR, the standard
+  // errors from (X'X)^-1 times the residual variance.
+  Eigen::MatrixXd X(12, 2);
+  Eigen::VectorXd y(12);
+  for (int i = 0; i < 12; ++i) {
+    const auto& w = r.windows[static_cast<std::size_t>(i)];
+    double sum = 0.0;
+    int count = 0;
+    for (Eigen::Index k = 0; k < r.t_s.size(); ++k) {
+      if (r.t_s(k) >= w.t0_s && r.t_s(k) <= w.t1_s) {
+        sum += r.V(k);
+        ++count;
+      }
+    }
+    EXPECT_EQ(fit.steps[static_cast<std::size_t>(i)].samples, count);
+    X(i, 0) = w.rate_dps;
+    X(i, 1) = 1.0;
+    y(i) = sum / count;
+  }
+  const Eigen::Vector2d beta = X.householderQr().solve(y);
+  const Eigen::VectorXd res = y - X * beta;
+  const Eigen::Matrix2d cov = (X.transpose() * X).inverse() * (res.squaredNorm() / 10.0);
+  EXPECT_NEAR(fit.scale_V_per_dps.value, beta(0), 1e-15);
+  EXPECT_NEAR(fit.bias_V.value, beta(1), 1e-12);
+  EXPECT_NEAR(fit.scale_V_per_dps.std_error, std::sqrt(cov(0, 0)), 1e-17);
+  EXPECT_NEAR(fit.bias_V.std_error, std::sqrt(cov(1, 1)), 1e-14);
+  EXPECT_EQ(fit.scale_V_per_dps.dof, 10.0);
+  const double t95 = student_t_quantile(0.975, 10.0);
+  EXPECT_NEAR(fit.scale_V_per_dps.ci95_hi - beta(0), t95 * std::sqrt(cov(0, 0)), 1e-15);
+  double max_ppm = 0.0;
+  for (int i = 0; i < 12; ++i) max_ppm = std::max(max_ppm, std::abs(res(i)) / (beta(0) * 300.0));
+  EXPECT_NEAR(fit.max_residual_ppm_fs, max_ppm * 1e6, 1e-6);
+  EXPECT_NEAR(fit.scale_V_per_dps.value, kScale, 5.0 * fit.scale_V_per_dps.std_error);
+}
+
+TEST(RateSteps, TheIntervalCoversAt95PercentOverSeeds) {
+  int covered = 0;
+  const int seeds = 1000;
+  for (int s = 1; s <= seeds; ++s) {
+    const StepRecording r = step_recording(std::uint64_t(s), 2e-3, 2e-5);
+    const RateStepFit fit = fit_rate_steps(r.t_s, r.V, r.windows);
+    covered += fit.scale_V_per_dps.ci95_lo <= kScale && kScale <= fit.scale_V_per_dps.ci95_hi;
+  }
+  const double coverage = double(covered) / seeds;
+  EXPECT_GE(coverage, 0.93);
+  EXPECT_LE(coverage, 0.97);
+}
+
+TEST(RateSteps, RefusesWindowsItCannotAverage) {
+  StepRecording r = step_recording(1, 1e-3, 0.0);
+  auto message = [&](const std::vector<RateStepWindow>& w) {
+    try {
+      fit_rate_steps(r.t_s, r.V, w);
+    } catch (const core::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({r.windows[0], r.windows[1]}),
+            "rate table: 2 rate steps, at least 3 needed for a line with an uncertainty");
+  auto beyond = r.windows;
+  beyond[2] = {20.0, 1e4, 1e4 + 5.0};
+  EXPECT_EQ(message(beyond),
+            "rate step 2 [10000, 10005] s: 0 samples in the recording, at least 2 needed");
+  auto same = r.windows;
+  for (auto& w : same) w.rate_dps = 50.0;
+  EXPECT_EQ(message(same), "rate table: the steps need two distinct rates");
+  r.V(static_cast<Eigen::Index>(r.windows[4].t0_s * kRate_Hz) + 3) =
+      std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message(r.windows).find("rate step 4 ["), std::string::npos);
+}
+
+// Out and back by `turns` at 90 deg/s with 1 s cosine ramps; the rate is exact, the noise white.
+struct TurnRecording {
+  Eigen::VectorXd t_s, V;
+  std::vector<TurnWindow> moves;
+  std::vector<RateStepWindow> rests;
+};
+
+TurnRecording turn_recording(std::uint64_t seed, int turns, double noise_V) {
+  const double r = 90.0, ramp = 1.0, hold = (360.0 * turns - r * ramp) / r, rest = 4.0;
+  const double move = 2.0 * ramp + hold, end = 3.0 * rest + 2.0 * move;
+  const auto n = static_cast<Eigen::Index>(end * kRate_Hz);
+  TurnRecording rec;
+  rec.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1) / kRate_Hz);
+  rec.V.resize(n);
+  auto rate = [&](double t) {
+    for (int m = 0; m < 2; ++m) {
+      const double t0 = rest + m * (move + rest), sign = m == 0 ? 1.0 : -1.0;
+      const double x = t - t0;
+      if (x < 0.0 || x > move) continue;
+      if (x < ramp) return sign * r * 0.5 * (1.0 - std::cos(M_PI * x / ramp));
+      if (x > ramp + hold)
+        return sign * r * 0.5 * (1.0 + std::cos(M_PI * (x - ramp - hold) / ramp));
+      return sign * r;
+    }
+    return 0.0;
+  };
+  for (Eigen::Index k = 0; k < n; ++k) rec.V(k) = kBias + kScale * rate(rec.t_s(k));
+  core::RandomStream rng(seed, "rate_steps_test", "turns");
+  rng.add_normal(rec.V, noise_V);
+  for (int m = 0; m < 2; ++m) {
+    const double t0 = rest + m * (move + rest);
+    rec.moves.push_back(
+        {t0 - rest / 2.0, t0 + move + rest / 2.0, (m == 0 ? 360.0 : -360.0) * turns});
+  }
+  rec.rests = {{0.0, 0.0, rest - 0.5}, {0.0, end - rest + 0.5, end - 0.1}};
+  return rec;
+}
+
+TEST(RateSteps, WholeTurnsGiveTheScaleAndItsIntervalCovers) {
+  const TurnRecording one = turn_recording(1, 3, 0.0);
+  const TurnsFit exact = fit_turns(one.t_s, one.V, one.moves, one.rests);
+  // Noise-free: only the trapezoid's error over the ramps, far below a ppm.
+  EXPECT_NEAR(exact.scale_V_per_dps.value / kScale - 1.0, 0.0, 1e-7);
+  EXPECT_NEAR(exact.bias_V.value, kBias, 1e-9);
+  int covered = 0;
+  const int seeds = 1000;
+  for (int s = 1; s <= seeds; ++s) {
+    const TurnRecording r = turn_recording(std::uint64_t(s), 3, 5e-3);
+    const TurnsFit fit = fit_turns(r.t_s, r.V, r.moves, r.rests);
+    covered += fit.scale_V_per_dps.ci95_lo <= kScale && kScale <= fit.scale_V_per_dps.ci95_hi;
+  }
+  const double coverage = double(covered) / seeds;
+  EXPECT_GE(coverage, 0.93);
+  EXPECT_LE(coverage, 0.97);
+  // One direction only cannot tell the scale from the bias.
+  TurnRecording same = one;
+  same.moves[1].angle_deg = same.moves[0].angle_deg;
+  same.moves[1].t1_s = same.moves[1].t0_s + (same.moves[0].t1_s - same.moves[0].t0_s);
+  EXPECT_THROW(fit_turns(same.t_s, same.V, same.moves, same.rests), core::InputError);
+}
+
+}  // namespace
+}  // namespace gyrorig::calib
