@@ -25,10 +25,13 @@ struct StepRecording {
   std::vector<RateStepWindow> windows;
 };
 
+const std::vector<double> kRates{10, -10, 20, -20, 50, -50, 100, -100, 200, -200, 300, -300};
+
 // Each step's rate is off by a relative rate_error_rel * N(0, 1) (the table's stability);
-// the output carries white noise of noise_V per sample.
-StepRecording step_recording(std::uint64_t seed, double noise_V, double rate_error_rel) {
-  const std::vector<double> rates{10, -10, 20, -20, 50, -50, 100, -100, 200, -200, 300, -300};
+// the output is kScale (rate + cubic rate^3) plus white noise of noise_V per sample.
+StepRecording step_recording(std::uint64_t seed, double noise_V, double rate_error_rel,
+                             double cubic_per_dps2 = 0.0) {
+  const std::vector<double>& rates = kRates;
   const double step_s = 12.0, rest_s = 5.0;
   const double end_s = rest_s + step_s * double(rates.size()) + rest_s;
   const auto n = static_cast<Eigen::Index>(end_s * kRate_Hz);
@@ -42,7 +45,10 @@ StepRecording step_recording(std::uint64_t seed, double noise_V, double rate_err
     const double t0 = rest_s + step_s * double(i);
     r.windows.push_back({rates[i], t0 + 2.0 + 2.0, t0 + 12.0 - 2.0});
     for (Eigen::Index k = 0; k < n; ++k) {
-      if (r.t_s(k) >= t0 + 2.0 && r.t_s(k) < t0 + step_s) r.V(k) += kScale * actual[i];
+      const double w = actual[i];
+      if (r.t_s(k) >= t0 + 2.0 && r.t_s(k) < t0 + step_s) {
+        r.V(k) += kScale * (w + cubic_per_dps2 * w * w * w);
+      }
     }
   }
   rng.add_normal(r.V, noise_V);
@@ -50,11 +56,12 @@ StepRecording step_recording(std::uint64_t seed, double noise_V, double rate_err
 }
 
 TEST(RateSteps, TheLineIsTheLeastSquaresLineOfTheStepMeans) {
-  const StepRecording r = step_recording(3, 2e-3, 1e-4);
+  const StepRecording r = step_recording(3, 2e-3, 1e-4, 2e-7);
   const RateStepFit fit = fit_rate_steps(r.t_s, r.V, r.windows);
   ASSERT_EQ(fit.steps.size(), 12u);
   // Independently: the means by direct selection, the line by Householder QR, the standard
-  // errors from (X'X)^-1 times the residual variance.
+  // errors from (X'X)^-1 times the random variance of a mean: twice that of the +- pairs'
+  // half-differences about an odd cubic (6 pairs, 4 dof).
   Eigen::MatrixXd X(12, 2);
   Eigen::VectorXd y(12);
   for (int i = 0; i < 12; ++i) {
@@ -74,27 +81,48 @@ TEST(RateSteps, TheLineIsTheLeastSquaresLineOfTheStepMeans) {
   }
   const Eigen::Vector2d beta = X.householderQr().solve(y);
   const Eigen::VectorXd res = y - X * beta;
-  const Eigen::Matrix2d cov = (X.transpose() * X).inverse() * (res.squaredNorm() / 10.0);
+  Eigen::MatrixXd P(6, 2);
+  Eigen::VectorXd d(6);
+  for (int j = 0; j < 6; ++j) {  // the steps alternate +x, -x
+    const double x = X(2 * j, 0);
+    P.row(j) << x, x * x * x;
+    d(j) = 0.5 * (y(2 * j) - y(2 * j + 1));
+  }
+  const Eigen::VectorXd res_d = d - P * P.householderQr().solve(d);
+  const Eigen::Matrix2d cov = (X.transpose() * X).inverse() * (2.0 * res_d.squaredNorm() / 4.0);
   EXPECT_NEAR(fit.scale_V_per_dps.value, beta(0), 1e-15);
   EXPECT_NEAR(fit.bias_V.value, beta(1), 1e-12);
   EXPECT_NEAR(fit.scale_V_per_dps.std_error, std::sqrt(cov(0, 0)), 1e-17);
   EXPECT_NEAR(fit.bias_V.std_error, std::sqrt(cov(1, 1)), 1e-14);
-  EXPECT_EQ(fit.scale_V_per_dps.dof, 10.0);
-  const double t95 = student_t_quantile(0.975, 10.0);
+  EXPECT_EQ(fit.scale_V_per_dps.dof, 4.0);
+  EXPECT_NEAR(fit.line_residual_std_V, std::sqrt(res.squaredNorm() / 10.0), 1e-15);
+  const double t95 = student_t_quantile(0.975, 4.0);
   EXPECT_NEAR(fit.scale_V_per_dps.ci95_hi - beta(0), t95 * std::sqrt(cov(0, 0)), 1e-15);
   double max_ppm = 0.0;
   for (int i = 0; i < 12; ++i) max_ppm = std::max(max_ppm, std::abs(res(i)) / (beta(0) * 300.0));
   EXPECT_NEAR(fit.max_residual_ppm_fs, max_ppm * 1e6, 1e-6);
-  EXPECT_NEAR(fit.scale_V_per_dps.value, kScale, 5.0 * fit.scale_V_per_dps.std_error);
 }
 
+// The line's slope of kScale (x + c x^3) over the commanded rates: what a perfect fit finds.
+double line_truth(double cubic_per_dps2) {
+  double sxx = 0.0, sxy = 0.0;
+  for (double x : kRates) {  // symmetric: the mean rate is zero
+    sxx += x * x;
+    sxy += x * kScale * (x + cubic_per_dps2 * x * x * x);
+  }
+  return sxy / sxx;
+}
+
+// With a gyro's cubic bend beside the noise and the table's rate error: the bend is no
+// random error of the line, whose interval must still cover the line's truth at 95 %.
 TEST(RateSteps, TheIntervalCoversAt95PercentOverSeeds) {
+  const double cubic = 2e-8, truth = line_truth(cubic);
   int covered = 0;
   const int seeds = 1000;
   for (int s = 1; s <= seeds; ++s) {
-    const StepRecording r = step_recording(std::uint64_t(s), 2e-3, 2e-5);
+    const StepRecording r = step_recording(std::uint64_t(s), 2e-3, 2e-5, cubic);
     const RateStepFit fit = fit_rate_steps(r.t_s, r.V, r.windows);
-    covered += fit.scale_V_per_dps.ci95_lo <= kScale && kScale <= fit.scale_V_per_dps.ci95_hi;
+    covered += fit.scale_V_per_dps.ci95_lo <= truth && truth <= fit.scale_V_per_dps.ci95_hi;
   }
   const double coverage = double(covered) / seeds;
   EXPECT_GE(coverage, 0.93);

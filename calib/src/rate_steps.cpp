@@ -2,9 +2,12 @@
 // position method over whole turns (docs/campaigns.md).
 #include "gyrorig/calib/rate_steps.hpp"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
+#include <utility>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/fields.hpp"
@@ -48,6 +51,74 @@ Span checked_span(const Eigen::Ref<const Eigen::VectorXd>& t_s,
     }
   }
   return s;
+}
+
+// Residual variance of y about the least squares on the columns of X; {nan, 0} when X has
+// no more rows than columns or is rank-deficient.
+std::pair<double, double> scatter_about(const Eigen::MatrixXd& X, const Eigen::VectorXd& y) {
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  if (X.rows() <= X.cols() || qr.rank() < X.cols()) {
+    return {std::numeric_limits<double>::quiet_NaN(), 0.0};
+  }
+  const Eigen::VectorXd r = y - X * qr.solve(y);
+  const double dof = double(X.rows() - X.cols());
+  return {r.squaredNorm() / dof, dof};
+}
+
+// Step i's partner: the step of the opposite rate, each rate used once; empty unless every
+// step has one.
+std::vector<std::size_t> opposite_pairs(const std::vector<RateStepMean>& steps) {
+  std::vector<std::size_t> partner(steps.size(), steps.size());
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    if (partner[i] != steps.size() || !(steps[i].rate_dps > 0.0)) continue;
+    for (std::size_t j = 0; j < steps.size(); ++j) {
+      if (partner[j] == steps.size() && steps[j].rate_dps == -steps[i].rate_dps) {
+        partner[i] = j;
+        partner[j] = i;
+        break;
+      }
+    }
+  }
+  for (std::size_t p : partner) {
+    if (p == steps.size()) return {};
+  }
+  return partner;
+}
+
+// The random scatter the line's standard errors take, as the variance of one step mean and
+// its degrees of freedom. The line's own residuals would count a gyro's deterministic bend
+// (its cubic nonlinearity) as random, and the slow bias drift too, which the line's slope
+// barely sees when the rates come in +- pairs; either makes the interval cover the line far
+// more often than 95 %. With +- pairs: the half-differences d = (y+ - y-) / 2 of each pair,
+// whose slope through the origin is the line's and in which the bias, its slow drift and
+// the even (g-sensitivity) terms cancel, about the odd cubic k x + c x^3 (pairs - 2 dof);
+// Var(d) = Var(y) / 2. Otherwise the means about a full cubic (steps - 4 dof), and below
+// that the line's residuals.
+std::pair<double, double> random_scatter(const std::vector<RateStepMean>& steps, double x_scale) {
+  const std::vector<std::size_t> partner = opposite_pairs(steps);
+  if (!partner.empty() && steps.size() >= 6) {
+    const auto m = static_cast<Eigen::Index>(steps.size() / 2);
+    Eigen::MatrixXd X(m, 2);
+    Eigen::VectorXd d(m);
+    Eigen::Index row = 0;
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      if (!(steps[i].rate_dps > 0.0)) continue;
+      const double x = steps[i].rate_dps / x_scale;
+      X.row(row) << x, x * x * x;
+      d(row++) = 0.5 * (steps[i].mean_V - steps[partner[i]].mean_V);
+    }
+    const auto [var_d, dof] = scatter_about(X, d);
+    return {2.0 * var_d, dof};
+  }
+  const auto n = static_cast<Eigen::Index>(steps.size());
+  Eigen::MatrixXd X(n, 4);
+  Eigen::VectorXd y(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double x = steps[static_cast<std::size_t>(i)].rate_dps / x_scale;
+    X.row(i) << 1.0, x, x * x, x * x * x;
+    y(i) = steps[static_cast<std::size_t>(i)].mean_V;
+  }
+  return scatter_about(X, y);
 }
 
 void check_signals(const Eigen::Ref<const Eigen::VectorXd>& t_s,
@@ -98,8 +169,15 @@ RateStepFit fit_rate_steps(const Eigen::Ref<const Eigen::VectorXd>& t_s,
     m.residual_V = m.mean_V - (k * m.rate_dps + b);
     ss += m.residual_V * m.residual_V;
   }
-  const double dof = n - 2.0, s2 = ss / dof;
-  const char* how = "least-squares residual scatter over the rate steps";
+  auto [s2, dof] = random_scatter(fit.steps, max_abs_rate);
+  const char* how = "step means' random scatter (docs/campaigns.md), through the line";
+  if (!(dof > 0.0)) {
+    dof = n - 2.0;
+    s2 = ss / dof;
+    how = "least-squares residual scatter over the rate steps";
+  }
+  fit.line_residual_std_V = std::sqrt(ss / (n - 2.0));
+  fit.random_std_V = std::sqrt(s2);
   fit.scale_V_per_dps = t_estimate(k, std::sqrt(s2 / sxx), dof, how);
   fit.bias_V = t_estimate(b, std::sqrt(s2 * (1.0 / n + xm * xm / sxx)), dof, how);
   fit.full_scale_output_V = std::abs(k) * max_abs_rate;

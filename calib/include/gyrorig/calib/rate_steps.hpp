@@ -25,10 +25,15 @@ struct RateStepMean {
 };
 
 struct RateStepFit {
-  // The least-squares line mean = scale * rate + bias over the steps; standard errors from
-  // the residuals' scatter (steps - 2 degrees of freedom), intervals by Student's t.
+  // The least-squares line mean = scale * rate + bias over the steps (IEEE Std 952's scale
+  // factor and bias). Their standard errors are the line's weights times the step means'
+  // random scatter, measured about a cubic in rate (steps - 4 degrees of freedom) from six
+  // steps up, so a gyro's nonlinearity, which the line's residuals also hold, is not counted
+  // as random; below six steps the line's residuals (steps - 2). Intervals by Student's t.
   Estimate scale_V_per_dps;
   Estimate bias_V;
+  double line_residual_std_V = 0.0;  // rms residual about the line, (steps - 2) dof
+  double random_std_V = 0.0;         // the scatter the standard errors use
   double full_scale_output_V = 0.0;  // |scale| times the largest |rate|
   double max_residual_ppm_fs = 0.0;  // the largest |residual| over full-scale output
   std::vector<RateStepMean> steps;
