@@ -14,6 +14,7 @@ namespace {
 
 struct Read {
   sim::RigSpec rig;
+  std::optional<sim::RateTableSpec> table;
   sim::TrialSpec trial;
 };
 
@@ -23,7 +24,7 @@ Read read_text(const std::string& text) {
   Read out;
   {
     YamlReader rig = root.child("rig");
-    out.rig = read_rig(rig);
+    out.rig = read_rig(rig, out.table);
   }
   {
     YamlReader trial = root.child("trial");
@@ -176,7 +177,8 @@ TEST(RigYaml, ReadsEveryTrialKey) {
 TEST(RigYaml, ResolvedSectionHoldsEveryValueUsed) {
   YamlReader root(YAML::Load("rig: {bob: {mass_kg: 0.7}}\n"), "t.yaml", "");
   YamlReader rig = root.child("rig");
-  read_rig(rig);
+  std::optional<sim::RateTableSpec> table;
+  read_rig(rig, table);
   const YAML::Node out = root.resolved()["rig"];
   EXPECT_EQ(out["bob"]["mass_kg"].as<double>(), 0.7);
   EXPECT_EQ(out["bob"]["radius_m"].as<double>(), sim::default_bob().radius_m);
@@ -283,7 +285,9 @@ struct SceneSwing {
 SceneSwing swing_of(const std::string& file) {
   YamlReader root(YAML::LoadFile(file), file, "");
   YamlReader rig_r = root.child("rig");
-  const sim::RigSpec rig = read_rig(rig_r);
+  std::optional<sim::RateTableSpec> table;
+  const sim::RigSpec rig = read_rig(rig_r, table);
+  EXPECT_FALSE(table) << file;
   YamlReader trial_r = root.child("trial");
   const sim::TrialSpec trial = read_trial(trial_r);
   EXPECT_EQ(trial.release_deg, -40.0) << file;

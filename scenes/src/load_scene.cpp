@@ -61,6 +61,30 @@ void check_logger_rate(const YAML::Node& root, const std::string& path, const Sc
                 core::format_number(s.trial.internal_rate_Hz) + " Hz, which it samples");
 }
 
+// The table turns the board about one of its axes; the board must log a gyro about it, and
+// its static holds (the pendulum's protractor angles) have no meaning on the table.
+void check_table_board(const YAML::Node& root, const std::string& path, const Scene& s) {
+  const auto axis = static_cast<int>(s.table->sensitive_axis);
+  bool logged = false;
+  std::string axes;
+  for (const auto& a : s.sensors.board.gyro.axes) {
+    if (!a.logged) continue;
+    logged = logged || a.sense_axis == axis;
+    axes += (axes.empty() ? "" : ", ") + std::string(1, "xyz"[a.sense_axis]);
+  }
+  if (!logged) {
+    YamlReader(root["rig"], path, "rig")
+        .fail("sensitive_axis", "the " + s.table->board + " board logs no gyro about its " +
+                                    std::string(1, "xyz"[axis]) + " axis (it logs " + axes + ")");
+  }
+  if (s.sensors.pot_static.accelerometer) {
+    YAML::Node ps;
+    if (root["sensors"] && root["sensors"].IsMap()) ps = root["sensors"]["pot_static"];
+    YamlReader(ps, path, "sensors.pot_static")
+        .fail("accelerometer", "the rate table has no static holds for the accelerometer");
+  }
+}
+
 }  // namespace
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
@@ -93,7 +117,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   }
   {
     YamlReader rig = r.child("rig");
-    s.rig = read_rig(rig);
+    s.rig = read_rig(rig, s.table);
   }
   {
     YamlReader trial = r.child("trial");
@@ -104,6 +128,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
     s.sensors = read_sensors(sensors, s.rig);
   }
   check_logger_rate(root, path, s);
+  if (s.table) check_table_board(root, path, s);
   {
     YamlReader camera = r.child("camera");
     s.camera = read_camera(camera);
@@ -118,6 +143,7 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
   YAML::Node physics(YAML::NodeType::Map);
   physics["rig"] = r.resolved()["rig"];
   physics["trial"] = r.resolved()["trial"];
+  if (s.table) physics["seed"] = s.seed;
   YAML::Emitter key;
   key << physics;
   s.physics_key = key.c_str();

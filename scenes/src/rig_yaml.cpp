@@ -6,11 +6,50 @@
 
 #include "field_reader.hpp"
 #include "gyrorig/core/input_limits.hpp"
+#include "gyrorig/sim/rate_table.hpp"
 #include "sections.hpp"
 
 namespace gyrorig::scene {
 
-sim::RigSpec read_rig(YamlReader& r) {
+namespace {
+
+// sim's profile checks name their key below rig ("rig.steps[1].dwell_s: ..."): the same
+// message, at that key's line.
+void check_profile(YamlReader& r, const FieldReader& fields, const sim::RateTableSpec& t) {
+  try {
+    sim::table_profile(t);
+  } catch (const std::invalid_argument& e) {
+    std::string what = e.what();
+    if (what.rfind("rig.", 0) == 0) what = what.substr(4);
+    const auto colon = what.find(": ");
+    const std::string path = what.substr(0, colon), message = what.substr(colon + 2);
+    const auto dot = path.rfind('.');
+    if (dot == std::string::npos) r.fail(path, message);
+    fields.at(path.substr(0, dot)).fail(path.substr(dot + 1), message);
+  }
+}
+
+sim::RateTableSpec read_rate_table(YamlReader& r) {
+  sim::RateTableSpec t;
+  FieldReader fields(r);
+  visit_fields(fields, t);
+  check_profile(r, fields, t);
+  r.finish();
+  return t;
+}
+
+}  // namespace
+
+sim::RigSpec read_rig(YamlReader& r, std::optional<sim::RateTableSpec>& table) {
+  // Absent is the pendulum, and then `type` stays out of scene.yaml: every pendulum scene
+  // reads, resolves and simulates as it did before the rate table.
+  if (r.given("type") && r.choice("type", "pendulum", {"pendulum", "rate_table"}) == "rate_table") {
+    table = read_rate_table(r);
+    sim::RigSpec s;
+    s.imu.board = table->board;  // the sensors' board is the table's
+    return s;
+  }
+  table.reset();
   sim::RigSpec s;
   FieldReader fields(r);
   visit_fields(fields, s);

@@ -1,27 +1,34 @@
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/renders/camera_spec.hpp"
 #include "gyrorig/sensors/suite_spec.hpp"
+#include "gyrorig/sim/rate_table_spec.hpp"
 #include "gyrorig/sim/rig_spec.hpp"
 
 namespace gyrorig::scene {
 
 // A loaded, validated scene: the single source of every number downstream.
 struct Scene {
-  std::string file;         // where it was read from
+  std::string file;  // where it was read from
   std::string name;
   std::string description;
   std::uint64_t seed = 1;
   sim::RigSpec rig;
+  // rig.type: rate_table: the table carrying the board (`rig` then only names the board;
+  // `trial` gives the internal rate and the integrator's accuracy). Absent: the pendulum.
+  std::optional<sim::RateTableSpec> table;
   sim::TrialSpec trial;
   sensors::SuiteSpec sensors;
   renders::CameraSpec camera;
   std::string resolved_yaml;  // every key with the value used: write as scene.yaml
-  std::string physics_key;    // the resolved rig: and trial: alone (what the physics depends on)
+  // The resolved rig: and trial: alone (what the physics depends on); with a rate table also
+  // the seed, which draws the table's rate error.
+  std::string physics_key;
 };
 
 // Loads and validates a scene file, applying "a.b.c=value" overrides first. Throws
