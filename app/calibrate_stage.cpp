@@ -15,8 +15,10 @@
 #include "gyrorig/io/calibration_json.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/output_folder.hpp"
+#include "gyrorig/pipeline/rate_table.hpp"
 #include "progress.hpp"
 #include "publish.hpp"
+#include "rate_table_stage.hpp"
 
 namespace gyrorig::app {
 
@@ -97,6 +99,22 @@ json calibrate_directory(const fs::path& dir, const CalibrateOptions& options, b
   if (options.mapping_file)
     mapping = io::merge_mappings(io::read_mapping_file(*options.mapping_file), mapping);
   pipeline::LoadedInputs li = pipeline::load_calibration_inputs(dir, mapping);
+  if (const auto profile = pipeline::load_rate_table_profile(dir)) {
+    if (options.camera) throw InputError("--camera: a rate table's recording has no frames");
+    std::vector<pipeline::RateTableGyro> gyros;
+    try {
+      gyros = pipeline::calibrate_rate_table(li.input, *profile);
+    } catch (const core::InputError& e) {
+      throw InputError(li.recording_where + ": " + e.what());
+    }
+    add_file_inputs(out, li.files_read);
+    add_file_inputs(out, profile->files);
+    const json j =
+        rate_table_calibration_json(li.sources, profile->files.front().filename().string(), gyros);
+    io::write_file_atomic(out.staging() / target.filename(), j.dump(2) + "\n");
+    out.publish();
+    return j;
+  }
   std::vector<std::string> notes;
   std::optional<CameraEvidence> camera;
   if (options.camera) {

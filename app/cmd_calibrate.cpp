@@ -8,6 +8,7 @@
 #include "calibrate_stage.hpp"
 #include "commands.hpp"
 #include "gyrorig/core/input_limits.hpp"
+#include "rate_table_stage.hpp"
 
 namespace gyrorig::app {
 
@@ -212,6 +213,9 @@ void add_calibrate_command(CLI::App& app) {
       "and ZPLP-filtered pendulum speed, ZB at rest, histogram mode of the pointwise Kc) and\n"
       "least squares, total least squares and the integrated form, each with a 95 % interval,\n"
       "and the anharmonic self-calibration from the gyro alone (no angle reference).\n"
+      "A rate table's recording (DIR/rate_steps.csv or DIR/rate_turns.csv beside it) is\n"
+      "calibrated the IEEE way instead: the mean output per step and the least-squares line\n"
+      "over the rates, or the output's integral over whole turns (docs/campaigns.md).\n"
       "Reads DIR/recording.csv, DIR/recording.json and DIR/pot_static.csv (or a real logger's\n"
       "file described by the options or --mapping, see docs/calibrate.md), and\n"
       "DIR/accel_six_position.csv when recording.json names the accelerometer as the static\n"
@@ -230,7 +234,12 @@ void add_calibrate_command(CLI::App& app) {
   cmd->add_flag("--quiet,-q", a->quiet, "Do not print Table 1 and the uncertainty budget");
   cmd->callback([a] {
     const auto cal = calibrate_directory(a->dir, options_from_args(*a), !a->no_figures);
-    if (!a->quiet) fmt::print("{}\n{}", format_table1(cal), format_budget_table(cal));
+    if (a->quiet) return;
+    if (cal.value("rig", "") == "rate_table") {
+      fmt::print("{}", format_rate_table(cal));
+    } else {
+      fmt::print("{}\n{}", format_table1(cal), format_budget_table(cal));
+    }
   });
 }
 

@@ -42,6 +42,8 @@ void add_simulate_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "simulate",
       "Simulate one trial of the rig in Simbody and record it with the virtual sensors.\n"
+      "A rate-table scene (rig.type: rate_table) also writes its commanded profile,\n"
+      "DIR/rate_steps.csv or DIR/rate_turns.csv (docs/campaigns.md).\n"
       "Writes DIR/truth.csv (t_s, theta_deg, omega_dps, alpha_dps2, IMU body rates and specific\n"
       "forces), DIR/truth.json (rig constants, release_t_s, as-built sensor parameters),\n"
       "DIR/scene.yaml (the fully resolved scene), DIR/recording.csv, DIR/recording.json and\n"
@@ -73,6 +75,11 @@ void add_simulate_command(CLI::App& app) {
     if (args->frames) opt.frames = RenderOptions{};
     opt.figures = !args->no_figures;
     truth_rate_for(s, opt.truth_rate_Hz);  // every check before the folder is touched
+    if (opt.frames && s.table) {
+      throw InputError(path +
+                       ": rig.type: frames of the rate table are not drawn; leave out "
+                       "--frames");
+    }
     if (opt.frames) camera_for(s, *opt.frames);
     // A new trial: nothing made from the folder's previous one may stay beside it.
     io::OutputFolder out(args->out, "simulate", {"--out", {"*"}});
@@ -80,6 +87,11 @@ void add_simulate_command(CLI::App& app) {
     const pipeline::TrialResult trial = simulate_scene(s, out.staging(), opt);
     out.publish();
     const auto& tr = trial.physics->trace;
+    if (s.table) {
+      fmt::print("simulated {}: {:.1f} s recorded on the rate table\nwrote {}\n", s.name,
+                 tr.t_s.empty() ? 0.0 : tr.t_s.back(), args->out);
+      return;
+    }
     const auto& c = trial.physics->constants;
     fmt::print(
         "simulated {}: {:.1f} s recorded, release at {:.1f} s from {:.1f} deg; "

@@ -10,9 +10,11 @@
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/io/atomic_file.hpp"
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/rate_table_files.hpp"
 #include "gyrorig/io/recording_files.hpp"
 #include "gyrorig/io/tilt_files.hpp"
 #include "gyrorig/io/truth_files.hpp"
+#include "gyrorig/pipeline/rate_table.hpp"
 #include "progress.hpp"
 
 namespace gyrorig::app {
@@ -32,6 +34,25 @@ void refuse_repeated_sets(const std::vector<std::string>& sets) {
   }
 }
 
+// What a perfect calibration on the table finds for each gyro: the least-squares line of its
+// as-built transfer over the commanded steps (pipeline/rate_table.hpp).
+nlohmann::json rate_table_truth(const scene::Scene& scene, const pipeline::SensorsResult& sensors) {
+  const auto steps = io::step_windows(sim::table_profile(*scene.table));
+  nlohmann::json line = nlohmann::json::object();
+  for (const auto& g : sensors.gyro_truth) {
+    for (const auto& a : scene.sensors.board.gyro.axes) {
+      if (scene.sensors.board.name + "_gyro_" + a.output != g.name) continue;
+      line[g.name] = steps.empty()
+                         ? g.pivot_scale_V_per_dps
+                         : pipeline::line_scale_truth_V_per_dps(g.pivot_scale_V_per_dps, a, steps);
+    }
+  }
+  return {{"line_scale_V_per_dps", line},
+          {"definition",
+           "the least-squares line of each gyro's as-built transfer over the "
+           "commanded steps (position mode: the small-signal scale)"}};
+}
+
 }  // namespace
 
 scene::Scene load_scene_with_overrides(const std::string& path,
@@ -49,6 +70,15 @@ double truth_rate_for(const scene::Scene& scene, const std::optional<double>& tr
   if (!(truth_Hz > 0.0) || truth_Hz > internal_Hz || !std::isfinite(truth_Hz)) {
     throw InputError(
         fmt::format("--truth-rate {}: must be above 0 and at most the internal rate "
+                    "trial.internal_rate_Hz = {} Hz",
+                    truth_Hz, internal_Hz));
+  }
+  // The table's board columns are Simbody's at the trace's own samples, not a function of the
+  // pin angle the pendulum's resampling recomputes them from.
+  const double ratio = internal_Hz / truth_Hz;
+  if (scene.table && std::abs(ratio - std::round(ratio)) > 1e-9 * ratio) {
+    throw InputError(
+        fmt::format("--truth-rate {}: the rate table's truth is written at rates that divide "
                     "trial.internal_rate_Hz = {} Hz",
                     truth_Hz, internal_Hz));
   }
@@ -74,11 +104,23 @@ void write_simulation(const pipeline::TrialResult& trial, const std::filesystem:
   }
   nlohmann::json sensors_truth = io::sensors_truth_json(
       scene, sensors.recording, sensors.pot_static, sensors.gyro_truth, physics.motion.rate_Hz);
-  const nlohmann::json truth = io::truth_json(scene, physics.trace, truth_Hz, physics.constants,
-                                              physics.second_order, std::move(sensors_truth));
+  nlohmann::json truth = io::truth_json(scene, physics.trace, truth_Hz, physics.constants,
+                                        physics.second_order, std::move(sensors_truth));
+  if (scene.table) truth["rate_table"] = rate_table_truth(scene, sensors);
   io::write_file_atomic(out_dir / io::kTruthJson, truth.dump(2) + "\n");
   io::write_file_atomic(out_dir / io::kSceneYaml, scene.resolved_yaml);
-  if (options.figures) {
+  if (scene.table) {
+    // The commanded profile, the lab's stated input for `gyrorig calibrate DIR`.
+    const sim::TableProfile profile = sim::table_profile(*scene.table);
+    if (profile.moves.empty()) {
+      io::write_file_atomic(out_dir / io::kRateStepsCsv,
+                            io::rate_steps_csv(io::step_windows(profile)));
+    } else {
+      io::write_file_atomic(out_dir / io::kRateTurnsCsv,
+                            io::rate_turns_csv(io::turn_windows(profile)));
+    }
+  }
+  if (options.figures && !scene.table) {
     write_model_figure(out_dir, physics.trace, physics.constants, scene.trial.release_deg);
   }
   if (options.frames) write_frames(scene, *physics.model, physics.trace, out_dir, *options.frames);

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gyrorig/core/error.hpp"
+
 namespace gyrorig::pipeline {
 
 double default_frames_start_s(const sim::TruthTrace& trace) {
@@ -42,6 +44,9 @@ PendulumAt pendulum_at(const sim::TruthTrace& tr, double t_s) {
 
 std::vector<TrialFrame> frames_at(const scene::Scene& scene, const Physics& physics,
                                   const std::vector<double>& times_s) {
+  if (!physics.model) {
+    throw core::InputError(scene.file + ": rig.type: frames of the rate table are not drawn");
+  }
   const renders::RigDrawing drawing(*physics.model, scene.camera);
   std::vector<TrialFrame> out(times_s.size());
   for (std::size_t k = 0; k < times_s.size(); ++k) {

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "gyrorig/core/units.hpp"
+#include "gyrorig/sim/rate_table.hpp"
 #include "gyrorig/sim/second_order_model.hpp"
 
 namespace gyrorig::pipeline {
@@ -61,6 +62,16 @@ sensors::MotionTruth to_motion_truth(const sim::TruthTrace& trace) {
 std::shared_ptr<const Physics> simulate_physics(const scene::Scene& scene,
                                                 const ProgressFn& progress) {
   auto p = std::make_shared<Physics>();
+  if (scene.table) {
+    sim::RateTableRun run;
+    run.seed = scene.seed;
+    run.internal_rate_Hz = scene.trial.internal_rate_Hz;
+    run.integrator_accuracy = scene.trial.integrator_accuracy;
+    p->trace = sim::simulate_rate_table(*scene.table, run);
+    p->motion = to_motion_truth(p->trace);
+    if (progress) progress(1.0);
+    return p;
+  }
   p->model = std::make_shared<const sim::RigModel>(scene.rig, scene.trial.release_deg);
   p->trace = p->model->simulate(scene.trial, progress);
   p->constants = p->model->constants();

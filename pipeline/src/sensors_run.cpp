@@ -10,16 +10,25 @@
 #include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/sensors/expected_calibration.hpp"
 #include "gyrorig/sensors/sensors.hpp"
+#include "gyrorig/sim/rate_table.hpp"
 
 namespace gyrorig::pipeline {
 
 namespace {
 
+// The rig's axis in the board frame I: the pivot (z of the arm frame B), the third row of
+// R_BI; on the rate table the table's axis (z of the platter), the third row of R_PI.
+Eigen::Vector3d rig_axis_in_board(const scene::Scene& scene) {
+  if (scene.table) {
+    const auto r = sim::table_board_rotation(*scene.table);
+    return {r[6], r[7], r[8]};
+  }
+  return sensors::rotation_xyz_deg(scene.rig.imu.mounting_rpy_deg).row(2).transpose();
+}
+
 io::GyroTruth gyro_truth(const scene::Scene& scene, const sensors::MotionTruth& m,
                          const sensors::ChannelPlan& c, double rest_drift_dps, double drift_dps) {
-  // Pivot axis (z of the arm frame B) in the board frame I: the third row of R_BI.
-  const Eigen::Vector3d pivot =
-      sensors::rotation_xyz_deg(scene.rig.imu.mounting_rpy_deg).row(2).transpose();
+  const Eigen::Vector3d pivot = rig_axis_in_board(scene);
   const sensors::GyroExpectation e =
       sensors::expected_gyro_calibration(scene.sensors.board, c.index, m, pivot, rest_drift_dps);
   io::GyroTruth t;

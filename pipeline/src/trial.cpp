@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gyrorig/core/error.hpp"
+
 namespace gyrorig::pipeline {
 
 namespace {
@@ -84,11 +86,16 @@ TrialResult run_trial(const scene::Scene& scene, const TrialOptions& options) {
     r.physics = simulate_physics(scene, options.progress);
   }
   r.sensors = record_sensors(scene, r.physics->motion, options.sensor_seed.value_or(scene.seed),
-                             &r.physics->model->imu_geometry());
+                             r.physics->model ? &r.physics->model->imu_geometry() : nullptr);
   if (!options.frame_times_s.empty()) {
     r.frames = frames_at(scene, *r.physics, options.frame_times_s);
   }
   if (!options.calibrate) return r;
+  if (scene.table) {
+    throw core::InputError(scene.file +
+                           ": rig.type: a rate table's trial is calibrated from its folder "
+                           "(gyrorig simulate, then gyrorig calibrate DIR)");
+  }
   r.inputs = calibration_inputs(lab_recording(scene, r.sensors), options.mapping);
   r.calibration = calib::calibrate(r.inputs->input, options.calibration);
   r.comparison = compare_with_truth(r.sensors.gyro_truth, *r.calibration);

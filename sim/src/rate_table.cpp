@@ -133,6 +133,7 @@ TruthTrace simulate_rate_table(const RateTableSpec& spec, const RateTableRun& ru
 
   TruthTrace trace;
   trace.rate_Hz = run.internal_rate_Hz;
+  trace.imu_on_pendulum = false;
   trace.release_t_s = profile.segments.front().t1_s;
   trace.stop_t_s = profile.segments.back().t0_s;
   const auto n = static_cast<std::size_t>(std::floor(profile.end_s * run.internal_rate_Hz)) + 1;

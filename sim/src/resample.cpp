@@ -1,5 +1,6 @@
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include "gyrorig/sim/rig_model.hpp"
 #include "hermite.hpp"
@@ -19,6 +20,7 @@ TruthTrace resample(const TruthTrace& trace, double rate_Hz) {
   out.stop_t_s = trace.stop_t_s;
   out.stopped_by_amplitude = trace.stopped_by_amplitude;
   out.imu_geometry = trace.imu_geometry;
+  out.imu_on_pendulum = trace.imu_on_pendulum;
   if (trace.size() == 0) return out;
   const double t_last = trace.t_s.back();
   const auto n = static_cast<std::size_t>(std::floor(t_last * rate_Hz + 1e-9)) + 1;
@@ -42,6 +44,11 @@ TruthTrace resample(const TruthTrace& trace, double rate_Hz) {
     if (std::abs(x - xr) < 1e-9 * std::max(1.0, x) && xr < static_cast<double>(trace.size())) {
       push(t, static_cast<std::size_t>(xr));  // coincident: exact copy
       continue;
+    }
+    if (!trace.imu_on_pendulum) {
+      throw std::invalid_argument("resample: the rate table's truth is resampled only at rates " +
+                                  std::string("that divide its own ") +
+                                  std::to_string(trace.rate_Hz) + " Hz");
     }
     std::size_t i = std::min(static_cast<std::size_t>(x), trace.size() - 2);
     if (t < trace.release_t_s) {

@@ -19,6 +19,8 @@
 namespace gyrorig::pipeline {
 
 struct Physics {
+  // The pendulum's model; none on the rate table (scene.table), whose constants and
+  // second-order comparison stay zero.
   std::shared_ptr<const sim::RigModel> model;
   sim::TruthTrace trace;  // at trial.internal_rate_Hz
   sim::RigConstants constants;

@@ -44,7 +44,8 @@ class RigModel {
 // the trace was built with, so truth.csv can be written at the logger's rate. Samples that
 // fall on the trace's own times are copied exactly (2000 -> 200 Hz takes every 10th); others
 // are quintic Hermite interpolated in theta, with the IMU columns recomputed exactly from the
-// interpolated motion. Throws std::invalid_argument if rate_Hz is not in (0, trace.rate_Hz].
+// interpolated motion. Throws std::invalid_argument if rate_Hz is not in (0, trace.rate_Hz],
+// or, for a rate table's trace (imu_on_pendulum false), if a sample falls between its own.
 TruthTrace resample(const TruthTrace& trace, double rate_Hz);
 
 }  // namespace gyrorig::sim

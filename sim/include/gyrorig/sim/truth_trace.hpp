@@ -27,6 +27,9 @@ struct TruthTrace {
   std::vector<std::array<double, 3>> imu_f_I_m_s2;
   // The board placement these were computed with, so resample() can recompute them exactly.
   ImuGeometry imu_geometry;
+  // False for the rate table's board (rate_table.hpp), whose columns do not follow from the
+  // pin angle by imu_geometry: resample() then only takes samples on the trace's own times.
+  bool imu_on_pendulum = true;
 
   std::size_t size() const { return t_s.size(); }
 };
