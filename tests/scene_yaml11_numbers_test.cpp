@@ -45,7 +45,12 @@ TEST(Yaml11Numbers, EveryNumberOfTheResolvedSceneIsAYaml11Number) {
     int numbers = 0;
     check_numbers(YAML::Load(s.resolved_yaml), "", numbers);
     EXPECT_GT(numbers, 100) << e.path();  // the check ran over the scene's numbers
-    // The exponent forms it is about are there, and are written 2.0e-04.
+    // The exponent forms it is about are there, and are written 2.0e-04 (the rate table has
+    // no pivot: its integrator accuracy is one).
+    if (s.table) {
+      EXPECT_NE(s.resolved_yaml.find("integrator_accuracy: 1.0e-08"), std::string::npos);
+      continue;
+    }
     EXPECT_NE(s.resolved_yaml.find("air_drag_Nms2_per_rad2: 2.0e-04"), std::string::npos);
     EXPECT_EQ(s.rig.pivot.air_drag_Nms2_per_rad2, 2e-4);
   }
