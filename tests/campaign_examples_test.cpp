@@ -1,10 +1,13 @@
 // The shipped campaign files (scenes/campaigns/) read as their README says: the rate table's
 // six mountings of 20 steps each, three repeats, and the pendulum's XR and YR planes at three
-// release angles, three repeats.
+// release angles, three repeats, on the IDG-500 and on the table's own IDG-300.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "campaign_fixtures.hpp"
 #include "gyrorig/campaign/campaign_file.hpp"
@@ -21,23 +24,60 @@ TEST(CampaignExamples, TheRateTableCampaignHasSixMountingsOfTwentySteps) {
     mountings.insert(s.mounting);
     EXPECT_EQ(s.repeats, 3u);
     ASSERT_EQ(s.loaded.table->steps.size(), 20u) << s.name;
-    EXPECT_EQ(s.loaded.table->steps.front().rate_dps, 10.0);
-    EXPECT_EQ(s.loaded.table->steps.back().rate_dps, -300.0);
+    std::set<double> rates;
+    for (const auto& step : s.loaded.table->steps) rates.insert(step.rate_dps);
+    EXPECT_EQ(rates.size(), 20u) << s.name;
+    EXPECT_EQ(*rates.begin(), -300.0);
+    EXPECT_EQ(*rates.rbegin(), 300.0);
   }
   EXPECT_EQ(mountings.size(), 6u);
   EXPECT_EQ(spec.trials(), 18u);
 }
 
-TEST(CampaignExamples, ThePendulumCampaignHasBothPlanesAtThreeReleases) {
-  const CampaignSpec spec =
-      read_campaign_file(testing::shipped_scene("campaigns/pendulum_idg500.yaml"));
-  ASSERT_EQ(spec.sessions.size(), 2u);
-  EXPECT_EQ(std::filesystem::path(spec.sessions[0].scene).filename(), "paper_idg500_xr.yaml");
-  for (const auto& s : spec.sessions) {
-    EXPECT_EQ(s.rig, Rig::kPendulum);
-    EXPECT_EQ(s.release_deg, (std::vector<double>{-30.0, -40.0, -50.0}));
+// The correlation of a step's place in the trial with a figure of its rate.
+double correlation_with_time(const std::vector<sim::RateStep>& steps, double (*f)(double)) {
+  const double n = double(steps.size()), t_mean = (n - 1.0) / 2.0;
+  double y_mean = 0.0;
+  for (const auto& s : steps) y_mean += f(s.rate_dps) / n;
+  double sty = 0.0, stt = 0.0, syy = 0.0;
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const double dt = double(i) - t_mean, dy = f(steps[i].rate_dps) - y_mean;
+    sty += dt * dy;
+    stt += dt * dt;
+    syy += dy * dy;
   }
-  EXPECT_EQ(spec.trials(), 18u);
+  return sty / std::sqrt(stt * syy);
+}
+
+// The bias drift over a trial must follow neither |rate| (it would read as asymmetry and
+// nonlinearity) nor the rate (as scale): steps rising in |rate|, the profile before,
+// correlate 0.96 with time; the shipped order, the smallest and largest left in turn with
+// each pair's signs flipped, correlates -0.1 and +0.05. 0.2 holds both and fails the rising.
+TEST(CampaignExamples, TheRateTableStepsDoNotFollowTime) {
+  const CampaignSpec spec =
+      read_campaign_file(testing::shipped_scene("campaigns/rate_table_idg300.yaml"));
+  for (const auto& s : spec.sessions) {
+    const auto& steps = s.loaded.table->steps;
+    EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return std::abs(r); })), 0.2)
+        << s.name;
+    EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return r; })), 0.2) << s.name;
+  }
+}
+
+TEST(CampaignExamples, ThePendulumCampaignsHaveBothPlanesAtThreeReleases) {
+  for (const std::string board : {"idg500", "idg300"}) {
+    const CampaignSpec spec =
+        read_campaign_file(testing::shipped_scene("campaigns/pendulum_" + board + ".yaml"));
+    ASSERT_EQ(spec.sessions.size(), 2u);
+    EXPECT_EQ(std::filesystem::path(spec.sessions[0].scene).filename(),
+              "paper_" + board + "_xr.yaml");
+    EXPECT_EQ(std::filesystem::path(spec.sessions[1].scene).filename(), "paper_" + board + ".yaml");
+    for (const auto& s : spec.sessions) {
+      EXPECT_EQ(s.rig, Rig::kPendulum);
+      EXPECT_EQ(s.release_deg, (std::vector<double>{-30.0, -40.0, -50.0}));
+    }
+    EXPECT_EQ(spec.trials(), 18u);
+  }
 }
 
 }  // namespace
