@@ -42,6 +42,14 @@ io::ReportSection procedure_section(const json& c) {
   io::ReportSection s{"Procedure and conditions", {}, {}, {}};
   s.paragraphs.push_back("Rate table: " + p["rate_table_method"].get<std::string>() + ".");
   s.paragraphs.push_back("Pendulum: " + p["pendulum_method"].get<std::string>() + ".");
+  if (p.contains("pendulum_calibrate") && !p["pendulum_calibrate"].empty()) {
+    std::string options;
+    for (const auto& [name, value] : p["pendulum_calibrate"].items()) {
+      options += (options.empty() ? "" : ", ") + name + " = " +
+                 (value.is_string() ? value.get<std::string>() : value.dump());
+    }
+    s.paragraphs.push_back("Pendulum calibration options: " + options + ".");
+  }
   const json& k = p["conditions"];
   s.paragraphs.push_back(fmt::format(
       "Conditions: board at {} °C (ramp {} °C/s), supply {} V, logger {} Hz, {}-bit ADC.",

@@ -35,6 +35,16 @@ json device_json(const campaign::CampaignSpec& spec) {
   return {{"board", b.name}, {"gyro", b.gyro.part}, {"axes", axes}};
 }
 
+// The campaign's `calibrate:` options as given; a value JSON reads (true, 3.5) keeps its type.
+json calibrate_json(const campaign::CampaignSpec& spec) {
+  json j = json::object();
+  for (const auto& [name, text] : spec.calibrate_given) {
+    const json v = json::parse(text, nullptr, false);
+    j[name] = v.is_discarded() ? json(text) : v;
+  }
+  return j;
+}
+
 json procedure_json(const campaign::CampaignSpec& spec) {
   const scene::Scene& sc = spec.sessions.front().loaded;
   json sessions = json::array();
@@ -65,6 +75,7 @@ json procedure_json(const campaign::CampaignSpec& spec) {
            "departure from its line in ppm of full-scale output) and the lines over each "
            "sign's rates (the asymmetry (K+ - K-) / K)"},
           {"pendulum_method", "the compound pendulum's estimators (Tee et al.'s included)"},
+          {"pendulum_calibrate", calibrate_json(spec)},
           {"sessions", sessions},
           {"conditions",
            {{"board_temperature_C", sc.sensors.board.temperature_C},

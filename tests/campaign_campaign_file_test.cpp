@@ -51,8 +51,8 @@ TEST(CampaignFile, RefusesBadKeysNamesAndCounts) {
   const std::string file = (dir.path() / "c.yaml").string();
   EXPECT_EQ(refusal(dir, "bogus: 1\n" + testing::two_mountings()),
             file +
-                ":5: bogus: unknown key (expected one of: base, campaign, repeats, seed, "
-                "sessions)");
+                ":5: bogus: unknown key (expected one of: base, calibrate, campaign, repeats, "
+                "seed, sessions)");
   EXPECT_EQ(refusal(dir, "sessions: []\n"),
             file + ":5: sessions: expected a non-empty list of sessions");
   EXPECT_NE(refusal(dir,
@@ -94,6 +94,37 @@ TEST(CampaignFile, RefusesBadKeysNamesAndCounts) {
   EXPECT_NE(refusal(dir, "sessions:\n  - {name: a, rig: rate_table, release_deg: [-30]}\n")
                 .find(file + ":6: sessions[0].release_deg: is a key of the pendulum's"),
             std::string::npos);
+}
+
+// `calibrate:` takes a sweep's calibration option names for the pendulum sessions.
+TEST(CampaignFile, ReadsThePendulumsCalibrateOptionsAndRefusesBadOnes) {
+  TempDir dir("campaign_calibrate");
+  const std::string file = (dir.path() / "c.yaml").string();
+  const std::string pendulum = "sessions:\n  - {name: yr, rig: pendulum, scene: " +
+                               testing::shipped_scene("paper_idg300.yaml") + "}\n";
+  const CampaignSpec spec = read_campaign_file(
+      write_campaign(dir, pendulum + "calibrate: {cutoff_Hz: 3, zero_rate_scale: true}\n"));
+  EXPECT_TRUE(spec.calibration.zero_rate_scale);
+  EXPECT_EQ(spec.calibration.cutoff_Hz, 3.0);
+  ASSERT_EQ(spec.calibrate_given.size(), 2u);
+  EXPECT_EQ(spec.calibrate_given[0], (std::pair<std::string, std::string>{"cutoff_Hz", "3"}));
+  EXPECT_FALSE(read_campaign_file(write_campaign(dir, pendulum)).calibration.zero_rate_scale);
+  EXPECT_NE(refusal(dir, pendulum + "calibrate: {zero_rate: true}\n")
+                .find(file + ":7: calibrate.zero_rate: unknown key (expected one of: "),
+            std::string::npos);
+  EXPECT_EQ(refusal(dir, pendulum + "calibrate: {zero_rate_scale: maybe}\n"),
+            file + ":7: calibrate.zero_rate_scale: expected true or false, got 'maybe'");
+  EXPECT_NE(refusal(dir, pendulum + "calibrate: {zero_rate_scale: }\n").find(file + ":7:"),
+            std::string::npos);
+  EXPECT_NE(refusal(dir, pendulum + "calibrate: {cutoff_Hz: .nan}\n")
+                .find(file + ":7: calibrate.cutoff_Hz: expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(refusal(dir, pendulum + "calibrate: [1]\n").find(file + ":7: calibrate:"),
+            std::string::npos);
+  EXPECT_EQ(refusal(dir, testing::two_mountings() + "calibrate: {zero_rate_scale: true}\n"),
+            file +
+                ":8: calibrate: the options are the pendulum's estimators'; this campaign has "
+                "no pendulum session");
 }
 
 TEST(CampaignFile, RefusesARigTheSceneCannotBeAndStepsTooShort) {

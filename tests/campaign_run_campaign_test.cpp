@@ -9,6 +9,7 @@
 #include "campaign_fixtures.hpp"
 #include "gyrorig/campaign/combine.hpp"
 #include "gyrorig/campaign/run_campaign.hpp"
+#include "gyrorig/pipeline/trial.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 
 namespace gyrorig::campaign {
@@ -39,6 +40,41 @@ TEST(RunCampaign, TrialsAreSeededByIndexAndAgreeOnOneThreadAndTwo) {
   }
   // The repeats draw their own noise and table error: they differ.
   EXPECT_NE(a[0].table[1].fit.scale_V_per_dps.value, a[1].table[1].fit.scale_V_per_dps.value);
+}
+
+// The file's `calibrate:` reaches every pendulum trial: its Kc per method is the one
+// pipeline::run_trial gives the session's scene with the same seeds and options (an
+// independent route through the scene), and without the block the line's slope, which sits
+// above the scale at zero rate by the IDG-300's cubic bend (about 0.15 % on a 40 deg swing;
+// docs/calibrate.md, "The cubic bend").
+TEST(RunCampaign, ThePendulumsCalibrateOptionsReachItsTrials) {
+  TempDir dir("campaign_calibrate");
+  const std::string session = "sessions:\n  - {name: yr, rig: pendulum, repeats: 1, scene: " +
+                              testing::shipped_scene("paper_idg300.yaml") + "}\n";
+  const CampaignSpec with = read_campaign_file(testing::write_campaign(
+      dir, session + "calibrate: {zero_rate_scale: true, bootstrap_replicates: 50}\n", "z.yaml"));
+  const CampaignSpec without = read_campaign_file(
+      testing::write_campaign(dir, session + "calibrate: {bootstrap_replicates: 50}\n", "l.yaml"));
+  RunOptions one;
+  one.threads = 1;
+  const auto a = run_campaign(with, one), b = run_campaign(without, one);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_TRUE(a[0].pendulum && b[0].pendulum);
+  pipeline::TrialOptions o;
+  o.calibration.zero_rate_scale = true;
+  o.calibration.bootstrap_replicates = 50;
+  o.calibration.seed = a[0].seeds.calibration;
+  const scene::Scene sc =
+      session_scene(with.sessions[0], 0, {"seed=" + std::to_string(a[0].seeds.sensors)});
+  const auto direct = pipeline::run_trial(sc, o).comparison;
+  ASSERT_TRUE(direct);
+  const auto* ls = a[0].pendulum->channels.at(0).method("least_squares");
+  const auto* line = b[0].pendulum->channels.at(0).method("least_squares");
+  ASSERT_TRUE(ls && line);
+  EXPECT_EQ(ls->scale_V_per_dps, direct->channels.at(0).method("least_squares")->scale_V_per_dps);
+  const double shift = line->scale_V_per_dps / ls->scale_V_per_dps - 1.0;
+  EXPECT_GT(shift, 0.0005);
+  EXPECT_LT(shift, 0.003);
 }
 
 TEST(RunCampaign, EveryLoggedGyroIsFittedAndTheMountingsSignIsTheTruths) {

@@ -7,6 +7,7 @@
 
 #include "gyrorig/core/file_name.hpp"
 #include "gyrorig/core/input_limits.hpp"
+#include "gyrorig/sweep/calibration_keys.hpp"
 #include "gyrorig/sweep/yaml_checks.hpp"
 #include "session_checks.hpp"
 
@@ -82,6 +83,33 @@ void read_sessions(const YAML::Node& list, CampaignSpec& spec, const fs::path& f
   detail::check_matrix_observable(list, spec);
 }
 
+// `calibrate:`, the pendulum sessions' calibration options by the names a sweep's
+// `calibrate.` keys take; the table's IEEE estimate has none of them, so a campaign without
+// a pendulum session refuses the block rather than ignore it.
+void read_calibrate(const YAML::Node& node, CampaignSpec& spec) {
+  namespace d = sweep::detail;
+  const auto& names = sweep::calibration_option_names();
+  d::only_keys(node, spec.file, "calibrate", std::set<std::string>(names.begin(), names.end()));
+  bool pendulum = false;
+  for (const auto& s : spec.sessions) pendulum = pendulum || s.rig == Rig::kPendulum;
+  if (!pendulum) {
+    fail_at(node, spec.file, "calibrate",
+            "the options are the pendulum's estimators'; this campaign has no pendulum session");
+  }
+  for (const auto& name : names) {  // in the options' order, so the certificate's is fixed
+    const YAML::Node v = node[name];
+    if (!v) continue;
+    const std::string key = "calibrate." + name;
+    const std::string text = d::text_value(v, spec.file, key);
+    try {
+      sweep::set_calibration_option(spec.calibration, name, text);
+    } catch (const core::InputError& e) {
+      fail_at(v, spec.file, key, e.what());
+    }
+    spec.calibrate_given.emplace_back(name, text);
+  }
+}
+
 }  // namespace
 
 CampaignSpec read_campaign_file(const std::string& path) {
@@ -90,7 +118,7 @@ CampaignSpec read_campaign_file(const std::string& path) {
   spec.file = path;
   spec.text = core::read_input_file(path, core::kMaxSmallFileBytes, "give a campaign file");
   const YAML::Node root = d::parse_yaml_mapping(spec.text, path, "the campaign file");
-  d::only_keys(root, path, "", {"campaign", "base", "seed", "repeats", "sessions"});
+  d::only_keys(root, path, "", {"campaign", "base", "seed", "repeats", "sessions", "calibrate"});
   d::read_named_header(root, path, "campaign", spec.name, spec.description);
   const fs::path folder = fs::path(path).parent_path();
   spec.base = d::base_scene_path(root, path, folder);
@@ -103,6 +131,7 @@ CampaignSpec read_campaign_file(const std::string& path) {
         static_cast<std::size_t>(d::whole_number(root["repeats"], path, "repeats", 1, kMaxRepeats));
   }
   read_sessions(root["sessions"], spec, folder);
+  if (root["calibrate"]) read_calibrate(root["calibrate"], spec);
   return spec;
 }
 

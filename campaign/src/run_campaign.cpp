@@ -90,11 +90,12 @@ std::vector<TableGyroFit> table_trial(const Session& session, const batch::CaseS
   return out;
 }
 
-pipeline::TruthComparison pendulum_trial(const Session& session, std::size_t release,
-                                         const batch::CaseSeeds& seeds,
+pipeline::TruthComparison pendulum_trial(const CampaignSpec& spec, const Session& session,
+                                         std::size_t release, const batch::CaseSeeds& seeds,
                                          pipeline::PhysicsCache* cache) {
   const scene::Scene sc = session_scene(session, release, {seed_override(seeds)});
   pipeline::TrialOptions o;
+  o.calibration = spec.calibration;
   o.calibration.seed = seeds.calibration;
   o.cache = cache;
   return *pipeline::run_trial(sc, o).comparison;
@@ -109,7 +110,7 @@ TrialOutcome run_one(const CampaignSpec& spec, const TrialId& id, pipeline::Phys
     if (s.rig == Rig::kRateTable) {
       out.table = table_trial(s, out.seeds);
     } else {
-      out.pendulum = pendulum_trial(s, id.release, out.seeds, cache);
+      out.pendulum = pendulum_trial(spec, s, id.release, out.seeds, cache);
     }
   } catch (const core::InputError& e) {
     throw core::InputError(

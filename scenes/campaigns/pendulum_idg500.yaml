@@ -12,3 +12,7 @@ repeats: 3
 sessions:
   - {name: xr, rig: pendulum, scene: ../paper_idg500_xr.yaml, release_deg: [-30, -40, -50]}
   - {name: yr, rig: pendulum, scene: ../paper_idg500.yaml, release_deg: [-30, -40, -50]}
+# Every Kc is the gyro's scale at zero rate (docs/calibrate.md, "The cubic bend"), the figure
+# the table's certificate gives as c1 and the truth labels: the line's slope over a swing sits
+# about 0.15 % above it on these boards, more than the combined interval.
+calibrate: {zero_rate_scale: true}

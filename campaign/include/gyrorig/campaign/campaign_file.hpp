@@ -9,6 +9,7 @@
 //     - {name: y_up, rig: rate_table, mounting: y}        # steps: the scene's unless given
 //     - {name: y_down, rig: rate_table, mounting: -y, repeats: 2, steps: [{rate_dps: 10}, ...]}
 //     - {name: yr, rig: pendulum, scene: ../paper_idg500.yaml, release_deg: [-30, -40]}
+//   calibrate: {zero_rate_scale: true}   # optional: the pendulum sessions' calibration
 //
 // Every session's scene is loaded and checked when the file is read, before any trial runs;
 // a bad file is a core::InputError "FILE:LINE: key: message".
@@ -16,7 +17,10 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "gyrorig/calib/calibrate.hpp"
 
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sim/rate_table_spec.hpp"
@@ -60,6 +64,11 @@ struct CampaignSpec {
   std::uint64_t seed = 1;
   std::size_t repeats = 1;
   std::vector<Session> sessions;
+  // The pendulum sessions' calibration (`calibrate:`, the options a sweep's `calibrate.` keys
+  // name); each trial's seed is its own. `calibrate_given`: the keys given, as written, for
+  // the certificate's procedure.
+  calib::CalibrationOptions calibration;
+  std::vector<std::pair<std::string, std::string>> calibrate_given;
   std::size_t trials() const;
 };
 
