@@ -36,7 +36,8 @@ void add_rest_noise(OwnAxisFigures& f, const Eigen::VectorXd& t_s, const Eigen::
     f.bias_instability_dps = r.bias_instability_dps;
     f.bias_floor_reached = r.floor_reached;
   } catch (const core::InputError&) {
-    // A rest shorter than three 1 s clusters gives no Allan figure: the noise stays unset.
+    // A rest shorter than three 1 s clusters, or too short for the white term's fit, gives no
+    // Allan figure: the noise stays unset.
   }
 }
 

@@ -18,8 +18,9 @@ struct OwnAxisFigures {
   calib::Estimate nonlinearity_ppm_fs;
   calib::Estimate asymmetry_ppm;
   // From the trial's first rest (the table still before its first ramp; calib/rest_noise.hpp):
-  // none when the rest is too short for three clusters of 1 s. The floor is an upper bound
-  // unless the Allan curve turned up inside the rest.
+  // none when the rest is too short for three clusters of 1 s or for the white term's fit
+  // beside the floor. The floor is an upper bound unless the Allan curve turned up inside the
+  // rest.
   std::optional<calib::Estimate> angle_random_walk_deg_per_rth, bias_instability_dps;
   bool bias_floor_reached = false;
 };
@@ -29,7 +30,8 @@ struct OwnAxisFigures {
 OwnAxisFigures own_axis_figures(const calib::RateStepFit& fit, int sign);
 
 // Adds the noise of the samples of `V` (uniform times `t_s`) before `rest_end_s`, in deg/s
-// through the zero-rate scale; leaves it unset for a rest of fewer than three 1 s clusters.
+// through the zero-rate scale; leaves it unset for a rest rest_noise refuses (fewer than three
+// 1 s clusters, or too few cluster sizes for the white term's fit).
 void add_rest_noise(OwnAxisFigures& f, const Eigen::VectorXd& t_s, const Eigen::VectorXd& V,
                     double rest_end_s);
 
