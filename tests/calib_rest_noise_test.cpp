@@ -249,6 +249,7 @@ TEST(RestNoise, FilteredWhiteNoiseKeepsItsDensity) {
   const int seeds = 200;
   const Coverage c = arw_coverage(seeds, [](std::uint64_t s) { return filtered_rest(s, 0.5); });
   RecordProperty("coverage", std::to_string(c.coverage));
+  RecordProperty("mean", std::to_string(c.mean));
   EXPECT_GE(c.coverage, 0.90);
   EXPECT_LE(c.coverage, 0.99);
   EXPECT_NEAR(c.mean, kArw, 4.0 * c.spread / std::sqrt(double(seeds)));

@@ -135,8 +135,8 @@ double kernel_below(double x, double m) {
 // The covariance of the overlapping Allan variances at a and b samples of unit white noise
 // over their means (1 / a, 1 / b): each is a sum of squared kernel outputs, and by Isserlis'
 // theorem Cov(u^2, v^2) = 2 E[u v]^2, with E[u v] the kernels' overlap at their offset. The
-// points share samples, so they are strongly correlated: a fit that weighs them as independent
-// would claim a far narrower interval than it has.
+// points share samples, so they are correlated (over a 5 s rest at 200 Hz, 3 samples against 5:
+// 0.67): weighing them as independent would make N^2's standard error 18 % too small there.
 double white_relative_covariance(double n, double a, double b) {
   const double Ja = n - 2.0 * a + 1.0, Jb = n - 2.0 * b + 1.0;
   double sum = 0.0;
