@@ -40,8 +40,12 @@ io::ReportSection device_section(const json& c) {
 io::ReportSection procedure_section(const json& c) {
   const json& p = c["procedure"];
   io::ReportSection s{"Procedure and conditions", {}, {}, {}};
-  s.paragraphs.push_back("Rate table: " + p["rate_table_method"].get<std::string>() + ".");
-  s.paragraphs.push_back("Pendulum: " + p["pendulum_method"].get<std::string>() + ".");
+  if (p.contains("rate_table_method")) {
+    s.paragraphs.push_back("Rate table: " + p["rate_table_method"].get<std::string>() + ".");
+  }
+  if (p.contains("pendulum_method")) {
+    s.paragraphs.push_back("Pendulum: " + p["pendulum_method"].get<std::string>() + ".");
+  }
   if (p.contains("pendulum_calibrate") && !p["pendulum_calibrate"].empty()) {
     std::string options;
     for (const auto& [name, value] : p["pendulum_calibrate"].items()) {

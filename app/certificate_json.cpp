@@ -65,25 +65,31 @@ json procedure_json(const campaign::CampaignSpec& spec) {
     }
     sessions.push_back(j);
   }
-  return {{"campaign", spec.name},
-          {"description", spec.description},
-          {"seed", spec.seed},
-          {"rate_table_method",
-           "IEEE Std 952 rate-transfer test: the mean output over each step's stable window, "
-           "the least-squares line over the ± rates (scale factor and bias), the cubic over "
-           "them in the gyro's own rate (its zero-rate scale, the nonlinearity as its largest "
-           "departure from its line in ppm of full-scale output) and the lines over each "
-           "sign's rates (the asymmetry (K+ - K-) / K)"},
-          {"pendulum_method", "the compound pendulum's estimators (Tee et al.'s included)"},
-          {"pendulum_calibrate", calibrate_json(spec)},
-          {"sessions", sessions},
-          {"conditions",
-           {{"board_temperature_C", sc.sensors.board.temperature_C},
-            {"temperature_ramp_C_per_s", sc.sensors.board.temperature_ramp_C_per_s},
-            {"supply_V", sc.sensors.board.supply_V},
-            {"logger_sample_rate_Hz", sc.sensors.logger.sample_rate_Hz},
-            {"adc_bits", sc.sensors.logger.adc_bits}}},
-          {"software", std::string("gyrorig ") + core::kVersion}};
+  json j = {{"campaign", spec.name},
+            {"description", spec.description},
+            {"seed", spec.seed},
+            {"sessions", sessions},
+            {"conditions",
+             {{"board_temperature_C", sc.sensors.board.temperature_C},
+              {"temperature_ramp_C_per_s", sc.sensors.board.temperature_ramp_C_per_s},
+              {"supply_V", sc.sensors.board.supply_V},
+              {"logger_sample_rate_Hz", sc.sensors.logger.sample_rate_Hz},
+              {"adc_bits", sc.sensors.logger.adc_bits}}},
+            {"software", std::string("gyrorig ") + core::kVersion}};
+  // Each rig's method only where the campaign has a session of it.
+  if (first_of(spec, campaign::Rig::kRateTable)) {
+    j["rate_table_method"] =
+        "IEEE Std 952 rate-transfer test: the mean output over each step's stable window, "
+        "the least-squares line over the ± rates (scale factor and bias), the cubic over "
+        "them in the gyro's own rate (its zero-rate scale, the nonlinearity as its largest "
+        "departure from its line in ppm of full-scale output) and the lines over each "
+        "sign's rates (the asymmetry (K+ - K-) / K)";
+  }
+  if (first_of(spec, campaign::Rig::kPendulum)) {
+    j["pendulum_method"] = "the compound pendulum's estimators (Tee et al.'s included)";
+    j["pendulum_calibrate"] = calibrate_json(spec);
+  }
+  return j;
 }
 
 json reference_json(const campaign::CampaignSpec& spec) {
@@ -238,9 +244,10 @@ json certificate_json(const campaign::CampaignSpec& spec, const campaign::Campai
             {"misalignment", mis["misalignment"]},
             {"g_sensitivity", mis["g_sensitivity"]},
             {"noise",
-             {{"status",
-               "per gyro axis under rate_table (angle_random_walk_deg_per_rth, "
-               "bias_instability_dps), from each own-axis trial's first rest"}}}}},
+             {{"status", f.table.empty()
+                             ? "no table sessions"
+                             : "per gyro axis under rate_table (angle_random_walk_deg_per_rth, "
+                               "bias_instability_dps), from each own-axis trial's first rest"}}}}},
           {"against_truth", against_truth(spec, f)},
           {"figures", figure_files}};
 }

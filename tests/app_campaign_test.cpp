@@ -78,6 +78,43 @@ TEST(AppCampaign, PublishesTheCertificateTheSameOnOneThreadAndTwo) {
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
 }
 
+// A campaign of one rig says only that rig's method and, with no table, no table noise.
+TEST(AppCampaign, APendulumCampaignsCertificateNamesThePendulumAlone) {
+  TempDir dir("app_campaign_pendulum");
+  const std::string file = testing::write_campaign(
+      dir, "sessions:\n  - {name: yr, rig: pendulum, repeats: 1, scene: " +
+               testing::shipped_scene("paper_idg300.yaml") +
+               "}\ncalibrate: {zero_rate_scale: true, bootstrap_replicates: 50}\n");
+  const fs::path out = dir.path() / "out";
+  const auto r = test::run_cli_captured({"campaign", file, "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = json::parse(read_text(out / "certificate.json"));
+  const json& p = c["procedure"];
+  EXPECT_FALSE(p.contains("rate_table_method"));
+  EXPECT_TRUE(p.contains("pendulum_method"));
+  EXPECT_EQ(p["pendulum_calibrate"],
+            (json{{"zero_rate_scale", true}, {"bootstrap_replicates", 50}}));
+  EXPECT_EQ(c["results"]["noise"]["status"], "no table sessions");
+  const std::string html = read_text(out / "certificate.html");
+  EXPECT_EQ(html.find("Rate table: IEEE"), std::string::npos);
+  EXPECT_NE(
+      html.find("Pendulum calibration options: bootstrap_replicates = 50, zero_rate_scale = true."),
+      std::string::npos);
+}
+
+// A table-only campaign names no pendulum method or options.
+TEST(AppCampaign, ATableCampaignsCertificateNamesTheTableAlone) {
+  TempDir dir("app_campaign_table");
+  const std::string file = testing::write_campaign(dir, testing::two_mountings());
+  const fs::path out = dir.path() / "out";
+  const auto r = test::run_cli_captured({"campaign", file, "--out", out.string(), "--no-figures"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json p = json::parse(read_text(out / "certificate.json"))["procedure"];
+  EXPECT_TRUE(p.contains("rate_table_method"));
+  EXPECT_FALSE(p.contains("pendulum_method"));
+  EXPECT_FALSE(p.contains("pendulum_calibrate"));
+}
+
 TEST(AppCampaign, RefusesBadInputWritingNothing) {
   TempDir dir("app_campaign_bad");
   const fs::path out = dir.path() / "out";
