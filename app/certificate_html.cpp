@@ -194,6 +194,14 @@ io::ReportSection truth_section(const json& c) {
           "asymmetry_ppm", "angle_random_walk_deg_per_rth", "bias_instability_dps"}) {
       if (g.contains(k)) add(ch, k, g[k]);
     }
+    // The ARW as the logger records it (its band folded, the ADC's rounding) beside the gyro's.
+    if (g.contains("angle_random_walk_deg_per_rth") &&
+        g["angle_random_walk_deg_per_rth"].contains("as_logged")) {
+      const json& a = g["angle_random_walk_deg_per_rth"];
+      t.rows.push_back({ch, "angle_random_walk_deg_per_rth, as logged", num(a["value"]),
+                        num(a["as_logged"]), num(a["expanded_uncertainty"], "{:.2g}"),
+                        a["interval_holds_as_logged"].get<bool>() ? "yes" : "no"});
+    }
     for (const auto& x : g["cross_axis"])
       add(ch, "cross-axis " + x["session"].get<std::string>(), x);
   }

@@ -191,6 +191,13 @@ json against_truth(const campaign::CampaignSpec& spec, const campaign::CampaignF
       if (c.angle_random_walk_deg_per_rth.count > 0) {
         e["angle_random_walk_deg_per_rth"] =
             against(c.angle_random_walk_deg_per_rth, c.truth_angle_random_walk_deg_per_rth);
+        // The gyro's own ARW beside what the logger records of it (folded band, ADC).
+        const double logged = c.truth_angle_random_walk_as_logged_deg_per_rth;
+        auto& arw = e["angle_random_walk_deg_per_rth"];
+        arw["as_logged"] = logged;
+        arw["interval_holds_as_logged"] =
+            std::abs(c.angle_random_walk_deg_per_rth.value - logged) <=
+            c.angle_random_walk_deg_per_rth.expanded();
         e["bias_instability_dps"] = against(c.bias_instability_dps, c.truth_bias_instability_dps);
       }
     }

@@ -74,6 +74,12 @@ TEST(AppCampaign, PublishesTheCertificateTheSameOnOneThreadAndTwo) {
   EXPECT_NE(html.find(">asymmetry_ppm<"), std::string::npos);
   EXPECT_NE(html.find(">nonlinearity_ppm_fs<"), std::string::npos);
   EXPECT_NE(html.find(">angle_random_walk_deg_per_rth<"), std::string::npos);
+  EXPECT_NE(html.find(">angle_random_walk_deg_per_rth, as logged<"), std::string::npos);
+  // The gyro's ARW and what the 200 Hz, 12-bit logger records of it (about 1.6 times).
+  const json& arw =
+      c["against_truth"]["rate_table"]["idg300_gyro_y"]["angle_random_walk_deg_per_rth"];
+  EXPECT_GT(arw["as_logged"].get<double>(), 1.4 * arw["as_built"].get<double>());
+  EXPECT_TRUE(arw.contains("interval_holds_as_logged"));
   EXPECT_NE(html.find("angle random walk (°/√h)"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
 }

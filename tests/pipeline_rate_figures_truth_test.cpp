@@ -3,11 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/pipeline/rate_figures_truth.hpp"
+#include "gyrorig/sensors/data_logger.hpp"
+#include "gyrorig/sensors/presets.hpp"
+#include "gyrorig/sensors/sensors.hpp"
 
 namespace gyrorig::pipeline {
 namespace {
@@ -128,6 +134,74 @@ TEST(RateFiguresTruth, RefusesStepsThatCannotGiveTheFigures) {
   std::vector<calib::RateStepWindow> one_side;
   for (double x : {10.0, 20.0, 50.0, 100.0}) one_side.push_back({x, 0.0, 1.0});
   EXPECT_THROW(rate_figures_truth(y_axis(), {0.0, 0.0, 0.0}, one_side), core::InputError);
+}
+
+// The logged ARW's closed forms: no filter folds the whole internal band, D times the
+// density's square (D = 2000 / 200); no noise leaves the ADC's rounding, lsb / sqrt(12 fs).
+TEST(LoggedArw, ClosedFormsWithoutAFilterAndWithoutNoise) {
+  sensors::GyroAxisSpec axis = sensors::paper_suite("idg300").board.gyro.axes.at(1);
+  sensors::LoggerSpec logger = sensors::paper_logger();
+  axis.lpf.order = 0;
+  logger.adc_bits = 24;
+  const double N = axis.noise_density_dps_per_rtHz, s = axis.scale_V_per_dps;
+  const double lsb24 = 3.3 / std::ldexp(1.0, 24) / s;
+  EXPECT_NEAR(pipeline::logged_angle_random_walk_deg_per_rth(axis, logger, 2000.0, s),
+              60.0 * std::sqrt(10.0 * N * N + lsb24 * lsb24 / 12.0 / 200.0), 1e-12);
+  axis.noise_density_dps_per_rtHz = 0.0;
+  logger.adc_bits = 12;
+  const double lsb = 3.3 / 4096.0 / s;
+  EXPECT_NEAR(pipeline::logged_angle_random_walk_deg_per_rth(axis, logger, 2000.0, s),
+              60.0 * lsb / std::sqrt(12.0 * 200.0), 1e-12);
+}
+
+// The logged ARW of a 600 s rest of the IDG-300's white noise through the sensor chain
+// itself (its 140 Hz filter at 2000 Hz, the paper's 200 Hz logger at `bits`): the density read
+// as the variance of 0.25 s block means (50 samples, far beyond the filter's 1 ms) times their
+// length, and the prediction for the same chain.
+std::pair<double, double> logged_arw_measured_and_predicted(int bits, std::uint64_t seed) {
+  sensors::BoardSpec board = sensors::paper_suite("idg300").board;
+  sensors::GyroAxisSpec& axis = board.gyro.axes.at(1);
+  axis.bias_instability_dps = 0.0;
+  axis.rate_random_walk_dps_per_rts = 0.0;
+  sensors::LoggerSpec logger = sensors::paper_logger();
+  logger.adc_bits = bits;
+  const double rate_Hz = 2000.0, seconds = 600.0;
+  sensors::MotionTruth m;
+  m.rate_Hz = rate_Hz;
+  const auto n = static_cast<Eigen::Index>(seconds * rate_Hz);
+  m.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1) / rate_Hz);
+  m.theta_rad = Eigen::VectorXd::Zero(n);
+  m.w_I_rad_s = Eigen::MatrixX3d::Zero(n, 3);
+  m.f_I_m_s2 = Eigen::MatrixX3d::Zero(n, 3);
+  m.f_I_m_s2.col(2).setConstant(9.81);
+  const sensors::AnalogOutput out = sensors::RateGyro(board, 1, rate_Hz).measure(m, seed);
+  const sensors::DataLogger dl(logger, rate_Hz);
+  const Eigen::VectorXd v = dl.record(out.V, 0, dl.sample_count(seconds - 1.0));
+  const Eigen::Index block = 50, blocks = v.size() / block;
+  Eigen::VectorXd means(blocks);
+  for (Eigen::Index b = 0; b < blocks; ++b) means(b) = v.segment(b * block, block).mean();
+  const double var = (means.array() - means.mean()).square().sum() / double(blocks - 1);
+  const double density_dps = std::sqrt(var * double(block) / 200.0) / axis.scale_V_per_dps;
+  return {60.0 * density_dps, pipeline::logged_angle_random_walk_deg_per_rth(axis, logger, rate_Hz,
+                                                                             axis.scale_V_per_dps)};
+}
+
+// 2400 blocks give the density a standard error of 1.4 %; 6 % is four of them. At 16 bits
+// the folding alone is tested (seeds 5 ... 9 read 0.4 % over it on average); at 12 bits the
+// ADC's lsb^2 / 12 joins it, Sheppard's value, exact when the noise spans several lsb: here
+// the samples' sigma is about 0.45 lsb and the same seeds read 2 % under it, inside the 6 %.
+// The gyro's own density (0.6 deg/sqrt(h)) is 26 % and 37 % lower: the unfolded reading
+// fails both.
+TEST(LoggedArw, IsWhatTheSensorChainRecords) {
+  for (const int bits : {16, 12}) {
+    const auto [measured, predicted] = logged_arw_measured_and_predicted(bits, 5);
+    RecordProperty("measured_deg_per_rth_" + std::to_string(bits) + "_bits",
+                   std::to_string(measured));
+    RecordProperty("predicted_deg_per_rth_" + std::to_string(bits) + "_bits",
+                   std::to_string(predicted));
+    EXPECT_NEAR(measured / predicted, 1.0, 0.06) << bits << " bits";
+    EXPECT_GT(predicted, 1.3 * 0.6) << bits << " bits";
+  }
 }
 
 }  // namespace

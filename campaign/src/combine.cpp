@@ -120,6 +120,8 @@ void rest_noise_figures(const std::vector<TrialOutcome>& outcomes, const std::st
     f.bias_floors_reached += g.figures->bias_floor_reached ? 1 : 0;
     const double n = static_cast<double>(trials.size());
     f.truth_angle_random_walk_deg_per_rth += g.truth_figures->angle_random_walk_deg_per_rth / n;
+    f.truth_angle_random_walk_as_logged_deg_per_rth +=
+        g.truth_figures->angle_random_walk_as_logged_deg_per_rth / n;
     f.truth_bias_instability_dps += g.truth_figures->bias_instability_dps / n;
   }
   f.angle_random_walk_deg_per_rth = combine(arw, arw_se);

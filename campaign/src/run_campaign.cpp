@@ -84,6 +84,9 @@ std::vector<TableGyroFit> table_trial(const Session& session, const batch::CaseS
       f.truth_figures = pipeline::rate_figures_truth(
           axis, sc.sensors.board.gyro.misalignment_deg, own,
           {kCampaignPolynomialDegree, sign * t.pivot_scale_V_per_dps, arm_board_m(*sc.table)});
+      f.truth_figures->angle_random_walk_as_logged_deg_per_rth =
+          pipeline::logged_angle_random_walk_deg_per_rth(
+              axis, sc.sensors.logger, sc.trial.internal_rate_Hz, t.pivot_scale_V_per_dps);
     }
     out.push_back(std::move(f));
   }

@@ -1,9 +1,13 @@
 // The as-built truth of the rate table's figures of merit (docs/campaigns.md).
 #include "gyrorig/pipeline/rate_figures_truth.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include "gyrorig/calib/rate_figures.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/pipeline/rate_table.hpp"
+#include "gyrorig/sensors/lowpass_filter.hpp"
 #include "gyrorig/sensors/sensors.hpp"
 
 namespace gyrorig::pipeline {
@@ -62,6 +66,49 @@ RateFiguresTruth sensor_figures_truth(const sensors::GyroAxisSpec& axis,
   t.angle_random_walk_deg_per_rth = 60.0 * axis.noise_density_dps_per_rtHz;
   t.bias_instability_dps = axis.bias_instability_dps;
   return t;
+}
+
+namespace {
+
+// The impulse response of the gyro's output filter and the logger's anti-alias filter in
+// turn, at the internal rate, long enough for the slower to decay to e^-40 (bounded: a
+// corner of 0.01 Hz at 10 kHz is 6.4e6 samples).
+Eigen::VectorXd filters_impulse_response(const sensors::GyroAxisSpec& axis,
+                                         const sensors::LoggerSpec& logger, double rate_Hz) {
+  const sensors::LowPassFilter gyro(axis.lpf, rate_Hz, "lpf");
+  const sensors::LowPassFilter alias(logger.anti_alias, rate_Hz, "logger.anti_alias");
+  double slowest_Hz = std::numeric_limits<double>::infinity();
+  if (gyro.active()) slowest_Hz = std::min(slowest_Hz, axis.lpf.corner_Hz);
+  if (alias.active()) slowest_Hz = std::min(slowest_Hz, logger.anti_alias.corner_Hz);
+  const double decay =
+      std::isinf(slowest_Hz) ? 0.0 : 40.0 * rate_Hz / (2.0 * core::kPi * slowest_Hz);
+  const auto n = static_cast<Eigen::Index>(std::min(1e7, std::ceil(decay) + 2.0));
+  Eigen::VectorXd h = Eigen::VectorXd::Zero(std::max<Eigen::Index>(n, 2));
+  h(1) = 1.0;  // x[0] = 0: the filters start at rest
+  gyro.apply(h);
+  alias.apply(h);
+  return h;
+}
+
+}  // namespace
+
+double logged_angle_random_walk_deg_per_rth(const sensors::GyroAxisSpec& axis,
+                                            const sensors::LoggerSpec& logger,
+                                            double internal_rate_Hz, double scale_V_per_dps) {
+  const Eigen::VectorXd h = filters_impulse_response(axis, logger, internal_rate_Hz);
+  const auto D = static_cast<Eigen::Index>(
+      std::max(1.0, std::round(internal_rate_Hz / logger.sample_rate_Hz)));
+  double sum = 0.0;  // sum over m of R_h(m D), both signs
+  for (Eigen::Index lag = 0; lag < h.size(); lag += D) {
+    const double r = h.head(h.size() - lag).dot(h.tail(h.size() - lag));
+    sum += lag == 0 ? r : 2.0 * r;
+  }
+  const double N = axis.noise_density_dps_per_rtHz;
+  const double white = N * N * double(D) * sum;
+  const double lsb_V = (logger.input_max_V - logger.input_min_V) / std::ldexp(1.0, logger.adc_bits);
+  const double lsb_dps = lsb_V / std::abs(scale_V_per_dps);
+  const double rounding = lsb_dps * lsb_dps / 12.0 / logger.sample_rate_Hz;
+  return 60.0 * std::sqrt(white + rounding);
 }
 
 RateFiguresTruth rate_figures_truth(const sensors::GyroAxisSpec& axis,

@@ -56,6 +56,8 @@ struct TableFigures {  // one gyro, over a set of own-axis trials
   Combined angle_random_walk_deg_per_rth, bias_instability_dps;
   std::size_t bias_floors_reached = 0;  // of the trials' rests
   double truth_angle_random_walk_deg_per_rth = 0.0, truth_bias_instability_dps = 0.0;
+  // What the logger records of the white noise (pipeline/rate_figures_truth.hpp).
+  double truth_angle_random_walk_as_logged_deg_per_rth = 0.0;
 };
 
 struct CrossAxis {  // one gyro in one session that turns the board about another axis

@@ -30,7 +30,10 @@ struct RateFiguresTruth {
   // chip's turned by the misalignment) over the sensing vector's own component.
   std::array<double, 3> g_sensitivity_dps_per_g{0.0, 0.0, 0.0};
   double angle_random_walk_deg_per_rth = 0.0;  // 60 noise_density_dps_per_rtHz
-  double bias_instability_dps = 0.0;           // the spec's flicker floor B
+  // What the logger records of it (logged_angle_random_walk_deg_per_rth, below); NaN when
+  // not computed (sensor_figures_truth, a gyro off the table's axis).
+  double angle_random_walk_as_logged_deg_per_rth = std::numeric_limits<double>::quiet_NaN();
+  double bias_instability_dps = 0.0;  // the spec's flicker floor B
 };
 
 // What the truth depends on beyond the gyro's spec.
@@ -54,6 +57,22 @@ struct RateFiguresConditions {
 // the noise), the rest left zero: what a gyro off the table's axis contributes.
 RateFiguresTruth sensor_figures_truth(const sensors::GyroAxisSpec& axis,
                                       const std::array<double, 3>& misalignment_deg);
+
+// The angle random walk of the gyro's white noise as the logger records it, in deg/sqrt(h):
+// the white rate noise (density N, drawn at internal_rate_Hz) through the gyro's output filter
+// and the logger's anti-alias filter, then taken every D = internal / logger rate samples with
+// nothing to stop the band above the logger's Nyquist frequency folding in, plus the ADC's
+// rounding (lsb^2 / 12 a sample, white once the noise spans an lsb). For the decimated
+// sequence the white density is N^2 D sum_m R_h(m D), R_h the filters' impulse response's
+// autocorrelation at the internal rate: D N^2 with no filter, N^2 as D h's correlation time
+// grows. The IDG-300 preset at 2000 Hz through its 140 Hz filter into a 200 Hz logger: about
+// 1.36 N, and with the 12-bit lsb 1.59 N (the recording reads 2 % under that: Sheppard's
+// lsb^2 / 12 is exact only once the noise spans several lsb, and it spans 0.45). D is rounded to a
+// whole number of samples (the logger's interpolation between samples at a ratio that is not whole
+// is not modelled).
+double logged_angle_random_walk_deg_per_rth(const sensors::GyroAxisSpec& axis,
+                                            const sensors::LoggerSpec& logger,
+                                            double internal_rate_Hz, double scale_V_per_dps);
 
 // Throws core::InputError when the steps cannot give the figures (calib/rate_figures.hpp:
 // too few distinct rates, on one side).
