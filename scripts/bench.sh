@@ -36,6 +36,9 @@ echo "sweep_cases $(($(wc -l <"$results/sweep/results.csv") - 1))" >>"$results/p
 echo "render_ms $(wall_ms "$bin" render --out "$results/render")" >>"$results/process.txt"
 echo "render_frames $(find "$results/render/frames" -name 'frame_*.png' | wc -l)" \
   >>"$results/process.txt"
+# Issue 21's campaign: 6 mountings x 20 steps x 3 repeats, simulated, calibrated and certified.
+echo "campaign_ms $(wall_ms "$bin" campaign scenes/campaigns/rate_table_idg300.yaml \
+  --out "$results/campaign")" >>"$results/process.txt"
 # A trial as a user runs it: simulate, then calibrate, numbers only; the median of 5, as a
 # third of a second is within one other process's reach on a shared machine.
 for _ in 1 2 3 4 5; do

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 23's figures beside their targets, from one scripts/bench.sh run.
+"""Issue 23's figures (and issue 21's campaign) beside their targets, from one scripts/bench.sh run.
 
 Usage: bench_table.py RESULTS_DIR
 
@@ -24,6 +24,8 @@ ROWS = [
     ("a trial (simulate + calibrate) against a scipy script", "scipy_ratio", 0.1, "max", "x"),
     ("a trial as two processes against its compute in memory", "trial_ratio", 1.5, "max", "x"),
     ("render, whole process, 640x480 frames", "render_process", 100.0, "min", "frames/s"),
+    # Issue 21's: scenes/campaigns/rate_table_idg300.yaml, simulated, calibrated, certified.
+    ("campaign of 6 mountings x 20 steps, whole process", "campaign_process", 10.0, "max", "s"),
 ]
 
 
@@ -128,6 +130,9 @@ def figure(kind, runs, process):
         trial = process_value(process, "trial_ms")
         memory = bench_value(runs, "bench_trial", "BM_TrialInMemory", "real_time")
         return trial / 1e3 / memory, f"{trial:.0f} ms / in memory {memory * 1e3:.0f} ms"
+    if kind == "campaign_process":
+        ms = process_value(process, "campaign_ms")
+        return ms / 1e3, f"18 trials of 250 s at 2000 Hz in {ms / 1e3:.2f} s"
     frames, ms = process_value(process, "render_frames"), process_value(process, "render_ms")
     return frames / (ms / 1e3), f"{frames:.0f} frames in {ms / 1e3:.2f} s"
 

@@ -32,7 +32,7 @@ BENCHES = {
     "bench_trial": [entry("BM_TrialInMemory", 0, 160, 158)],
 }
 PROCESS = {"sweep_ms": "1600", "sweep_cases": "80", "render_ms": "2000", "render_frames": "300",
-           "trial_ms": "200", "scipy_ms": "2500"}
+           "trial_ms": "200", "scipy_ms": "2500", "campaign_ms": "12500"}
 
 
 class BenchTable(unittest.TestCase):
@@ -74,6 +74,9 @@ class BenchTable(unittest.TestCase):
                          ["1.25 x", "<= 1.5 x", "0.83", "meets"])
         self.assertEqual(self.row(r.stdout, "render, whole process")[1:5],
                          ["150 frames/s", ">= 100 frames/s", "1.50", "meets"])
+        self.assertEqual(self.row(r.stdout, "campaign of 6 mountings")[1:6],
+                         ["12.5 s", "<= 10 s", "1.25", "MISSES",
+                          "18 trials of 250 s at 2000 Hz in 12.50 s"])
         self.assertNotIn("cannot compare", r.stdout)
         self.assertRegex(r.stdout, r"machine: \d+ cores \(nproc\), .*, load average ")
 
