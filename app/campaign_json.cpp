@@ -83,7 +83,7 @@ json combined_json(const campaign::Combined& c) {
           {"std_error_from_fits", c.std_error_fit},
           {"std_error_from_spread", c.std_error_spread},
           {"expanded_uncertainty", c.expanded()},
-          {"coverage_factor_k", 2},
+          {"coverage_factor_k", c.coverage_factor()},
           {"estimates", c.count}};
 }
 

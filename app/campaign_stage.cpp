@@ -49,7 +49,7 @@ std::string summary(const campaign::CampaignSpec& spec, const campaign::Campaign
     if (g.combined.trials.empty()) continue;
     const auto& c = g.combined;
     out += fmt::format(
-        "  {}: K {:.7g} +- {:.2g} V/(deg/s) (k = 2, {:+.0f} ppm from the truth), bias {:.6g} "
+        "  {}: K {:.7g} +- {:.2g} V/(deg/s) (95.45 %, {:+.0f} ppm from the truth), bias {:.6g} "
         "+- {:.2g} V, nonlinearity {:.0f} +- {:.0f} ppm FS, asymmetry {:.0f} +- {:.0f} ppm, "
         "repeatability {:.1f} ppm\n",
         g.channel, c.scale_V_per_dps.value, c.scale_V_per_dps.expanded(),
@@ -58,7 +58,7 @@ std::string summary(const campaign::CampaignSpec& spec, const campaign::Campaign
         c.asymmetry_ppm.value, c.asymmetry_ppm.expanded(), c.repeatability_ppm());
   }
   for (const auto& p : f.pendulum) {
-    out += fmt::format("  {} {}: Kc {:.7g} +- {:.2g} V/(deg/s) (k = 2)\n", p.channel, p.method,
+    out += fmt::format("  {} {}: Kc {:.7g} +- {:.2g} V/(deg/s) (95.45 %)\n", p.channel, p.method,
                        p.combined.value, p.combined.expanded());
   }
   return out;

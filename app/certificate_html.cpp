@@ -89,7 +89,11 @@ io::ReportSection reference_section(const json& c) {
 
 std::vector<std::string> row(const std::string& a, const std::string& b, const json& e,
                              const char* f = "{:.7g}") {
-  return {a, b, num(e["value"], f), num(e["expanded_uncertainty"], "{:.2g}"),
+  return {a,
+          b,
+          num(e["value"], f),
+          num(e["expanded_uncertainty"], "{:.2g}"),
+          num(e["coverage_factor_k"], "{:.3g}"),
           std::to_string(e["estimates"].get<int>())};
 }
 
@@ -119,11 +123,13 @@ void misalignment_tables(const json& results, io::ReportSection& s) {
 
 io::ReportSection results_section(const json& c) {
   io::ReportSection s{"Results", {}, {}, {}};
-  io::ReportTable t{"Rate table, per gyro axis (expanded uncertainty U, k = 2)",
-                    {"gyro", "figure", "value", "U (k = 2)", "estimates"},
-                    {},
-                    {},
-                    {2, 3, 4}};
+  io::ReportTable t{
+      "Rate table, per gyro axis (expanded uncertainty U at 95.45 %: k = 2, or Student's t where a "
+      "few trials' spread sets it)",
+      {"gyro", "figure", "value", "U (95.45 %)", "k", "estimates"},
+      {},
+      {},
+      {2, 3, 4, 5}};
   for (const auto& [ch, g] : c["results"]["rate_table"].items()) {
     if (g.contains("scale_factor_V_per_dps")) {
       t.rows.push_back(row(ch, "scale factor (V/(°/s))", g["scale_factor_V_per_dps"]));
@@ -144,7 +150,7 @@ io::ReportSection results_section(const json& c) {
                              g["bias_instability_dps"], "{:.3g}"));
       }
       t.rows.push_back({ch, "repeatability (ppm, 1σ)",
-                        num(g["repeatability_ppm"]["value"], "{:.1f}"), "–",
+                        num(g["repeatability_ppm"]["value"], "{:.1f}"), "–", "–",
                         std::to_string(g["repeatability_ppm"]["dof"].get<int>()) + " dof"});
     }
     for (const auto& x : g["cross_axis"]) {
@@ -154,11 +160,11 @@ io::ReportSection results_section(const json& c) {
     }
   }
   if (!t.rows.empty()) s.tables.push_back(t);
-  io::ReportTable p{"Pendulum, Kc per method (V/(°/s), k = 2)",
-                    {"gyro", "method", "Kc", "U (k = 2)", "estimates"},
+  io::ReportTable p{"Pendulum, Kc per method (V/(°/s), U at 95.45 %)",
+                    {"gyro", "method", "Kc", "U (95.45 %)", "k", "estimates"},
                     {},
                     {},
-                    {2, 3, 4}};
+                    {2, 3, 4, 5}};
   for (const auto& [ch, methods] : c["results"]["pendulum"].items()) {
     for (const auto& [m, e] : methods.items()) p.rows.push_back(row(ch, m, e["kc_V_per_dps"]));
   }
@@ -176,7 +182,7 @@ io::ReportSection results_section(const json& c) {
 io::ReportSection truth_section(const json& c) {
   io::ReportSection s{"Against the truth", {c["against_truth"]["note"].get<std::string>()}, {}, {}};
   io::ReportTable t{"Each figure beside its as-built value",
-                    {"gyro", "figure", "value", "as built", "U (k = 2)", "interval holds it"},
+                    {"gyro", "figure", "value", "as built", "U (95.45 %)", "interval holds it"},
                     {},
                     {},
                     {2, 3, 4}};

@@ -84,7 +84,8 @@ fs::path gyro_figure(const fs::path& dir, const campaign::CampaignSpec& spec,
            "mounting " + spec.sessions[g.own_sessions[i]].name);
     }
     note(*pls, kInk, 0,
-         "K = " + fmt("%.7g", k.value) + " ± " + fmt("%.2g", k.expanded()) + " V/(°/s) (k = 2)",
+         "K = " + fmt("%.7g", k.value) + " ± " + fmt("%.2g", k.expanded()) +
+             " V/(°/s) (k = " + fmt("%.3g", k.coverage_factor()) + ")",
          true);
     const double span = std::max(std::abs(rr.lo), std::abs(rr.hi));
     const Range r = padded(-span, span);

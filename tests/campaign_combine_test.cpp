@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "gyrorig/campaign/combine.hpp"
 
@@ -33,6 +34,21 @@ TEST(Combine, WeightedMeanWithTheLargerOfTheFitsAndTheSpreadsError) {
   EXPECT_THROW(combine({}, {}), std::invalid_argument);
   EXPECT_THROW(combine({1.0}, {0.0}), std::invalid_argument);
   EXPECT_THROW(combine({1.0, 2.0}, {1.0}), std::invalid_argument);
+}
+
+// The coverage factor: 2 where the fits' error rules or there is one estimate; where the
+// spread rules, Student's t at 95.45 % with n - 1 dof: JCGM 100 table G.2 gives 4.53 for 2,
+// 2.65 for 5 and 2.37 for 8 (to its three figures).
+TEST(Combine, TheSpreadsFewDegreesOfFreedomWidenTheInterval) {
+  EXPECT_DOUBLE_EQ(combine({10.0, 10.0}, {1.0, 2.0}).coverage_factor(), 2.0);
+  EXPECT_DOUBLE_EQ(combine({10.0}, {1.0}).coverage_factor(), 2.0);
+  const Combined three = combine({0.0, 1.0, 3.0}, {0.01, 0.01, 0.01});
+  EXPECT_NEAR(three.coverage_factor(), 4.53, 0.005);
+  EXPECT_DOUBLE_EQ(three.expanded(), three.coverage_factor() * three.std_error_spread);
+  const Combined six = combine({0.0, 1.0, 3.0, 2.0, 5.0, 1.0}, {});
+  EXPECT_NEAR(six.coverage_factor(), 2.65, 0.005);
+  const Combined nine = combine({0, 1, 3, 2, 5, 1, 4, 2, 2}, std::vector<double>(9, 0.1));
+  EXPECT_NEAR(nine.coverage_factor(), 2.37, 0.005);
 }
 
 TEST(Combine, SpreadIsTheSampleStandardDeviation) {
@@ -86,33 +102,75 @@ TEST(Combine, GyroFiguresTakeTheOwnSessionsAndTheMountingsSign) {
   EXPECT_DOUBLE_EQ(g.cross_axis[0].slope_V_per_dps.value, 0.01);
 }
 
-// Trials of one session share their design: each is weighted by the session's pooled fit
-// error, not by its own estimate of few degrees of freedom (one that came out small took the
-// mean and the interval with it).
-TEST(Combine, TrialsOfOneSessionAreWeightedByItsPooledFitError) {
+// One session up the Y axis, the campaign the single-session tests combine.
+CampaignSpec one_session_up() {
   CampaignSpec spec;
   Session up;
   up.name = "up";
   up.mounting = sim::TableAxis::kY;
   spec.sessions.push_back(up);
+  return spec;
+}
+
+// The Y gyro's line in trial i of session 0: scale k and bias 1.5 with these errors.
+TrialOutcome y_trial(std::size_t i, double k, double k_se, double bias_se) {
+  TrialOutcome t;
+  t.id = {i, 0, i, 0};
+  TableGyroFit g;
+  g.channel = "b_gyro_y";
+  g.axis = 1;
+  g.fit.scale_V_per_dps = {k, k_se, 0, 0, "", 4};
+  g.fit.bias_V = {1.5, bias_se, 0, 0, "", 4};
+  t.table.push_back(g);
+  return t;
+}
+
+// Trials of one session share their design: each is weighted by the session's pooled fit
+// error, not by its own estimate of few degrees of freedom (one that came out small took the
+// mean and the interval with it).
+TEST(Combine, TrialsOfOneSessionAreWeightedByItsPooledFitError) {
+  const CampaignSpec spec = one_session_up();
   std::vector<TrialOutcome> trials;
   const double k[] = {1.0, 2.0}, se[] = {0.001, 0.1};
-  for (std::size_t i = 0; i < 2; ++i) {
-    TrialOutcome t;
-    t.id = {i, 0, i, 0};
-    TableGyroFit g;
-    g.channel = "b_gyro_y";
-    g.axis = 1;
-    g.fit.scale_V_per_dps = {k[i], se[i], 0, 0, "", 4};
-    g.fit.bias_V = {1.5, se[i], 0, 0, "", 4};
-    t.table.push_back(g);
-    trials.push_back(t);
-  }
+  for (std::size_t i = 0; i < 2; ++i) trials.push_back(y_trial(i, k[i], se[i], se[i]));
   const TableFigures& f = combine_campaign(spec, trials).table.at(0).combined;
   EXPECT_DOUBLE_EQ(f.scale_V_per_dps.value, 1.5);
   const double pooled = std::sqrt((4 * 0.001 * 0.001 + 4 * 0.1 * 0.1) / 8);
   EXPECT_DOUBLE_EQ(f.scale_V_per_dps.std_error_fit, pooled / std::sqrt(2.0));
   EXPECT_DOUBLE_EQ(f.bias_V.std_error_fit, pooled / std::sqrt(2.0));
+}
+
+// A trial whose rest gave no noise figure (rest_noise refused it) is left out of the noise,
+// and the gyro keeps the others' (once all were dropped with it: one rest in 600).
+TEST(Combine, ARestWithoutANoiseFigureLeavesTheOthers) {
+  const CampaignSpec spec = one_session_up();
+  std::vector<TrialOutcome> trials;
+  const double arw[] = {0.9, 0.0, 1.1}, logged[] = {0.95, 7.0, 0.97};
+  for (std::size_t i = 0; i < 3; ++i) {
+    TrialOutcome t = y_trial(i, 1.0, 0.01, 0.001);
+    TableGyroFit& g = t.table.at(0);
+    OwnAxisFigures o;
+    o.zero_rate_scale_V_per_dps = {1.0, 0.01, 0, 0, "", 4};
+    o.nonlinearity_ppm_fs = {100.0, 10.0, 0, 0, "", 4};
+    o.asymmetry_ppm = {0.0, 10.0, 0, 0, "", 4};
+    if (i != 1) {
+      o.angle_random_walk_deg_per_rth = calib::Estimate{arw[i], 0.05, 0, 0, "", 900};
+      o.bias_instability_dps = calib::Estimate{0.04, 0.004, 0, 0, "", 50};
+    }
+    g.figures = o;
+    pipeline::RateFiguresTruth truth;
+    truth.angle_random_walk_deg_per_rth = 0.6;
+    truth.angle_random_walk_as_logged_deg_per_rth = logged[i];
+    truth.bias_instability_dps = 0.03;
+    g.truth_figures = truth;
+    trials.push_back(t);
+  }
+  const TableFigures& f = combine_campaign(spec, trials).table.at(0).combined;
+  EXPECT_EQ(f.angle_random_walk_deg_per_rth.count, 2u);
+  EXPECT_DOUBLE_EQ(f.angle_random_walk_deg_per_rth.value, 1.0);  // equal weights
+  EXPECT_DOUBLE_EQ(f.truth_angle_random_walk_as_logged_deg_per_rth, 0.96);
+  EXPECT_EQ(f.bias_instability_dps.count, 2u);
+  EXPECT_EQ(f.zero_rate_scale_V_per_dps.count, 3u);  // the other figures keep every trial
 }
 
 }  // namespace

@@ -5,7 +5,19 @@
 #include <map>
 #include <stdexcept>
 
+#include "gyrorig/calib/distributions.hpp"
+
 namespace gyrorig::campaign {
+
+namespace {
+// The probability a normal's k = 2 interval holds, erf(sqrt(2)): 95.45 %.
+const double kNormalLevelOfK2 = std::erf(std::sqrt(2.0));
+}  // namespace
+
+double Combined::coverage_factor() const {
+  if (!(std_error_spread > std_error_fit) || count < 2) return 2.0;
+  return calib::student_t_quantile(0.5 + 0.5 * kNormalLevelOfK2, double(count - 1));
+}
 
 Combined combine(const std::vector<double>& values, const std::vector<double>& std_errors) {
   if (values.empty()) throw std::invalid_argument("combine: no values");
@@ -102,27 +114,36 @@ Spread pooled_repeats(const std::map<std::size_t, std::vector<double>>& by_sessi
 }
 
 // The rests' angle random walk and bias instability, each trial's weighted by its own
-// chi-square interval (a rest is its own record, not a share of a session's fit).
+// chi-square interval (a rest is its own record, not a share of a session's fit). A trial
+// whose rest gave no figure (calib/rest_noise.hpp refused it: a 5 s rest whose samples read
+// correlated, once in 600 rests of the shipped campaign) is left out, not the gyro's noise.
 void rest_noise_figures(const std::vector<TrialOutcome>& outcomes, const std::string& channel,
                         const std::vector<std::size_t>& trials, TableFigures& f) {
   std::vector<double> arw, arw_se, bi, bi_se;
+  std::vector<const TableGyroFit*> used;
   for (std::size_t i : trials) {
     const TableGyroFit& g = *gyro_of(outcomes[i], channel);
-    if (!g.figures->angle_random_walk_deg_per_rth) return;
+    if (!g.figures->angle_random_walk_deg_per_rth || !g.figures->bias_instability_dps) continue;
+    bool usable = true;  // combine needs both standard errors
     for (const calib::Estimate* e :
          {&*g.figures->angle_random_walk_deg_per_rth, &*g.figures->bias_instability_dps}) {
-      if (!(std::isfinite(e->std_error) && e->std_error > 0.0)) return;  // combine needs both
+      usable = usable && std::isfinite(e->std_error) && e->std_error > 0.0;
     }
+    if (!usable) continue;
     arw.push_back(g.figures->angle_random_walk_deg_per_rth->value);
     arw_se.push_back(g.figures->angle_random_walk_deg_per_rth->std_error);
     bi.push_back(g.figures->bias_instability_dps->value);
     bi_se.push_back(g.figures->bias_instability_dps->std_error);
     f.bias_floors_reached += g.figures->bias_floor_reached ? 1 : 0;
-    const double n = static_cast<double>(trials.size());
-    f.truth_angle_random_walk_deg_per_rth += g.truth_figures->angle_random_walk_deg_per_rth / n;
+    used.push_back(&g);
+  }
+  if (used.empty()) return;
+  const double n = static_cast<double>(used.size());
+  for (const TableGyroFit* g : used) {
+    f.truth_angle_random_walk_deg_per_rth += g->truth_figures->angle_random_walk_deg_per_rth / n;
     f.truth_angle_random_walk_as_logged_deg_per_rth +=
-        g.truth_figures->angle_random_walk_as_logged_deg_per_rth / n;
-    f.truth_bias_instability_dps += g.truth_figures->bias_instability_dps / n;
+        g->truth_figures->angle_random_walk_as_logged_deg_per_rth / n;
+    f.truth_bias_instability_dps += g->truth_figures->bias_instability_dps / n;
   }
   f.angle_random_walk_deg_per_rth = combine(arw, arw_se);
   f.bias_instability_dps = combine(bi, bi_se);

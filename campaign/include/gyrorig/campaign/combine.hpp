@@ -18,14 +18,19 @@ namespace gyrorig::campaign {
 // session's pooled fit error, combine.cpp says why): the larger of the fits' (1/sqrt(sum w),
 // w = 1/se^2) and the spread's (the weighted scatter about the mean, n - 1 degrees of freedom),
 // so neither repeats that scatter more than their fits say nor a single fit is trusted beyond
-// what it shows. Expanded k = 2.
+// what it shows. Expanded by k = 2 where the fits' error is the larger, else by Student's t
+// for 95.45 % (the level k = 2 gives a normal, JCGM 100 annex G) with the spread's n - 1
+// degrees of freedom: six trials' spread held the truth at k = 2 on 0.90 of 50 seeds (the
+// zero-rate scale), as t with 5 dof predicts (0.898), since a spread of a few values is
+// itself uncertain.
 struct Combined {
   double value = 0.0;
   double std_error_fit = 0.0;
   double std_error_spread = 0.0;  // 0 with one estimate
   std::size_t count = 0;
   double std_error() const { return std::max(std_error_fit, std_error_spread); }
-  double expanded() const { return 2.0 * std_error(); }
+  double coverage_factor() const;
+  double expanded() const { return coverage_factor() * std_error(); }
 };
 
 // Throws std::invalid_argument for no values, sizes that differ, or a standard error not
