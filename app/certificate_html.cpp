@@ -107,7 +107,7 @@ void misalignment_tables(const json& results, io::ReportSection& s) {
   if (!m.contains("angles")) return;
   io::ReportTable t{
       "Misalignment toward each other axis (°) and g-sensitivity ((°/s)/g), "
-      "U at k = 2",
+      "U at 95.45 % (k = 2, or Student's t for the g-sensitivity of a few repeats' biases)",
       {"gyro", "figure", "value ± U"},
       {},
       {},

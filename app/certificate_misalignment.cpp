@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "campaign_json.hpp"
+#include "gyrorig/calib/distributions.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::app {
@@ -13,11 +14,20 @@ namespace {
 
 const char* const kAxes[] = {"x", "y", "z"};
 
-json estimate_k2(const calib::Estimate& e) {
+// k = 2, or Student's t at 95.45 % for an estimate of finite degrees of freedom (the
+// g-sensitivity's, from a few repeats' bias spread), as combine.hpp's figures.
+double coverage_factor(const calib::Estimate& e) {
+  return std::isfinite(e.dof)
+             ? calib::student_t_quantile(0.5 + 0.5 * std::erf(std::sqrt(2.0)), e.dof)
+             : 2.0;
+}
+
+json estimate_json(const calib::Estimate& e) {
+  const double k = coverage_factor(e);
   return {{"value", e.value},
           {"std_error", e.std_error},
-          {"expanded_uncertainty", 2.0 * e.std_error},
-          {"coverage_factor_k", 2}};
+          {"expanded_uncertainty", k * e.std_error},
+          {"coverage_factor_k", k}};
 }
 
 json not_determined(const campaign::MisalignmentFigures& m) {
@@ -45,13 +55,13 @@ json misalignment_results_json(const campaign::MisalignmentFigures& m) {
       row_u.push_back(2.0 * c.T_row_std_error(j));
       if (j == c.own_axis) continue;
       angles[c.name][std::string("toward_") + kAxes[j] + "_deg"] =
-          estimate_k2(c.misalignment_deg[std::size_t(j)]);
+          estimate_json(c.misalignment_deg[std::size_t(j)]);
       if (const auto& s = c.g_sensitivity_dps_per_g[std::size_t(j)]) {
-        g[c.name][std::string("along_") + kAxes[j] + "_dps_per_g"] = estimate_k2(*s);
+        g[c.name][std::string("along_") + kAxes[j] + "_dps_per_g"] = estimate_json(*s);
       }
     }
     if (const auto& s = c.g_sensitivity_dps_per_g[std::size_t(c.own_axis)]) {
-      g[c.name][std::string("along_") + kAxes[c.own_axis] + "_dps_per_g"] = estimate_k2(*s);
+      g[c.name][std::string("along_") + kAxes[c.own_axis] + "_dps_per_g"] = estimate_json(*s);
     }
     T.push_back({{"channel", c.name},
                  {"own_axis", kAxes[c.own_axis]},
@@ -80,8 +90,8 @@ json misalignment_truth_json(const campaign::MisalignmentFigures& m) {
             c.misalignment_deg[ax].value, truth_deg, 2.0 * c.misalignment_deg[ax].std_error);
       }
       if (const auto& s = c.g_sensitivity_dps_per_g[ax]) {
-        j[c.name][std::string("g_sensitivity_along_") + kAxes[a] + "_dps_per_g"] =
-            holds_json(s->value, m.truth_g_sensitivity_dps_per_g[i][ax], 2.0 * s->std_error);
+        j[c.name][std::string("g_sensitivity_along_") + kAxes[a] + "_dps_per_g"] = holds_json(
+            s->value, m.truth_g_sensitivity_dps_per_g[i][ax], coverage_factor(*s) * s->std_error);
       }
     }
   }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/calib/distributions.hpp"
 #include "gyrorig/calib/misalignment.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/random.hpp"
@@ -187,6 +188,35 @@ TEST(Misalignment, RefusesBadMountings) {
             "misalignment: channel x is given twice");
   EXPECT_EQ(message_of(m, {{"x", 0}, {"y", 3}, {"z", 2}}),
             "misalignment: channel y: own axis 3 is not 0, 1 or 2");
+  bad = m;
+  bad[5].channels[0].bias_dof = 0.0;
+  EXPECT_EQ(message_of(bad),
+            "misalignment: mounting m5, channel x: the bias' degrees of freedom 0 are not above 0");
+}
+
+// Biases from a few repeats' spread carry their degrees of freedom into the g-sensitivity:
+// Welch-Satterthwaite over b(+u) and b(-u), nu = var^2 / (v+^2 / nu+ + v-^2 / nu-), with K's
+// term known, and a Student's t interval; known biases keep the normal one.
+TEST(Misalignment, TheGSensitivityCarriesTheBiasesDegreesOfFreedom) {
+  const Board b;
+  const double bias_se = 1e-5;
+  auto m = mountings_of(b, kSix, 1e-7, bias_se, nullptr);
+  const auto known = fit_misalignment(m, kChannels);
+  EXPECT_TRUE(std::isinf(known[2].g_sensitivity_dps_per_g[2]->dof));
+  for (auto& mt : m) {
+    for (auto& l : mt.channels) l.bias_dof = 2.0;  // three repeats each
+  }
+  const auto few = fit_misalignment(m, kChannels);
+  const Estimate& g = *few[2].g_sensitivity_dps_per_g[2];  // the z gyro along z: +z and -z
+  const double K = few[2].scale_V_per_dps.value;
+  const double v = bias_se * bias_se / (4.0 * K * K);
+  const double var = g.std_error * g.std_error;  // 2 v + the scale's small term
+  EXPECT_GT(var, 2.0 * v);
+  EXPECT_NEAR(g.dof, var * var / (v * v / 2.0 + v * v / 2.0), 1e-9 * g.dof);
+  EXPECT_NEAR(g.dof, 4.0, 0.05);
+  EXPECT_NEAR(g.ci95_hi - g.value, student_t_quantile(0.975, g.dof) * g.std_error,
+              1e-12 * std::abs(g.value));
+  EXPECT_EQ(g.std_error, known[2].g_sensitivity_dps_per_g[2]->std_error);
 }
 
 }  // namespace

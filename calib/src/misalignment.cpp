@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <string>
 
@@ -22,6 +23,7 @@ constexpr const char* kAxisNames[] = {"x", "y", "z"};
 // A table axis is a unit vector to this, and a mounting is along a board axis when within it:
 // far above rounding, far below any real mounting's deliberate tilt.
 constexpr double kUnitTolerance = 1e-6;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A direction the mountings' normal matrix sees with less than this of its largest
 // eigenvalue (1e-6 of the singular value) is unobservable: its slope would be divided out of
 // noise 1e6 times larger than the others'.
@@ -73,6 +75,10 @@ void check_mountings(const std::vector<Mounting>& mountings,
       check_finite(l.bias_V, at + ": the bias");
       check_positive(l.slope_std_error_V_per_dps, at + ": the slope's standard error");
       check_positive(l.bias_std_error_V, at + ": the bias' standard error");
+      if (!(l.bias_dof > 0.0)) {  // NaN too; infinite is known
+        throw core::InputError(fail(at + ": the bias' degrees of freedom " +
+                                    core::format_number(l.bias_dof) + " are not above 0"));
+      }
     }
   }
 }
@@ -135,21 +141,25 @@ void check_span(const std::vector<Mounting>& mountings) {
            what + " unobservable (mount the table along " + (null.size() == 1 ? "it)" : "each)")));
 }
 
-// The weighted mean of the biases of the mountings along `dir` and its variance; none when
-// no mounting is along it.
-std::optional<std::pair<double, double>> bias_along(const std::vector<Mounting>& mountings,
-                                                    std::size_t channel,
-                                                    const Eigen::Vector3d& dir) {
-  double sw = 0.0, swb = 0.0;
+// The weighted mean of the biases of the mountings along `dir`, its variance 1 / sum w and
+// its Welch-Satterthwaite degrees of freedom (sum w)^2 / sum (w^2 / dof); none when no
+// mounting is along it.
+struct BiasAlong {
+  double mean_V = 0.0, var_V2 = 0.0, dof = 0.0;
+};
+std::optional<BiasAlong> bias_along(const std::vector<Mounting>& mountings, std::size_t channel,
+                                    const Eigen::Vector3d& dir) {
+  double sw = 0.0, swb = 0.0, sw2_dof = 0.0;
   for (const auto& m : mountings) {
     if ((m.table_axis - dir).cwiseAbs().maxCoeff() > kUnitTolerance) continue;
     const ChannelLine& l = m.channels[channel];
     const double w = 1.0 / (l.bias_std_error_V * l.bias_std_error_V);
     sw += w;
     swb += w * l.bias_V;
+    sw2_dof += w * w / l.bias_dof;
   }
   if (sw == 0.0) return std::nullopt;
-  return std::make_pair(swb / sw, 1.0 / sw);
+  return BiasAlong{swb / sw, 1.0 / sw, sw2_dof > 0.0 ? sw * sw / sw2_dof : kInfinity};
 }
 
 constexpr const char* kHow = "the mountings' slope standard errors, first-order propagation";
@@ -185,10 +195,17 @@ void fill_g_sensitivity(ChannelMisalignment& c, const std::vector<Mounting>& mou
     const Eigen::Vector3d e = Eigen::Vector3d::Unit(u);
     const auto up = bias_along(mountings, channel, e), down = bias_along(mountings, channel, -e);
     if (!up || !down) continue;
-    const double g = (up->first - down->first) / (2.0 * K);
-    const double var = (up->second + down->second) / (4.0 * K * K) + g * g * var_K / (K * K);
+    const double g = (up->mean_V - down->mean_V) / (2.0 * K);
+    const double v_up = up->var_V2 / (4.0 * K * K), v_down = down->var_V2 / (4.0 * K * K);
+    const double var = v_up + v_down + g * g * var_K / (K * K);
+    // Welch-Satterthwaite over the two biases (K's term known: the slopes' many samples).
+    const double denominator = v_up * v_up / up->dof + v_down * v_down / down->dof;
+    const double dof = denominator > 0.0 ? var * var / denominator : kInfinity;
     c.g_sensitivity_dps_per_g[std::size_t(u)] =
-        normal_estimate(g, std::sqrt(var), "the mountings' bias standard errors");
+        std::isfinite(dof)
+            ? t_estimate(g, std::sqrt(var), dof,
+                         "the mountings' bias standard errors, Welch-Satterthwaite dof")
+            : normal_estimate(g, std::sqrt(var), "the mountings' bias standard errors");
   }
 }
 

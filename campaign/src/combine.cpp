@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <stdexcept>
 
@@ -14,9 +15,16 @@ namespace {
 const double kNormalLevelOfK2 = std::erf(std::sqrt(2.0));
 }  // namespace
 
+double Combined::dof() const {
+  if (!(std_error_spread > std_error_fit) || count < 2) {
+    return std::numeric_limits<double>::infinity();
+  }
+  return double(count - 1);
+}
+
 double Combined::coverage_factor() const {
-  if (!(std_error_spread > std_error_fit) || count < 2) return 2.0;
-  return calib::student_t_quantile(0.5 + 0.5 * kNormalLevelOfK2, double(count - 1));
+  const double nu = dof();
+  return std::isfinite(nu) ? calib::student_t_quantile(0.5 + 0.5 * kNormalLevelOfK2, nu) : 2.0;
 }
 
 Combined combine(const std::vector<double>& values, const std::vector<double>& std_errors) {

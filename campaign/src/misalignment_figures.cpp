@@ -17,12 +17,12 @@ calib::ChannelLine session_line(const GyroFigures& g, std::size_t session, int s
     if (g.own_sessions[k] != session) continue;
     const TableFigures& f = g.per_session[k];
     return {sign * f.zero_rate_scale_V_per_dps.value, f.zero_rate_scale_V_per_dps.std_error(),
-            f.bias_V.value, f.bias_V.std_error()};
+            f.bias_V.value, f.bias_V.std_error(), f.bias_V.dof()};
   }
   for (const CrossAxis& x : g.cross_axis) {
     if (x.session != session) continue;
     return {sign * x.slope_V_per_dps.value, x.slope_V_per_dps.std_error(), x.bias_V.value,
-            x.bias_V.std_error()};
+            x.bias_V.std_error(), x.bias_V.dof()};
   }
   return {};  // not logged in that session: fit_misalignment refuses the zero error
 }

@@ -6,6 +6,7 @@
 // merit".
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,6 +19,9 @@ namespace gyrorig::calib {
 struct ChannelLine {
   double slope_V_per_dps = 0.0, slope_std_error_V_per_dps = 0.0;
   double bias_V = 0.0, bias_std_error_V = 0.0;
+  // The bias' standard error's degrees of freedom (infinite: known): a few repeats' spread
+  // gives its n - 1, which the g-sensitivity's interval carries (Welch-Satterthwaite).
+  double bias_dof = std::numeric_limits<double>::infinity();
 };
 
 struct Mounting {
@@ -46,7 +50,8 @@ struct ChannelMisalignment {
   Eigen::Vector3d T_row_std_error = Eigen::Vector3d::Zero();
   // atan(t_j) toward each other axis j, in degrees; the own axis' is exactly 0.
   std::array<Estimate, 3> misalignment_deg;
-  // (b(+u) - b(-u)) / (2 g) / K along each board axis u mounted in both signs, (deg/s)/g.
+  // (b(+u) - b(-u)) / (2 g) / K along each board axis u mounted in both signs, (deg/s)/g;
+  // its dof the biases' by Welch-Satterthwaite, its interval Student's t.
   std::array<std::optional<Estimate>, 3> g_sensitivity_dps_per_g;
   // sum of the weighted squared slope residuals, mountings - 3 dof: near its dof when the
   // slopes' standard errors hold all that differs between mountings.

@@ -29,6 +29,8 @@ struct Combined {
   double std_error_spread = 0.0;  // 0 with one estimate
   std::size_t count = 0;
   double std_error() const { return std::max(std_error_fit, std_error_spread); }
+  // The spread's n - 1 where it rules, else infinite (the fits' error taken as known).
+  double dof() const;
   double coverage_factor() const;
   double expanded() const { return coverage_factor() * std_error(); }
 };
