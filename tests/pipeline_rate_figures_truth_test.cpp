@@ -8,6 +8,8 @@
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/units.hpp"
 #include "gyrorig/pipeline/rate_figures_truth.hpp"
+#include "gyrorig/pipeline/rate_table.hpp"
+#include "gyrorig/sim/rate_table.hpp"
 
 namespace gyrorig::pipeline {
 namespace {
@@ -128,6 +130,38 @@ TEST(RateFiguresTruth, RefusesStepsThatCannotGiveTheFigures) {
   std::vector<calib::RateStepWindow> one_side;
   for (double x : {10.0, 20.0, 50.0, 100.0}) one_side.push_back({x, 0.0, 1.0});
   EXPECT_THROW(rate_figures_truth(y_axis(), {0.0, 0.0, 0.0}, one_side), core::InputError);
+}
+
+// The position method's truth against calib::fit_turns on the noiseless as-built transfer
+// sampled over the profile the table commands: the cubic, a large asymmetry and an even
+// (centripetal-like) term all in the output, the latter two cancelling between the moves.
+// The trapezoid's error at 1 kHz on the smooth ramps is below 1e-9 of the scale, the cubic's
+// share k3 r^2 (H + 5R/8)/(H + R) is 1.3e-3 of it: the tolerance, 1e-7 relative, tells them
+// apart by four orders.
+TEST(PositionScaleTruth, IsWhatTheTurnsFitFindsOnTheNoiselessTransfer) {
+  sensors::GyroAxisSpec a = y_axis();
+  a.scale_asymmetry_ppm = 5000.0;
+  sim::RateTableSpec table;
+  table.turns = 2;
+  table.turn_rate_dps = 120.0;
+  table.turn_ramp_s = 1.5;
+  const sim::TableProfile profile = sim::table_profile(table);
+  const double k3 = sensors::cubic_coefficient_per_dps2(a), K = 2.0e-3, h = 2.5e-3;
+  const double dt = 1e-3;
+  const auto n = static_cast<Eigen::Index>(profile.end_s / dt) + 1;
+  Eigen::VectorXd t(n), V(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    t(i) = static_cast<double>(i) * dt;
+    const double x = profile.rate_dps(t(i));
+    V(i) = a.zero_rate_V + K * (x + k3 * x * x * x) * (x >= 0.0 ? 1.0 + h : 1.0 - h) + 1e-8 * x * x;
+  }
+  const RateTableProfile windows = rate_table_profile(profile);
+  const calib::TurnsFit fit =
+      calib::fit_turns(t, V, windows.turns, {{0.0, 0.0, windows.turns.front().t0_s}});
+  const double truth = position_scale_truth_V_per_dps(K, a, table);
+  EXPECT_NEAR(fit.scale_V_per_dps.value / truth - 1.0, 0.0, 1e-7);
+  // The cubic's share, so the test could tell a truth that left it out.
+  EXPECT_GT(truth / K - 1.0, 1e-3);
 }
 
 }  // namespace

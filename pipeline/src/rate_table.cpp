@@ -102,4 +102,13 @@ double line_scale_truth_V_per_dps(double pivot_scale_V_per_dps, const sensors::G
   return sxx > 0.0 ? pivot_scale_V_per_dps * sxy / sxx : pivot_scale_V_per_dps;
 }
 
+double position_scale_truth_V_per_dps(double pivot_scale_V_per_dps,
+                                      const sensors::GyroAxisSpec& axis,
+                                      const sim::RateTableSpec& table) {
+  const double k3 = sensors::cubic_coefficient_per_dps2(axis);
+  const double r = table.turn_rate_dps, ramp = table.turn_ramp_s;
+  const double hold = (360.0 * table.turns - r * ramp) / r;  // as sim's position mode has it
+  return pivot_scale_V_per_dps * (1.0 + k3 * r * r * (hold + 0.625 * ramp) / (hold + ramp));
+}
+
 }  // namespace gyrorig::pipeline

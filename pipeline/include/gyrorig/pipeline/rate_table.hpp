@@ -47,4 +47,15 @@ std::vector<RateTableGyro> calibrate_rate_table(const calib::CalibrationInput& i
 double line_scale_truth_V_per_dps(double pivot_scale_V_per_dps, const sensors::GyroAxisSpec& axis,
                                   const std::vector<calib::RateStepWindow>& steps);
 
+// What the position method (calib::fit_turns over the table's out-and-back moves) finds on
+// the as-built transfer without noise, in the gyro's own rate sign: the two moves' integrals
+// differ by 2 pivot_scale (A + k3 integral of omega^3), since the asymmetry's (1 +- a/2) and
+// every even term (the g-sensitivity's centripetal input, the bias) cancel between moves of
+// equal profile. Over a move of raised-cosine ramps R and hold H at rate r, omega^3
+// integrates to r^3 (H + 5 R / 8) and omega to r (H + R), so the scale is
+// pivot_scale (1 + k3 r^2 (H + 5 R / 8) / (H + R)).
+double position_scale_truth_V_per_dps(double pivot_scale_V_per_dps,
+                                      const sensors::GyroAxisSpec& axis,
+                                      const sim::RateTableSpec& table);
+
 }  // namespace gyrorig::pipeline
