@@ -30,6 +30,12 @@ json session_json(const campaign::Session& s) {
     return j;
   }
   j["mounting"] = mounting_name(s.mounting);
+  if (s.position_mode()) {
+    j["turns"] = s.loaded.table->turns;
+    j["turn_rate_dps"] = s.loaded.table->turn_rate_dps;
+    j["turn_ramp_s"] = s.loaded.table->turn_ramp_s;
+    return j;
+  }
   json rates = json::array();
   for (const auto& step : s.loaded.table->steps) rates.push_back(step.rate_dps);
   j["rates_dps"] = rates;
@@ -101,6 +107,15 @@ json campaign_json(const campaign::CampaignSpec& spec,
     if (t.pendulum) {
       j["release_deg"] = s.release_deg.at(t.id.release);
       j["channels"] = pendulum_trial_json(*t.pendulum);
+    } else if (t.turns) {
+      const campaign::TurnGyroFit& g = *t.turns;
+      j["gyros"][g.channel] = {
+          {"axis", std::string(1, "xyz"[g.axis])},
+          {"method", "turns"},
+          {"scale_V_per_dps", io::estimate_json(g.fit.scale_V_per_dps)},
+          {"bias_V", io::estimate_json(g.fit.bias_V)},
+          {"integral_Vs", g.fit.integral_Vs},
+          {"truth", {{"position_scale_V_per_dps", g.truth_position_scale_V_per_dps}}}};
     } else {
       j["gyros"] = trial_gyros_json(t.table);
     }

@@ -57,6 +57,15 @@ std::string summary(const campaign::CampaignSpec& spec, const campaign::Campaign
         c.bias_V.expanded(), c.nonlinearity_ppm_fs.value, c.nonlinearity_ppm_fs.expanded(),
         c.asymmetry_ppm.value, c.asymmetry_ppm.expanded(), c.repeatability_ppm());
   }
+  for (const auto& g : f.table) {
+    const auto& k = g.position_scale_V_per_dps;
+    if (k.count == 0) continue;
+    out += fmt::format(
+        "  {}: position method K {:.7g} +- {:.2g} V/(deg/s) (k = 2, {:+.0f} ppm from the "
+        "truth), {} trials\n",
+        g.channel, k.value, k.expanded(), 1e6 * (k.value / g.truth_position_scale_V_per_dps - 1.0),
+        k.count);
+  }
   for (const auto& p : f.pendulum) {
     out += fmt::format("  {} {}: Kc {:.7g} +- {:.2g} V/(deg/s) (k = 2)\n", p.channel, p.method,
                        p.combined.value, p.combined.expanded());

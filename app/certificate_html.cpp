@@ -43,6 +43,10 @@ io::ReportSection procedure_section(const json& c) {
   if (p.contains("rate_table_method")) {
     s.paragraphs.push_back("Rate table: " + p["rate_table_method"].get<std::string>() + ".");
   }
+  if (p.contains("rate_table_position_method")) {
+    s.paragraphs.push_back(
+        "Rate table, position mode: " + p["rate_table_position_method"].get<std::string>() + ".");
+  }
   if (p.contains("pendulum_method")) {
     s.paragraphs.push_back("Pendulum: " + p["pendulum_method"].get<std::string>() + ".");
   }
@@ -68,8 +72,13 @@ io::ReportSection procedure_section(const json& c) {
   for (const auto& e : p["sessions"]) {
     const bool table = e["rig"] == "rate_table";
     std::string list;
-    for (const auto& v : table ? e["rates_dps"] : e["release_deg"]) {
-      list += (list.empty() ? "" : ", ") + num(v, "{:g}");
+    if (e.contains("turns")) {
+      list = std::to_string(e["turns"].get<int>()) + " turns each way at ±" +
+             num(e["turn_rate_dps"], "{:g}");
+    } else {
+      for (const auto& v : table ? e["rates_dps"] : e["release_deg"]) {
+        list += (list.empty() ? "" : ", ") + num(v, "{:g}");
+      }
     }
     t.rows.push_back({e["name"], e["rig"], table ? e["mounting"] : e["scene"],
                       std::to_string(e["repeats"].get<int>()), list});
@@ -147,6 +156,10 @@ io::ReportSection results_section(const json& c) {
                         num(g["repeatability_ppm"]["value"], "{:.1f}"), "–",
                         std::to_string(g["repeatability_ppm"]["dof"].get<int>()) + " dof"});
     }
+    if (g.contains("position_scale_V_per_dps")) {
+      t.rows.push_back(
+          row(ch, "position method's scale factor (V/(°/s))", g["position_scale_V_per_dps"]));
+    }
     for (const auto& x : g["cross_axis"]) {
       t.rows.push_back(row(ch,
                            "cross-axis slope in " + x["session"].get<std::string>() + " (V/(°/s))",
@@ -189,9 +202,9 @@ io::ReportSection truth_section(const json& c) {
   const json table = c["against_truth"].value("rate_table", json::object());
   const json pendulum = c["against_truth"].value("pendulum", json::object());
   for (const auto& [ch, g] : table.items()) {
-    for (const char* k :
-         {"scale_factor_V_per_dps", "bias_V", "zero_rate_scale_V_per_dps", "nonlinearity_ppm_fs",
-          "asymmetry_ppm", "angle_random_walk_deg_per_rth", "bias_instability_dps"}) {
+    for (const char* k : {"scale_factor_V_per_dps", "bias_V", "zero_rate_scale_V_per_dps",
+                          "nonlinearity_ppm_fs", "asymmetry_ppm", "angle_random_walk_deg_per_rth",
+                          "bias_instability_dps", "position_scale_V_per_dps"}) {
       if (g.contains(k)) add(ch, k, g[k]);
     }
     for (const auto& x : g["cross_axis"])

@@ -54,11 +54,18 @@ json procedure_json(const campaign::CampaignSpec& spec) {
       for (const auto& [axis, text] : enum_names(s.mounting)) {
         if (axis == s.mounting) j["mounting"] = text;
       }
-      json rates = json::array();
-      for (const auto& st : s.loaded.table->steps) rates.push_back(st.rate_dps);
-      j["rates_dps"] = rates;
-      j["dwell_s"] = s.loaded.table->steps.front().dwell_s;
-      j["settle_s"] = s.loaded.table->settle_s;
+      const sim::RateTableSpec& t = *s.loaded.table;
+      if (s.position_mode()) {
+        j["turns"] = t.turns;
+        j["turn_rate_dps"] = t.turn_rate_dps;
+        j["turn_ramp_s"] = t.turn_ramp_s;
+      } else {
+        json rates = json::array();
+        for (const auto& st : t.steps) rates.push_back(st.rate_dps);
+        j["rates_dps"] = rates;
+        j["dwell_s"] = t.steps.front().dwell_s;
+        j["settle_s"] = t.settle_s;
+      }
     } else {
       j["scene"] = fs::path(s.scene).filename().string();
       j["release_deg"] = s.release_deg;
@@ -77,13 +84,24 @@ json procedure_json(const campaign::CampaignSpec& spec) {
               {"adc_bits", sc.sensors.logger.adc_bits}}},
             {"software", std::string("gyrorig ") + core::kVersion}};
   // Each rig's method only where the campaign has a session of it.
-  if (first_of(spec, campaign::Rig::kRateTable)) {
+  bool steps = false, turns = false;
+  for (const auto& s : spec.sessions) {
+    steps = steps || (s.rig == campaign::Rig::kRateTable && !s.position_mode());
+    turns = turns || s.position_mode();
+  }
+  if (steps) {
     j["rate_table_method"] =
         "IEEE Std 952 rate-transfer test: the mean output over each step's stable window, "
         "the least-squares line over the ± rates (scale factor and bias), the cubic over "
         "them in the gyro's own rate (its zero-rate scale, the nonlinearity as its largest "
         "departure from its line in ppm of full-scale output) and the lines over each "
         "sign's rates (the asymmetry (K+ - K-) / K)";
+  }
+  if (turns) {
+    j["rate_table_position_method"] =
+        "the position method: the output's integral over N whole turns out and back against "
+        "360 N degrees (scale factor and bias from the two moves), free of the table's rate "
+        "error; the rate-step figures are not made from these sessions";
   }
   if (first_of(spec, campaign::Rig::kPendulum)) {
     j["pendulum_method"] = "the compound pendulum's estimators (Tee et al.'s included)";
@@ -156,6 +174,12 @@ json table_results(const campaign::CampaignSpec& spec, const campaign::GyroFigur
     }
     j["per_session"] = per;
   }
+  if (g.position_scale_V_per_dps.count > 0) {
+    j["position_scale_V_per_dps"] = combined_json(g.position_scale_V_per_dps);
+    json names = json::array();
+    for (std::size_t s : g.position_sessions) names.push_back(spec.sessions[s].name);
+    j["position_scale_V_per_dps"]["sessions"] = names;
+  }
   json cross = json::array();
   for (const auto& x : g.cross_axis) {
     json e = {{"session", spec.sessions[x.session].name},
@@ -193,6 +217,11 @@ json against_truth(const campaign::CampaignSpec& spec, const campaign::CampaignF
             against(c.angle_random_walk_deg_per_rth, c.truth_angle_random_walk_deg_per_rth);
         e["bias_instability_dps"] = against(c.bias_instability_dps, c.truth_bias_instability_dps);
       }
+    }
+    if (g.position_scale_V_per_dps.count > 0) {
+      e["position_scale_V_per_dps"] =
+          holds_json(g.position_scale_V_per_dps.value, g.truth_position_scale_V_per_dps,
+                     g.position_scale_V_per_dps.expanded());
     }
     json cross = json::array();
     for (const auto& x : g.cross_axis) {

@@ -140,5 +140,45 @@ TEST(AppCampaign, RefusesBadInputWritingNothing) {
   EXPECT_EQ(s.status, 2);
 }
 
+// Position-mode sessions: the position method named in the procedure, its scale in the
+// results and against its truth, in both files; a campaign of turns alone runs too.
+TEST(AppCampaign, ThePositionMethodsRowsInTheCertificate) {
+  TempDir dir("app_campaign_turns");
+  const std::string file = testing::write_campaign(dir, testing::steps_and_turns());
+  const fs::path out = dir.path() / "out";
+  const auto r = test::run_cli_captured({"campaign", file, "--out", out.string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const json c = json::parse(read_text(out / "certificate.json"));
+  EXPECT_TRUE(c["procedure"].contains("rate_table_position_method"));
+  EXPECT_EQ(c["procedure"]["sessions"][1]["turns"], 2);
+  EXPECT_EQ(c["procedure"]["sessions"][1]["turn_rate_dps"], 120.0);
+  const json& y = c["results"]["rate_table"]["idg300_gyro_y"];
+  ASSERT_TRUE(y.contains("position_scale_V_per_dps"));
+  EXPECT_EQ(y["position_scale_V_per_dps"]["estimates"], 4);
+  EXPECT_EQ(y["position_scale_V_per_dps"]["sessions"], (json{"y_turns", "y_turns_down"}));
+  const json& t = c["against_truth"]["rate_table"]["idg300_gyro_y"]["position_scale_V_per_dps"];
+  EXPECT_EQ(t["value"], y["position_scale_V_per_dps"]["value"]);
+  EXPECT_GT(t["as_built"].get<double>(), 0.0);
+  const std::string html = read_text(out / "certificate.html");
+  EXPECT_NE(html.find("position method&#39;s scale factor"), std::string::npos);
+  EXPECT_NE(html.find("2 turns each way at ±120"), std::string::npos);
+  EXPECT_NE(html.find("position_scale_V_per_dps</td>"), std::string::npos);
+
+  const std::string alone = testing::write_campaign(
+      dir, "sessions:\n  - {name: t, rig: rate_table, mounting: y, turns: 2, turn_ramp_s: 1}\n",
+      "alone.yaml");
+  const fs::path out2 = dir.path() / "out2";
+  const auto a = test::run_cli_captured({"campaign", alone, "--out", out2.string()});
+  ASSERT_EQ(a.status, 0) << a.err;
+  const json c2 = json::parse(read_text(out2 / "certificate.json"));
+  const json& y2 = c2["results"]["rate_table"]["idg300_gyro_y"];
+  EXPECT_TRUE(y2.contains("position_scale_V_per_dps"));
+  EXPECT_FALSE(y2.contains("scale_factor_V_per_dps"));
+  EXPECT_FALSE(c2["procedure"].contains("rate_table_method"));  // no rate steps run
+  EXPECT_TRUE(c2["procedure"].contains("rate_table_position_method"));
+  EXPECT_NE(read_text(out2 / "certificate.html").find("Rate table, position mode: "),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace gyrorig::app

@@ -72,7 +72,7 @@ TEST(CampaignFile, RefusesBadKeysNamesAndCounts) {
   EXPECT_EQ(refusal(dir, "sessions:\n  - {name: a, rig: rate_table, wobble: 1}\n"),
             file +
                 ":6: sessions[0].wobble: unknown key (expected one of: mounting, name, "
-                "release_deg, repeats, rig, scene, steps)");
+                "release_deg, repeats, rig, scene, steps, turn_ramp_s, turn_rate_dps, turns)");
   EXPECT_NE(refusal(dir, "sessions:\n  - {name: a, rig: rate_table, steps: [{rate_dps: .nan}]}\n")
                 .find(file + ":6: sessions[0].steps[0].rate_dps: must be a finite number"),
             std::string::npos);
@@ -163,6 +163,67 @@ TEST(CampaignFile, MountingsMustDetermineTheMatrixOrKeepToOneAxis) {
                 "with mounting z or -z, or keep to one axis (either sign)");
   // One axis, both signs: a single-axis campaign.
   EXPECT_EQ(read_campaign_file(write_campaign(dir, testing::two_mountings())).sessions.size(), 2u);
+}
+
+TEST(CampaignFile, PositionModeSessionsTurnTheirKeysIntoTheScenes) {
+  TempDir dir("campaign_turns");
+  const CampaignSpec spec = read_campaign_file(write_campaign(dir, testing::steps_and_turns()));
+  ASSERT_EQ(spec.sessions.size(), 3u);
+  EXPECT_FALSE(spec.sessions[0].position_mode());
+  const Session& t = spec.sessions[2];
+  EXPECT_TRUE(t.position_mode());
+  EXPECT_EQ(t.overrides(),
+            (std::vector<std::string>{"rig.sensitive_axis=-y", "rig.steps=[]", "rig.turns=2",
+                                      "rig.turn_rate_dps=120", "rig.turn_ramp_s=1"}));
+  // The base scene's steps are gone: the loaded scene is in position mode.
+  EXPECT_TRUE(t.loaded.table->steps.empty());
+  EXPECT_EQ(t.loaded.table->turns, 2);
+  EXPECT_EQ(t.loaded.table->turn_rate_dps, 120.0);
+  EXPECT_EQ(t.loaded.table->turn_ramp_s, 1.0);
+  EXPECT_EQ(t.loaded.table->sensitive_axis, sim::TableAxis::kMinusY);
+  // Position-mode sessions do not count toward the matrix's mountings: x in turns beside y
+  // in steps is not refused as an x-and-y-only campaign.
+  EXPECT_NO_THROW(read_campaign_file(write_campaign(
+      dir, testing::two_mountings() + "  - {name: x_turns, rig: rate_table, mounting: x, "
+                                      "turns: 3}\n")));
+}
+
+TEST(CampaignFile, RefusesBadPositionModeKeys) {
+  TempDir dir("campaign_turn_refusals");
+  const std::string file = (dir.path() / "c.yaml").string();
+  const auto session = [](const std::string& keys) {
+    return "sessions:\n  - {name: a, rig: rate_table, " + keys + "}\n";
+  };
+  EXPECT_EQ(refusal(dir, session("turns: 2, steps: [{rate_dps: 10}, {rate_dps: -10}]")),
+            file +
+                ":6: sessions[0].turns: give either steps (rate mode) or turns (position "
+                "mode), not both");
+  EXPECT_EQ(refusal(dir, session("turns: 0")),
+            file + ":6: sessions[0].turns: must be between 1 and 100, got 0");
+  EXPECT_EQ(refusal(dir, session("turns: 101")),
+            file + ":6: sessions[0].turns: must be between 1 and 100, got 101");
+  EXPECT_NE(refusal(dir, session("turns: 1.5")).find(file + ":6: sessions[0].turns: "),
+            std::string::npos);
+  EXPECT_EQ(refusal(dir, session("turns: 2, turn_rate_dps: -60")),
+            file + ":6: sessions[0].turn_rate_dps: must be above 0 and at most 5000");
+  EXPECT_EQ(refusal(dir, session("turns: 2, turn_ramp_s: 0")),
+            file + ":6: sessions[0].turn_ramp_s: must be above 0 and at most 600");
+  EXPECT_NE(refusal(dir, session("turns: 2, turn_rate_dps: .nan")).find("turn_rate_dps"),
+            std::string::npos);
+  EXPECT_EQ(refusal(dir, session("turn_rate_dps: 60")),
+            file +
+                ":6: sessions[0].turn_rate_dps: is a key of position mode; give the session "
+                "`turns` (whole turns each way)");
+  EXPECT_EQ(refusal(dir, session("turns: 1, turn_rate_dps: 400, turn_ramp_s: 2")),
+            file +
+                ":6: sessions[0].turns: 1 turns (360°) are no longer than their two ramps "
+                "cover (800° at turn_rate_dps 400 and turn_ramp_s 2): give more turns or a "
+                "shorter ramp");
+  EXPECT_EQ(refusal(dir, "sessions:\n  - {name: p, rig: pendulum, scene: " +
+                             testing::shipped_scene("paper_idg300.yaml") + ", turns: 2}\n"),
+            file +
+                ":6: sessions[0].turns: is a key of the rate table's sessions; a pendulum's "
+                "mounting is its scene's (rig.imu), give that scene with `scene:`");
 }
 
 }  // namespace

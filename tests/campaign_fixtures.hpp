@@ -36,6 +36,16 @@ inline std::string six_mountings() {
   return body;
 }
 
+// The Y gyro's short steps up the table's axis beside two position-mode sessions (2 turns
+// each way at 120 deg/s, up and down the axis): the position method's trials.
+inline std::string steps_and_turns() {
+  return std::string("sessions:\n  - {name: y_up, rig: rate_table, mounting: y, steps: ") +
+         kShortSteps +
+         "}\n  - {name: y_turns, rig: rate_table, mounting: y, turns: 2, turn_rate_dps: 120, "
+         "turn_ramp_s: 1}\n  - {name: y_turns_down, rig: rate_table, mounting: -y, turns: 2, "
+         "turn_rate_dps: 120, turn_ramp_s: 1}\n";
+}
+
 // Writes DIR/NAME: the header, the base (the shipped rate-table scene), seed and repeats,
 // then `body` (the sessions, and anything a test adds).
 inline std::string write_campaign(const TempDir& dir, const std::string& body,

@@ -5,6 +5,10 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
 
 #include "campaign_fixtures.hpp"
 #include "gyrorig/campaign/combine.hpp"
@@ -161,6 +165,65 @@ TEST(RunCampaign, SixMountingsGiveTheMisalignmentAgainstItsTruth) {
       EXPECT_LE(std::abs(g->value - truth), 2.0 * g->std_error) << c.name << " g along " << u;
     }
   }
+}
+
+// The position method on a table whose rate is off by 2000 ppm rms (slow, seeded): the same
+// seeds on a table without rate error give the gyro the same noise, so the change of each
+// trial's scale is what the rate error does to it. The rate-step line moves by hundreds of
+// ppm (the 3 s windows average the slow error only partly: 316 to 3898 ppm over five seeds
+// measured), the integral over whole turns barely (at most 38 ppm over the same five seeds:
+// what the moves' changed timing does to the drifting bias), and the combined position scale
+// keeps its truth within its k = 2 interval. Were the position scale made from the steps, it
+// would move with the line and fail the second bound by a factor of five at least.
+TEST(RunCampaign, ThePositionMethodIsFreeOfTheTablesRateError) {
+  TempDir dir("campaign_turns");
+  const auto scene_with = [&](double ppm) {
+    std::ifstream in(testing::shipped_scene("rate_table_idg300.yaml"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string key = "rate_stability_ppm: 10 ";
+    const auto at = text.find(key);
+    EXPECT_NE(at, std::string::npos);
+    text.replace(at, key.size(), fmt::format("rate_stability_ppm: {:g} ", ppm));
+    const auto path = dir.path() / fmt::format("table_{:g}.yaml", ppm);
+    std::ofstream(path) << text;
+    return path.string();
+  };
+  const auto run = [&](double ppm) {
+    CampaignSpec spec = read_campaign_file(
+        testing::write_campaign(dir, testing::steps_and_turns(), fmt::format("c{:g}.yaml", ppm)));
+    // The sessions' scene is the base: swap in the table with this rate stability.
+    for (auto& s : spec.sessions) s.scene = scene_with(ppm);
+    return run_campaign(spec);
+  };
+  const std::vector<TrialOutcome> still = run(0.0), drifting = run(2000.0);
+  double line_shift = 0.0, turns_shift = 0.0;
+  for (std::size_t i = 0; i < still.size(); ++i) {
+    if (still[i].turns) {
+      turns_shift = std::max(turns_shift, std::abs(drifting[i].turns->own_scale_V_per_dps /
+                                                       still[i].turns->own_scale_V_per_dps -
+                                                   1.0));
+    } else {
+      const auto& a = still[i].table.at(1).fit.scale_V_per_dps.value;
+      const auto& b = drifting[i].table.at(1).fit.scale_V_per_dps.value;
+      line_shift += std::abs(b / a - 1.0) / 2.0;  // the two repeats' mean
+    }
+  }
+  EXPECT_GT(line_shift, 300e-6);
+  EXPECT_LT(turns_shift, 60e-6);
+  TempDir again("campaign_turns_spec");
+  CampaignSpec spec =
+      read_campaign_file(testing::write_campaign(again, testing::steps_and_turns()));
+  for (auto& s : spec.sessions) s.scene = scene_with(2000.0);
+  const CampaignFigures f = combine_campaign(spec, drifting);
+  const GyroFigures& y = f.table.at(1);
+  EXPECT_EQ(y.channel, "idg300_gyro_y");
+  EXPECT_EQ(y.position_scale_V_per_dps.count, 4u);
+  EXPECT_EQ(y.position_sessions, (std::vector<std::size_t>{1, 2}));
+  EXPECT_LE(std::abs(y.position_scale_V_per_dps.value - y.truth_position_scale_V_per_dps),
+            y.position_scale_V_per_dps.expanded());
+  // The rate-step figures come from the step session's two trials only.
+  EXPECT_EQ(y.combined.trials.size(), 2u);
+  EXPECT_EQ(y.combined.asymmetry_ppm.count, 2u);
 }
 
 }  // namespace

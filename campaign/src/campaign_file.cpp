@@ -42,6 +42,12 @@ std::vector<std::string> Session::overrides(std::size_t release) const {
     }
     out.push_back("rig.steps=[" + list + "]");
   }
+  if (turns) {
+    out.push_back("rig.steps=[]");
+    out.push_back(fmt::format("rig.turns={}", *turns));
+  }
+  if (turn_rate_dps) out.push_back(fmt::format("rig.turn_rate_dps={:.17g}", *turn_rate_dps));
+  if (turn_ramp_s) out.push_back(fmt::format("rig.turn_ramp_s={:.17g}", *turn_ramp_s));
   return out;
 }
 

@@ -241,6 +241,28 @@ GyroFigures gyro_figures(const CampaignSpec& spec, const std::vector<TrialOutcom
   return g;
 }
 
+// The position-mode trials of the gyro, weighted by their session's pooled fit error as the
+// line is (the trials of a session share their moves and so their true error).
+void position_figures(const std::vector<TrialOutcome>& outcomes, GyroFigures& g) {
+  std::vector<double> k;
+  std::vector<calib::Estimate> ks;
+  std::vector<std::size_t> sessions;
+  for (const auto& t : outcomes) {
+    if (!t.turns || t.turns->channel != g.channel) continue;
+    k.push_back(t.turns->own_scale_V_per_dps);
+    ks.push_back(t.turns->fit.scale_V_per_dps);
+    sessions.push_back(t.id.session);
+    g.truth_position_scale_V_per_dps += t.turns->truth_position_scale_V_per_dps;
+    if (std::find(g.position_sessions.begin(), g.position_sessions.end(), t.id.session) ==
+        g.position_sessions.end()) {
+      g.position_sessions.push_back(t.id.session);
+    }
+  }
+  if (k.empty()) return;
+  g.truth_position_scale_V_per_dps /= static_cast<double>(k.size());
+  g.position_scale_V_per_dps = combine(k, pooled_in_sessions(ks, sessions));
+}
+
 // Kc's standard error from its 95 % interval; none when the method gives no interval.
 double std_error_of(const pipeline::MethodComparison& m) {
   return (m.ci95_hi_V_per_dps - m.ci95_lo_V_per_dps) / (2.0 * 1.959963984540054);
@@ -302,6 +324,19 @@ CampaignFigures combine_campaign(const CampaignSpec& spec,
       if (!seen) f.table.push_back(gyro_figures(spec, outcomes, g));
     }
   }
+  for (const auto& t : outcomes) {  // a gyro only position-mode sessions have along the table
+    if (!t.turns) continue;
+    const bool seen = std::any_of(f.table.begin(), f.table.end(), [&](const GyroFigures& x) {
+      return x.channel == t.turns->channel;
+    });
+    if (!seen) {
+      GyroFigures g;
+      g.channel = t.turns->channel;
+      g.axis = t.turns->axis;
+      f.table.push_back(std::move(g));
+    }
+  }
+  for (auto& g : f.table) position_figures(outcomes, g);
   f.pendulum = pendulum_figures(outcomes);
   if (!f.table.empty()) f.misalignment = misalignment_figures(spec, outcomes, f.table);
   return f;

@@ -90,6 +90,33 @@ std::vector<TableGyroFit> table_trial(const Session& session, const batch::CaseS
   return out;
 }
 
+TurnGyroFit turns_trial(const Session& session, const batch::CaseSeeds& seeds) {
+  const scene::Scene sc = session_scene(session, 0, {seed_override(seeds)});
+  const auto physics = pipeline::simulate_physics(sc);
+  const pipeline::SensorsResult sensors = pipeline::record_sensors(sc, physics->motion, sc.seed);
+  const int along = sim::table_axis_index(sc.table->sensitive_axis);
+  const int sign = sim::table_axis_sign(sc.table->sensitive_axis);
+  for (const io::GyroTruth& t : sensors.gyro_truth) {
+    const auto& axis = sc.sensors.board.gyro.axes.at(static_cast<std::size_t>(t.index));
+    if (axis.sense_axis != along) continue;
+    io::InputMapping m;
+    m.gyros.push_back({t.name, t.name + "_V", {}, {}, {}, {}, {}});
+    const pipeline::LoadedInputs li =
+        pipeline::calibration_inputs(pipeline::lab_recording(sc, sensors), m);
+    const auto gyros = pipeline::calibrate_rate_table(
+        li.input, pipeline::rate_table_profile(sim::table_profile(*sc.table)));
+    TurnGyroFit f;
+    f.channel = t.name;
+    f.axis = along;
+    f.fit = *gyros.at(0).turns;
+    f.own_scale_V_per_dps = sign * f.fit.scale_V_per_dps.value;
+    f.truth_position_scale_V_per_dps =
+        pipeline::position_scale_truth_V_per_dps(sign * t.pivot_scale_V_per_dps, axis, *sc.table);
+    return f;
+  }
+  throw core::InputError("the board logs no gyro along the table's axis");
+}
+
 pipeline::TruthComparison pendulum_trial(const CampaignSpec& spec, const Session& session,
                                          std::size_t release, const batch::CaseSeeds& seeds,
                                          pipeline::PhysicsCache* cache) {
@@ -107,7 +134,9 @@ TrialOutcome run_one(const CampaignSpec& spec, const TrialId& id, pipeline::Phys
   out.id = id;
   out.seeds = batch::case_seeds(spec.seed, id.index);
   try {
-    if (s.rig == Rig::kRateTable) {
+    if (s.position_mode()) {
+      out.turns = turns_trial(s, out.seeds);
+    } else if (s.rig == Rig::kRateTable) {
       out.table = table_trial(s, out.seeds);
     } else {
       out.pendulum = pendulum_trial(spec, s, id.release, out.seeds, cache);

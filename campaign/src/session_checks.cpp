@@ -57,7 +57,8 @@ std::vector<double> read_releases(const YAML::Node& list, const std::string& fil
 // What a rig's keys mean on the other rig is nothing: refused, so a typo is not silently lost.
 void refuse_other_rigs_keys(const YAML::Node& n, const std::string& file, const std::string& key,
                             Rig rig) {
-  const std::set<std::string> table_only = {"mounting", "steps"};
+  const std::set<std::string> table_only = {"mounting", "steps", "turns", "turn_rate_dps",
+                                            "turn_ramp_s"};
   for (const auto& k : rig == Rig::kPendulum ? table_only : std::set<std::string>{"release_deg"}) {
     if (n[k]) {
       fail_at(n[k], file, key + "." + k,
@@ -73,13 +74,7 @@ void refuse_other_rigs_keys(const YAML::Node& n, const std::string& file, const 
 // checked here to name the campaign file's line, before the scene's reader would name its own.
 void check_stable_windows(const YAML::Node& n, const std::string& file, const std::string& key,
                           const Session& s, const sim::RateTableSpec& t) {
-  if (!s.steps) {
-    if (!t.steps.empty()) return;  // the scene's own steps passed its reader's check
-    fail_at(n, file, key + ".steps",
-            "the scene " + s.scene +
-                " runs the table in position mode (turns); a campaign "
-                "calibrates by rate steps: give the session its steps");
-  }
+  if (!s.steps) return;  // the scene's own steps passed its reader's check
   for (std::size_t i = 0; i < s.steps->size(); ++i) {
     const double dwell = (*s.steps)[i].dwell_s;
     if (dwell > 2.0 * t.settle_s) continue;
@@ -90,6 +85,52 @@ void check_stable_windows(const YAML::Node& n, const std::string& file, const st
                         "rig.settle_s = {:g} s at each end of a dwell, so it must be above {:g} s",
                         dwell, t.settle_s, 2.0 * t.settle_s));
   }
+}
+
+// Position mode's keys, each refused with its line; `turns` and `steps` are either-or.
+void read_turns(const YAML::Node& n, const std::string& file, const std::string& key, Session& s) {
+  if (n["turns"]) {
+    if (n["steps"]) {
+      fail_at(n["turns"], file, key + ".turns",
+              "give either steps (rate mode) or turns (position mode), not both");
+    }
+    s.turns = static_cast<int>(d::whole_number(n["turns"], file, key + ".turns", 1, kMaxTurns));
+  }
+  const auto positive = [&](const char* name, double max) {
+    const double v = d::finite_number(n[name], file, key + "." + name);
+    if (!(v > 0.0) || v > max) {
+      fail_at(n[name], file, key + "." + name,
+              fmt::format("must be above 0 and at most {:g}", max));
+    }
+    return v;
+  };
+  // The scene's own bounds (sim/rate_table_spec.hpp).
+  if (n["turn_rate_dps"]) s.turn_rate_dps = positive("turn_rate_dps", 5000.0);
+  if (n["turn_ramp_s"]) s.turn_ramp_s = positive("turn_ramp_s", 600.0);
+}
+
+// A session in position mode (its `turns`, or a position-mode scene and no steps given) must
+// turn more than its two ramps cover; a rate-mode session takes no turn keys.
+void check_turns(const YAML::Node& n, const std::string& file, const std::string& key, Session& s,
+                 const sim::RateTableSpec& t) {
+  if (!s.turns && !s.steps && t.steps.empty()) s.turns = t.turns;
+  if (!s.turns) {
+    for (const char* k : {"turn_rate_dps", "turn_ramp_s"}) {
+      if (n[k]) {
+        fail_at(n[k], file, key + "." + k,
+                "is a key of position mode; give the session `turns` (whole turns each way)");
+      }
+    }
+    return;
+  }
+  const double rate = s.turn_rate_dps.value_or(t.turn_rate_dps);
+  const double ramp = s.turn_ramp_s.value_or(t.turn_ramp_s);
+  if (360.0 * *s.turns > rate * ramp) return;
+  const YAML::Node at = n["turns"] ? n["turns"] : n;
+  fail_at(at, file, key + ".turns",
+          fmt::format("{} turns ({:g}°) are no longer than their two ramps cover ({:g}° at "
+                      "turn_rate_dps {:g} and turn_ramp_s {:g}): give more turns or a shorter ramp",
+                      *s.turns, 360.0 * *s.turns, rate * ramp, rate, ramp));
 }
 
 Rig read_rig(const YAML::Node& n, const std::string& file, const std::string& key) {
@@ -123,7 +164,10 @@ void load_session_scene(const YAML::Node& n, const std::string& file, const std:
                       plain.table ? "rate table" : "pendulum", to_string(s.rig), to_string(s.rig)));
     }
     if (plain.table && !n["mounting"]) s.mounting = plain.table->sensitive_axis;
-    if (plain.table) check_stable_windows(n, file, key, s, *plain.table);
+    if (plain.table) {
+      check_stable_windows(n, file, key, s, *plain.table);
+      check_turns(n, file, key, s, *plain.table);
+    }
     s.loaded = session_scene(s, 0);
   } catch (const core::InputError& e) {
     if (e.where().file == file) throw;
@@ -137,7 +181,8 @@ Session read_session(const YAML::Node& n, const std::string& key, const Campaign
                      const fs::path& folder) {
   const std::string& file = spec.file;
   d::only_keys(n, file, key,
-               {"name", "rig", "scene", "repeats", "mounting", "steps", "release_deg"});
+               {"name", "rig", "scene", "repeats", "mounting", "steps", "turns", "turn_rate_dps",
+                "turn_ramp_s", "release_deg"});
   Session s;
   s.line = n.Mark().line + 1;
   if (!n["name"]) fail_at(n, file, key + ".name", "required key is missing");
@@ -161,6 +206,7 @@ Session read_session(const YAML::Node& n, const std::string& key, const Campaign
         d::whole_number(n["repeats"], file, key + ".repeats", 1, kMaxRepeats));
   }
   if (n["steps"]) s.steps = read_steps(n["steps"], file, key + ".steps");
+  if (s.rig == Rig::kRateTable) read_turns(n, file, key, s);
   if (n["release_deg"]) s.release_deg = read_releases(n["release_deg"], file, key + ".release_deg");
   if (n["mounting"]) s.mounting = read_mounting(n["mounting"], file, key + ".mounting");
   load_session_scene(n, file, key, s);
@@ -173,7 +219,9 @@ Session read_session(const YAML::Node& n, const std::string& key, const Campaign
 void check_matrix_observable(const YAML::Node& sessions, const CampaignSpec& spec) {
   std::set<int> axes;
   for (const auto& s : spec.sessions) {
-    if (s.rig == Rig::kRateTable) axes.insert(sim::table_axis_index(s.mounting));
+    // A position-mode session gives its gyro's position scale only (run_campaign.hpp).
+    if (s.rig == Rig::kRateTable && !s.position_mode())
+      axes.insert(sim::table_axis_index(s.mounting));
   }
   if (axes.size() < 2 || axes.size() == 3) return;
   std::string given, missing;

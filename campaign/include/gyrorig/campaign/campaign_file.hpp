@@ -8,6 +8,7 @@
 //   sessions:
 //     - {name: y_up, rig: rate_table, mounting: y}        # steps: the scene's unless given
 //     - {name: y_down, rig: rate_table, mounting: -y, repeats: 2, steps: [{rate_dps: 10}, ...]}
+//     - {name: y_turns, rig: rate_table, mounting: y, turns: 3, turn_rate_dps: 90}  # position
 //     - {name: yr, rig: pendulum, scene: ../paper_idg500.yaml, release_deg: [-30, -40]}
 //   calibrate: {zero_rate_scale: true}   # optional: the pendulum sessions' calibration
 //
@@ -34,6 +35,7 @@ inline constexpr std::size_t kMaxRepeats = 100;
 inline constexpr std::size_t kMaxSessions = 100;
 inline constexpr std::size_t kMaxReleases = 20;
 inline constexpr std::size_t kMaxSteps = 200;
+inline constexpr int kMaxTurns = 100;             // whole turns each way of a position-mode session
 inline constexpr std::size_t kMaxTrials = 10000;  // sessions x repeats x releases
 
 struct Session {
@@ -46,6 +48,11 @@ struct Session {
   // (given, or the scene's).
   sim::TableAxis mounting = sim::TableAxis::kZ;
   std::optional<std::vector<sim::RateStep>> steps;
+  // Or position mode: whole turns each way (given, or the scene's when it is in position mode
+  // and the session gives no steps), with the turn rate and ramp given or the scene's.
+  std::optional<int> turns;
+  std::optional<double> turn_rate_dps, turn_ramp_s;
+  bool position_mode() const { return rig == Rig::kRateTable && turns.has_value(); }
   // The pendulum: the release angles (given, or the scene's one).
   std::vector<double> release_deg;
   scene::Scene loaded;  // the scene with the session applied (its seed the scene's)

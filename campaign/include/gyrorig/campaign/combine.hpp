@@ -3,7 +3,8 @@
 // The table: the sessions whose mounting puts the gyro's own axis along the table's give its
 // line scale and bias (weighted over repeats and both signs of mounting), its nonlinearity and
 // its repeatability; every other table session gives its cross-axis slope, the input of the
-// misalignment matrix. The pendulum: each session's Kc per method, and combined.
+// misalignment matrix; a position-mode session gives its own-axis gyro's position scale only
+// (none of the rate-step figures). The pendulum: each session's Kc per method, and combined.
 #include <algorithm>
 #include <cstddef>
 #include <string>
@@ -74,6 +75,12 @@ struct GyroFigures {
   std::vector<TableFigures> per_session;  // one per own session, in the same order
   TableFigures combined;                  // over every own session (empty trials: none)
   std::vector<CrossAxis> cross_axis;
+  // The position method's scale (position-mode sessions along the gyro's axis), in the board's
+  // own +axis sign, weighted over its trials as the line's scale is; count 0 without such a
+  // session. The truth: the trials' mean of TurnGyroFit's.
+  std::vector<std::size_t> position_sessions;
+  Combined position_scale_V_per_dps;
+  double truth_position_scale_V_per_dps = 0.0;
 };
 
 struct PendulumMethod {  // one channel's Kc by one method

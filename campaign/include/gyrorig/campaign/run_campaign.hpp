@@ -46,10 +46,25 @@ struct TableGyroFit {
   pipeline::RateFiguresTruth truth_axis;
 };
 
+// The gyro along the table's axis in a position-mode trial: the integral over whole turns
+// against 360 N (calib::fit_turns, as `calibrate` of such a recording fits it). The other
+// gyros are not fitted: the misalignment matrix is made from the rate-step lines with their
+// zero-rate outputs per mounting, and a slope by another method is kept out of it.
+struct TurnGyroFit {
+  std::string channel;
+  int axis = 0;
+  calib::TurnsFit fit;  // against the table's angle
+  // The scale in the board's own +axis sign (the mounting's taken out) and what the method
+  // finds on the as-built transfer without noise (pipeline::position_scale_truth_V_per_dps).
+  double own_scale_V_per_dps = 0.0;
+  double truth_position_scale_V_per_dps = 0.0;
+};
+
 struct TrialOutcome {
   TrialId id;
   batch::CaseSeeds seeds;
-  std::vector<TableGyroFit> table;                    // a rate-table trial
+  std::vector<TableGyroFit> table;                    // a rate-table trial in rate mode
+  std::optional<TurnGyroFit> turns;                   // a rate-table trial in position mode
   std::optional<pipeline::TruthComparison> pendulum;  // a pendulum trial
 };
 
