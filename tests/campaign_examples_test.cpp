@@ -1,6 +1,7 @@
 // The shipped campaign files (scenes/campaigns/) read as their README says: the rate table's
 // six mountings of 20 steps each, three repeats, and the pendulum's XR and YR planes at three
-// release angles, three repeats, on the IDG-500 and on the table's own IDG-300.
+// release angles, three repeats, on the IDG-500 and on the table's own IDG-300; and the Y
+// gyro by rate steps and by whole turns.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -78,6 +79,31 @@ TEST(CampaignExamples, ThePendulumCampaignsHaveBothPlanesAtThreeReleases) {
     }
     EXPECT_EQ(spec.trials(), 18u);
   }
+}
+
+// The two methods' campaign: the base's 12 steps up and down the Y axis, and 3 whole turns
+// each way at 120 deg/s up and down, in position mode.
+TEST(CampaignExamples, TheTurnsCampaignRunsBothMethodsOnTheYGyro) {
+  const CampaignSpec spec =
+      read_campaign_file(testing::shipped_scene("campaigns/rate_table_turns_idg300.yaml"));
+  ASSERT_EQ(spec.sessions.size(), 4u);
+  const std::vector<sim::TableAxis> mountings{sim::TableAxis::kY, sim::TableAxis::kMinusY,
+                                              sim::TableAxis::kY, sim::TableAxis::kMinusY};
+  for (std::size_t i = 0; i < 4; ++i) {
+    const Session& s = spec.sessions[i];
+    EXPECT_EQ(s.mounting, mountings[i]);
+    EXPECT_EQ(s.repeats, 3u);
+    EXPECT_EQ(s.position_mode(), i >= 2) << s.name;
+    if (i < 2) {
+      EXPECT_EQ(s.loaded.table->steps.size(), 12u);
+    } else {
+      EXPECT_TRUE(s.loaded.table->steps.empty());
+      EXPECT_EQ(s.loaded.table->turns, 3);
+      EXPECT_EQ(s.loaded.table->turn_rate_dps, 120.0);
+      EXPECT_EQ(s.loaded.table->turn_ramp_s, 2.0);
+    }
+  }
+  EXPECT_EQ(spec.trials(), 12u);
 }
 
 }  // namespace
