@@ -44,6 +44,17 @@ TEST(RunCampaign, TrialsAreSeededByIndexAndAgreeOnOneThreadAndTwo) {
   }
   // The repeats draw their own noise and table error: they differ.
   EXPECT_NE(a[0].table[1].fit.scale_V_per_dps.value, a[1].table[1].fit.scale_V_per_dps.value);
+  // Position-mode trials too agree on one thread and two.
+  const CampaignSpec turns =
+      read_campaign_file(testing::write_campaign(dir, testing::steps_and_turns(), "t.yaml"));
+  const auto c = run_campaign(turns, one), d = run_campaign(turns, two);
+  ASSERT_EQ(c.size(), 6u);
+  for (std::size_t k = 2; k < c.size(); ++k) {
+    ASSERT_TRUE(c[k].turns && d[k].turns);
+    EXPECT_TRUE(c[k].table.empty());
+    EXPECT_EQ(c[k].turns->fit.scale_V_per_dps.value, d[k].turns->fit.scale_V_per_dps.value);
+    EXPECT_EQ(c[k].turns->fit.integral_Vs, d[k].turns->fit.integral_Vs);
+  }
 }
 
 // The file's `calibrate:` reaches every pendulum trial: its Kc per method is the one
@@ -224,6 +235,15 @@ TEST(RunCampaign, ThePositionMethodIsFreeOfTheTablesRateError) {
   // The rate-step figures come from the step session's two trials only.
   EXPECT_EQ(y.combined.trials.size(), 2u);
   EXPECT_EQ(y.combined.asymmetry_ppm.count, 2u);
+  // The combined figures, against the same campaign on the still table: the line moves, the
+  // position scale stays. The interval alone would not tell: on this seed the line's 700 ppm
+  // shift happens to land it within the position scale's interval of its own truth.
+  const GyroFigures& y0 = combine_campaign(spec, still).table.at(1);
+  const auto moved = [](const Combined& a, const Combined& b) {
+    return std::abs(a.value / b.value - 1.0);
+  };
+  EXPECT_GT(moved(y.combined.scale_V_per_dps, y0.combined.scale_V_per_dps), 300e-6);
+  EXPECT_LT(moved(y.position_scale_V_per_dps, y0.position_scale_V_per_dps), 60e-6);
 }
 
 }  // namespace
