@@ -61,7 +61,7 @@ std::string summary(const campaign::CampaignSpec& spec, const campaign::Campaign
     const auto& k = g.position_scale_V_per_dps;
     if (k.count == 0) continue;
     out += fmt::format(
-        "  {}: position method K {:.7g} +- {:.2g} V/(deg/s) (k = 2, {:+.0f} ppm from the "
+        "  {}: position method K {:.7g} +- {:.2g} V/(deg/s) (95.45 %, {:+.0f} ppm from the "
         "truth), {} trials\n",
         g.channel, k.value, k.expanded(), 1e6 * (k.value / g.truth_position_scale_V_per_dps - 1.0),
         k.count);
