@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "campaign_json.hpp"
-#include "gyrorig/calib/distributions.hpp"
 #include "gyrorig/core/units.hpp"
 
 namespace gyrorig::app {
@@ -16,11 +15,7 @@ const char* const kAxes[] = {"x", "y", "z"};
 
 // k = 2, or Student's t at 95.45 % for an estimate of finite degrees of freedom (the
 // g-sensitivity's, from a few repeats' bias spread), as combine.hpp's figures.
-double coverage_factor(const calib::Estimate& e) {
-  return std::isfinite(e.dof)
-             ? calib::student_t_quantile(0.5 + 0.5 * std::erf(std::sqrt(2.0)), e.dof)
-             : 2.0;
-}
+double coverage_factor(const calib::Estimate& e) { return campaign::coverage_factor_for(e.dof); }
 
 json estimate_json(const calib::Estimate& e) {
   const double k = coverage_factor(e);

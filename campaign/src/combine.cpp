@@ -22,10 +22,11 @@ double Combined::dof() const {
   return double(count - 1);
 }
 
-double Combined::coverage_factor() const {
-  const double nu = dof();
-  return std::isfinite(nu) ? calib::student_t_quantile(0.5 + 0.5 * kNormalLevelOfK2, nu) : 2.0;
+double coverage_factor_for(double dof) {
+  return std::isfinite(dof) ? calib::student_t_quantile(0.5 + 0.5 * kNormalLevelOfK2, dof) : 2.0;
 }
+
+double Combined::coverage_factor() const { return coverage_factor_for(dof()); }
 
 Combined combine(const std::vector<double>& values, const std::vector<double>& std_errors) {
   if (values.empty()) throw std::invalid_argument("combine: no values");

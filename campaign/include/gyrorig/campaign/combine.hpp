@@ -24,6 +24,10 @@ namespace gyrorig::campaign {
 // degrees of freedom: six trials' spread held the truth at k = 2 on 0.90 of 50 seeds (the
 // zero-rate scale), as t with 5 dof predicts (0.898), since a spread of a few values is
 // itself uncertain.
+// The coverage factor at 95.45 % for a standard error of `dof` degrees of freedom: 2 when
+// infinite (the normal's), else Student's t (JCGM 100 annex G).
+double coverage_factor_for(double dof);
+
 struct Combined {
   double value = 0.0;
   double std_error_fit = 0.0;
