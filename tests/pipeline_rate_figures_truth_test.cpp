@@ -156,6 +156,22 @@ TEST(LoggedArw, ClosedFormsWithoutAFilterAndWithoutNoise) {
               60.0 * lsb / std::sqrt(12.0 * 200.0), 1e-12);
 }
 
+// An anti-alias filter far below the logger's Nyquist frequency (1 Hz against 100 Hz) leaves
+// nothing to fold: the density is the gyro's own but for the filter's response at the
+// aliases (|H(200 Hz)|^2 = 6e-10 for a 2-pole Butterworth) and the 24-bit lsb (4e-8 of N^2);
+// 1e-6 holds both, and a fold of the whole band would read sqrt(10) = 3.16 times. Its impulse
+// response is 12 700 samples long: the slow filter the residue-class sum exists for.
+TEST(LoggedArw, ASlowAntiAliasFilterLeavesTheGyrosOwnDensity) {
+  const sensors::GyroAxisSpec axis = sensors::paper_suite("idg300").board.gyro.axes.at(1);
+  sensors::LoggerSpec logger = sensors::paper_logger();
+  logger.adc_bits = 24;
+  logger.anti_alias.order = 2;
+  logger.anti_alias.corner_Hz = 1.0;
+  const double arw =
+      pipeline::logged_angle_random_walk_deg_per_rth(axis, logger, 2000.0, axis.scale_V_per_dps);
+  EXPECT_NEAR(arw / (60.0 * axis.noise_density_dps_per_rtHz), 1.0, 1e-6);
+}
+
 // The logged ARW of a 600 s rest of the IDG-300's white noise through the sensor chain
 // itself (its 140 Hz filter at 2000 Hz, the paper's 200 Hz logger at `bits`): the density read
 // as the variance of 0.25 s block means (50 samples, far beyond the filter's 1 ms) times their

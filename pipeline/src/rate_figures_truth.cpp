@@ -90,6 +90,15 @@ Eigen::VectorXd filters_impulse_response(const sensors::GyroAxisSpec& axis,
   return h;
 }
 
+// sum over m of R_h(m D), both signs: the pairs of h's samples whose lag is a multiple of D
+// are the pairs within one residue class mod D, so it is sum_j (sum_{i = j mod D} h_i)^2, in
+// one pass over h (a slow filter's long response costs n, not n^2 / D).
+double decimated_autocorrelation_sum(const Eigen::VectorXd& h, Eigen::Index D) {
+  Eigen::VectorXd folded = Eigen::VectorXd::Zero(D);
+  for (Eigen::Index i = 0; i < h.size(); ++i) folded(i % D) += h(i);
+  return folded.squaredNorm();
+}
+
 }  // namespace
 
 double logged_angle_random_walk_deg_per_rth(const sensors::GyroAxisSpec& axis,
@@ -98,11 +107,7 @@ double logged_angle_random_walk_deg_per_rth(const sensors::GyroAxisSpec& axis,
   const Eigen::VectorXd h = filters_impulse_response(axis, logger, internal_rate_Hz);
   const auto D = static_cast<Eigen::Index>(
       std::max(1.0, std::round(internal_rate_Hz / logger.sample_rate_Hz)));
-  double sum = 0.0;  // sum over m of R_h(m D), both signs
-  for (Eigen::Index lag = 0; lag < h.size(); lag += D) {
-    const double r = h.head(h.size() - lag).dot(h.tail(h.size() - lag));
-    sum += lag == 0 ? r : 2.0 * r;
-  }
+  const double sum = decimated_autocorrelation_sum(h, D);
   const double N = axis.noise_density_dps_per_rtHz;
   const double white = N * N * double(D) * sum;
   const double lsb_V = (logger.input_max_V - logger.input_min_V) / std::ldexp(1.0, logger.adc_bits);
