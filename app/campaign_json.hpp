@@ -26,13 +26,14 @@ nlohmann::json certificate_json(const campaign::CampaignSpec& spec,
 nlohmann::json holds_json(double value, double truth, double expanded);
 
 // certificate.json's results.misalignment and results.g_sensitivity (the T rows, the angles
-// and the g-sensitivity with U at k = 2, or why they were not determined), and the same
+// with U at k = 2, the g-sensitivity's at Student's t for its dof, or why they were not
+// determined), and the same
 // against the as-built values.
 nlohmann::json misalignment_results_json(const campaign::MisalignmentFigures& m);
 nlohmann::json misalignment_truth_json(const campaign::MisalignmentFigures& m);
 
 // A weighted mean as the certificate gives it: value, standard error (and its two sources),
-// expanded uncertainty with k = 2, the number of estimates.
+// expanded uncertainty and its coverage factor (combine.hpp), the number of estimates.
 nlohmann::json combined_json(const campaign::Combined& c);
 
 }  // namespace gyrorig::app

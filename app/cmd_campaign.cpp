@@ -20,7 +20,8 @@ void add_campaign_command(CLI::App& app) {
       "mountings, the pendulum at its release angles, each repeated) simulated, recorded and\n"
       "calibrated in memory, then combined per gyro axis. Publishes DIR/campaign.json (the\n"
       "file as read, every trial's fits), DIR/certificate.json (device, procedure, reference,\n"
-      "results with expanded uncertainties k = 2, and against the truth), DIR/certificate.html\n"
+      "results with expanded uncertainties at 95.45 %, and against the truth), "
+      "DIR/certificate.html\n"
       "and the figures DIR/campaign_<gyro>.png. Keys: scenes/campaigns/README.md; "
       "docs/campaigns.md.");
   cmd->add_option("campaign", args->file, "The campaign file (YAML)")

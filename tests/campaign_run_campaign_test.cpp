@@ -122,7 +122,7 @@ TEST(RunCampaign, EveryLoggedGyroIsFittedAndTheMountingsSignIsTheTruths) {
 }
 
 // The combined asymmetry and nonlinearity against their as-built truth over five campaign
-// seeds of the two short mountings (4 trials each): the k = 2 intervals should hold the truth
+// seeds of the two short mountings (4 trials each): the expanded intervals should hold the truth
 // about 95 % of the time, so each must on at least four of the five (a miss on two or more
 // has about a 2 % chance for an honest interval; the seeds are fixed, so the test is
 // deterministic, and a bias that the intervals do not cover fails it).
@@ -149,7 +149,7 @@ TEST(RunCampaign, TheCombinedAsymmetryAndNonlinearityHoldTheirTruth) {
 
 // Six short mountings give the matrix: each channel's misalignment toward the other axes and
 // its g-sensitivity where both signs are mounted, against the as-built values within their
-// k = 2 intervals, the angles' with the table's wobble in them (the fixture's seed 7 put the
+// expanded intervals, the angles' with the table's wobble in them (the fixture's seed 7 put the
 // y gyro toward z 0.015 degrees off against a fit-only U of 0.009: the platter's 0.02 degree
 // wobble), and the 0.05 degree target.
 TEST(RunCampaign, SixMountingsGiveTheMisalignmentAgainstItsTruth) {
@@ -184,7 +184,7 @@ TEST(RunCampaign, SixMountingsGiveTheMisalignmentAgainstItsTruth) {
 // ppm (the 3 s windows average the slow error only partly: 316 to 3898 ppm over five seeds
 // measured), the integral over whole turns barely (at most 38 ppm over the same five seeds:
 // what the moves' changed timing does to the drifting bias), and the combined position scale
-// keeps its truth within its k = 2 interval. Were the position scale made from the steps, it
+// keeps its truth within its expanded interval. Were the position scale made from the steps, it
 // would move with the line and fail the second bound by a factor of five at least.
 TEST(RunCampaign, ThePositionMethodIsFreeOfTheTablesRateError) {
   TempDir dir("campaign_turns");
