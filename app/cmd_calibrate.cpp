@@ -207,9 +207,10 @@ void add_method_options(CLI::App* cmd, CalibrateArgs* a) {
       ->capture_default_str()
       ->check(domain_validator(io::domain::kClockTolerancePpm))
       ->group(g_m);
-  cmd->add_flag("--zero-rate-scale", o.zero_rate_scale,
-                "Correct every Kc to the slope at zero rate by a cubic fitted beside the line "
-                "(the gyro's nonlinearity; wider intervals)")
+  cmd->add_flag("--zero-rate-scale,!--line-slope", o.zero_rate_scale,
+                "Every Kc at zero rate, by a cubic fitted beside the line (the default: the "
+                "datasheet's and the truth's scale); --line-slope: the line's slope over this "
+                "swing instead, which holds the gyro's bend (narrower intervals)")
       ->group(g_m);
   cmd->add_flag("--camera", a->options.camera,
                 "Also calibrate against the optical angle of DIR's frames (frames.csv, "

@@ -104,8 +104,12 @@ int main(int argc, char** argv) {
     const scene::Scene s = scene::load_scene(argc > 1 ? argv[1] : scene::default_scene_path());
     const int seeds = argc > 2 ? std::atoi(argv[2]) : 20;
     if (seeds < 2 || seeds > 100000) throw core::InputError("seeds: give 2 to 100000");
-    // A third argument "zero-rate-scale": every Kc corrected to the slope at zero rate.
-    const bool zero_rate = argc > 3 && std::string(argv[3]) == "zero-rate-scale";
+    // A third argument "line-slope": every Kc the line's slope over the swing instead of the
+    // scale at zero rate (the default; "zero-rate-scale" says so explicitly).
+    const std::string mode = argc > 3 ? argv[3] : "zero-rate-scale";
+    if (mode != "zero-rate-scale" && mode != "line-slope")
+      throw core::InputError("third argument: zero-rate-scale (the default) or line-slope");
+    const bool zero_rate = mode == "zero-rate-scale";
     const auto physics = pipeline::simulate_physics(s);
     Spread pot, encoder;
     for (int seed = 1; seed <= seeds; ++seed) {

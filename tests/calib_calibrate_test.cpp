@@ -313,8 +313,17 @@ void expect_covers(const MethodStats& m) {
   EXPECT_NEAR(m.se_over_sd(), 1.0, 0.15) << m.name;
 }
 
+// The synthetic gyro has no bend, so the line's slope is its scale too: the tests of the line's
+// own statistics (its dilution, the paper's coarse mode) ask for it by name.
+CalibrationOptions line_slope() {
+  CalibrationOptions o;
+  o.zero_rate_scale = false;
+  return o;
+}
+
 TEST(CalibrateMonteCarlo, EveryMethodIsUnbiasedAndCoversOnTheRealisticRig) {
-  const MonteCarlo mc = run_monte_carlo("realistic rig", test::SyntheticSpec{}, kSeeds);
+  const MonteCarlo mc = run_monte_carlo("realistic rig, the line's slope", test::SyntheticSpec{},
+                                        kSeeds, line_slope());
   for (const auto* m : {&mc.mode, &mc.ls, &mc.tls, &mc.integ, &mc.zb}) {
     expect_covers(*m);
     // Unbiased: the mean error within 3 standard errors of the mean.
@@ -324,12 +333,31 @@ TEST(CalibrateMonteCarlo, EveryMethodIsUnbiasedAndCoversOnTheRealisticRig) {
   EXPECT_GT(mc.mode.sd(), mc.ls.sd());
 }
 
+TEST(CalibrateMonteCarlo, TheDefaultZeroRateScaleCoversOnTheRealisticRig) {
+  // The default, every Kc at zero rate: the cubic fitted on a gyro that has none.
+  ASSERT_TRUE(CalibrationOptions{}.zero_rate_scale);
+  const MonteCarlo mc =
+      run_monte_carlo("realistic rig, at zero rate", test::SyntheticSpec{}, kSeeds);
+  for (const auto* m : {&mc.ls, &mc.tls, &mc.integ, &mc.zb}) {
+    expect_covers(*m);
+    EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;
+  }
+  // Not yet honest, and held where it is (docs/calibrate.md, "The default: the scale at zero
+  // rate"): the histogram's share of the cubic, se(c) times its bin's mean omega^2, makes its
+  // interval 1.22 times its spread; wider than 1.35 or narrower than 1.0 is a change.
+  EXPECT_GE(mc.mode.coverage(), 0.95);
+  EXPECT_GT(mc.mode.se_over_sd(), 1.0);
+  EXPECT_LT(mc.mode.se_over_sd(), 1.35);
+  EXPECT_LT(std::abs(mc.mode.mean()), 3.0 * mc.mode.sd() / std::sqrt(kSeeds));
+}
+
 TEST(CalibrateMonteCarlo, SwingOnlyErrorsShowTheHistogramModeIsCoarser) {
   // An exactly known pot slope leaves only the swing's own noise: the histogram mode scatters
   // several times more than least squares, which uses every sample weighted by omega^2.
   test::SyntheticSpec spec;
   spec.static_trial_noise_V = 1e-6;
-  const MonteCarlo mc = run_monte_carlo("swing noise only (exact pot slope)", spec, kSeeds);
+  const MonteCarlo mc =
+      run_monte_carlo("swing noise only (exact pot slope), the line", spec, kSeeds, line_slope());
   for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) expect_covers(*m);
   EXPECT_GT(mc.mode.sd(), 3.0 * mc.ls.sd());
 }
@@ -394,7 +422,8 @@ TEST(CalibrateMonteCarlo, NoisyReferenceAttenuatesLeastSquaresNotDeming) {
   test::SyntheticSpec spec;
   spec.static_trial_noise_V = 1e-6;
   spec.pot_noise_V = 5e-3;
-  const MonteCarlo mc = run_monte_carlo("noisy reference (pot noise 5 mV)", spec, kSeeds);
+  const MonteCarlo mc =
+      run_monte_carlo("noisy reference (pot noise 5 mV), the line", spec, kSeeds, line_slope());
   EXPECT_LT(mc.ls.mean(), -3.0 * mc.ls.sd());
   EXPECT_LT(mc.ls.coverage(), 0.9);
   EXPECT_LT(std::abs(mc.tls.mean()), 3.0 * mc.tls.sd() / std::sqrt(kSeeds));

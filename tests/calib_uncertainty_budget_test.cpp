@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
+
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -133,6 +135,57 @@ TEST(UncertaintyBudget, RefusesWhatItCannotCombine) {
   EXPECT_THROW(uncertainty_budget(in), core::InputError);
 }
 
+// With the bend applied the white lines are b's of V = a + b omega + c omega^3, computed here
+// independently: b's row h of (X'X)^-1 X' by QR gives the gyro's sensitivity as its norm, and
+// the reference's (V moves by -Kc delta, delta = eta', moved onto eta by parts as the line's
+// line is) as Kc times the norm of h's own derivative. By parts leaves out the window's two
+// ends, for the line as for the cubic; the Monte Carlo tests below see them. The bend line
+// keeps only what is left of its draw once the white noise's share through c is taken out.
+TEST(UncertaintyBudget, AtZeroRateTheWhiteLinesAreTheCubicFitsOwn) {
+  const double fs = 200.0, kc = 0.002;
+  const Eigen::Index n = 3000;
+  Eigen::VectorXd om(n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double t = static_cast<double>(i) / fs;
+    om(i) = 150.0 * std::exp(-0.05 * t) * std::sin(2.0 * std::numbers::pi * 0.76 * t);
+  }
+  const SwingMoments m = swing_moments(om, fs);
+  BudgetInput in = example_input();
+  in.s_omega_dps2 = m.s_omega_dps2;
+  in.s_alpha_dps2_per_s2 = m.s_alpha_dps2_per_s2;
+  in.beta_dps2 = m.beta_dps2;
+  in.s_cubic_resid_dps6 = m.s_cubic_resid_dps6;
+  in.s_cubic_rate_dps6_per_s2 = m.s_cubic_rate_dps6_per_s2;
+  in.s_alpha_cubic_rate_dps4_per_s2 = m.s_alpha_cubic_rate_dps4_per_s2;
+  in.bend_applied = true;
+  in.bend.rel_std = 1e-3;
+  Eigen::MatrixXd X(n, 3);
+  X.col(0).setOnes();
+  X.col(1) = om;
+  X.col(2) = om.array().cube().matrix();
+  const Eigen::MatrixXd H = X.colPivHouseholderQr().solve(Eigen::MatrixXd::Identity(n, n));
+  const Eigen::VectorXd hb = H.row(1).transpose();
+  Eigen::VectorXd through_diff(n);  // h's central difference, one-sided at the ends
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const Eigen::Index lo = i == 0 ? 0 : i - 1, hi = i == n - 1 ? n - 1 : i + 1;
+    through_diff(i) = (hb(hi) - hb(lo)) * fs / static_cast<double>(hi - lo);
+  }
+  const UncertaintyBudget b = uncertainty_budget(in);
+  const double sg = std::sqrt(1.0e-6 - 1.0e-6 / 12.0), sa = std::sqrt(4.0e-4 - 9.0e-4 / 12.0);
+  EXPECT_NEAR(line_of(b, "gyro_noise").contribution_V_per_dps / (sg * hb.norm()), 1.0, 1e-9);
+  EXPECT_NEAR(
+      line_of(b, "reference_noise").contribution_V_per_dps / (kc * sa * through_diff.norm()), 1.0,
+      1e-9);
+  // About twice the line's: omega and omega^3 are 0.9 correlated over a swing.
+  EXPECT_GT(hb.norm() * std::sqrt(m.s_omega_dps2), 1.8);
+  const double via =
+      (1.0e-6 * (hb.squaredNorm() - 1.0 / m.s_omega_dps2) +
+       4.0e-4 * kc * kc *
+           (through_diff.squaredNorm() - m.s_alpha_dps2_per_s2 / std::pow(m.s_omega_dps2, 2))) /
+      (kc * kc);
+  EXPECT_NEAR(line_of(b, "bend").contribution_V_per_dps / kc, std::sqrt(1e-6 - via), 1e-9);
+}
+
 TEST(UncertaintyBudget, SwingMomentsOfASine) {
   // omega = A sin(w t) over whole periods: S_ww = n A^2 / 2; the central difference's alpha
   // is A w cos(w t) times sin(w h) / (w h), so S_aa = n (A w)^2 / 2 times that squared.
@@ -155,8 +208,10 @@ struct OneSource {
   double spread_rel = 0.0, line_rel = 0.0, combined_rel = 0.0;
 };
 
-OneSource one_source(const test::SyntheticSpec& spec, const std::string& source, int seeds) {
+OneSource one_source(const test::SyntheticSpec& spec, const std::string& source, int seeds,
+                     bool zero_rate = true) {
   CalibrationOptions opt;
+  opt.zero_rate_scale = zero_rate;
   opt.clock_tolerance_ppm = 0.0;  // the synthetic clock is exact
   opt.bootstrap_replicates = 200;
   const double truth = spec.gyros[0].kc_V_per_dps;
@@ -176,8 +231,9 @@ OneSource one_source(const test::SyntheticSpec& spec, const std::string& source,
   o.spread_rel = std::sqrt((s2 - s1 * s1 / n) / (n - 1.0));
   o.line_rel = line / n;
   o.combined_rel = combined / n;
-  std::printf("  %-16s spread %.5f %%  line %.5f %%  combined %.5f %%\n", source.c_str(),
-              100 * o.spread_rel, 100 * o.line_rel, 100 * o.combined_rel);
+  std::printf("  %-16s %-9s spread %.5f %%  line %.5f %%  combined %.5f %%\n", source.c_str(),
+              zero_rate ? "zero rate" : "the line", 100 * o.spread_rel, 100 * o.line_rel,
+              100 * o.combined_rel);
   return o;
 }
 
@@ -192,20 +248,26 @@ test::SyntheticSpec quiet_spec() {
 
 constexpr int kSeeds = 100;
 
+// At zero rate (the default) the white noise reaches Kc through the line and the cubic, about
+// twice the line's share: both must be the line's, and the bend line only what is left.
 TEST(UncertaintyBudgetMonteCarlo, GyroNoiseLineIsTheSpreadItCauses) {
   test::SyntheticSpec spec = quiet_spec();
   spec.gyros[0].noise_V = 2e-3;
-  const OneSource o = one_source(spec, "gyro_noise", kSeeds);
-  EXPECT_NEAR(o.line_rel / o.spread_rel, 1.0, 0.2);
-  EXPECT_NEAR(o.combined_rel / o.spread_rel, 1.0, 0.2);
+  for (const bool zero_rate : {true, false}) {
+    const OneSource o = one_source(spec, "gyro_noise", kSeeds, zero_rate);
+    EXPECT_NEAR(o.line_rel / o.spread_rel, 1.0, 0.2) << zero_rate;
+    EXPECT_NEAR(o.combined_rel / o.spread_rel, 1.0, 0.2) << zero_rate;
+  }
 }
 
 TEST(UncertaintyBudgetMonteCarlo, ReferenceNoiseLineIsTheSpreadItCauses) {
   test::SyntheticSpec spec = quiet_spec();
   spec.pot_noise_V = 2e-3;  // 0.18 deg of angle noise per sample
-  const OneSource o = one_source(spec, "reference_noise", kSeeds);
-  EXPECT_NEAR(o.line_rel / o.spread_rel, 1.0, 0.2);
-  EXPECT_NEAR(o.combined_rel / o.spread_rel, 1.0, 0.2);
+  for (const bool zero_rate : {true, false}) {
+    const OneSource o = one_source(spec, "reference_noise", kSeeds, zero_rate);
+    EXPECT_NEAR(o.line_rel / o.spread_rel, 1.0, 0.2) << zero_rate;
+    EXPECT_NEAR(o.combined_rel / o.spread_rel, 1.0, 0.2) << zero_rate;
+  }
 }
 
 TEST(UncertaintyBudgetMonteCarlo, ReferenceScaleLineIsTheSpreadItCauses) {

@@ -135,8 +135,8 @@ TEST(ZeroRateScale, EachMethodIsCorrectedByItsOwnWeightOfTheSwing) {
 
 // The IDG-500 preset's bend (1 % of 500 deg/s) on the synthetic rig with an exactly known
 // pot slope, so the swing's noise (about 0.01 %) is all the interval holds: the line's Kc is
-// about 0.1 % high and its interval misses the zero-rate truth nearly always; with
-// zero_rate_scale the corrected Kc covers it in at least 90 of 100 seeds (an honest 95 %
+// about 0.1 % high and its interval misses the zero-rate truth nearly always; the default,
+// zero_rate_scale, the corrected Kc covers it in at least 90 of 100 seeds (an honest 95 %
 // interval falls below that in 1.7 % of runs).
 TEST(ZeroRateScaleMonteCarlo, TheOptionCorrectsTheBendAndItsIntervalsCover) {
   test::SyntheticSpec spec;
@@ -147,6 +147,7 @@ TEST(ZeroRateScaleMonteCarlo, TheOptionCorrectsTheBendAndItsIntervalsCover) {
   for (int s = 1; s <= 100; ++s) {
     CalibrationOptions opt;
     opt.seed = static_cast<std::uint64_t>(7000 + s);
+    opt.zero_rate_scale = false;
     const auto in = test::make_synthetic(spec, static_cast<std::uint64_t>(s)).input;
     const auto line = calibrate(in, opt).gyros[0].least_squares;
     opt.zero_rate_scale = true;

@@ -108,7 +108,11 @@ TEST(CampaignFile, ReadsThePendulumsCalibrateOptionsAndRefusesBadOnes) {
   EXPECT_EQ(spec.calibration.cutoff_Hz, 3.0);
   ASSERT_EQ(spec.calibrate_given.size(), 2u);
   EXPECT_EQ(spec.calibrate_given[0], (std::pair<std::string, std::string>{"cutoff_Hz", "3"}));
-  EXPECT_FALSE(read_campaign_file(write_campaign(dir, pendulum)).calibration.zero_rate_scale);
+  // Without the block every option is calib's default: the scale at zero rate.
+  EXPECT_TRUE(read_campaign_file(write_campaign(dir, pendulum)).calibration.zero_rate_scale);
+  EXPECT_FALSE(
+      read_campaign_file(write_campaign(dir, pendulum + "calibrate: {zero_rate_scale: false}\n"))
+          .calibration.zero_rate_scale);
   EXPECT_NE(refusal(dir, pendulum + "calibrate: {zero_rate: true}\n")
                 .find(file + ":7: calibrate.zero_rate: unknown key (expected one of: "),
             std::string::npos);

@@ -59,17 +59,17 @@ TEST(RunCampaign, TrialsAreSeededByIndexAndAgreeOnOneThreadAndTwo) {
 
 // The file's `calibrate:` reaches every pendulum trial: its Kc per method is the one
 // pipeline::run_trial gives the session's scene with the same seeds and options (an
-// independent route through the scene), and without the block the line's slope, which sits
-// above the scale at zero rate by the IDG-300's cubic bend (about 0.15 % on a 40 deg swing;
-// docs/calibrate.md, "The cubic bend").
+// independent route through the scene), and with `zero_rate_scale: false` the line's slope,
+// which sits above the scale at zero rate (the default) by the IDG-300's cubic bend (about
+// 0.15 % on a 40 deg swing; docs/calibrate.md, "The cubic bend").
 TEST(RunCampaign, ThePendulumsCalibrateOptionsReachItsTrials) {
   TempDir dir("campaign_calibrate");
   const std::string session = "sessions:\n  - {name: yr, rig: pendulum, repeats: 1, scene: " +
                               testing::shipped_scene("paper_idg300.yaml") + "}\n";
   const CampaignSpec with = read_campaign_file(testing::write_campaign(
       dir, session + "calibrate: {zero_rate_scale: true, bootstrap_replicates: 50}\n", "z.yaml"));
-  const CampaignSpec without = read_campaign_file(
-      testing::write_campaign(dir, session + "calibrate: {bootstrap_replicates: 50}\n", "l.yaml"));
+  const CampaignSpec without = read_campaign_file(testing::write_campaign(
+      dir, session + "calibrate: {zero_rate_scale: false, bootstrap_replicates: 50}\n", "l.yaml"));
   RunOptions one;
   one.threads = 1;
   const auto a = run_campaign(with, one), b = run_campaign(without, one);

@@ -101,8 +101,10 @@ TEST(DesignAdvisor, AnEncoderDesignsPredictedRmsAgreesWithMonteCarloWithin20Perc
     EXPECT_LT(c.predicted_spread_pct, c.predicted_sd_pct);
   }
   // The base's u_c against its spread alone would not be like with like: the eccentricity's
-  // and the clock's lines are most of it and no seed moves them.
-  EXPECT_GT(r.base.sd_deviation(), 0.5) << r.base.predicted_sd_pct << " " << r.base.measured.sd_pct;
+  // and the clock's lines are much of it and no seed moves them, so that comparison fails the
+  // 20 % the rms passes above (u_c 1.49 times the spread at zero rate, the default).
+  EXPECT_GT(r.base.sd_deviation(), 0.2) << r.base.predicted_sd_pct << " " << r.base.measured.sd_pct
+                                        << " spread " << r.base.predicted_spread_pct;
 }
 
 TEST(DesignAdvisor, ProfilesAndSensitivityGoThroughTheOptimum) {

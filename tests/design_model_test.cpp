@@ -39,10 +39,20 @@ TEST(DesignModel, PredictsTheBudgetOfTheDesignsOneRecording) {
   // The exact table's own reference_scale line is a rounding's, far below the design's.
   EXPECT_LT(exact.lines[5].contribution_V_per_dps, 0.05 * real.lines[5].contribution_V_per_dps);
   EXPECT_EQ(e.budget.dominant, "reference_scale");  // the protractor's 0.25 deg
-  // The line's bend is a bias beside u_c: the expected rms error is their quadrature sum.
-  EXPECT_GT(e.bias_pct, 0.0);
+  // Kc at zero rate (the default) carries no bend: the expected rms error is u_c.
+  EXPECT_EQ(e.bias_pct, 0.0);
   EXPECT_DOUBLE_EQ(e.quantity(Quantity::kExpectedRmsErrorPct),
-                   std::hypot(e.quantity(Quantity::kCombinedUncertaintyPct), e.bias_pct));
+                   e.quantity(Quantity::kCombinedUncertaintyPct));
+  // The line's slope: its bend is a bias beside u_c, and the rms their quadrature sum.
+  std::string line_text = quick_design();
+  const std::string set = "set:\n";
+  line_text.insert(line_text.find(set) + set.size(), "  calibrate.zero_rate_scale: false\n");
+  Model line(read_test_design(line_text));
+  const Evaluation el = line.evaluate({7.2}, "global");
+  ASSERT_TRUE(el.ok) << el.reason;
+  EXPECT_GT(el.bias_pct, 0.0);
+  EXPECT_DOUBLE_EQ(el.quantity(Quantity::kExpectedRmsErrorPct),
+                   std::hypot(el.quantity(Quantity::kCombinedUncertaintyPct), el.bias_pct));
 }
 
 TEST(DesignModel, TheDerivedQuantitiesComeFromTheTrial) {

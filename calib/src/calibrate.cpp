@@ -109,6 +109,10 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
   const SwingMoments m = swing_moments(ref.omega_swing, ref.fs_Hz);
   b.s_omega_dps2 = m.s_omega_dps2;
   b.s_alpha_dps2_per_s2 = m.s_alpha_dps2_per_s2;
+  b.beta_dps2 = m.beta_dps2;
+  b.s_cubic_resid_dps6 = m.s_cubic_resid_dps6;
+  b.s_cubic_rate_dps6_per_s2 = m.s_cubic_rate_dps6_per_s2;
+  b.s_alpha_cubic_rate_dps4_per_s2 = m.s_alpha_cubic_rate_dps4_per_s2;
   b.swing_frequency_Hz = out.output_filter.swing_frequency_Hz;
   b.sample_rate_Hz = ref.fs_Hz;
   b.gyro_rest_variance_V2 = pooled_variance(g.V, ref.rest.windows);

@@ -49,34 +49,70 @@ void check(const BudgetInput& in) {
     throw core::InputError("the uncertainty budget needs a sample rate");
 }
 
+// The white noise's sensitivities. LS slope error from gyro noise e: sum (omega - mean) e /
+// S_ww, sd sigma / sqrt(S_ww); from reference noise delta = eta' (eta the filtered angle noise):
+// -Kc sum omega delta / S_ww = Kc sum alpha eta / S_ww by parts, sd Kc sigma_theta sqrt(S_aa) /
+// S_ww (the zero-phase kernel has unit DC gain and alpha hardly changes over it). With the bend
+// applied Kc is b = K - beta c of V = a + b omega + c omega^3, c = sum r e / sum r^2 with r
+// orthogonal to omega: the gyro's noise adds beta^2 / sum r^2, the reference's reaches c as
+// Kc sum r' eta / sum r^2, and that part and the line's are not orthogonal.
+struct White {
+  double u_gyro2 = 0.0, u_ref2 = 0.0;  // the scatter at rest, V^2 and deg^2 (steps included)
+  double c_gyro_line = 0.0, c_ref_line = 0.0;  // through the line alone
+  double c_gyro = 0.0, c_ref = 0.0;            // through the reported Kc
+  // The relative variance the white noise adds through the cubic: in the bend's bootstrap draw.
+  double via_cubic_rel2() const {
+    return u_gyro2 * (c_gyro * c_gyro - c_gyro_line * c_gyro_line) +
+           u_ref2 * (c_ref * c_ref - c_ref_line * c_ref_line);
+  }
+};
+
+White white_of(const BudgetInput& in) {
+  const double kc = std::abs(in.kc_V_per_dps);
+  White w;
+  w.u_gyro2 = std::max(in.gyro_rest_variance_V2, in.gyro_lsb_V * in.gyro_lsb_V / 12.0);
+  w.u_ref2 = std::max(in.angle_rest_variance_deg2, in.angle_lsb_deg * in.angle_lsb_deg / 12.0);
+  w.c_gyro_line = w.c_gyro = 1.0 / std::sqrt(in.s_omega_dps2);
+  w.c_ref_line = w.c_ref = kc * std::sqrt(in.s_alpha_dps2_per_s2) / in.s_omega_dps2;
+  if (in.bend_applied && in.s_cubic_resid_dps6 > 0.0) {
+    const double S = in.s_omega_dps2, R = in.s_cubic_resid_dps6, b = in.beta_dps2;
+    w.c_gyro = std::sqrt(1.0 / S + b * b / R);
+    w.c_ref =
+        kc * std::sqrt(std::max(0.0, in.s_alpha_dps2_per_s2 / (S * S) -
+                                         2.0 * b * in.s_alpha_cubic_rate_dps4_per_s2 / (S * R) +
+                                         b * b * in.s_cubic_rate_dps6_per_s2 / (R * R)));
+  }
+  return w;
+}
+
 // The swing's noise: white gyro and reference noise and their ADC steps, from the rest
 // periods, then whatever more the swing's bootstrap saw (noise that wanders over the swing).
-void noise_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
+void noise_lines(const BudgetInput& in, const White& w, std::vector<BudgetLine>& out) {
   const double kc = std::abs(in.kc_V_per_dps);
-  // LS slope error from gyro noise e: sum (omega - mean) e / S_ww, sd sigma / sqrt(S_ww); from
-  // reference noise delta = eta' (eta the filtered angle noise): -Kc sum omega delta / S_ww =
-  // Kc sum alpha eta / S_ww by parts, sd Kc sigma_theta sqrt(S_aa) / S_ww (the zero-phase
-  // kernel has unit DC gain and alpha hardly changes over it).
-  const double c_gyro = 1.0 / std::sqrt(in.s_omega_dps2);
-  const double c_ref = kc * std::sqrt(in.s_alpha_dps2_per_s2) / in.s_omega_dps2;
   const double q_g = in.gyro_lsb_V * in.gyro_lsb_V / 12.0;
   const double q_a = in.angle_lsb_deg * in.angle_lsb_deg / 12.0;
+  const char* through = in.bend_applied ? " and through the cubic times beta" : "";
   out.push_back(line("gyro_noise", "A", "normal",
-                     std::sqrt(std::max(0.0, in.gyro_rest_variance_V2 - q_g)), "V", c_gyro,
+                     std::sqrt(std::max(0.0, in.gyro_rest_variance_V2 - q_g)), "V", w.c_gyro,
                      in.gyro_rest_dof,
-                     "the raw gyro's scatter at rest less its ADC step, white; through "
-                     "1/sqrt(sum (omega - mean)^2)"));
+                     std::string("the raw gyro's scatter at rest less its ADC step, white; "
+                                 "through 1/sqrt(sum (omega - mean)^2)") +
+                         through));
   out.push_back(line("reference_noise", "A", "normal",
-                     std::sqrt(std::max(0.0, in.angle_rest_variance_deg2 - q_a)), "deg", c_ref,
+                     std::sqrt(std::max(0.0, in.angle_rest_variance_deg2 - q_a)), "deg", w.c_ref,
                      in.angle_rest_dof,
-                     "the reference angle's scatter at rest less its step, white; through "
-                     "Kc sqrt(sum alpha^2) / sum (omega - mean)^2"));
-  out.push_back(line("gyro_quantisation", "B", "rectangular", std::sqrt(q_g), "V", c_gyro, kInf,
+                     std::string("the reference angle's scatter at rest less its step, white; "
+                                 "through Kc sqrt(sum alpha^2) / sum (omega - mean)^2") +
+                         through));
+  out.push_back(line("gyro_quantisation", "B", "rectangular", std::sqrt(q_g), "V", w.c_gyro, kInf,
                      "the gyro's ADC step / sqrt(12)"));
-  out.push_back(line("reference_quantisation", "B", "rectangular", std::sqrt(q_a), "deg", c_ref,
+  out.push_back(line("reference_quantisation", "B", "rectangular", std::sqrt(q_a), "deg", w.c_ref,
                      kInf, "the reference's step (ADC code or encoder count) / sqrt(12)"));
-  double white_rel2 = 0.0;
-  for (const BudgetLine& l : out) white_rel2 += std::pow(l.contribution_V_per_dps / kc, 2);
+  // The bootstrap's swing variance holds the white noise's share through the line; its share
+  // through the cubic is in the bend's draw, which correction_lines takes it out of.
+  const double white_rel2 =
+      (w.u_gyro2 * w.c_gyro_line * w.c_gyro_line + w.u_ref2 * w.c_ref_line * w.c_ref_line) /
+      (kc * kc);
   const double excess = std::max(0.0, in.swing_bootstrap_rel_variance - white_rel2);
   out.push_back(line("gyro_noise_wander", "A", "normal", std::sqrt(excess), "1", kc,
                      in.swing_bootstrap_dof,
@@ -108,16 +144,19 @@ void reference_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
   }
 }
 
-void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
+void correction_lines(const BudgetInput& in, const White& w, std::vector<BudgetLine>& out) {
   const double kc = std::abs(in.kc_V_per_dps);
   out.push_back(line("bandwidth_correction", "B",
                      in.output_filter.min < in.output_filter.max ? "rectangular" : "none",
                      in.output_filter.rel_std, "1", kc, kInf,
                      "the output filter's gain at the swing, between a single pole's and 1"));
   if (in.bend_applied) {
-    out.push_back(line("bend", "A", "normal", in.bend.rel_std, "1", kc, in.swing_bootstrap_dof,
+    const double rest2 = in.bend.rel_std * in.bend.rel_std - w.via_cubic_rel2() / (kc * kc);
+    out.push_back(line("bend", "A", "normal", std::sqrt(std::max(0.0, rest2)), "1", kc,
+                       in.swing_bootstrap_dof,
                        "the cubic refitted on each least-squares replicate, times the line's "
-                       "beta: its share of the bootstrap"));
+                       "beta: its share of the bootstrap less the white lines' share through "
+                       "it"));
   } else {
     out.push_back(absent("bend", "not applied: Kc is the line's slope over this swing, " +
                                      num(in.bend_shift_pct, "%.4f") +
@@ -139,8 +178,9 @@ void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
   // Assumed: within +-0.05 sample, rectangular; the parabola-refined peak finds a shifted copy
   // to 0.01 sample (tests/calib_delay_test.cpp), and the noise's share is far below that.
   const double u_d = 0.05 / (in.sample_rate_Hz * std::sqrt(3.0));
-  const double w = 2.0 * kPi * in.swing_frequency_Hz;
-  out.push_back(line("delay", "B", "rectangular", u_d, "s", kc * w * w * u_d / 2.0, kInf,
+  const double w_swing = 2.0 * kPi * in.swing_frequency_Hz;
+  out.push_back(line("delay", "B", "rectangular", u_d, "s", kc * w_swing * w_swing * u_d / 2.0,
+                     kInf,
                      "a residual lag within +-0.05 sample (assumed), second order: "
                      "Kc (2 pi f u_d)^2 / 2"));
   out.push_back(absent("level",
@@ -151,16 +191,34 @@ void correction_lines(const BudgetInput& in, std::vector<BudgetLine>& out) {
 
 }  // namespace
 
+namespace {
+
+// The derivative the reference's noise goes through: central differences, one-sided at the ends.
+double rate_of(const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::Index i, double fs_Hz) {
+  const Eigen::Index n = x.size();
+  return i == 0       ? (x(1) - x(0)) * fs_Hz
+         : i == n - 1 ? (x(n - 1) - x(n - 2)) * fs_Hz
+                      : (x(i + 1) - x(i - 1)) * fs_Hz / 2.0;
+}
+
+}  // namespace
+
 SwingMoments swing_moments(const Eigen::Ref<const Eigen::VectorXd>& w, double fs_Hz) {
   SwingMoments m;
   const Eigen::Index n = w.size();
   if (n < 3) return m;
-  m.s_omega_dps2 = (w.array() - w.mean()).square().sum();
+  const Eigen::ArrayXd wc = w.array() - w.mean();
+  m.s_omega_dps2 = wc.square().sum();
+  const Eigen::ArrayXd w3 = w.array().cube();
+  const Eigen::ArrayXd w3c = w3 - w3.mean();
+  if (m.s_omega_dps2 > 0.0) m.beta_dps2 = (wc * w3c).sum() / m.s_omega_dps2;
+  const Eigen::VectorXd r = (w3c - m.beta_dps2 * wc).matrix();
+  m.s_cubic_resid_dps6 = r.squaredNorm();
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double a = i == 0       ? (w(1) - w(0)) * fs_Hz
-                     : i == n - 1 ? (w(n - 1) - w(n - 2)) * fs_Hz
-                                  : (w(i + 1) - w(i - 1)) * fs_Hz / 2.0;
+    const double a = rate_of(w, i, fs_Hz), ra = rate_of(r, i, fs_Hz);
     m.s_alpha_dps2_per_s2 += a * a;
+    m.s_cubic_rate_dps6_per_s2 += ra * ra;
+    m.s_alpha_cubic_rate_dps4_per_s2 += a * ra;
   }
   return m;
 }
@@ -169,9 +227,10 @@ UncertaintyBudget uncertainty_budget(const BudgetInput& in) {
   check(in);
   UncertaintyBudget b;
   b.kc_V_per_dps = in.kc_V_per_dps;
-  noise_lines(in, b.lines);
+  const White w = white_of(in);
+  noise_lines(in, w, b.lines);
   reference_lines(in, b.lines);
-  correction_lines(in, b.lines);
+  correction_lines(in, w, b.lines);
   double var = 0.0, ws = 0.0, largest = -1.0;
   for (const BudgetLine& l : b.lines) {
     const double u2 = l.contribution_V_per_dps * l.contribution_V_per_dps;

@@ -17,8 +17,8 @@
 # it, one too wide below, and issue 11 asks for intervals as tight as honesty allows). The truth
 # is truth.json's scale along the pivot axis at zero rate, the DC scale. So the cases calibrate
 # with calibrate.zero_rate_scale: true, which corrects every Kc for the gyro's cubic bend to the
-# slope at zero rate (docs/calibrate.md; off by default, when Kc is the slope of the line
-# through the swing, +0.14 % above it here: reference_line_slope judges the default once). The
+# slope at zero rate (docs/calibrate.md; the default since 2026-12-24, written out here; off,
+# Kc is the slope of the line through the swing, +0.14 % above it: reference_line_slope). The
 # cases share their seeds, so the largest error, the static pot table's (+-0.6 %), is the same
 # in every case: each case's comment gives its own effect as the mean over the seeds of its
 # error minus the reference's.
@@ -40,7 +40,7 @@
 #   on it (docs/calibrate.md "The logger's clock, timed by the camera": on this case's trial,
 #   every pot method within 0.01 % of the exact clock's Kc, tests/app_camera_stage_test.cpp).
 #   A validation suite draws no frames, so here it stays a known failure.
-# - The default calibration's line slope (reference_line_slope): least squares' interval is
+# - The line slope (reference_line_slope, the default until 2026-12-24): least squares' interval is
 #   too tight for the DC scale by the cubic's share.
 # - Intervals too wide (NEES below the band, every one covering): the histogram's when the
 #   rest's samples stop dithering the ADC (the 10 and 20 Hz filters, the 8-bit ADC: ZB's
@@ -88,7 +88,7 @@ cases:
       integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
   # --- reference_line_slope -------------------------------------------------------------------
-  # The reference with the calibration's default, Kc the slope of the line through the swing
+  # The reference with Kc the slope of the line through the swing (the default until 2026-12-24)
   # (calibrate.zero_rate_scale: false, written out): the gyro's 1 % FS cubic bend makes it
   # steeper than the scale at zero rate, the truth. Expected: every method high by about 0.14 %, least squares' interval
   # missing the truth too often (below); the conclusion unchanged.

@@ -82,11 +82,13 @@ struct CalibrationOptions {
   bool compensate_delay = true;
   double max_delay_s = 0.05;  // cross-correlation search range
   // Correct every Kc to the slope at zero rate by a cubic fitted beside the line (the fit
-  // is always made and reported; off, the line's slope over the swing is what Kc means).
-  // Off by default: it doubles the swing noise's share of the uncertainty (omega and
-  // omega^3 are 0.9 correlated over a swing) to remove a bend of about 0.1 % at a
-  // datasheet's 1 % of full scale.
-  bool zero_rate_scale = false;
+  // is always made and reported). On by default: the scale at zero rate is what a datasheet's
+  // sensitivity and the truth mean, and the line's slope over a swing sits about 0.1 % above
+  // it at a datasheet's 1 % of full scale, outside the line's own interval as soon as the
+  // reference is good (docs/calibrate.md, "The default: the scale at zero rate"). Off, Kc is
+  // the line's slope over this swing: half the swing noise's share of the uncertainty
+  // (omega and omega^3 are 0.9 correlated over a swing), but a number of this swing only.
+  bool zero_rate_scale = true;
   // Relative standard uncertainty of the pot slope when pot_given has none (0: ignored).
   double pot_slope_rel_std = 0.0;
   // The logger's clock rate within +- this, for the uncertainty budget (assumed: a common

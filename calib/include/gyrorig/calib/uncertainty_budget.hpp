@@ -63,6 +63,11 @@ struct BudgetInput {
   ScaleCorrection output_filter;              // the gain correction to DC
   ScaleCorrection bend;                       // applied when bend_applied
   bool bend_applied = false;
+  // With the bend applied Kc is b of V = a + b omega + c omega^3, and the white noise reaches
+  // it twice: through the line and through c times the line's beta (the slope of omega^3 on
+  // omega). SwingMoments' cubic sums; 0: the line's sensitivities.
+  double beta_dps2 = 0.0, s_cubic_resid_dps6 = 0.0, s_cubic_rate_dps6_per_s2 = 0.0,
+         s_alpha_cubic_rate_dps4_per_s2 = 0.0;
   double bend_shift_pct = 0.0;  // the line's slope above the scale at zero rate
   double clock_tolerance_ppm = 0.0;
   // The times corrected against an outside clock (CalibrationInput::clock_fit_rel_std): the
@@ -76,9 +81,12 @@ struct BudgetInput {
 UncertaintyBudget uncertainty_budget(const BudgetInput& input);
 
 // sum (omega - mean)^2 and sum (d omega / dt)^2 (central differences, one-sided at the ends)
-// over a swing sampled at fs_Hz.
+// over a swing sampled at fs_Hz; beta the slope of omega^3 on omega, r = omega^3 less its line
+// on omega (orthogonal to it), sum r^2, sum (dr/dt)^2 and sum alpha dr/dt.
 struct SwingMoments {
   double s_omega_dps2 = 0.0, s_alpha_dps2_per_s2 = 0.0;
+  double beta_dps2 = 0.0, s_cubic_resid_dps6 = 0.0, s_cubic_rate_dps6_per_s2 = 0.0,
+         s_alpha_cubic_rate_dps4_per_s2 = 0.0;
 };
 SwingMoments swing_moments(const Eigen::Ref<const Eigen::VectorXd>& omega_dps, double fs_Hz);
 
