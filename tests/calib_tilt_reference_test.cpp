@@ -136,6 +136,26 @@ TEST(TiltReference, TheFacesNoiseReachesTheSlopeUncertaintyInProportion) {
   EXPECT_NEAR(systematic_rel(2e-3) / r, 2.0, 1e-3);
 }
 
+// Correlated samples: a face's mean is known to std / sqrt(samples / tau), so a noise
+// correlation time of 4 samples doubles every systematic term; the y column's tau (not a tilt
+// axis) changes nothing, and the two tilt axes' taus are reported.
+TEST(TiltReference, CorrelatedFaceNoiseWidensTheCommonErrorsBySqrtTau) {
+  Synthetic s = synthetic(1e-3);
+  const TiltReference white = tilt_reference(s.holds, s.six, 1, s.table.angle_deg, 0.0);
+  s.six.tau_samples = {4.0, 100.0, 4.0};
+  const TiltReference red = tilt_reference(s.holds, s.six, 1, s.table.angle_deg, 0.0);
+  ASSERT_EQ(red.systematic_deg.cols(), white.systematic_deg.cols());
+  // Each term is a one-sided difference of the angles at a face moved by its sd (3e-4 g here):
+  // linear to a part in 10^3, the angles' curvature over that step.
+  EXPECT_NEAR((red.systematic_deg - 2.0 * white.systematic_deg).norm(), 0.0,
+              1e-3 * white.systematic_deg.norm());
+  EXPECT_EQ(red.noise_correlation_samples[0], 4.0);
+  EXPECT_EQ(red.noise_correlation_samples[1], 4.0);
+  EXPECT_EQ(white.noise_correlation_samples[0], 1.0);
+  for (std::size_t i = 0; i < red.angle_deg.size(); ++i)
+    EXPECT_EQ(red.angle_deg[i], white.angle_deg[i]);  // the angles themselves do not move
+}
+
 TEST(TiltReference, AHoldWithLittleGravityInThePlaneIsRefusedByItsLine) {
   Synthetic s = synthetic(0.0);
   s.holds.V[4] = {kZero(0) + 0.03, kZero(1) + 0.05};  // 0.2 g: not still, or other axes

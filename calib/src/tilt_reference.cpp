@@ -18,8 +18,8 @@ constexpr const char* kAxes = "xyz";
 // The standard error of a face's mean: the scatter over its samples, and, when the noise
 // is small against the ADC step, the undithered mean's bias (lsb / pi) exp(-2 pi^2 s^2 / lsb^2)
 // (as for the zero-rate output, docs/calibrate.md step 5).
-double mean_std_error(double std_V, int n, double lsb_V) {
-  const double white = n > 0 ? std_V / std::sqrt(static_cast<double>(n)) : std_V;
+double mean_std_error(double std_V, double n, double lsb_V) {
+  const double white = n > 0.0 ? std_V / std::sqrt(n) : std_V;
   if (!(lsb_V > 0.0)) return white;
   const double r = std_V / lsb_V;
   return std::hypot(white, lsb_V / core::kPi * std::exp(-2.0 * core::kPi * core::kPi * r * r));
@@ -108,8 +108,9 @@ Eigen::MatrixXd systematic(const AccelHolds& holds, const SixPositionTable& six,
       const auto row = static_cast<std::size_t>(face[j][s]);
       for (int i = 0; i < 2; ++i) {
         const auto c = static_cast<std::size_t>(col[i]);
+        const double tau = c < six.tau_samples.size() ? std::max(1.0, six.tau_samples[c]) : 1.0;
         const double sd = mean_std_error(six.std_V.empty() ? 0.0 : six.std_V[row][c],
-                                         six.samples.empty() ? 0 : six.samples[row], lsb_V);
+                                         six.samples.empty() ? 0.0 : six.samples[row] / tau, lsb_V);
         if (!(sd > 0.0)) continue;
         auto v = six.V;
         v[row][c] += sd;
@@ -188,6 +189,11 @@ TiltReference tilt_reference(const AccelHolds& holds, const SixPositionTable& si
   t.minus_protractor_std_deg =
       a.size() > 1 ? std::sqrt(ss / static_cast<double>(a.size() - 1)) : 0.0;
   t.zero_g_V = {cal.zero_V(0), cal.zero_V(1)};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const auto c = static_cast<std::size_t>(col[i]);
+    if (c < six.tau_samples.size())
+      t.noise_correlation_samples[i] = std::max(1.0, six.tau_samples[c]);
+  }
   t.sensitivity_V_per_g = cal.S;
   t.scale_mismatch_pct = 100.0 * (cal.S(1, 1) / cal.S(0, 0) - 1.0);
 

@@ -228,6 +228,8 @@ json tilt_json(const calib::TiltReference& t) {
           {"angle_std_deg", t.angle_std_deg},
           {"in_plane_g", t.in_plane_g},
           {"zero_g_V", {t.zero_g_V[0], t.zero_g_V[1]}},
+          {"noise_correlation_samples",
+           {t.noise_correlation_samples[0], t.noise_correlation_samples[1]}},
           {"sensitivity_V_per_g",
            {{t.sensitivity_V_per_g(0, 0), t.sensitivity_V_per_g(0, 1)},
             {t.sensitivity_V_per_g(1, 0), t.sensitivity_V_per_g(1, 1)}}},

@@ -164,9 +164,11 @@ void read_pot_calibration(const LabRecording& lab, const io::InputMapping& m, Lo
   }
   out.sources.pot_static = lab.pot_static_name;
   in.pot_static = *lab.pot_static;
+  std::optional<calib::SixPositionTable> six = lab.six_position;
+  if (six)
+    six->tau_samples = rest_correlation_times(six->columns, lab.columns, in.t_s, in.rest_periods);
   apply_static_reference(*in.pot_static, lab.meta ? &*lab.meta : nullptr,
-                         lab.meta_name.value_or("recording.json"), lab.six_position,
-                         lab.six_position_where);
+                         lab.meta_name.value_or("recording.json"), six, lab.six_position_where);
   // The table's own faults (one angle, a flat voltage) named by its file here: calibrate's
   // messages name the recording.
   try {
@@ -263,6 +265,42 @@ ColumnPlan plan_columns(const io::InputMapping& m, const io::RecordingMeta& meta
   return plan;
 }
 
+namespace {
+
+// The recording's columns calibrate reads: time, pot, gyros, the encoder's, and the
+// accelerometer's when it is the static reference (its columns at rest give its noise's
+// correlation, which the six faces' standard errors need: tilt_inputs.hpp).
+std::vector<io::ColumnRequest> column_requests(const ColumnPlan& plan,
+                                               const io::RecordingMeta& meta) {
+  std::vector<io::ColumnRequest> req;
+  if (!plan.time_column.empty()) {
+    req.push_back({plan.time_column,
+                   "name the time column with --time-column (or give --time-column '' "
+                   "and --sample-rate-Hz for a file without one)"});
+  }
+  req.push_back({plan.pot_column, "name the potentiometer column with --pot-column"});
+  for (const auto& g : plan.gyros)
+    req.push_back({g.column, "name the gyro columns with --gyro NAME=COLUMN"});
+  if (plan.encoder) {
+    const std::string hint = "recording.json names it in its encoder channel";
+    req.push_back({plan.encoder->column, hint, true});
+    if (!plan.encoder->overspeed_column.empty()) {
+      req.push_back({plan.encoder->overspeed_column, hint, true});
+    }
+  }
+  if (meta.pot_static_reference && *meta.pot_static_reference != "protractor") {
+    for (const auto& c : meta.channels) {
+      if (c.kind == "accelerometer" && !c.column.empty())
+        req.push_back({c.column,
+                       "recording.json names it as an accelerometer channel; the "
+                       "static reference measures its noise at rest"});
+    }
+  }
+  return req;
+}
+
+}  // namespace
+
 LoadedInputs calibration_inputs(const LabRecording& lab, const io::InputMapping& m) {
   LoadedInputs out;
   out.recording_where = lab.csv_where;
@@ -311,22 +349,7 @@ LoadedInputs load_calibration_inputs(const fs::path& dir, const io::InputMapping
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
   const Adc adc = adc_of(m, meta);
-  std::vector<io::ColumnRequest> req;
-  if (!plan.time_column.empty()) {
-    req.push_back({plan.time_column,
-                   "name the time column with --time-column (or give --time-column '' "
-                   "and --sample-rate-Hz for a file without one)"});
-  }
-  req.push_back({plan.pot_column, "name the potentiometer column with --pot-column"});
-  for (const auto& g : plan.gyros)
-    req.push_back({g.column, "name the gyro columns with --gyro NAME=COLUMN"});
-  if (plan.encoder) {
-    const std::string hint = "recording.json names it in its encoder channel";
-    req.push_back({plan.encoder->column, hint, true});
-    if (!plan.encoder->overspeed_column.empty()) {
-      req.push_back({plan.encoder->overspeed_column, hint, true});
-    }
-  }
+  const std::vector<io::ColumnRequest> req = column_requests(plan, meta);
   io::CsvLayout layout;
   layout.whitespace = m.delimiter.value_or("comma") == "whitespace";
   layout.header = m.header.value_or(true);

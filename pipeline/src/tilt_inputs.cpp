@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "gyrorig/calib/stats.hpp"
 #include "gyrorig/core/error.hpp"
 
 namespace gyrorig::pipeline {
@@ -106,6 +107,31 @@ void apply_static_reference(calib::PotStaticTable& table, const io::RecordingMet
     table.reference_angle_deg.push_back(w_a * t.angle_deg[i] + (1.0 - w_a) * table.angle_deg[i]);
   }
   table.reference_systematic_deg = w_a * t.systematic_deg;
+}
+
+std::vector<double> rest_correlation_times(const std::vector<std::string>& columns,
+                                           const std::map<std::string, Eigen::VectorXd>& recorded,
+                                           const Eigen::VectorXd& t_s,
+                                           const std::vector<calib::TimeWindow>& rest) {
+  std::vector<double> out;
+  for (const std::string& name : columns) {
+    const auto it = recorded.find(name);
+    double tau_sum = 0.0, n_sum = 0.0;
+    for (const calib::TimeWindow& w : rest) {
+      if (it == recorded.end()) break;
+      Eigen::Index begin = 0;
+      while (begin < t_s.size() && t_s(begin) < w.start_s) ++begin;
+      Eigen::Index end = begin;
+      while (end < t_s.size() && t_s(end) <= w.end_s) ++end;
+      const Eigen::Index n = end - begin;
+      if (n < 8) continue;  // too short to say anything about a correlation
+      const auto n_d = static_cast<double>(n);
+      tau_sum += n_d * calib::integrated_autocorrelation_time(it->second.segment(begin, n), n / 4);
+      n_sum += n_d;
+    }
+    out.push_back(n_sum > 0.0 ? tau_sum / n_sum : 1.0);
+  }
+  return out;
 }
 
 }  // namespace gyrorig::pipeline

@@ -3,11 +3,15 @@
 // pot_static_reference says whose angles the pot table is fitted against; for the
 // accelerometer, pot_static.csv's two accelerometer columns and accel_six_position.csv give
 // each hold's in-plane gravity angle (calib/tilt_reference.hpp).
+#include <Eigen/Core>
+#include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "gyrorig/calib/pot_static.hpp"
 #include "gyrorig/calib/tilt_reference.hpp"
+#include "gyrorig/calib/zero_bias.hpp"
 #include "gyrorig/io/recording_files.hpp"
 
 namespace gyrorig::pipeline {
@@ -20,5 +24,13 @@ void apply_static_reference(calib::PotStaticTable& table, const io::RecordingMet
                             const std::string& meta_name,
                             const std::optional<calib::SixPositionTable>& six,
                             const std::string& six_where);
+
+// Each six-position column's noise correlation time (SixPositionTable::tau_samples), from the
+// recording's own samples of that column at rest: a length-weighted mean over the rest periods
+// of calib::integrated_autocorrelation_time. 1 for a column the recording does not log.
+std::vector<double> rest_correlation_times(const std::vector<std::string>& columns,
+                                           const std::map<std::string, Eigen::VectorXd>& recorded,
+                                           const Eigen::VectorXd& t_s,
+                                           const std::vector<calib::TimeWindow>& rest);
 
 }  // namespace gyrorig::pipeline

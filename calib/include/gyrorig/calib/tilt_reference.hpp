@@ -27,6 +27,11 @@ struct SixPositionTable {
   std::vector<std::vector<double>> V, std_V;  // per face, per column
   std::vector<int> line;
   std::string where = "accel_six_position.csv";
+  // Per column: the noise's integrated autocorrelation time in samples (empty or 1: white), so
+  // that a face's mean is known to std / sqrt(samples / tau). The board's filter capacitor
+  // (the presets' 50 Hz pole) correlates samples 5 ms apart by 0.2, tau about 1.5, which
+  // std / sqrt(samples) alone would miss; measured on the recording's rest, logged the same way.
+  std::vector<double> tau_samples;
 };
 
 struct TiltReference {
@@ -36,6 +41,8 @@ struct TiltReference {
   // holds x k: angle errors common to every hold (the pre-calibration's), one sd per column.
   Eigen::MatrixXd systematic_deg;
   std::array<double, 2> zero_g_V{};  // per tilt axis, from the six faces
+  // Per tilt axis: the noise's correlation time the faces' standard errors used (1: white).
+  std::array<double, 2> noise_correlation_samples{1.0, 1.0};
   Eigen::Matrix2d sensitivity_V_per_g = Eigen::Matrix2d::Zero();  // [axis][gravity along]
   double scale_mismatch_pct = 0.0;  // 100 (S11 / S00 - 1): what nominal scales would miss
   double angle_offset_deg = 0.0;    // the gravity angle at theta = 0 (set by the set angles)
