@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "calib_synthetic.hpp"
 #include "gyrorig/core/error.hpp"
@@ -207,6 +208,18 @@ TEST(Calibrate, AnEncoderIsASecondReferenceOfExactScale) {
   EXPECT_TRUE(covers(by_encoder.least_squares, spec.gyros[0].kc_V_per_dps));
   EXPECT_LT(by_encoder.least_squares.std_error, by_pot.least_squares.std_error);
   EXPECT_NEAR(r.encoder->pendulum.omega_n_rad_s, spec.omega_n_rad_s, 0.01);
+  // A stated eccentricity of 20 arcsec is a scale uncertainty of 20 / sqrt(2) arcsec in rad
+  // (the arcsine's sd over an unknown phase), carried by every method's interval; the same
+  // seeds, so the swing's own part is as before.
+  syn.input.encoder->eccentricity_arcsec = 20.0;
+  const GyroCalibration ecc = calibrate(syn.input, CalibrationOptions{}).encoder->gyros[0];
+  const double u_ecc = 20.0 * std::numbers::pi / (180.0 * 3600.0) / std::sqrt(2.0);
+  EXPECT_NEAR(ecc.pot_slope_rel_std_swing, u_ecc, 1e-12);
+  EXPECT_EQ(ecc.least_squares.value, by_encoder.least_squares.value);
+  const double se = by_encoder.least_squares.std_error / by_encoder.least_squares.value;
+  EXPECT_NEAR(ecc.least_squares.std_error / ecc.least_squares.value, std::hypot(se, u_ecc),
+              0.15 * u_ecc);
+  syn.input.encoder->eccentricity_arcsec.reset();
   // Without the encoder there is no second reference.
   syn.input.encoder.reset();
   EXPECT_FALSE(calibrate(syn.input, CalibrationOptions{}).encoder.has_value());

@@ -9,6 +9,7 @@
 #include "gyro_zero_bias.hpp"
 #include "gyrorig/calib/zero_rate_scale.hpp"
 #include "gyrorig/core/error.hpp"
+#include "gyrorig/core/units.hpp"
 #include "input_checks.hpp"
 #include "measurement_noise.hpp"
 #include "pot_slope_uncertainty.hpp"
@@ -334,8 +335,14 @@ EncoderCalibration calibrate_against_encoder(const CalibrationInput& in,
   by_encoder.pot_lsb_V = step_deg;
   by_encoder.reference_is_encoder = true;
   by_encoder.reference_eccentricity_arcsec = enc.eccentricity_arcsec;
+  // The disc's scale is exact, but its stated once-per-turn error A reads a swing of tens of
+  // degrees scaled by 1 + A cos(phase), the phase unknown: every method's interval carries
+  // its standard deviation A / sqrt(2) as the reference's scale uncertainty (one recording
+  // cannot see it; the budget's eccentricity line is the same number).
   CalibrationOptions exact = opt;
-  exact.pot_slope_rel_std = 0.0;
+  exact.pot_slope_rel_std = enc.eccentricity_arcsec ? *enc.eccentricity_arcsec * core::kPi /
+                                                          (180.0 * 3600.0) / std::sqrt(2.0)
+                                                    : 0.0;
   CalibrationResult r = calibrate(by_encoder, exact);
   EncoderCalibration out;
   out.counts_per_rev = enc.counts_per_rev;

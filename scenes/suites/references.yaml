@@ -12,7 +12,8 @@
 # the same methods against the encoder (docs/validate.md): 20 seeds at zero rate, worst |error|
 # 0.0192 %, coverage 0.95, NEES 1.02; the line 0.136 %, coverage 0.00, NEES 452 (measured
 # 2026-12-24 with `gyrorig validate`; over 100 seeds, monte_carlo_seeds, the zero-rate interval
-# covers 0.91: the 20″ eccentricity's −0.0095 % is a bias no fit of one swing sees).
+# covered 0.91: the 20″ eccentricity's −0.0095 % is a bias no fit of one swing sees; 0.97 since
+# every interval carries the stated eccentricity as the encoder's scale uncertainty).
 #
 # Expected failures, each in its own `<case>_known_failure`: the line's slope (the gyro's cubic
 # bend puts it 0.13 % above the scale at zero rate, which its interval does not carry: coverage
