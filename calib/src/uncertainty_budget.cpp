@@ -60,8 +60,9 @@ struct White {
   double u_gyro2 = 0.0, u_ref2 = 0.0;  // the scatter at rest, V^2 and deg^2 (steps included)
   double c_gyro_line = 0.0, c_ref_line = 0.0;  // through the line alone
   double c_gyro = 0.0, c_ref = 0.0;            // through the reported Kc
-  // The relative variance the white noise adds through the cubic: in the bend's bootstrap draw.
-  double via_cubic_rel2() const {
+  // The variance the white noise adds to Kc through the cubic, (V/(deg/s))^2: in the bend's
+  // bootstrap draw.
+  double via_cubic_V2_per_dps2() const {
     return u_gyro2 * (c_gyro * c_gyro - c_gyro_line * c_gyro_line) +
            u_ref2 * (c_ref * c_ref - c_ref_line * c_ref_line);
   }
@@ -151,7 +152,7 @@ void correction_lines(const BudgetInput& in, const White& w, std::vector<BudgetL
                      in.output_filter.rel_std, "1", kc, kInf,
                      "the output filter's gain at the swing, between a single pole's and 1"));
   if (in.bend_applied) {
-    const double rest2 = in.bend.rel_std * in.bend.rel_std - w.via_cubic_rel2() / (kc * kc);
+    const double rest2 = in.bend.rel_std * in.bend.rel_std - w.via_cubic_V2_per_dps2() / (kc * kc);
     out.push_back(line("bend", "A", "normal", std::sqrt(std::max(0.0, rest2)), "1", kc,
                        in.swing_bootstrap_dof,
                        "the cubic refitted on each least-squares replicate, times the line's "
