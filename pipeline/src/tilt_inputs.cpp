@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "gyrorig/calib/stats.hpp"
 #include "gyrorig/core/error.hpp"
 
 namespace gyrorig::pipeline {
@@ -113,23 +112,15 @@ std::vector<double> rest_correlation_times(const std::vector<std::string>& colum
                                            const std::map<std::string, Eigen::VectorXd>& recorded,
                                            const Eigen::VectorXd& t_s,
                                            const std::vector<calib::TimeWindow>& rest) {
+  // The zero bias' own pooling: each rest window's tau weighted by its share of the samples.
+  std::vector<std::vector<Eigen::Index>> windows;
+  for (const calib::TimeWindow& w : rest) windows.push_back(calib::samples_in_windows(t_s, {w}));
   std::vector<double> out;
   for (const std::string& name : columns) {
     const auto it = recorded.find(name);
-    double tau_sum = 0.0, n_sum = 0.0;
-    for (const calib::TimeWindow& w : rest) {
-      if (it == recorded.end()) break;
-      Eigen::Index begin = 0;
-      while (begin < t_s.size() && t_s(begin) < w.start_s) ++begin;
-      Eigen::Index end = begin;
-      while (end < t_s.size() && t_s(end) <= w.end_s) ++end;
-      const Eigen::Index n = end - begin;
-      if (n < 8) continue;  // too short to say anything about a correlation
-      const auto n_d = static_cast<double>(n);
-      tau_sum += n_d * calib::integrated_autocorrelation_time(it->second.segment(begin, n), n / 4);
-      n_sum += n_d;
-    }
-    out.push_back(n_sum > 0.0 ? tau_sum / n_sum : 1.0);
+    out.push_back(it == recorded.end()
+                      ? 1.0
+                      : calib::estimate_zero_bias(it->second, windows, 0.0).tau_samples);
   }
   return out;
 }

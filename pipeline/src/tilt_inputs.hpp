@@ -27,7 +27,8 @@ void apply_static_reference(calib::PotStaticTable& table, const io::RecordingMet
 
 // Each six-position column's noise correlation time (SixPositionTable::tau_samples), from the
 // recording's own samples of that column at rest: a length-weighted mean over the rest periods
-// of calib::integrated_autocorrelation_time. 1 for a column the recording does not log.
+// of calib::integrated_autocorrelation_time, as the zero bias pools it. 1 for a column the
+// recording does not log.
 std::vector<double> rest_correlation_times(const std::vector<std::string>& columns,
                                            const std::map<std::string, Eigen::VectorXd>& recorded,
                                            const Eigen::VectorXd& t_s,
