@@ -171,17 +171,9 @@ void write_sweep_report(const fs::path& dir, const sweep::SweepPlan& plan,
              {"gyrorig", core::kVersion}};
   io::ReportSection designs{"Designs", {}, {ranked_table(plan, ranked)}, {}};
   if (!ranked.empty()) {
-    std::istringstream best(sweep::best_point(plan, ranked));  // a paragraph a line
+    // A paragraph a line, its values as the table shows them (the terminal keeps them exact).
+    std::istringstream best(sweep::best_point(plan, ranked, shown));
     for (std::string line; std::getline(best, line);) designs.paragraphs.push_back(line);
-    // The best point's values as the table shows them (the terminal keeps them exact).
-    std::string& first = designs.paragraphs.front();
-    const auto& point = plan.design().points[ranked.front().point];
-    for (std::size_t k = 0; k < point.size(); ++k) {
-      const std::string from = plan.design().keys[k] + "=" + point[k];
-      const auto at = first.find(from);
-      if (at != std::string::npos)
-        first.replace(at, from.size(), plan.design().keys[k] + "=" + shown(point[k]));
-    }
   }
   r.sections.push_back(std::move(designs));
   io::ReportSection figs{"Figures", {}, {}, {}};

@@ -122,7 +122,8 @@ std::string ranked_table(const SweepPlan& plan, const std::vector<PointSummary>&
   return out;
 }
 
-std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& ranked) {
+std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
+                       const std::function<std::string(const std::string&)>& shown) {
   if (ranked.empty() || std::isnan(ranked.front().objective)) {
     return "no design point has a value of the objective (every case failed)\n";
   }
@@ -130,7 +131,8 @@ std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& r
   std::string out = "best point " + std::to_string(p.point) + ":";
   const auto& keys = plan.design().keys;
   for (std::size_t k = 0; k < keys.size(); ++k) {
-    out += " " + keys[k] + "=" + plan.design().points[p.point][k];
+    const std::string& value = plan.design().points[p.point][k];
+    out += " " + keys[k] + "=" + (shown ? shown(value) : value);
   }
   if (keys.empty()) out += " (the base scene)";
   out += "; " + plan.spec().objective.column + " " + short_number(p.objective) + " over " +

@@ -5,6 +5,7 @@
 // prints. Numbers are written shortest round-trip (number_text.hpp), so equal results give
 // equal bytes; a value that does not exist (a failed case) is an empty cell.
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,7 +65,10 @@ std::string summary_csv(const SweepPlan& plan, const std::vector<PointSummary>& 
 // The ranked table for a terminal (the first max_rows points) and the best point's line.
 std::string ranked_table(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
                          std::size_t max_rows);
-std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& ranked);
+// `shown` writes a design value (the report shortens long numbers; by default exact, so the
+// terminal's line can be set again).
+std::string best_point(const SweepPlan& plan, const std::vector<PointSummary>& ranked,
+                       const std::function<std::string(const std::string&)>& shown = {});
 
 // sensitivity.csv for a sobol or morris sample ("" for the others): per grid combination and
 // sampled parameter, the indices of the objective (each sample row's value is its point's
