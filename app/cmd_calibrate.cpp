@@ -255,7 +255,9 @@ void add_calibrate_command(CLI::App& app) {
     if (cal.value("rig", "") == "rate_table") {
       fmt::print("{}", format_rate_table(cal));
     } else {
-      fmt::print("{}\n{}", format_table1(cal), format_budget_table(cal));
+      const std::string refs = format_references_table(cal);
+      fmt::print("{}\n{}{}", format_table1(cal), format_budget_table(cal),
+                 refs.empty() ? "" : "\n" + refs);
     }
   });
 }

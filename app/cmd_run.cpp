@@ -202,7 +202,9 @@ void add_run_command(CLI::App& app) {
       const json calibration =
           write_calibration(dir, dir / io::kCalibrationJson, *trial.inputs, *trial.calibration,
                             CalibrateOptions{}, !args->no_figures);
-      fmt::print("{}\n{}\n", format_table1(calibration), format_budget_table(calibration));
+      const std::string refs = format_references_table(calibration);
+      fmt::print("{}\n{}\n{}", format_table1(calibration), format_budget_table(calibration),
+                 refs.empty() ? "" : refs + "\n");
       auto r = rows_of(trial);
       rows.insert(rows.end(), r.begin(), r.end());
     }

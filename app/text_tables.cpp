@@ -165,4 +165,56 @@ std::string format_budget_table(const json& cal) {
                     rows);
 }
 
+std::string format_references_table(const json& cal) {
+  std::vector<std::string> names;
+  for (const auto& [name, g] : cal.at("gyros").items()) {
+    if (g.contains("all_references")) names.push_back(name);
+  }
+  if (names.empty()) return "";
+  const auto of = [&](const std::string& n) -> const json& {
+    return cal["gyros"][n]["all_references"];
+  };
+  std::vector<std::vector<std::string>> rows;
+  // The reference rows by the first gyro that has them (an absent combination has none).
+  const json* first = nullptr;
+  for (const auto& n : names) {
+    if (!first && of(n).contains("references")) first = &of(n)["references"];
+  }
+  for (std::size_t i = 0; first && i < first->size(); ++i) {
+    std::vector<std::string> r{(*first)[i].value("reference", std::string()) + " (weight)"};
+    for (const auto& n : names) {
+      const json& c = of(n);
+      if (!c.contains("references") || c["references"].size() <= i) {
+        r.push_back("-");
+        continue;
+      }
+      const json& ref = c["references"][i];
+      r.push_back(fmt::format("{} ({:.3f})", mv(get(ref, {"kc_V_per_dps"})), get(ref, {"weight"})));
+    }
+    rows.push_back(r);
+  }
+  std::vector<std::string> all{"all at once"}, en{"E_n (|E_n| > 1: disagree)"};
+  for (const auto& n : names) {
+    const json& c = of(n);
+    if (c.contains("absent_reason")) {
+      all.push_back("- (" + c.value("absent_reason", std::string()) + ")");
+      en.push_back("-");
+      continue;
+    }
+    all.push_back(cell_estimate(c["kc_V_per_dps"]));
+    std::string e;
+    for (const auto& a : c["agreement"]) {
+      e += fmt::format("{}{:+.2f}{}", e.empty() ? "" : ", ", get(a, {"normalized_error"}),
+                       a.value("disagree", false) ? " DISAGREE" : "");
+    }
+    en.push_back(e);
+  }
+  rows.push_back(all);
+  rows.push_back(en);
+  return text_table(
+      "Every reference at once: least-squares Kc, mV/(deg/s), GLS over the shared "
+      "and own uncertainty parts",
+      names, rows);
+}
+
 }  // namespace gyrorig::app

@@ -15,4 +15,9 @@ std::string format_table1(const nlohmann::json& calibration);
 // "" when no gyro has a budget.
 std::string format_budget_table(const nlohmann::json& calibration);
 
+// calibration.json's all_references per gyro: each reference's least-squares Kc and weight,
+// the combined Kc with its 95 % interval, and each pair's normalized error, marked DISAGREE
+// beyond 1; "" when no gyro has more than one reference.
+std::string format_references_table(const nlohmann::json& calibration);
+
 }  // namespace gyrorig::app

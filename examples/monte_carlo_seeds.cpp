@@ -6,7 +6,9 @@
 // (bound / sd over the seeds)^2. Then every method's mean error, sd, rms and the coverage of its
 // 95 % interval; the anharmonic self-calibration, which needs no reference, also says on how
 // many seeds it was absent. And the least-squares Kc's uncertainty budget, each line's rms over
-// the seeds beside the spread it should explain, and how often Kc +- U holds the truth.
+// the seeds beside the spread it should explain, and how often Kc +- U holds the truth. With
+// the encoder, the least-squares Kc over both references at once and how often they were
+// flagged as disagreeing (an honest flag: about 5 % of seeds).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -96,6 +98,35 @@ void report(const std::string& what, const Spread& s) {
   std::printf("\n    Kc +- U (budget) holds the truth %d / %zu\n", s.budget_covered, ls.size());
 }
 
+// The least-squares Kc over the pot and the encoder at once: its errors, how often its interval
+// holds the truth, and how often the two references were flagged as disagreeing.
+struct Combined {
+  std::vector<double> err_pct, u_pct, encoder_weight;
+  int covers = 0, flagged = 0;
+
+  void add(const gyrorig::calib::CombinedScale& c, double truth) {
+    if (!c.absent_reason.empty()) return;
+    const gyrorig::calib::Estimate& e = c.kc_V_per_dps;
+    err_pct.push_back(100.0 * (e.value - truth) / truth);
+    u_pct.push_back(100.0 * e.std_error / std::abs(truth));
+    encoder_weight.push_back(c.weights.back());
+    covers += e.ci95_lo <= truth && truth <= e.ci95_hi ? 1 : 0;
+    flagged += c.consistent ? 0 : 1;
+  }
+
+  void report() const {
+    if (err_pct.empty()) return;
+    double ms = 0.0;
+    for (double e : err_pct) ms += e * e / static_cast<double>(err_pct.size());
+    std::printf(
+        "  every reference at once (least squares): mean %+.4f %%, sd %.4f %%, rms %.4f %%, "
+        "stated u %.4f %% (mean), covered %d/%zu; encoder's weight %.3f; references "
+        "flagged as disagreeing on %d/%zu\n",
+        mean_of(err_pct), std::sqrt(variance_of(err_pct)), std::sqrt(ms), mean_of(u_pct), covers,
+        err_pct.size(), mean_of(encoder_weight), flagged, err_pct.size());
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -112,6 +143,7 @@ int main(int argc, char** argv) {
     const bool zero_rate = mode == "zero-rate-scale";
     const auto physics = pipeline::simulate_physics(s);
     Spread pot, encoder;
+    Combined combined;
     for (int seed = 1; seed <= seeds; ++seed) {
       pipeline::TrialOptions o;
       o.physics = physics;
@@ -123,9 +155,12 @@ int main(int argc, char** argv) {
       pot.add(c.methods, r.calibration->gyros.front());
       if (!c.encoder_methods.empty())
         encoder.add(c.encoder_methods, r.calibration->encoder->gyros.front());
+      if (!r.calibration->combined.empty())
+        combined.add(r.calibration->combined.front(), c.truth_scale_V_per_dps);
     }
     report(s.name + ", " + std::to_string(seeds) + " seeds", pot);
     if (!encoder.err_pct.empty()) report("  against the encoder", encoder);
+    combined.report();
     return 0;
   } catch (const core::InputError& e) {
     std::fprintf(stderr, "monte_carlo_seeds: %s\n", e.what());

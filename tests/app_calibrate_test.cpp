@@ -113,6 +113,30 @@ TEST_F(AppCalibrate, TheBudgetTableShowsEverySourceAndItsTotalPerGyro) {
   EXPECT_EQ(format_budget_table(bare), "");
 }
 
+TEST(ReferencesTable, ShowsEachReferenceItsWeightTheCombinedKcAndADisagreement) {
+  using nlohmann::json;
+  json agree = {{"references",
+                 {{{"reference", "potentiometer"}, {"kc_V_per_dps", 1.9e-3}, {"weight", 0.1}},
+                  {{"reference", "encoder"}, {"kc_V_per_dps", 1.8995e-3}, {"weight", 0.9}}}},
+                {"kc_V_per_dps", {{"value", 1.89955e-3}, {"ci95", {1.899e-3, 1.9001e-3}}}},
+                {"agreement", {{{"normalized_error", 0.31}, {"disagree", false}}}}};
+  json cal = {{"gyros", {{"idg300_gyro_y", {{"all_references", agree}}}}}};
+  const std::string t = format_references_table(cal);
+  for (const char* s : {"idg300_gyro_y", "potentiometer (weight)", "1.9000 (0.100)",
+                        "1.8995 (0.900)", "1.8996 [1.8990, 1.9001]", "+0.31"}) {
+    EXPECT_NE(t.find(s), std::string::npos) << s << "\n" << t;
+  }
+  EXPECT_EQ(t.find("DISAGREE"), std::string::npos) << t;
+  cal["gyros"]["idg300_gyro_y"]["all_references"]["agreement"][0] = {{"normalized_error", -1.7},
+                                                                     {"disagree", true}};
+  EXPECT_NE(format_references_table(cal).find("-1.70 DISAGREE"), std::string::npos);
+  cal["gyros"]["idg300_gyro_y"]["all_references"] = {{"absent_reason", "no part of its own"}};
+  EXPECT_NE(format_references_table(cal).find("- (no part of its own)"), std::string::npos);
+  // One reference only: no table.
+  cal["gyros"]["idg300_gyro_y"].erase("all_references");
+  EXPECT_EQ(format_references_table(cal), "");
+}
+
 TEST_F(AppCalibrate, SameInputSameSeedSameBytes) {
   CalibrateOptions o;
   calibrate_directory(dir_, o, false);

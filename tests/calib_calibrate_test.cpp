@@ -189,12 +189,17 @@ void expect_error(const CalibrationInput& in, const std::string& fragment) {
 // The synthetic swing with an encoder of 10000 counts per revolution beside the pot: every
 // gyro is calibrated against it too, with no pot slope uncertainty, and its count steps
 // (0.036 deg, rms 0.0104 deg) are a finer reference than the pot's 0.4 mV of noise.
-TEST(Calibrate, AnEncoderIsASecondReferenceOfExactScale) {
-  const test::SyntheticSpec spec;
-  auto syn = test::make_synthetic(spec, 3);
+EncoderCounts encoder_of(const test::Synthetic& syn) {
   EncoderCounts enc;
   enc.counts_per_rev = 10000;
   enc.counts = (syn.theta_deg.array() / 0.036).floor().matrix();
+  return enc;
+}
+
+TEST(Calibrate, AnEncoderIsASecondReferenceOfExactScale) {
+  const test::SyntheticSpec spec;
+  auto syn = test::make_synthetic(spec, 3);
+  EncoderCounts enc = encoder_of(syn);
   syn.input.encoder = enc;
   const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
   ASSERT_TRUE(r.encoder.has_value());
@@ -227,6 +232,39 @@ TEST(Calibrate, AnEncoderIsASecondReferenceOfExactScale) {
   enc.counts.conservativeResize(enc.counts.size() - 1);
   syn.input.encoder = enc;
   EXPECT_THROW(calibrate(syn.input, CalibrationOptions{}), core::InputError);
+}
+
+TEST(Calibrate, EveryReferenceAtOnceWeighsThePotAndTheEncoderAndFlagsADisagreement) {
+  const test::SyntheticSpec spec;
+  auto syn = test::make_synthetic(spec, 3);
+  syn.input.encoder = encoder_of(syn);
+  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
+  ASSERT_EQ(r.combined.size(), 1u);
+  const CombinedScale& c = r.combined[0];
+  ASSERT_TRUE(c.absent_reason.empty()) << c.absent_reason;
+  // Its inputs are each reference's least-squares Kc, split from that reference's budget.
+  ASSERT_EQ(c.references.size(), 2u);
+  EXPECT_EQ(c.references[0].reference, "potentiometer");
+  EXPECT_EQ(c.references[0].kc_V_per_dps, r.gyros[0].least_squares.value);
+  EXPECT_EQ(c.references[1].kc_V_per_dps, r.encoder->gyros[0].least_squares.value);
+  // The GLS mean is never less certain than the better reference alone (its weights (0, 1) are
+  // one of those it chose among), and here the encoder, far the better, carries most weight.
+  EXPECT_LE(c.kc_V_per_dps.std_error, r.encoder->gyros[0].uncertainty_budget.combined_V_per_dps);
+  EXPECT_GT(c.weights[1], 0.8);
+  EXPECT_TRUE(covers(c.kc_V_per_dps, spec.gyros[0].kc_V_per_dps));
+  EXPECT_TRUE(c.consistent);
+  // A protractor whose marks read 1 % more than the angle: the pot reads every swing 1 % large
+  // and its Kc is 1 % low, far beyond the two references' uncertainties, so the pair is flagged.
+  for (double& a : syn.input.pot_static->angle_deg) a *= 1.01;
+  const CalibrationResult bad = calibrate(syn.input, CalibrationOptions{});
+  ASSERT_EQ(bad.combined.size(), 1u);
+  EXPECT_NEAR(bad.combined[0].agreement[0].difference_V_per_dps / spec.gyros[0].kc_V_per_dps, -0.01,
+              0.002);
+  EXPECT_TRUE(bad.combined[0].agreement[0].disagree);
+  EXPECT_FALSE(bad.combined[0].consistent);
+  // No encoder, nothing to combine.
+  syn.input.encoder.reset();
+  EXPECT_TRUE(calibrate(syn.input, CalibrationOptions{}).combined.empty());
 }
 
 TEST(Calibrate, BadInputsSayWhatIsWrong) {

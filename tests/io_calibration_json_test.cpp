@@ -74,5 +74,34 @@ TEST(CalibrationJson, TheAnharmonicKcOrTheReasonItIsAbsent) {
   EXPECT_EQ(a.at("amplitude_range_deg").at(1).get<double>(), 38.2);
 }
 
+TEST(CalibrationJson, EveryReferenceAtOnceWithItsPartsWeightsAndAgreement) {
+  auto r = one_gyro_result();
+  r.combined.push_back(calib::combine_references(
+      {{"potentiometer", 1.90e-3, 1e-6, 4e-6, 30.0}, {"encoder", 1.91e-3, 1e-6, 1e-6, 50.0}}));
+  CalibrationSources src;
+  src.gyro_columns = {"gyro_y_V"};
+  const auto j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& c = j.at("gyros").at("idg300_gyro_y").at("all_references");
+  EXPECT_EQ(c.at("method"), "least_squares");
+  EXPECT_EQ(c.at("kc_V_per_dps").at("value").get<double>(), r.combined[0].kc_V_per_dps.value);
+  ASSERT_EQ(c.at("references").size(), 2u);
+  EXPECT_EQ(c.at("references")[1].at("reference"), "encoder");
+  EXPECT_EQ(c.at("references")[1].at("u_own_V_per_dps").get<double>(), 1e-6);
+  EXPECT_NEAR(c.at("references")[0].at("weight").get<double>() +
+                  c.at("references")[1].at("weight").get<double>(),
+              1.0, 1e-12);
+  // 1e-5 apart against sqrt(16 + 1) e-6: E_n = -1.21, flagged.
+  EXPECT_NEAR(c.at("agreement")[0].at("normalized_error").get<double>(),
+              -1e-5 / (2 * std::sqrt(17e-12)), 1e-9);
+  EXPECT_TRUE(c.at("agreement")[0].at("disagree").get<bool>());
+  EXPECT_FALSE(c.at("consistent").get<bool>());
+  EXPECT_EQ(c.at("chi_square_dof").get<int>(), 1);
+  // Without a combination the gyro has no such block.
+  EXPECT_FALSE(calibration_json(src, one_gyro_result(), calib::CalibrationOptions{})
+                   .at("gyros")
+                   .at("idg300_gyro_y")
+                   .contains("all_references"));
+}
+
 }  // namespace
 }  // namespace gyrorig::io

@@ -372,7 +372,14 @@ CalibrationResult calibrate(const CalibrationInput& in, const CalibrationOptions
   const Reference ref{in, opt, fs, sig, rest, sw, pend, var_ref, omega_swing, pot_lsb_deg};
   CalibrationResult res = reference_result(in, fs, sig, sw, pend);
   for (const auto& g : in.gyros) res.gyros.push_back(calibrate_gyro(g, ref));
-  if (in.encoder) res.encoder = calibrate_against_encoder(in, opt);
+  if (in.encoder) {
+    res.encoder = calibrate_against_encoder(in, opt);
+    for (std::size_t i = 0; i < res.gyros.size(); ++i) {
+      res.combined.push_back(combine_references(
+          {reference_scale("potentiometer", res.gyros[i].uncertainty_budget),
+           reference_scale("encoder", res.encoder->gyros[i].uncertainty_budget)}));
+    }
+  }
   return res;
 }
 

@@ -218,6 +218,37 @@ void add_encoder_json(const CalibrationSources& li, const calib::EncoderCalibrat
   }
 }
 
+// The least-squares Kc over every reference at once (gyros.<name>.all_references): the GLS
+// mean, each reference's weight and parts, and every pair's agreement.
+json combined_json(const calib::CombinedScale& c) {
+  const std::vector<calib::ReferenceScale>& parts = c.references;
+  if (!c.absent_reason.empty()) return {{"absent_reason", c.absent_reason}};
+  json refs = json::array();
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    refs.push_back({{"reference", parts[i].reference},
+                    {"kc_V_per_dps", parts[i].kc_V_per_dps},
+                    {"u_shared_V_per_dps", parts[i].u_shared_V_per_dps},
+                    {"u_own_V_per_dps", parts[i].u_own_V_per_dps},
+                    {"weight", c.weights[i]}});
+  }
+  json pairs = json::array();
+  for (const auto& a : c.agreement) {
+    pairs.push_back({{"references", {a.reference_a, a.reference_b}},
+                     {"difference_V_per_dps", a.difference_V_per_dps},
+                     {"u_difference_V_per_dps", a.u_difference_V_per_dps},
+                     {"normalized_error", a.normalized_error},
+                     {"disagree", a.disagree}});
+  }
+  return {{"method", "least_squares"},
+          {"kc_V_per_dps", estimate_json(c.kc_V_per_dps)},
+          {"references", refs},
+          {"chi_square", c.chi_square},
+          {"chi_square_dof", c.chi_square_dof},
+          {"p_value", c.p_value},
+          {"agreement", pairs},
+          {"consistent", c.consistent}};
+}
+
 }  // namespace
 
 namespace {
@@ -250,6 +281,30 @@ void add_static_reference(json& pot, const calib::PotFit& p) {
   if (p.tilt) pot["accelerometer"] = tilt_json(*p.tilt);
 }
 
+// The pot's static calibration, with the reference its table was set by.
+json pot_json(const calib::PotFit& p) {
+  json pot = {
+      {"slope_V_per_deg", p.slope_V_per_deg},
+      {"offset_V", p.offset_V},
+      {"r2", number_or_null(p.r2)},
+      {"max_std_V", number_or_null(p.max_std_V)},
+      {"slope_std_error_V_per_deg", p.slope_std_error_V_per_deg},
+      {"residual_std_V", number_or_null(p.residual_std_V)},
+      {"max_hold_std_V", number_or_null(p.max_hold_std_V)},
+      {"nonlinearity_pct_fs", number_or_null(p.nonlinearity_pct_fs)},
+      {"order", p.order},
+      {"order_rule", p.order_rule},
+      {"local_slope_at_zero_V_per_deg", p.coefficients.size() > 1 ? p.coefficients(1) : 0.0},
+      {"coefficients_V",
+       std::vector<double>(p.coefficients.data(), p.coefficients.data() + p.coefficients.size())},
+      {"n_points", p.n_points},
+      {"n_trials", p.n_trials},
+      {"n_angles", p.n_angles},
+      {"source", p.from_table ? "pot_static table" : "given slope and offset"}};
+  add_static_reference(pot, p);
+  return pot;
+}
+
 }  // namespace
 
 json calibration_json(const CalibrationSources& li, const calib::CalibrationResult& r,
@@ -277,26 +332,7 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
                   {"max_delay_s", opt.max_delay_s},
                   {"zero_rate_scale", opt.zero_rate_scale},
                   {"clock_tolerance_ppm", opt.clock_tolerance_ppm}};
-  const auto& p = r.pot;
-  j["potentiometer"] = {
-      {"slope_V_per_deg", p.slope_V_per_deg},
-      {"offset_V", p.offset_V},
-      {"r2", number_or_null(p.r2)},
-      {"max_std_V", number_or_null(p.max_std_V)},
-      {"slope_std_error_V_per_deg", p.slope_std_error_V_per_deg},
-      {"residual_std_V", number_or_null(p.residual_std_V)},
-      {"max_hold_std_V", number_or_null(p.max_hold_std_V)},
-      {"nonlinearity_pct_fs", number_or_null(p.nonlinearity_pct_fs)},
-      {"order", p.order},
-      {"order_rule", p.order_rule},
-      {"local_slope_at_zero_V_per_deg", p.coefficients.size() > 1 ? p.coefficients(1) : 0.0},
-      {"coefficients_V",
-       std::vector<double>(p.coefficients.data(), p.coefficients.data() + p.coefficients.size())},
-      {"n_points", p.n_points},
-      {"n_trials", p.n_trials},
-      {"n_angles", p.n_angles},
-      {"source", p.from_table ? "pot_static table" : "given slope and offset"}};
-  add_static_reference(j["potentiometer"], p);
+  j["potentiometer"] = pot_json(r.pot);
   const auto& z = r.zplp;
   j["zplp"] = {{"window", "kaiser"},
                {"taps", z.taps},
@@ -330,6 +366,9 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
   }
   j["gyros"] = gyros;
   if (r.encoder) add_encoder_json(li, *r.encoder, opt, j);
+  for (std::size_t k = 0; k < r.combined.size(); ++k) {
+    j["gyros"][r.gyros[k].name]["all_references"] = combined_json(r.combined[k]);
+  }
   return j;
 }
 

@@ -17,6 +17,7 @@
 #include "gyrorig/calib/pendulum_id.hpp"
 #include "gyrorig/calib/pointwise_scale.hpp"
 #include "gyrorig/calib/pot_static.hpp"
+#include "gyrorig/calib/reference_combination.hpp"
 #include "gyrorig/calib/residuals.hpp"
 #include "gyrorig/calib/scale_estimate.hpp"
 #include "gyrorig/calib/uncertainty_budget.hpp"
@@ -175,6 +176,9 @@ struct CalibrationResult {
   Eigen::VectorXd model_angle_deg;  // step 8: the paper's second-order model
   std::vector<GyroCalibration> gyros;
   std::optional<EncoderCalibration> encoder;  // with CalibrationInput::encoder
+  // With the encoder: each gyro's least-squares Kc over the pot and the encoder at once, and
+  // whether they agree (reference_combination.hpp); in the order of gyros, else empty.
+  std::vector<CombinedScale> combined;
 };
 
 // The swing's reference angles against the static table's: a swing that reaches beyond the
