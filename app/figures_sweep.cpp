@@ -31,9 +31,12 @@ Focus focus_of(const sweep::SweepPlan& plan) {
       std::count(spec.channels.begin(), spec.channels.end(), col.substr(0, dot))) {
     f.channel = col.substr(0, dot);
     f.method = col.substr(dot + 1, dot2 - dot - 1);
-    // <channel>.encoder.<method>.<metric>: the method against the encoder.
+    // <channel>.encoder.<method>.<metric>: the method against the encoder, and
+    // <channel>.all_references.<method>.<metric>: over every reference at once.
     const auto dot3 = col.find('.', dot2 + 1);
-    if (f.method + "." == sweep::kEncoderPrefix && dot3 != std::string::npos) {
+    if ((f.method + "." == sweep::kEncoderPrefix ||
+         f.method + "." == sweep::kAllReferencesPrefix) &&
+        dot3 != std::string::npos) {
       f.method = col.substr(dot + 1, dot3 - dot - 1);
     }
   }

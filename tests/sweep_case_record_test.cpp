@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/pipeline/comparison_fields.hpp"
@@ -85,17 +86,26 @@ TEST(CaseRecord, NamesTheComparisonsFieldsAsPythonAndTheDatasetDo) {
   EXPECT_EQ(method_keys.count("scale_V_per_dps"), 1u);
 }
 
-TEST(CaseRecord, CarriesTheEncodersMethodsOnlyWhenThereAreSome) {
+// The methods against the encoder, and least squares over every reference at once: each list
+// only when it has entries, and read back to the same line.
+TEST(CaseRecord, CarriesTheEncodersAndAllReferencesMethodsOnlyWhenThereAreSome) {
+  using Methods = std::vector<pipeline::MethodComparison> pipeline::ChannelComparison::*;
   CaseResult c = sample_case();
-  EXPECT_EQ(case_record(c).find(pipeline::kEncoderMethodsField), std::string::npos);
-  c.channels[0].encoder_methods.push_back(
-      {"least_squares", 0.0019001, 1e-7, 0.005, 0.00189, 0.00191, true});
-  const std::string line = case_record(c);
-  const CaseResult r = parse_case_record(line, "t");
-  ASSERT_EQ(r.channels[0].encoder_methods.size(), 1u);
-  EXPECT_EQ(r.channels[0].encoder_methods[0].scale_V_per_dps, 0.0019001);
-  EXPECT_TRUE(r.channels[0].encoder_methods[0].covers);
-  EXPECT_EQ(case_record(r), line);
+  for (const auto& [field, member, covers] :
+       {std::tuple{pipeline::kEncoderMethodsField,
+                   Methods{&pipeline::ChannelComparison::encoder_methods}, true},
+        std::tuple{pipeline::kAllReferencesMethodsField,
+                   Methods{&pipeline::ChannelComparison::all_references_methods}, false}}) {
+    EXPECT_EQ(case_record(c).find(field), std::string::npos) << field;
+    (c.channels[0].*member)
+        .push_back({"least_squares", 0.0019001, 1e-7, 0.005, 0.00189, 0.00191, covers});
+    const std::string line = case_record(c);
+    const CaseResult r = parse_case_record(line, "t");
+    ASSERT_EQ((r.channels[0].*member).size(), 1u) << field;
+    EXPECT_EQ((r.channels[0].*member)[0].scale_V_per_dps, 0.0019001);
+    EXPECT_EQ((r.channels[0].*member)[0].covers, covers);
+    EXPECT_EQ(case_record(r), line);
+  }
 }
 
 TEST(CaseRecord, RefusesAStatusThatIsNoFinishedCase) {

@@ -101,6 +101,21 @@ TEST(Results, EncoderMethodsFollowTheChannelsOwnAndAreFoundByName) {
   EXPECT_EQ(case_metrics(c, {"g"}).size(), metric_columns({"g"}).size());
   EXPECT_EQ(find_method(&c.channels[0], "encoder.integrated")->relative_error_pct, 0.02);
   EXPECT_EQ(find_method(&c.channels[0], "encoder.nothing"), nullptr);
+  // Least squares over every reference at once follows the encoder's methods.
+  EXPECT_LT(at("g.encoder.anharmonic.covers"), at("g.all_references.least_squares.scale_err_pct"));
+  EXPECT_LT(at("g.all_references.least_squares.covers"), at("g.truth_scale_V_per_dps"));
+  EXPECT_TRUE(std::isnan(m[at("g.all_references.least_squares.scale_err_pct")]));
+  pipeline::MethodComparison all;
+  all.method = "least_squares";
+  all.relative_error_pct = 0.005;
+  all.covers = true;
+  c.channels[0].all_references_methods.push_back(all);
+  const auto with_all = case_metrics(c, {"g"}, true);
+  EXPECT_DOUBLE_EQ(with_all[at("g.all_references.least_squares.scale_err_pct")], 0.005);
+  EXPECT_EQ(with_all[at("g.all_references.least_squares.covers")], 1.0);
+  EXPECT_EQ(find_method(&c.channels[0], "all_references.least_squares"),
+            &c.channels[0].all_references_methods[0]);
+  EXPECT_EQ(find_method(&c.channels[0], "all_references.integrated"), nullptr);
 }
 
 TEST(Results, OneRowPerCaseWithItsMetrics) {

@@ -100,6 +100,12 @@ TEST(SuiteFile, RefusesAnEncoderMetricOnARigWithoutOne) {
                                             "{abs_max: 1}\n"),
             "s.yaml:6: cases[0].expect.encoder.least_squares.scale_err_pct: the scene has no "
             "encoder (sensors.encoder) to calibrate against");
+  // So is one over every reference at once: with the pot alone there is nothing to combine.
+  EXPECT_EQ(error_of(std::string(kHeader) + "  - name: a\n    scene: SCENE\n    expect:\n"
+                                            "      all_references.least_squares.covers: "
+                                            "{rate_min: 0.9}\n"),
+            "s.yaml:6: cases[0].expect.all_references.least_squares.covers: the scene has no "
+            "encoder (sensors.encoder) to calibrate against");
   // The same criterion on the encoder rig reads.
   TempDir dir("suite_file");
   const auto path = (dir.path() / "s.yaml").string();

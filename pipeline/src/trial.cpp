@@ -66,6 +66,10 @@ TruthComparison compare_with_truth(const std::vector<io::GyroTruth>& truth,
     c.truth_zero_bias_V = t->rest_zero_rate_V;
     c.methods = compare_methods(g, k);
     if (calibration.encoder) c.encoder_methods = compare_methods(calibration.encoder->gyros[i], k);
+    if (i < calibration.combined.size() && calibration.combined[i].absent_reason.empty()) {
+      c.all_references_methods = {
+          compare("least_squares", calibration.combined[i].kc_V_per_dps, k)};
+    }
     c.zero_bias_V = g.zero_bias_V.value;
     c.zero_bias_error_V = g.zero_bias_V.value - t->rest_zero_rate_V;
     c.verdict = g.verdict.verdict;

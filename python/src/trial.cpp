@@ -117,6 +117,8 @@ py::dict comparison_dict(const pipeline::TruthComparison& c) {
     py::dict d;
     if (!ch.encoder_methods.empty())
       d[pipeline::kEncoderMethodsField] = methods_dict(ch.encoder_methods);
+    if (!ch.all_references_methods.empty())
+      d[pipeline::kAllReferencesMethodsField] = methods_dict(ch.all_references_methods);
     for (const auto& f : pipeline::kChannelNumbers) d[f.name] = ch.*f.member;
     d[pipeline::kVerdictField] = core::to_string(ch.verdict);
     d[pipeline::kPolarityField] = core::to_string(ch.polarity);

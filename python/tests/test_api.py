@@ -54,6 +54,24 @@ def test_run_trial_compares_with_the_truth(paper_scene):
     assert "TrialResult" in repr(r)
 
 
+def test_an_encoder_adds_its_methods_and_every_reference_at_once():
+    # An encoder on the paper's rig: each method against it, and least squares over the pot and
+    # the encoder at once, whose two weights are never negative, so it lies between the two.
+    scene = gyrorig.load_scene(set={"sensors.encoder.lines_per_rev": 2500})
+    r = gyrorig.run_trial(scene, bootstrap_replicates=100)
+    for name, c in r.compare_with_truth.items():
+        pot = c["methods"]["least_squares"]
+        enc = c["encoder_methods"]["least_squares"]
+        both = c["all_references_methods"]["least_squares"]
+        lo, hi = sorted([pot["scale_V_per_dps"], enc["scale_V_per_dps"]])
+        assert lo <= both["scale_V_per_dps"] <= hi, name
+        width = both["ci95_hi_V_per_dps"] - both["ci95_lo_V_per_dps"]
+        assert 0 < width < pot["ci95_hi_V_per_dps"] - pot["ci95_lo_V_per_dps"], name
+    # A pot-only trial has no such entry.
+    plain = gyrorig.run_trial(gyrorig.load_scene(), bootstrap_replicates=100)
+    assert all("all_references_methods" not in c for c in plain.compare_with_truth.values())
+
+
 def test_render_frames(paper_scene):
     try:
         frames = gyrorig.render(paper_scene, times_s=[5.0, 5.4])

@@ -13,7 +13,10 @@
 # 0.0192 %, coverage 0.95, NEES 1.02; the line 0.136 %, coverage 0.00, NEES 452 (measured
 # 2026-12-24 with `gyrorig validate`; over 100 seeds, monte_carlo_seeds, the zero-rate interval
 # covered 0.91: the 20″ eccentricity's −0.0095 % is a bias no fit of one swing sees; 0.97 since
-# every interval carries the stated eccentricity as the encoder's scale uncertainty).
+# every interval carries the stated eccentricity as the encoder's scale uncertainty). Its
+# all_references.* metrics are least squares over the pot and the encoder at once (docs/
+# calibrate.md, "Every reference at once"): worst |error| 0.0188 %, coverage 1.00, NEES 0.614
+# over the same 20 seeds (2026-12-24, `gyrorig validate`; over 100 seeds coverage 0.96).
 #
 # Expected failures, each in its own `<case>_known_failure`: the line's slope (the gyro's cubic
 # bend puts it 0.13 % above the scale at zero rate, which its interval does not carry: coverage
@@ -113,6 +116,9 @@ cases:
       encoder.least_squares.scale_err_pct: {abs_max: 0.03}
       encoder.least_squares.covers: {rate_min: 0.85}
       encoder.least_squares.nees: {chi2_band: 0.95}
+      all_references.least_squares.scale_err_pct: {abs_max: 0.03}
+      all_references.least_squares.covers: {rate_min: 0.85}
+      all_references.least_squares.nees: {chi2_band: 0.95}
   - name: encoder_line
     scene: ../paper_idg300_encoder.yaml
     set: {calibrate.zero_rate_scale: false}

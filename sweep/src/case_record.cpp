@@ -72,6 +72,11 @@ json channel_json(const pipeline::ChannelComparison& c) {
     for (const auto& m : c.encoder_methods) encoder.push_back(method_json(m));
     j[pipeline::kEncoderMethodsField] = encoder;
   }
+  if (!c.all_references_methods.empty()) {
+    json all = json::array();
+    for (const auto& m : c.all_references_methods) all.push_back(method_json(m));
+    j[pipeline::kAllReferencesMethodsField] = all;
+  }
   return j;
 }
 
@@ -91,6 +96,11 @@ pipeline::ChannelComparison channel_of(const json& j, const std::string& where) 
     const json& es = j.at(pipeline::kEncoderMethodsField);
     if (!es.is_array()) throw InputError(where + ": 'encoder_methods' must be a list");
     for (const auto& m : es) c.encoder_methods.push_back(method_of(m, where));
+  }
+  if (j.contains(pipeline::kAllReferencesMethodsField)) {
+    const json& as = j.at(pipeline::kAllReferencesMethodsField);
+    if (!as.is_array()) throw InputError(where + ": 'all_references_methods' must be a list");
+    for (const auto& m : as) c.all_references_methods.push_back(method_of(m, where));
   }
   return c;
 }

@@ -1,4 +1,7 @@
 #include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "gyrorig/sweep/number_text.hpp"
 #include "gyrorig/sweep/results.hpp"
@@ -18,12 +21,16 @@ std::string csv_field(const std::string& s) {
 const pipeline::MethodComparison* find_method(const pipeline::ChannelComparison* ch,
                                               const std::string& key) {
   if (!ch) return nullptr;
-  const std::string prefix = kEncoderPrefix;
-  if (key.rfind(prefix, 0) != 0) return ch->method(key);
-  for (const auto& m : ch->encoder_methods) {
-    if (m.method == key.substr(prefix.size())) return &m;
+  for (const auto& [prefix, methods] :
+       {std::pair{std::string(kEncoderPrefix), &ch->encoder_methods},
+        std::pair{std::string(kAllReferencesPrefix), &ch->all_references_methods}}) {
+    if (key.rfind(prefix, 0) != 0) continue;
+    for (const auto& m : *methods) {
+      if (m.method == key.substr(prefix.size())) return &m;
+    }
+    return nullptr;
   }
-  return nullptr;
+  return ch->method(key);
 }
 
 std::vector<double> case_metrics(const CaseResult& c, const std::vector<std::string>& channels,

@@ -60,6 +60,7 @@ std::vector<std::string> method_keys(bool encoder) {
   std::vector<std::string> m = calibration_methods();
   if (encoder) {
     for (const auto& k : calibration_methods()) m.push_back(kEncoderPrefix + k);
+    m.push_back(std::string(kAllReferencesPrefix) + "least_squares");
   }
   return m;
 }

@@ -180,9 +180,11 @@ void resolve_case(SuiteCase& c, const YAML::Node& n, const std::string& file,
     fail_at(n, file, where + ".channel",
             "the scene calibrates " + std::to_string(channels.size()) + " channels: name one");
   }
-  // A reference named but absent: a criterion against the encoder on a rig without one.
+  // A reference named but absent: a criterion against the encoder, or over every reference
+  // at once, on a rig without one.
   for (const Criterion& k : c.criteria) {
-    if (!c.sweep.encoder && k.metric.rfind(sweep::kEncoderPrefix, 0) == 0) {
+    if (!c.sweep.encoder && (k.metric.rfind(sweep::kEncoderPrefix, 0) == 0 ||
+                             k.metric.rfind(sweep::kAllReferencesPrefix, 0) == 0)) {
       throw core::InputError(core::Where{file, k.line, where + ".expect." + k.metric},
                              "the scene has no encoder (sensors.encoder) to calibrate against");
     }

@@ -43,5 +43,7 @@ inline constexpr const char* kVerdictField = "verdict";
 inline constexpr const char* kPolarityField = "polarity";
 inline constexpr const char* kMethodsField = "methods";
 inline constexpr const char* kEncoderMethodsField = "encoder_methods";
+// The least-squares Kc over every reference at once, when the recording has more than one.
+inline constexpr const char* kAllReferencesMethodsField = "all_references_methods";
 
 }  // namespace gyrorig::pipeline

@@ -61,6 +61,9 @@ struct ChannelComparison {
   std::vector<MethodComparison> methods;
   // The same methods against the encoder, when the recording has one (else empty).
   std::vector<MethodComparison> encoder_methods;
+  // Least squares over every reference at once (calib's all_references), when the recording
+  // has more than one and they could be combined (else empty).
+  std::vector<MethodComparison> all_references_methods;
   double zero_bias_V = 0.0;
   double zero_bias_error_V = 0.0;
   core::Verdict verdict = core::Verdict::kNoDatasheet;

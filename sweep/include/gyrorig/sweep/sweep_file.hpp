@@ -124,5 +124,8 @@ const std::vector<std::string>& calibration_methods();
 // calibration_methods(), then with `encoder` each again as encoder.<method>.
 std::vector<std::string> method_keys(bool encoder);
 inline constexpr const char* kEncoderPrefix = "encoder.";
+// With an encoder, least squares over the pot and the encoder at once has the columns
+// <channel>.all_references.least_squares.* (calib/reference_combination.hpp).
+inline constexpr const char* kAllReferencesPrefix = "all_references.";
 
 }  // namespace gyrorig::sweep
