@@ -162,13 +162,13 @@ namespace gyrorig {
 namespace {
 
 // Issue 20's references suite: the zero-rate Kc honest with every static reference and against
-// the encoder, the default's line slope failing coverage and NEES with each protractor and
+// the encoder (one read head and two), the default's line slope failing coverage and NEES with each protractor and
 // against the encoder (its four known failures), and nothing passing unexpectedly. The counts
 // follow the suite: update them with it (scripts/measure_suite.py scenes/suites/references.yaml).
 TEST(ValidateCommand, TheReferencesSuiteGivesItsExpectedOutcomes) {
   const auto r = run_gyrorig("validate " + shipped_suite("references.yaml"));
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find("suite references: 13 cases, 0 failed, 4 expected failures, "
+  EXPECT_NE(r.out.find("suite references: 14 cases, 0 failed, 4 expected failures, "
                        "0 unexpected passes"),
             std::string::npos)
       << r.out;

@@ -18,8 +18,9 @@ namespace {
 // noise and step reach Kc through the reference's own rate; its scale and eccentricity are
 // its disc's or its static table's). Shared: what the gyro's samples bring over the swing both
 // references see, and the corrections and clock every reference's Kc carries alike. The
-// wander line is the swing bootstrap's excess over the white lines; it is counted as shared,
-// so a part of it that was the reference's own is not averaged down (conservative).
+// wander and bend lines are bootstrap draws that also hold what the reference's own noise did
+// (the pot's pass carries seven times the encoder's on the encoder scene); the covariance's
+// min(s_i, s_j) counts a pass's excess over the other's as its own.
 constexpr std::array<const char*, 4> kOwn = {"reference_noise", "reference_quantisation",
                                              "reference_scale", "eccentricity"};
 constexpr std::array<const char*, 9> kShared = {"gyro_noise",

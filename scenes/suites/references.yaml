@@ -17,6 +17,10 @@
 # all_references.* metrics are least squares over the pot and the encoder at once (docs/
 # calibrate.md, "Every reference at once"): worst |error| 0.0188 %, coverage 1.00, NEES 0.614
 # over the same 20 seeds (2026-12-24, `gyrorig validate`; over 100 seeds coverage 0.96).
+# With two read heads (encoder_two_heads) the eccentricity cancels: worst |error| 0.0127 %,
+# coverage 1.00, NEES 0.488, at the band's lower edge: the interval is about 1.4 times what the
+# seeds show (docs/calibrate.md, "The encoder as the reference"; why is open). Over 100 seeds,
+# monte_carlo_seeds: mean -0.0025 %, rms 0.0092 %, coverage 0.98.
 #
 # Expected failures, each in its own `<case>_known_failure`: the line's slope (the gyro's cubic
 # bend puts it 0.13 % above the scale at zero rate, which its interval does not carry: coverage
@@ -119,6 +123,14 @@ cases:
       all_references.least_squares.scale_err_pct: {abs_max: 0.03}
       all_references.least_squares.covers: {rate_min: 0.85}
       all_references.least_squares.nees: {chi2_band: 0.95}
+  - name: encoder_two_heads
+    scene: ../paper_idg300_encoder.yaml
+    set: {sensors.encoder.read_heads: 2}
+    seeds: 20
+    expect:
+      encoder.least_squares.scale_err_pct: {abs_max: 0.02}
+      encoder.least_squares.covers: {rate_min: 0.85}
+      encoder.least_squares.nees: {chi2_band: 0.95}
   - name: encoder_line
     scene: ../paper_idg300_encoder.yaml
     set: {calibrate.zero_rate_scale: false}
