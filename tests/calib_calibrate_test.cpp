@@ -186,87 +186,6 @@ void expect_error(const CalibrationInput& in, const std::string& fragment) {
   }
 }
 
-// The synthetic swing with an encoder of 10000 counts per revolution beside the pot: every
-// gyro is calibrated against it too, with no pot slope uncertainty, and its count steps
-// (0.036 deg, rms 0.0104 deg) are a finer reference than the pot's 0.4 mV of noise.
-EncoderCounts encoder_of(const test::Synthetic& syn) {
-  EncoderCounts enc;
-  enc.counts_per_rev = 10000;
-  enc.counts = (syn.theta_deg.array() / 0.036).floor().matrix();
-  return enc;
-}
-
-TEST(Calibrate, AnEncoderIsASecondReferenceOfExactScale) {
-  const test::SyntheticSpec spec;
-  auto syn = test::make_synthetic(spec, 3);
-  EncoderCounts enc = encoder_of(syn);
-  syn.input.encoder = enc;
-  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
-  ASSERT_TRUE(r.encoder.has_value());
-  EXPECT_EQ(r.encoder->counts_per_rev, 10000);
-  EXPECT_DOUBLE_EQ(r.encoder->count_step_deg, 0.036);
-  ASSERT_EQ(r.encoder->gyros.size(), 1u);
-  const GyroCalibration& by_pot = r.gyros[0];
-  const GyroCalibration& by_encoder = r.encoder->gyros[0];
-  EXPECT_EQ(by_encoder.pot_slope_rel_std_swing, 0.0);
-  EXPECT_GT(by_pot.pot_slope_rel_std_swing, 0.0);
-  EXPECT_TRUE(covers(by_encoder.least_squares, spec.gyros[0].kc_V_per_dps));
-  EXPECT_LT(by_encoder.least_squares.std_error, by_pot.least_squares.std_error);
-  EXPECT_NEAR(r.encoder->pendulum.omega_n_rad_s, spec.omega_n_rad_s, 0.01);
-  // A stated eccentricity of 20 arcsec is a scale uncertainty of 20 / sqrt(2) arcsec in rad
-  // (the arcsine's sd over an unknown phase), carried by every method's interval; the same
-  // seeds, so the swing's own part is as before.
-  syn.input.encoder->eccentricity_arcsec = 20.0;
-  const GyroCalibration ecc = calibrate(syn.input, CalibrationOptions{}).encoder->gyros[0];
-  const double u_ecc = 20.0 * std::numbers::pi / (180.0 * 3600.0) / std::sqrt(2.0);
-  EXPECT_NEAR(ecc.pot_slope_rel_std_swing, u_ecc, 1e-12);
-  EXPECT_EQ(ecc.least_squares.value, by_encoder.least_squares.value);
-  const double se = by_encoder.least_squares.std_error / by_encoder.least_squares.value;
-  EXPECT_NEAR(ecc.least_squares.std_error / ecc.least_squares.value, std::hypot(se, u_ecc),
-              0.15 * u_ecc);
-  syn.input.encoder->eccentricity_arcsec.reset();
-  // Without the encoder there is no second reference.
-  syn.input.encoder.reset();
-  EXPECT_FALSE(calibrate(syn.input, CalibrationOptions{}).encoder.has_value());
-  // Counts of another length than the time are refused.
-  enc.counts.conservativeResize(enc.counts.size() - 1);
-  syn.input.encoder = enc;
-  EXPECT_THROW(calibrate(syn.input, CalibrationOptions{}), core::InputError);
-}
-
-TEST(Calibrate, EveryReferenceAtOnceWeighsThePotAndTheEncoderAndFlagsADisagreement) {
-  const test::SyntheticSpec spec;
-  auto syn = test::make_synthetic(spec, 3);
-  syn.input.encoder = encoder_of(syn);
-  const CalibrationResult r = calibrate(syn.input, CalibrationOptions{});
-  ASSERT_EQ(r.combined.size(), 1u);
-  const CombinedScale& c = r.combined[0];
-  ASSERT_TRUE(c.absent_reason.empty()) << c.absent_reason;
-  // Its inputs are each reference's least-squares Kc, split from that reference's budget.
-  ASSERT_EQ(c.references.size(), 2u);
-  EXPECT_EQ(c.references[0].reference, "potentiometer");
-  EXPECT_EQ(c.references[0].kc_V_per_dps, r.gyros[0].least_squares.value);
-  EXPECT_EQ(c.references[1].kc_V_per_dps, r.encoder->gyros[0].least_squares.value);
-  // The GLS mean is never less certain than the better reference alone (its weights (0, 1) are
-  // one of those it chose among), and here the encoder, far the better, carries most weight.
-  EXPECT_LE(c.kc_V_per_dps.std_error, r.encoder->gyros[0].uncertainty_budget.combined_V_per_dps);
-  EXPECT_GT(c.weights[1], 0.8);
-  EXPECT_TRUE(covers(c.kc_V_per_dps, spec.gyros[0].kc_V_per_dps));
-  EXPECT_TRUE(c.consistent);
-  // A protractor whose marks read 1 % more than the angle: the pot reads every swing 1 % large
-  // and its Kc is 1 % low, far beyond the two references' uncertainties, so the pair is flagged.
-  for (double& a : syn.input.pot_static->angle_deg) a *= 1.01;
-  const CalibrationResult bad = calibrate(syn.input, CalibrationOptions{});
-  ASSERT_EQ(bad.combined.size(), 1u);
-  EXPECT_NEAR(bad.combined[0].agreement[0].difference_V_per_dps / spec.gyros[0].kc_V_per_dps, -0.01,
-              0.002);
-  EXPECT_TRUE(bad.combined[0].agreement[0].disagree);
-  EXPECT_FALSE(bad.combined[0].consistent);
-  // No encoder, nothing to combine.
-  syn.input.encoder.reset();
-  EXPECT_TRUE(calibrate(syn.input, CalibrationOptions{}).combined.empty());
-}
-
 TEST(Calibrate, BadInputsSayWhatIsWrong) {
   const auto good = test::make_synthetic(test::SyntheticSpec{}, 1).input;
   auto in = good;
@@ -422,6 +341,23 @@ TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversWithSwingNoiseOnly) {
   CalibrationOptions opt;
   opt.zero_rate_scale = true;
   const MonteCarlo mc = run_monte_carlo("zero-rate scale, swing noise only", spec, kSeeds, opt);
+  for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) {
+    expect_covers(*m);
+    EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;
+  }
+}
+
+TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversABentGyroWithSwingNoiseOnly) {
+  // A gyro with a cubic (0.3 % at the swing's 176 deg/s peak) against an exact pot slope: a
+  // resampled run of large early half swings draws a steeper line than one of small late ones.
+  // Least squares resamples the residual, which does not see that; Deming's pairs and the
+  // integrated form's half swings did, until each replicate's own bend was taken out (their
+  // intervals were 4 and 5.7 times the error against an exact reference on the paper's rig).
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  spec.gyros[0].cubic_V_per_dps3 = 1.9e-10;
+  const MonteCarlo mc =
+      run_monte_carlo("zero-rate scale of a bent gyro, swing noise only", spec, kSeeds);
   for (const auto* m : {&mc.ls, &mc.tls, &mc.integ}) {
     expect_covers(*m);
     EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;

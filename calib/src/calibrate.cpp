@@ -239,8 +239,11 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
       swing_bias_shift(lines.V, ref.omega_swing, lines.least_squares, zb, ref.fs_Hz);
 
   const ZeroRateScale& z = out.nonlinearity;
+  const HalfSwings cubes =
+      half_swing_cubes(half, ref.signals.omega_dps, ref.signals.angle_deg, ref.fs_Hz);
   const ZeroRateBend bend_drawn{z.cubic_u_V, z.peak_rate_dps, z.beta_u / z.peak_rate_dps,
-                                bend.weights.beta_integrated_dps2 / std::pow(z.peak_rate_dps, 3)};
+                                bend.weights.beta_integrated_dps2 / std::pow(z.peak_rate_dps, 3),
+                                &cubes};
   const BootstrapScales boot = bootstrap_scales(
       {g.name, ref.swing, ref.omega_swing, sig.angle_deg, sig.pot, paper, lines, half, pot,
        std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V),

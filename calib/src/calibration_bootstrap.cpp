@@ -12,6 +12,7 @@
 
 #include "gyrorig/calib/bootstrap.hpp"
 #include "gyrorig/calib/stats.hpp"
+#include "half_swing_bootstrap.hpp"
 #include "normal_equations.hpp"
 
 namespace gyrorig::calib {
@@ -46,32 +47,6 @@ SwingPointwise swing_pointwise(const BootstrapInput& in) {
   }
   for (std::size_t i = 1; i < p.first.size(); ++i) p.first[i] += p.first[i - 1];
   return p;
-}
-
-// The integrated form's sums as prefix sums over the half swings used, so a replicate adds
-// up blocks of them.
-struct HalfSwingBlocks {
-  std::vector<IntegratedSums> prefix;
-  Index count = 0, block_length = 0;
-};
-
-HalfSwingBlocks half_swing_blocks(const HalfSwingFit& h) {
-  const Index k0 = h.begin, k1 = h.end;
-  HalfSwingBlocks out;
-  out.prefix.resize(static_cast<std::size_t>(k1 - k0 + 1));
-  for (Index k = k0; k < k1; ++k) {
-    out.prefix[static_cast<std::size_t>(k - k0 + 1)] = out.prefix[static_cast<std::size_t>(k - k0)];
-    out.prefix[static_cast<std::size_t>(k - k0 + 1)] += integrated_sums(h.half_swings, k, k + 1);
-  }
-  out.count = k1 - k0;
-  VectorXd resid(out.count);
-  for (Index k = 0; k < out.count; ++k) {
-    resid(k) = h.half_swings.integral_Vs(k0 + k) -
-               h.fit.kc_V_per_dps * h.half_swings.delta_theta_deg(k0 + k) -
-               h.fit.zero_bias_offset_V * h.half_swings.duration_s(k0 + k);
-  }
-  out.block_length = block_length(out.count, integrated_autocorrelation_time(resid, out.count / 4));
-  return out;
 }
 
 // For the histogram, the pot's error enters sample by sample: a coefficient error dc makes
@@ -170,30 +145,6 @@ LineResiduals line_residuals(const BootstrapInput& in) {
   return out;
 }
 
-// The integrated Kc is row 1 of (A'A)^-1 A' applied to the half swings' integrals (A: their
-// angle changes and durations), each integral dt times a trapezoid over its samples, so a
-// volt added to sample i moves Kc by dt w_i q_k: the residual bootstrap can then draw the
-// integrated form on the same residual as the cubic.
-VectorXd integrated_influence(const BootstrapInput& in) {
-  const Index n_sw = in.omega_swing.size();
-  VectorXd h = VectorXd::Zero(n_sw);
-  const HalfSwings& hs = in.half.half_swings;
-  const IntegratedSums s = integrated_sums(hs, in.half.begin, in.half.end);
-  const double det = s.dd * s.TT - s.dT * s.dT;
-  if (!(std::abs(det) > 0.0)) return h;
-  for (Index k = in.half.begin; k < in.half.end; ++k) {
-    const Index a = in.half.ends[static_cast<std::size_t>(k)].index - in.swing.begin;
-    const Index b = in.half.ends[static_cast<std::size_t>(k + 1)].index - in.swing.begin;
-    if (b <= a) continue;
-    const double q = (hs.delta_theta_deg(k) * s.TT - hs.duration_s(k) * s.dT) / det;
-    const double dt = hs.duration_s(k) / static_cast<double>(b - a);
-    for (Index i = std::max<Index>(a, 0); i <= std::min(b, n_sw - 1); ++i) {
-      h(i) += (i == a || i == b ? 0.5 : 1.0) * dt * q;
-    }
-  }
-  return h;
-}
-
 struct ReplicateSetup {
   SwingPointwise pointwise;
   HalfSwingBlocks half;
@@ -201,6 +152,10 @@ struct ReplicateSetup {
   SwingUnits units;
   LineResiduals residuals;
   bool bend = false;  // the residual also draws the cubic and the integrated form
+  // With a bend: prefix sums of (omega, omega^3) over the swing and the slope of the one on
+  // the other over all of it, deg^2/s^2, for Deming's replicates.
+  std::vector<LineSums> cubic_pairs;
+  double cubic_beta_dps2 = 0.0;
 };
 
 struct ResidualSums {
@@ -230,43 +185,10 @@ ResidualSums resampled_residual_sums(const ReplicateSetup& su, Rng& rng) {
 }
 
 struct Replicates {
-  std::vector<double> mode, ls, tls, integ;
+  std::vector<double> mode, ls, tls;
   std::vector<double> ls_bend;  // g_line c_u* of least squares' replicates, with a bend
-  // The integrated form's pot factors, and with a bend its error and c_u's as the residual
-  // draws them (the integrated form is corrected after the draws: integrated_with_bend).
-  std::vector<double> integ_pot, integ_residual, cubic;
+  IntegratedDraws integ;
 };
-
-// The integrated form's own replicates (half-swing blocks) hold its variance best: they see
-// the turning points' angle noise as the integrated form does, which the residual of the
-// cubic sees only through the filtered rate. The cubic's replicates come from the residual,
-// so the two are drawn apart; what ties them is carried by regressing c_u's residual draws
-// on the integrated form's own residual draws (gamma), and letting each half-swing replicate
-// move c_u by gamma times its own deviation, plus the part of c_u the integrated form does
-// not explain. With the swing's noise alone the interval, added in quadrature, was 0.80 of
-// the spread over seeds; drawn on the residual alone, 0.83.
-void integrated_with_bend(const ZeroRateBend* bend, double kc_int, Replicates& r) {
-  const std::size_t B = r.integ.size();
-  if (!bend || B < 2) {
-    for (std::size_t b = 0; b < B; ++b) r.integ[b] *= r.integ_pot[b];
-    return;
-  }
-  double mk = 0.0, mc = 0.0;
-  for (std::size_t b = 0; b < B; ++b) mk += r.integ_residual[b], mc += r.cubic[b];
-  mk /= static_cast<double>(B);
-  mc /= static_cast<double>(B);
-  double skk = 0.0, skc = 0.0;
-  for (std::size_t b = 0; b < B; ++b) {
-    skk += (r.integ_residual[b] - mk) * (r.integ_residual[b] - mk);
-    skc += (r.integ_residual[b] - mk) * (r.cubic[b] - mc);
-  }
-  const double gamma = skk > 0.0 ? skc / skk : 0.0;
-  for (std::size_t b = 0; b < B; ++b) {
-    const double own = r.integ[b] - kc_int;
-    const double c = bend->c_u_V + gamma * own + (r.cubic[b] - gamma * r.integ_residual[b]);
-    r.integ[b] = (r.integ[b] - bend->g_integrated * c) * r.integ_pot[b];
-  }
-}
 
 // What a replicate's recount reuses: each used sample's position in bins and its bin, the
 // samples outside the histogram in one extra bin that is then dropped (so the count itself
@@ -376,7 +298,7 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
   r.mode.reserve(B);
   r.ls.reserve(B);
   r.tls.reserve(B);
-  r.integ.reserve(B);
+  r.integ.kc.reserve(B);
   VectorXd dc = VectorXd::Zero(su.pot.m), zc(su.pot.m);
   std::vector<Index> starts, line_starts, hs_starts;
   const SwingUnits& units = su.units;
@@ -406,20 +328,41 @@ Replicates draw_replicates(const BootstrapInput& in, const ReplicateSetup& su, R
     const double ls_bend = bend ? bend->g_line * c_star : 0.0;
     r.ls.push_back((in.lines.least_squares.slope + rs.w / su.residuals.s_ww - ls_bend) * f_sw);
     if (bend) r.ls_bend.push_back(ls_bend * f_sw);
+    // Resampled pairs scatter by the bend too (a run of large half swings draws a steeper
+    // line): each replicate's own slope of omega^3 on omega, beyond the swing's, times the
+    // cubic this swing shows, is taken out. Left in, Deming's interval was 4 times its spread
+    // over seeds against an exact reference (mean NEES 0.063 over 20 seeds; 0.49 without).
+    double resampled_bend = 0.0;
+    if (bend && !su.cubic_pairs.empty()) {
+      LineSums sc;
+      for (Index st : line_starts) {
+        sc += su.cubic_pairs[static_cast<std::size_t>(units.cuts[st + units.per_block])] -
+              su.cubic_pairs[static_cast<std::size_t>(units.cuts[st])];
+      }
+      resampled_bend = bend->c_u_V / std::pow(bend->peak_dps, 3) *
+                       (ols_line(sc, in.lines.x0).slope - su.cubic_beta_dps2);
+    }
     const double tls_bend = bend ? bend->g_line * c_star : 0.0;
-    r.tls.push_back(
-        (deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope - tls_bend) * f_sw);
+    r.tls.push_back((deming_line(s, in.lines.deming_lambda, in.lines.x0, in.lines.y0).slope -
+                     resampled_bend - tls_bend) *
+                    f_sw);
     draw_block_starts(rng, m_hs, L_hs, hs_starts);
-    IntegratedSums is;
+    IntegratedSums is, ic;
     for (Index st : hs_starts) {
       is += su.half.prefix[static_cast<std::size_t>(st + L_hs)] -
             su.half.prefix[static_cast<std::size_t>(st)];
+      if (!su.half.cubic_prefix.empty()) {
+        ic += su.half.cubic_prefix[static_cast<std::size_t>(st + L_hs)] -
+              su.half.cubic_prefix[static_cast<std::size_t>(st)];
+      }
     }
-    r.integ.push_back(solve_integrated(is).kc_V_per_dps);
-    r.integ_pot.push_back(f_hs);
+    r.integ.kc.push_back(solve_integrated(is).kc_V_per_dps);
+    if (!su.half.cubic_prefix.empty())
+      r.integ.beta_dps2.push_back(solve_integrated(ic).kc_V_per_dps);
+    r.integ.pot.push_back(f_hs);
     if (bend) {
-      r.integ_residual.push_back(rs.integ);
-      r.cubic.push_back(rs.c);
+      r.integ.residual.push_back(rs.integ);
+      r.integ.cubic.push_back(rs.c);
     }
   }
   return r;
@@ -433,14 +376,26 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
   const std::uint64_t channel_seed = derive_seed(seed, core::fnv1a64(in.channel));
   Rng rng(channel_seed), line_rng(derive_seed(channel_seed, core::fnv1a64("line blocks")));
   Rng residual_rng(derive_seed(channel_seed, core::fnv1a64("line residual blocks")));
-  ReplicateSetup su{swing_pointwise(in), half_swing_blocks(in.half), pot_error_basis(in),
-                    swing_units(in),     line_residuals(in),         false};
+  ReplicateSetup su{swing_pointwise(in),
+                    half_swing_blocks(in.half),
+                    pot_error_basis(in),
+                    swing_units(in),
+                    line_residuals(in),
+                    false,
+                    {},
+                    0.0};
   if (in.bend) {
     su.bend = true;
     su.residuals.h_int = integrated_influence(in);
+    if (in.bend->cubes) {
+      su.half.cubic_prefix = half_swing_prefix(*in.bend->cubes, in.half.begin, in.half.end);
+    }
+    const VectorXd omega3 = in.omega_swing.array().cube().matrix();
+    su.cubic_pairs = line_prefix_sums(in.omega_swing, omega3, in.lines.x0, 0.0);
+    su.cubic_beta_dps2 = ols_line(su.cubic_pairs.back(), in.lines.x0).slope;
   }
   Replicates r = draw_replicates(in, su, rng, line_rng, residual_rng, B);
-  integrated_with_bend(in.bend, in.half.fit.kc_V_per_dps, r);
+  integrated_with_bend(in.bend, in.half.fit.kc_V_per_dps, r.integ);
   // Degrees of freedom of a bootstrap variance: about one per independent block.
   const std::string how = "moving-block bootstrap";
   const Index n_sw = in.omega_swing.size();
@@ -470,7 +425,8 @@ BootstrapScales bootstrap_scales(const BootstrapInput& in, std::uint64_t seed, i
       scale(ScaleMethod::least_squares, in.lines.least_squares.slope, r.ls, dof_lines, g_line);
   out.total_least_squares =
       scale(ScaleMethod::total_least_squares, in.lines.deming.slope, r.tls, dof_lines, g_line);
-  out.integrated = scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ, dof_hs, g_int);
+  out.integrated =
+      scale(ScaleMethod::integrated, in.half.fit.kc_V_per_dps, r.integ.kc, dof_hs, g_int);
   out.integrated_block_length = su.half.block_length;
   if (in.bend) {
     const double kc0 = in.lines.least_squares.slope - g_line * in.bend->c_u_V;

@@ -18,6 +18,10 @@ namespace gyrorig::calib {
 // interval carries their correlation (cubic_blocks.hpp).
 struct ZeroRateBend {
   double c_u_V = 0.0, peak_dps = 1.0, g_line = 0.0, g_integrated = 0.0;
+  // The integrated form's half swings with omega^3 in place of V (half_swing_cubes): a block of
+  // large early half swings bends its replicate more than one of small late ones, a scatter
+  // of the resampling, not of the noise, which each replicate's own beta takes out.
+  const HalfSwings* cubes = nullptr;
 };
 
 struct BootstrapInput {

@@ -96,11 +96,16 @@ HalfSwingFit fit_half_swings(const HalfSwingSignals& s, const PendulumFit& pend,
   return out;
 }
 
+HalfSwings half_swing_cubes(const HalfSwingFit& half, const VectorXd& omega_dps,
+                            const VectorXd& angle_deg, double fs) {
+  const VectorXd omega3 = omega_dps.array().cube().matrix();
+  return half_swings(omega3, 0.0, angle_deg, half.ends, fs, half.angle_half_window);
+}
+
 double half_swing_cubic_beta_dps2(const HalfSwingFit& half, const VectorXd& omega_dps,
                                   const VectorXd& angle_deg, double fs) {
-  const VectorXd omega3 = omega_dps.array().cube().matrix();
-  const HalfSwings h = half_swings(omega3, 0.0, angle_deg, half.ends, fs, half.angle_half_window);
-  return fit_integrated(h, half.begin, half.end).kc_V_per_dps;
+  return fit_integrated(half_swing_cubes(half, omega_dps, angle_deg, fs), half.begin, half.end)
+      .kc_V_per_dps;
 }
 
 }  // namespace gyrorig::calib

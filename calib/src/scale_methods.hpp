@@ -71,5 +71,8 @@ HalfSwingFit fit_half_swings(const HalfSwingSignals& signals, const PendulumFit&
 // line does, and is about 0.85 of the line's beta on the paper's rig.
 double half_swing_cubic_beta_dps2(const HalfSwingFit& half, const Eigen::VectorXd& omega_dps,
                                   const Eigen::VectorXd& angle_deg, double fs_Hz);
+// The half swings behind it: each one's integral of omega^3 dt (deg^3/s^2) in place of V's.
+HalfSwings half_swing_cubes(const HalfSwingFit& half, const Eigen::VectorXd& omega_dps,
+                            const Eigen::VectorXd& angle_deg, double fs_Hz);
 
 }  // namespace gyrorig::calib
