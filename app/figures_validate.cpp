@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "gyrorig/sweep/results.hpp"
@@ -42,23 +43,36 @@ void collect(MethodSeries& m, const validate::CaseOutcome& c, const std::string&
   }
 }
 
-// A case judged against the encoder (its criteria name encoder.* metrics) is drawn so.
-bool judged_on_encoder(const validate::CaseOutcome& c) {
-  return std::any_of(c.criteria.begin(), c.criteria.end(), [](const validate::CriterionResult& r) {
-    return r.label.rfind(sweep::kEncoderPrefix, 0) == 0;
-  });
+// Whether a criterion of the case names a metric under this prefix: a case judged against the
+// encoder (encoder.*) is drawn so, and one judged over every reference at once
+// (all_references.*) adds that method's intervals.
+bool judged_on(const validate::CaseOutcome& c, const char* prefix) {
+  return std::any_of(
+      c.criteria.begin(), c.criteria.end(),
+      [prefix](const validate::CriterionResult& r) { return r.label.rfind(prefix, 0) == 0; });
 }
 
 }  // namespace
 
 fs::path case_interval_figure(const fs::path& dir, std::size_t index,
                               const validate::CaseOutcome& c, const std::string& channel) {
-  const bool encoder = judged_on_encoder(c);
+  const bool encoder = judged_on(c, sweep::kEncoderPrefix);
   const std::string key = encoder ? sweep::kEncoderPrefix : "";
   const std::string against = encoder ? " (encoder)" : "";
-  MethodSeries series[] = {
+  std::vector<MethodSeries> series = {
       {key + "least_squares", "least squares" + against, kBlue, -0.15, {}, {}, {}, {}, 0},
       {key + "histogram_mode", "histogram mode" + against, kRed, 0.15, {}, {}, {}, {}, 0}};
+  if (judged_on(c, sweep::kAllReferencesPrefix)) {
+    series.push_back({std::string(sweep::kAllReferencesPrefix) + "least_squares",
+                      "least squares (all references)",
+                      kGreen,
+                      0.0,
+                      {},
+                      {},
+                      {},
+                      {},
+                      0});
+  }
   double lo = 0.0, hi = 0.0;
   for (auto& m : series) {
     collect(m, c, channel);

@@ -162,16 +162,27 @@ namespace gyrorig {
 namespace {
 
 // Issue 20's references suite: the zero-rate Kc honest with every static reference and against
-// the encoder (one read head and two), the default's line slope failing coverage and NEES with each protractor and
-// against the encoder (its four known failures), and nothing passing unexpectedly. The counts
-// follow the suite: update them with it (scripts/measure_suite.py scenes/suites/references.yaml).
+// the encoder (one read head and two), the default's line slope failing coverage and NEES with each
+// protractor and against the encoder (its four known failures), and nothing passing unexpectedly.
+// The counts follow the suite: update them with it (scripts/measure_suite.py
+// scenes/suites/references.yaml).
 TEST(ValidateCommand, TheReferencesSuiteGivesItsExpectedOutcomes) {
-  const auto r = run_gyrorig("validate " + shipped_suite("references.yaml"));
+  TempDir dir("validate_cmd");
+  const auto out = dir.path() / "out";
+  const auto r =
+      run_gyrorig("validate " + shipped_suite("references.yaml") + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("suite references: 14 cases, 0 failed, 4 expected failures, "
                        "0 unexpected passes"),
             std::string::npos)
       << r.out;
+  // The encoder case (the 11th) is also judged over both references at once: its figure adds
+  // that method's intervals in green; a pot-only case's has none.
+  const auto green = [&](const char* name) {
+    return testing::pixels_of(renders::read_png(out / name), 44, 160, 44);
+  };
+  EXPECT_GT(green("fig_case_11.png"), 300u);
+  EXPECT_EQ(green("fig_case_01.png"), 0u);
 }
 
 // A gyro saturating at 100 deg/s (the swing peaks near 190): before clipped samples were left
