@@ -18,7 +18,9 @@ cmake --build --preset debug -j "$jobs" --target "${targets[@]}"
 export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
-# Each program with what it skips: the Monte Carlo suites (100 to 200 seeds, 300 camera trials) and
+# Each program with what it skips: the Monte Carlo suites (100 to 200 seeds, 300 camera trials;
+# the budget's one-source checks took calib_tests from 12 to 17 minutes when their zero-rate
+# runs were added) and
 # the optical tracker's tests on 320 x 240 synthetic frames (each 1 to 3 minutes under ASan at
 # -O0, nearly all of it in the test's own supersampled drawing; the tracker itself runs under
 # the sanitizers in SaysWhichMarkerIsMissing and RejectsBadInput); of the pipeline one trial
@@ -26,7 +28,7 @@ export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 declare -A filter=(
   [core_tests]="*"
   [sensors_tests]="*"
-  [calib_tests]="-CalibrateMonteCarlo.*:OutputFilterMonteCarlo.*:ZeroRateScaleMonteCarlo.*:CameraReference.IntervalCovers*:OpticalTracker.AngleAndCentroids*:OpticalTracker.IgnoresOtherHues*:OpticalTracker.RefusesAPartlyHidden*"
+  [calib_tests]="-CalibrateMonteCarlo.*:OutputFilterMonteCarlo.*:ZeroRateScaleMonteCarlo.*:UncertaintyBudgetMonteCarlo.*:CameraReference.IntervalCovers*:OpticalTracker.AngleAndCentroids*:OpticalTracker.IgnoresOtherHues*:OpticalTracker.RefusesAPartlyHidden*"
   [scene_tests]="*"
   [io_tests]="*"
   [batch_tests]="*"
