@@ -90,6 +90,13 @@ TEST(Calibrate, EveryReferenceAtOnceWeighsThePotAndTheEncoderAndFlagsADisagreeme
               0.002);
   EXPECT_TRUE(bad.combined[0].agreement[0].disagree);
   EXPECT_FALSE(bad.combined[0].consistent);
+  // An encoder wired to count the other way: its Kc comes out negative, and the two are
+  // reported, not combined, and the calibration stands.
+  syn.input.encoder->counts = -syn.input.encoder->counts;
+  const CalibrationResult reversed = calibrate(syn.input, CalibrationOptions{});
+  EXPECT_LT(reversed.encoder->gyros[0].least_squares.value, 0.0);
+  ASSERT_EQ(reversed.combined.size(), 1u);
+  EXPECT_NE(reversed.combined[0].absent_reason.find("has the other sign"), std::string::npos);
   // No encoder, nothing to combine.
   syn.input.encoder.reset();
   EXPECT_TRUE(calibrate(syn.input, CalibrationOptions{}).combined.empty());

@@ -173,17 +173,28 @@ TEST(ReferenceScale, SplitsEveryLineARealBudgetHas) {
               1e-9 * b.combined_V_per_dps);
 }
 
-TEST(CombineReferences, RefusesWhatItCannotCombine) {
+TEST(CombineReferences, RefusesWhatNoBudgetGivesAndSaysWhyARecordingIsNotCombined) {
   EXPECT_THROW(combine_references({ref("a", 1, 0, 1)}), core::InputError);
-  EXPECT_THROW(combine_references({ref("a", NAN, 0, 1), ref("b", 1, 0, 1)}), core::InputError);
   EXPECT_THROW(combine_references({ref("a", 1, -1, 1), ref("b", 1, 0, 1)}), core::InputError);
-  EXPECT_THROW(combine_references({ref("a", 1, 0, INFINITY), ref("b", 1, 0, 1)}), core::InputError);
-  EXPECT_THROW(combine_references({ref("a", 1, 0, 1), ref("b", -1, 0, 1)}), core::InputError);
   EXPECT_THROW(combine_references({ref("a", 1, 0, 1, 0), ref("b", 1, 0, 1)}), core::InputError);
-  const CombinedScale c = combine_references({ref("a", 1, 1, 0), ref("b", 1, 1, 1)});
-  EXPECT_NE(c.absent_reason.find("the a's budget has no part of its own"), std::string::npos);
-  EXPECT_EQ(c.references.size(), 2u);
-  EXPECT_TRUE(c.weights.empty());
+  const auto reason = [](const CombinedScale& c) {
+    EXPECT_TRUE(c.weights.empty());
+    EXPECT_EQ(c.references.size(), 2u);
+    return c.absent_reason;
+  };
+  EXPECT_NE(reason(combine_references({ref("a", NAN, 0, 1), ref("b", 1, 0, 1)}))
+                .find("the a's Kc or its uncertainty is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(reason(combine_references({ref("a", 1, 0, INFINITY), ref("b", 1, 0, 1)}))
+                .find("not a finite number"),
+            std::string::npos);
+  // An encoder wired to count the other way: its Kc has the other sign, reported, not combined.
+  EXPECT_NE(reason(combine_references({ref("potentiometer", 1, 0, 1), ref("encoder", -1, 0, 1)}))
+                .find("the encoder's Kc has the other sign from the potentiometer's"),
+            std::string::npos);
+  EXPECT_NE(reason(combine_references({ref("a", 1, 1, 0), ref("b", 1, 1, 1)}))
+                .find("the a's budget has no part of its own"),
+            std::string::npos);
 }
 
 }  // namespace

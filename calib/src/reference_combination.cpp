@@ -38,18 +38,41 @@ bool listed(const auto& names, const std::string& source) {
 }
 
 void check_scale(const ReferenceScale& r) {
-  if (!std::isfinite(r.kc_V_per_dps) || r.kc_V_per_dps == 0.0) {
+  if (r.u_shared_V_per_dps < 0.0 || r.u_own_V_per_dps < 0.0) {
     throw core::InputError("combine_references: " + r.reference +
-                           "'s Kc must be finite and nonzero");
-  }
-  if (!(r.u_shared_V_per_dps >= 0.0) || !(r.u_own_V_per_dps >= 0.0) ||
-      !std::isfinite(r.u_shared_V_per_dps) || !std::isfinite(r.u_own_V_per_dps)) {
-    throw core::InputError("combine_references: " + r.reference +
-                           "'s uncertainties must be finite and not negative");
+                           "'s uncertainties must not be negative");
   }
   if (!(r.dof > 0.0)) {
     throw core::InputError("combine_references: " + r.reference + "'s dof must be above 0");
   }
+}
+
+// Why a recording's references cannot be combined, or "": what a real recording can bring
+// (an encoder wired to count the other way, a fit that gave no number), said, not thrown, so
+// the rest of the calibration stands.
+std::string absent_reason(const std::vector<ReferenceScale>& scales) {
+  for (const auto& r : scales) {
+    if (!std::isfinite(r.kc_V_per_dps) || r.kc_V_per_dps == 0.0 ||
+        !std::isfinite(r.u_shared_V_per_dps) || !std::isfinite(r.u_own_V_per_dps)) {
+      return "the " + r.reference + "'s Kc or its uncertainty is not a finite number";
+    }
+  }
+  for (const auto& r : scales) {
+    if ((r.kc_V_per_dps > 0.0) != (scales.front().kc_V_per_dps > 0.0)) {
+      return "the " + r.reference + "'s Kc has the other sign from the " +
+             scales.front().reference +
+             "'s: it counts the other way (its wiring), so the two are not combined; each Kc "
+             "is reported with its own sign";
+    }
+  }
+  for (const auto& r : scales) {
+    if (r.u_own_V_per_dps == 0.0) {
+      return "the " + r.reference +
+             "'s budget has no part of its own (no noise, step or scale uncertainty): nothing "
+             "to weigh it by";
+    }
+  }
+  return "";
 }
 
 ReferenceAgreement agreement_of(const ReferenceScale& a, const ReferenceScale& b) {
@@ -93,21 +116,10 @@ ReferenceScale reference_scale(std::string reference, const UncertaintyBudget& b
 CombinedScale combine_references(const std::vector<ReferenceScale>& scales) {
   if (scales.size() < 2) throw core::InputError("combine_references: give two references or more");
   for (const auto& r : scales) check_scale(r);
-  for (const auto& r : scales) {
-    if ((r.kc_V_per_dps > 0.0) != (scales.front().kc_V_per_dps > 0.0)) {
-      throw core::InputError("combine_references: " + r.reference + "'s Kc has the other sign");
-    }
-  }
   CombinedScale out;
   out.references = scales;
-  for (const auto& r : scales) {
-    if (r.u_own_V_per_dps == 0.0) {
-      out.absent_reason = "the " + r.reference +
-                          "'s budget has no part of its own (no noise, step or scale "
-                          "uncertainty): nothing to weigh it by";
-      return out;
-    }
-  }
+  out.absent_reason = absent_reason(scales);
+  if (!out.absent_reason.empty()) return out;
   const auto n = static_cast<Eigen::Index>(scales.size());
   Eigen::VectorXd kc(n), s(n), own2(n);
   double dof = std::numeric_limits<double>::infinity();

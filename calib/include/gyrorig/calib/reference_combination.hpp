@@ -62,14 +62,15 @@ struct CombinedScale {
   double p_value = 1.0;                       // P(chi2 >= chi_square) under agreement
   std::vector<ReferenceAgreement> agreement;  // every pair, in order
   bool consistent = true;                     // no pair disagrees
-  // Not empty when no combination was formed (then every number but the references is unset): a
-  // reference whose own part is zero (no noise, step or scale uncertainty: a synthetic
-  // recording) leaves S singular and nothing to weigh it by.
+  // Not empty when no combination was formed (then every number but the references is unset),
+  // saying why: a Kc or uncertainty that is not a finite number, Kc of opposite signs (an
+  // encoder wired to count the other way), or a reference whose own part is zero (no noise,
+  // step or scale uncertainty: a synthetic recording), which leaves S singular.
   std::string absent_reason;
 };
 
-// Throws core::InputError for fewer than two references, a non-finite or negative
-// uncertainty, a non-finite Kc, or Kc of different signs.
+// Throws core::InputError for fewer than two references, a negative uncertainty or a dof not
+// above 0 (what no budget gives); what a recording can bring is an absent_reason.
 CombinedScale combine_references(const std::vector<ReferenceScale>& scales);
 
 }  // namespace gyrorig::calib
