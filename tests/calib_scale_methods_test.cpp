@@ -101,7 +101,10 @@ TEST(ScaleMethods, TheHalfSwingsBetaIsTheirOwnFitOfTheCube) {
     JT += J * T;
   }
   const double expected = (Jd * TT - JT * dT) / (dd * TT - dT * dT);
-  const double beta = half_swing_cubic_beta_dps2(f.half, f.s.ref.omega_dps, f.s.ref.angle_deg, fs);
+  const double beta =
+      fit_integrated(half_swing_cubes(f.half, f.s.ref.omega_dps, f.s.ref.angle_deg, fs),
+                     f.half.begin, f.half.end)
+          .kc_V_per_dps;
   EXPECT_NEAR(beta / expected, 1.0, 1e-2);
   const Eigen::VectorXd w = f.s.omega_swing;
   const Eigen::VectorXd dw = (w.array() - w.mean()).matrix();

@@ -55,6 +55,7 @@ ScaleEstimate signed_by(ScaleEstimate e, int sign) {
 struct BendCorrections {
   ScaleCorrection line, integrated, histogram_mode;
   ZeroRateWeights weights;  // the betas above, for the pot's share (pot_slope_uncertainty.hpp)
+  HalfSwings cubes;         // the half swings' beta is fitted to, for the bootstrap's blocks
 };
 
 BendCorrections bend_corrections(const ZeroRateScale& z, const PaperScale& paper,
@@ -62,8 +63,8 @@ BendCorrections bend_corrections(const ZeroRateScale& z, const PaperScale& paper
   BendCorrections b;
   b.line = z.correction;
   const ReferenceSignals& sig = ref.signals;
-  b.weights.beta_integrated_dps2 =
-      half_swing_cubic_beta_dps2(half, sig.omega_dps, sig.angle_deg, ref.fs_Hz);
+  b.cubes = half_swing_cubes(half, sig.omega_dps, sig.angle_deg, ref.fs_Hz);
+  b.weights.beta_integrated_dps2 = fit_integrated(b.cubes, half.begin, half.end).kc_V_per_dps;
   b.integrated = bend_correction(z, b.weights.beta_integrated_dps2, half.fit.kc_V_per_dps);
   const Histogram& h = paper.histogram;
   const double lo = h.edges(h.modal_bin), hi = h.edges(h.modal_bin + 1);
@@ -239,11 +240,9 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
       swing_bias_shift(lines.V, ref.omega_swing, lines.least_squares, zb, ref.fs_Hz);
 
   const ZeroRateScale& z = out.nonlinearity;
-  const HalfSwings cubes =
-      half_swing_cubes(half, ref.signals.omega_dps, ref.signals.angle_deg, ref.fs_Hz);
   const ZeroRateBend bend_drawn{z.cubic_u_V, z.peak_rate_dps, z.beta_u / z.peak_rate_dps,
                                 bend.weights.beta_integrated_dps2 / std::pow(z.peak_rate_dps, 3),
-                                &cubes};
+                                &bend.cubes};
   const BootstrapScales boot = bootstrap_scales(
       {g.name, ref.swing, ref.omega_swing, sig.angle_deg, sig.pot, paper, lines, half, pot,
        std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V),

@@ -102,10 +102,4 @@ HalfSwings half_swing_cubes(const HalfSwingFit& half, const VectorXd& omega_dps,
   return half_swings(omega3, 0.0, angle_deg, half.ends, fs, half.angle_half_window);
 }
 
-double half_swing_cubic_beta_dps2(const HalfSwingFit& half, const VectorXd& omega_dps,
-                                  const VectorXd& angle_deg, double fs) {
-  return fit_integrated(half_swing_cubes(half, omega_dps, angle_deg, fs), half.begin, half.end)
-      .kc_V_per_dps;
-}
-
 }  // namespace gyrorig::calib

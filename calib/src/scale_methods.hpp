@@ -64,14 +64,12 @@ HalfSwingFit fit_half_swings(const HalfSwingSignals& signals, const PendulumFit&
                              double zero_bias_V, double zero_intercept_V, double fs_Hz,
                              double min_rate_dps);
 
-// The integrated form's own slope of omega^3 on omega, deg^2/s^2: its fit over the same half
-// swings, ends and angles with the integral of omega^3 dt in place of that of V - ZB. A cubic
-// c bends the integrated Kc by c times this (the omitted-variable identity of that fit); it
-// weighs the swing by its half swings' delta theta^2, not by omega^2 sample by sample as the
-// line does, and is about 0.85 of the line's beta on the paper's rig.
-double half_swing_cubic_beta_dps2(const HalfSwingFit& half, const Eigen::VectorXd& omega_dps,
-                                  const Eigen::VectorXd& angle_deg, double fs_Hz);
-// The half swings behind it: each one's integral of omega^3 dt (deg^3/s^2) in place of V's.
+// The fit's half swings with each one's integral of omega^3 dt (deg^3/s^2) in place of that of
+// V - ZB, over the same ends and angles. fit_integrated on them over [half.begin, half.end)
+// is the integrated form's own slope of omega^3 on omega, deg^2/s^2: a cubic c bends the
+// integrated Kc by c times it (the omitted-variable identity of that fit); it weighs the swing
+// by its half swings' delta theta^2, not by omega^2 sample by sample as the line does, and is
+// about 0.85 of the line's beta on the paper's rig.
 HalfSwings half_swing_cubes(const HalfSwingFit& half, const Eigen::VectorXd& omega_dps,
                             const Eigen::VectorXd& angle_deg, double fs_Hz);
 
