@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <utility>
+#include <vector>
 
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/outcomes.hpp"
@@ -59,23 +61,32 @@ pipeline::MethodComparison method_of(const json& j, const std::string& where) {
   return m;
 }
 
+json methods_json(const std::vector<pipeline::MethodComparison>& methods) {
+  json out = json::array();
+  for (const auto& m : methods) out.push_back(method_json(m));
+  return out;
+}
+
+std::vector<pipeline::MethodComparison> methods_of(const json& ms, const char* field,
+                                                   const std::string& where) {
+  if (!ms.is_array()) throw InputError(where + ": '" + field + "' must be a list");
+  std::vector<pipeline::MethodComparison> out;
+  for (const auto& m : ms) out.push_back(method_of(m, where));
+  return out;
+}
+
 json channel_json(const pipeline::ChannelComparison& c) {
-  json methods = json::array();
-  for (const auto& m : c.methods) methods.push_back(method_json(m));
   json j = {{pipeline::kChannelField, c.channel},
             {pipeline::kVerdictField, core::to_string(c.verdict)},
             {pipeline::kPolarityField, core::to_string(c.polarity)},
-            {pipeline::kMethodsField, methods}};
+            {pipeline::kMethodsField, methods_json(c.methods)}};
   for (const auto& f : pipeline::kChannelNumbers) j[f.name] = num(c.*f.member);
-  if (!c.encoder_methods.empty()) {
-    json encoder = json::array();
-    for (const auto& m : c.encoder_methods) encoder.push_back(method_json(m));
-    j[pipeline::kEncoderMethodsField] = encoder;
-  }
+  // Against the encoder and over every reference at once only when there are some, so a
+  // pot-only trial's records are as they were.
+  if (!c.encoder_methods.empty())
+    j[pipeline::kEncoderMethodsField] = methods_json(c.encoder_methods);
   if (!c.all_references_methods.empty()) {
-    json all = json::array();
-    for (const auto& m : c.all_references_methods) all.push_back(method_json(m));
-    j[pipeline::kAllReferencesMethodsField] = all;
+    j[pipeline::kAllReferencesMethodsField] = methods_json(c.all_references_methods);
   }
   return j;
 }
@@ -89,18 +100,11 @@ pipeline::ChannelComparison channel_of(const json& j, const std::string& where) 
   if (!v || !p) throw InputError(where + ": unknown verdict or polarity");
   c.verdict = *v;
   c.polarity = *p;
-  const json& ms = member(j, pipeline::kMethodsField, where);
-  if (!ms.is_array()) throw InputError(where + ": 'methods' must be a list");
-  for (const auto& m : ms) c.methods.push_back(method_of(m, where));
-  if (j.contains(pipeline::kEncoderMethodsField)) {
-    const json& es = j.at(pipeline::kEncoderMethodsField);
-    if (!es.is_array()) throw InputError(where + ": 'encoder_methods' must be a list");
-    for (const auto& m : es) c.encoder_methods.push_back(method_of(m, where));
-  }
-  if (j.contains(pipeline::kAllReferencesMethodsField)) {
-    const json& as = j.at(pipeline::kAllReferencesMethodsField);
-    if (!as.is_array()) throw InputError(where + ": 'all_references_methods' must be a list");
-    for (const auto& m : as) c.all_references_methods.push_back(method_of(m, where));
+  c.methods = methods_of(member(j, pipeline::kMethodsField, where), pipeline::kMethodsField, where);
+  for (const auto& [field, list] :
+       {std::pair{pipeline::kEncoderMethodsField, &c.encoder_methods},
+        std::pair{pipeline::kAllReferencesMethodsField, &c.all_references_methods}}) {
+    if (j.contains(field)) *list = methods_of(j.at(field), field, where);
   }
   return c;
 }
