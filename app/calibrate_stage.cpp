@@ -15,6 +15,7 @@
 #include "gyrorig/io/calibration_json.hpp"
 #include "gyrorig/io/formats.hpp"
 #include "gyrorig/io/output_folder.hpp"
+#include "gyrorig/io/output_unit.hpp"
 #include "gyrorig/pipeline/rate_table.hpp"
 #include "gyrorig/pipeline/rate_table_logs.hpp"
 #include "progress.hpp"
@@ -69,15 +70,17 @@ json write_calibration(const fs::path& dir, const fs::path& out, const pipeline:
     for (const auto& c : calibrate_against_camera(dir, camera->track, li, result)) {
       json cam = io::estimate_json(c.scale.kc_V_per_dps);
       cam.update(camera_json(c.scale));
-      j["gyros"][c.gyro]["scale_V_per_dps"]["camera"] = cam;
+      io::rename_into_unit(cam, li.sources.output_unit);
+      j["gyros"][c.gyro][io::key_in_unit("scale_V_per_dps", li.sources.output_unit)]["camera"] =
+          cam;
     }
   }
   j["figures"] = json::array();
   if (write_figures) {
     Progress progress("figures");
-    const auto files =
-        write_calibration_figures(out.parent_path().empty() ? fs::path(".") : out.parent_path(),
-                                  li.input, result, [&](double f) { progress.update(f); });
+    const auto files = write_calibration_figures(
+        out.parent_path().empty() ? fs::path(".") : out.parent_path(), li.input, result,
+        [&](double f) { progress.update(f); }, li.sources.output_unit);
     progress.done();
     for (const auto& f : files) j["figures"].push_back(f.filename().string());
   }

@@ -123,8 +123,18 @@ void add_layout_options(CLI::App* cmd, CalibrateArgs* a) {
       ->group(g_map);
   cmd->add_option(
          "--units", m.units,
-         "Values in the file: V (default), counts, or dps (a digital gyro, rate-table logs only)")
+         "Values in the file: V (default), counts, or dps (a digital gyro's own deg/s; on a "
+         "pendulum, with --pot-units for the pot)")
       ->check(CLI::IsMember(io::kValueUnits))
+      ->group(g_map);
+  cmd->add_option("--pot-units", m.pot_units,
+                  "With --units dps: the pot's values, V or counts (through the ADC)")
+      ->check(CLI::IsMember(io::kPotUnits))
+      ->group(g_map);
+  cmd->add_option("--gyro-lsb-dps", m.gyro_lsb_dps,
+                  "With --units dps: the digital gyro's output step in deg/s (its datasheet's "
+                  "sensitivity), for the uncertainty budget")
+      ->check(domain_validator(io::domain::kGyroLsbDps))
       ->group(g_map);
   cmd->add_option("--adc-bits", m.adc_bits,
                   "ADC resolution, for counts: V = counts * vref / 2^bits")

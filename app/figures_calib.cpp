@@ -19,6 +19,20 @@ namespace {
 namespace fs = std::filesystem;
 using namespace plot;
 
+// How the gyro's output and its Kc are drawn: an analog gyro's in V and mV/(°/s), a digital
+// gyro's in its own °/s and (°/s)/(°/s).
+struct Units {
+  std::string output = "V";
+  std::string scale = "mV/(°/s)";
+  double factor = 1e3;  // Kc as drawn
+  const char* kc_format = "%.4f";
+};
+
+Units units_of(const std::string& output_unit) {
+  if (output_unit == "dps") return {"°/s", "(°/s)/(°/s)", 1.0, "%.6f"};
+  return {};
+}
+
 fs::path figure3(const fs::path& dir, const calib::PotStaticTable& t, const calib::PotFit& p) {
   FigureFile file(dir / "fig3_pot_static.png");
   {
@@ -78,7 +92,7 @@ std::vector<double> thin(const Eigen::VectorXd& v, Eigen::Index step, double sca
 }
 
 fs::path figure4(const fs::path& dir, const calib::CalibrationInput& in,
-                 const calib::CalibrationResult& r, std::size_t k) {
+                 const calib::CalibrationResult& r, std::size_t k, const Units& u) {
   const auto& g = r.gyros[k];
   FigureFile file(dir / ("fig4_" + g.name + ".png"));
   {
@@ -90,7 +104,7 @@ fs::path figure4(const fs::path& dir, const calib::CalibrationInput& in,
     const auto w = thin(r.omega_dps, step);
     const Range x{r.t_s(0), r.t_s(r.t_s.size() - 1)};
     const Range yv = padded(in.gyros[k].V.minCoeff(), in.gyros[k].V.maxCoeff(), 0.25);
-    frame(*pls, x.lo, x.hi, yv.lo, yv.hi, "time (s)", "gyro output (V)",
+    frame(*pls, x.lo, x.hi, yv.lo, yv.hi, "time (s)", ("gyro output (" + u.output + ")").c_str(),
           ("Figure 4(a): angular speed, gyro " + g.name).c_str());
     pls->col0(kBlue);
     pls->line(static_cast<PLINT>(t.size()), t.data(), v.data());
@@ -99,7 +113,8 @@ fs::path figure4(const fs::path& dir, const calib::CalibrationInput& in,
     pls->line(static_cast<PLINT>(t.size()), t.data(), vf.data());
     pls->width(1.5);
     note(*pls, kBlue, 0, "raw output");
-    note(*pls, kOrange, 1, "through the ZPLP; ZB = " + fmt("%.4f", g.zero_bias_V.value) + " V");
+    note(*pls, kOrange, 1,
+         "through the ZPLP; ZB = " + fmt("%.4f", g.zero_bias_V.value) + " " + u.output);
     const Range yw = padded(r.omega_dps.minCoeff(), r.omega_dps.maxCoeff(), 0.15);
     frame(*pls, x.lo, x.hi, yw.lo, yw.hi, "time (s)", "pendulum speed (°/s)",
           "Figure 4(b): angular speed, pendulum (potentiometer, differentiated, ZPLP)");
@@ -113,13 +128,15 @@ fs::path figure4(const fs::path& dir, const calib::CalibrationInput& in,
   return file.commit();
 }
 
-fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::size_t k) {
+fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::size_t k,
+                 const Units& u) {
   const auto& g = r.gyros[k];
   FigureFile file(dir / ("fig5_" + g.name + ".png"));
   {
     auto pls = open_png(file.tmp(), 2);
     const auto& h = g.histogram;
-    const double mV = 1e3;
+    const double mV = u.factor;
+    const std::string kc_axis = "Kc (" + u.scale + ")";
     const Range ky{h.edges(0) * mV, h.edges(h.edges.size() - 1) * mV};
     // Headroom above the Kc cloud for the notes.
     const Range ky_top{ky.lo, ky.hi + 0.45 * (ky.hi - ky.lo)};
@@ -130,7 +147,7 @@ fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::si
           std::clamp(g.pointwise.kc_V_per_dps(static_cast<Eigen::Index>(j)) * mV, ky.lo, ky.hi));
     }
     const Range x{r.t_s(r.swing_begin), r.t_s(r.swing_end - 1)};
-    frame(*pls, x.lo, x.hi, ky_top.lo, ky_top.hi, "time (s)", "Kc (mV/(°/s))",
+    frame(*pls, x.lo, x.hi, ky_top.lo, ky_top.hi, "time (s)", kc_axis.c_str(),
           ("Figure 5(a): scale factor in a trial, " + g.name).c_str());
     pls->col0(kBlue);
     pls->poin(static_cast<PLINT>(t.size()), t.data(), kc.data(), 1);
@@ -144,13 +161,13 @@ fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::si
     note(*pls, kBlue, 0,
          "Kc(t) = (V - ZB) / ωp where |ωp| > " + fmt("%.0f", g.pointwise.threshold_dps) +
              " °/s (beyond the histogram's range: clipped)");
-    note(*pls, kRed, 1, "mode " + fmt("%.4f", g.histogram_mode.value * mV));
-    note(*pls, kGreen, 2, "least squares " + fmt("%.4f", g.least_squares.value * mV));
+    note(*pls, kRed, 1, "mode " + fmt(u.kc_format, g.histogram_mode.value * mV));
+    note(*pls, kGreen, 2, "least squares " + fmt(u.kc_format, g.least_squares.value * mV));
 
     // (b) the frequency distribution, as bars.
     const long peak = *std::max_element(h.counts.begin(), h.counts.end());
     const double top = 1.45 * static_cast<double>(peak);
-    frame(*pls, ky.lo, ky.hi, 0.0, top, "Kc (mV/(°/s))", "frequency (samples per bin)",
+    frame(*pls, ky.lo, ky.hi, 0.0, top, kc_axis.c_str(), "frequency (samples per bin)",
           "Figure 5(b): frequency distribution");
     pls->col0(kBlue);
     for (std::size_t b = 0; b < h.counts.size(); ++b) {
@@ -175,12 +192,12 @@ fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::si
     vline(g.histogram_mode.value * mV, kRed);
     vline(g.least_squares.value * mV, kGreen);
     note(*pls, kRed, 0,
-         "mode " + fmt("%.4f", g.histogram_mode.value * mV) + " [" +
-             fmt("%.4f", g.histogram_mode.ci95_lo * mV) + ", " +
-             fmt("%.4f", g.histogram_mode.ci95_hi * mV) + "] mV/(°/s)");
-    note(*pls, kGreen, 1, "least squares " + fmt("%.4f", g.least_squares.value * mV));
+         "mode " + fmt(u.kc_format, g.histogram_mode.value * mV) + " [" +
+             fmt(u.kc_format, g.histogram_mode.ci95_lo * mV) + ", " +
+             fmt(u.kc_format, g.histogram_mode.ci95_hi * mV) + "] " + u.scale);
+    note(*pls, kGreen, 1, "least squares " + fmt(u.kc_format, g.least_squares.value * mV));
     note(*pls, kInk, 2,
-         h.bin_rule + " bins of " + fmt("%.2g", h.bin_width * mV) + " mV/(°/s), " +
+         h.bin_rule + " bins of " + fmt("%.2g", h.bin_width * mV) + " " + u.scale + ", " +
              std::to_string(g.pointwise.kc_V_per_dps.size()) + " samples");
   }
   return file.commit();
@@ -191,7 +208,9 @@ fs::path figure5(const fs::path& dir, const calib::CalibrationResult& r, std::si
 std::vector<fs::path> write_calibration_figures(const fs::path& dir,
                                                 const calib::CalibrationInput& in,
                                                 const calib::CalibrationResult& r,
-                                                const std::function<void(double)>& progress) {
+                                                const std::function<void(double)>& progress,
+                                                const std::string& output_unit) {
+  const Units u = units_of(output_unit);
   const std::lock_guard<std::mutex> lock(plplot_mutex());
   std::vector<fs::path> out;
   const double total = 1.0 + 2.0 * static_cast<double>(r.gyros.size());
@@ -203,9 +222,9 @@ std::vector<fs::path> write_calibration_figures(const fs::path& dir,
   if (in.pot_static) out.push_back(figure3(dir, *in.pot_static, r.pot));
   tick();
   for (std::size_t k = 0; k < r.gyros.size(); ++k) {
-    out.push_back(figure4(dir, in, r, k));
+    out.push_back(figure4(dir, in, r, k, u));
     tick();
-    out.push_back(figure5(dir, r, k));
+    out.push_back(figure5(dir, r, k, u));
     tick();
   }
   return out;

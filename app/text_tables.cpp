@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/io/output_unit.hpp"
+
 namespace gyrorig::app {
 
 using nlohmann::json;
@@ -45,22 +47,52 @@ std::string text_table(const std::string& title, const std::vector<std::string>&
   return out;
 }
 
-std::string mv(double v, int decimals = 4) {
-  return std::isfinite(v) ? fmt::format("{:.{}f}", v * 1e3, decimals) : "-";
+// How a scale factor is shown: an analog gyro's in mV/(deg/s), a digital gyro's as it is,
+// (deg/s)/(deg/s) (calibration.json's output_unit).
+struct Shown {
+  std::string unit;         // "V" or "dps": the calibration's output unit
+  std::string scale_label;  // the tables' titles
+  double factor = 1e3;
+  int decimals = 4;
+  std::string key(const char* key_V) const { return io::key_in_unit(key_V, unit); }
+};
+
+Shown shown_of(const json& cal) {
+  const std::string unit = io::output_unit_of(cal);
+  if (unit == "dps") return {unit, "(deg/s)/(deg/s)", 1.0, 6};
+  return {unit, "mV/(deg/s)", 1e3, 4};
 }
 
-std::string cell_estimate(const json& e) {
+std::string mv(double v, const Shown& s) {
+  return std::isfinite(v) ? fmt::format("{:.{}f}", v * s.factor, s.decimals) : "-";
+}
+
+std::string cell_estimate(const json& e, const Shown& s) {
   const double v = get(e, {"value"});
   if (!std::isfinite(v)) return "-";
   const json& ci = e["ci95"];
   const double lo = ci[0].is_number() ? ci[0].get<double>() : std::nan("");
   const double hi = ci[1].is_number() ? ci[1].get<double>() : std::nan("");
-  return fmt::format("{} [{}, {}]", mv(v), mv(lo), mv(hi));
+  return fmt::format("{} [{}, {}]", mv(v, s), mv(lo, s), mv(hi, s));
+}
+
+// ZB with its 95 % half-width: an analog gyro's in V (the half-width in mV), a digital
+// gyro's in deg/s.
+std::string zero_bias_cell(const json& g, const Shown& s) {
+  const double v = get(g, {s.key("zero_bias_V").c_str(), "value"});
+  const double se = get(g, {s.key("zero_bias_V").c_str(), "std_error"});
+  if (s.unit == "dps") return fmt::format("{:.4f} +- {:.4f} deg/s", v, 1.959964 * se);
+  std::string out = fmt::format("{:.5f} +- {:.3f} mV", v, 1.959964 * se * 1e3);
+  const double nom = get(g, {"specification", "nominal_zero_rate_V"});
+  if (std::isfinite(nom)) out += fmt::format(" (nom. {:.2f})", nom);
+  return out;
 }
 
 }  // namespace
 
 std::string format_table1(const json& cal) {
+  const Shown shown = shown_of(cal);
+  const std::string scale_key = shown.key("scale_V_per_dps");
   std::vector<std::string> names;
   for (const auto& [name, g] : cal.at("gyros").items()) names.push_back(name);
   std::vector<std::vector<std::string>> rows;
@@ -71,11 +103,11 @@ std::string format_table1(const json& cal) {
   };
   row("gyro", [](const json& g) { return g.value("column", std::string()); });
   row("part", [](const json& g) { return g["specification"].value("part", std::string()); });
-  row("specification", [](const json& g) {
-    const double nom = get(g, {"specification", "nominal_scale_V_per_dps"});
+  row("specification", [&](const json& g) {
+    const double nom = get(g, {"specification", shown.key("nominal_scale_V_per_dps").c_str()});
     const double tol = get(g, {"specification", "scale_tolerance_pct"});
     if (!std::isfinite(nom)) return std::string("-");
-    return std::isfinite(tol) ? fmt::format("{} +- {:g} %", mv(nom), tol) : mv(nom);
+    return std::isfinite(tol) ? fmt::format("{} +- {:g} %", mv(nom, shown), tol) : mv(nom, shown);
   });
   const std::pair<const char*, const char*> methods[] = {
       {"histogram_mode", "histogram mode (paper)"},   {"least_squares", "least squares"},
@@ -83,21 +115,16 @@ std::string format_table1(const json& cal) {
       {"anharmonic", "anharmonic (no reference)"},    {"camera", "camera (optical angle)"}};
   for (const auto& [key, label] : methods) {
     const bool any = std::any_of(names.begin(), names.end(), [&, key = key](const auto& n) {
-      return cal["gyros"][n]["scale_V_per_dps"].contains(key);
+      return cal["gyros"][n][scale_key].contains(key);
     });
     if (!any) continue;  // the camera row only with --camera
-    row(label, [key = key](const json& g) {
-      return g["scale_V_per_dps"].contains(key) ? cell_estimate(g["scale_V_per_dps"][key])
-                                                : std::string("-");
+    row(label, [&, key = key](const json& g) {
+      return g[scale_key].contains(key) ? cell_estimate(g[scale_key][key], shown)
+                                        : std::string("-");
     });
   }
-  row("zero bias ZB, V", [](const json& g) {
-    const double v = get(g, {"zero_bias_V", "value"}), se = get(g, {"zero_bias_V", "std_error"});
-    const double nom = get(g, {"specification", "nominal_zero_rate_V"});
-    std::string s = fmt::format("{:.5f} +- {:.3f} mV", v, 1.959964 * se * 1e3);
-    if (std::isfinite(nom)) s += fmt::format(" (nom. {:.2f})", nom);
-    return s;
-  });
+  row(shown.unit == "dps" ? "zero bias ZB, deg/s" : "zero bias ZB, V",
+      [&](const json& g) { return zero_bias_cell(g, shown); });
   row("gyro delay, ms",
       [](const json& g) { return fmt::format("{:.2f}", get(g, {"delay_s"}) * 1e3); });
   row("filter gain corr., %", [](const json& g) {
@@ -118,11 +145,13 @@ std::string format_table1(const json& cal) {
     return v;
   });
 
-  return text_table("Table 1: scale factor Kc in mV/(deg/s) with 95 % intervals (cf. Tee et al.)",
-                    names, rows);
+  return text_table(
+      "Table 1: scale factor Kc in " + shown.scale_label + " with 95 % intervals (cf. Tee et al.)",
+      names, rows);
 }
 
 std::string format_budget_table(const json& cal) {
+  const Shown shown = shown_of(cal);
   std::vector<std::string> names;
   for (const auto& [name, g] : cal.at("gyros").items()) {
     if (g.contains("uncertainty_budget")) names.push_back(name);
@@ -155,9 +184,10 @@ std::string format_budget_table(const json& cal) {
     const double v = get(b, {"dof_effective"});
     return std::isfinite(v) ? fmt::format("{:.0f}", v) : std::string("inf");
   });
-  total("expanded U (95 %), %", [](const json& b) {
+  total("expanded U (95 %), %", [&](const json& b) {
     return fmt::format("{:.4f} (k {:.2f})",
-                       100.0 * get(b, {"expanded_V_per_dps"}) / std::abs(get(b, {"kc_V_per_dps"})),
+                       100.0 * get(b, {shown.key("expanded_V_per_dps").c_str()}) /
+                           std::abs(get(b, {shown.key("kc_V_per_dps").c_str()})),
                        get(b, {"coverage_factor"}));
   });
   total("dominant", [](const json& b) { return b.value("dominant", std::string()); });
@@ -166,6 +196,8 @@ std::string format_budget_table(const json& cal) {
 }
 
 std::string format_references_table(const json& cal) {
+  const Shown shown = shown_of(cal);
+  const std::string kc_key = shown.key("kc_V_per_dps");
   std::vector<std::string> names;
   for (const auto& [name, g] : cal.at("gyros").items()) {
     if (g.contains("all_references")) names.push_back(name);
@@ -189,7 +221,8 @@ std::string format_references_table(const json& cal) {
         continue;
       }
       const json& ref = c["references"][i];
-      r.push_back(fmt::format("{} ({:.3f})", mv(get(ref, {"kc_V_per_dps"})), get(ref, {"weight"})));
+      r.push_back(
+          fmt::format("{} ({:.3f})", mv(get(ref, {kc_key.c_str()}), shown), get(ref, {"weight"})));
     }
     rows.push_back(r);
   }
@@ -201,7 +234,7 @@ std::string format_references_table(const json& cal) {
       en.push_back("-");
       continue;
     }
-    all.push_back(cell_estimate(c["kc_V_per_dps"]));
+    all.push_back(cell_estimate(c[kc_key], shown));
     std::string e;
     for (const auto& a : c["agreement"]) {
       e += fmt::format("{}{:+.2f}{}", e.empty() ? "" : ", ", get(a, {"normalized_error"}),
@@ -211,10 +244,9 @@ std::string format_references_table(const json& cal) {
   }
   rows.push_back(all);
   rows.push_back(en);
-  return text_table(
-      "Every reference at once: least-squares Kc, mV/(deg/s), GLS over the shared "
-      "and own uncertainty parts",
-      names, rows);
+  return text_table("Every reference at once: least-squares Kc, " + shown.scale_label +
+                        ", GLS over the shared and own uncertainty parts",
+                    names, rows);
 }
 
 }  // namespace gyrorig::app

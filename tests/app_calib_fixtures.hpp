@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "calib_synthetic.hpp"
+#include "support/run_gyrorig.hpp"
 
 namespace gyrorig::app::test {
 
@@ -128,6 +129,34 @@ inline std::map<std::string, std::vector<double>> read_columns(const std::filesy
     for (std::string v; std::getline(ls, v, ','); ++k) cols[names[k]].push_back(std::stod(v));
   }
   return cols;
+}
+
+// The paper's IDG-500 trial simulated into `native` and calibrated there (seed 7): the numbers
+// a lab's layout of the same recording must give; `lab` made, with the static table copied
+// into it as static.csv. Callers stop on HasFatalFailure().
+inline void simulate_native_idg500(const std::filesystem::path& native,
+                                   const std::filesystem::path& lab) {
+  ASSERT_EQ(
+      testing::run_gyrorig("simulate " + std::string(GYRORIG_SCENES_DIR) +
+                           "/paper_idg500.yaml --no-figures --seed 7 --out " + native.string())
+          .status,
+      0);
+  ASSERT_EQ(
+      testing::run_gyrorig("calibrate " + native.string() + " --no-figures -q --seed 7").status, 0);
+  std::filesystem::create_directories(lab);
+  std::filesystem::copy_file(native / "pot_static.csv", lab / "static.csv");
+}
+
+// Calibrating `lab` with the mapping `m` (written as lab/mapping.json) is refused: exit 2,
+// `what` in the message, and no calibration.json.
+inline void expect_mapping_refused(const std::filesystem::path& lab, const nlohmann::json& m,
+                                   const std::string& what) {
+  testing::write_text(lab / "mapping.json", m.dump(2));
+  const auto r = testing::run_gyrorig("calibrate " + lab.string() + " --mapping " +
+                                      (lab / "mapping.json").string() + " --no-figures -q");
+  EXPECT_EQ(r.status, 2) << what << ": " << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(lab / "calibration.json"));
 }
 
 // The same recording as a real logger might write it: the columns renamed and reordered,

@@ -55,16 +55,9 @@ json mapping_for(const fs::path& native) {
 TEST(CalibrateLayout, AHeaderlessWhitespaceLogInTicksGivesTheNativeNumbers) {
   const testing::TempDir dir("calibrate_layout");
   const fs::path native = dir.path() / "native", lab = dir.path() / "lab";
-  ASSERT_EQ(
-      testing::run_gyrorig("simulate " + std::string(GYRORIG_SCENES_DIR) +
-                           "/paper_idg500.yaml --no-figures --seed 7 --out " + native.string())
-          .status,
-      0);
-  ASSERT_EQ(
-      testing::run_gyrorig("calibrate " + native.string() + " --no-figures -q --seed 7").status, 0);
-  fs::create_directories(lab);
+  test::simulate_native_idg500(native, lab);
+  if (HasFatalFailure()) return;
   write_dat(native, lab / "log.dat");
-  fs::copy_file(native / "pot_static.csv", lab / "static.csv");
   testing::write_text(lab / "mapping.json", mapping_for(native).dump(2));
   const auto r =
       testing::run_gyrorig("calibrate " + lab.string() + " --mapping " +
@@ -105,12 +98,7 @@ TEST(CalibrateLayout, RefusesTicksWithoutATickAGyroByPositionWithoutANameAndAPas
   const fs::path lab = dir.path() / "lab";
   testing::write_text(lab / "log.dat", "0 1.0 0 1.5\n1 1.1 0 1.6\n2 1.2 0 1.4\n");
   const auto refused = [&](const json& m, const std::string& what) {
-    testing::write_text(lab / "mapping.json", m.dump());
-    const auto r = testing::run_gyrorig("calibrate " + lab.string() + " --mapping " +
-                                        (lab / "mapping.json").string() + " --no-figures -q");
-    EXPECT_EQ(r.status, 2) << what << ": " << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(lab / "calibration.json"));
+    test::expect_mapping_refused(lab, m, what);
   };
   json m = {{"recording", "log.dat"},
             {"metadata", nullptr},

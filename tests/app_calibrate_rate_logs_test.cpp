@@ -196,12 +196,7 @@ TEST(CalibrateRateLogs,
   write_logs(lab, true);
   testing::write_text(lab / "short.txt", "0 24 1.0\n10 24 1.1\n20 24 1.0\n");
   const auto refused = [&](const json& m, const std::string& what) {
-    testing::write_text(lab / "mapping.json", m.dump(2));
-    const auto r = testing::run_gyrorig("calibrate " + lab.string() + " --mapping " +
-                                        (lab / "mapping.json").string() + " --no-figures -q");
-    EXPECT_EQ(r.status, 2) << what << ": " << r.err;
-    EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
-    EXPECT_FALSE(fs::exists(lab / "calibration.json"));
+    test::expect_mapping_refused(lab, m, what);
   };
   json m = mapping(true);
   m["gyros"][0]["column"] = 5;
@@ -230,7 +225,8 @@ TEST(CalibrateRateLogs,
   m = mapping(true);
   m["rate_table"]["files"] = json::array();
   refused(m, "rate_table.files: list the logger's files");
-  // A pendulum's recording in a digital gyro's deg/s is not read yet: said, not misread.
+  // A pendulum's recording in a digital gyro's deg/s needs the analog pot's own units
+  // (tests/app_calibrate_digital_test.cpp calibrates one).
   m = mapping(true);
   m.erase("rate_table");
   m["recording"] = "step0.txt";
@@ -238,7 +234,7 @@ TEST(CalibrateRateLogs,
   m["pot"] = {{"column", 2}};
   m["pot_calibration"] = {{"slope_V_per_deg", 0.01}, {"offset_V", 1.0}};
   m["rest_periods"] = json::array({{{"start_s", 0.0}, {"end_s", 2.0}}});
-  refused(m, "units dps (a digital gyro's own deg/s) is read for a rate table's logs");
+  refused(m, "say its units with --pot-units V or counts (mapping: pot.units)");
 }
 
 }  // namespace

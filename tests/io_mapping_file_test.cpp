@@ -39,5 +39,30 @@ TEST(MappingFile, ANumberPastDoubleIsInvalidJson) {
   EXPECT_THROW(read_mapping_file(f), core::InputError);
 }
 
+// A digital gyro's pot units and output step (issue 21, item 6): read, in their domain, and
+// merged like every other key.
+TEST(MappingFile, APotsUnitsAndADigitalGyrosStepAreReadAndChecked) {
+  const testing::TempDir dir("io_mapping_file");
+  const auto f = dir.path() / "mapping.json";
+  std::ofstream(f) << R"({"units": "dps", "pot": {"units": "counts"},
+                          "datasheet": {"lsb_dps": 0.00875}})";
+  const InputMapping m = read_mapping_file(f);
+  EXPECT_EQ(m.pot_units, "counts");
+  EXPECT_EQ(m.gyro_lsb_dps, 0.00875);
+  InputMapping over;
+  over.pot_units = "V";
+  EXPECT_EQ(merge_mappings(m, over).pot_units, "V");
+  EXPECT_EQ(merge_mappings(m, over).gyro_lsb_dps, 0.00875);
+  std::ofstream(f) << R"({"pot": {"units": "dps"}})";
+  EXPECT_THROW(read_mapping_file(f), core::InputError);
+  std::ofstream(f) << R"({"datasheet": {"lsb_dps": 0}})";
+  try {
+    read_mapping_file(f);
+    FAIL() << "no error";
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(".datasheet.lsb_dps"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace gyrorig::io

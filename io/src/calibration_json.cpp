@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gyrorig/io/formats.hpp"
+#include "gyrorig/io/output_unit.hpp"
 
 namespace gyrorig::io {
 
@@ -316,6 +317,7 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
   inputs["metadata"] = li.metadata ? json(*li.metadata) : json(nullptr);
   inputs["pot_static"] = li.pot_static ? json(*li.pot_static) : json(nullptr);
   inputs["units"] = li.units;
+  if (li.pot_units) inputs["pot_units"] = *li.pot_units;
   inputs["rows"] = li.rows;
   inputs["sample_rate_Hz"] = r.sample_rate_Hz;
   inputs["rest_periods"] = json::array();
@@ -368,6 +370,10 @@ json calibration_json(const CalibrationSources& li, const calib::CalibrationResu
   if (r.encoder) add_encoder_json(li, *r.encoder, opt, j);
   for (std::size_t k = 0; k < r.combined.size(); ++k) {
     j["gyros"][r.gyros[k].name]["all_references"] = combined_json(r.combined[k]);
+  }
+  if (li.output_unit != "V") {
+    j[kOutputUnitKey] = li.output_unit;
+    rename_into_unit(j["gyros"], li.output_unit);
   }
   return j;
 }

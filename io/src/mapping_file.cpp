@@ -134,8 +134,10 @@ InputMapping read_mapping_file(const fs::path& file) {
     if (const auto p = opt_string(j, "pot_static", w)) m.pot_static_csv = rel(*p);
     read_layout(j, w, m);
     if (j.contains("pot")) {
-      check_keys(j["pot"], {"column"}, w + ".pot");
+      check_keys(j["pot"], {"column", "units"}, w + ".pot");
       m.pot_column = opt_column(j["pot"], "column", w + ".pot");
+      m.pot_units = opt_string(j["pot"], "units", w + ".pot");
+      check_choice(m.pot_units, kPotUnits, w + ".pot.units");
     }
     m.units = opt_string(j, "units", w);
     check_choice(m.units, kValueUnits, w + ".units");
@@ -159,7 +161,8 @@ InputMapping read_mapping_file(const fs::path& file) {
     if (j.contains("datasheet")) {
       const std::string dw = w + ".datasheet";
       check_keys(j["datasheet"],
-                 {"part", "nominal_scale_V_per_dps", "scale_tolerance_pct", "nominal_zero_rate_V"},
+                 {"part", "nominal_scale_V_per_dps", "scale_tolerance_pct", "nominal_zero_rate_V",
+                  "lsb_dps"},
                  dw);
       m.part = opt_string(j["datasheet"], "part", dw);
       m.nominal_scale_V_per_dps =
@@ -168,6 +171,7 @@ InputMapping read_mapping_file(const fs::path& file) {
           opt_number(j["datasheet"], "scale_tolerance_pct", dw, domain::kScaleTolerancePct);
       m.nominal_zero_rate_V =
           opt_number(j["datasheet"], "nominal_zero_rate_V", dw, domain::kNominalZeroRateV);
+      m.gyro_lsb_dps = opt_number(j["datasheet"], "lsb_dps", dw, domain::kGyroLsbDps);
     }
   } catch (const json::exception& e) {
     throw InputError(w + ": " + e.what());
@@ -191,6 +195,7 @@ InputMapping merge_mappings(const InputMapping& base, const InputMapping& over) 
   take(m.header, over.header);
   take(m.sample_rate_Hz, over.sample_rate_Hz);
   take(m.pot_column, over.pot_column);
+  take(m.pot_units, over.pot_units);
   if (!over.gyros.empty()) m.gyros = over.gyros;
   take(m.units, over.units);
   take(m.adc_bits, over.adc_bits);
@@ -203,6 +208,7 @@ InputMapping merge_mappings(const InputMapping& base, const InputMapping& over) 
   take(m.nominal_scale_V_per_dps, over.nominal_scale_V_per_dps);
   take(m.scale_tolerance_pct, over.scale_tolerance_pct);
   take(m.nominal_zero_rate_V, over.nominal_zero_rate_V);
+  take(m.gyro_lsb_dps, over.gyro_lsb_dps);
   take(m.rate_table, over.rate_table);
   return m;
 }

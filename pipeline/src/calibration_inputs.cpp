@@ -81,8 +81,13 @@ void read_signals(const LabRecording& lab, const ColumnPlan& plan, const io::Inp
     }
     calib::GyroSignal s;
     s.name = g.name;
-    s.V = column(lab, g.column) * adc.to_V;
-    check_signal(lab, s.V, g.column, adc);
+    if (adc.gyro_units == "dps") {
+      s.V = column(lab, g.column);
+      check_digital_rates(lab.csv_where, lab.line, s.V, g.column);
+    } else {
+      s.V = column(lab, g.column) * adc.to_V;
+      check_signal(lab, s.V, g.column, adc);
+    }
     check_not_constant(lab.csv_where, s.V, g.column,
                        "is the gyro connected, and is this its column?");
     s.datasheet = datasheet_of(g, meta, m);
@@ -309,8 +314,13 @@ LoadedInputs calibration_inputs(const LabRecording& lab, const io::InputMapping&
   const io::RecordingMeta meta = lab.meta.value_or(io::RecordingMeta{});
   const ColumnPlan plan = plan_columns(m, meta, lab.meta_name);
   const Adc adc = adc_of(m, meta);
-  out.sources.units = adc.units;
+  out.sources.units = m.units.value_or("V");
   out.input.pot_lsb_V = out.input.gyro_lsb_V = adc.lsb_V;
+  if (adc.gyro_units == "dps") {
+    out.sources.pot_units = adc.units;
+    out.sources.output_unit = "dps";
+    out.input.gyro_lsb_V = adc.gyro_lsb_dps;  // calib's numbers are the gyro's own unit
+  }
   read_signals(lab, plan, m, adc, out);
   read_timing(lab, m, out);
   read_pot_calibration(lab, m, out);

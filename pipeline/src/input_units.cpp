@@ -30,14 +30,53 @@ double time_scale(const io::InputMapping& m) {
   throw InputError("--time-unit: time unit '" + unit + "' is not s, ms, us or ticks");
 }
 
+namespace {
+
+// A digital gyro logged beside an analog pot: the gyro's deg/s are taken as they are, the
+// pot's units must be said (a file cannot show whether its column is in V or in counts).
+void read_gyro_units(const io::InputMapping& m, Adc& a) {
+  const std::string units = m.units.value_or("V");
+  if (units != "dps") {
+    if (m.pot_units) {
+      throw InputError("--pot-units " + *m.pot_units + " (mapping: pot.units): only with --units " +
+                       "dps; otherwise --units is the pot's and the gyros' units alike");
+    }
+    if (m.gyro_lsb_dps) {
+      throw InputError(
+          "--gyro-lsb-dps (mapping: datasheet.lsb_dps): a digital gyro's step, only with "
+          "--units dps; an analog gyro's step is the ADC's");
+    }
+    a.units = units;
+    return;
+  }
+  if (!m.pot_units) {
+    throw InputError(
+        "--units dps: the gyros are a digital gyro's deg/s, but the pot is analog: say its "
+        "units with --pot-units V or counts (mapping: pot.units)");
+  }
+  if (m.nominal_scale_V_per_dps || m.nominal_zero_rate_V) {
+    throw InputError(
+        "--units dps: a digital gyro's nominal scale is 1 (deg/s)/(deg/s) by its definition and "
+        "its zero rate is in deg/s; drop --nominal-scale-V-per-dps and --nominal-zero-rate-V "
+        "(mapping: datasheet)");
+  }
+  for (const auto& g : m.gyros) {
+    if (g.nominal_scale_V_per_dps || g.nominal_zero_rate_V) {
+      throw InputError("--units dps: gyro " + core::excerpt(g.name) +
+                       ": drop nominal_scale_V_per_dps and nominal_zero_rate_V (a digital "
+                       "gyro's nominal scale is 1 (deg/s)/(deg/s) by its definition)");
+    }
+  }
+  a.units = *m.pot_units;
+  a.gyro_units = "dps";
+  a.gyro_lsb_dps = m.gyro_lsb_dps.value_or(0.0);
+}
+
+}  // namespace
+
 Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta) {
   Adc a;
-  a.units = m.units.value_or("V");
-  if (a.units == "dps") {
-    throw InputError(
-        "units dps (a digital gyro's own deg/s) is read for a rate table's logs (the mapping's "
-        "rate_table); a pendulum's recording is read in V or counts");
-  }
+  read_gyro_units(m, a);
   if (a.units != "V" && a.units != "counts") {
     throw InputError("units " + core::excerpt(a.units) + ": give V, counts or dps");
   }
@@ -90,6 +129,11 @@ calib::GyroDatasheet datasheet_of(const io::GyroColumn& g, const io::RecordingMe
     sheet.part = *g.part;
   } else if (sheet.part.empty() && m.part) {
     sheet.part = *m.part;
+  }
+  if (m.units.value_or("V") == "dps") {
+    // Its output is deg/s by its definition; a zero rate in V would be no digital gyro's.
+    sheet.nominal_scale_V_per_dps = 1.0;
+    sheet.nominal_zero_rate_V = std::nan("");
   }
   return sheet;
 }

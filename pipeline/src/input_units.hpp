@@ -15,7 +15,10 @@ double time_scale(const io::InputMapping& m);
 
 // The recording's units and the ADC that turns counts into volts.
 struct Adc {
-  std::string units = "V";
+  std::string units = "V";  // the pot's (and an analog gyro's): V or counts
+  // "V": the gyros are read like the pot; "dps": a digital gyro's own deg/s, taken as they are.
+  std::string gyro_units = "V";
+  double gyro_lsb_dps = 0.0;  // with "dps": its output step (0: unknown)
   double volts_per_count = 0.0;
   double lsb_V = 0.0;  // the quantisation step of the signals, in volts (0: unknown)
   double to_V = 1.0;
@@ -23,8 +26,8 @@ struct Adc {
   double clip_low_V = std::nan(""), clip_high_V = std::nan("");
 };
 
-// Throws core::InputError for counts without the ADC, or units dps (which only a rate table's
-// logs may use: rate_table_logs.cpp reads them itself).
+// Throws core::InputError for counts without the ADC, for units dps without the pot's own
+// units, and for a pot's units or a digital gyro's step given where they mean nothing.
 Adc adc_of(const io::InputMapping& m, const io::RecordingMeta& meta);
 
 // Datasheet: the gyro's own entry, then recording.json's channel, then the mapping's defaults.

@@ -66,14 +66,7 @@ LogFile read_log(const io::RateTableLogFile& f, const io::InputMapping& m, const
   for (const auto& g : m.gyros) {
     Eigen::VectorXd v = table.columns[k++];
     if (dps) {
-      for (Eigen::Index i = 0; i < v.size(); ++i) {
-        if (!std::isfinite(v(i)) || std::abs(v(i)) > 1e6) {
-          throw InputError(
-              core::Where{where, static_cast<int>(table.line[static_cast<std::size_t>(i)]),
-                          g.column},
-              "a digital gyro's rate must be finite and within +-1e6 deg/s");
-        }
-      }
+      check_digital_rates(where, table.line, v, g.column);
     } else {
       v *= adc.to_V;
       check_voltages(where, table.line, v, g.column);

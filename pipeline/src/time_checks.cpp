@@ -96,6 +96,17 @@ void check_voltages(const std::string& where, const std::vector<long>& line,
   }
 }
 
+void check_digital_rates(const std::string& where, const std::vector<long>& line,
+                         const Eigen::VectorXd& v, const std::string& column) {
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v(i)) || std::abs(v(i)) > 1e6) {
+      throw InputError(
+          core::Where{where, static_cast<int>(line[static_cast<std::size_t>(i)]), column},
+          "a digital gyro's rate must be finite and within +-1e6 deg/s");
+    }
+  }
+}
+
 void check_not_clipped(const std::string& where, const std::vector<long>& line,
                        const Eigen::VectorXd& v, const std::string& column, double low_V,
                        double high_V) {

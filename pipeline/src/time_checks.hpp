@@ -26,6 +26,9 @@ void check_rest_period(const calib::TimeWindow& w, const Eigen::VectorXd& t_s,
 // 1e300 was reported as a swing too small.
 void check_voltages(const std::string& where, const std::vector<long>& line,
                     const Eigen::VectorXd& v, const std::string& column);
+// Every value a digital gyro's rate (finite, within ±1e6 deg/s).
+void check_digital_rates(const std::string& where, const std::vector<long>& line,
+                         const Eigen::VectorXd& v, const std::string& column);
 // The ADC's end codes [low_V, high_V] (NaN: unknown): a sample on either end was clipped, and
 // a clipped swing is not the pendulum's motion (it was reported as "the second-order model
 // needs 0 <= zeta < 1").

@@ -17,7 +17,9 @@ struct CalibrationSources {
   std::string recording = "recording.csv";
   std::optional<std::string> metadata;    // recording.json, when read
   std::optional<std::string> pot_static;  // pot_static.csv, when read
-  std::string units = "V";
+  std::string units = "V";                // the mapping's: V, counts or dps
+  std::optional<std::string> pot_units;   // with units dps: the pot's (V or counts)
+  std::string output_unit = "V";          // the gyros': V, or dps (io/output_unit.hpp)
   long rows = 0;
   std::vector<std::string> gyro_columns;      // the column of each calibrated gyro, in order
   std::optional<std::string> encoder_column;  // the encoder's counts, when calibrated against

@@ -65,6 +65,8 @@ inline const Domain kScaleTolerancePct{Range::above(0.0, 100.0), false, false,
                                        "a tolerance band is positive and at most ±100 %"};
 inline const Domain kNominalZeroRateV{Range::between(-10.0, 10.0), false, false,
                                       "a gyro's output lies within ±10 V"};
+inline const Domain kGyroLsbDps{Range::above(0.0, 100.0), false, false,
+                                "a digital gyro's output step is positive and at most 100 °/s"};
 inline const Domain kFullScaleDps{Range::above(0.0, 1e5), false, false,
                                   "no MEMS gyro's range reaches 10^5 °/s"};
 // The encoder's channel (sensors.encoder: 1 to 100000 lines, x4).

@@ -53,7 +53,9 @@ struct InputMapping {
   std::optional<bool> header;                           // default true; false: columns "#N"
   std::optional<double> sample_rate_Hz;                 // with time_column "": t = row / rate
   std::optional<std::string> pot_column;                // default "pot_V"
-  std::vector<GyroColumn> gyros;                        // default: recording.json's calibrate: true
+  // With units "dps" (a digital gyro beside an analog pot): the pot's own units, V or counts.
+  std::optional<std::string> pot_units;
+  std::vector<GyroColumn> gyros;     // default: recording.json's calibrate: true
   std::optional<std::string> units;  // "V" (default), "counts", or "dps" (a digital gyro)
   std::optional<int> adc_bits;       // counts -> V = counts * vref / 2^bits
   std::optional<double> adc_vref_V;
@@ -63,12 +65,17 @@ struct InputMapping {
   // Datasheet defaults for gyros that have none.
   std::optional<std::string> part;
   std::optional<double> nominal_scale_V_per_dps, scale_tolerance_pct, nominal_zero_rate_V;
+  // A digital gyro's output step in deg/s (its datasheet's sensitivity, e.g. 8.75 mdps per
+  // digit); only with units "dps". Unset: the quantisation is unknown, and the budget says so.
+  std::optional<double> gyro_lsb_dps;
   std::optional<RateTableLogs> rate_table;  // the files are a rate table's, not a pendulum's
 };
 
 // What "units" and "time.unit" (--units, --time-unit) may be.
 // "dps": a digital gyro's own output in deg/s (its scale factor is then dimensionless).
 inline const std::vector<std::string> kValueUnits{"V", "counts", "dps"};
+// What "pot.units" (--pot-units) may be: the pot is read through the logger's ADC.
+inline const std::vector<std::string> kPotUnits{"V", "counts"};
 inline const std::vector<std::string> kTimeUnits{"s", "ms", "us", "ticks"};
 inline const std::vector<std::string> kDelimiters{"comma", "whitespace"};
 
