@@ -130,6 +130,37 @@ TEST(ValidateCalibrator, PythonLeastSquaresGivesTheBuiltInTable) {
             std::string::npos);
 }
 
+// gyrorig's own calibrate as the external calibrator, on the encoder rig: its encoder.* and
+// all_references.* criteria are judged from its calibration.json as the built-in ones are
+// (before, only the pot's methods were read, and these read "no value": failed).
+TEST(ValidateCalibrator, TheEncodersAndEveryReferencesCriteriaAreJudgedFromItsFile) {
+  TempDir dir("validate_ext_encoder");
+  testing::write_text(dir.path() / "s.yaml",
+                      "suite: {name: ext}\ncases:\n  - name: enc\n    scene: " +
+                          testing::paper_scene("paper_idg300_encoder.yaml") +
+                          "\n    set: {trial.max_duration_s: 30, calibrate.bootstrap_replicates: "
+                          "50}\n    seeds: 2\n    expect:\n"
+                          "      encoder.least_squares.scale_err_pct: {abs_max: 1.0}\n"
+                          "      all_references.least_squares.scale_err_pct: {abs_max: 1.0}\n"
+                          "      encoder.integrated.scale_V_per_dps: {max: 0}\n");
+  const std::string suite = (dir.path() / "s.yaml").string();
+  const auto builtin = run_gyrorig("validate " + suite + " --out " + (dir.path() / "a").string());
+  const auto ext = run_gyrorig("validate " + suite + " --out " + (dir.path() / "b").string() +
+                               " --calibrator '" + std::string(GYRORIG_BINARY) +
+                               " calibrate {dir} -q --no-figures --bootstrap 50'");
+  EXPECT_EQ(builtin.status, 1) << builtin.out << builtin.err;  // the {max: 0}
+  EXPECT_EQ(ext.status, builtin.status) << ext.out << ext.err;
+  const std::string table = pass_table(dir.path() / "a" / "criteria.csv");
+  EXPECT_NE(table.find("enc,encoder.least_squares.scale_err_pct abs_max,1\n"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("enc,all_references.least_squares.scale_err_pct abs_max,1\n"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("enc,encoder.integrated.scale_V_per_dps max,0\n"), std::string::npos)
+      << table;
+  EXPECT_EQ(pass_table(dir.path() / "b" / "criteria.csv"), table);
+}
+
 TEST(ValidateCalibrator, GarbageHangsAndCrashesAreFailedCasesWithReasons) {
   const std::vector<std::pair<std::string, std::string>> bad = {
       {"garbage.sh", "{dir}/calibration.json: not JSON: "},

@@ -132,5 +132,53 @@ TEST(External, ReadsTheGyrosAndRefusesWhatIsWrong) {
             std::string::npos);
 }
 
+// A calibrator that also reports the encoder's Kc and every reference at once is judged on
+// them too (before, only the pot's methods were read, and encoder.* criteria read "no value").
+TEST(External, ReadsTheEncodersAndEveryReferencesKcWhereTheyAreReported) {
+  const std::string two =
+      R"({"format": "gyrorig-calibration/1", "gyros": {
+         "a": {"scale_V_per_dps": {"least_squares": {"value": 0.002, "ci95": [0.0019, 0.0021]}},
+               "zero_bias_V": {"value": 1.5}, "polarity": "normal", "verdict": "in_spec",
+               "encoder": {"scale_V_per_dps":
+                 {"least_squares": {"value": 0.00201, "ci95": [0.00200, 0.00202]}}},
+               "all_references": {"kc_V_per_dps": {"value": 0.002005, "ci95": [0.0020, 0.00201]}}},
+         "b": {"scale_V_per_dps": {"integrated": {"value": 0.003, "ci95": [0.0029, 0.0031]}},
+               "zero_bias_V": {"value": 1.4}, "polarity": "normal", "verdict": "in_spec",
+               "all_references": {"absent_reason": "opposite signs"}}}})";
+  TempDir dir("external");
+  const auto file = dir.path() / "calibration.json";
+  testing::write_text(file, two);
+  const auto c = read_external_calibration(file);
+  ASSERT_EQ(c.gyros.size(), 2u);
+  ASSERT_TRUE(c.encoder.has_value());
+  ASSERT_EQ(c.encoder->gyros.size(), 2u);
+  EXPECT_EQ(c.encoder->gyros[0].least_squares.value, 0.00201);
+  EXPECT_EQ(c.encoder->gyros[0].least_squares.ci95_lo, 0.00200);
+  EXPECT_TRUE(std::isnan(c.encoder->gyros[1].least_squares.value));  // b reports none
+  ASSERT_EQ(c.combined.size(), 2u);
+  EXPECT_TRUE(c.combined[0].absent_reason.empty());
+  EXPECT_EQ(c.combined[0].kc_V_per_dps.value, 0.002005);
+  EXPECT_EQ(c.combined[0].kc_V_per_dps.ci95_hi, 0.00201);
+  EXPECT_EQ(c.combined[1].absent_reason, "opposite signs");
+  // Without either block nothing is made up.
+  testing::write_text(file,
+                      R"({"format": "gyrorig-calibration/1", "gyros": {"g": {"scale_V_per_dps":
+         {"least_squares": {"value": 0.002, "ci95": [0.0019, 0.0021]}},
+         "zero_bias_V": {"value": 1.5}, "polarity": "normal", "verdict": "in_spec"}}})");
+  const auto pot_only = read_external_calibration(file);
+  EXPECT_FALSE(pot_only.encoder.has_value());
+  EXPECT_TRUE(pot_only.combined.empty());
+  // Read as strictly as the pot's: the key that is wrong is named.
+  std::string wrong = two;
+  wrong.replace(wrong.find("0.00200, 0.00202"), 16, "0.00202, 0.00203");
+  EXPECT_EQ(error_of(wrong),
+            ": gyros.a.encoder.scale_V_per_dps.least_squares.ci95: must hold the value: lo <= "
+            "value <= hi");
+  wrong = two;
+  wrong.replace(wrong.find(R"("kc_V_per_dps")"), 14, R"("kc")");
+  EXPECT_EQ(error_of(wrong),
+            ": gyros.a.all_references.kc_V_per_dps: expected {\"value\": ..., \"ci95\": [lo, hi]}");
+}
+
 }  // namespace
 }  // namespace gyrorig::validate

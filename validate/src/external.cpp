@@ -46,10 +46,15 @@ calib::ScaleEstimate scale_at(const json& j, const fs::path& file, const std::st
   return e;
 }
 
-calib::GyroCalibration gyro_at(const std::string& name, const json& g, const fs::path& file) {
-  const std::string key = "gyros." + name;
-  calib::GyroCalibration c;
-  c.name = name;
+// A result the calibrator reports absent with its reason: left out like a missing one.
+bool absent(const json& e) {
+  return e.is_object() && e.contains("value") && e["value"].is_null() &&
+         e.contains("absent_reason") && e["absent_reason"].is_string();
+}
+
+// `key`.scale_V_per_dps's methods into c (each left out stays NaN); refused when it holds none.
+void read_methods(const json& g, const fs::path& file, const std::string& key,
+                  calib::GyroCalibration& c) {
   if (!g.is_object()) bad(file, key, "expected an object");
   if (!g.contains("scale_V_per_dps") || !g["scale_V_per_dps"].is_object()) {
     bad(file, key + ".scale_V_per_dps", "required: an object of methods");
@@ -64,16 +69,18 @@ calib::GyroCalibration gyro_at(const std::string& name, const json& g, const fs:
       {"anharmonic", &c.anharmonic}};
   bool any = false;
   for (const auto& [m, e] : methods) {
-    if (!s.contains(m)) continue;
-    // A method the calibrator reports absent, with its reason, is left out like a missing one.
-    if (s[m].is_object() && s[m].contains("value") && s[m]["value"].is_null() &&
-        s[m].contains("absent_reason") && s[m]["absent_reason"].is_string()) {
-      continue;
-    }
+    if (!s.contains(m) || absent(s[m])) continue;
     *e = scale_at(s[m], file, key + ".scale_V_per_dps." + m);
     any = true;
   }
   if (!any) bad(file, key + ".scale_V_per_dps", "holds none of the methods");
+}
+
+calib::GyroCalibration gyro_at(const std::string& name, const json& g, const fs::path& file) {
+  const std::string key = "gyros." + name;
+  calib::GyroCalibration c;
+  c.name = name;
+  read_methods(g, file, key, c);
   if (!g.contains("zero_bias_V") || !g["zero_bias_V"].is_object()) {
     bad(file, key + ".zero_bias_V", "required: {\"value\": ...}");
   }
@@ -89,6 +96,42 @@ calib::GyroCalibration gyro_at(const std::string& name, const json& g, const fs:
   c.verdict.polarity = *polarity;
   c.verdict.verdict = *verdict;
   return c;
+}
+
+// The calibrator's Kc against the encoder (gyros.<name>.encoder.scale_V_per_dps) and over every
+// reference at once (gyros.<name>.all_references.kc_V_per_dps), where it reports them: read
+// as strictly as the pot's, so a suite's encoder.* and all_references.* criteria judge it.
+void read_other_references(const json& gyros, const fs::path& file, calib::CalibrationResult& r) {
+  bool any_encoder = false, any_combined = false;
+  for (const auto& [name, g] : gyros.items()) {
+    any_encoder = any_encoder || g.contains("encoder");
+    any_combined = any_combined || g.contains("all_references");
+  }
+  if (any_encoder) r.encoder.emplace();
+  for (std::size_t i = 0; i < r.gyros.size(); ++i) {
+    const std::string key = "gyros." + r.gyros[i].name;
+    const json& g = gyros[r.gyros[i].name];
+    if (any_encoder) {
+      calib::GyroCalibration e;  // a gyro without the block: its criteria read "no value"
+      e.name = r.gyros[i].name;
+      if (g.contains("encoder")) read_methods(g["encoder"], file, key + ".encoder", e);
+      r.encoder->gyros.push_back(e);
+    }
+    if (!any_combined) continue;
+    calib::CombinedScale c;
+    c.absent_reason = "not reported";
+    const json* a = g.contains("all_references") ? &g["all_references"] : nullptr;
+    if (a && a->is_object() && a->contains("absent_reason") && !a->contains("kc_V_per_dps")) {
+      if (!(*a)["absent_reason"].is_string()) bad(file, key + ".all_references", "a reason");
+      c.absent_reason = (*a)["absent_reason"].get<std::string>();
+    } else if (a) {
+      if (!a->is_object()) bad(file, key + ".all_references", "expected an object");
+      c.kc_V_per_dps =
+          scale_at(a->value("kc_V_per_dps", json()), file, key + ".all_references.kc_V_per_dps");
+      c.absent_reason.clear();
+    }
+    r.combined.push_back(c);
+  }
 }
 
 }  // namespace
@@ -112,6 +155,7 @@ calib::CalibrationResult read_external_calibration(const fs::path& file) {
   }
   calib::CalibrationResult r;
   for (const auto& [name, g] : j["gyros"].items()) r.gyros.push_back(gyro_at(name, g, file));
+  read_other_references(j["gyros"], file, r);
   return r;
 }
 
