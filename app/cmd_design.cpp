@@ -154,7 +154,7 @@ void run_design_command(const DesignArgs& a) {
   if (!a.no_figures) {
     std::vector<fs::path> figures;
     if (r.spec.objective.second) figures.push_back(design_pareto_figure(out.staging(), r));
-    figures.push_back(design_profiles_figure(out.staging(), r));
+    for (const fs::path& f : design_profiles_figures(out.staging(), r)) figures.push_back(f);
     write_report(out.staging(), r, figures);
   }
   out.publish();
@@ -182,8 +182,9 @@ void add_design_command(CLI::App& app) {
       "spread with the spread). A constraint may name swing_beyond_table_deg. With two\n"
       "objectives (minimize: [a, b]) it scans their Pareto front (the first minimised under\n"
       "bounds on the second) and confirms designs spread along it. Publishes DIR/design.json,\n"
-      "DIR/design.csv (every evaluation), DIR/fig_design_profiles.png (and\n"
-      "DIR/fig_design_pareto.png) and DIR/report.html. File format and the prediction:\n"
+      "DIR/design.csv (every evaluation), DIR/fig_design_profiles.png (four variables a\n"
+      "page: fig_design_profiles_2.png the next four; and DIR/fig_design_pareto.png) and\n"
+      "DIR/report.html. File format and the prediction:\n"
       "docs/design.md.");
   cmd->add_option("design", args->file, "The design file (YAML)")
       ->required()

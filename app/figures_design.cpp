@@ -32,15 +32,16 @@ void profile_plot(plstream& pls, const design::DesignResult& r, const design::Pr
   // The three notes fill the top 45 % of a panel a third of the page high: the data keeps
   // below them (a quarter of headroom let a cross at the range's end run into the legend).
   const Range xr = padded(v.min, v.max), yr = padded(std::min(lo, 0.0), hi, 0.9);
-  std::string title =
+  const std::string title =
       "predicted " + design::to_string(r.spec.objective.quantity) + " along " + v.key;
+  // A choice's axis is its index: each tick is labelled by the choice (a list in the title
+  // ran past the page for long keys).
   if (v.kind == design::VariableKind::kChoice) {
-    title += " (";
-    for (std::size_t c = 0; c < v.choices.size(); ++c)
-      title += (c ? ", " : "") + std::to_string(c) + ": " + v.choices[c];
-    title += ")";
+    frame_choices(pls, xr.lo, xr.hi, yr.lo, yr.hi, v.choices, v.key.c_str(), "objective",
+                  title.c_str());
+  } else {
+    frame(pls, xr.lo, xr.hi, yr.lo, yr.hi, v.key.c_str(), "objective", title.c_str());
   }
-  frame(pls, xr.lo, xr.hi, yr.lo, yr.hi, v.key.c_str(), "objective", title.c_str());
   pls.col0(kBlue);
   if (x.size() > 1) pls.line(static_cast<PLINT>(x.size()), x.data(), y.data());
   if (!x.empty()) pls.poin(static_cast<PLINT>(x.size()), x.data(), y.data(), 17);
@@ -134,15 +135,23 @@ fs::path design_pareto_figure(const fs::path& dir, const design::DesignResult& r
   return file.commit();
 }
 
-fs::path design_profiles_figure(const fs::path& dir, const design::DesignResult& r) {
+std::vector<fs::path> design_profiles_figures(const fs::path& dir, const design::DesignResult& r) {
   const std::lock_guard<std::mutex> lock(plplot_mutex());
-  std::size_t n = std::min<std::size_t>(r.profiles.size(), 4);  // four plots stay readable
-  FigureFile file(dir / "fig_design_profiles.png");
-  {
-    auto pls = open_png(file.tmp(), static_cast<int>(n));
-    for (std::size_t i = 0; i < n; ++i) profile_plot(*pls, r, r.profiles[i]);
+  constexpr std::size_t kPerPage = 4;  // four plots to a page stay readable
+  std::vector<fs::path> out;
+  for (std::size_t first = 0; first == 0 || first < r.profiles.size(); first += kPerPage) {
+    const std::size_t n = std::min(kPerPage, r.profiles.size() - first);
+    const std::string name =
+        first == 0 ? "fig_design_profiles.png"
+                   : "fig_design_profiles_" + std::to_string(first / kPerPage + 1) + ".png";
+    FigureFile file(dir / name);
+    {
+      auto pls = open_png(file.tmp(), static_cast<int>(std::max<std::size_t>(n, 1)));
+      for (std::size_t i = first; i < first + n; ++i) profile_plot(*pls, r, r.profiles[i]);
+    }
+    out.push_back(file.commit());
   }
-  return file.commit();
+  return out;
 }
 
 }  // namespace gyrorig::app

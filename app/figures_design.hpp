@@ -2,6 +2,7 @@
 // `gyrorig design`'s figure: the predicted objective along each variable through the optimum
 // (the profile), the optimum marked, infeasible designs apart from feasible ones.
 #include <filesystem>
+#include <vector>
 
 #include "gyrorig/design/advisor.hpp"
 
@@ -12,8 +13,10 @@ namespace gyrorig::app {
 std::filesystem::path design_pareto_figure(const std::filesystem::path& dir,
                                            const design::DesignResult& r);
 
-// DIR/fig_design_profiles.png; returns its path.
-std::filesystem::path design_profiles_figure(const std::filesystem::path& dir,
-                                             const design::DesignResult& r);
+// The predicted objective along each variable through the optimum, four variables to a page:
+// DIR/fig_design_profiles.png (the first four), fig_design_profiles_2.png (the next four), ...;
+// returns their paths.
+std::vector<std::filesystem::path> design_profiles_figures(const std::filesystem::path& dir,
+                                                           const design::DesignResult& r);
 
 }  // namespace gyrorig::app

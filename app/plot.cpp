@@ -74,6 +74,25 @@ void frame_log_y(plstream& pls, double x0, double x1, double log_y0, double log_
   framed(pls, x0, x1, log_y0, log_y1, xl, yl, title, true);
 }
 
+void frame_choices(plstream& pls, double x0, double x1, double y0, double y1,
+                   const std::vector<std::string>& choices, const char* xl, const char* yl,
+                   const char* title) {
+  pls.adv(0);
+  pls.vsta();
+  pls.wind(x0, x1, y0, y1);
+  pls.col0(kGrey);
+  pls.width(0.5);
+  pls.box("g", 1.0, 1, "g", 0.0, 0);
+  pls.width(1.5);
+  pls.col0(kInk);
+  pls.box("bcst", 1.0, 1, "bcnstvf", 0.0, 0);
+  for (std::size_t c = 0; c < choices.size(); ++c) {
+    const double at = (static_cast<double>(c) - x0) / (x1 - x0);
+    pls.mtex("b", 1.5, at, 0.5, choices[c].c_str());
+  }
+  pls.lab(xl, yl, title);
+}
+
 // A line of annotation inside the top-left corner (or, with bottom_right, the bottom-right
 // one), in a smaller font; the plots leave headroom for it.
 void note(plstream& pls, int colour, double line, const std::string& text, bool bottom_right) {

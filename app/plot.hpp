@@ -7,6 +7,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace gyrorig::app::plot {
 
@@ -36,6 +37,11 @@ void frame(plstream& pls, double x0, double x1, double y0, double y1, const char
 // it must be log10 of the values (PLplot's log axes label the decades of a linear window).
 void frame_log_y(plstream& pls, double x0, double x1, double log_y0, double log_y1, const char* xl,
                  const char* yl, const char* title);
+// frame() with x the index of a choice (0, 1, ...): a tick at each, labelled by the choice
+// itself instead of its index.
+void frame_choices(plstream& pls, double x0, double x1, double y0, double y1,
+                   const std::vector<std::string>& choices, const char* xl, const char* yl,
+                   const char* title);
 
 // A line of annotation inside the top-left corner (or, with bottom_right, the bottom-right
 // one), in a smaller font; the plots leave headroom for it.

@@ -60,6 +60,28 @@ TEST(AppDesign, PublishesTheFolderAndTheSameBytesOnOneOrTwoThreads) {
   EXPECT_NE(one.out.find("optimum: predicted"), std::string::npos) << one.out;
 }
 
+// Five variables: four profiles on the first page and the fifth on a second one (before, the
+// fifth variable's profile was drawn nowhere).
+TEST(AppDesign, EveryVariablesProfileIsDrawnFourToAPage) {
+  TempDir dir("design_pages");
+  std::string text = quick_design("", "confirm: {top: 1, seeds: 2}\n");
+  const std::string vars = "variables:\n";
+  text.replace(text.find(vars), vars.size(),
+               vars +
+                   "  calibrate.zero_rate_scale: {choices: [false, true]}\n"
+                   "  calibrate.min_rate_dps: {choices: [15, 20]}\n"
+                   "  calibrate.cutoff_Hz: {choices: [3, 4]}\n"
+                   "  calibrate.clock_tolerance_ppm: {choices: [20, 50]}\n");
+  const auto r = testing::run_gyrorig("design " + write_design(dir, text) + " --out " +
+                                      (dir.path() / "a").string() + " --threads 2");
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* f : {"fig_design_profiles.png", "fig_design_profiles_2.png"})
+    EXPECT_TRUE(fs::exists(dir.path() / "a" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir.path() / "a" / "fig_design_profiles_3.png"));
+  EXPECT_NE(testing::read_text(dir.path() / "a" / "report.html").find("fig_design_profiles_2.png"),
+            std::string::npos);
+}
+
 std::string pareto_design() { return testing::quick_front_design(3); }
 
 // A CSV line's fields (a quoted field may hold commas; design.csv quotes only the reason).
