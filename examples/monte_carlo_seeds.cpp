@@ -36,7 +36,10 @@ struct Spread {
       err_pct[m.method].push_back(m.relative_error_pct);
       covers[m.method] += m.covers ? 1 : 0;
     }
-    bound_var_pct2.push_back(std::pow(100.0 * g.cramer_rao.kc_sd_rel, 2));
+    // The bound on the Kc reported: at zero rate (the default) the line and its cubic's.
+    const auto& crb = g.cramer_rao;
+    bound_var_pct2.push_back(
+        std::pow(100.0 * (crb.reported_at_zero_rate ? crb.zero_rate_kc_sd_rel : crb.kc_sd_rel), 2));
     ++seeds;
     const gyrorig::calib::UncertaintyBudget& b = g.uncertainty_budget;
     const double kc = std::abs(b.kc_V_per_dps);

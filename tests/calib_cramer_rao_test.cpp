@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <Eigen/QR>
 #include <cmath>
 
 #include "gyrorig/calib/bootstrap.hpp"
@@ -85,6 +86,42 @@ TEST(CramerRao, LeastSquaresSpreadOverDrawsMeetsTheBound) {
   EXPECT_NEAR(slopes.mean(), kc, 4.0 * b.kc_sd_V_per_dps / std::sqrt(double(draws)));
   EXPECT_NEAR(sd(slopes_half) / b.kc_sd_V_per_dps, std::sqrt(2.0), std::sqrt(2.0) * tol);
   EXPECT_GT(sd(slopes_half), b.kc_sd_V_per_dps);
+}
+
+// The zero-rate Kc's bound, independently: the (Kc, Kc) entry of the inverse information of the
+// design [omega, omega^3, 1] in deg/s; and least squares with the cubic beside the line
+// reaches it over 400 draws (within 3 sample-sd errors, as above). On a decaying swing omega
+// and omega^3 are about 0.9 correlated, so it sits near twice the line's bound.
+TEST(CramerRao, TheZeroRateBoundIsTheCubicModelsAndLeastSquaresWithTheCubicMeetsIt) {
+  const Index n = 2000, draws = 400;
+  const double kc = 0.002, c3 = -2e-10, zb = 1.23, sigma = 0.004;
+  const VectorXd w = swing_rate_dps(n, 200.0);
+  Eigen::MatrixXd X(n, 3);
+  X.col(0) = w;
+  X.col(1) = w.array().cube().matrix();
+  X.col(2).setOnes();
+  const Eigen::Matrix3d cov = (X.transpose() * X).inverse() * sigma * sigma;
+  const CramerRaoBound b = cramer_rao_kc(w, sigma, kc);
+  EXPECT_NEAR(b.zero_rate_kc_sd_V_per_dps, std::sqrt(cov(0, 0)), 1e-6 * std::sqrt(cov(0, 0)));
+  EXPECT_DOUBLE_EQ(b.zero_rate_kc_sd_rel, b.zero_rate_kc_sd_V_per_dps / kc);
+  EXPECT_GT(b.zero_rate_kc_sd_V_per_dps, 1.5 * b.kc_sd_V_per_dps);
+  Rng rng(21);
+  VectorXd slopes(draws);
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  for (Index d = 0; d < draws; ++d) {
+    VectorXd v(n);
+    for (Index i = 0; i < n; ++i) v(i) = kc * w(i) + c3 * X(i, 1) + zb + sigma * rng.normal();
+    slopes(d) = qr.solve(v)(0);
+  }
+  const double sd =
+      std::sqrt((slopes.array() - slopes.mean()).square().sum() / static_cast<double>(draws - 1));
+  EXPECT_NEAR(sd / b.zero_rate_kc_sd_V_per_dps, 1.0, 3.0 / std::sqrt(2.0 * (draws - 1)));
+  // Three distinct rates cannot tell omega^3 from omega: no zero-rate bound, the line's stands.
+  VectorXd three(6);
+  three << -1.0, 0.0, 1.0, -1.0, 0.0, 1.0;
+  const CramerRaoBound t = cramer_rao_kc(three, 0.001, 0.002);
+  EXPECT_TRUE(std::isnan(t.zero_rate_kc_sd_V_per_dps));
+  EXPECT_GT(t.kc_sd_V_per_dps, 0.0);
 }
 
 TEST(CramerRao, RefusesWhatHasNoBound) {

@@ -75,8 +75,10 @@ TEST(DesignFile, TheShippedDesignsRead) {
   const DesignSpec e = read_design_file((scenes_dir() / "designs" / "encoder.yaml").string());
   EXPECT_EQ(e.name, "encoder");
   EXPECT_TRUE(e.encoder_reference);
-  EXPECT_EQ(e.variables.size(), 5u);
+  EXPECT_EQ(e.variables.size(), 6u);
   EXPECT_EQ(e.variables[1].choices, (std::vector<std::string>{"500", "1000", "2500", "5000"}));
+  EXPECT_EQ(e.variables[3].key, "sensors.encoder.read_heads");
+  EXPECT_EQ(e.variables[3].choices, (std::vector<std::string>{"1", "2"}));
 }
 
 TEST(DesignFile, TheSeedDefaultsToTheBaseScenes) {

@@ -261,6 +261,7 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.cramer_rao = cramer_rao_kc(ref.omega_swing,
                                  std::sqrt(raw_noise_variance(g.V, ref.rest, ref.input.gyro_lsb_V)),
                                  out.least_squares.value);
+  out.cramer_rao.reported_at_zero_rate = opt.zero_rate_scale;
   out.uncertainty_budget = budget_of(g, ref, boot, pot, bend, out);
   anharmonic_scale(g, gyro, zb, var_gyro, ref, out);
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);

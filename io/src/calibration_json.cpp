@@ -89,6 +89,9 @@ json output_filter_json(const calib::OutputFilter& of) {
 json cramer_rao_json(const calib::CramerRaoBound& b) {
   return {{"kc_sd_V_per_dps", number_or_null(b.kc_sd_V_per_dps)},
           {"kc_sd_pct", number_or_null(100.0 * b.kc_sd_rel)},
+          {"zero_rate_kc_sd_V_per_dps", number_or_null(b.zero_rate_kc_sd_V_per_dps)},
+          {"zero_rate_kc_sd_pct", number_or_null(100.0 * b.zero_rate_kc_sd_rel)},
+          {"reported_kc", b.reported_at_zero_rate ? "zero_rate" : "line"},
           {"noise_V", number_or_null(b.noise_V)},
           {"rate_rms_dps", number_or_null(b.rate_rms_dps)},
           {"samples", b.samples},
