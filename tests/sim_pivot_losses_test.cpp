@@ -74,6 +74,35 @@ TEST(PivotLosses, SimbodyAppliesExactlyTheLaws) {
   EXPECT_FALSE(RigModel(only(0.02, 0.0, 0.001)).impl().coulomb.has_value());
 }
 
+// The trial's switch: hold(slip) applies -Tc * slip whatever the speed and hold(0) no Coulomb
+// torque at all (not the kinetic law's), and after the first call a switch leaves the State
+// realized through Velocity (it invalidates Dynamics only, so a turning point's realizations
+// start there, not at Instance).
+TEST(PivotLosses, TheTrialsHoldSwitchesOnlyTheDynamics) {
+  const RigSpec s = only(0.02, 0.003, 0.001);
+  const RigModel model(s);
+  const RigConstants& c = model.constants();
+  const auto& coulomb = model.impl().coulomb;
+  ASSERT_TRUE(coulomb.has_value());
+  const double th = -0.2;
+  for (double w : {-1.5, 0.0, 0.03}) {
+    SimTK::State st = state_at(model, th, w);
+    coulomb->hold(st, 1);
+    for (int slip : {-1, 0, 1, 0, -1}) {
+      simbody_system(model).realize(st, SimTK::Stage::Acceleration);
+      coulomb->hold(st, slip);
+      EXPECT_EQ(st.getSystemStage(), SimTK::Stage::Velocity) << slip << " " << w;
+      EXPECT_EQ(coulomb->slip_sign(st), slip);
+      simbody_system(model).realize(st, SimTK::Stage::Acceleration);
+      const double torque =
+          -c.mass_kg * c.gravity_effective_m_s2 * c.com_distance_m * std::sin(th) - 0.02 * w -
+          0.003 * slip + air_drag_torque_Nm(0.001, w);
+      EXPECT_NEAR(simbody_arm(model).getOneUDot(st, 0), torque / c.inertia_pivot_kg_m2, 1e-12)
+          << slip << " " << w;
+    }
+  }
+}
+
 // Coulomb only: each half swing loses 2 Tc / (m g d), so a full cycle 4 Tc / (m g d), and the
 // amplitude falls on a straight line (the linear oscillator's result; at 10 deg the pendulum's
 // sin makes it larger by (A1^2 + A2^2) / 12, at most 0.5 %: inside 1 %).

@@ -52,7 +52,9 @@ PinCoulomb::PinCoulomb(SimTK::GeneralForceSubsystem& forces, const SimTK::Mobili
 
 int PinCoulomb::slip_sign(const SimTK::State& state) const {
   if (held_.isDisabled(state)) return 0;
-  return held_.getForce(state) < 0.0 ? 1 : -1;
+  const double held = held_.getForce(state);
+  if (held == 0.0) return 0;
+  return held < 0.0 ? 1 : -1;
 }
 
 void PinCoulomb::set_slip_sign(SimTK::State& state, int slip) const {
@@ -64,6 +66,14 @@ void PinCoulomb::set_slip_sign(SimTK::State& state, int slip) const {
   kinetic_.disable(state);
   held_.setForce(state, coulomb_torque_Nm(coulomb_Nm_, slip, 0.0));
   held_.enable(state);
+}
+
+void PinCoulomb::hold(SimTK::State& state, int slip) const {
+  if (held_.isDisabled(state)) {
+    kinetic_.disable(state);
+    held_.enable(state);
+  }
+  held_.setForce(state, slip == 0 ? 0.0 : coulomb_torque_Nm(coulomb_Nm_, slip, 0.0));
 }
 
 std::optional<PinCoulomb> add_pivot_losses(SimTK::GeneralForceSubsystem& forces,

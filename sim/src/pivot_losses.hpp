@@ -35,6 +35,12 @@ class PinCoulomb {
   int slip_sign(const SimTK::State& state) const;
   // Invalidates the state's Instance stage: a running integrator must be re-initialised.
   void set_slip_sign(SimTK::State& state, int slip) const;
+  // The trial's switch: the held torque -Tc * slip with the kinetic law off, and slip 0 holding
+  // none (the arm at rest, where what static friction does is the trial's business; the
+  // kinetic law's torque there is none as well). Only the first call on a State switches the
+  // elements (its Instance stage); later ones set the held value, which invalidates Dynamics
+  // only, so the realizations at each turning point start there.
+  void hold(SimTK::State& state, int slip) const;
 
  private:
   double coulomb_Nm_;

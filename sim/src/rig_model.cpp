@@ -122,38 +122,50 @@ class PercentProgress {
   int last_percent_ = -1;
 };
 
-// One trial's integration: the knots so far and what the stop rule has made of them.
+// One trial's integration: the knots so far and what the stop rule has made of them, and the
+// one integrator every slip phase restarts.
 struct Run {
+  Run(const RigModel::Impl& model, double accuracy, Swing& swing, TruthTrace& truth,
+      const ProgressFn& progress)
+      : m(model), w(swing), trace(truth), percent(progress), integ(model.system) {
+    integ.setAccuracy(accuracy);
+    integ.setReturnEveryInternalStep(true);
+    // Every knot a true step: otherwise the last one, at the final time, is Simbody's own
+    // low-order interpolation back from a step past it.
+    integ.setAllowInterpolation(false);
+  }
+
   const RigModel::Impl& m;
-  double accuracy;
   Swing& w;
   TruthTrace& trace;
   PercentProgress percent;
   std::vector<Knot> knots;
   double step_hint_s = 0.0;  // the last phase's last step, to start the next one with
+  SimTK::RungeKuttaMersonIntegrator integ;
 
   Knot knot_of(const SimTK::State& s) const {
-    if (s.getSystemStage() < SimTK::Stage::Acceleration) m.system.realize(s);
+    m.system.realize(s, SimTK::Stage::Acceleration);
     const SimTK::MobilizedBody& arm = m.arm();
     return Knot{s.getTime(), arm.getOneQ(s, 0), arm.getOneU(s, 0), arm.getOneUDot(s, 0)};
   }
+
+  // (Re)starts the integrator at `state`, as a fresh one would start. Once it has run,
+  // `state` is its own advanced state, which Simbody's State assignment leaves alone (a
+  // self-assignment): each phase's start then copies no State, only the first does.
+  void start(const SimTK::State& state) {
+    if (step_hint_s > 0.0) integ.setInitialStepSize(step_hint_s);
+    integ.initialize(state);
+  }
 };
 
-// Integrates from `state`, one knot per integrator step, until w.t_end (which the stop rule
-// may pull in on the way). With the Coulomb direction held at `slip` (+1 or -1) it stops
-// early where the arm reverses against it: that turning point becomes the last knot (the
-// slip's own side of it: its acceleration), `state` is set to it with u = 0 exactly, and the
-// result is true. The knot past the reversal is dropped: it lies on the continuation of this
-// phase's torque, not on the motion.
-bool integrate_phase(Run& run, int slip, SimTK::State& state) {
-  SimTK::RungeKuttaMersonIntegrator integ(run.m.system);
-  integ.setAccuracy(run.accuracy);
-  integ.setReturnEveryInternalStep(true);
-  // Every knot a true step: otherwise the last one, at the final time, is Simbody's own
-  // low-order interpolation back from a step past it.
-  integ.setAllowInterpolation(false);
-  if (run.step_hint_s > 0.0) integ.setInitialStepSize(run.step_hint_s);
-  integ.initialize(state);
+// Integrates from the integrator's state, one knot per integrator step, until w.t_end (which
+// the stop rule may pull in on the way). With the Coulomb direction held at `slip` (+1 or -1)
+// it stops early where the arm reverses against it: that turning point becomes the last knot
+// (the slip's own side of it: its acceleration), the integrator's advanced state is set to it
+// with u = 0 exactly, and the result is true. The knot past the reversal is dropped: it lies
+// on the continuation of this phase's torque, not on the motion.
+bool integrate_phase(Run& run, int slip) {
+  SimTK::RungeKuttaMersonIntegrator& integ = run.integ;
   Swing& w = run.w;
   while (integ.getTime() < w.t_end) {
     const auto status = integ.stepTo(w.t_final);
@@ -170,7 +182,8 @@ bool integrate_phase(Run& run, int slip, SimTK::State& state) {
       run.knots.push_back({tp, p.q, 0.0, p.a});
       stop_at_turning_point(tp, p.q, w, run.trace);
       run.step_hint_s = integ.getPreviousStepSizeTaken();
-      state = integ.getState();
+      // No interpolation: the state returned is the advanced one.
+      SimTK::State& state = integ.updAdvancedState();
       state.setTime(tp);
       run.m.arm().setOneQ(state, 0, p.q);
       run.m.arm().setOneU(state, 0, 0.0);
@@ -183,19 +196,14 @@ bool integrate_phase(Run& run, int slip, SimTK::State& state) {
   return false;
 }
 
-// At rest (u = 0): the direction the arm breaks away in, or 0 if it sticks. Static friction
-// holds up to T_c, so it slips only if the rest of the torque (gravity: viscous and air drag
-// vanish at rest) exceeds T_c, i.e. if Simbody's acceleration with the friction already
-// opposing that direction still points along it.
-int breakaway_direction(const RigModel::Impl& m, SimTK::State& state) {
-  m.coulomb->set_slip_sign(state, 0);  // no friction at rest: the free acceleration
+// At rest (u = 0): the direction the arm would break away in, that of its acceleration with
+// no friction (gravity's: viscous and air drag vanish at rest), or 0 if it has none.
+int free_direction(const RigModel::Impl& m, SimTK::State& state) {
+  m.coulomb->hold(state, 0);
   m.system.realize(state, SimTK::Stage::Acceleration);
   const double free = m.arm().getOneUDot(state, 0);
   if (free == 0.0) return 0;
-  const int slip = free > 0.0 ? 1 : -1;
-  m.coulomb->set_slip_sign(state, slip);
-  m.system.realize(state, SimTK::Stage::Acceleration);
-  return m.arm().getOneUDot(state, 0) * slip > 0.0 ? slip : 0;
+  return free > 0.0 ? 1 : -1;
 }
 
 // The arm has stuck at `state`: nothing changes any more (the system is autonomous), so the
@@ -212,30 +220,42 @@ void hold(Run& run, const SimTK::State& state) {
 }
 
 // The free swing from the release until w.t_end. With Coulomb friction it runs as slip phases
-// from one turning point to the next (stick/slip, docs/physics.md), each with a fresh
-// integrator, until the arm sticks or the trial ends. The knots are what the grid
-// interpolates; at each turning point there are two, one for each side's acceleration.
+// from one turning point to the next (stick/slip, docs/physics.md), each restarting the
+// integrator as a fresh one would, until the arm sticks or the trial ends. The knots are what
+// the grid interpolates; at each turning point there are two, one for each side's
+// acceleration.
 std::vector<Knot> integrate(const RigModel::Impl& m, const TrialSpec& trial, Swing& w,
                             TruthTrace& trace, const ProgressFn& progress) {
-  SimTK::State state = m.system.getDefaultState();
-  state.setTime(w.t0);
-  m.arm().setOneQ(state, 0, w.release);
-  m.arm().setOneU(state, 0, 0.0);
-  Run run{m, trial.integrator_accuracy, w, trace, PercentProgress(progress), {}};
+  SimTK::State initial = m.system.getDefaultState();
+  initial.setTime(w.t0);
+  m.arm().setOneQ(initial, 0, w.release);
+  m.arm().setOneU(initial, 0, 0.0);
+  Run run(m, trial.integrator_accuracy, w, trace, progress);
   run.knots.reserve(static_cast<std::size_t>(64.0 * (w.t_final - w.t0)) + 16);
   if (!m.coulomb) {
-    run.knots.push_back(run.knot_of(state));
-    integrate_phase(run, 0, state);
+    run.knots.push_back(run.knot_of(initial));
+    run.start(initial);
+    integrate_phase(run, 0);
     return std::move(run.knots);
   }
-  for (bool turned = true; turned && state.getTime() < w.t_end;) {
-    const int slip = breakaway_direction(m, state);
-    if (slip == 0) {
-      hold(run, state);
+  // The state each phase starts from: the initial one, then the integrator's own.
+  SimTK::State* state = &initial;
+  for (bool turned = true; turned && state->getTime() < w.t_end;) {
+    const int slip = free_direction(m, *state);
+    // Static friction holds up to T_c, so the arm slips only if its acceleration with the
+    // friction opposing that direction still points along it. Starting the integrator
+    // realizes that acceleration (the phase's first), so it is read there, not realized twice.
+    if (slip != 0) {
+      m.coulomb->hold(*state, slip);
+      run.start(*state);
+      state = &run.integ.updAdvancedState();
+    }
+    if (slip == 0 || !(m.arm().getOneUDot(*state, 0) * slip > 0.0)) {
+      hold(run, *state);
       break;
     }
-    run.knots.push_back(run.knot_of(state));
-    turned = integrate_phase(run, slip, state);
+    run.knots.push_back(run.knot_of(*state));
+    turned = integrate_phase(run, slip);
   }
   return std::move(run.knots);
 }
