@@ -105,7 +105,7 @@ void write_simulation(const pipeline::TrialResult& trial, const std::filesystem:
   nlohmann::json sensors_truth = io::sensors_truth_json(
       scene, sensors.recording, sensors.pot_static, sensors.gyro_truth, physics.motion.rate_Hz);
   nlohmann::json truth = io::truth_json(scene, physics.trace, truth_Hz, physics.constants,
-                                        physics.second_order, std::move(sensors_truth));
+                                        physics.second_order(), std::move(sensors_truth));
   if (scene.table) truth["rate_table"] = rate_table_truth(scene, sensors);
   io::write_file_atomic(out_dir / io::kTruthJson, truth.dump(2) + "\n");
   io::write_file_atomic(out_dir / io::kSceneYaml, scene.resolved_yaml);

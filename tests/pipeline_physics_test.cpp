@@ -85,5 +85,30 @@ TEST(Physics, CachedIsTheFreshSimulation) {
   EXPECT_EQ(fresh->motion.w_I_rad_s(7, 2), fresh->trace.imu_w_I_rad_s[7][2]);
 }
 
+// The comparison with the linear model is made when first asked for, once, from any thread,
+// and is the one compare_second_order makes of the trace; its constants are the rig's.
+TEST(Physics, TheLinearModelsComparisonIsMadeOnceWhenAskedFor) {
+  const scene::Scene s = short_scene();
+  const auto p = simulate_physics(s);
+  std::vector<const io::SecondOrderComparison*> got(4);
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    threads.emplace_back([&, i] { got[i] = &p->second_order(); });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto* g : got) EXPECT_EQ(g, got[0]);
+  const io::SecondOrderComparison direct =
+      compare_second_order(p->constants, p->trace, s.trial.release_deg);
+  const io::SecondOrderComparison& lazy = *got[0];
+  EXPECT_EQ(lazy.omega_n_rad_s, p->constants.omega_n_rad_s);
+  EXPECT_EQ(lazy.zeta, p->constants.zeta);
+  EXPECT_EQ(lazy.compared_first_s, direct.compared_first_s);
+  EXPECT_EQ(lazy.theta_rms_error_first_deg, direct.theta_rms_error_first_deg);
+  EXPECT_EQ(lazy.theta_max_error_first_deg, direct.theta_max_error_first_deg);
+  EXPECT_EQ(lazy.theta_max_error_deg, direct.theta_max_error_deg);
+  // The nonlinear swing from -40 deg is not the linear one: a comparison was made.
+  EXPECT_GT(lazy.theta_max_error_deg, 0.0);
+}
+
 }  // namespace
 }  // namespace gyrorig::pipeline

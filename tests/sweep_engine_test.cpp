@@ -66,7 +66,7 @@ TEST(Engine, CasesAreTheTrialsRunAlone) {
       EXPECT_EQ(c.channels[0].method(m)->ci95_hi_V_per_dps, a.method(m)->ci95_hi_V_per_dps) << m;
     }
     EXPECT_EQ(c.channels[0].zero_bias_error_V, a.zero_bias_error_V);
-    EXPECT_EQ(c.zeta, alone.physics->second_order.zeta);
+    EXPECT_EQ(c.zeta, alone.physics->second_order().zeta);
     // And the one-case API gives the same row.
     EXPECT_EQ(case_metrics(run_case(plan, k), plan.spec().channels),
               case_metrics(c, plan.spec().channels));

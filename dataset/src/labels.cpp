@@ -116,7 +116,7 @@ nlohmann::json truth_json(const pipeline::TrialResult& trial, double truth_rate_
   const auto& s = trial.sensors;
   nlohmann::json sensors = io::sensors_truth_json(trial.scene, s.recording, s.pot_static,
                                                   s.gyro_truth, p.motion.rate_Hz);
-  return io::truth_json(trial.scene, p.trace, truth_rate_Hz, p.constants, p.second_order,
+  return io::truth_json(trial.scene, p.trace, truth_rate_Hz, p.constants, p.second_order(),
                         std::move(sensors));
 }
 
@@ -135,8 +135,7 @@ void add_labels(TrialRecord& r, const DatasetSpec& spec, const pipeline::TrialRe
 }
 
 std::vector<double> key_labels(const DatasetSpec& spec, const pipeline::TrialResult& trial) {
-  std::vector<double> v = {trial.physics->second_order.omega_n_rad_s,
-                           trial.physics->second_order.zeta};
+  std::vector<double> v = {trial.physics->constants.omega_n_rad_s, trial.physics->constants.zeta};
   for (const auto& name : spec.channels) {
     const auto* ch = trial.comparison ? trial.comparison->channel(name) : nullptr;
     const auto* ls = ch ? ch->method("least_squares") : nullptr;

@@ -75,9 +75,16 @@ std::shared_ptr<const Physics> simulate_physics(const scene::Scene& scene,
   p->model = std::make_shared<const sim::RigModel>(scene.rig, scene.trial.release_deg);
   p->trace = p->model->simulate(scene.trial, progress);
   p->constants = p->model->constants();
-  p->second_order = compare_second_order(p->constants, p->trace, scene.trial.release_deg);
+  p->release_deg = scene.trial.release_deg;
   p->motion = to_motion_truth(p->trace);
   return p;
+}
+
+const io::SecondOrderComparison& Physics::second_order() const {
+  std::call_once(second_order_once_, [this] {
+    if (model) second_order_ = compare_second_order(constants, trace, release_deg);
+  });
+  return second_order_;
 }
 
 std::shared_ptr<const Physics> PhysicsCache::get(const scene::Scene& scene,

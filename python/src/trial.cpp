@@ -97,7 +97,7 @@ nlohmann::json truth_json(const TrialHandle& h) {
   nlohmann::json sensors = io::sensors_truth_json(
       t.scene, t.sensors.recording, t.sensors.pot_static, t.sensors.gyro_truth, p.motion.rate_Hz);
   return io::truth_json(t.scene, p.trace, t.scene.sensors.logger.sample_rate_Hz, p.constants,
-                        p.second_order, std::move(sensors));
+                        p.second_order(), std::move(sensors));
 }
 
 py::dict methods_dict(const std::vector<pipeline::MethodComparison>& ms) {

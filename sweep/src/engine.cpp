@@ -79,8 +79,8 @@ CaseResult case_result(const CaseId& id, const pipeline::TrialResult& trial) {
   r.id = id;
   r.status = core::TrialStatus::kOk;
   const auto& p = *trial.physics;
-  r.omega_n_rad_s = p.second_order.omega_n_rad_s;
-  r.zeta = p.second_order.zeta;
+  r.omega_n_rad_s = p.constants.omega_n_rad_s;
+  r.zeta = p.constants.zeta;
   r.swing_s = p.trace.stop_t_s - p.trace.release_t_s;
   double peak = 0.0;
   for (double w : p.trace.omega_rad_s) peak = std::max(peak, std::abs(w));

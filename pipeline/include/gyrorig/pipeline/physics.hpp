@@ -24,8 +24,17 @@ struct Physics {
   std::shared_ptr<const sim::RigModel> model;
   sim::TruthTrace trace;  // at trial.internal_rate_Hz
   sim::RigConstants constants;
-  io::SecondOrderComparison second_order;
+  double release_deg = 0.0;     // the trial's, where the linear model starts
   sensors::MotionTruth motion;  // the trace as sensors/ takes it
+
+  // How the paper's linear model compares with the run (truth.json "second_order_model"),
+  // made at the first call and kept; any thread may call. The model at every sample of the
+  // trace costs a few ms that a sweep, which reads only the constants, need not pay.
+  const io::SecondOrderComparison& second_order() const;
+
+ private:
+  mutable std::once_flag second_order_once_;
+  mutable io::SecondOrderComparison second_order_;
 };
 
 using ProgressFn = std::function<void(double)>;
