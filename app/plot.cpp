@@ -47,18 +47,21 @@ std::unique_ptr<plstream> open_png(const fs::path& tmp, int sub_rows) {
 // Axes box with labels, drawn in ink.
 namespace {
 
+// x_step 0: PLplot's own ticks, numbered; above 0: a tick every x_step, unnumbered (the caller
+// labels them).
 void framed(plstream& pls, double x0, double x1, double y0, double y1, const char* xl,
-            const char* yl, const char* title, bool log_y) {
+            const char* yl, const char* title, bool log_y, double x_step = 0.0) {
   pls.adv(0);
   pls.vsta();
   pls.wind(x0, x1, y0, y1);
   pls.col0(kGrey);
   pls.width(0.5);
-  pls.box("g", 0.0, 0, log_y ? "gl" : "g", 0.0, 0);  // light grid
+  const int x_sub = x_step > 0.0 ? 1 : 0;
+  pls.box("g", x_step, x_sub, log_y ? "gl" : "g", 0.0, 0);  // light grid
   pls.width(1.5);
   pls.col0(kInk);
   // f: fixed-point labels; l: the y window is log10 of the values, labelled in decades.
-  pls.box("bcnstf", 0.0, 0, log_y ? "bcnstlvf" : "bcnstvf", 0.0, 0);
+  pls.box(x_step > 0.0 ? "bcst" : "bcnstf", x_step, x_sub, log_y ? "bcnstlvf" : "bcnstvf", 0.0, 0);
   pls.lab(xl, yl, title);
 }
 
@@ -77,20 +80,11 @@ void frame_log_y(plstream& pls, double x0, double x1, double log_y0, double log_
 void frame_choices(plstream& pls, double x0, double x1, double y0, double y1,
                    const std::vector<std::string>& choices, const char* xl, const char* yl,
                    const char* title) {
-  pls.adv(0);
-  pls.vsta();
-  pls.wind(x0, x1, y0, y1);
-  pls.col0(kGrey);
-  pls.width(0.5);
-  pls.box("g", 1.0, 1, "g", 0.0, 0);
-  pls.width(1.5);
-  pls.col0(kInk);
-  pls.box("bcst", 1.0, 1, "bcnstvf", 0.0, 0);
+  framed(pls, x0, x1, y0, y1, xl, yl, title, false, 1.0);
   for (std::size_t c = 0; c < choices.size(); ++c) {
     const double at = (static_cast<double>(c) - x0) / (x1 - x0);
     pls.mtex("b", 1.5, at, 0.5, choices[c].c_str());
   }
-  pls.lab(xl, yl, title);
 }
 
 // A line of annotation inside the top-left corner (or, with bottom_right, the bottom-right

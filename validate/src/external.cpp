@@ -122,7 +122,8 @@ void read_other_references(const json& gyros, const fs::path& file, calib::Calib
     c.absent_reason = "not reported";
     const json* a = g.contains("all_references") ? &g["all_references"] : nullptr;
     if (a && a->is_object() && a->contains("absent_reason") && !a->contains("kc_V_per_dps")) {
-      if (!(*a)["absent_reason"].is_string()) bad(file, key + ".all_references", "a reason");
+      if (!(*a)["absent_reason"].is_string())
+        bad(file, key + ".all_references.absent_reason", "expected a string");
       c.absent_reason = (*a)["absent_reason"].get<std::string>();
     } else if (a) {
       if (!a->is_object()) bad(file, key + ".all_references", "expected an object");
