@@ -225,6 +225,13 @@ TEST(CalibrateRateLogs,
   m = mapping(true);
   m["rate_table"]["files"] = json::array();
   refused(m, "rate_table.files: list the logger's files");
+  // The two keys only a digital gyro's pendulum recording reads are refused, not ignored.
+  m = mapping(true);
+  m["pot"] = {{"units", "V"}};
+  refused(m, "(mapping: pot.units): a rate table's logs have no pot");
+  m = mapping(true);
+  m["datasheet"] = {{"lsb_dps", 0.00875}};
+  refused(m, "(mapping: datasheet.lsb_dps): a rate table's step means take their error");
   // A pendulum's recording in a digital gyro's deg/s needs the analog pot's own units
   // (tests/app_calibrate_digital_test.cpp calibrates one).
   m = mapping(true);

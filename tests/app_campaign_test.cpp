@@ -4,11 +4,14 @@
 // refused with exit status 2 and nothing written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "app_run_cli.hpp"
 #include "campaign_fixtures.hpp"
+#include "gyrorig/renders_gl/png.hpp"
+#include "support/chromium.hpp"
 
 namespace gyrorig::app {
 namespace {
@@ -169,6 +172,14 @@ TEST(AppCampaign, ThePositionMethodsRowsInTheCertificate) {
   EXPECT_NE(html.find("position method&#39;s scale factor"), std::string::npos);
   EXPECT_NE(html.find("2 turns each way at ±120"), std::string::npos);
   EXPECT_NE(html.find("position_scale_V_per_dps</td>"), std::string::npos);
+  // The position method's own figure: both sessions' points (blue, red) and the as-built
+  // scale's line (green) drawn; listed in the certificate, so embedded in its page.
+  const std::string position_png = "campaign_idg300_gyro_y_position.png";
+  EXPECT_NE(std::find(c["figures"].begin(), c["figures"].end(), position_png), c["figures"].end());
+  const auto png = renders::read_png(out / position_png);
+  EXPECT_GT(testing::pixels_of(png, 31, 119, 180), 100u);
+  EXPECT_GT(testing::pixels_of(png, 214, 39, 40), 100u);
+  EXPECT_GT(testing::pixels_of(png, 44, 160, 44), 300u);
 
   const std::string alone = testing::write_campaign(
       dir, "sessions:\n  - {name: t, rig: rate_table, mounting: y, turns: 2, turn_ramp_s: 1}\n",
@@ -184,6 +195,9 @@ TEST(AppCampaign, ThePositionMethodsRowsInTheCertificate) {
   EXPECT_TRUE(c2["procedure"].contains("rate_table_position_method"));
   EXPECT_NE(read_text(out2 / "certificate.html").find("Rate table, position mode: "),
             std::string::npos);
+  // Turns alone: no step figure to draw, the position figure all the same.
+  EXPECT_FALSE(fs::exists(out2 / "campaign_idg300_gyro_y.png"));
+  EXPECT_EQ(c2["figures"], json::array({position_png}));
 }
 
 }  // namespace

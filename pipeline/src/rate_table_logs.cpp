@@ -77,6 +77,23 @@ LogFile read_log(const io::RateTableLogFile& f, const io::InputMapping& m, const
   return out;
 }
 
+// Two keys a digital gyro's pendulum recording needs would be read by nothing here, so they
+// are refused rather than ignored: the table has no pot, and a step's mean takes its error from
+// the scatter of the samples it averages, in which a dithered output step already is (an
+// undithered one, a constant reading, would need a line the method does not have).
+void refuse_pendulum_units(const io::InputMapping& m) {
+  if (m.pot_units) {
+    throw InputError("--pot-units " + core::excerpt(*m.pot_units) +
+                     " (mapping: pot.units): a rate table's logs have no pot; drop it");
+  }
+  if (m.gyro_lsb_dps) {
+    throw InputError(
+        "--gyro-lsb-dps (mapping: datasheet.lsb_dps): a rate table's step means take their "
+        "error from the samples' own scatter, which holds a dithered output step; the method "
+        "has no quantisation line to give it to, so drop it");
+  }
+}
+
 // The file's window on the common time line starting at `t0_s`.
 void add_window(const io::RateTableLogFile& f, double settle_s, double t0_s, double t1_s,
                 RateTableProfile& profile) {
@@ -110,6 +127,7 @@ RateTableLogInputs load_rate_table_logs(const io::InputMapping& m) {
       throw InputError("gyro name '" + g.name + "' " + why);
   }
   const bool dps = m.units.value_or("V") == "dps";
+  if (dps) refuse_pendulum_units(m);
   const detail::Adc adc = dps ? detail::Adc{} : detail::adc_of(m, io::RecordingMeta{});
   check_memory(logs);
   RateTableLogInputs out;
