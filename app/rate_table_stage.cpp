@@ -34,9 +34,12 @@ json rate_steps_json(const calib::RateStepFit& f, const std::string& unit) {
 namespace {
 
 json turns_json(const calib::TurnsFit& f, const std::string& unit) {
+  // residual_dof 0 (two moves): the interval is the rests' white noise alone, which does not
+  // see the bias wander between the moves (docs/campaigns.md, "A real table's logs").
   return {{"method", "turns"},
           {in_unit("noise", unit), f.noise_V},
-          {unit == "dps" ? "integral_deg" : "integral_Vs", f.integral_Vs}};
+          {unit == "dps" ? "integral_deg" : "integral_Vs", f.integral_Vs},
+          {"residual_dof", f.residual_dof}};
 }
 
 }  // namespace

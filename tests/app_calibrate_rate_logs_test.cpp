@@ -186,6 +186,9 @@ TEST(CalibrateRateLogs, WholeTurnsBetweenRestsGiveTheScaleWithinItsUncertainty) 
   // 4 standard errors: a wrong window (a rest taken as a move, a move cut) is off by far more.
   EXPECT_NEAR(k["value"].get<double>(), kScale, 4.0 * se);
   EXPECT_NEAR(c["gyros"]["gyro_z"]["zero_bias_dps"]["value"].get<double>(), kBias, 0.01);
+  // Out and back leave no residual: the interval is the rests' white noise, and says so.
+  EXPECT_EQ(c["gyros"]["gyro_z"]["rate_table"]["residual_dof"], 0);
+  EXPECT_EQ(k["uncertainty"], "white noise at the rests through the integrals");
 }
 
 TEST(CalibrateRateLogs,

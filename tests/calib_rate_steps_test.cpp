@@ -118,23 +118,27 @@ TEST(RateSteps, RefusesWindowsItCannotAverage) {
   EXPECT_NE(message(r.windows).find("rate step 4 ["), std::string::npos);
 }
 
-// Out and back by `turns` at 90 deg/s with 1 s cosine ramps; the rate is exact, the noise white.
+// Out and back by `turns` at 90 deg/s with 1 s cosine ramps, `pairs` times; the rate is exact,
+// the noise white, and with wander_V the bias steps by a fresh N(0, wander_V) over each
+// move's window (a bias that wanders between moves and that the rests cannot show).
 struct TurnRecording {
   Eigen::VectorXd t_s, V;
   std::vector<TurnWindow> moves;
   std::vector<RateStepWindow> rests;
 };
 
-TurnRecording turn_recording(std::uint64_t seed, int turns, double noise_V) {
+TurnRecording turn_recording(std::uint64_t seed, int turns, double noise_V, int pairs = 1,
+                             double wander_V = 0.0) {
   const double r = 90.0, ramp = 1.0, hold = (360.0 * turns - r * ramp) / r, rest = 4.0;
-  const double move = 2.0 * ramp + hold, end = 3.0 * rest + 2.0 * move;
+  const double move = 2.0 * ramp + hold, end = (2 * pairs + 1) * rest + 2 * pairs * move;
+  const int count = 2 * pairs;
   const auto n = static_cast<Eigen::Index>(end * kRate_Hz);
   TurnRecording rec;
   rec.t_s = Eigen::VectorXd::LinSpaced(n, 0.0, double(n - 1) / kRate_Hz);
   rec.V.resize(n);
   auto rate = [&](double t) {
-    for (int m = 0; m < 2; ++m) {
-      const double t0 = rest + m * (move + rest), sign = m == 0 ? 1.0 : -1.0;
+    for (int m = 0; m < count; ++m) {
+      const double t0 = rest + m * (move + rest), sign = m % 2 == 0 ? 1.0 : -1.0;
       const double x = t - t0;
       if (x < 0.0 || x > move) continue;
       if (x < ramp) return sign * r * 0.5 * (1.0 - std::cos(M_PI * x / ramp));
@@ -147,10 +151,20 @@ TurnRecording turn_recording(std::uint64_t seed, int turns, double noise_V) {
   for (Eigen::Index k = 0; k < n; ++k) rec.V(k) = kBias + kScale * rate(rec.t_s(k));
   core::RandomStream rng(seed, "rate_steps_test", "turns");
   rng.add_normal(rec.V, noise_V);
-  for (int m = 0; m < 2; ++m) {
+  for (int m = 0; m < count; ++m) {
     const double t0 = rest + m * (move + rest);
     rec.moves.push_back(
-        {t0 - rest / 2.0, t0 + move + rest / 2.0, (m == 0 ? 360.0 : -360.0) * turns});
+        {t0 - rest / 2.0, t0 + move + rest / 2.0, (m % 2 == 0 ? 360.0 : -360.0) * turns});
+  }
+  if (wander_V > 0.0) {
+    Eigen::VectorXd step(count);
+    rng.fill_normal(step, wander_V);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      for (int m = 0; m < count; ++m) {
+        const auto& w = rec.moves[static_cast<std::size_t>(m)];
+        if (rec.t_s(k) >= w.t0_s && rec.t_s(k) < w.t1_s) rec.V(k) += step(m);
+      }
+    }
   }
   rec.rests = {{0.0, 0.0, rest - 0.5}, {0.0, end - rest + 0.5, end - 0.1}};
   return rec;
@@ -177,6 +191,42 @@ TEST(RateSteps, WholeTurnsGiveTheScaleAndItsIntervalCovers) {
   same.moves[1].angle_deg = same.moves[0].angle_deg;
   same.moves[1].t1_s = same.moves[1].t0_s + (same.moves[0].t1_s - same.moves[0].t0_s);
   EXPECT_THROW(fit_turns(same.t_s, same.V, same.moves, same.rests), core::InputError);
+}
+
+// With more moves than the two unknowns, the moves' own residuals carry a bias that wanders
+// between them. Four out-and-back pairs (6 residual dof), the wander's share of each
+// integral 3.5 times the white noise's: the interval from the residuals is exact Student's t
+// here (every move's window equally long, so every integral's variance is the same), and
+// covers at 0.95 +- 0.02 over 1000 seeds (3 binomial sds: 0.007 each); the rests' white noise
+// alone (what two moves can give) covers far less. With white noise only the larger of the
+// two still covers: above 0.93, and under 0.985, the larger's price (the residuals rule on
+// the draws where they scatter high by chance, then with t(6)'s wider factor).
+TEST(RateSteps, MoreMovesThanTwoTakeTheWanderingBiasFromTheirResiduals) {
+  const int seeds = 1000;
+  int covered = 0, covered_white = 0, residual_ruled = 0, covered_no_wander = 0;
+  for (int s = 1; s <= seeds; ++s) {
+    const TurnRecording r = turn_recording(std::uint64_t(s), 3, 5e-3, 4, 3e-4);
+    const TurnsFit fit = fit_turns(r.t_s, r.V, r.moves, r.rests);
+    ASSERT_EQ(fit.residual_dof, 6);
+    covered += fit.scale_V_per_dps.ci95_lo <= kScale && kScale <= fit.scale_V_per_dps.ci95_hi;
+    residual_ruled += fit.scale_V_per_dps.dof == 6.0;
+    // Independently, the white noise's standard error: equal windows and angles summing to
+    // zero make the scale's variance sigma^2 dt / sum(A^2 / T).
+    double aa = 0.0;
+    for (const auto& m : r.moves) aa += m.angle_deg * m.angle_deg / (m.t1_s - m.t0_s);
+    const double se_white = fit.noise_V * std::sqrt(1.0 / kRate_Hz / aa);
+    covered_white += std::abs(fit.scale_V_per_dps.value - kScale) <= 1.959964 * se_white;
+    const TurnRecording w = turn_recording(std::uint64_t(s), 3, 5e-3, 4);
+    const TurnsFit white = fit_turns(w.t_s, w.V, w.moves, w.rests);
+    covered_no_wander +=
+        white.scale_V_per_dps.ci95_lo <= kScale && kScale <= white.scale_V_per_dps.ci95_hi;
+  }
+  EXPECT_GE(double(covered) / seeds, 0.93);
+  EXPECT_LE(double(covered) / seeds, 0.97);
+  EXPECT_GE(residual_ruled, 990);  // the wander's variance is 12 times the white's
+  EXPECT_LT(double(covered_white) / seeds, 0.6);
+  EXPECT_GE(double(covered_no_wander) / seeds, 0.93);
+  EXPECT_LE(double(covered_no_wander) / seeds, 0.985);
 }
 
 }  // namespace

@@ -158,6 +158,55 @@ RateStepFit fit_rate_steps(const Eigen::Ref<const Eigen::VectorXd>& t_s,
   return fit;
 }
 
+namespace {
+
+// The rests' pooled scatter about their own means: the output's white noise per sample.
+struct RestScatter {
+  double noise_V = 0.0, dof = 0.0;
+};
+
+RestScatter rest_scatter(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                         const Eigen::Ref<const Eigen::VectorXd>& V,
+                         const std::vector<RateStepWindow>& rests) {
+  double ss = 0.0, dof = 0.0;
+  for (std::size_t i = 0; i < rests.size(); ++i) {
+    const auto& r = rests[i];
+    const Span s = checked_span(t_s, V, r.t0_s, r.t1_s, 2, window_name("rest", i, r.t0_s, r.t1_s));
+    const auto seg = V.segment(s.begin, s.end - s.begin);
+    ss += (seg.array() - seg.mean()).square().sum();
+    dof += double(seg.size() - 1);
+  }
+  if (dof < 1.0) throw core::InputError("rate table: position mode needs a rest window");
+  return {std::sqrt(ss / dof), dof};
+}
+
+// Each move's integral (trapezoid) and duration, and the sample step.
+struct Moves {
+  std::vector<double> integral_Vs, duration_s;
+  double dt_s = 0.0;
+};
+
+Moves integrate_moves(const Eigen::Ref<const Eigen::VectorXd>& t_s,
+                      const Eigen::Ref<const Eigen::VectorXd>& V,
+                      const std::vector<TurnWindow>& moves) {
+  Moves out;
+  for (std::size_t i = 0; i < moves.size(); ++i) {
+    const auto& m = moves[i];
+    const Span s = checked_span(t_s, V, m.t0_s, m.t1_s, 2, window_name("turns", i, m.t0_s, m.t1_s));
+    double integral = 0.0;
+    for (Eigen::Index j = s.begin + 1; j < s.end; ++j) {
+      integral += 0.5 * (t_s(j) - t_s(j - 1)) * (V(j) + V(j - 1));
+    }
+    const double T = t_s(s.end - 1) - t_s(s.begin);
+    out.dt_s = T / double(s.end - s.begin - 1);
+    out.integral_Vs.push_back(integral);
+    out.duration_s.push_back(T);
+  }
+  return out;
+}
+
+}  // namespace
+
 TurnsFit fit_turns(const Eigen::Ref<const Eigen::VectorXd>& t_s,
                    const Eigen::Ref<const Eigen::VectorXd>& V, const std::vector<TurnWindow>& moves,
                    const std::vector<RateStepWindow>& rests) {
@@ -167,37 +216,21 @@ TurnsFit fit_turns(const Eigen::Ref<const Eigen::VectorXd>& t_s,
                            std::to_string(moves.size()));
   }
   TurnsFit fit;
-  // Noise: pooled scatter of the rests about their own means.
-  double ss = 0.0, n_dof = 0.0;
-  for (std::size_t i = 0; i < rests.size(); ++i) {
-    const auto& r = rests[i];
-    const Span s = checked_span(t_s, V, r.t0_s, r.t1_s, 2, window_name("rest", i, r.t0_s, r.t1_s));
-    const auto seg = V.segment(s.begin, s.end - s.begin);
-    ss += (seg.array() - seg.mean()).square().sum();
-    n_dof += double(seg.size() - 1);
-  }
-  if (n_dof < 1.0) throw core::InputError("rate table: position mode needs a rest window");
-  fit.noise_V = std::sqrt(ss / n_dof);
-  // Normal equations of I_m = K A_m + b T_m, each I_m's variance sigma^2 T_m dt.
+  const RestScatter rest = rest_scatter(t_s, V, rests);
+  fit.noise_V = rest.noise_V;
+  const Moves mv = integrate_moves(t_s, V, moves);
+  fit.integral_Vs = mv.integral_Vs;
+  // Normal equations of I_m = K A_m + b T_m, weighted by 1 / T_m: each integral's white-noise
+  // variance is sigma^2 T_m dt, proportional to its length.
   double aa = 0.0, at = 0.0, tt = 0.0, ai = 0.0, ti = 0.0;
-  double dt = 0.0;
   for (std::size_t i = 0; i < moves.size(); ++i) {
-    const auto& m = moves[i];
-    const Span s = checked_span(t_s, V, m.t0_s, m.t1_s, 2, window_name("turns", i, m.t0_s, m.t1_s));
-    double integral = 0.0;
-    for (Eigen::Index j = s.begin + 1; j < s.end; ++j) {
-      integral += 0.5 * (t_s(j) - t_s(j - 1)) * (V(j) + V(j - 1));
-    }
-    const double T = t_s(s.end - 1) - t_s(s.begin);
-    dt = T / double(s.end - s.begin - 1);
-    fit.integral_Vs.push_back(integral);
-    aa += m.angle_deg * m.angle_deg / T;
-    at += m.angle_deg;  // A T / T
+    const double A = moves[i].angle_deg, T = mv.duration_s[i], I = mv.integral_Vs[i];
+    aa += A * A / T;
+    at += A;  // A T / T
     tt += T;
-    ai += m.angle_deg * integral / T;
-    ti += integral;
+    ai += A * I / T;
+    ti += I;
   }
-  // Weighted by 1 / T_m: each integral's noise variance is proportional to its length.
   const double det = aa * tt - at * at;
   if (!(std::abs(det) > 1e-12 * aa * tt)) {
     throw core::InputError(
@@ -205,11 +238,34 @@ TurnsFit fit_turns(const Eigen::Ref<const Eigen::VectorXd>& t_s,
         "scale factor from the bias (give moves of both signs)");
   }
   const double k = (ai * tt - ti * at) / det, b = (aa * ti - at * ai) / det;
-  const double var_unit = fit.noise_V * fit.noise_V * dt;  // variance of I_m is var_unit T_m
-  const char* how = "white noise at the rests through the integrals";
-  fit.scale_V_per_dps = normal_estimate(k, std::sqrt(var_unit * tt / det), how);
-  fit.bias_V = normal_estimate(b, std::sqrt(var_unit * aa / det), how);
-  fit.scale_V_per_dps.dof = fit.bias_V.dof = n_dof;
+  // The variance of I_m per second of move: the rests' white noise, or, with more moves than
+  // the two unknowns, the moves' own weighted residuals where those are larger. The bias
+  // wanders between the moves (a gyro's flicker: out and back compare it some 10 s apart),
+  // which the rests' scatter about their own means cannot show and a third move's residual
+  // does; the larger rules, with its own degrees of freedom, as a campaign combines its fits
+  // and their spread.
+  const double white_unit = fit.noise_V * fit.noise_V * mv.dt_s;
+  fit.residual_dof = static_cast<int>(moves.size()) - 2;
+  if (fit.residual_dof > 0) {
+    double ss = 0.0;
+    for (std::size_t i = 0; i < moves.size(); ++i) {
+      const double r = mv.integral_Vs[i] - k * moves[i].angle_deg - b * mv.duration_s[i];
+      ss += r * r / mv.duration_s[i];
+    }
+    fit.residual_unit_V2s = ss / fit.residual_dof;
+  }
+  if (!(fit.residual_unit_V2s > white_unit)) {
+    // The rests' thousands of degrees of freedom: the normal's factor.
+    const char* how = "white noise at the rests through the integrals";
+    fit.scale_V_per_dps = normal_estimate(k, std::sqrt(white_unit * tt / det), how);
+    fit.bias_V = normal_estimate(b, std::sqrt(white_unit * aa / det), how);
+    fit.scale_V_per_dps.dof = fit.bias_V.dof = rest.dof;
+  } else {
+    const char* how = "the moves' own residuals (above the rests' white noise: the bias wanders)";
+    const double u = fit.residual_unit_V2s, dof = fit.residual_dof;
+    fit.scale_V_per_dps = t_estimate(k, std::sqrt(u * tt / det), dof, how);
+    fit.bias_V = t_estimate(b, std::sqrt(u * aa / det), dof, how);
+  }
   return fit;
 }
 

@@ -3,6 +3,7 @@
 // recording and the commanded profile only: the commanded rates are a stated input, like the
 // pot's static table, never the truth. docs/campaigns.md gives the formulas.
 #include <Eigen/Core>
+#include <limits>
 #include <vector>
 
 #include "gyrorig/calib/estimate.hpp"
@@ -55,11 +56,18 @@ struct TurnWindow {
 struct TurnsFit {
   // integral of V over move m = scale * angle_m + bias * duration_m, solved over the moves
   // (exactly for two: out and back); free of the table's rate error, since the turns are
-  // whole. Standard error from the output's white noise measured at the rests.
+  // whole. Standard error from the output's white noise measured at the rests; with more
+  // than two moves, from the moves' own residuals where those are larger (the bias's wander
+  // between moves, which the rests cannot show), with their moves - 2 degrees of freedom.
+  // Two moves carry no residual, so their interval is the white noise's alone.
   Estimate scale_V_per_dps;
   Estimate bias_V;
   double noise_V = 0.0;  // per-sample standard deviation at the rests
   std::vector<double> integral_Vs;
+  int residual_dof = 0;  // moves - 2
+  // Sum over the moves of residual^2 / duration, over residual_dof (V^2 s); NaN for two moves.
+  // The rests' white noise gives noise_V^2 dt in its place.
+  double residual_unit_V2s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // `rests`: windows where the table stands still (the noise's scale). Throws core::InputError
