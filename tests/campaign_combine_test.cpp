@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <vector>
 
+#include "calib_rate_recording.hpp"
+#include "gyrorig/calib/rate_figures.hpp"
 #include "gyrorig/campaign/combine.hpp"
+#include "gyrorig/core/random.hpp"
 
 namespace gyrorig::campaign {
 namespace {
@@ -171,6 +175,130 @@ TEST(Combine, ARestWithoutANoiseFigureLeavesTheOthers) {
   EXPECT_DOUBLE_EQ(f.truth_angle_random_walk_as_logged_deg_per_rth, 0.96);
   EXPECT_EQ(f.bias_instability_dps.count, 2u);
   EXPECT_EQ(f.zero_rate_scale_V_per_dps.count, 3u);  // the other figures keep every trial
+}
+
+// Trial i of one session: step means of f at the profile's rates with white scatter sigma_V
+// from `rng`, its cubic and figures as own_axis_figures gives them, and as its truth the
+// same of f without noise.
+TrialOutcome cubic_trial(std::size_t i, const std::function<double(double)>& f, double sigma_V,
+                         core::RandomStream& rng) {
+  std::vector<calib::RateStepMean> exact;
+  for (double x : calib::test::kRates) exact.push_back({x, f(x)});
+  std::vector<calib::RateStepMean> steps = exact;
+  for (auto& m : steps) m.mean_V += sigma_V * rng.normal();
+  TrialOutcome t = y_trial(i, 1.9e-3, 1e-6, 1e-4);
+  TableGyroFit& g = t.table.at(0);
+  OwnAxisFigures o;
+  o.polynomial = calib::fit_rate_polynomial(steps, 3, sigma_V);
+  o.zero_rate_scale_V_per_dps = o.polynomial.zero_rate_scale_V_per_dps;
+  o.nonlinearity_ppm_fs = calib::nonlinearity(o.polynomial).ppm_fs;
+  o.asymmetry_ppm = calib::scale_asymmetry(steps, sigma_V).ppm;
+  g.figures = o;
+  pipeline::RateFiguresTruth tf;
+  tf.polynomial = calib::fit_rate_polynomial(exact, 3, 0.0);
+  tf.nonlinearity_ppm_fs = calib::nonlinearity(tf.polynomial).ppm_fs.value;
+  g.truth_figures = tf;
+  return t;
+}
+
+// One session's trials of a pure odd bend kx + cx^3 (no even part: the deviations at +-300
+// tie) with white scatter sigma_V on each step mean.
+std::vector<TrialOutcome> bend_trials(std::size_t n, double sigma_V, std::uint64_t seed) {
+  const double k = 1.9e-3, c = 1.9e-3 * 5e-8;
+  core::RandomStream rng(seed, "campaign_combine_test", "bend");
+  std::vector<TrialOutcome> trials;
+  for (std::size_t i = 0; i < n; ++i) {
+    trials.push_back(cubic_trial(
+        i, [&](double x) { return 1.49 + k * x + c * x * x * x; }, sigma_V, rng));
+  }
+  return trials;
+}
+
+// The campaign's nonlinearity is the one of the trials' mean cubic: here, one session, so
+// equal weights, the coefficients' plain mean and its covariance sum Cov / n^2, computed
+// independently.
+TEST(Combine, TheNonlinearityIsTakenOnTheTrialsMeanCubic) {
+  const std::vector<TrialOutcome> trials = bend_trials(3, 5e-5, 1);
+  calib::RatePolynomial mean = trials[0].table[0].figures->polynomial;
+  mean.coefficients.setZero();
+  mean.covariance.setZero();
+  for (const auto& t : trials) {
+    mean.coefficients += t.table[0].figures->polynomial.coefficients / 3.0;
+    mean.covariance += t.table[0].figures->polynomial.covariance / 9.0;
+  }
+  const calib::Estimate expected = calib::nonlinearity(mean).ppm_fs;
+  const Combined& got =
+      combine_campaign(one_session_up(), trials).table.at(0).combined.nonlinearity_ppm_fs;
+  EXPECT_NEAR(got.value, expected.value, 1e-9 * expected.value);
+  EXPECT_NEAR(got.std_error_fit, expected.std_error, 1e-9 * expected.std_error);
+  EXPECT_EQ(got.count, 3u);
+}
+
+// Its truth is the mean noiseless cubic's: two trials whose even terms are opposite (as the
+// centripetal force on the g-sensitivity is between mountings) average to the odd bend alone,
+// whose nonlinearity is the closed form of RateFigures.TheNonlinearityOfAPureCubicIsItsClosedForm,
+// below either trial's own.
+TEST(Combine, TheNonlinearitysTruthIsTheMeanNoiselessCubics) {
+  const double k = 1.9e-3, c = 1.9e-3 * 5e-8, q = 1.9e-3 * 1e-6;
+  core::RandomStream rng(1, "campaign_combine_test", "even");
+  std::vector<TrialOutcome> trials;
+  for (std::size_t i = 0; i < 2; ++i) {
+    const double e = i == 0 ? q : -q;
+    trials.push_back(cubic_trial(
+        i, [&](double x) { return 1.49 + k * x + e * x * x + c * x * x * x; }, 1e-5, rng));
+  }
+  double s2 = 0.0, s4 = 0.0;
+  for (double x : calib::test::kRates) {
+    s2 += x * x;
+    s4 += x * x * x * x;
+  }
+  const double odd = c * 300.0 * (300.0 * 300.0 - s4 / s2) / ((k + c * s4 / s2) * 300.0) * 1e6;
+  const TableFigures& f = combine_campaign(one_session_up(), trials).table.at(0).combined;
+  EXPECT_NEAR(f.truth_nonlinearity_ppm_fs, odd, 1e-6);
+  EXPECT_GT(trials[0].table[0].truth_figures->nonlinearity_ppm_fs, odd + 100.0);
+}
+
+// Why: at a tie the largest |deviation| is |odd| + |even|, and the even part's noise only
+// raises it (by sqrt(2 / pi) of its standard error, truly zero here). Over 400 campaigns of
+// 6 trials, the mean of the trials' figures keeps each trial's bias whole while its standard
+// error falls by sqrt(6) (its interval covered 0.65); the mean cubic's figure folds noise
+// sqrt(6) smaller, so its bias is about 1 / sqrt(6) = 0.41 of the other's (asserted under
+// 0.6: the two biases' Monte Carlo errors are under 5 % of the larger), and its interval
+// covers at 95.45 % within 3 binomial errors (0.011 each at 400) below, and up to 0.995 above:
+// a folded figure's interval is conservative at a tie
+// (RateFigures.TheNonlinearitysStandardErrorAtATieIsConservative, 1.07).
+TEST(Combine, TheMeanCubicsNonlinearityCarriesLessOfTheFoldsBias) {
+  const int campaigns = 400;
+  double bias_mean_cubic = 0.0, bias_mean_figure = 0.0;
+  int covered = 0, covered_figures = 0;
+  for (int s = 1; s <= campaigns; ++s) {
+    const std::vector<TrialOutcome> trials = bend_trials(6, 5e-5, std::uint64_t(s));
+    const double truth = trials[0].table[0].truth_figures->nonlinearity_ppm_fs;
+    const Combined& c =
+        combine_campaign(one_session_up(), trials).table.at(0).combined.nonlinearity_ppm_fs;
+    // The trials' figures combined as the other figures are (one session: its pooled error).
+    std::vector<double> values;
+    double pooled = 0.0;
+    for (const auto& t : trials) {
+      values.push_back(t.table[0].figures->nonlinearity_ppm_fs.value);
+      pooled += std::pow(t.table[0].figures->nonlinearity_ppm_fs.std_error, 2) / 6.0;
+    }
+    const Combined figures = combine(values, std::vector<double>(6, std::sqrt(pooled)));
+    bias_mean_cubic += (c.value - truth) / campaigns;
+    bias_mean_figure += (figures.value - truth) / campaigns;
+    covered += std::abs(c.value - truth) <= c.expanded();
+    covered_figures += std::abs(figures.value - truth) <= figures.expanded();
+  }
+  RecordProperty("bias_mean_cubic_ppm_fs", std::to_string(bias_mean_cubic));
+  RecordProperty("bias_mean_figure_ppm_fs", std::to_string(bias_mean_figure));
+  RecordProperty("coverage", std::to_string(double(covered) / campaigns));
+  RecordProperty("coverage_of_the_figures_mean",
+                 std::to_string(double(covered_figures) / campaigns));
+  EXPECT_GT(bias_mean_figure, 0.0);
+  EXPECT_LT(std::abs(bias_mean_cubic), 0.6 * bias_mean_figure);
+  EXPECT_GE(double(covered) / campaigns, 0.917);
+  EXPECT_LE(double(covered) / campaigns, 0.995);
+  EXPECT_LT(double(covered_figures) / campaigns, 0.8);
 }
 
 }  // namespace

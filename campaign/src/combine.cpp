@@ -4,9 +4,11 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 
 #include "gyrorig/calib/distributions.hpp"
+#include "gyrorig/calib/rate_figures.hpp"
 
 namespace gyrorig::campaign {
 
@@ -158,6 +160,63 @@ void rest_noise_figures(const std::vector<TrialOutcome>& outcomes, const std::st
   f.bias_instability_dps = combine(bi, bi_se);
 }
 
+// The trials' cubics' weighted mean (by the weights the trials' figures take, 1 / se^2)
+// with covariance sum w^2 Cov / (sum w)^2; none when they were fitted over different rates
+// or degrees, or given without their cubic.
+std::optional<calib::RatePolynomial> mean_cubic(
+    const std::vector<const calib::RatePolynomial*>& polys, const std::vector<double>& std_errors) {
+  const calib::RatePolynomial& first = *polys.front();
+  if (first.coefficients.size() == 0) return std::nullopt;
+  const auto sorted = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  const std::vector<double> rates = sorted(first.rates_dps);
+  for (const calib::RatePolynomial* p : polys) {
+    if (p->coefficients.size() != first.coefficients.size() || sorted(p->rates_dps) != rates) {
+      return std::nullopt;
+    }
+  }
+  calib::RatePolynomial mean = first;
+  mean.coefficients.setZero();
+  mean.covariance.setZero();
+  double w_sum = 0.0;
+  for (std::size_t i = 0; i < polys.size(); ++i) {
+    const double w = 1.0 / (std_errors[i] * std_errors[i]);
+    mean.coefficients += w * polys[i]->coefficients;
+    mean.covariance += w * w * polys[i]->covariance;
+    w_sum += w;
+  }
+  mean.coefficients /= w_sum;
+  mean.covariance /= w_sum * w_sum;
+  mean.std_errors = mean.covariance.diagonal().cwiseSqrt();
+  return mean;
+}
+
+// The campaign's nonlinearity is the one of its trials' mean cubic, and its truth the one of
+// their noiseless cubics' mean with the same weights. The largest |deviation| is a folded
+// statistic: each trial's noise in the even part raises its own figure, never lowers it, and
+// a mean of n figures keeps that bias whole while its standard error falls by sqrt(n) (the
+// shipped campaign's Y gyro: +37 ppm FS against a U of 57, covering 0.82 of 50 seeds); on the
+// mean cubic the fold acts on noise sqrt(n) smaller. The even terms that flip with the
+// mounting (the centripetal force on the g-sensitivity) average out of both alike. The
+// trials' spread stays the standard error's other candidate. Without a common cubic, the
+// mean of the trials' figures and of their truths, as before.
+void combine_nonlinearity(const std::vector<const TableGyroFit*>& fits,
+                          const std::vector<double>& std_errors, TableFigures& f) {
+  std::vector<const calib::RatePolynomial*> polys, truths;
+  for (const TableGyroFit* g : fits) {
+    polys.push_back(&g->figures->polynomial);
+    truths.push_back(&g->truth_figures->polynomial);
+  }
+  const auto mean = mean_cubic(polys, std_errors), truth = mean_cubic(truths, std_errors);
+  if (!mean || !truth) return;
+  const calib::Estimate n = calib::nonlinearity(*mean).ppm_fs;
+  f.nonlinearity_ppm_fs.value = n.value;
+  f.nonlinearity_ppm_fs.std_error_fit = n.std_error;
+  f.truth_nonlinearity_ppm_fs = calib::nonlinearity(*truth).ppm_fs.value;
+}
+
 // The trials' own-axis figures, each weighted by its session's pooled error as the scale is
 // (the same few degrees of freedom per trial); none when any trial lacks them.
 void own_axis_figures(const std::vector<TrialOutcome>& outcomes, const std::string& channel,
@@ -167,11 +226,13 @@ void own_axis_figures(const std::vector<TrialOutcome>& outcomes, const std::stri
     if (!g.figures || !g.truth_figures) return;
   }
   std::vector<calib::Estimate> c1, nl, as;
+  std::vector<const TableGyroFit*> fits;
   std::vector<std::size_t> sessions;
   for (std::size_t i : trials) {
     const TableGyroFit& g = *gyro_of(outcomes[i], channel);
     c1.push_back(g.figures->zero_rate_scale_V_per_dps);
     nl.push_back(g.figures->nonlinearity_ppm_fs);
+    fits.push_back(&g);
     as.push_back(g.figures->asymmetry_ppm);
     sessions.push_back(outcomes[i].id.session);
     const double n = static_cast<double>(trials.size());
@@ -186,6 +247,7 @@ void own_axis_figures(const std::vector<TrialOutcome>& outcomes, const std::stri
   };
   f.zero_rate_scale_V_per_dps = weighted(c1);
   f.nonlinearity_ppm_fs = weighted(nl);
+  combine_nonlinearity(fits, pooled_in_sessions(nl, sessions), f);
   f.asymmetry_ppm = weighted(as);
   rest_noise_figures(outcomes, channel, trials, f);
 }

@@ -19,6 +19,7 @@ OwnAxisFigures own_axis_figures(const calib::RateStepFit& fit, int sign) {
   OwnAxisFigures f;
   f.zero_rate_scale_V_per_dps = p.zero_rate_scale_V_per_dps;
   f.nonlinearity_ppm_fs = calib::nonlinearity(p).ppm_fs;
+  f.polynomial = p;
   f.asymmetry_ppm = calib::scale_asymmetry(own, fit.random_std_V, dof).ppm;
   return f;
 }

@@ -129,8 +129,8 @@ RateFiguresTruth rate_figures_truth(const sensors::GyroAxisSpec& axis,
   // The figures by the estimate's own functions, so "by the same definition" holds exactly.
   const auto means =
       step_means(axis, t.zero_rate_scale_V_per_dps, v.g_dps_per_g, conditions.arm_board_m, steps);
-  t.nonlinearity_ppm_fs =
-      calib::nonlinearity(calib::fit_rate_polynomial(means, conditions.degree, 0.0)).ppm_fs.value;
+  t.polynomial = calib::fit_rate_polynomial(means, conditions.degree, 0.0);
+  t.nonlinearity_ppm_fs = calib::nonlinearity(t.polynomial).ppm_fs.value;
   t.asymmetry_ppm = calib::scale_asymmetry(means, 0.0).ppm.value;
   return t;
 }

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "gyrorig/calib/estimate.hpp"
+#include "gyrorig/calib/rate_figures.hpp"
 #include "gyrorig/calib/rate_steps.hpp"
 
 namespace gyrorig::campaign {
@@ -16,6 +17,10 @@ inline constexpr int kCampaignPolynomialDegree = 3;
 struct OwnAxisFigures {
   calib::Estimate zero_rate_scale_V_per_dps;
   calib::Estimate nonlinearity_ppm_fs;
+  // The cubic the two above come from, in the gyro's own rate sign: trials are combined in
+  // its coefficients before the nonlinearity is taken (combine.hpp), as the largest |deviation|
+  // folds each trial's noise into a bias that a mean of trials' figures keeps whole.
+  calib::RatePolynomial polynomial;
   calib::Estimate asymmetry_ppm;
   // From the trial's first rest (the table still before its first ramp; calib/rest_noise.hpp):
   // none when the rest is too short for three clusters of 1 s or for the white term's fit

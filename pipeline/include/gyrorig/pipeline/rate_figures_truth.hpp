@@ -9,6 +9,7 @@
 #include <limits>
 #include <vector>
 
+#include "gyrorig/calib/rate_figures.hpp"
 #include "gyrorig/calib/rate_steps.hpp"
 #include "gyrorig/sensors/suite_spec.hpp"
 
@@ -24,6 +25,9 @@ struct RateFiguresTruth {
   // the g-sensitivity's response to the centripetal specific force when an arm is given.
   double nonlinearity_ppm_fs = 0.0;
   double asymmetry_ppm = 0.0;
+  // The noiseless cubic the nonlinearity is taken on (no covariance): a campaign takes the
+  // nonlinearity of its trials' mean cubic, and its truth on the mean of these.
+  calib::RatePolynomial polynomial;
   // The sensing vector (sensors::sensing_vector) over its own component.
   Eigen::Vector3d T_row = Eigen::Vector3d::Zero();
   // (b(+u) - b(-u)) / (2 g) / K along each board axis: the board-frame g-sensitivity (the
