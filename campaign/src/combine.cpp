@@ -197,7 +197,7 @@ std::optional<calib::RatePolynomial> mean_cubic(
 // their noiseless cubics' mean with the same weights. The largest |deviation| is a folded
 // statistic: each trial's noise in the even part raises its own figure, never lowers it, and
 // a mean of n figures keeps that bias whole while its standard error falls by sqrt(n) (the
-// shipped campaign's Y gyro: +37 ppm FS against a U of 57, covering 0.82 of 50 seeds); on the
+// shipped campaign's Y gyro: +37 ppm FS against a U of 63, covering 0.82 of 50 seeds); on the
 // mean cubic the fold acts on noise sqrt(n) smaller. The even terms that flip with the
 // mounting (the centripetal force on the g-sensitivity) average out of both alike. The
 // trials' spread stays the standard error's other candidate. Without a common cubic, the
