@@ -8,7 +8,10 @@
 // many seeds it was absent. And the least-squares Kc's uncertainty budget, each line's rms over
 // the seeds beside the spread it should explain, and how often Kc +- U holds the truth. With
 // the encoder, the least-squares Kc over both references at once and how often they were
-// flagged as disagreeing (an honest flag: about 5 % of seeds).
+// flagged as disagreeing (an honest flag: about 5 % of seeds). Each method's mean standard
+// error over its sd and its mean NEES ((error / SE)^2, 1 for an honest SE) say whether its
+// interval is as wide as its error. A fourth argument names a CSV file that gets one row per
+// seed, reference and method (the error, the standard error, the bound and the rest noise).
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,10 +24,29 @@
 
 namespace {
 
+// The estimate the calibration states for a method's Kc (nullptr for a method it lacks).
+const gyrorig::calib::ScaleEstimate* estimate_of(const gyrorig::calib::GyroCalibration& g,
+                                                 const std::string& method) {
+  const std::map<std::string, const gyrorig::calib::ScaleEstimate*> by_name = {
+      {"histogram_mode", &g.histogram_mode},
+      {"least_squares", &g.least_squares},
+      {"total_least_squares", &g.total_least_squares},
+      {"integrated", &g.integrated},
+      {"anharmonic", &g.anharmonic}};
+  const auto it = by_name.find(method);
+  return it != by_name.end() ? it->second : nullptr;
+}
+
+double std_error_of(const gyrorig::calib::GyroCalibration& g, const std::string& method) {
+  const auto* e = estimate_of(g, method);
+  return e != nullptr ? e->std_error : std::nan("");
+}
+
 // Each method's relative errors, and the bound's relative variance, of one reference.
 struct Spread {
   std::map<std::string, std::vector<double>> err_pct;
   std::map<std::string, int> covers;  // seeds whose 95 % interval holds the truth
+  std::map<std::string, std::vector<double>> se_pct, nees;  // the stated standard error
   std::vector<double> bound_var_pct2;
   int seeds = 0;
   std::map<std::string, std::vector<double>> budget_var_pct2;  // per line, and "combined"
@@ -35,6 +57,9 @@ struct Spread {
     for (const auto& m : methods) {
       err_pct[m.method].push_back(m.relative_error_pct);
       covers[m.method] += m.covers ? 1 : 0;
+      const double se = 100.0 * std_error_of(g, m.method) / std::abs(m.scale_V_per_dps);
+      se_pct[m.method].push_back(se);
+      nees[m.method].push_back(std::pow(m.relative_error_pct / se, 2));
     }
     // The bound on the Kc reported: at zero rate (the default) the line and its cubic's.
     const auto& crb = g.cramer_rao;
@@ -86,9 +111,13 @@ void report(const std::string& what, const Spread& s) {
   for (const auto& [method, err] : s.err_pct) {
     double mean_square = 0.0;
     for (double e : err) mean_square += e * e / static_cast<double>(err.size());
-    std::printf("    %-20s mean %+.4f %%, sd %.4f %%, rms %.4f %%, covered %d/%zu", method.c_str(),
-                mean_of(err), err.size() > 1 ? std::sqrt(variance_of(err)) : 0.0,
-                std::sqrt(mean_square), s.covers.at(method), err.size());
+    const double sd = err.size() > 1 ? std::sqrt(variance_of(err)) : 0.0;
+    std::printf(
+        "    %-20s mean %+.4f %%, sd %.4f %%, rms %.4f %%, covered %d/%zu; mean SE %.4f %% "
+        "(%.2f of the sd), NEES %.2f",
+        method.c_str(), mean_of(err), sd, std::sqrt(mean_square), s.covers.at(method), err.size(),
+        mean_of(s.se_pct.at(method)), mean_of(s.se_pct.at(method)) / sd,
+        mean_of(s.nees.at(method)));
     if (static_cast<int>(err.size()) < s.seeds) {
       std::printf(", absent on %d", s.seeds - static_cast<int>(err.size()));
     }
@@ -130,6 +159,23 @@ struct Combined {
   }
 };
 
+// One row per method of one seed and reference: what the CSV file (the fourth argument) holds.
+void write_rows(std::FILE* csv, int seed, const char* reference,
+                const std::vector<gyrorig::pipeline::MethodComparison>& methods,
+                const gyrorig::calib::GyroCalibration& g) {
+  if (csv == nullptr) return;
+  const auto& crb = g.cramer_rao;
+  const double bound =
+      100.0 * (crb.reported_at_zero_rate ? crb.zero_rate_kc_sd_rel : crb.kc_sd_rel);
+  for (const auto& m : methods) {
+    const auto* e = estimate_of(g, m.method);
+    std::fprintf(csv, "%d,%s,%s,%.9g,%.9g,%.6g,%d,%.9g,%.9g\n", seed, reference, m.method.c_str(),
+                 m.relative_error_pct,
+                 100.0 * std_error_of(g, m.method) / std::abs(m.scale_V_per_dps),
+                 e != nullptr ? e->dof : std::nan(""), m.covers ? 1 : 0, bound, crb.noise_V);
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -144,6 +190,11 @@ int main(int argc, char** argv) {
     if (mode != "zero-rate-scale" && mode != "line-slope")
       throw core::InputError("third argument: zero-rate-scale (the default) or line-slope");
     const bool zero_rate = mode == "zero-rate-scale";
+    std::FILE* csv = argc > 4 ? std::fopen(argv[4], "w") : nullptr;
+    if (argc > 4 && csv == nullptr) throw core::InputError(std::string("cannot write ") + argv[4]);
+    if (csv != nullptr)
+      std::fprintf(csv,
+                   "seed,reference,method,error_pct,std_error_pct,dof,covers,bound_pct,noise_V\n");
     const auto physics = pipeline::simulate_physics(s);
     Spread pot, encoder;
     Combined combined;
@@ -156,14 +207,18 @@ int main(int argc, char** argv) {
       const pipeline::TrialResult r = pipeline::run_trial(s, o);
       const pipeline::ChannelComparison& c = r.comparison->channels.front();
       pot.add(c.methods, r.calibration->gyros.front());
-      if (!c.encoder_methods.empty())
+      write_rows(csv, seed, "pot", c.methods, r.calibration->gyros.front());
+      if (!c.encoder_methods.empty()) {
         encoder.add(c.encoder_methods, r.calibration->encoder->gyros.front());
+        write_rows(csv, seed, "encoder", c.encoder_methods, r.calibration->encoder->gyros.front());
+      }
       if (!r.calibration->combined.empty())
         combined.add(r.calibration->combined.front(), c.truth_scale_V_per_dps);
     }
     report(s.name + ", " + std::to_string(seeds) + " seeds", pot);
     if (!encoder.err_pct.empty()) report("  against the encoder", encoder);
     combined.report();
+    if (csv != nullptr && std::fclose(csv) != 0) throw core::InputError("cannot write the CSV");
     return 0;
   } catch (const core::InputError& e) {
     std::fprintf(stderr, "monte_carlo_seeds: %s\n", e.what());
