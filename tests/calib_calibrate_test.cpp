@@ -364,6 +364,26 @@ TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversABentGyroWithSwingNoiseOnly) {
   }
 }
 
+TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversAWanderingBias) {
+  // A bias that walks (a rate random walk of 60 uV/rt(s), with 0.3 mV of white noise) against
+  // an exact pot slope. Over the swing the walk moves Kc only through its part at the swing's
+  // frequency, but its level differs by a few hundred microvolts from one end of the swing to
+  // the other. The bootstrap lays residual runs drawn anywhere over the swing's own runs: over
+  // an odd number of half swings omega sums to a half swing's, and the level each run brought
+  // along scattered the replicates as the walk never scatters the estimate (least squares' and
+  // Deming's mean SE was 1.57 times their spread over these seeds, covering 0.995). Runs of
+  // whole periods sum omega to about nothing: 1.06 and 1.08.
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  spec.gyros[0].noise_V = 0.3e-3;
+  spec.gyros[0].bias_walk_V_per_rts = 60e-6;
+  const MonteCarlo mc = run_monte_carlo("zero-rate scale, a wandering bias", spec, kSeeds);
+  for (const auto* m : {&mc.ls, &mc.tls}) {
+    expect_covers(*m);
+    EXPECT_LT(std::abs(m->mean()), 3.0 * m->sd() / std::sqrt(kSeeds)) << m->name;
+  }
+}
+
 TEST(SwingBeyondTable, SaysWhenTheSwingLeavesTheStaticTablesAngles) {
   CalibrationResult r;
   r.pot.from_table = true;

@@ -126,7 +126,7 @@ TEST(CalibrationBootstrap, TheStreamFollowsTheChannelsName) {
 // The t interval's degrees of freedom: about one per independent block, blocks less one (a
 // variance from B blocks has B - 1). The histogram's blocks are block_length samples; the
 // lines' are runs of whole half swings (cut at the half swings' ends inside the swing) of
-// about as many samples.
+// about as many samples, an even number of them.
 TEST(CalibrationBootstrap, DegreesOfFreedomAreTheSwingsBlocksLessOne) {
   Fixture f;
   const BootstrapScales b = f.run(50);
@@ -138,9 +138,11 @@ TEST(CalibrationBootstrap, DegreesOfFreedomAreTheSwingsBlocksLessOne) {
   for (const TurningPoint& e : f.half.ends) {
     units += e.index > f.s.swing.begin && e.index < f.s.swing.begin + n_sw;
   }
-  const auto per_block = std::max<Eigen::Index>(
+  // About the block length in whole half swings, rounded up to an even number (whole periods).
+  const auto whole = std::max<Eigen::Index>(
       1,
       std::lround(static_cast<double>(f.lines.block_length * units) / static_cast<double>(n_sw)));
+  const auto per_block = std::min<Eigen::Index>(whole + whole % 2, units);
   ASSERT_GT(units / per_block, 2);
   for (const ScaleEstimate* e : {&b.least_squares, &b.total_least_squares}) {
     EXPECT_EQ(e->dof, static_cast<double>(units / per_block - 1)) << scale_method_name(e->method);

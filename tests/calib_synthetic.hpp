@@ -19,11 +19,12 @@ struct SyntheticGyro {
   std::string name = "board_gyro_y";
   double kc_V_per_dps = 0.0019;
   double zb_V = 1.52;
-  double noise_V = 1.0e-3;        // white, per sample
-  double delay_s = 0.0;           // gyro lag behind the true rate
-  double lpf_tau_s = 0.0;         // a first-order output filter's time constant (0: none)
-  double cubic_V_per_dps3 = 0.0;  // scale nonlinearity: V += c omega^3
-  double swing_bias_V = 0.0;      // extra bias while swinging (a g-sensitive gyro)
+  double noise_V = 1.0e-3;           // white, per sample
+  double delay_s = 0.0;              // gyro lag behind the true rate
+  double lpf_tau_s = 0.0;            // a first-order output filter's time constant (0: none)
+  double cubic_V_per_dps3 = 0.0;     // scale nonlinearity: V += c omega^3
+  double swing_bias_V = 0.0;         // extra bias while swinging (a g-sensitive gyro)
+  double bias_walk_V_per_rts = 0.0;  // the bias as a random walk (a rate random walk), from 0
   GyroDatasheet sheet{"IDG-300", 0.002, 10.0, 1.5, 500.0};
 };
 
@@ -120,9 +121,13 @@ inline Synthetic make_synthetic(const SyntheticSpec& s, std::uint64_t seed) {
     sig.name = g.name;
     sig.datasheet = g.sheet;
     sig.V.resize(n);
+    double walk_V = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) {
       const double om = filtered_omega(s, in.t_s(i) - g.delay_s, g.lpf_tau_s);
-      const double bias = in.t_s(i) >= s.release_t_s ? g.swing_bias_V : 0.0;
+      // Drawn only when asked for, so that every other spec's noise stays what it was.
+      if (g.bias_walk_V_per_rts > 0.0)
+        walk_V += g.bias_walk_V_per_rts / std::sqrt(s.fs_Hz) * rng.normal();
+      const double bias = walk_V + (in.t_s(i) >= s.release_t_s ? g.swing_bias_V : 0.0);
       sig.V(i) = quantize(g.kc_V_per_dps * om + g.cubic_V_per_dps3 * om * om * om + g.zb_V + bias +
                               g.noise_V * rng.normal(),
                           s.lsb_V);

@@ -93,7 +93,7 @@ PotErrorBasis pot_error_basis(const BootstrapInput& in) {
 // made Deming's standard error 1.27 times the spread of Kc over seeds with a noisy pot.
 struct SwingUnits {
   std::vector<Index> cuts;  // swing samples: 0, the half swings' ends inside, n_sw
-  Index per_block = 1;      // half swings a block, about the samples' block length
+  Index per_block = 1;      // half swings a block: about the block length, an even number
   Index count() const { return static_cast<Index>(cuts.size()) - 1; }
 };
 
@@ -108,7 +108,13 @@ SwingUnits swing_units(const BootstrapInput& in) {
   u.cuts.push_back(n_sw);
   const double per_block =
       static_cast<double>(in.lines.block_length * u.count()) / static_cast<double>(n_sw);
-  u.per_block = std::clamp<Index>(std::lround(per_block), 1, u.count());
+  // An even number of half swings: a run is then whole periods, over which omega sums to
+  // about nothing, so the level a residual run carries from where it was drawn (the gyro's
+  // slow wander) moves a replicate's slope as little as the wander moves the swing's own.
+  // Over an odd number the run's omega sums to a half swing's, and levels drawn apart
+  // scattered the replicates by the wander's whole range over the swing.
+  const Index whole = std::max<Index>(1, std::lround(per_block));
+  u.per_block = std::min<Index>(whole + whole % 2, u.count());
   return u;
 }
 
