@@ -18,9 +18,11 @@
 # calibrate.md, "Every reference at once"): worst |error| 0.0188 %, coverage 1.00, NEES 0.614
 # over the same 20 seeds (2026-12-24, `gyrorig validate`; over 100 seeds coverage 0.96).
 # With two read heads (encoder_two_heads) the eccentricity cancels: worst |error| 0.0127 %,
-# coverage 1.00, NEES 0.488, at the band's lower edge: the interval is about 1.4 times what the
-# seeds show (docs/calibrate.md, "The encoder as the reference"; why is open). Over 100 seeds,
-# monte_carlo_seeds: mean -0.0025 %, rms 0.0092 %, coverage 0.98.
+# coverage 1.00, NEES 0.500 (0.488 before the bootstrap's runs became whole periods,
+# 2026-12-25), at the band's lower edge. That is these 20 seeds: their spread is 0.0067 %
+# against 0.0084 % over 400 seeds of the same case, where the NEES is 0.89, inside its band
+# (0.77 before; docs/calibrate.md, "Why the intervals were wider than the error"). Over 100
+# seeds, monte_carlo_seeds: mean -0.0025 %, rms 0.0092 %, coverage 0.98.
 #
 # Expected failures, each in its own `<case>_known_failure`: the line's slope (the gyro's cubic
 # bend puts it 0.13 % above the scale at zero rate, which its interval does not carry: coverage
@@ -33,7 +35,9 @@
 # (monte_carlo_seeds, other seeds) the tilt reference's zero-rate interval covers 0.89 (0.84
 # before the cubic was drawn with each bootstrap replicate), below the target: its
 # reference-scale line under-counts the accelerometer's common errors; these 20 seeds do not
-# show it.
+# show it. After the bootstrap's runs became whole periods (2026-12-25, `gyrorig validate`, the
+# same seeds, no |error| moves): zero-rate coverage 0.95, 0.95, 1.00 and 0.95, NEES 1.33, 1.20,
+# 0.51 and 0.88; the encoder's 0.63 and all_references' 0.67.
 suite:
   name: references
   description: >-
