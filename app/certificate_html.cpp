@@ -200,9 +200,13 @@ io::ReportSection truth_section(const json& c) {
                     {},
                     {2, 3, 4}};
   const auto add = [&](const std::string& ch, const std::string& what, const json& e) {
+    std::string holds = e["interval_holds"].get<bool>() ? "yes" : "no";
+    if (e.value("upper_bound", false)) {
+      holds += e["bound_holds"].get<bool>() ? "; as the upper bound it is, yes"
+                                            : "; as the upper bound it is, no";
+    }
     t.rows.push_back({ch, what, num(e["value"]), num(e["as_built"]),
-                      num(e["expanded_uncertainty"], "{:.2g}"),
-                      e["interval_holds"].get<bool>() ? "yes" : "no"});
+                      num(e["expanded_uncertainty"], "{:.2g}"), holds});
   };
   // Bound here: a temporary's items() would dangle in the loop.
   const json table = c["against_truth"].value("rate_table", json::object());

@@ -223,6 +223,15 @@ json against_truth(const campaign::CampaignSpec& spec, const campaign::CampaignF
             std::abs(c.angle_random_walk_deg_per_rth.value - logged) <=
             c.angle_random_walk_deg_per_rth.expanded();
         e["bias_instability_dps"] = against(c.bias_instability_dps, c.truth_bias_instability_dps);
+        // No rest reached the floor: the figure claims only a bound (the 5 s rests' lowest
+        // Allan point still holds white noise), so what it promises is the truth at or below
+        // value + U, beside the interval's plain test.
+        if (c.bias_floors_reached == 0) {
+          auto& bi = e["bias_instability_dps"];
+          bi["upper_bound"] = true;
+          bi["bound_holds"] = c.truth_bias_instability_dps <=
+                              c.bias_instability_dps.value + c.bias_instability_dps.expanded();
+        }
       }
     }
     if (g.position_scale_V_per_dps.count > 0) {

@@ -56,6 +56,15 @@ TEST(AppCampaign, PublishesTheCertificateTheSameOnOneThreadAndTwo) {
   EXPECT_EQ(y["angle_random_walk_deg_per_rth"]["estimates"], 4);
   EXPECT_EQ(y["bias_instability_dps"]["estimates"], 4);
   EXPECT_TRUE(y["bias_instability_dps"].contains("upper_bound"));
+  // Where it is only a bound, the truth is judged against it as a bound too: at or below
+  // value + U (the 5 s rests' lowest point holds white noise, so the value reads high).
+  const json& bi = c["against_truth"]["rate_table"]["idg300_gyro_y"]["bias_instability_dps"];
+  ASSERT_EQ(bi.value("upper_bound", false), y["bias_instability_dps"]["upper_bound"].get<bool>());
+  if (bi.value("upper_bound", false)) {
+    EXPECT_EQ(bi["bound_holds"].get<bool>(),
+              bi["as_built"].get<double>() <=
+                  bi["value"].get<double>() + bi["expanded_uncertainty"].get<double>());
+  }
   EXPECT_NE(c["results"]["noise"]["status"].get<std::string>().find("under rate_table"),
             std::string::npos);
   // The X gyro was never along the table: its slopes in both sessions are cross-axis terms.
@@ -84,6 +93,9 @@ TEST(AppCampaign, PublishesTheCertificateTheSameOnOneThreadAndTwo) {
   EXPECT_GT(arw["as_logged"].get<double>(), 1.4 * arw["as_built"].get<double>());
   EXPECT_TRUE(arw.contains("interval_holds_as_logged"));
   EXPECT_NE(html.find("angle random walk (°/√h)"), std::string::npos);
+  if (bi.value("upper_bound", false)) {
+    EXPECT_NE(html.find("; as the upper bound it is, "), std::string::npos);
+  }
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
 }
 
