@@ -29,6 +29,7 @@ CalibrationHandle calibrate_recording(const RecordingHandle& recording,
     h.result =
         std::make_shared<const calib::CalibrationResult>(calib::calibrate(in.input, options));
     h.json = io::calibration_json(in.sources, *h.result, options);
+    h.output_unit = in.sources.output_unit;
     return h;
   });
 }
@@ -39,6 +40,7 @@ CalibrationHandle calibration_of(const std::shared_ptr<const pipeline::TrialResu
   // Aliasing: the result lives inside the trial, which the handle keeps alive.
   h.result = std::shared_ptr<const calib::CalibrationResult>(trial, &*trial->calibration);
   h.json = io::calibration_json(trial->inputs->sources, *h.result, options);
+  h.output_unit = trial->inputs->sources.output_unit;
   return h;
 }
 
@@ -89,42 +91,96 @@ void bind_output_filter(py::module_& m) {
       .def_readonly("gain_correction_max", &F::gain_correction_max);
 }
 
+// One gyro of a Calibration, with the unit its numbers are in: calib's numbers are the gyro's
+// own unit (V, or a digital gyro's deg/s), so only the view knows which name is true.
+struct GyroView {
+  std::shared_ptr<const calib::CalibrationResult> result;  // keeps *gyro alive
+  const calib::GyroCalibration* gyro = nullptr;
+  std::string unit;  // "V" or "dps"
+};
+
+std::string scale_unit(const std::string& unit) {
+  return unit == "dps" ? "(deg/s)/(deg/s)" : "V/(deg/s)";
+}
+
+template <class T>
+auto member(const T calib::GyroCalibration::*field) {
+  return [field](py::object self) {
+    const auto& v = self.cast<const GyroView&>();
+    return py::cast(&(v.gyro->*field), py::return_value_policy::reference_internal, self);
+  };
+}
+
+// zero_bias_V for an analog gyro, zero_bias_dps for a digital one; the other name is absent
+// (AttributeError, so hasattr says False) rather than a number in the wrong unit.
+auto zero_bias_in(const std::string& unit) {
+  return [unit](py::object self) {
+    const auto& v = self.cast<const GyroView&>();
+    if (v.unit != unit) {
+      throw py::attribute_error("zero_bias_" + unit + ": this gyro's output is in " + v.unit +
+                                "; read zero_bias_" + v.unit);
+    }
+    return py::cast(&v.gyro->zero_bias_V, py::return_value_policy::reference_internal, self);
+  };
+}
+
 void bind_gyro(py::module_& m) {
   using G = calib::GyroCalibration;
-  py::class_<G>(m, "GyroCalibration", "One gyro axis's calibration (units in the names).")
-      .def_readonly("name", &G::name)
-      .def_readonly("histogram_mode", &G::histogram_mode, "Kc (V/(deg/s)), the paper's method.")
-      .def_readonly("least_squares", &G::least_squares, "Kc (V/(deg/s)), joint fit.")
-      .def_readonly("total_least_squares", &G::total_least_squares, "Kc (V/(deg/s)), Deming.")
-      .def_readonly("integrated", &G::integrated, "Kc (V/(deg/s)), no differentiation.")
-      .def_readonly("anharmonic", &G::anharmonic,
-                    "Kc (V/(deg/s)) with no angle reference; NaN when absent.")
+  py::class_<GyroView>(m, "GyroCalibration",
+                       "One gyro axis's calibration (units in the names; output_unit says "
+                       "whether its output is V or a digital gyro's deg/s).")
+      .def_property_readonly("name", [](const GyroView& v) { return v.gyro->name; })
+      .def_property_readonly(
+          "output_unit", [](const GyroView& v) { return v.unit; },
+          "'V' (an analog gyro) or 'dps' (a digital gyro's own deg/s).")
+      .def_property_readonly(
+          "scale_unit", [](const GyroView& v) { return scale_unit(v.unit); },
+          "The unit of every Kc: 'V/(deg/s)' or '(deg/s)/(deg/s)'.")
+      .def_property_readonly("histogram_mode", member(&G::histogram_mode),
+                             "Kc (output_unit per deg/s), the paper's method.")
+      .def_property_readonly("least_squares", member(&G::least_squares),
+                             "Kc (output_unit per deg/s), joint fit.")
+      .def_property_readonly("total_least_squares", member(&G::total_least_squares),
+                             "Kc (output_unit per deg/s), Deming.")
+      .def_property_readonly("integrated", member(&G::integrated),
+                             "Kc (output_unit per deg/s), no differentiation.")
+      .def_property_readonly("anharmonic", member(&G::anharmonic),
+                             "Kc (output_unit per deg/s) with no angle reference; NaN when absent.")
       .def_property_readonly(
           "anharmonic_absent_reason",
-          [](const G& g) {
-            return g.anharmonic_fit.estimated ? std::string() : g.anharmonic_fit.absent_reason;
+          [](const GyroView& v) {
+            const auto& f = v.gyro->anharmonic_fit;
+            return f.estimated ? std::string() : f.absent_reason;
           },
           "Why the anharmonic Kc is absent ('' when it was estimated).")
-      .def_readonly("zero_bias_V", &G::zero_bias_V, "ZB (V) with its 95 % interval.")
-      .def_readonly("delay_s", &G::delay_s, "The gyro's lag behind the reference.")
-      .def_readonly("output_filter", &G::output_filter,
-                    "The output filter's gain correction (each Kc is at DC).")
-      .def_property_readonly("polarity",
-                             [](const G& g) { return core::to_string(g.verdict.polarity); })
-      .def_property_readonly("verdict",
-                             [](const G& g) { return core::to_string(g.verdict.verdict); })
-      .def_property_readonly("verdict_reason", [](const G& g) { return g.verdict.reason; })
+      .def_property_readonly("zero_bias_V", zero_bias_in("V"),
+                             "ZB (V) with its 95 % interval; an analog gyro's only.")
+      .def_property_readonly("zero_bias_dps", zero_bias_in("dps"),
+                             "ZB (deg/s) with its 95 % interval; a digital gyro's only.")
+      .def_property_readonly(
+          "delay_s", [](const GyroView& v) { return v.gyro->delay_s; },
+          "The gyro's lag behind the reference.")
+      .def_property_readonly("output_filter", member(&G::output_filter),
+                             "The output filter's gain correction (each Kc is at DC).")
+      .def_property_readonly(
+          "polarity", [](const GyroView& v) { return core::to_string(v.gyro->verdict.polarity); })
+      .def_property_readonly(
+          "verdict", [](const GyroView& v) { return core::to_string(v.gyro->verdict.verdict); })
+      .def_property_readonly("verdict_reason",
+                             [](const GyroView& v) { return v.gyro->verdict.reason; })
       .def_property_readonly("methods",
-                             [](const G&) {
+                             [](const GyroView&) {
                                return std::vector<std::string>{"histogram_mode", "least_squares",
                                                                "total_least_squares", "integrated",
                                                                "anharmonic"};
                              })
-      .def("__repr__", [](const G& g) {
+      .def("__repr__", [](const GyroView& v) {
+        const G& g = *v.gyro;
+        const std::string zb = v.unit == "dps" ? "deg/s" : "V";
         return "<gyrorig.GyroCalibration " + g.name +
-               ": Kc = " + core::format_number(g.least_squares.value) +
-               " V/(deg/s) (least squares), ZB = " + core::format_number(g.zero_bias_V.value) +
-               " V, " + core::to_string(g.verdict.verdict) + ">";
+               ": Kc = " + core::format_number(g.least_squares.value) + " " + scale_unit(v.unit) +
+               " (least squares), ZB = " + core::format_number(g.zero_bias_V.value) + " " + zb +
+               ", " + core::to_string(g.verdict.verdict) + ">";
       });
 }
 
@@ -132,7 +188,8 @@ py::object calibration_gyros(py::object self) {
   const auto& h = self.cast<const CalibrationHandle&>();
   py::dict out;
   for (const auto& g : h.result->gyros) {
-    out[py::str(g.name)] = py::cast(&g, py::return_value_policy::reference_internal, self);
+    // The view keeps the parent alive as the attributes' references did before.
+    out[py::str(g.name)] = py::cast(GyroView{h.result, &g, h.output_unit});
   }
   return out;
 }
@@ -170,7 +227,8 @@ void bind_calibration_class(py::module_& m) {
       .def("__repr__", [](const H& h) {
         std::string s = "<gyrorig.Calibration";
         for (const auto& g : h.result->gyros) {
-          s += " " + g.name + ": Kc = " + core::format_number(g.least_squares.value) + " V/(deg/s)";
+          s += " " + g.name + ": Kc = " + core::format_number(g.least_squares.value) + " " +
+               scale_unit(h.output_unit);
         }
         return s + ">";
       });

@@ -25,6 +25,8 @@ struct RecordingHandle {
 struct CalibrationHandle {
   std::shared_ptr<const calib::CalibrationResult> result;
   nlohmann::json json;  // calibration.json's content (without "figures": none drawn here)
+  // The gyros' output unit: "V", or "dps" for a digital gyro's own deg/s (io/output_unit.hpp).
+  std::string output_unit = "V";
 };
 
 struct TrialHandle {

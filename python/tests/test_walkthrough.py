@@ -39,6 +39,12 @@ def test_walkthrough_runs_and_its_numbers_hold(tmp_path, monkeypatch):
     # The user's-arrays calibration agrees with the trial's.
     lab_kc = re.search(r"GyroCalibration lab_gyro_y: Kc = ([0-9.e+-]+)", printed)
     assert lab_kc and abs(float(lab_kc.group(1)) / names["g"].least_squares.value - 1) < 0.01
+    # The digital gyro's Kc is the analog one through the map (linear estimators, same seed:
+    # equal to float rounding), and its ZB is in deg/s.
+    d = names["d"]
+    assert d.output_unit == "dps" and not hasattr(d, "zero_bias_V")
+    assert abs(d.least_squares.value * 0.002 / float(lab_kc.group(1)) - 1) < 1e-9
+    assert "(deg/s)/(deg/s), ZB = " in printed
     # The figures exist and show something.
     import matplotlib.image
     for png in ["python_theta_gyro.png", "python_kc_error_hist.png"]:
