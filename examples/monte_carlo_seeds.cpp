@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "gyrorig/calib/method_scales.hpp"
 #include "gyrorig/pipeline/trial.hpp"
 
 namespace {
@@ -27,14 +28,7 @@ namespace {
 // The estimate the calibration states for a method's Kc (nullptr for a method it lacks).
 const gyrorig::calib::ScaleEstimate* estimate_of(const gyrorig::calib::GyroCalibration& g,
                                                  const std::string& method) {
-  const std::map<std::string, const gyrorig::calib::ScaleEstimate*> by_name = {
-      {"histogram_mode", &g.histogram_mode},
-      {"least_squares", &g.least_squares},
-      {"total_least_squares", &g.total_least_squares},
-      {"integrated", &g.integrated},
-      {"anharmonic", &g.anharmonic}};
-  const auto it = by_name.find(method);
-  return it != by_name.end() ? it->second : nullptr;
+  return gyrorig::calib::method_scale(g, method);
 }
 
 double std_error_of(const gyrorig::calib::GyroCalibration& g, const std::string& method) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "gyrorig/calib/method_scales.hpp"
+
 namespace gyrorig::io {
 namespace {
 
@@ -35,6 +37,20 @@ TEST(CalibrationJson, EachGyroCarriesItsCramerRaoBoundInPercent) {
   EXPECT_EQ(b.at("rate_rms_dps").get<double>(), 61.5);
   EXPECT_EQ(b.at("samples").get<long>(), 13000);
   EXPECT_NE(b.at("assumes").get<std::string>().find("white"), std::string::npos);
+}
+
+TEST(CalibrationJson, EachMethodsKcIsWrittenUnderTheListsName) {
+  auto r = one_gyro_result();
+  double v = 0.0019;
+  for (const auto& [method, e] : calib::method_scales(r.gyros[0])) e->value = (v += 1e-6);
+  r.gyros[0].anharmonic_fit.estimated = true;
+  CalibrationSources src;
+  src.gyro_columns = {"gyro_y_V"};
+  const auto j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& s = j.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps");
+  for (const auto& [method, e] : calib::method_scales(r.gyros[0])) {
+    EXPECT_EQ(s.at(method).at("value").get<double>(), e->value) << method;
+  }
 }
 
 TEST(CalibrationJson, ANonFiniteBoundIsNull) {

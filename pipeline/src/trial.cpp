@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gyrorig/calib/method_scales.hpp"
 #include "gyrorig/core/error.hpp"
 
 namespace gyrorig::pipeline {
@@ -24,11 +25,11 @@ MethodComparison compare(const std::string& method, const calib::Estimate& e, do
 // The anharmonic self-calibration only when it was estimated: absent, it has no row (its
 // columns stay empty) rather than an error of NaN that would count as a miss.
 std::vector<MethodComparison> compare_methods(const calib::GyroCalibration& g, double truth) {
-  std::vector<MethodComparison> out{compare("histogram_mode", g.histogram_mode, truth),
-                                    compare("least_squares", g.least_squares, truth),
-                                    compare("total_least_squares", g.total_least_squares, truth),
-                                    compare("integrated", g.integrated, truth)};
-  if (std::isfinite(g.anharmonic.value)) out.push_back(compare("anharmonic", g.anharmonic, truth));
+  std::vector<MethodComparison> out;
+  for (const auto& [method, e] : calib::method_scales(g)) {
+    if (e == &g.anharmonic && !std::isfinite(e->value)) continue;
+    out.push_back(compare(method, *e, truth));
+  }
   return out;
 }
 

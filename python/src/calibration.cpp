@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 
 #include "bindings.hpp"
+#include "gyrorig/calib/method_scales.hpp"
 #include "gyrorig/calib/scale_estimate.hpp"
 #include "gyrorig/core/fields.hpp"
 #include "gyrorig/core/outcomes.hpp"
@@ -170,9 +171,8 @@ void bind_gyro(py::module_& m) {
                              [](const GyroView& v) { return v.gyro->verdict.reason; })
       .def_property_readonly("methods",
                              [](const GyroView&) {
-                               return std::vector<std::string>{"histogram_mode", "least_squares",
-                                                               "total_least_squares", "integrated",
-                                                               "anharmonic"};
+                               return std::vector<std::string>(calib::kScaleMethods.begin(),
+                                                               calib::kScaleMethods.end());
                              })
       .def("__repr__", [](const GyroView& v) {
         const G& g = *v.gyro;

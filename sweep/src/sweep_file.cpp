@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <set>
 
+#include "gyrorig/calib/method_scales.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/scene/scene.hpp"
 #include "gyrorig/sweep/calibration_keys.hpp"
@@ -51,8 +52,7 @@ std::size_t SweepSpec::sample_points() const {
 }
 
 const std::vector<std::string>& calibration_methods() {
-  static const std::vector<std::string> m = {"histogram_mode", "least_squares",
-                                             "total_least_squares", "integrated", "anharmonic"};
+  static const std::vector<std::string> m(calib::kScaleMethods.begin(), calib::kScaleMethods.end());
   return m;
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "gyrorig/calib/method_scales.hpp"
 #include "gyrorig/core/error.hpp"
 #include "gyrorig/core/input_limits.hpp"
 #include "gyrorig/core/outcomes.hpp"
@@ -61,14 +62,8 @@ void read_methods(const json& g, const fs::path& file, const std::string& key,
   }
   const json& s = g["scale_V_per_dps"];
   // A method left out stays NaN: its criteria fail as "no value", the others are judged.
-  const std::pair<const char*, calib::ScaleEstimate*> methods[] = {
-      {"histogram_mode", &c.histogram_mode},
-      {"least_squares", &c.least_squares},
-      {"total_least_squares", &c.total_least_squares},
-      {"integrated", &c.integrated},
-      {"anharmonic", &c.anharmonic}};
   bool any = false;
-  for (const auto& [m, e] : methods) {
+  for (const auto& [m, e] : calib::method_scales(c)) {
     if (!s.contains(m) || absent(s[m])) continue;
     *e = scale_at(s[m], file, key + ".scale_V_per_dps." + m);
     any = true;
