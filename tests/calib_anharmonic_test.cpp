@@ -151,5 +151,27 @@ TEST(Anharmonic, IntervalCoversOverNoisyTrials) {
               100 * mean, 100 * sd, 100 * sum_se / trials);
 }
 
+TEST(Anharmonic, TheBendTakenOffTheOutputLeavesTheScaleAtZeroRate) {
+  // A gyro bent as V = ZB + k1 w + k3 w^3, 0.2 % of k1 at the swing's 180 deg/s peak: the
+  // bent half swings read their amplitudes high by a fraction growing as A^2, which the fit
+  // takes for a flatter period curve, so Kc comes out high. With beta = k3 / k1^3 taken off
+  // the output the fit must give what a straight gyro gives on the same swing: the inverse is
+  // taken to second order, its remainder 12 (beta u^2)^3 < 1e-7 at the peak (1.1e-8 measured).
+  Pendulum p;
+  const Eigen::VectorXd rate = pendulum_rate_dps(p);
+  const double k3 = 0.002 * kKc / (180.0 * 180.0);
+  const Eigen::VectorXd straight = (kKc * rate.array() + kZb).matrix();
+  const Eigen::VectorXd bent = (straight.array() + k3 * rate.array().cube()).matrix();
+  const double kc_straight = fit(straight, straight, kZb, 1e-4, p.fs_Hz, 1).kc_V_per_dps;
+  const double kc_bent = fit(bent, bent, kZb, 1e-4, p.fs_Hz, 1).kc_V_per_dps;
+  const Eigen::VectorXd off = without_output_bend(bent, kZb, k3 / std::pow(kKc, 3));
+  const double kc_off = fit(off, off, kZb, 1e-4, p.fs_Hz, 1).kc_V_per_dps;
+  EXPECT_GT(kc_bent / kc_straight - 1.0, 5e-4);  // the bend matters: +0.079 % measured
+  EXPECT_NEAR(kc_off / kc_straight - 1.0, 0.0, 1e-7);
+  // The inverse maps the zero to itself and a straight gyro's output to itself.
+  EXPECT_EQ(without_output_bend(Eigen::VectorXd::Constant(3, kZb), kZb, 5.0)(1), kZb);
+  EXPECT_EQ(without_output_bend(straight, kZb, 0.0), straight);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

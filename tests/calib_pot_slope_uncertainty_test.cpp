@@ -123,5 +123,64 @@ TEST(PotSlopeUncertainty, TheZeroRateShareIsTheCubicFitsOwn) {
   EXPECT_GT(std::abs(line.swing / zero.swing - 1.0), 0.05);
 }
 
+// The bend's shape beta = k3 / k1^3 against an independent refit: a gyro's exact cubic output
+// over a swing, the reference rate perturbed by a pot coefficient error dp (each sample's
+// omega times p'(theta) / (p' + dp')(theta), what the perturbed fit would read), the cubic
+// refitted by QR. With the covariance dp dp' (one direction) the function's sd is |d beta| /
+// beta to first order; dp is small enough (e ~ 1e-5 against b / C ~ 500) that the second
+// order is below 1 % of it. A dp that scales the whole slope moves beta by nothing.
+double refit_beta_change(const PotFit& pot, const Eigen::VectorXd& dp, const Eigen::VectorXd& th,
+                         const Eigen::VectorXd& omega, const Eigen::VectorXd& V) {
+  const auto slope = [](const Eigen::VectorXd& c, double t) {
+    double s = 0.0, p = 1.0;
+    for (Index k = 1; k < c.size(); ++k, p *= t) s += static_cast<double>(k) * c(k) * p;
+    return s;
+  };
+  const auto beta_of = [&](const Eigen::VectorXd& w) {
+    Eigen::MatrixXd X(w.size(), 3);
+    X.col(0).setOnes();
+    X.col(1) = w;
+    X.col(2) = w.array().cube().matrix();
+    const Eigen::Vector3d c = X.colPivHouseholderQr().solve(V);
+    return c(2) / std::pow(c(1), 3);
+  };
+  Eigen::VectorXd w = omega;
+  for (Index i = 0; i < w.size(); ++i) {
+    w(i) *= slope(pot.coefficients, th(i)) / slope(pot.coefficients + dp, th(i));
+  }
+  return beta_of(w) / beta_of(omega) - 1.0;
+}
+
+TEST(PotSlopeUncertainty, TheBendsShapeMovesWithThePotsShapeAsARefitSays) {
+  const Index n = 4000;
+  Eigen::VectorXd th(n), omega(n), V(n);
+  for (Index i = 0; i < n; ++i) {
+    const double t = 0.005 * static_cast<double>(i), a = 38.0 * std::exp(-0.03 * t);
+    th(i) = a * std::cos(4.78 * t);
+    omega(i) = -a * 4.78 * std::sin(4.78 * t);
+  }
+  const double k1 = 0.0019, k3 = 0.002 * k1 / (180.0 * 180.0);
+  V = (1.487 + k1 * omega.array() + k3 * omega.array().cube()).matrix();
+  Swing sw;
+  sw.begin = 0;
+  sw.end = n;
+  PotFit pot = cubic();
+  for (const Eigen::Vector4d& dp :
+       {Eigen::Vector4d(0.0, 0.0, 2e-9, 0.0), Eigen::Vector4d(0.0, 1e-8, 0.0, 3e-12)}) {
+    pot.coefficient_covariance = dp * dp.transpose();
+    const double sd = pot_bend_shape_rel_std(pot, th, omega, sw, k3 / k1);
+    const double refit = refit_beta_change(pot, dp, th, omega, V);
+    EXPECT_GT(std::abs(refit), 2e-5);  // above the largest e, 1.4e-5: the shape is amplified
+    EXPECT_NEAR(sd / std::abs(refit), 1.0, 0.01);
+  }
+  const Eigen::Vector4d scale =
+      1e-4 * cubic().coefficients.cwiseProduct(Eigen::Vector4d(0, 1, 1, 1));
+  pot.coefficient_covariance = scale * scale.transpose();
+  EXPECT_LT(std::abs(refit_beta_change(pot, scale, th, omega, V)), 1e-9);
+  EXPECT_LT(pot_bend_shape_rel_std(pot, th, omega, sw, k3 / k1), 1e-9);
+  // A pot given as a line has no shape: nothing reaches beta.
+  EXPECT_EQ(pot_bend_shape_rel_std(pot_fit_from_line(0.011, 1.65), th, omega, sw, k3 / k1), 0.0);
+}
+
 }  // namespace
 }  // namespace gyrorig::calib

@@ -94,7 +94,7 @@ TEST(RunTrial, AReversedMountingReportsTheChipsOwnScaleAndPolarity) {
 
 TEST(RunTrial, TheAnharmonicSelfCalibrationFindsKcWithNoReference) {
   // The paper's rig, 30 s of swing from 40 deg: Kc from the gyro alone within 0.3 % (its
-  // bias on this rig, mostly the cubic bend, is +0.09 %, docs/calibrate.md), with the
+  // rms over seeds on this rig is 0.08 % with the bend taken off, docs/calibrate.md), with the
   // direction least squares gives; released at 8 deg it is absent with its reason and the
   // other methods are as before.
   const scene::Scene s = paper();
@@ -115,6 +115,39 @@ TEST(RunTrial, TheAnharmonicSelfCalibrationFindsKcWithNoReference) {
       << g.anharmonic_fit.absent_reason;
   EXPECT_EQ(b.comparison->channels.at(0).method("anharmonic"), nullptr);
   EXPECT_TRUE(std::isfinite(g.least_squares.value));
+}
+
+TEST(RunTrial, TheAnharmonicBendCorrectionBorrowsNothingOfThePotsSlope) {
+  // At zero rate the cubic's bend comes off the gyro's output before the anharmonic fit, in
+  // its shape beta = k3 / k1^3, which a pot slope off by 1 % leaves alone while every Kc
+  // against the pot moves by 1 %. The same recording calibrated with the static table's
+  // angles 1 % wide: least squares moves by exactly the 1 % (1e-15 measured: the swing's
+  // window and the cubic's samples do not move), beta by rounding (4e-13) and the anharmonic
+  // Kc by its Gauss-Newton stop (2.6e-10; bounded at 1e-8 as the digital-gyro tests bound it).
+  const TrialResult r = run_trial(paper(), with_seed(2, nullptr));
+  calib::CalibrationInput wide = r.inputs->input;
+  ASSERT_TRUE(wide.pot_static.has_value());
+  for (double& a : wide.pot_static->angle_deg) a *= 1.01;
+  for (double& a : wide.pot_static->reference_angle_deg) a *= 1.01;
+  calib::CalibrationOptions o = with_seed(2, nullptr).calibration;
+  const auto& g = r.calibration->gyros.at(0);
+  const calib::CalibrationResult w = calib::calibrate(wide, o);
+  const auto& gw = w.gyros.at(0);
+  ASSERT_TRUE(g.anharmonic_fit.bend_corrected && gw.anharmonic_fit.bend_corrected);
+  EXPECT_NEAR(gw.least_squares.value / g.least_squares.value, 1.0 / 1.01, 1e-12);
+  EXPECT_NEAR(gw.anharmonic_fit.bend_beta_per_V2 / g.anharmonic_fit.bend_beta_per_V2, 1.0, 1e-10);
+  EXPECT_NEAR(gw.anharmonic.value / g.anharmonic.value, 1.0, 1e-8);
+  // The IDG-300's bend (1 % of full scale) read the Kc high; the correction takes it off.
+  EXPECT_LT(g.anharmonic_fit.bend_shift_rel, -5e-4);
+  EXPECT_GT(g.anharmonic_fit.bend_rel_std, 0.0);
+  EXPECT_GT(g.anharmonic.std_error, g.anharmonic_fit.kc_std_error_V_per_dps);
+  // With the line's slope asked for, nothing is taken off: the fit the shift was measured on.
+  o.zero_rate_scale = false;
+  const calib::CalibrationResult l = calib::calibrate(r.inputs->input, o);
+  const auto& line = l.gyros.at(0);
+  EXPECT_FALSE(line.anharmonic_fit.bend_corrected);
+  EXPECT_NEAR(line.anharmonic.value / g.anharmonic.value,
+              1.0 / (1.0 + g.anharmonic_fit.bend_shift_rel), 1e-12);
 }
 
 TEST(CompareWithTruth, IsTheArithmeticItNames) {

@@ -125,6 +125,13 @@ bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& p
 
 }  // namespace
 
+VectorXd without_output_bend(const VectorXd& V, double zero_V, double beta_per_V2) {
+  return V.unaryExpr([&](double v) {
+    const double u = v - zero_V, bu2 = beta_per_V2 * u * u;
+    return zero_V + u * (1.0 - bu2 + 3.0 * bu2 * bu2);
+  });
+}
+
 double pendulum_half_period_s(double amplitude_rad, double omega0_rad_s) {
   return 2.0 * boost::math::ellint_1(std::sin(0.5 * amplitude_rad)) / omega0_rad_s;
 }

@@ -152,20 +152,68 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
 // The anharmonic self-calibration (anharmonic.hpp): from the gyro alone, its crossings on the
 // ZPLP's output (zero phase: the half periods are the gyro's own) past a hysteresis of five
 // filtered noise sds and an ADC step, over the swing's samples.
+AnharmonicFit anharmonic_fit(const VectorXd& V, const AlignedGyro& gyro, double zb,
+                             double hysteresis_V, const Reference& ref) {
+  return fit_anharmonic(gyro_half_swings(V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
+                                         ref.fs_Hz, ref.swing.begin, ref.swing.end),
+                        AnharmonicOptions{});
+}
+
+// At zero rate the cubic's bend comes off the output first (anharmonic.hpp's
+// without_output_bend: the shape k3 / k1^3 holds nothing of the pot's slope), and the fit with
+// the bend on measures the shift, whose share of c's uncertainty joins the fit's own.
+AnharmonicFit bend_corrected_fit(const GyroSignal& g, const AlignedGyro& gyro, double zb,
+                                 double hysteresis_V, const Reference& ref, double line_slope,
+                                 const ZeroRateScale& z) {
+  const double k1 = line_slope * z.correction.factor;
+  const double beta = z.cubic_V_per_dps3 / (k1 * k1 * k1);
+  AnharmonicFit f = anharmonic_fit(without_output_bend(g.V, zb, beta), gyro, zb, hysteresis_V, ref);
+  if (!f.estimated || !std::isfinite(beta) || beta == 0.0) return f;
+  // The shift is linear in beta to this order; when the bent fit fails, twice beta gives it.
+  AnharmonicFit other = anharmonic_fit(g.V, gyro, zb, hysteresis_V, ref);
+  double sign = 1.0;
+  if (!other.estimated) {
+    other = anharmonic_fit(without_output_bend(g.V, zb, 2.0 * beta), gyro, zb, hysteresis_V, ref);
+    sign = -1.0;
+  }
+  if (!other.estimated) {
+    f.estimated = false;
+    f.absent_reason = "the bend's share could not be measured: " + other.absent_reason;
+    return f;
+  }
+  f.bend_corrected = true;
+  f.bend_beta_per_V2 = beta;
+  f.bend_shift_rel = sign * (f.kc_V_per_dps / other.kc_V_per_dps - 1.0);
+  // beta's two shares: the swing's noise (c's Newey-West error) and the pot's shape.
+  const double pot_rel =
+      pot_bend_shape_rel_std(ref.signals.pot, ref.signals.angle_deg, ref.signals.omega_dps,
+                             ref.swing, z.cubic_V_per_dps3 / k1);
+  f.bend_rel_std = std::abs(f.bend_shift_rel) *
+                   std::hypot(z.cubic_std_error_V_per_dps3 / z.cubic_V_per_dps3, pot_rel);
+  return f;
+}
+
 void anharmonic_scale(const GyroSignal& g, const AlignedGyro& gyro, double zb, double var_gyro,
-                      const Reference& ref, GyroCalibration& out) {
+                      const Reference& ref, double line_slope, GyroCalibration& out) {
   const double hysteresis_V = 5.0 * std::sqrt(var_gyro) + ref.input.gyro_lsb_V;
   out.anharmonic_fit =
-      fit_anharmonic(gyro_half_swings(g.V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
-                                      ref.fs_Hz, ref.swing.begin, ref.swing.end),
-                     AnharmonicOptions{});
+      ref.options.zero_rate_scale
+          ? bend_corrected_fit(g, gyro, zb, hysteresis_V, ref, line_slope, out.nonlinearity)
+          : anharmonic_fit(g.V, gyro, zb, hysteresis_V, ref);
   out.anharmonic = scale_estimate(ScaleMethod::anharmonic, Estimate{});
   const AnharmonicFit& f = out.anharmonic_fit;
   if (!f.estimated) return;
+  // The bend's share is c's (Newey-West, dof taken as unbounded): Welch-Satterthwaite keeps
+  // the fit's dof scaled by (u / u_fit)^4.
+  const double u_fit = f.kc_std_error_V_per_dps;
+  const double u = std::hypot(u_fit, f.bend_rel_std * f.kc_V_per_dps);
   const ScaleEstimate kc = scale_estimate(
       ScaleMethod::anharmonic,
-      t_estimate(f.kc_V_per_dps, f.kc_std_error_V_per_dps, f.dof,
-                 "Gauss-Newton covariance of the crossing times x their autocorrelation time"));
+      t_estimate(f.kc_V_per_dps, u, f.dof * std::pow(u / u_fit, 4),
+                 f.bend_corrected ? "Gauss-Newton covariance of the crossing times x their "
+                                    "autocorrelation time, with the bend's share"
+                                  : "Gauss-Newton covariance of the crossing times x their "
+                                    "autocorrelation time"));
   // The direction is the only thing taken from the reference: least squares' sign, which
   // already carries the mounting's.
   out.anharmonic = signed_by(apply_correction(kc, dc_correction(out.output_filter)),
@@ -263,7 +311,7 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
                                  out.least_squares.value);
   out.cramer_rao.reported_at_zero_rate = opt.zero_rate_scale;
   out.uncertainty_budget = budget_of(g, ref, boot, pot, bend, out);
-  anharmonic_scale(g, gyro, zb, var_gyro, ref, out);
+  anharmonic_scale(g, gyro, zb, var_gyro, ref, lines.least_squares.slope, out);
   out.verdict = judge(out.least_squares, out.zero_bias_V, out.datasheet);
   out.V_filtered = std::move(gyro.filtered);
   return out;

@@ -77,6 +77,34 @@ PotSlopeUncertainty pot_slope_uncertainty(const PotFit& pot, const VectorXd& ang
   return u;
 }
 
+namespace {
+
+// The cubic V = a + b u + C u^3 over the swing (u = omega / peak) as its hat rows: sample i's
+// weight on b is X_i . vb, on C is X_i . vc. peak 0: fewer than 4 samples or no motion.
+struct CubicHat {
+  double peak = 0.0;
+  Eigen::MatrixXd X;
+  VectorXd vb, vc;
+};
+
+CubicHat cubic_hat(const VectorXd& omega_dps, const Swing& sw) {
+  CubicHat h;
+  const Index n = sw.end - sw.begin;
+  if (n < 4) return h;
+  for (Index i = sw.begin; i < sw.end; ++i) h.peak = std::max(h.peak, std::abs(omega_dps(i)));
+  if (h.peak == 0.0) return h;
+  h.X.resize(n, 3);
+  h.X.col(0).setOnes();
+  h.X.col(1) = omega_dps.segment(sw.begin, n) / h.peak;
+  h.X.col(2) = h.X.col(1).array().cube().matrix();
+  const Eigen::LDLT<Eigen::MatrixXd> G(gram(h.X));
+  h.vb = G.solve(Eigen::Vector3d::UnitY());
+  h.vc = G.solve(Eigen::Vector3d::UnitZ());
+  return h;
+}
+
+}  // namespace
+
 PotSlopeUncertainty zero_rate_pot_slope_uncertainty(const PotFit& pot, const VectorXd& angle_deg,
                                                     const VectorXd& omega_dps, const Swing& sw,
                                                     const std::vector<Index>& pointwise_index,
@@ -87,16 +115,12 @@ PotSlopeUncertainty zero_rate_pot_slope_uncertainty(const PotFit& pot, const Vec
     u.swing = u.pointwise = u.half_swings = given_rel_std;
     return u;
   }
-  const Index n = sw.end - sw.begin;
-  double peak = 0.0;
-  for (Index i = sw.begin; i < sw.end; ++i) peak = std::max(peak, std::abs(omega_dps(i)));
-  if (n < 4 || peak == 0.0) return u;
-  Eigen::MatrixXd X(n, 3);
-  X.col(0).setOnes();
-  X.col(1) = omega_dps.segment(sw.begin, n) / peak;
-  X.col(2) = X.col(1).array().cube().matrix();
-  const Eigen::LDLT<Eigen::MatrixXd> G(gram(X));
-  const VectorXd vb = G.solve(Eigen::Vector3d::UnitY()), vc = G.solve(Eigen::Vector3d::UnitZ());
+  const CubicHat h = cubic_hat(omega_dps, sw);
+  if (h.peak == 0.0) return u;
+  const Eigen::MatrixXd& X = h.X;
+  const VectorXd &vb = h.vb, &vc = h.vc;
+  const double peak = h.peak;
+  const Index n = X.rows();
   std::vector<double> th(static_cast<std::size_t>(n)), wb(th.size()), wc(th.size());
   for (Index i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -113,6 +137,33 @@ PotSlopeUncertainty zero_rate_pot_slope_uncertainty(const PotFit& pot, const Vec
   u.pointwise = pot_slope_rel_std(
       pot, local_slope_gradient(pot, th_pw, w_pw) - z.histogram_mean_w2_dps2 / (peak * peak) * g_c);
   return u;
+}
+
+double pot_bend_shape_rel_std(const PotFit& pot, const VectorXd& angle_deg,
+                              const VectorXd& omega_dps, const Swing& sw,
+                              double cubic_over_linear_per_dps2) {
+  const Index m = pot.coefficients.size();
+  if (!pot.from_table || pot.coefficient_covariance.rows() != m) return 0.0;
+  const CubicHat h = cubic_hat(omega_dps, sw);
+  const double r = cubic_over_linear_per_dps2 * h.peak * h.peak;  // C / b
+  if (h.peak == 0.0 || r == 0.0 || !std::isfinite(r)) return 0.0;
+  VectorXd grad = VectorXd::Zero(m);
+  for (Index i = 0; i < h.X.rows(); ++i) {
+    const double u = h.X(i, 1), u3 = h.X(i, 2), hb = h.X.row(i).dot(h.vb),
+                 hc = h.X.row(i).dot(h.vc);
+    const double w = -hc * u / r - 3.0 * hc * u3 + 3.0 * hb * u + 9.0 * r * hb * u3;
+    const double th = angle_deg(sw.begin + i);
+    double slope = 0.0, p = 1.0;  // p'(theta) and theta^(k-1)
+    VectorXd dslope = VectorXd::Zero(m);
+    for (Index k = 1; k < m; ++k) {
+      dslope(k) = static_cast<double>(k) * p;
+      slope += pot.coefficients(k) * dslope(k);
+      p *= th;
+    }
+    if (slope != 0.0) grad += (w / slope) * dslope;
+  }
+  const double var = grad.dot(pot.coefficient_covariance * grad);
+  return var > 0.0 ? std::sqrt(var) : 0.0;
 }
 
 }  // namespace gyrorig::calib

@@ -55,4 +55,18 @@ PotSlopeUncertainty zero_rate_pot_slope_uncertainty(
     const Swing& swing, const std::vector<Eigen::Index>& pointwise_index, const HalfSwingFit& half,
     double given_rel_std, const ZeroRateWeights& z);
 
+// The relative standard uncertainty the pot's static fit leaves on the bend's shape
+// beta = k3 / k1^3 = C / b^3 (anharmonic.hpp's without_output_bend), C / b being
+// cubic_over_linear_per_dps2 * peak^2 in the cubic's u = omega / peak. A relative rate error
+// e_i = -dp'(theta_i) / p'(theta_i) moves b and C by the fit's hat rows hb, hc applied to
+// -(b u e + 3 C u^3 e), so d beta / beta = sum W_i e_i with
+// W = -(b / C) hc u - 3 hc u^3 + 3 hb u + 9 (C / b) hb u^3. A uniform e (the pot's slope) gives
+// exactly 0: sum hc u = 0, sum hc u^3 = 1, sum hb u = 1, sum hb u^3 = 0. Its shape does not:
+// b / C is some 500 on the paper's rig, so the protractor's errors, fixed within a trial,
+// reach beta through the first term, a share the cubic's Newey-West error cannot see. 0 for a
+// pot given as a line (no shape).
+double pot_bend_shape_rel_std(const PotFit& pot, const Eigen::VectorXd& angle_deg,
+                              const Eigen::VectorXd& omega_dps, const Swing& swing,
+                              double cubic_over_linear_per_dps2);
+
 }  // namespace gyrorig::calib

@@ -43,6 +43,11 @@ json anharmonic_json(const calib::GyroCalibration& g) {
   j["rate_offset_dps"] = fitted_or_null(f.rate_offset_dps);
   j["residual_rms_s"] = fitted_or_null(f.residual_rms_s);
   j["tau_crossings"] = fitted_or_null(f.tau_crossings);
+  // The gyro's bend taken off its output first (at zero rate): by how much, and its share.
+  j["bend"] = f.bend_corrected ? json{{"beta_per_V2", f.bend_beta_per_V2},
+                                      {"kc_shift_pct", 100.0 * f.bend_shift_rel},
+                                      {"std_pct", 100.0 * f.bend_rel_std}}
+                               : json(nullptr);
   return j;
 }
 

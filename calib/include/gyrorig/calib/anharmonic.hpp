@@ -27,6 +27,15 @@ GyroHalfSwings gyro_half_swings(const Eigen::Ref<const Eigen::VectorXd>& V_raw,
                                 double hysteresis_V, double t0_s, double fs_Hz, Eigen::Index begin,
                                 Eigen::Index end);
 
+// V with the gyro's cubic bend taken off about zero_V: u = V - zero_V becomes
+// u - beta u^3 + 3 beta^2 u^5, the series inverse to second order of u = k1 w + k3 w^3 with
+// beta = k3 / k1^3 (1/V^2), so that a half swing's integral reads k1 * dtheta, the scale at
+// zero rate, as every other method reports it. beta is the bend's shape in the gyro's own
+// volts: a reference whose scale is off by (1 + e) fits k1 / (1 + e) and k3 / (1 + e)^3, and
+// beta not at all, so taking it from the cubic fitted against the pot borrows none of the
+// pot's slope, and the self-calibration stays a check of that slope.
+Eigen::VectorXd without_output_bend(const Eigen::VectorXd& V, double zero_V, double beta_per_V2);
+
 // The half period of an undamped pendulum of amplitude A (rad) and small-swing frequency w0:
 // 2 K(sin(A / 2)) / w0, K the complete elliptic integral of the first kind.
 double pendulum_half_period_s(double amplitude_rad, double omega0_rad_s);
@@ -50,6 +59,14 @@ struct AnharmonicFit {
   double residual_rms_s = 0.0;
   Eigen::Index half_swings = 0;
   double amplitude_min_deg = 0.0, amplitude_max_deg = 0.0;  // fitted, (min, max) of |dtheta| / 2
+  // The bend taken off the output first (without_output_bend; calibrate does it when the scale
+  // is reported at zero rate). kc_* above are then the corrected fit's, its std error the
+  // fit's own; the bend's share is bend_rel_std, |bend_shift_rel| se(c) / |c|, since the
+  // shift is linear in beta to the order it is taken.
+  bool bend_corrected = false;
+  double bend_beta_per_V2 = 0.0;
+  double bend_shift_rel = 0.0;  // Kc with the bend off / Kc with it on - 1
+  double bend_rel_std = 0.0;
 };
 
 // Fits the crossing times t_j = t_0 + sum_{k<j} T_k with T_k the half period at the half
