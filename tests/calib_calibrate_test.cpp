@@ -384,6 +384,25 @@ TEST(CalibrateMonteCarlo, TheZeroRateScaleCoversAWanderingBias) {
   }
 }
 
+TEST(CalibrateMonteCarlo, TheHistogramModeCoversABiasThatDiffersDuringTheSwing) {
+  // The swing's bias 150 uV below the rest's on every seed (the IDG-300 rig's least-squares
+  // intercept sits 75 uV below its rest ZB: over 400 seeds with the wander off, sd 14 uV, the
+  // rest ZB's own standard error), with the rig's 0.42 mV of white noise, against an exact
+  // pot slope. Every Kc(t) the replicates recount already holds that departure; drawn again as
+  // one ZB offset of the swing's RMS bias distance from ZB, it moved the + and - half swings'
+  // Kc(t) apart and the grouped mode by its local slope, which the seeds do not show: the
+  // mode's mean SE was 1.64 times its spread over these seeds (coverage 1.000); with ZB's own
+  // standard error drawn, 1.04 (0.960).
+  test::SyntheticSpec spec;
+  spec.static_trial_noise_V = 1e-6;
+  spec.gyros[0].swing_bias_V = -150e-6;
+  spec.gyros[0].noise_V = 0.42e-3;
+  const MonteCarlo mc =
+      run_monte_carlo("zero-rate scale, bias 150 uV lower while swinging", spec, kSeeds);
+  expect_covers(mc.mode);
+  EXPECT_LT(std::abs(mc.mode.mean()), 3.0 * mc.mode.sd() / std::sqrt(kSeeds));
+}
+
 TEST(SwingBeyondTable, SaysWhenTheSwingLeavesTheStaticTablesAngles) {
   CalibrationResult r;
   r.pot.from_table = true;

@@ -243,10 +243,10 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   const ZeroRateBend bend_drawn{z.cubic_u_V, z.peak_rate_dps, z.beta_u / z.peak_rate_dps,
                                 bend.weights.beta_integrated_dps2 / std::pow(z.peak_rate_dps, 3),
                                 &bend.cubes};
+  // ZB's own standard error, not the swing's bias distance from it (BootstrapInput says why).
   const BootstrapScales boot = bootstrap_scales(
       {g.name, ref.swing, ref.omega_swing, sig.angle_deg, sig.pot, paper, lines, half, pot,
-       std::hypot(out.zero_bias.std_error_V, out.zero_bias_swing_shift_V),
-       opt.zero_rate_scale ? &bend_drawn : nullptr},
+       out.zero_bias.std_error_V, opt.zero_rate_scale ? &bend_drawn : nullptr},
       opt.seed, opt.bootstrap_replicates);
   out.integrated_block_length = boot.integrated_block_length;
   const Index n_sw = ref.swing.end - ref.swing.begin;

@@ -34,7 +34,13 @@ struct BootstrapInput {
   const SwingLineFits& lines;
   const HalfSwingFit& half;
   const PotSlopeUncertainty& pot_slope;
-  double zero_bias_std_V;              // the paper's ZB error as the swing sees it
+  // The rest ZB's standard error, for the histogram. Not the swing's bias distance from ZB
+  // too: every Kc(t) the replicates recount already holds that departure, and drawn again as
+  // one offset it moved the + and - half swings' Kc(t) apart and the grouped mode by its local
+  // slope, which the seeds do not show (the rig's swing sits 75 uV below its rest on every
+  // seed; with it drawn the mode's SE was 2.5 times its spread over 400 seeds against an exact
+  // reference, 1.16 without; docs/calibrate.md, "The histogram's interval").
+  double zero_bias_std_V;
   const ZeroRateBend* bend = nullptr;  // null: every Kc is the line's slope over this swing
 };
 

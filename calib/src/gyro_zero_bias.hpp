@@ -23,8 +23,9 @@ ZeroBiasStep zero_bias_at_rest(const Eigen::VectorXd& V, const RestSamples& rest
 // near the threshold. The bias after the rest period wanders (bias instability, rate random
 // walk, g-sensitivity); the joint fit measures it: in 5 s windows of the swing,
 // b_w = mean(V - Kc_LS omega). Returns their RMS distance from ZB (the least-squares
-// intercept's when the swing is shorter than one window), a Type B part of the ZB
-// uncertainty the paper's method carries. V_swing and omega_swing hold the swing only.
+// intercept's when the swing is shorter than one window). Reported, not drawn: the
+// histogram's replicates recount Kc(t) that hold the departure already (BootstrapInput). V_swing
+// and omega_swing hold the swing only.
 double swing_bias_shift(const Eigen::VectorXd& V_swing, const Eigen::VectorXd& omega_swing,
                         const Line& least_squares, double zero_bias_V, double fs_Hz);
 

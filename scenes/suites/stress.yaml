@@ -43,9 +43,11 @@
 # - The line slope (reference_line_slope, the default until 2026-12-24): least squares' interval is
 #   too tight for the DC scale by the cubic's share.
 # - Intervals too wide (NEES below the band, every one covering): the histogram's when the
-#   rest's samples stop dithering the ADC (the 10 and 20 Hz filters, the 8-bit ADC: ZB's
-#   no-dither bound is for a zero-rate output anywhere between two codes, and the seeds share
-#   one close to a code) or the bias wanders (noise x10), the integrated form's on 8-bit
+#   rest's samples stop dithering the ADC (the 20 Hz single pole, the 10 Hz filter, the 8-bit
+#   ADC: ZB's no-dither bound is for a zero-rate output anywhere between two codes, and the
+#   seeds share one close to a code; the wandering bias of noise x10 and the 20 Hz second order
+#   are inside the band since 2026-12-25, when the histogram's replicates stopped drawing the
+#   swing's bias distance from ZB as well), the integrated form's on 8-bit
 #   samples as least squares', and a few less explained ones. Issue 20 re-measured the
 #   histogram and integrated numbers of three cases after each method got its own bend
 #   correction; the other cases' comments keep the 2026-12-16 numbers, whose least-squares
@@ -139,7 +141,11 @@ cases:
   # NEES 0.89, interval 1.03 % wide, +0.01 % against the reference; histogram -0.32 ... +0.78 %,
   # coverage 1.00, NEES 0.25 (too wide), interval 2.51 % wide, +0.10 % against the reference;
   # integrated -0.39 ... +0.29 %, coverage 1.00, NEES 0.60, interval 0.99 % wide, +0.02 %
-  # against the reference; |ZB error| <= 0.13 mV.
+  # against the reference; |ZB error| <= 0.13 mV. The histogram's NEES was a known failure
+  # until 2026-12-25: its replicates drew, as one ZB offset, the RMS distance of the swing's bias
+  # from ZB, which the tenfold wander makes large, while every Kc(t) they recount already holds
+  # that distance (docs/calibrate.md, "The histogram's interval"). Drawing ZB's own standard
+  # error alone, its NEES is 0.51, inside the band (0.48-1.71), though still on the wide side.
   - name: noise_x10
     scene: ../paper_idg500.yaml
     set:
@@ -161,26 +167,9 @@ cases:
       histogram_mode.covers: {rate_min: 0.9}
       integrated.covers: {rate_min: 0.9}
       least_squares.nees: {chi2_band: 0.95}
+      histogram_mode.nees: {chi2_band: 0.95}
       integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
-  # Known failure: histogram NEES 0.25 (too wide). Why: the histogram's interval carries, as a
-  # Type B part, the RMS distance of the swing's bias from ZB, which the tenfold bias
-  # instability and random walk make large (2.51 % wide against the reference's 1.72 %); the
-  # mode's error grows far less (spread against the reference's, seed by seed: 0.25 %).
-  - name: noise_x10_known_failure
-    scene: ../paper_idg500.yaml
-    set:
-      trial.release_deg: -40
-      sensors.board.gyro.axes.y.noise_density_dps_per_rtHz: 0.1
-      sensors.board.gyro.axes.y.bias_instability_dps: 0.3
-      sensors.board.gyro.axes.y.rate_random_walk_dps_per_rts: 0.03
-      sensors.potentiometer.wiper_noise_V_per_rtHz: 2.0e-05
-      sensors.opamp.input_noise_V_per_rtHz: 2.0e-07
-      calibrate.zero_rate_scale: true
-    seeds: 20
-    known_failure: true
-    expect:
-      histogram_mode.nees: {chi2_band: 0.95}
   # --- gyro_filter_20hz_first_order -----------------------------------------------------------
   # The gyro's output through a single-pole low-pass at 20 Hz instead of the IDG-500's 140 Hz
   # second order: 2.2 deg of phase and a gain of 0.99928 at the 0.76 Hz swing. The calibration
@@ -241,7 +230,13 @@ cases:
   # NEES 0.86, interval 1.08 % wide, +0.06 % against the reference; histogram -0.33 ... +0.96 %,
   # coverage 1.00, NEES 0.42 (too wide), interval 2.22 % wide, +0.15 % against the reference;
   # integrated -0.33 ... +0.31 %, coverage 1.00, NEES 0.64, interval 1.02 % wide, +0.06 %
-  # against the reference; |ZB error| <= 0.22 mV.
+  # against the reference; |ZB error| <= 0.22 mV. The histogram's NEES was a known failure until
+  # 2026-12-25 and is 0.48 since, just inside the band's 0.4795: its replicates no longer draw the
+  # swing's bias distance from ZB on top of ZB's own standard error (docs/calibrate.md, "The
+  # histogram's interval"). Still wide: the output filter takes the gyro's rest noise below what
+  # dithers the logger's 0.8 mV code (the rest's samples sit on one code), so ZB's standard
+  # error is the no-dither bound (0.15 mV against 0.03-0.05 in the reference), right for a
+  # zero-rate output anywhere between two codes, too wide for this scene's, close to a code.
   - name: gyro_filter_20hz_second_order
     scene: ../paper_idg500.yaml
     set:
@@ -260,27 +255,9 @@ cases:
       histogram_mode.covers: {rate_min: 0.9}
       integrated.covers: {rate_min: 0.9}
       least_squares.nees: {chi2_band: 0.95}
+      histogram_mode.nees: {chi2_band: 0.95}
       integrated.nees: {chi2_band: 0.95}
       zero_bias_err_mV: {abs_max: 0.5}
-  # Known failure: histogram NEES 0.42 (too wide). Why: the output filter takes the gyro's rest
-  # noise below what dithers the logger's 0.8 mV code (the rest's samples sit on one code: ZB's
-  # std_V is 0 or nearly), so ZB's standard error is the no-dither bound (0.15 mV against
-  # 0.03-0.05 in the reference), the one for a zero-rate output anywhere between two codes, and
-  # the histogram's Kc(t) = (V - ZB)/w carries it: its interval is 2.22 % wide against the
-  # reference's 1.72 %, while the seeds share this scene's zero-rate output, close to a code, so
-  # the errors do not grow. Right for the worst code position, too wide for this one; tightening
-  # it needs ZB from the swing (the fits' own bias) or a dithered rest.
-  - name: gyro_filter_20hz_second_order_known_failure
-    scene: ../paper_idg500.yaml
-    set:
-      trial.release_deg: -40
-      sensors.board.gyro.axes.y.lpf.order: 2
-      sensors.board.gyro.axes.y.lpf.corner_Hz: 20
-      calibrate.zero_rate_scale: true
-    seeds: 20
-    known_failure: true
-    expect:
-      histogram_mode.nees: {chi2_band: 0.95}
   # --- gyro_filter_10hz_first_order -----------------------------------------------------------
   # A single pole at 10 Hz: 4.3 deg of phase, gain 0.99713 (uncorrected, Kc 0.29 % low: the
   # defect issue 11 found from outside, 0.38 % low with an interval of +-0.015 %). Expected:

@@ -129,8 +129,8 @@ struct GyroCalibration {
   double pot_slope_rel_std_pointwise = 0.0, pot_slope_rel_std_swing = 0.0,
          pot_slope_rel_std_half_swings = 0.0;
   double least_squares_zero_bias_V = 0.0;  // the joint fit's intercept
-  // RMS distance of the swing's bias (in 5 s windows) from ZB: the rest ZB's error as the
-  // paper's method sees it (a Type B part of its uncertainty).
+  // RMS distance of the swing's bias (in 5 s windows) from ZB, reported: the histogram's
+  // replicates recount Kc(t) that already hold it, so it is not drawn again (BootstrapInput).
   double zero_bias_swing_shift_V = 0.0;
   double least_squares_naive_std_error = 0.0;  // OLS SE if residuals were independent
   double integrated_zero_bias_offset_V = 0.0;
