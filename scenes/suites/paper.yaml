@@ -18,13 +18,13 @@
 # seeded by scene seed and sensor name, and the pot is "pot" in both), so their errors are
 # correlated: the XR cases check the X channel's path, not fresh evidence of honesty.
 # Limits are the measured worst case over the 20 seeds with a margin (measured on the scenes
-# as shipped, 2026-12: IDG-300 |least-squares error| <= 0.63 %, |histogram error| <= 1.16 %,
-# |ZB error| <= 0.04 mV; IDG-500 least squares -0.835 ... -0.826 mV/(deg/s), errors 0.64 % and
-# 1.12 %, |ZB error| <= 0.14 mV; histogram coverage 0.90 and 0.95, NEES 1.54 and 0.92. XR,
-# 2026-12: IDG-300 least squares 2.031 ... 2.052 mV/(deg/s) against the true 2.040, errors
-# 0.63 % and 1.15 %, |ZB error| <= 0.028 mV; IDG-500 1.962 ... 1.983 against 1.970, errors
-# 0.64 % and 1.01 %, |ZB error| <= 0.029 mV; histogram coverage 0.95 and 0.95, NEES 1.38 and
-# 1.30).
+# as shipped, 2026-12-25, after the histogram's interval stopped drawing the swing's bias twice:
+# IDG-300 |least-squares error| <= 0.43 %, |histogram error| <= 0.85 %, |ZB error| <= 0.038 mV;
+# IDG-500 least squares -0.833 ... -0.826 mV/(deg/s), errors 0.43 % and 0.71 %, |ZB error| <=
+# 0.14 mV; histogram coverage 0.95 and 1.00, NEES 0.93 and 0.70. XR: IDG-300 errors 0.43 % and
+# 0.78 %, |ZB error| <= 0.028 mV; IDG-500 errors 0.43 % and 0.92 %, |ZB error| <= 0.029 mV;
+# histogram coverage 1.00 and 0.95, NEES 0.93 and 0.94). The limits were set on the older,
+# larger errors (2026-12: up to 0.64 % and 1.16 %) and are kept.
 suite:
   name: paper
   description: >-
