@@ -167,8 +167,10 @@ AnharmonicFit bend_corrected_fit(const GyroSignal& g, const AlignedGyro& gyro, d
                                  const ZeroRateScale& z) {
   const double k1 = line_slope * z.correction.factor;
   const double beta = z.cubic_V_per_dps3 / (k1 * k1 * k1);
+  // No cubic to take off (none fitted, or a channel the swing does not turn): the plain fit.
+  if (!std::isfinite(beta) || beta == 0.0) return anharmonic_fit(g.V, gyro, zb, hysteresis_V, ref);
   AnharmonicFit f = anharmonic_fit(without_output_bend(g.V, zb, beta), gyro, zb, hysteresis_V, ref);
-  if (!f.estimated || !std::isfinite(beta) || beta == 0.0) return f;
+  if (!f.estimated) return f;
   // The shift is linear in beta to this order; when the bent fit fails, twice beta gives it.
   AnharmonicFit other = anharmonic_fit(g.V, gyro, zb, hysteresis_V, ref);
   double sign = 1.0;
@@ -209,7 +211,7 @@ void anharmonic_scale(const GyroSignal& g, const AlignedGyro& gyro, double zb, d
   const double u = std::hypot(u_fit, f.bend_rel_std * f.kc_V_per_dps);
   const ScaleEstimate kc = scale_estimate(
       ScaleMethod::anharmonic,
-      t_estimate(f.kc_V_per_dps, u, f.dof * std::pow(u / u_fit, 4),
+      t_estimate(f.kc_V_per_dps, u, u_fit > 0.0 ? f.dof * std::pow(u / u_fit, 4) : f.dof,
                  f.bend_corrected ? "Gauss-Newton covariance of the crossing times x their "
                                     "autocorrelation time, with the bend's share"
                                   : "Gauss-Newton covariance of the crossing times x their "
