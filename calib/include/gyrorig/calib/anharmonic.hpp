@@ -61,8 +61,9 @@ struct AnharmonicFit {
   double amplitude_min_deg = 0.0, amplitude_max_deg = 0.0;  // fitted, (min, max) of |dtheta| / 2
   // The bend taken off the output first (without_output_bend; calibrate does it when the scale
   // is reported at zero rate). kc_* above are then the corrected fit's, its std error the
-  // fit's own; the bend's share is bend_rel_std, |bend_shift_rel| se(c) / |c|, since the
-  // shift is linear in beta to the order it is taken.
+  // fit's own; the bend's share is bend_rel_std, |bend_shift_rel| times beta's relative
+  // uncertainty (c's noise and the pot's shape, calibrate.cpp), since the shift is linear in
+  // beta to the order it is taken.
   bool bend_corrected = false;
   double bend_beta_per_V2 = 0.0;
   double bend_shift_rel = 0.0;  // Kc with the bend off / Kc with it on - 1
