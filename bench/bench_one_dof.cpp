@@ -2,7 +2,8 @@
 // I theta'' = -m g d sin(theta - rest) - c theta' - k theta' |theta'| - T_c sign(theta'),
 // by classic RK4 at the truth trace's own 0.5 ms, with the same outputs per sample as
 // RigModel::simulate (t, theta, omega, alpha and the IMU's two vectors), over the same minute
-// as bench_sim's BM_Swing60s/6. scripts/bench.sh prints BM_Swing60s/6 over this as "physics
+// as bench_sim's BM_Swing60s/7 (the default accuracy, 1e-7; /6 was the default until
+// 2026-12-25). scripts/bench.sh prints BM_Swing60s/7 over this as "physics
 // against its 1-DOF limit". The counter max_dtheta_rad is how far this swing drifts from
 // Simbody's over the minute: small means the two integrate the same motion.
 #include <benchmark/benchmark.h>

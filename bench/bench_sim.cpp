@@ -46,7 +46,7 @@ void BM_Swing60s(benchmark::State& state) {
   state.counters["x_real_time"] = benchmark::Counter(60.0 * static_cast<double>(state.iterations()),
                                                      benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_Swing60s)->Arg(6)->Unit(benchmark::kMillisecond);  // the default accuracy
+BENCHMARK(BM_Swing60s)->Arg(7)->Unit(benchmark::kMillisecond);  // the default accuracy
 BENCHMARK(BM_Swing60s)->DenseRange(5, 10)->Unit(benchmark::kMillisecond);
 
 // Without losses from -40 deg: the errors the validation tests bound, as counters. Energy:

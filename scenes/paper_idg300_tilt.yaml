@@ -80,7 +80,7 @@ trial:
   stop_amplitude_deg: 0.5   # "until the pendulum stops gradually"
   post_stop_s: 0.0
   internal_rate_Hz: 2000
-  integrator_accuracy: 1.0e-6
+  integrator_accuracy: 1.0e-7   # the anharmonic Kc reads the period law: 1e-6 moved it +0.018 %
 
 sensors:  # the virtual sensors and the data logger (sensors/; scenes/README.md lists every key)
   # A key left out takes its preset (sensors/presets.cpp: datasheet values, and values no

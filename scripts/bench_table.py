@@ -68,7 +68,7 @@ def load(results_dir):
 
 def bench_value(runs, program, benchmark, field):
     """The median over repetitions of `field` of program's `benchmark` (name up to its
-    arguments, e.g. BM_Swing60s/6), in seconds for the times."""
+    arguments, e.g. BM_Swing60s/7), in seconds for the times."""
     if program not in runs:
         raise Missing(f"{program} did not run (not built, or it failed)")
     wanted = benchmark.split("/")
@@ -80,7 +80,7 @@ def bench_value(runs, program, benchmark, field):
     chosen = [e for e in entries if e.get("run_type", "iteration") == "iteration"]
     if not chosen:
         chosen = [e for e in entries if e.get("aggregate_name") == "median"]
-    # bench_sim registers BM_Swing60s/6 twice (alone and in its range): the first only.
+    # bench_sim registers BM_Swing60s/7 twice (alone and in its range): the first only.
     if chosen:
         chosen = [e for e in chosen if e.get("family_index") == chosen[0].get("family_index")]
     values = []
@@ -118,7 +118,7 @@ def figure(kind, runs, process):
         cpu_ms = bench_value(runs, "bench_sweep", name, "cpu_ms_per_case")
         return rate, f"{cpu_ms:.1f} ms of CPU a case: {2e3 / cpu_ms:.0f} cases/s on 2 idle cores"
     if kind == "physics_ratio":
-        simbody = bench_value(runs, "bench_sim", "BM_Swing60s/6", "cpu_time")
+        simbody = bench_value(runs, "bench_sim", "BM_Swing60s/7", "cpu_time")
         limit = bench_value(runs, "bench_one_dof", "BM_OneDofRk4", "cpu_time")
         return simbody / limit, f"Simbody {simbody * 1e3:.1f} ms / 1-DOF RK4 {limit * 1e3:.1f} ms"
     if kind == "scipy_ratio":

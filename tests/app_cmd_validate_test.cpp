@@ -77,13 +77,13 @@ TEST(ValidateCommand, TheStressSuiteGivesItsExpectedOutcomes) {
   const auto r =
       run_gyrorig("validate " + shipped_suite("stress.yaml") + " --junit " + junit.string());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
-  // 15 cases and 5 known failures: clock drift, the default's line slope, intervals too wide.
-  EXPECT_NE(r.out.find("suite stress: 20 cases, 0 failed, 5 expected failures, "
+  // 15 cases and 6 known failures: clock drift, the default's line slope, intervals too wide.
+  EXPECT_NE(r.out.find("suite stress: 21 cases, 0 failed, 6 expected failures, "
                        "0 unexpected passes"),
             std::string::npos)
       << r.out;
   const std::string parsed = testing::junit_summary(junit);
-  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "182 0 14") << parsed;
+  EXPECT_EQ(parsed.substr(0, parsed.find('\n')), "182 0 15") << parsed;
   std::istringstream lines(parsed.substr(parsed.find('\n') + 1));
   for (std::string line; std::getline(lines, line);) {
     const bool known = line.find("_known_failure|") != std::string::npos;

@@ -26,8 +26,8 @@ BENCHES = {
         entry("BM_RigSweep/2/iterations:1/real_time", 1, 4000, 4000, cases_per_s=12.5,
               cpu_ms_per_case=160.0),
     ],
-    # BM_Swing60s/6 alone (family 0), then again inside its range (family 1) at another time.
-    "bench_sim": [entry("BM_Swing60s/6", 0, 130, 120), entry("BM_Swing60s/6", 1, 999, 999)],
+    # BM_Swing60s/7 alone (family 0), then again inside its range (family 1) at another time.
+    "bench_sim": [entry("BM_Swing60s/7", 0, 130, 120), entry("BM_Swing60s/7", 1, 999, 999)],
     "bench_one_dof": [entry("BM_OneDofRk4", 0, 13, 12)],
     "bench_trial": [entry("BM_TrialInMemory", 0, 160, 158)],
 }
@@ -65,7 +65,7 @@ class BenchTable(unittest.TestCase):
         self.assertEqual(self.row(r.stdout, "rig sweep")[1:6],
                          ["12.5 cases/s", ">= 20 cases/s", "0.62", "MISSES",
                           "160.0 ms of CPU a case: 12 cases/s on 2 idle cores"])
-        # CPU time over CPU time, the first BM_Swing60s/6 only: 120 / 12.
+        # CPU time over CPU time, the first BM_Swing60s/7 only: 120 / 12.
         self.assertEqual(self.row(r.stdout, "physics against its 1-DOF limit")[1:5],
                          ["10 x", "<= 5 x", "2.00", "MISSES"])
         self.assertEqual(self.row(r.stdout, "a trial (simulate + calibrate) against a scipy")[1:5],

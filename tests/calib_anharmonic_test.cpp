@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "gyrorig/calib/bootstrap.hpp"
+#include "support/rk4.hpp"
 
 namespace gyrorig::calib {
 namespace {
@@ -12,12 +14,15 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegPerRad = 180.0 / kPi;
 
-// theta'' = -w0^2 sin(theta) - 2 zeta w0 theta', released from rest at theta0 after rest_s,
-// by RK4 at 1e-4 s (its error per step (w h)^5 / 120 ~ 2e-14, some 1e-10 rad over a minute)
-// and sampled at fs_Hz: the rate in deg/s.
+// theta'' = -w0^2 (sin(theta) + theta_f sign(theta')) - 2 zeta w0 theta' - c_q theta' |theta'|,
+// released from rest at theta0 after rest_s, by RK4 at 1e-4 s (its error per step
+// (w h)^5 / 120 ~ 2e-14, some 1e-10 rad over a minute; Coulomb's sign change inside a step
+// costs more, 1e-4 s of a kink, and is what a logger sees anyway) and sampled at fs_Hz: the
+// rate in deg/s.
 struct Pendulum {
   double w0_rad_s = 4.78, zeta = 0.0088, theta0_deg = -40.0, rest_s = 2.0, duration_s = 60.0;
   double fs_Hz = 200.0;
+  double coulomb_rad = 0.0, drag_per_rad = 0.0;
 };
 
 Eigen::VectorXd pendulum_rate_dps(const Pendulum& p) {
@@ -28,18 +33,13 @@ Eigen::VectorXd pendulum_rate_dps(const Pendulum& p) {
   Eigen::VectorXd rate = Eigen::VectorXd::Zero(n);
   double th = p.theta0_deg / kDegPerRad, om = 0.0;
   const auto acc = [&](double t, double o) {
-    return -p.w0_rad_s * p.w0_rad_s * std::sin(t) - 2.0 * p.zeta * p.w0_rad_s * o;
+    const double w2 = p.w0_rad_s * p.w0_rad_s, sign = o > 0.0 ? 1.0 : (o < 0.0 ? -1.0 : 0.0);
+    return -w2 * (std::sin(t) + p.coulomb_rad * sign) - 2.0 * p.zeta * p.w0_rad_s * o -
+           p.drag_per_rad * o * std::abs(o);
   };
   for (Eigen::Index i = rest; i < n; ++i) {
     rate(i) = om * kDegPerRad;
-    for (int s = 0; s < substeps; ++s) {
-      const double k1t = om, k1o = acc(th, om);
-      const double k2t = om + 0.5 * h * k1o, k2o = acc(th + 0.5 * h * k1t, k2t);
-      const double k3t = om + 0.5 * h * k2o, k3o = acc(th + 0.5 * h * k2t, k3t);
-      const double k4t = om + h * k3o, k4o = acc(th + h * k3t, k4t);
-      th += h / 6.0 * (k1t + 2.0 * k2t + 2.0 * k3t + k4t);
-      om += h / 6.0 * (k1o + 2.0 * k2o + 2.0 * k3o + k4o);
-    }
+    for (int s = 0; s < substeps; ++s) testing::rk4_step(th, om, h, acc);
   }
   return rate;
 }
@@ -66,34 +66,96 @@ TEST(Anharmonic, HalfPeriodIsTheEllipticIntegral) {
 }
 
 TEST(Anharmonic, ExactOnANoiseFreePhysicalPendulum) {
-  // With the swing's bias 2 mV off the zero used, so every crossing moves and every integral
-  // gains e T: both are in the model. Left is damping's: a decaying half swing's period is not
-  // quite the period at the mean of its ends' amplitudes. That term goes as zeta^2 (measured
-  // -3.5 zeta^2 of Kc: -1.4e-5 at zeta = 0.002, -2.5e-4 at the paper's 0.0088, 0.025 %, a
-  // twelfth of the 0.3 % target), so it is bounded here at both dampings by 4 zeta^2.
-  for (const double zeta : {0.002, 0.0088}) {
-    Pendulum p;
-    p.zeta = zeta;
-    const Eigen::VectorXd rate = pendulum_rate_dps(p);
-    const Eigen::VectorXd V = (kKc * rate.array() + kZb + 0.002).matrix();
-    const AnharmonicFit f = fit(V, V, kZb, 1e-4, p.fs_Hz, 1);
-    ASSERT_TRUE(f.estimated) << f.absent_reason;
-    EXPECT_LT(f.kc_V_per_dps / kKc - 1.0, 0.0);
-    EXPECT_GT(f.kc_V_per_dps / kKc - 1.0, -4.0 * zeta * zeta);
-    // w0 is the damped small-swing frequency wn sqrt(1 - zeta^2).
-    EXPECT_NEAR(f.omega0_rad_s / (p.w0_rad_s * std::sqrt(1.0 - zeta * zeta)), 1.0, 3e-6);
-    EXPECT_NEAR(f.rate_offset_dps, 0.002 / kKc, 1e-3);
-    EXPECT_GT(f.half_swings, 80);
-    // The first half swing runs from the first peak after the release to the next.
-    EXPECT_GT(f.amplitude_max_deg, 40.0 * std::exp(-2.0 * kPi * zeta));
-    EXPECT_LT(f.amplitude_max_deg, 40.0);
+  // Damping's own term, a decaying half swing's period not quite the period at the mean of its
+  // ends' amplitudes, goes as zeta^2: the undamped model reads Kc low by 3.1-3.6 zeta^2 over
+  // this 40 deg swing (-1.4e-5 at zeta = 0.002, -2.5e-4 at the paper's 0.0088). The losses
+  // fitted to the spans' decay take it off: zeta comes back to 1e-3, and Kc to 0.02 zeta^2,
+  // the 200 Hz crossings' interpolation (4e-8 at zeta = 0.0005 in the derivation's study).
+  // With the swing's bias 2 mV (1 deg/s) off the zero used, every crossing moves by
+  // b / (w0^2 sin A_j), 18 ms at 5 deg, and every integral gains e T: both are in the model,
+  // the crossings' shift at each one's own turning amplitude (at the half swing's mean it was
+  // off by 0.3 zeta^2 of Kc here). Left is second order in b: the span between the crossings
+  // is short of the one between turning points by b^2 / (2 w0^2 sin A) at each end, 1e-3 of a
+  // 5 deg swing's at 1 deg/s (measured -0.42 and +0.08 zeta^2; without the offset -0.010 and
+  // -0.0004 zeta^2). The pipeline's swings run some 0.1 deg/s off, a hundredth of that.
+  for (const double offset_V : {0.0, 0.002}) {
+    for (const double zeta : {0.002, 0.0088}) {
+      Pendulum p;
+      p.zeta = zeta;
+      const Eigen::VectorXd rate = pendulum_rate_dps(p);
+      const Eigen::VectorXd V = (kKc * rate.array() + kZb + offset_V).matrix();
+      const AnharmonicFit f = fit(V, V, kZb, 1e-4, p.fs_Hz, 1);
+      ASSERT_TRUE(f.estimated) << f.absent_reason;
+      ASSERT_TRUE(f.losses_corrected);
+      EXPECT_NEAR(f.loss_zeta / zeta, 1.0, 1e-3);
+      EXPECT_LT(f.losses_shift_rel, 3.6 * zeta * zeta);
+      EXPECT_GT(f.losses_shift_rel, 3.0 * zeta * zeta);
+      EXPECT_NEAR(f.kc_V_per_dps / kKc - 1.0, 0.0, (offset_V > 0.0 ? 0.5 : 0.02) * zeta * zeta)
+          << zeta << " " << offset_V;
+      // w0 is the damped small-swing frequency wn sqrt(1 - zeta^2).
+      EXPECT_NEAR(f.omega0_rad_s / (p.w0_rad_s * std::sqrt(1.0 - zeta * zeta)), 1.0, 3e-6);
+      EXPECT_NEAR(f.rate_offset_dps, offset_V / kKc, 1e-3);
+      EXPECT_GT(f.half_swings, 80);
+      // The first half swing runs from the first peak after the release to the next.
+      EXPECT_GT(f.amplitude_max_deg, 40.0 * std::exp(-2.0 * kPi * zeta));
+      EXPECT_LT(f.amplitude_max_deg, 40.0);
+    }
   }
+  // Without the correction, the undamped model's bias as measured above.
+  Pendulum paper;
+  const Eigen::VectorXd V = (kKc * pendulum_rate_dps(paper).array() + kZb).matrix();
+  AnharmonicOptions plain;
+  plain.correct_losses = false;
+  const AnharmonicFit f =
+      fit_anharmonic(gyro_half_swings(V, V, kZb, 1e-4, 0.0, 200.0, 1, V.size()), plain);
+  ASSERT_TRUE(f.estimated);
+  EXPECT_FALSE(f.losses_corrected);
+  EXPECT_LT(f.kc_V_per_dps / kKc - 1.0, -3.0 * paper.zeta * paper.zeta);
+  EXPECT_GT(f.kc_V_per_dps / kKc - 1.0, -3.6 * paper.zeta * paper.zeta);
   // Undamped, the swing keeps one amplitude: the curvature is not seen, and no number comes.
   Pendulum undamped;
   undamped.zeta = 0.0;
   undamped.duration_s = 20.0;
   const Eigen::VectorXd V0 = (kKc * pendulum_rate_dps(undamped).array() + kZb).matrix();
   EXPECT_FALSE(fit(V0, V0, kZb, 1e-4, undamped.fs_Hz, 1).estimated);
+}
+
+TEST(Anharmonic, TheCoulombKinkThroughTheCrossingFilterIsTakenOff) {
+  // The paper rig's losses (theta_f 0.0192 deg, c_q 1.53e-3 per rad), and the crossings found
+  // through a 21-tap moving mean: its sum |t| k(t) is 2 (1 + ... + 10) / 21 / 200 Hz = 26 ms,
+  // so at a 4 deg turning point the zero comes theta_f 26 ms / sin 4 deg = 0.13 ms late. Told
+  // that moment, the fit takes the lag off and Kc comes back as on the unfiltered crossings
+  // (0.05 zeta^2: the filtered zero of a kinked line is exact only while the kernel sees two
+  // straight lines, and its ends reach 50 ms into the curving rate); not told, the lag reads
+  // as a flatter period curve and Kc comes out high by several zeta^2 (2.8). The unfiltered
+  // crossings have a kink lag of their own: a line between the two samples around a kink
+  // places its zero late by a (1 - a) 2 theta_f h / sin A, a the sample's phase, whose mean
+  // is theta_f (h / 3) / sin A; so their error is the untold one times (h / 3) / 26 ms.
+  Pendulum p;
+  p.coulomb_rad = 0.0192 / kDegPerRad;
+  p.drag_per_rad = 1.53e-3;
+  const Eigen::VectorXd V = (kKc * pendulum_rate_dps(p).array() + kZb).matrix();
+  const Eigen::Index n = V.size(), half = 10;
+  Eigen::VectorXd filtered = V;
+  for (Eigen::Index i = half; i + half < n; ++i) {
+    filtered(i) = V.segment(i - half, 2 * half + 1).mean();
+  }
+  GyroHalfSwings h = gyro_half_swings(V, filtered, kZb, 1e-4, 0.0, p.fs_Hz, 1, n);
+  const AnharmonicFit unfiltered = fit(V, V, kZb, 1e-4, p.fs_Hz, 1);
+  const AnharmonicFit not_told = fit_anharmonic(h, AnharmonicOptions{});
+  h.kink_lag_s = 2.0 * 55.0 / 21.0 / p.fs_Hz;
+  const AnharmonicFit told = fit_anharmonic(h, AnharmonicOptions{});
+  ASSERT_TRUE(unfiltered.estimated && not_told.estimated && told.estimated);
+  const double z2 = p.zeta * p.zeta;
+  const double not_told_err = not_told.kc_V_per_dps / kKc - 1.0;
+  EXPECT_NEAR(told.kc_V_per_dps / kKc - 1.0, 0.0, 0.05 * z2);
+  EXPECT_GT(not_told_err, 2.0 * z2);
+  EXPECT_NEAR(unfiltered.kc_V_per_dps / kKc - 1.0,
+              not_told_err * (1.0 / (3.0 * p.fs_Hz)) / h.kink_lag_s, 0.05 * z2);
+  // The losses themselves, from the spans (the crossings' lag does not reach them).
+  EXPECT_NEAR(told.loss_zeta / p.zeta, 1.0, 5e-3);
+  EXPECT_NEAR(told.loss_coulomb_deg / 0.0192, 1.0, 2e-2);
+  EXPECT_NEAR(told.loss_drag_per_rad / 1.53e-3, 1.0, 2e-2);
 }
 
 TEST(Anharmonic, AbsentWithTheReasonForASmallRelease) {

@@ -9,6 +9,7 @@
 
 #include "gyrorig/calib/stats.hpp"
 #include "message_format.hpp"
+#include "swing_losses.hpp"
 
 namespace gyrorig::calib {
 
@@ -43,24 +44,57 @@ double interpolated_integral(const Eigen::Ref<const VectorXd>& f, double u0, dou
   return sum;
 }
 
-// The model's crossing times for parameters p = (t_0, ln Kc, ln w0, b [deg/s]).
+// The turning amplitudes A_0 .. A_m (rad) at the crossings from the m spans d (rad):
+// (d_{j-1} + d_j) / 4 inside, extrapolated linearly at the two ends.
+VectorXd turning_amplitudes_rad(const VectorXd& d) {
+  const Index m = d.size();
+  VectorXd A(m + 1);
+  for (Index j = 0; j <= m; ++j) {
+    if (m < 2) {
+      A(j) = 0.5 * d(std::min(j, m - 1));
+    } else {
+      A(j) = j == 0   ? 0.25 * (3.0 * d(0) - d(1))
+             : j == m ? 0.25 * (3.0 * d(m - 1) - d(m - 2))
+                      : 0.25 * (d(j - 1) + d(j));
+    }
+  }
+  return A;
+}
+
+// The model's crossing times for parameters p = (t_0, ln Kc, ln w0, b [deg/s]), each half
+// period lengthened by the losses' delta (all zero: the undamped one). The offset b moves
+// crossing j by b / (w0^2 sin A_j) at its own turning amplitude, late where the half swing
+// before it ran with b: exact to first order in b, where twice b at the half swing's mean
+// amplitude was off by (pi zeta)^2 of the shift (0.3 zeta^2 of Kc at 1 deg/s).
 VectorXd predicted_crossings(const GyroHalfSwings& h, const VectorXd& observed_T,
-                             const Eigen::Vector4d& p, bool* valid) {
+                             const Eigen::Vector4d& p, const Eigen::Vector3d& losses, bool* valid) {
   const Index m = h.integral_Vs.size();
   const double kc = std::exp(p(1)), w0 = std::exp(p(2)), b = p(3);
-  VectorXd t(m + 1);
-  t(0) = p(0);
+  VectorXd t(m + 1), span_rad(m);
   *valid = true;
   for (Index k = 0; k < m; ++k) {
     const double s = h.integral_Vs(k) >= 0.0 ? 1.0 : -1.0;
-    const double span_deg = s * (h.integral_Vs(k) / kc - b * observed_T(k));
-    const double a = 0.5 * span_deg * kRadPerDeg;
-    if (!(a > 0.0 && a < 0.95 * kPi)) {
+    span_rad(k) = s * (h.integral_Vs(k) / kc - b * observed_T(k)) * kRadPerDeg;
+    if (!(span_rad(k) > 0.0 && span_rad(k) < 1.9 * kPi)) {
       *valid = false;
       return t;
     }
-    const double shift = s * 2.0 * b * kRadPerDeg / (w0 * w0 * std::sin(a));
-    t(k + 1) = t(k) + pendulum_half_period_s(a, w0) + shift;
+  }
+  const VectorXd turn = turning_amplitudes_rad(span_rad);
+  if (!(turn.minCoeff() > 0.0)) {
+    *valid = false;
+    return t;
+  }
+  const double shift = b * kRadPerDeg / (w0 * w0);
+  double sum = p(0);
+  for (Index j = 0; j <= m; ++j) {
+    if (j > 0) {
+      const double a = 0.5 * span_rad(j - 1);
+      sum += pendulum_half_period_s(a, w0) * (1.0 + half_period_loss_factor(a, losses));
+    }
+    const double before =
+        j > 0 ? (h.integral_Vs(j - 1) >= 0.0 ? 1.0 : -1.0) : (h.integral_Vs(0) >= 0.0 ? -1.0 : 1.0);
+    t(j) = sum + before * shift / std::sin(turn(j));
   }
   return t;
 }
@@ -83,21 +117,22 @@ bool initial_guess(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& 
 
 // Gauss-Newton on the crossing times, central-difference Jacobian, steps halved until the
 // residual falls; false when it fails.
-bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& p,
-                  Eigen::MatrixXd& J, VectorXd& r) {
+bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, const Eigen::Vector3d& losses,
+                  Eigen::Vector4d& p, Eigen::MatrixXd& J, VectorXd& r) {
   const Index n = h.crossing_t_s.size();
   J.resize(n, 4);
   const Eigen::Vector4d step(1e-6, 1e-7, 1e-7, 1e-6);
   for (int iteration = 0; iteration < 50; ++iteration) {
     bool ok = true;
-    r = h.crossing_t_s - predicted_crossings(h, T, p, &ok);
+    r = h.crossing_t_s - predicted_crossings(h, T, p, losses, &ok);
     if (!ok) return false;
     for (int c = 0; c < 4; ++c) {
       Eigen::Vector4d hi = p, lo = p;
       hi(c) += step(c);
       lo(c) -= step(c);
       bool ok_hi = true, ok_lo = true;
-      J.col(c) = (predicted_crossings(h, T, hi, &ok_hi) - predicted_crossings(h, T, lo, &ok_lo)) /
+      J.col(c) = (predicted_crossings(h, T, hi, losses, &ok_hi) -
+                  predicted_crossings(h, T, lo, losses, &ok_lo)) /
                  (2.0 * step(c));
       if (!ok_hi || !ok_lo) return false;
     }
@@ -109,14 +144,14 @@ bool gauss_newton(const GyroHalfSwings& h, const VectorXd& T, Eigen::Vector4d& p
     const double ssr = r.squaredNorm();
     for (int halving = 0;; ++halving) {
       bool ok_try = true;
-      const VectorXd r_try = h.crossing_t_s - predicted_crossings(h, T, p + dp, &ok_try);
+      const VectorXd r_try = h.crossing_t_s - predicted_crossings(h, T, p + dp, losses, &ok_try);
       if (ok_try && r_try.squaredNorm() <= ssr) break;
       if (halving == 40) return true;
       dp *= 0.5;
     }
     p += dp;
     if (std::abs(dp(1)) < 1e-8 && std::abs(dp(2)) < 1e-9) {
-      r = h.crossing_t_s - predicted_crossings(h, T, p, &ok);
+      r = h.crossing_t_s - predicted_crossings(h, T, p, losses, &ok);
       return ok;
     }
   }
@@ -172,7 +207,102 @@ GyroHalfSwings gyro_half_swings(const Eigen::Ref<const VectorXd>& V_raw,
   return h;
 }
 
-AnharmonicFit fit_anharmonic(const GyroHalfSwings& h, const AnharmonicOptions& o) {
+namespace {
+
+// The spans |I_k / Kc - b T_k| in rad: the peak-to-peak angles the losses are fitted to.
+VectorXd spans_rad(const GyroHalfSwings& h, const VectorXd& T, const Eigen::Vector4d& p) {
+  return kRadPerDeg * (h.integral_Vs.array() / std::exp(p(1)) - p(3) * T.array()).abs();
+}
+
+// d(crossing j) / d theta_f of the filter's lag at the Coulomb kink, kink_lag_s / sin A_j.
+// NaN where a turning amplitude is not positive.
+VectorXd kink_lag_per_rad(const VectorXd& d, double kink_lag_s) {
+  const VectorXd A = turning_amplitudes_rad(d);
+  return A.unaryExpr([&](double a) {
+    return a > 0.0 ? kink_lag_s / std::sin(a) : std::numeric_limits<double>::quiet_NaN();
+  });
+}
+
+// The losses' share of ln Kc: their covariance through dp / dL = (J'J)^-1 J' d(t_pred -
+// t_obs) / dL, the refit's linearised response (delta is quadratic in the losses, so the
+// central differences are exact to rounding; the observed crossings move with theta_f by
+// the kink's lag).
+double losses_rel_std(const GyroHalfSwings& h, const VectorXd& T, const Eigen::Vector4d& p,
+                      const Eigen::MatrixXd& J, const SwingLosses& l, const VectorXd& lag) {
+  const Eigen::Vector3d at(l.zeta, l.coulomb_rad, l.drag_per_rad);
+  Eigen::MatrixXd F(J.rows(), 3);
+  for (int c = 0; c < 3; ++c) {
+    Eigen::Vector3d hi = at, lo = at;
+    hi(c) += 1e-4;
+    lo(c) -= 1e-4;
+    bool ok_hi = true, ok_lo = true;
+    F.col(c) =
+        (predicted_crossings(h, T, p, hi, &ok_hi) - predicted_crossings(h, T, p, lo, &ok_lo)) /
+        2e-4;
+    if (!ok_hi || !ok_lo) return std::numeric_limits<double>::quiet_NaN();
+  }
+  F.col(1) += lag;
+  const Eigen::RowVector3d g = J.colPivHouseholderQr().solve(F).row(1);
+  return std::sqrt(std::max(0.0, (g * l.covariance * g.transpose())(0, 0)));
+}
+
+// The second pass: the losses from the first fit's spans, the filter's lag at each Coulomb
+// kink taken off the crossings, and the fit again with each half period lengthened by the
+// losses. False (h, T, p, J, r untouched) when they cannot be had.
+bool refit_with_losses(GyroHalfSwings& h, VectorXd& T, Eigen::Vector4d& p, Eigen::MatrixXd& J,
+                       VectorXd& r, AnharmonicFit& out) {
+  const VectorXd d = spans_rad(h, T, p);
+  const SwingLosses l = fit_swing_losses(d);
+  if (!l.estimated) return false;
+  const Eigen::Vector3d losses(l.zeta, l.coulomb_rad, l.drag_per_rad);
+  const VectorXd lag = kink_lag_per_rad(d, h.kink_lag_s);
+  GyroHalfSwings h2 = h;
+  h2.crossing_t_s -= l.coulomb_rad * lag;
+  const Index m = h.integral_Vs.size();
+  const VectorXd T2 = h2.crossing_t_s.tail(m) - h2.crossing_t_s.head(m);
+  Eigen::Vector4d p2 = p;
+  Eigen::MatrixXd J2;
+  VectorXd r2;
+  if (!lag.allFinite() || !gauss_newton(h2, T2, losses, p2, J2, r2)) return false;
+  const double rel_std = losses_rel_std(h2, T2, p2, J2, l, lag);
+  if (!std::isfinite(rel_std)) return false;
+  out.losses_corrected = true;
+  out.loss_zeta = l.zeta;
+  out.loss_zeta_std_error = std::sqrt(l.covariance(0, 0));
+  out.loss_coulomb_deg = l.coulomb_rad / kRadPerDeg;
+  out.loss_coulomb_std_error_deg = std::sqrt(l.covariance(1, 1)) / kRadPerDeg;
+  out.loss_drag_per_rad = l.drag_per_rad;
+  out.loss_drag_std_error_per_rad = std::sqrt(l.covariance(2, 2));
+  out.losses_shift_rel = std::exp(p2(1) - p(1)) - 1.0;
+  out.losses_rel_std = rel_std;
+  h = std::move(h2);
+  T = T2;
+  p = p2;
+  J = std::move(J2);
+  r = std::move(r2);
+  return true;
+}
+
+// Why the fitted swing gives no Kc, or "" when it does.
+std::string absent_reason(const AnharmonicFit& f, const AnharmonicOptions& o) {
+  if (f.amplitude_max_deg < o.min_largest_amplitude_deg) {
+    return "the largest swing, " + num(f.amplitude_max_deg, "%.1f") + " deg, is below " +
+           num(o.min_largest_amplitude_deg, "%.1f") +
+           " deg: too little change of the period with amplitude";
+  }
+  if (!(f.dof > 1.0)) return "too few independent crossings for an uncertainty";
+  if (!(f.kc_std_error_V_per_dps < o.max_rel_std_error * f.kc_V_per_dps)) {
+    return "its standard error is " +
+           num(100.0 * f.kc_std_error_V_per_dps / f.kc_V_per_dps, "%.2g") + " % of Kc, above " +
+           num(100.0 * o.max_rel_std_error, "%.2g") + " %";
+  }
+  return "";
+}
+
+}  // namespace
+
+AnharmonicFit fit_anharmonic(const GyroHalfSwings& observed, const AnharmonicOptions& o) {
+  GyroHalfSwings h = observed;
   AnharmonicFit out;
   const Index m = h.integral_Vs.size();
   out.half_swings = m;
@@ -181,15 +311,16 @@ AnharmonicFit fit_anharmonic(const GyroHalfSwings& h, const AnharmonicOptions& o
                         std::to_string(o.min_half_swings) + " needed)";
     return out;
   }
-  const VectorXd T = h.crossing_t_s.tail(m) - h.crossing_t_s.head(m);
+  VectorXd T = h.crossing_t_s.tail(m) - h.crossing_t_s.head(m);
   Eigen::Vector4d p;
   if (!initial_guess(h, T, p, out.absent_reason)) return out;
   Eigen::MatrixXd J;
   VectorXd r;
-  if (!gauss_newton(h, T, p, J, r)) {
+  if (!gauss_newton(h, T, Eigen::Vector3d::Zero(), p, J, r)) {
     out.absent_reason = "the period-amplitude fit did not converge";
     return out;
   }
+  if (o.correct_losses) refit_with_losses(h, T, p, J, r, out);
   const Index n = r.size();
   out.kc_V_per_dps = std::exp(p(1));
   out.omega0_rad_s = std::exp(p(2));
@@ -200,25 +331,14 @@ AnharmonicFit fit_anharmonic(const GyroHalfSwings& h, const AnharmonicOptions& o
   const double sigma2 = r.squaredNorm() / static_cast<double>(n - 4);
   const Eigen::Matrix4d cov =
       (J.transpose() * J).inverse() * sigma2 * out.tau_crossings;  // 4 x 4, well scaled
-  out.kc_std_error_V_per_dps = out.kc_V_per_dps * std::sqrt(cov(1, 1));
+  out.kc_std_error_V_per_dps =
+      out.kc_V_per_dps * std::hypot(std::sqrt(cov(1, 1)), out.losses_rel_std);
   out.omega0_std_error_rad_s = out.omega0_rad_s * std::sqrt(cov(2, 2));
-  const VectorXd span_deg =
-      (h.integral_Vs.array() / out.kc_V_per_dps - out.rate_offset_dps * T.array()).abs();
+  const VectorXd span_deg = spans_rad(h, T, p) / kRadPerDeg;
   out.amplitude_min_deg = 0.5 * span_deg.minCoeff();
   out.amplitude_max_deg = 0.5 * span_deg.maxCoeff();
-  if (out.amplitude_max_deg < o.min_largest_amplitude_deg) {
-    out.absent_reason = "the largest swing, " + num(out.amplitude_max_deg, "%.1f") +
-                        " deg, is below " + num(o.min_largest_amplitude_deg, "%.1f") +
-                        " deg: too little change of the period with amplitude";
-  } else if (!(out.dof > 1.0)) {
-    out.absent_reason = "too few independent crossings for an uncertainty";
-  } else if (!(out.kc_std_error_V_per_dps < o.max_rel_std_error * out.kc_V_per_dps)) {
-    out.absent_reason = "its standard error is " +
-                        num(100.0 * out.kc_std_error_V_per_dps / out.kc_V_per_dps, "%.2g") +
-                        " % of Kc, above " + num(100.0 * o.max_rel_std_error, "%.2g") + " %";
-  } else {
-    out.estimated = true;
-  }
+  out.absent_reason = absent_reason(out, o);
+  out.estimated = out.absent_reason.empty();
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include "calibration_bootstrap.hpp"
@@ -154,9 +155,14 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
 // filtered noise sds and an ADC step, over the swing's samples.
 AnharmonicFit anharmonic_fit(const VectorXd& V, const AlignedGyro& gyro, double zb,
                              double hysteresis_V, const Reference& ref) {
-  return fit_anharmonic(gyro_half_swings(V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
-                                         ref.fs_Hz, ref.swing.begin, ref.swing.end),
-                        AnharmonicOptions{});
+  GyroHalfSwings h = gyro_half_swings(V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
+                                      ref.fs_Hz, ref.swing.begin, ref.swing.end);
+  const VectorXd k = zero_phase_kernel(ref.signals.zplp);
+  const Eigen::Index c = k.size() / 2;
+  for (Eigen::Index j = 0; j < k.size(); ++j) {
+    h.kink_lag_s += k(j) * static_cast<double>(std::abs(j - c)) / ref.fs_Hz;
+  }
+  return fit_anharmonic(h, AnharmonicOptions{});
 }
 
 // At zero rate the cubic's bend comes off the output first (anharmonic.hpp's
@@ -209,13 +215,12 @@ void anharmonic_scale(const GyroSignal& g, const AlignedGyro& gyro, double zb, d
   // the fit's dof scaled by (u / u_fit)^4.
   const double u_fit = f.kc_std_error_V_per_dps;
   const double u = std::hypot(u_fit, f.bend_rel_std * f.kc_V_per_dps);
+  std::string how = "Gauss-Newton covariance of the crossing times x their autocorrelation time";
+  if (f.losses_corrected) how += ", with the losses' share";
+  if (f.bend_corrected) how += f.losses_corrected ? " and the bend's" : ", with the bend's share";
   const ScaleEstimate kc = scale_estimate(
       ScaleMethod::anharmonic,
-      t_estimate(f.kc_V_per_dps, u, u_fit > 0.0 ? f.dof * std::pow(u / u_fit, 4) : f.dof,
-                 f.bend_corrected ? "Gauss-Newton covariance of the crossing times x their "
-                                    "autocorrelation time, with the bend's share"
-                                  : "Gauss-Newton covariance of the crossing times x their "
-                                    "autocorrelation time"));
+      t_estimate(f.kc_V_per_dps, u, u_fit > 0.0 ? f.dof * std::pow(u / u_fit, 4) : f.dof, how));
   // The direction is the only thing taken from the reference: least squares' sign, which
   // already carries the mounting's.
   out.anharmonic = signed_by(apply_correction(kc, dc_correction(out.output_filter)),

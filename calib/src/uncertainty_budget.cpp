@@ -106,7 +106,7 @@ void noise_lines(const BudgetInput& in, const White& w, std::vector<BudgetLine>&
                                  "through Kc sqrt(sum alpha^2) / sum (omega - mean)^2") +
                          through));
   out.push_back(line("gyro_quantisation", "B", "rectangular", std::sqrt(q_g), "V", w.c_gyro, kInf,
-                     "the gyro's ADC step / sqrt(12)"));
+                     "the gyro output's step (an ADC code, or a digital gyro's LSB) / sqrt(12)"));
   out.push_back(line("reference_quantisation", "B", "rectangular", std::sqrt(q_a), "deg", w.c_ref,
                      kInf, "the reference's step (ADC code or encoder count) / sqrt(12)"));
   // The bootstrap's swing variance holds the white noise's share through the line; its share

@@ -48,6 +48,17 @@ json anharmonic_json(const calib::GyroCalibration& g) {
                                       {"kc_shift_pct", 100.0 * f.bend_shift_rel},
                                       {"std_pct", 100.0 * f.bend_rel_std}}
                                : json(nullptr);
+  // The pivot's losses read from the spans' decay, and what their lengthening of the half
+  // periods moved Kc by (its share is in std_error).
+  j["losses"] = f.losses_corrected ? json{{"zeta", f.loss_zeta},
+                                          {"zeta_std_error", f.loss_zeta_std_error},
+                                          {"coulomb_deg", f.loss_coulomb_deg},
+                                          {"coulomb_std_error_deg", f.loss_coulomb_std_error_deg},
+                                          {"drag_per_rad", f.loss_drag_per_rad},
+                                          {"drag_std_error_per_rad", f.loss_drag_std_error_per_rad},
+                                          {"kc_shift_pct", 100.0 * f.losses_shift_rel},
+                                          {"std_pct", 100.0 * f.losses_rel_std}}
+                                   : json(nullptr);
   return j;
 }
 

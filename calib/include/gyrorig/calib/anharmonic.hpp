@@ -13,6 +13,11 @@ namespace gyrorig::calib {
 struct GyroHalfSwings {
   Eigen::VectorXd crossing_t_s;  // m + 1 zero crossings, linearly interpolated
   Eigen::VectorXd integral_Vs;   // m integrals of (V - zero) between consecutive crossings
+  // sum |t| k(t) of the zero-phase kernel k the crossings were found through (0: none). At a
+  // turning point Coulomb friction kinks the rate (its slope changes by 2 theta_f wn^2), and a
+  // symmetric filter moves the zero of a kinked line late by theta_f kink_lag_s / sin A, more
+  // as the swing decays: Kc +0.006 % on the paper's rig if left in the crossings.
+  double kink_lag_s = 0.0;
 };
 
 // The crossings of V_filtered - zero_V within samples [begin, end) with hysteresis: a sign
@@ -46,6 +51,10 @@ struct AnharmonicOptions {
   // 1e-4 timing error alone moves Kc by 2.6 %.
   double min_largest_amplitude_deg = 10.0;
   double max_rel_std_error = 0.05;  // above it the fit is reported absent, not as a number
+  // The pivot's losses measured from the spans' decay and each modelled half period
+  // lengthened by what they add to it (docs/calibrate.md, "Damping"); false: the undamped
+  // period at the mean of its ends' amplitudes, which reads Kc low by about 3 zeta^2 and more.
+  bool correct_losses = true;
 };
 
 struct AnharmonicFit {
@@ -68,6 +77,16 @@ struct AnharmonicFit {
   double bend_beta_per_V2 = 0.0;
   double bend_shift_rel = 0.0;  // Kc with the bend off / Kc with it on - 1
   double bend_rel_std = 0.0;
+  // The losses' correction (correct_losses): the viscous ratio, Coulomb angle and quadratic
+  // drag fitted to the spans' decay (fit_swing_losses) with their standard errors, and what
+  // they moved Kc by. kc_std_error_V_per_dps holds their share, losses_rel_std, in
+  // quadrature: the losses' covariance through the refit's linearised sensitivity.
+  bool losses_corrected = false;
+  double loss_zeta = 0.0, loss_zeta_std_error = 0.0;
+  double loss_coulomb_deg = 0.0, loss_coulomb_std_error_deg = 0.0;
+  double loss_drag_per_rad = 0.0, loss_drag_std_error_per_rad = 0.0;
+  double losses_shift_rel = 0.0;  // Kc corrected / Kc with the undamped periods - 1
+  double losses_rel_std = 0.0;
 };
 
 // Fits the crossing times t_j = t_0 + sum_{k<j} T_k with T_k the half period at the half
@@ -75,8 +94,9 @@ struct AnharmonicFit {
 // b's shift of the crossings, s_k 2 b / (w0^2 sin A_k): parameters t_0, Kc, w0 and b by
 // Gauss-Newton. Fitting the crossing times, not the half periods, keeps the timing errors
 // white (a half period's two ends are shared with its neighbours). The covariance is the
-// fit's, scaled by the residual variance and its autocorrelation time. Never throws on
-// data: a swing it cannot estimate comes back !estimated with the reason.
+// fit's, scaled by the residual variance and its autocorrelation time. With correct_losses
+// the losses come from the first fit's spans and a second fit has T_k (1 + delta(A_k)).
+// Never throws on data: a swing it cannot estimate comes back !estimated with the reason.
 AnharmonicFit fit_anharmonic(const GyroHalfSwings& half_swings, const AnharmonicOptions& options);
 
 }  // namespace gyrorig::calib

@@ -128,10 +128,13 @@ struct TrialSpec {
   double stop_amplitude_deg = 0.5;   // the trial ends when a swing peak falls below this
   double post_stop_s = 0.0;          // recording continues this long after the stop
   double internal_rate_Hz = 2000.0;  // truth trace rate
-  // RungeKuttaMerson accuracy. 1e-6 keeps the truth's energy error near 1e-5 and its period
-  // error near 1e-6 over 60 s (docs/performance_physics.md), far below what the 12-bit logger
-  // can see, at about 80 ms per simulated minute; tighten it for validation runs.
-  double integrator_accuracy = 1e-6;
+  // RungeKuttaMerson accuracy. 1e-7 keeps the truth's energy error near 1e-6 and its period
+  // error near 1e-7 over 60 s (docs/performance_physics.md). What sets it is the anharmonic
+  // self-calibration, which reads the period's growth with amplitude and nothing else: at
+  // 1e-6 the integrator's own amplitude-dependent period error moved that Kc by +0.018 % on
+  // the paper's rig (noise-free, 24-bit), at 1e-7 by +0.003 %, at 1e-8 by +0.0004 %. The
+  // methods against the pot do not see it (the gyro and the pot read the same motion).
+  double integrator_accuracy = 1e-7;
 };
 
 // ---- The scene keys of each struct (scenes/README.md's "rig, trial" table is made from these).
