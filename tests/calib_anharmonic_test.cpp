@@ -76,8 +76,10 @@ TEST(Anharmonic, ExactOnANoiseFreePhysicalPendulum) {
   // the crossings' shift at each one's own turning amplitude (at the half swing's mean it was
   // off by 0.3 zeta^2 of Kc here). Left is second order in b: the span between the crossings
   // is short of the one between turning points by b^2 / (2 w0^2 sin A) at each end, 1e-3 of a
-  // 5 deg swing's at 1 deg/s (measured -0.42 and +0.08 zeta^2; without the offset -0.010 and
-  // -0.0004 zeta^2). The pipeline's swings run some 0.1 deg/s off, a hundredth of that.
+  // 5 deg swing's at 1 deg/s, not modelled (anharmonic.cpp's spans_rad says why), and damping's
+  // curvature of the rate at the turning point; measured -0.42 and +0.08 zeta^2 (without the
+  // offset -0.010 and -0.0004 zeta^2), so 0.5 zeta^2 bounds it. As b^2, a hundredth of that at
+  // the 0.1 deg/s the pipeline's swings run off their rest's zero.
   for (const double offset_V : {0.0, 0.002}) {
     for (const double zeta : {0.002, 0.0088}) {
       Pendulum p;
@@ -124,9 +126,9 @@ TEST(Anharmonic, TheCoulombKinkThroughTheCrossingFilterIsTakenOff) {
   // The paper rig's losses (theta_f 0.0192 deg, c_q 1.53e-3 per rad), and the crossings found
   // through a 21-tap moving mean: its sum |t| k(t) is 2 (1 + ... + 10) / 21 / 200 Hz = 26 ms,
   // so at a 4 deg turning point the zero comes theta_f 26 ms / sin 4 deg = 0.13 ms late. Told
-  // that moment, the fit takes the lag off and Kc comes back as on the unfiltered crossings
-  // (0.05 zeta^2: the filtered zero of a kinked line is exact only while the kernel sees two
-  // straight lines, and its ends reach 50 ms into the curving rate); not told, the lag reads
+  // that moment, the fit takes the lag off and Kc comes back to 0.05 zeta^2 (the filtered zero
+  // of a kinked line is exact only while the kernel sees two straight lines, and its ends
+  // reach 50 ms into the curving rate; measured +0.03 zeta^2); not told, the lag reads
   // as a flatter period curve and Kc comes out high by several zeta^2 (2.8). The unfiltered
   // crossings have a kink lag of their own: a line between the two samples around a kink
   // places its zero late by a (1 - a) 2 theta_f h / sin A, a the sample's phase, whose mean

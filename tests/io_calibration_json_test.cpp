@@ -90,6 +90,37 @@ TEST(CalibrationJson, TheAnharmonicKcOrTheReasonItIsAbsent) {
   EXPECT_EQ(a.at("amplitude_range_deg").at(1).get<double>(), 38.2);
 }
 
+TEST(CalibrationJson, TheAnharmonicLossesOrWhyTheyAreMissing) {
+  auto r = one_gyro_result();
+  CalibrationSources src;
+  src.gyro_columns = {"gyro_y_V"};
+  calib::AnharmonicFit& f = r.gyros[0].anharmonic_fit;
+  f.estimated = true;
+  f.losses_absent_reason = "the fit with the losses did not converge";
+  auto j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& none = j.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps").at("anharmonic");
+  EXPECT_TRUE(none.at("losses").is_null());
+  EXPECT_EQ(none.at("losses_absent_reason"), "the fit with the losses did not converge");
+  f.losses_absent_reason.clear();
+  f.losses_corrected = true;
+  f.loss_zeta = 0.0088;
+  f.loss_coulomb_deg = 0.0192;
+  f.loss_drag_per_rad = 1.53e-3;
+  f.loss_drag_std_error_per_rad = std::nan("");  // never a NaN in the file: null
+  f.losses_shift_rel = 4e-4;
+  f.losses_rel_std = 7e-5;
+  j = calibration_json(src, r, calib::CalibrationOptions{});
+  const auto& a = j.at("gyros").at("idg300_gyro_y").at("scale_V_per_dps").at("anharmonic");
+  const auto& l = a.at("losses");
+  EXPECT_TRUE(a.at("losses_absent_reason").is_null());
+  EXPECT_EQ(l.at("zeta").get<double>(), 0.0088);
+  EXPECT_EQ(l.at("coulomb_deg").get<double>(), 0.0192);
+  EXPECT_EQ(l.at("drag_per_rad").get<double>(), 1.53e-3);
+  EXPECT_TRUE(l.at("drag_std_error_per_rad").is_null());
+  EXPECT_DOUBLE_EQ(l.at("kc_shift_pct").get<double>(), 0.04);
+  EXPECT_DOUBLE_EQ(l.at("std_pct").get<double>(), 0.007);
+}
+
 TEST(CalibrationJson, EveryReferenceAtOnceWithItsPartsWeightsAndAgreement) {
   auto r = one_gyro_result();
   r.combined.push_back(calib::combine_references(

@@ -210,6 +210,12 @@ GyroHalfSwings gyro_half_swings(const Eigen::Ref<const VectorXd>& V_raw,
 namespace {
 
 // The spans |I_k / Kc - b T_k| in rad: the peak-to-peak angles the losses are fitted to.
+// Between the crossings, which V - zero makes where the rate is -b: short of the turning
+// points' by b^2 / (2 w0^2 sin A) at each end, 1e-3 of a 5 deg swing's at b = 1 deg/s (theta_f
+// +1.4 %, c_q +2.7 %, Kc -0.4 zeta^2 at zeta = 0.002), 1e-5 at the 0.1 deg/s the pipeline's
+// swings run off their rest's zero. Not modelled: with it the crossings' fit depended on the
+// last bit of sin() (glibc's FMA and SSE2 variants differ), and calibration.json's bytes with
+// the CPU.
 VectorXd spans_rad(const GyroHalfSwings& h, const VectorXd& T, const Eigen::Vector4d& p) {
   return kRadPerDeg * (h.integral_Vs.array() / std::exp(p(1)) - p(3) * T.array()).abs();
 }
@@ -253,7 +259,12 @@ bool refit_with_losses(GyroHalfSwings& h, VectorXd& T, Eigen::Vector4d& p, Eigen
                        VectorXd& r, AnharmonicFit& out) {
   const VectorXd d = spans_rad(h, T, p);
   const SwingLosses l = fit_swing_losses(d);
-  if (!l.estimated) return false;
+  if (!l.estimated) {
+    out.losses_absent_reason =
+        "the spans' decay gave no estimate of the losses (fewer than 7 half swings, a swing "
+        "past 90 deg, or no three independent loss shapes)";
+    return false;
+  }
   const Eigen::Vector3d losses(l.zeta, l.coulomb_rad, l.drag_per_rad);
   const VectorXd lag = kink_lag_per_rad(d, h.kink_lag_s);
   GyroHalfSwings h2 = h;
@@ -263,9 +274,15 @@ bool refit_with_losses(GyroHalfSwings& h, VectorXd& T, Eigen::Vector4d& p, Eigen
   Eigen::Vector4d p2 = p;
   Eigen::MatrixXd J2;
   VectorXd r2;
-  if (!lag.allFinite() || !gauss_newton(h2, T2, losses, p2, J2, r2)) return false;
+  if (!lag.allFinite() || !gauss_newton(h2, T2, losses, p2, J2, r2)) {
+    out.losses_absent_reason = "the fit with the losses did not converge";
+    return false;
+  }
   const double rel_std = losses_rel_std(h2, T2, p2, J2, l, lag);
-  if (!std::isfinite(rel_std)) return false;
+  if (!std::isfinite(rel_std)) {
+    out.losses_absent_reason = "the losses' share of Kc could not be computed";
+    return false;
+  }
   out.losses_corrected = true;
   out.loss_zeta = l.zeta;
   out.loss_zeta_std_error = std::sqrt(l.covariance(0, 0));

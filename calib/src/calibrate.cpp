@@ -154,7 +154,8 @@ UncertaintyBudget budget_of(const GyroSignal& g, const Reference& ref, const Boo
 // ZPLP's output (zero phase: the half periods are the gyro's own) past a hysteresis of five
 // filtered noise sds and an ADC step, over the swing's samples.
 AnharmonicFit anharmonic_fit(const VectorXd& V, const AlignedGyro& gyro, double zb,
-                             double hysteresis_V, const Reference& ref) {
+                             double hysteresis_V, const Reference& ref,
+                             bool correct_losses = true) {
   GyroHalfSwings h = gyro_half_swings(V, gyro.filtered, zb, hysteresis_V, ref.input.t_s(0),
                                       ref.fs_Hz, ref.swing.begin, ref.swing.end);
   const VectorXd k = zero_phase_kernel(ref.signals.zplp);
@@ -162,7 +163,9 @@ AnharmonicFit anharmonic_fit(const VectorXd& V, const AlignedGyro& gyro, double 
   for (Eigen::Index j = 0; j < k.size(); ++j) {
     h.kink_lag_s += k(j) * static_cast<double>(std::abs(j - c)) / ref.fs_Hz;
   }
-  return fit_anharmonic(h, AnharmonicOptions{});
+  AnharmonicOptions options;
+  options.correct_losses = correct_losses;
+  return fit_anharmonic(h, options);
 }
 
 // At zero rate the cubic's bend comes off the output first (anharmonic.hpp's
@@ -188,6 +191,21 @@ AnharmonicFit bend_corrected_fit(const GyroSignal& g, const AlignedGyro& gyro, d
     f.estimated = false;
     f.absent_reason = "the bend's share could not be measured: " + other.absent_reason;
     return f;
+  }
+  // The shift is the bend's only when both fits model the losses alike (they see nearly the
+  // same spans, so this is rare); otherwise both go again without them.
+  if (f.losses_corrected != other.losses_corrected) {
+    const std::string why =
+        f.losses_corrected ? other.losses_absent_reason : f.losses_absent_reason;
+    f = anharmonic_fit(without_output_bend(g.V, zb, beta), gyro, zb, hysteresis_V, ref, false);
+    other = anharmonic_fit(sign > 0.0 ? g.V : without_output_bend(g.V, zb, 2.0 * beta), gyro, zb,
+                           hysteresis_V, ref, false);
+    if (!f.estimated || !other.estimated) {
+      f.estimated = false;
+      f.absent_reason = "the bend's share could not be measured without the losses";
+      return f;
+    }
+    f.losses_absent_reason = "one of the two bend fits had no losses (" + why + ")";
   }
   f.bend_corrected = true;
   f.bend_beta_per_V2 = beta;

@@ -61,7 +61,10 @@ SwingLosses fit_swing_losses(const Eigen::Ref<const Eigen::VectorXd>& d) {
   out.coulomb_rad = c(1);
   out.drag_per_rad = c(2);
   out.residual_rms_rad = std::sqrt(r.squaredNorm() / static_cast<double>(n));
-  out.estimated = c.allFinite() && out.covariance.allFinite();
+  // An ill-conditioned X'X can invert to a negative variance: no estimate then, rather than a
+  // NaN standard error.
+  out.estimated =
+      c.allFinite() && out.covariance.allFinite() && out.covariance.diagonal().minCoeff() >= 0.0;
   return out;
 }
 

@@ -82,6 +82,7 @@ struct AnharmonicFit {
   // they moved Kc by. kc_std_error_V_per_dps holds their share, losses_rel_std, in
   // quadrature: the losses' covariance through the refit's linearised sensitivity.
   bool losses_corrected = false;
+  std::string losses_absent_reason;  // why not, when correct_losses asked and !losses_corrected
   double loss_zeta = 0.0, loss_zeta_std_error = 0.0;
   double loss_coulomb_deg = 0.0, loss_coulomb_std_error_deg = 0.0;
   double loss_drag_per_rad = 0.0, loss_drag_std_error_per_rad = 0.0;
@@ -89,14 +90,15 @@ struct AnharmonicFit {
   double losses_rel_std = 0.0;
 };
 
-// Fits the crossing times t_j = t_0 + sum_{k<j} T_k with T_k the half period at the half
-// swing's amplitude A_k = s_k (I_k / Kc - b T_k) / 2 (s_k its sign, b the rate offset) plus
-// b's shift of the crossings, s_k 2 b / (w0^2 sin A_k): parameters t_0, Kc, w0 and b by
-// Gauss-Newton. Fitting the crossing times, not the half periods, keeps the timing errors
-// white (a half period's two ends are shared with its neighbours). The covariance is the
-// fit's, scaled by the residual variance and its autocorrelation time. With correct_losses
-// the losses come from the first fit's spans and a second fit has T_k (1 + delta(A_k)).
-// Never throws on data: a swing it cannot estimate comes back !estimated with the reason.
+// Fits the crossing times t_j = t_0 + sum_{k<j} T_k + c_j with T_k the half period at the
+// half swing's amplitude A_k = s_k (I_k / Kc - b T_k) / 2 (s_k its sign, b the rate offset)
+// and c_j = +-b / (w0^2 sin A_j), crossing j's shift from its turning point (V - zero crosses
+// where the rate is -b). Parameters t_0, Kc, w0 and b by Gauss-Newton. Fitting the crossing times,
+// not the half periods, keeps the timing errors white (a half period's two ends are shared with its
+// neighbours). The covariance is the fit's, scaled by the residual variance and its autocorrelation
+// time. With correct_losses the losses come from the first fit's spans and a second fit has T_k (1
+// + delta(A_k)). Never throws on data: a swing it cannot estimate comes back !estimated with the
+// reason.
 AnharmonicFit fit_anharmonic(const GyroHalfSwings& half_swings, const AnharmonicOptions& options);
 
 }  // namespace gyrorig::calib
