@@ -48,6 +48,7 @@ double interpolated_integral(const Eigen::Ref<const VectorXd>& f, double u0, dou
 // (d_{j-1} + d_j) / 4 inside, extrapolated linearly at the two ends.
 VectorXd turning_amplitudes_rad(const VectorXd& d) {
   const Index m = d.size();
+  if (m == 0) return VectorXd::Zero(1);  // no half swing: no amplitude, so no valid model
   VectorXd A(m + 1);
   for (Index j = 0; j <= m; ++j) {
     if (m < 2) {
