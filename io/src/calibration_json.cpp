@@ -51,17 +51,17 @@ json anharmonic_json(const calib::GyroCalibration& g) {
   // The pivot's losses read from the spans' decay, and what their lengthening of the half
   // periods moved Kc by (its share is in std_error); without them, why (null when the fit was
   // not asked to model them).
-  const auto n = [](double v) { return number_or_null(v); };
-  j["losses"] = f.losses_corrected
-                    ? json{{"zeta", n(f.loss_zeta)},
-                           {"zeta_std_error", n(f.loss_zeta_std_error)},
-                           {"coulomb_deg", n(f.loss_coulomb_deg)},
-                           {"coulomb_std_error_deg", n(f.loss_coulomb_std_error_deg)},
-                           {"drag_per_rad", n(f.loss_drag_per_rad)},
-                           {"drag_std_error_per_rad", n(f.loss_drag_std_error_per_rad)},
-                           {"kc_shift_pct", n(100.0 * f.losses_shift_rel)},
-                           {"std_pct", n(100.0 * f.losses_rel_std)}}
-                    : json(nullptr);
+  j["losses"] =
+      f.losses_corrected
+          ? json{{"zeta", number_or_null(f.loss_zeta)},
+                 {"zeta_std_error", number_or_null(f.loss_zeta_std_error)},
+                 {"coulomb_deg", number_or_null(f.loss_coulomb_deg)},
+                 {"coulomb_std_error_deg", number_or_null(f.loss_coulomb_std_error_deg)},
+                 {"drag_per_rad", number_or_null(f.loss_drag_per_rad)},
+                 {"drag_std_error_per_rad", number_or_null(f.loss_drag_std_error_per_rad)},
+                 {"kc_shift_pct", number_or_null(100.0 * f.losses_shift_rel)},
+                 {"std_pct", number_or_null(100.0 * f.losses_rel_std)}}
+          : json(nullptr);
   j["losses_absent_reason"] =
       f.losses_absent_reason.empty() ? json(nullptr) : json(f.losses_absent_reason);
   return j;
