@@ -16,6 +16,7 @@
 #include "pot_slope_uncertainty.hpp"
 #include "reference_signals.hpp"
 #include "rest_periods.hpp"
+#include "rounded_noise.hpp"
 #include "scale_methods.hpp"
 #include "swing_detection.hpp"
 
@@ -331,9 +332,11 @@ GyroCalibration calibrate_gyro_on(const GyroSignal& g, const Reference& ref, con
   out.output_filter = estimate_output_filter(out.delay_s, ref.pendulum.pendulum.damped_period_s);
   out.pivot_axis_sign = g.pivot_axis_sign;
   report_scales(boot, bend, g.pivot_axis_sign, out);
-  out.cramer_rao = cramer_rao_kc(ref.omega_swing,
-                                 std::sqrt(raw_noise_variance(g.V, ref.rest, ref.input.gyro_lsb_V)),
-                                 out.least_squares.value);
+  // The swing's white noise, not the rest's: the rest sits at one place within an ADC code.
+  out.cramer_rao = cramer_rao_kc(
+      ref.omega_swing,
+      std::sqrt(rounded_noise(g.V, ref.rest.windows, ref.input.gyro_lsb_V).swing_variance),
+      out.least_squares.value);
   out.cramer_rao.reported_at_zero_rate = opt.zero_rate_scale;
   out.uncertainty_budget = budget_of(g, ref, boot, pot, bend, out);
   anharmonic_scale(g, gyro, zb, var_gyro, ref, lines.least_squares.slope, out);

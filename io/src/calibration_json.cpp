@@ -116,7 +116,9 @@ json cramer_rao_json(const calib::CramerRaoBound& b) {
           {"noise_V", number_or_null(b.noise_V)},
           {"rate_rms_dps", number_or_null(b.rate_rms_dps)},
           {"samples", b.samples},
-          {"assumes", "white gyro noise measured at rest, exact reference rate"}};
+          {"assumes",
+           "white gyro noise: its analog part fitted to the rest's ADC codes, and the "
+           "rounding the swing adds (lsb^2 / 12); exact reference rate"}};
 }
 
 // The least-squares Kc's GUM budget (calib/uncertainty_budget.hpp): a line per source, then
