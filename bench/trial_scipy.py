@@ -9,10 +9,10 @@ samples; the loops are over the ~110 slip phases and the 9 x 5 static holds):
 
 - the rig as a 1-DOF compound pendulum, its inertia and centre of mass from the scene's parts
   (bar, bob, board, bracket), I theta'' = -m g d sin(theta) - c theta' - k theta' |theta'|
-  - T_c sign(theta'), by scipy.integrate.solve_ivp (RK45, rtol 1e-6 as the scene's
-  integrator_accuracy) in slip phases ended by an event where theta' = 0, sticking when
-  gravity cannot break away; held 5 s at the stopper; stopped at the first turning point
-  within 0.5 deg of rest; sampled at 2 kHz from the dense output;
+  - T_c sign(theta'), by scipy.integrate.solve_ivp (RK45, rtol the scene's
+  integrator_accuracy, 1e-7 in the paper scenes) in slip phases ended by an event where
+  theta' = 0, sticking when gravity cannot break away; held 5 s at the stopper; stopped at
+  the first turning point within 0.5 deg of rest; sampled at 2 kHz from the dense output;
 - the sensors at 2 kHz: the potentiometer (travel, mounting offset, a bow of its linearity,
   wiper noise) through the op-amp stage (gain, offsets, noise, rails, a 200 Hz RC); the
   IDG-300's two axes (misalignment, scale, zero rate, white noise, a flicker bank of 9
