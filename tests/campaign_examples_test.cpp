@@ -1,7 +1,7 @@
 // The shipped campaign files (scenes/campaigns/) read as their README says: the rate table's
-// six mountings of 20 steps each, three repeats, and the pendulum's XR and YR planes at three
-// release angles, three repeats, on the IDG-500 and on the table's own IDG-300; and the Y
-// gyro by rate steps and by whole turns.
+// six mountings of 20 steps each (and the same steps thrice as short ones), three repeats, and
+// the pendulum's XR and YR planes at three release angles, three repeats, on the IDG-500 and
+// on the table's own IDG-300; and the Y gyro by rate steps and by whole turns.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -55,13 +55,47 @@ double correlation_with_time(const std::vector<sim::RateStep>& steps, double (*f
 // correlate 0.96 with time; the shipped order, the smallest and largest left in turn with
 // each pair's signs flipped, correlates -0.1 and +0.05. 0.2 holds both and fails the rising.
 TEST(CampaignExamples, TheRateTableStepsDoNotFollowTime) {
-  const CampaignSpec spec =
+  for (const char* file : {"rate_table_idg300.yaml", "rate_table_idg300_short_dwells.yaml"}) {
+    const CampaignSpec spec =
+        read_campaign_file(testing::shipped_scene(std::string("campaigns/") + file));
+    for (const auto& s : spec.sessions) {
+      const auto& steps = s.loaded.table->steps;
+      EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return std::abs(r); })), 0.2)
+          << file << " " << s.name;
+      EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return r; })), 0.2)
+          << file << " " << s.name;
+    }
+  }
+}
+
+double trial_s(const std::vector<sim::RateStep>& steps) {
+  double t = 0.0;
+  for (const auto& s : steps) t += s.ramp_s + s.dwell_s;
+  return t;
+}
+
+// The short dwells' campaign is the shipped one's in the same time on the table, as three
+// passes of its 20 steps in their order, each a 1 s ramp and a 3 s dwell, so the two compare
+// the pairs' number alone (docs/campaigns.md, "Asymmetry within 50 ppm").
+TEST(CampaignExamples, TheShortDwellsAreTheSameStepsThriceInTheSameTime) {
+  const CampaignSpec base =
       read_campaign_file(testing::shipped_scene("campaigns/rate_table_idg300.yaml"));
-  for (const auto& s : spec.sessions) {
-    const auto& steps = s.loaded.table->steps;
-    EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return std::abs(r); })), 0.2)
-        << s.name;
-    EXPECT_LT(std::abs(correlation_with_time(steps, [](double r) { return r; })), 0.2) << s.name;
+  const CampaignSpec fast =
+      read_campaign_file(testing::shipped_scene("campaigns/rate_table_idg300_short_dwells.yaml"));
+  ASSERT_EQ(fast.sessions.size(), base.sessions.size());
+  EXPECT_EQ(fast.trials(), base.trials());
+  for (std::size_t k = 0; k < base.sessions.size(); ++k) {
+    const auto &a = base.sessions[k], &b = fast.sessions[k];
+    EXPECT_EQ(b.mounting, a.mounting);
+    EXPECT_EQ(b.repeats, a.repeats);
+    const auto &sa = a.loaded.table->steps, &sb = b.loaded.table->steps;
+    ASSERT_EQ(sb.size(), 3 * sa.size()) << b.name;
+    for (std::size_t i = 0; i < sb.size(); ++i) {
+      EXPECT_EQ(sb[i].rate_dps, sa[i % sa.size()].rate_dps) << b.name << " step " << i;
+      EXPECT_EQ(sb[i].ramp_s, 1.0);
+      EXPECT_EQ(sb[i].dwell_s, 3.0);
+    }
+    EXPECT_DOUBLE_EQ(trial_s(sb), trial_s(sa)) << b.name;
   }
 }
 
