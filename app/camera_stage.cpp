@@ -80,7 +80,16 @@ json camera_json(const calib::CameraScale& s) {
           {"residual_rms_Vs", s.residual_rms_Vs},
           {"gyro_noise_V2s", s.gyro_noise_V2s},
           {"optical_noise_Vs", s.optical_noise_Vs},
-          {"tau_intervals", s.tau_intervals}};
+          {"tau_intervals", s.tau_intervals},
+          {"kc_gyro_std_V_per_dps", s.kc_gyro_std_V_per_dps},
+          {"kc_optical_std_V_per_dps", s.kc_optical_std_V_per_dps},
+          {"zero_rate",
+           {{"kc_V_per_dps", s.zero_rate_kc_V_per_dps.value},
+            {"std_error", s.zero_rate_kc_V_per_dps.std_error},
+            {"dof", s.zero_rate_kc_V_per_dps.dof},
+            {"kc_gyro_std_V_per_dps", s.zero_rate_kc_gyro_std_V_per_dps},
+            {"kc_optical_std_V_per_dps", s.zero_rate_kc_optical_std_V_per_dps},
+            {"cubic_V_per_dps3", s.cubic_V_per_dps3}}}};
 }
 
 json logger_clock_json(const calib::LoggerClock& c) {

@@ -80,6 +80,16 @@ TEST(CameraStage, CalibratesAgainstTheRenderedFramesAndNeedsThem) {
   const json& ls = g.at("least_squares");
   EXPECT_GE(kc, ls.at("ci95")[0].get<double>());
   EXPECT_LE(kc, ls.at("ci95")[1].get<double>());
+  // Its fit with the cubic beside the line gives the scale at zero rate, within 0.3 % of the
+  // linear truth where the line is lifted by the bend; its error's two parts make it up.
+  const json& zero = cam.at("zero_rate");
+  EXPECT_NEAR(zero.at("kc_V_per_dps").get<double>() / linear, 1.0, 3e-3);
+  EXPECT_NEAR(std::hypot(zero.at("kc_gyro_std_V_per_dps").get<double>(),
+                         zero.at("kc_optical_std_V_per_dps").get<double>()),
+              zero.at("std_error").get<double>(), 1e-12);
+  EXPECT_GT(zero.at("cubic_V_per_dps3").get<double>(), 0.0);  // the preset bends upward
+  // The camera is not one of the combination's references (docs/calibrate.md says why).
+  EXPECT_FALSE(c.at("gyros").at("idg300_gyro_y").contains("all_references"));
   // Every frame accounted for: used, refused by the tracker (the arm hides a marker), or past
   // the recording's last sample.
   std::ifstream frames(dir.path() / "frames.csv");

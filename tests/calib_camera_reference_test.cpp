@@ -35,6 +35,7 @@ struct Case {
   double kc = 0.002, zb = 1.23, swing_bias = 0.0015, delay = 0.004;
   double gyro_rate_Hz = 1000.0, fps = 30.0, duration_s = 10.0;
   double gyro_noise_V = 0.0, theta_noise_deg = 0.0;
+  double cubic_V_per_dps3 = 0.0;  // the gyro's bend: V holds c omega^3 beside Kc omega
 };
 
 CameraReferenceInput make_input(const Case& c, const Swing& sw, Rng* rng) {
@@ -45,7 +46,8 @@ CameraReferenceInput make_input(const Case& c, const Swing& sw, Rng* rng) {
   for (Eigen::Index i = 0; i < ng; ++i) {
     const double t = static_cast<double>(i) / c.gyro_rate_Hz;
     in.gyro_t_s(i) = t;
-    in.gyro_V(i) = c.zb + c.swing_bias + c.kc * sw.rate(t - c.delay) +
+    const double w = sw.rate(t - c.delay);
+    in.gyro_V(i) = c.zb + c.swing_bias + c.kc * w + c.cubic_V_per_dps3 * w * w * w +
                    (rng ? c.gyro_noise_V * rng->normal() : 0.0);
   }
   // Frames from 0.2 s to 0.2 s before the end, every 7th lost and a run of 10 (an occlusion).
@@ -105,6 +107,51 @@ TEST(CameraReference, TheGyroDelayMustBeCompensated) {
   EXPECT_GT(std::abs(camera_scale(in).kc_V_per_dps.value / c.kc - 1.0), 1e-3);
 }
 
+// A bend c omega^3 lifts the line's Kc over the swing's rates; the fit with the cubic beside
+// the line gives the gyro's Kc at zero rate and c itself. Noise free, Kc to the trapezoid
+// rule's 1e-5, where the line's Kc is 65 times that off, and c to 5e-3: the gyro's own rate
+// holds its bend, so omega^3 reads 3 c omega^2 / Kc (0.2 %) high, which moves Kc by 1e-6.
+// The 1 % of full scale at 500 deg/s of the paper's gyros, c = 0.01 Kc / 500^2.
+TEST(CameraReference, TheCubicBesideTheLineGivesKcAtZeroRate) {
+  Case c;
+  c.cubic_V_per_dps3 = 0.01 * c.kc / (500.0 * 500.0);
+  const CameraScale r = camera_scale(make_input(c, Swing{}, nullptr));
+  EXPECT_GT(std::abs(r.kc_V_per_dps.value / c.kc - 1.0), 5e-4);
+  EXPECT_NEAR(r.zero_rate_kc_V_per_dps.value / c.kc, 1.0, 1e-5);
+  EXPECT_NEAR(r.cubic_V_per_dps3 / c.cubic_V_per_dps3, 1.0, 5e-3);
+  // Without a bend the two agree, and the cubic is none.
+  const CameraScale flat = camera_scale(make_input(Case{}, Swing{}, nullptr));
+  EXPECT_NEAR(flat.zero_rate_kc_V_per_dps.value / c.kc, 1.0, 1e-5);
+  EXPECT_LT(std::abs(flat.cubic_V_per_dps3), 1e-3 * c.cubic_V_per_dps3);
+}
+
+// Kc's standard error is the gyro's part and the fixes' part in quadrature, each the sandwich
+// of its own term of the residuals' covariance; with the gyro's noise alone, the fixes' part is
+// what its moment estimate leaves, a fraction of the gyro's. The other way round it is not: the
+// fixes' noise telescopes out of Kc, so the sampling error it leaves in the gyro's moment, which
+// does not telescope, outweighs it (0.03 deg: 3 times), and the split errs toward the gyro's
+// part, which the combination counts as shared, never averaged down.
+TEST(CameraReference, TheStandardErrorsPartsAreTheGyrosAndTheFixes) {
+  Rng rng(21);
+  Case both;
+  both.gyro_noise_V = 0.002;
+  both.theta_noise_deg = 0.005;
+  const CameraScale r = camera_scale(make_input(both, Swing{}, &rng));
+  EXPECT_NEAR(std::hypot(r.kc_gyro_std_V_per_dps, r.kc_optical_std_V_per_dps),
+              r.kc_V_per_dps.std_error, 1e-12 * r.kc_V_per_dps.std_error);
+  EXPECT_GT(r.kc_gyro_std_V_per_dps, 0.0);
+  EXPECT_GT(r.kc_optical_std_V_per_dps, 0.0);
+  EXPECT_NEAR(std::hypot(r.zero_rate_kc_gyro_std_V_per_dps, r.zero_rate_kc_optical_std_V_per_dps),
+              r.zero_rate_kc_V_per_dps.std_error, 1e-12 * r.zero_rate_kc_V_per_dps.std_error);
+  // omega and omega^3 share most of their variation over the swing: the cubic beside the line
+  // widens Kc's error, as the zero-rate bound is wider than the line's.
+  EXPECT_GT(r.zero_rate_kc_V_per_dps.std_error, r.kc_V_per_dps.std_error);
+  Case gyro_only = both;
+  gyro_only.theta_noise_deg = 0.0;
+  const CameraScale g = camera_scale(make_input(gyro_only, Swing{}, &rng));
+  EXPECT_LT(g.kc_optical_std_V_per_dps, 0.3 * g.kc_gyro_std_V_per_dps);
+}
+
 struct TrialStats {
   double coverage = 0, se_over_sd = 0, mean_bias = 0, mean_bias_limit = 0;
   double q_ratio = 0, optical_ratio = 0;
@@ -114,7 +161,7 @@ struct TrialStats {
 // trials' spread, the mean's bias and 4 standard errors of it, and the noise parts the
 // residuals show over the ones put in (a trapezoid integral of white noise over T has
 // variance sigma^2 h T; a fix's noise is Kc s_n).
-TrialStats run_trials(const Case& c, std::uint64_t seed) {
+TrialStats run_trials(const Case& c, std::uint64_t seed, bool zero_rate = false) {
   const Swing sw;
   Rng rng(seed);
   const int trials = 300;
@@ -122,11 +169,12 @@ TrialStats run_trials(const Case& c, std::uint64_t seed) {
   double s1 = 0, s2 = 0, se_sum = 0, q_sum = 0, opt_sum = 0;
   for (int k = 0; k < trials; ++k) {
     const CameraScale r = camera_scale(make_input(c, sw, &rng));
-    const double v = r.kc_V_per_dps.value;
-    covered += (r.kc_V_per_dps.ci95_lo <= c.kc && c.kc <= r.kc_V_per_dps.ci95_hi) ? 1 : 0;
+    const Estimate& e = zero_rate ? r.zero_rate_kc_V_per_dps : r.kc_V_per_dps;
+    const double v = e.value;
+    covered += (e.ci95_lo <= c.kc && c.kc <= e.ci95_hi) ? 1 : 0;
     s1 += v;
     s2 += v * v;
-    se_sum += r.kc_V_per_dps.std_error;
+    se_sum += e.std_error;
     q_sum += r.gyro_noise_V2s;
     opt_sum += r.optical_noise_Vs;
   }
@@ -163,6 +211,17 @@ TEST(CameraReference, IntervalCoversTheTruthWithGyroAndCameraNoiseAlike) {
   expect_honest_interval(t);
   EXPECT_NEAR(t.q_ratio, 1.0, 0.1);
   EXPECT_NEAR(t.optical_ratio, 1.0, 0.1);
+}
+
+// With the paper gyros' 1 % FS bend the line's Kc is off Kc by 6.5e-4; the fit with the cubic
+// beside it is not, and its interval (the same sandwich over three columns) covers Kc at zero
+// rate.
+TEST(CameraReference, TheZeroRateIntervalCoversKcUnderABend) {
+  Case c;
+  c.gyro_noise_V = 0.002;
+  c.theta_noise_deg = 0.005;
+  c.cubic_V_per_dps3 = 0.01 * c.kc / (500.0 * 500.0);
+  expect_honest_interval(run_trials(c, 13, true));
 }
 
 TEST(CameraReference, IntervalCoversTheTruthWhenTheCameraNoiseDominates) {

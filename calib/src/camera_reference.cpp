@@ -89,6 +89,8 @@ void check_camera_input(const CameraReferenceInput& in) {
 // and the duration.
 struct Intervals {
   std::vector<double> I, D, T;
+  std::vector<double> start_s, end_s;
+  std::vector<double> J;  // the integral of omega^3, once the line has given omega
 };
 
 // Counts the frames used, rejected and outside into `out`.
@@ -112,6 +114,8 @@ Intervals frame_intervals(const CameraReferenceInput& in, const Eigen::VectorXd&
       iv.I.push_back(F.at(b) - F.at(a));
       iv.D.push_back(wrapped_delta_deg(in.theta_deg(prev), in.theta_deg(i)));
       iv.T.push_back(b - a);
+      iv.start_s.push_back(a);
+      iv.end_s.push_back(b);
       used[static_cast<std::size_t>(prev)] = used[static_cast<std::size_t>(i)] = 1;
     }
     prev = i;
@@ -127,33 +131,33 @@ Intervals frame_intervals(const CameraReferenceInput& in, const Eigen::VectorXd&
   return iv;
 }
 
-// Normal equations N b = r of I = Kc dtheta + e T.
-struct NormalEquations {
-  Eigen::Matrix2d N = Eigen::Matrix2d::Zero();
-  Eigen::Vector2d r = Eigen::Vector2d::Zero();
-};
-
-NormalEquations normal_equations(const Intervals& iv) {
-  NormalEquations ne;
-  for (std::size_t k = 0; k < iv.I.size(); ++k) {
-    const Eigen::Vector2d x(iv.D[k], iv.T[k]);
-    ne.N += x * x.transpose();
-    ne.r += x * iv.I[k];
+// The fit's columns per interval: dtheta, T, and with the cubic J, the integral of omega^3.
+Eigen::MatrixXd columns(const Intervals& iv, bool cubic) {
+  const auto n = static_cast<Eigen::Index>(iv.I.size());
+  Eigen::MatrixXd X(n, cubic ? 3 : 2);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const auto k = static_cast<std::size_t>(j);
+    X(j, 0) = iv.D[k];
+    X(j, 1) = iv.T[k];
+    if (cubic) X(j, 2) = iv.J[k];
   }
-  // No swing: the dtheta column is (nearly) parallel to T, i.e. a constant rate or rest.
-  const Eigen::Matrix2d& N = ne.N;
-  const double corr2 = N(0, 1) * N(0, 1) / (N(0, 0) * N(1, 1));
-  if (!(N(0, 0) > 0.0) || !(corr2 < 1.0 - 1e-6)) {
+  return X;
+}
+
+// No swing: the dtheta column is (nearly) parallel to T, i.e. a constant rate or rest.
+void check_swing(const Eigen::MatrixXd& X) {
+  const double dd = X.col(0).squaredNorm(), tt = X.col(1).squaredNorm(),
+               dt = X.col(0).dot(X.col(1));
+  if (!(dd > 0.0) || !(dt * dt / (dd * tt) < 1.0 - 1e-6)) {
     throw core::InputError(
         "camera reference: the tracked frames show no swing (angle changes "
         "are all zero or of one constant rate)");
   }
-  return ne;
 }
 
 struct CorrectedFit {
-  Eigen::Vector2d b;     // Kc, e
-  Eigen::Matrix2d Ninv;  // of the corrected normal matrix
+  Eigen::VectorXd b;     // Kc, e (, c)
+  Eigen::MatrixXd Ninv;  // of the corrected normal matrix
   Eigen::VectorXd res;   // residuals of the last step
   double a_opt = 0.0, q = 0.0;
 };
@@ -161,55 +165,78 @@ struct CorrectedFit {
 // The angle noise s_n of the fixes adds 2 s_n^2 to every dtheta_j^2 and so biases Kc low by
 // 2 s_n^2 / mean(dtheta^2) (errors in variables); N is corrected by the s_n^2 = a / Kc^2 its
 // residuals show, iterated to a fixed point (a handful of steps: the correction is small).
-CorrectedFit corrected_fit(const Intervals& iv, const NormalEquations& ne) {
-  const auto n = static_cast<Eigen::Index>(iv.I.size());
+CorrectedFit corrected_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& I) {
+  const Eigen::Index n = X.rows(), p = X.cols();
   const auto nd = static_cast<double>(n);
-  double t_mean = 0.0;
-  for (const double x : iv.T) t_mean += x / nd;
+  const double t_mean = X.col(1).mean();
+  const Eigen::MatrixXd N = X.transpose() * X;
+  const Eigen::VectorXd r = X.transpose() * I;
   CorrectedFit f;
-  f.b = ne.N.ldlt().solve(ne.r);
-  f.Ninv = ne.N.inverse();
-  f.res.resize(n);
+  f.b = N.ldlt().solve(r);
+  f.Ninv = N.inverse();
   for (int iter = 0; iter < 4; ++iter) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const auto k = static_cast<std::size_t>(j);
-      f.res(j) = iv.I[k] - f.b(0) * iv.D[k] - f.b(1) * iv.T[k];
-    }
+    f.res = I - X * f.b;
     // E r_j r_j+1 = -a, E r_j^2 = q T_j + 2 a (see the header); the mean square corrected for
-    // the two fitted parameters.
-    double g1 = 0.0;
-    for (Eigen::Index j = 0; j + 1 < n; ++j) g1 += f.res(j) * f.res(j + 1);
-    g1 /= nd - 1.0;
-    const double ms = f.res.squaredNorm() / (nd - 2.0);
+    // the fitted parameters.
+    const double g1 = f.res.head(n - 1).dot(f.res.tail(n - 1)) / (nd - 1.0);
+    const double ms = f.res.squaredNorm() / (nd - static_cast<double>(p));
     f.a_opt = std::max(0.0, -g1);
     f.q = std::max(0.0, ms - 2.0 * f.a_opt) / t_mean;
-    Eigen::Matrix2d Nc = ne.N;
+    Eigen::MatrixXd Nc = N;
     Nc(0, 0) -= 2.0 * nd * f.a_opt / (f.b(0) * f.b(0));
-    if (!(Nc(0, 0) * Nc(1, 1) - Nc(0, 1) * Nc(0, 1) > 0.0)) {
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(Nc);
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(ldlt.vectorD().minCoeff() > 0.0)) {
       throw core::InputError(
           "camera reference: the optical angle noise is as large as the angle "
           "changes between frames; a larger swing or fewer frames per second");
     }
     f.Ninv = Nc.inverse();
-    f.b = f.Ninv * ne.r;
+    f.b = f.Ninv * r;
   }
   return f;
 }
 
 // X' Omega X with Omega the tridiagonal covariance of the residuals (see the header).
-Eigen::Matrix2d sandwich_middle(const Intervals& iv, double q, double a_opt) {
-  const auto n = static_cast<Eigen::Index>(iv.I.size());
-  Eigen::Matrix2d S = Eigen::Matrix2d::Zero();
+Eigen::MatrixXd sandwich_middle(const Eigen::MatrixXd& X, double q, double a_opt) {
+  const Eigen::Index n = X.rows();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(X.cols(), X.cols());
   for (Eigen::Index j = 0; j < n; ++j) {
-    const auto k = static_cast<std::size_t>(j);
-    const Eigen::Vector2d x(iv.D[k], iv.T[k]);
-    S += (q * iv.T[k] + 2.0 * a_opt) * x * x.transpose();
+    const Eigen::VectorXd x = X.row(j).transpose();
+    S += (q * X(j, 1) + 2.0 * a_opt) * x * x.transpose();
     if (j + 1 < n) {
-      const Eigen::Vector2d x1(iv.D[k + 1], iv.T[k + 1]);
+      const Eigen::VectorXd x1 = X.row(j + 1).transpose();
       S -= a_opt * (x * x1.transpose() + x1 * x.transpose());
     }
   }
   return S;
+}
+
+// Kc of one fit with its standard error's two parts.
+struct ScaleFit {
+  Estimate kc;
+  double gyro_std = 0.0, optical_std = 0.0;
+  CorrectedFit fit;
+  double tau = 1.0;
+};
+
+ScaleFit scale_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& I, const char* what) {
+  ScaleFit s;
+  s.fit = corrected_fit(X, I);
+  const CorrectedFit& f = s.fit;
+  const auto n = X.rows();
+  const auto nd = static_cast<double>(n);
+  const double gyro = (f.Ninv * sandwich_middle(X, f.q, 0.0) * f.Ninv)(0, 0);
+  const double optical = (f.Ninv * sandwich_middle(X, 0.0, f.a_opt) * f.Ninv)(0, 0);
+  // Residual errors that persist over several frames (a tracker's angle error that moves
+  // with the marker's sub-pixel position, a gyro error that follows the rate) are neither
+  // part: their positive autocorrelation scales the variance by tau (>= 1, Geyer's rule,
+  // negative correlation taken as white so the structure above is not counted twice).
+  s.tau = integrated_autocorrelation_time(f.res, std::min<Eigen::Index>(n / 4, 100));
+  s.gyro_std = std::sqrt(std::max(0.0, gyro) * s.tau);
+  s.optical_std = std::sqrt(std::max(0.0, optical) * s.tau);
+  s.kc = t_estimate(f.b(0), std::hypot(s.gyro_std, s.optical_std),
+                    std::max(1.0, nd / s.tau - static_cast<double>(X.cols())), what);
+  return s;
 }
 
 }  // namespace
@@ -222,25 +249,39 @@ CameraScale camera_scale(const CameraReferenceInput& in) {
   const Antiderivative F(tg, v);
 
   CameraScale out;
-  const Intervals iv = frame_intervals(in, tg, F, out);
-  const auto n = static_cast<Eigen::Index>(iv.I.size());
-  const auto nd = static_cast<double>(n);
-  const CorrectedFit f = corrected_fit(iv, normal_equations(iv));
-  out.residual_rms_Vs = std::sqrt(f.res.squaredNorm() / nd);
+  Intervals iv = frame_intervals(in, tg, F, out);
+  const Eigen::VectorXd I =
+      Eigen::Map<const Eigen::VectorXd>(iv.I.data(), static_cast<Eigen::Index>(iv.I.size()));
+  const Eigen::MatrixXd X = columns(iv, false);
+  check_swing(X);
+  const ScaleFit line = scale_fit(X, I,
+                                  "integrated form between frames, errors-in-variables "
+                                  "corrected; sandwich SE of the shared-endpoint noise, times "
+                                  "sqrt(tau)");
+  const CorrectedFit& f = line.fit;
+  out.residual_rms_Vs = std::sqrt(f.res.squaredNorm() / static_cast<double>(X.rows()));
   out.gyro_noise_V2s = f.q;
   out.optical_noise_Vs = std::sqrt(f.a_opt);
-  const Eigen::Matrix2d cov = f.Ninv * sandwich_middle(iv, f.q, f.a_opt) * f.Ninv;
-  // Residual errors that persist over several frames (a tracker's angle error that moves
-  // with the marker's sub-pixel position, a gyro error that follows the rate) are neither
-  // part: their positive autocorrelation scales the variance by tau (>= 1, Geyer's rule,
-  // negative correlation taken as white so the structure above is not counted twice).
-  out.tau_intervals = integrated_autocorrelation_time(f.res, std::min<Eigen::Index>(n / 4, 100));
-  const double se = std::sqrt(std::max(0.0, cov(0, 0)) * out.tau_intervals);
-  out.kc_V_per_dps =
-      t_estimate(f.b(0), se, std::max(1.0, nd / out.tau_intervals - 2.0),
-                 "integrated form between frames, errors-in-variables corrected; sandwich SE of "
-                 "the shared-endpoint noise, times sqrt(tau)");
+  out.tau_intervals = line.tau;
+  out.kc_V_per_dps = line.kc;
+  out.kc_gyro_std_V_per_dps = line.gyro_std;
+  out.kc_optical_std_V_per_dps = line.optical_std;
   out.zero_bias_offset_V = f.b(1);
+  // The gyro's own rate from the line: its bend moves omega^3 by 3 c omega^5 / Kc, 0.4 % of a
+  // 0.13 % correction on the paper's gyros.
+  const Eigen::VectorXd omega = (v.array() - f.b(1)).matrix() / f.b(0);
+  const Antiderivative F3(tg, omega.array().cube().matrix());
+  for (std::size_t k = 0; k < iv.I.size(); ++k) {
+    iv.J.push_back(F3.at(iv.end_s[k]) - F3.at(iv.start_s[k]));
+  }
+  const ScaleFit zero = scale_fit(columns(iv, true), I,
+                                  "integrated form between frames with the gyro's cubic beside "
+                                  "the line, errors-in-variables corrected; sandwich SE, times "
+                                  "sqrt(tau)");
+  out.zero_rate_kc_V_per_dps = zero.kc;
+  out.zero_rate_kc_gyro_std_V_per_dps = zero.gyro_std;
+  out.zero_rate_kc_optical_std_V_per_dps = zero.optical_std;
+  out.cubic_V_per_dps3 = zero.fit.b(2);
   return out;
 }
 

@@ -36,6 +36,20 @@ struct CameraScale {
   double gyro_noise_V2s = 0.0;
   double optical_noise_Vs = 0.0;
   double tau_intervals = 1.0;  // the residuals' integrated autocorrelation time (>= 1)
+  // Kc's standard error in its two parts, whose squares sum to its square: the gyro's noise
+  // integrated over the intervals, which every Kc from these samples shares, and the optical
+  // fixes' own. With the fixes' noise alone the split errs toward the gyro's part: that noise
+  // telescopes out of Kc, the sampling error it leaves in the gyro's moment does not.
+  double kc_gyro_std_V_per_dps = 0.0;
+  double kc_optical_std_V_per_dps = 0.0;
+  // The scale at zero rate: Kc of I_j = Kc dtheta_j + c J_j + e T_j, J_j the interval's
+  // integral of omega^3 (omega the gyro's own rate from the line), the gyro's cubic bend fitted
+  // beside the line as calibrate's zero-rate scale does against the pot (zero_rate_scale.hpp),
+  // with its standard error's two parts as the line's.
+  Estimate zero_rate_kc_V_per_dps;
+  double zero_rate_kc_gyro_std_V_per_dps = 0.0;
+  double zero_rate_kc_optical_std_V_per_dps = 0.0;
+  double cubic_V_per_dps3 = 0.0;  // c
 };
 
 // Integral over [a, b] of the piecewise-linear interpolant of (t, y): exact for the
