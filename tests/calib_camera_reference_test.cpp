@@ -125,6 +125,39 @@ TEST(CameraReference, TheCubicBesideTheLineGivesKcAtZeroRate) {
   EXPECT_LT(std::abs(flat.cubic_V_per_dps3), 1e-3 * c.cubic_V_per_dps3);
 }
 
+// A motion at one constant speed back and forth has omega^3 = R^2 omega: the cubic's column is
+// the angle changes' times R^2 and no fit tells c from Kc. The zero-rate numbers are then NaN
+// and the line is given all the same, exact.
+TEST(CameraReference, WithoutARateSpreadTheZeroRateFitIsNaNAndTheLineStands) {
+  const double R = 50.0, kc = 0.002, zb = 1.2;
+  const auto tri = [&](double t) {  // +-R, turning every second, from -25 deg
+    const double u = std::fmod(t, 2.0);
+    return u < 1.0 ? -25.0 + R * u : 25.0 - R * (u - 1.0);
+  };
+  CameraReferenceInput in;
+  const Eigen::Index ng = 10001;
+  in.gyro_t_s = Eigen::VectorXd::LinSpaced(ng, 0.0, 10.0);
+  in.gyro_V.resize(ng);
+  for (Eigen::Index i = 0; i < ng; ++i) {
+    const double t = in.gyro_t_s(i);
+    in.gyro_V(i) = zb + kc * (std::fmod(t, 2.0) < 1.0 ? R : -R);
+  }
+  const Eigen::Index nf = 290;
+  in.frame_t_s.resize(nf);
+  in.theta_deg.resize(nf);
+  for (Eigen::Index k = 0; k < nf; ++k) {
+    in.frame_t_s(k) = 0.2 + static_cast<double>(k) / 30.0;
+    in.theta_deg(k) = tri(in.frame_t_s(k));
+  }
+  in.zero_bias_V = zb;
+  const CameraScale r = camera_scale(in);
+  // The rate's step at each turn sits between two 1 ms samples: the trapezoid rule's error.
+  EXPECT_NEAR(r.kc_V_per_dps.value / kc, 1.0, 1e-3);
+  EXPECT_TRUE(std::isnan(r.zero_rate_kc_V_per_dps.value));
+  EXPECT_TRUE(std::isnan(r.zero_rate_kc_V_per_dps.std_error));
+  EXPECT_TRUE(std::isnan(r.cubic_V_per_dps3));
+}
+
 // Kc's standard error is the gyro's part and the fixes' part in quadrature, each the sandwich
 // of its own term of the residuals' covariance; with the gyro's noise alone, the fixes' part is
 // what its moment estimate leaves, a fraction of the gyro's. The other way round it is not: the

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -184,8 +185,11 @@ CorrectedFit corrected_fit(const Eigen::MatrixXd& X, const Eigen::VectorXd& I) {
     f.q = std::max(0.0, ms - 2.0 * f.a_opt) / t_mean;
     Eigen::MatrixXd Nc = N;
     Nc(0, 0) -= 2.0 * nd * f.a_opt / (f.b(0) * f.b(0));
-    const Eigen::LDLT<Eigen::MatrixXd> ldlt(Nc);
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(ldlt.vectorD().minCoeff() > 0.0)) {
+    // Positive definite with room to spare, judged on the columns scaled to unit norm (their
+    // units differ by orders): a third column the others nearly hold is refused too.
+    const Eigen::VectorXd unit = N.diagonal().cwiseSqrt().cwiseInverse();
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(unit.asDiagonal() * Nc * unit.asDiagonal());
+    if (ldlt.info() != Eigen::Success || !(ldlt.vectorD().minCoeff() > 1e-9)) {
       throw core::InputError(
           "camera reference: the optical angle noise is as large as the angle "
           "changes between frames; a larger swing or fewer frames per second");
@@ -274,14 +278,23 @@ CameraScale camera_scale(const CameraReferenceInput& in) {
   for (std::size_t k = 0; k < iv.I.size(); ++k) {
     iv.J.push_back(F3.at(iv.end_s[k]) - F3.at(iv.start_s[k]));
   }
-  const ScaleFit zero = scale_fit(columns(iv, true), I,
-                                  "integrated form between frames with the gyro's cubic beside "
-                                  "the line, errors-in-variables corrected; sandwich SE, times "
-                                  "sqrt(tau)");
-  out.zero_rate_kc_V_per_dps = zero.kc;
-  out.zero_rate_kc_gyro_std_V_per_dps = zero.gyro_std;
-  out.zero_rate_kc_optical_std_V_per_dps = zero.optical_std;
-  out.cubic_V_per_dps3 = zero.fit.b(2);
+  // The line stands on its own: a swing whose omega^3 the corrected fit cannot tell from its
+  // angle changes leaves the zero-rate numbers NaN (null in calibration.json), not the line
+  // refused.
+  try {
+    const ScaleFit zero = scale_fit(columns(iv, true), I,
+                                    "integrated form between frames with the gyro's cubic "
+                                    "beside the line, errors-in-variables corrected; sandwich "
+                                    "SE, times sqrt(tau)");
+    out.zero_rate_kc_V_per_dps = zero.kc;
+    out.zero_rate_kc_gyro_std_V_per_dps = zero.gyro_std;
+    out.zero_rate_kc_optical_std_V_per_dps = zero.optical_std;
+    out.cubic_V_per_dps3 = zero.fit.b(2);
+  } catch (const core::InputError&) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    out.zero_rate_kc_gyro_std_V_per_dps = out.zero_rate_kc_optical_std_V_per_dps = nan;
+    out.cubic_V_per_dps3 = nan;
+  }
   return out;
 }
 

@@ -45,7 +45,8 @@ struct CameraScale {
   // The scale at zero rate: Kc of I_j = Kc dtheta_j + c J_j + e T_j, J_j the interval's
   // integral of omega^3 (omega the gyro's own rate from the line), the gyro's cubic bend fitted
   // beside the line as calibrate's zero-rate scale does against the pot (zero_rate_scale.hpp),
-  // with its standard error's two parts as the line's.
+  // with its standard error's two parts as the line's. NaN where that fit cannot be had (the
+  // corrected normal matrix not positive definite); the line is given all the same.
   Estimate zero_rate_kc_V_per_dps;
   double zero_rate_kc_gyro_std_V_per_dps = 0.0;
   double zero_rate_kc_optical_std_V_per_dps = 0.0;
