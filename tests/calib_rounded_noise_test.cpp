@@ -125,6 +125,16 @@ TEST(RoundedNoise, UnfittedItIsTheScatterAtRestNeverBelowTheStep) {
   EXPECT_FALSE(f.fitted);
   EXPECT_EQ(f.swing_variance, pooled_variance(off, w));
   EXPECT_EQ(f.analog_variance, f.swing_variance);
+  // A spike 60 codes out in a long rest, which still scatters under a code: its scatter, as
+  // it is (no normal under a code spans that).
+  const Index long_n = 8000;
+  VectorXd spike = rounded(rng, long_n, 0.3, 0.4);
+  spike(5) += 60.0 * kLsb;
+  const auto long_w = one_window(long_n);
+  ASSERT_LT(pooled_variance(spike, long_w), kLsb * kLsb);
+  f = rounded_noise(spike, long_w, kLsb);
+  EXPECT_FALSE(f.fitted);
+  EXPECT_EQ(f.swing_variance, pooled_variance(spike, long_w));
   // No window of two samples; and a quiet one floored at the step.
   f = rounded_noise(off, {{3}}, kLsb);
   EXPECT_FALSE(f.fitted);

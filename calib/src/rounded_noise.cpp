@@ -115,6 +115,9 @@ RoundedNoise rounded_noise(const Eigen::VectorXd& raw,
   // tail nears the double's range; a rest on one code per window has its maximum there.
   double span = 0.0;
   for (const Codes& c : windows_codes) span = std::max(span, c.span());
+  // A rest that scatters under a code but spans 59 or more is no normal's (a spike): the floor
+  // would pass the bracket's top, so its scatter is taken as it is.
+  if (span >= 59.0) return out;
   double lo = std::log((span + 1.0) / 30.0), hi = std::log(2.0);
   if (profile_score(windows_codes, std::exp(lo)) <= 0.0) {
     hi = lo;

@@ -27,7 +27,8 @@ struct RoundedNoise {
 // lsb^2 / 12, as the swing variance (the analog variance that less lsb^2 / 12): when lsb is
 // not above 0; when the scatter is a code or more (the place's effect is then below 1e-8 of
 // the variance: its terms fall as exp(-2 pi^2 sigma^2 / lsb^2)); when the samples are not on
-// one grid of step lsb (averaged, or a different ADC); or when no window has two samples.
+// one grid of step lsb (averaged, or a different ADC); when a window spans 59 codes or more
+// (a spike no normal under a code explains); or when no window has two samples.
 RoundedNoise rounded_noise(const Eigen::VectorXd& raw,
                            const std::vector<std::vector<Eigen::Index>>& windows, double lsb);
 
