@@ -117,8 +117,9 @@ struct GyroCalibration {
   AnharmonicFit anharmonic_fit;
   OutputFilter output_filter;  // from the delay: the gain correction and its spread
   ZeroRateScale nonlinearity;  // the cubic beside the line: the zero-rate correction
-  // The white-noise bound on Kc over the swing the line is fitted to: the raw gyro noise at
-  // rest against the reference rate, relative to the least-squares Kc.
+  // The white-noise bound on Kc over the swing the line is fitted to: the raw gyro's white
+  // noise in the swing (its analog part fitted to the rest's ADC codes, plus the rounding)
+  // against the reference rate, relative to the least-squares Kc.
   CramerRaoBound cramer_rao;
   // The least-squares Kc's GUM budget: which source limits it, and the ones the bootstrap
   // cannot see (clock, eccentricity, delay).

@@ -18,7 +18,7 @@ struct CramerRaoBound {
   // Which of the two bounds the reported Kc's spread is to be read against (set by
   // calibrate: CalibrationOptions::zero_rate_scale).
   bool reported_at_zero_rate = false;
-  double noise_V = 0.0;       // sigma_V: the gyro's raw white-noise standard deviation
+  double noise_V = 0.0;       // sigma_V: the raw gyro's white-noise standard deviation
   double rate_rms_dps = 0.0;  // sqrt(sum (omega_i - mean omega)^2 / n): the profile's spread
   Eigen::Index samples = 0;   // n, the samples of the fit window
 };
